@@ -1,0 +1,90 @@
+"""The scene as plain, immutable data: what the JSON files hold, validated.
+
+Nothing here touches the GPU or the file system. `app.scene.io` builds these
+from JSON (validating once, at the edge) and writes them back.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+Vec3 = tuple[float, float, float]
+
+SHADING_MODES = ("flat", "gouraud", "phong")
+LIGHT_TYPES = ("point", "directional", "spot")
+LIGHT_SPACES = ("world", "camera")
+NO_CONE_DEG = 180.0  # cutoff_deg meaning "no cone" (spot factor 1, as in OpenGL)
+MAX_LIGHTS = 8
+
+
+@dataclass(frozen=True)
+class Material:
+    """Phong material: ka, kd, ks (RGB) and the specular exponent alpha."""
+    ambient: Vec3 = (0.0215, 0.1745, 0.0215)
+    diffuse: Vec3 = (0.07568, 0.61424, 0.07568)
+    specular: Vec3 = (0.633, 0.727811, 0.633)
+    shininess: float = 76.8
+    name: str | None = "emerald"
+
+
+@dataclass(frozen=True)
+class Light:
+    """One light. `position` is unused by directional lights, `direction` by point lights."""
+    type: str = "point"
+    space: str = "world"
+    position: Vec3 = (2.0, 2.0, 2.0)
+    direction: Vec3 = (0.0, 0.0, -1.0)
+    ambient: Vec3 = (0.2, 0.2, 0.2)
+    diffuse: Vec3 = (1.0, 1.0, 1.0)
+    specular: Vec3 = (1.0, 1.0, 1.0)
+    attenuation: Vec3 = (1.0, 0.0, 0.0)
+    cutoff_deg: float = 30.0
+    exponent: float = 0.0
+
+
+@dataclass(frozen=True)
+class Camera:
+    eye: Vec3 = (0.0, 0.0, 3.0)
+    target: Vec3 = (0.0, 0.0, 0.0)
+    up: Vec3 = (0.0, 1.0, 0.0)
+    fov_y_deg: float = 45.0
+    near: float = 0.01
+    far: float = 100.0
+
+
+@dataclass(frozen=True)
+class Transform:
+    translate: Vec3 = (0.0, 0.0, 0.0)
+    rotate_deg: Vec3 = (0.0, 0.0, 0.0)
+    scale: Vec3 = (1.0, 1.0, 1.0)
+
+
+@dataclass(frozen=True)
+class MeshSpec:
+    """Where the mesh comes from. A file `source` is stored as an absolute path."""
+    source: str = "builtin:teapot"
+    normalize: bool = True
+    crease_angle_deg: float = 180.0
+
+
+@dataclass(frozen=True)
+class ImageSize:
+    width: int = 800
+    height: int = 600
+
+
+@dataclass(frozen=True)
+class Scene:
+    format: int = 1
+    mesh: MeshSpec = field(default_factory=MeshSpec)
+    transform: Transform = field(default_factory=Transform)
+    shading: str = "phong"
+    two_sided: bool = True
+    camera: Camera = field(default_factory=Camera)
+    lights: tuple[Light, ...] = (Light(),)
+    material: Material = field(default_factory=Material)
+    background: Vec3 = (0.1, 0.1, 0.1)
+    image: ImageSize = field(default_factory=ImageSize)
+
+    def with_(self, **changes) -> "Scene":
+        """A copy with some fields replaced (dataclasses.replace, shorter)."""
+        return replace(self, **changes)
