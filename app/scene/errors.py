@@ -1,0 +1,30 @@
+"""The one error a scene or preset file can raise: where it is and what was wrong."""
+from __future__ import annotations
+
+NO_FILE = "<scene>"  # `source` when the data did not come from a file
+
+
+class SceneError(ValueError):
+    """Invalid scene or preset input, located by file and key path.
+
+    source:  the file as the caller named it, or '<scene>' for a dict.
+    path:    the key path inside it, e.g. 'lights[0].cutoff_deg'; '' when the
+             problem is the file as a whole (unreadable, malformed JSON).
+    message: what was expected and what was found.
+
+    str() is one line, fit for stderr: 'scene.json: lights[0].cutoff_deg: ...'.
+    """
+
+    def __init__(self, source: str, path: str, message: str) -> None:
+        self.source = source
+        self.path = path
+        self.message = message
+        super().__init__(self._one_line())
+
+    def _one_line(self) -> str:
+        parts = [self.source, self.path, self.message]
+        # Newlines would break the "one line on stderr" promise of the CLI.
+        return ": ".join(p for p in parts if p).replace("\n", " ")
+
+    def __reduce__(self):  # keep pickling (multiprocessing) working
+        return (type(self), (self.source, self.path, self.message))

@@ -1,0 +1,131 @@
+"""Reading and writing the JSON files: strict parsing, atomic writes.
+
+Parsing refuses what Python's json module would let through by default
+(NaN/Infinity literals) and marks duplicate keys so the validator can
+refuse them by key path.
+"""
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import re
+import secrets
+from pathlib import Path
+from typing import Any
+
+from .errors import SceneError
+
+# A JSON string, or one of the non-finite literals Python's json accepts.
+_STRING_OR_CONSTANT = re.compile(r'"(?:[^"\\]|\\.)*"|(-?Infinity|NaN)', re.DOTALL)
+
+
+class JsonObject(dict):
+    """A parsed object that remembers which keys it saw more than once."""
+    duplicate_keys: tuple[str, ...] = ()
+
+
+def _object_from_pairs(pairs: list[tuple[str, Any]]) -> JsonObject:
+    obj = JsonObject(pairs)
+    if len(obj) != len(pairs):
+        seen: set[str] = set()
+        obj.duplicate_keys = tuple(k for k, _ in pairs if k in seen or seen.add(k))
+    return obj
+
+
+def _line_column(text: str, pos: int) -> tuple[int, int]:
+    line = text.count("\n", 0, pos) + 1
+    return line, pos - (text.rfind("\n", 0, pos) + 1) + 1
+
+
+def _constant_refuser(text: str, source: str):
+    def refuse(name: str) -> None:
+        # json gives no position to parse_constant; the first literal outside
+        # a string is the one it is parsing, as parsing goes left to right.
+        match = next(m for m in _STRING_OR_CONSTANT.finditer(text) if m.group(1))
+        line, column = _line_column(text, match.start(1))
+        raise SceneError(source, "", f"line {line} column {column}: {name} is not allowed "
+                                     "(every number must be finite)")
+    return refuse
+
+
+def parse_json(text: str, source: str) -> Any:
+    """Parse JSON text; any problem is a SceneError naming line and column."""
+    try:
+        return json.loads(text, object_pairs_hook=_object_from_pairs,
+                          parse_constant=_constant_refuser(text, source))
+    except json.JSONDecodeError as e:
+        raise SceneError(source, "", f"invalid JSON at line {e.lineno} column {e.colno}: {e.msg}") from None
+    except RecursionError:
+        raise SceneError(source, "", "invalid JSON: nested too deeply") from None
+
+
+def read_text(path: Path, source: str) -> str:
+    """A file's text as UTF-8 (a leading byte-order mark is dropped)."""
+    try:
+        data = path.read_bytes()
+    except OSError as e:
+        raise SceneError(source, "", f"cannot read the file: {e.strerror or e}") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise SceneError(source, "", f"not valid UTF-8 (byte 0x{data[e.start]:02x} "
+                                     f"at offset {e.start})") from None
+    # Editors on Windows write a BOM; it carries no meaning in UTF-8.
+    return text.removeprefix("\ufeff")
+
+
+def read_json(path: str | os.PathLike, source: str | None = None) -> Any:
+    """Read and parse a JSON file; errors name `source` (default: the path)."""
+    source = str(path) if source is None else source
+    return parse_json(read_text(Path(path), source), source)
+
+
+def _compact(value: Any) -> str:
+    return json.dumps(value, allow_nan=False, ensure_ascii=False, separators=(", ", ": "))
+
+
+def _member(value: Any) -> str:
+    if isinstance(value, list) and value and all(isinstance(v, dict) for v in value):
+        return "[\n" + ",\n".join("    " + _compact(v) for v in value) + "\n  ]"
+    return _compact(value)
+
+
+def dumps(data: dict) -> str:
+    """JSON text for a scene or preset: one top-level key a line, easy to diff."""
+    members = [f"  {json.dumps(key)}: {_member(value)}" for key, value in data.items()]
+    return "{\n" + ",\n".join(members) + "\n}\n"
+
+
+def write_atomic(path: str | os.PathLike, text: str) -> None:
+    """Replace `path` by `text` so that readers see the old file or the new, never a part.
+
+    The text goes to a temporary file in the same folder (so os.replace is a
+    rename on one file system), is flushed to disk, then renamed over `path`.
+    On any failure the temporary file is removed and `path` is untouched.
+    """
+    path = Path(path)
+    temp = path.with_name(f".{path.name}.{secrets.token_hex(4)}.tmp")
+    # os.open with 0o666 lets the umask decide the mode, as for a plain open().
+    fd = os.open(temp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(temp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(temp)
+        raise
+    _sync_folder(path.parent)
+
+
+def _sync_folder(folder: Path) -> None:
+    # Makes the rename itself durable; folders cannot be opened on Windows.
+    with contextlib.suppress(OSError):
+        fd = os.open(folder, os.O_RDONLY)
+        try:
+            os.fsync(fd)
+        finally:
+            os.close(fd)

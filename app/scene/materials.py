@@ -1,0 +1,135 @@
+"""Materials: inline objects, preset files and the `presets/` folder.
+
+A preset file is {"format": 1, "name": ..., "ambient": ..., "diffuse": ...,
+"specular": ..., "shininess": ...}; a scene's inline material has the same
+form. Colours are RGB or RGBA in [0, 1] (alpha checked, then dropped);
+shininess is the Phong exponent itself.
+"""
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+from .checks import Where, describe, read_number, read_object, read_string, read_vector, read_whole
+from .jsonfile import dumps, read_json, write_atomic
+from .model import Material
+
+PRESET_KEYS = ("format", "name", "ambient", "diffuse", "specular", "shininess")
+REQUIRED_KEYS = ("ambient", "diffuse", "specular", "shininess")
+
+# app/scene/materials.py -> app/ ; the repository root is one above.
+_PACKAGE_DIR = Path(__file__).resolve().parents[1]
+
+
+def presets_dir() -> Path:
+    """The folder of shipped presets: `presets/` beside the `app` package.
+
+    A checkout (or editable install) has it at the repository root; a wheel
+    would carry it inside the package as `app/presets/`.
+    """
+    beside = _PACKAGE_DIR.parent / "presets"
+    inside = _PACKAGE_DIR / "presets"
+    return inside if inside.is_dir() and not beside.is_dir() else beside
+
+
+def looks_like_path(text: str) -> bool:
+    """Whether a `material` string names a file rather than a preset."""
+    return text.lower().endswith(".json") or "/" in text or os.sep in text
+
+
+def _read_colour(value: Any, where: Where) -> tuple[float, float, float]:
+    rgba = read_vector(value, where, lambda c: 0.0 <= c <= 1.0, "a number in [0, 1]", (3, 4))
+    return rgba[:3]  # alpha is accepted for compatibility but has no meaning here
+
+
+def material_from_dict(value: Any, where: Where, default_name: str | None = None) -> Material:
+    """A Material from an object of the preset form (all four terms required)."""
+    obj = read_object(value, where, PRESET_KEYS)
+    for key in REQUIRED_KEYS:
+        if key not in obj:
+            where.key(key).fail("missing (ambient, diffuse, specular and shininess are all required)")
+    if "format" in obj:
+        read_whole(obj["format"], where.key("format"), lambda n: n == 1, "1 (the only format version)")
+    name = read_string(obj["name"], where.key("name")) if "name" in obj else default_name
+    return Material(
+        ambient=_read_colour(obj["ambient"], where.key("ambient")),
+        diffuse=_read_colour(obj["diffuse"], where.key("diffuse")),
+        specular=_read_colour(obj["specular"], where.key("specular")),
+        shininess=read_number(obj["shininess"], where.key("shininess"),
+                              lambda a: a >= 0.0, "a number >= 0"),
+        name=name,
+    )
+
+
+def _preset_names(folder: Path) -> dict[str, Path]:
+    try:
+        entries = sorted(folder.iterdir())
+    except OSError:  # a user folder that does not exist (yet) has no presets
+        return {}
+    return {p.stem: p for p in entries
+            if p.suffix == ".json" and not p.name.startswith(".") and p.is_file()}
+
+
+def list_presets(extra_dirs: Iterable[str | os.PathLike] = ()) -> list[tuple[str, Path]]:
+    """(name, path) of every preset in presets/ and then in `extra_dirs`.
+
+    Sorted by name within each folder. A name already listed from an earlier
+    folder is skipped, as `load_preset(name)` would find the earlier one.
+    """
+    found: dict[str, Path] = {}
+    for folder in (presets_dir(), *map(Path, extra_dirs)):
+        for name, path in _preset_names(folder).items():
+            found.setdefault(name, path)
+    return list(found.items())
+
+
+def load_preset_file(path: Path, source: str | None = None) -> Material:
+    """A Material from a preset file; a file without `name` is named by its stem."""
+    source = str(path) if source is None else source
+    return material_from_dict(read_json(path, source), Where(source), default_name=path.stem)
+
+
+def _named_preset(name: str, where: Where) -> Material:
+    path = _preset_names(presets_dir()).get(name)
+    if path is None:
+        where.fail(f'no preset named "{name}" in {presets_dir()}')
+    return load_preset_file(path)
+
+
+def material_from_value(value: Any, where: Where, base_dir: Path) -> Material:
+    """A scene's `material`: a preset name, a preset file path, or an inline object."""
+    if isinstance(value, Mapping):
+        return material_from_dict(value, where)
+    if not isinstance(value, str):
+        where.fail(f"expected a preset name, a preset file path or an object, got {describe(value)}")
+    if looks_like_path(value):
+        return load_preset_file(base_dir / value)
+    return _named_preset(value, where)
+
+
+def load_preset(name_or_path: str | os.PathLike) -> Material:
+    """A preset by name (from presets/) or by file path (relative to the cwd)."""
+    if isinstance(name_or_path, str) and not looks_like_path(name_or_path):
+        return _named_preset(name_or_path, Where("<preset>"))
+    return load_preset_file(Path(name_or_path), str(name_or_path))
+
+
+def preset_to_dict(material: Material) -> dict:
+    """The preset-file form of a material (JSON-ready; `name` left out if None)."""
+    return {"format": 1, **material_to_dict(material)}
+
+
+def material_to_dict(material: Material) -> dict:
+    """The inline form used inside a scene: name (if any), then the four terms."""
+    terms = {"ambient": list(material.ambient), "diffuse": list(material.diffuse),
+             "specular": list(material.specular), "shininess": material.shininess}
+    return ({"name": material.name} if material.name is not None else {}) | terms
+
+
+def save_preset(material: Material, path: str | os.PathLike) -> None:
+    """Write a preset file atomically, after checking it would load back."""
+    data = preset_to_dict(material)
+    checked = material_from_dict(data, Where("<material>"))
+    write_atomic(path, dumps(preset_to_dict(checked)))

@@ -1,0 +1,133 @@
+"""Strict conversion of a parsed scene (JSON object) into the Scene dataclasses.
+
+Every field is optional and defaults to the dataclass default (which is the
+spec's example scene). Each section is read by a table of field readers;
+checks that involve more than one field follow the table.
+"""
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+from typing import Any
+
+from .checks import (Where, choice, number, read_bool, read_list, read_record, read_string,
+                     read_whole, vec3)
+from .geometry import is_zero, parallel, subtract
+from .materials import material_from_value
+from .model import (LIGHT_SPACES, LIGHT_TYPES, MAX_LIGHTS, NO_CONE_DEG, SHADING_MODES, Camera,
+                    ImageSize, Light, MeshSpec, Scene, Transform)
+
+DEFAULT_MAX_SIZE = 16384  # the caller passes the GL maximum framebuffer size when known
+BUILTIN_PREFIX = "builtin:"
+
+_NON_NEGATIVE = (lambda x: x >= 0.0, "a number >= 0")
+_POSITIVE = (lambda x: x > 0.0, "a number > 0")
+_UNIT = (lambda x: 0.0 <= x <= 1.0, "a number in [0, 1]")
+
+
+def _valid_cutoff(deg: float) -> bool:
+    return 0.0 < deg <= 90.0 or deg == NO_CONE_DEG
+
+
+def read_mesh_source(value: Any, where: Where, base_dir: Path) -> str:
+    """A built-in name kept as written, or a file path made absolute."""
+    source = read_string(value, where)
+    if source.startswith(BUILTIN_PREFIX):
+        if source == BUILTIN_PREFIX:
+            where.fail('expected "builtin:NAME", got "builtin:"')
+        return source  # the mesh loader knows the built-in names
+    if not source:
+        where.fail("expected a .obj file path or builtin:NAME, got an empty string")
+    # abspath, not resolve(): keep symlinked folders as the user named them.
+    return os.path.abspath(base_dir / source)
+
+
+def read_mesh(value: Any, where: Where, base_dir: Path) -> MeshSpec:
+    return read_record(value, where, MeshSpec, {
+        "source": lambda v, w: read_mesh_source(v, w, base_dir),
+        "normalize": read_bool,
+        "crease_angle_deg": number(lambda x: 0.0 <= x <= 180.0, "a number in [0, 180]"),
+    })
+
+
+def read_transform(value: Any, where: Where) -> Transform:
+    return read_record(value, where, Transform, {
+        "translate": vec3(),
+        "rotate_deg": vec3(),
+        # A zero scale collapses the mesh and makes the normal matrix singular.
+        "scale": vec3(lambda x: x != 0.0, "a non-zero number"),
+    })
+
+
+def read_camera(value: Any, where: Where) -> Camera:
+    camera: Camera = read_record(value, where, Camera, {
+        "eye": vec3(), "target": vec3(), "up": vec3(),
+        "fov_y_deg": number(lambda x: 0.0 < x < 180.0, "a number in (0, 180)"),
+        "near": number(*_POSITIVE), "far": number(*_POSITIVE),
+    })
+    _check_camera(camera, where)
+    return camera
+
+
+def _check_camera(camera: Camera, where: Where) -> None:
+    if not camera.far > camera.near:
+        where.key("far").fail(f"expected a number > near ({camera.near!r}), got {camera.far!r}")
+    if camera.eye == camera.target:
+        where.key("target").fail("must differ from camera.eye")
+    view = subtract(camera.target, camera.eye)
+    if not all(map(math.isfinite, view)):
+        where.key("target").fail("too far from camera.eye (target - eye overflows)")
+    if parallel(camera.up, view):
+        where.key("up").fail("must not be zero or parallel to the view direction (target - eye)")
+
+
+def read_light(value: Any, where: Where) -> Light:
+    light: Light = read_record(value, where, Light, {
+        "type": choice(LIGHT_TYPES), "space": choice(LIGHT_SPACES),
+        "position": vec3(), "direction": vec3(),
+        "ambient": vec3(*_NON_NEGATIVE), "diffuse": vec3(*_NON_NEGATIVE),
+        "specular": vec3(*_NON_NEGATIVE), "attenuation": vec3(*_NON_NEGATIVE),
+        "cutoff_deg": number(_valid_cutoff, "a number in (0, 90] or exactly 180"),
+        "exponent": number(*_NON_NEGATIVE),
+    })
+    if is_zero(light.attenuation):
+        where.key("attenuation").fail("must not be all zero (the light would be infinitely bright)")
+    if light.type != "point" and is_zero(light.direction):
+        where.key("direction").fail(f"a {light.type} light needs a non-zero direction")
+    return light
+
+
+def read_lights(value: Any, where: Where) -> tuple[Light, ...]:
+    items = read_list(value, where, range(1, MAX_LIGHTS + 1), f"a list of 1 to {MAX_LIGHTS} lights")
+    return tuple(read_light(v, where.index(i)) for i, v in enumerate(items))
+
+
+def read_image(value: Any, where: Where, max_size: int) -> ImageSize:
+    expected = f"a whole number from 1 to {max_size}"
+    side = lambda v, w: read_whole(v, w, lambda n: 1 <= n <= max_size, expected)  # noqa: E731
+    return read_record(value, where, ImageSize, {"width": side, "height": side})
+
+
+def scene_from_dict(data: Any, *, source: str = "<scene>", base_dir: str | os.PathLike | None = None,
+                    max_size: int = DEFAULT_MAX_SIZE) -> Scene:
+    """Validate a parsed scene and build the Scene; raise SceneError on the first problem.
+
+    source:   what errors name as the file ('<scene>' for data not from a file).
+    base_dir: folder that relative mesh and material paths are relative to
+              (the scene file's folder; the cwd when None).
+    max_size: the largest image width/height allowed (the GL framebuffer limit).
+    """
+    base = Path(base_dir) if base_dir is not None else Path.cwd()
+    return read_record(data, Where(source), Scene, {
+        "format": lambda v, w: read_whole(v, w, lambda n: n == 1, "1 (the only format version)"),
+        "mesh": lambda v, w: read_mesh(v, w, base),
+        "transform": read_transform,
+        "shading": choice(SHADING_MODES),
+        "two_sided": read_bool,
+        "camera": read_camera,
+        "lights": read_lights,
+        "material": lambda v, w: material_from_value(v, w, base),
+        "background": vec3(*_UNIT),
+        "image": lambda v, w: read_image(v, w, max_size),
+    })
