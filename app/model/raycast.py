@@ -1,0 +1,129 @@
+"""A float64 reference renderer: one ray per pixel centre, exact hits, the
+lighting model evaluated as spec/lighting-model.md says each shading mode
+does. Slow (pixels × triangles) and meant for small images: it is what the GPU
+output is checked against, and it shares no code with the GPU path."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from app.mesh.model import PreparedMesh
+from app.model.lighting import final_colour, lights_in_eye_space, shade
+from app.model.transforms import mirrors, model_matrix, normal_matrix, transform_points, view_matrix
+from app.scene.model import Scene
+
+
+@dataclass(frozen=True)
+class ReferenceImage:
+    colour: np.ndarray    # (H, W, 3) float64 in [0, 1]
+    triangle: np.ndarray  # (H, W) index of the triangle hit, -1 for background
+    front: np.ndarray     # (H, W) True where the front side was hit
+    position: np.ndarray  # (H, W, 3) eye-space hit point (NaN where none)
+
+
+def pixel_rays(width: int, height: int, fov_y_deg: float) -> np.ndarray:
+    """Eye-space ray directions through pixel centres, row 0 at the top, z = -1."""
+    i, j = np.meshgrid(np.arange(width), np.arange(height))
+    half_h = np.tan(np.radians(fov_y_deg) / 2.0)
+    x_ndc = 2.0 * (i + 0.5) / width - 1.0
+    y_ndc = 1.0 - 2.0 * (j + 0.5) / height
+    return np.stack([x_ndc * half_h * width / height, y_ndc * half_h, -np.ones_like(x_ndc)], axis=-1)
+
+
+def _intersect(rays: np.ndarray, v0, e1, e2):
+    """Möller–Trumbore for rays from the origin against every triangle:
+    (t, u, v) per (ray, triangle), t = inf where missed."""
+    p = np.cross(rays[:, None, :], e2[None])
+    det = np.einsum("rtk,tk->rt", p, e1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = 1.0 / det
+        s = -v0[None]
+        u = np.einsum("rtk,rtk->rt", np.broadcast_to(s, p.shape), p) * inv
+        q = np.cross(np.broadcast_to(s, p.shape), e1[None])
+        v = np.einsum("rk,rtk->rt", rays, q) * inv
+        t = np.einsum("rtk,tk->rt", q, e2) * inv
+    hit = (det != 0) & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0)
+    return np.where(hit, t, np.inf), u, v
+
+
+def nearest_hits(rays, vertices, faces, near, far):
+    """(triangle, t, u, v) of the nearest hit within [near, far] per ray (t is eye depth)."""
+    v0 = vertices[faces[:, 0]]
+    e1, e2 = vertices[faces[:, 1]] - v0, vertices[faces[:, 2]] - v0
+    n = len(rays)
+    chunk = max(1, 2_000_000 // max(len(faces), 1))  # bounds memory: chunk × triangles
+    tri, depth = np.full(n, -1), np.full(n, np.inf)
+    bu, bv = np.zeros(n), np.zeros(n)
+    for start in range(0, n, chunk):
+        sl = slice(start, start + chunk)
+        t, u, v = _intersect(rays[sl], v0, e1, e2)
+        t = np.where((t >= near) & (t <= far), t, np.inf)
+        best = np.argmin(t, axis=1)
+        rows = np.arange(len(best))
+        found = np.isfinite(t[rows, best])
+        tri[sl] = np.where(found, best, -1)
+        depth[sl] = t[rows, best]
+        bu[sl], bv[sl] = u[rows, best], v[rows, best]
+    return tri, depth, bu, bv
+
+
+def render_reference(scene: Scene, mesh: PreparedMesh, width: int, height: int) -> ReferenceImage:
+    """The scene as the spec defines it, in float64."""
+    view = view_matrix(scene.camera)
+    model_view = view @ model_matrix(scene.transform) @ mesh.to_object
+    eye_vertices = transform_points(model_view, mesh.positions)
+    eye_normals = _eye_normals(mesh.normals, model_view)
+    rays = pixel_rays(width, height, scene.camera.fov_y_deg).reshape(-1, 3)
+    cam = scene.camera
+    tri, depth, u, v = nearest_hits(rays, eye_vertices, mesh.faces, cam.near, cam.far)
+    hit = tri >= 0
+    faces = mesh.faces[tri[hit]]
+    bary = np.stack([1.0 - u[hit] - v[hit], u[hit], v[hit]], axis=1)
+    points = rays[hit] * depth[hit, None]
+    geometric = _face_normals(eye_vertices, faces)  # counter-clockwise front, eye space
+    front = np.einsum("ij,ij->i", geometric, points) < 0.0
+    lights = lights_in_eye_space(scene.lights, view)
+    side = np.where(front | (not scene.two_sided), 1.0, -1.0)[:, None]
+    colour = _shade_hits(scene, eye_vertices, eye_normals, faces, bary, points, side,
+                         geometric * (-1.0 if mirrors(model_view) else 1.0), lights)
+    return _assemble(scene, width, height, hit, tri, front, points, colour)
+
+
+def _shade_hits(scene, eye_vertices, eye_normals, faces, bary, points, side, face_normals, lights):
+    m = scene.material
+    if scene.shading == "flat":
+        centroid = eye_vertices[faces].mean(axis=1)
+        return final_colour(shade(centroid, side * face_normals, m, lights))
+    if scene.shading == "gouraud":
+        corner_colours = [final_colour(shade(eye_vertices[faces[:, k]], side * eye_normals[faces[:, k]], m, lights))
+                          for k in range(3)]
+        return sum(bary[:, k, None] * corner_colours[k] for k in range(3))
+    normal = np.einsum("ik,ikj->ij", bary, eye_normals[faces])
+    return final_colour(shade(points, side * normal, m, lights))
+
+
+def _eye_normals(normals: np.ndarray, model_view: np.ndarray) -> np.ndarray:
+    n = normals @ normal_matrix(model_view).T
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    return np.where(length > 0, n / np.where(length > 0, length, 1.0), 0.0)
+
+
+def _face_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    v0, v1, v2 = (vertices[faces[:, k]] for k in range(3))
+    n = np.cross(v1 - v0, v2 - v0)
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    return np.where(length > 0, n / np.where(length > 0, length, 1.0), 0.0)
+
+
+def _assemble(scene, width, height, hit, tri, front, points, colour) -> ReferenceImage:
+    image = np.empty((width * height, 3))
+    image[:] = scene.background
+    image[hit] = colour
+    front_all = np.zeros(width * height, dtype=bool)
+    front_all[hit] = front
+    pos = np.full((width * height, 3), np.nan)
+    pos[hit] = points
+    shape = (height, width)
+    return ReferenceImage(image.reshape(*shape, 3), tri.reshape(shape), front_all.reshape(shape),
+                          pos.reshape(*shape, 3))

@@ -1,0 +1,85 @@
+"""Draws a scene into a framebuffer it is given. Owns no window: the GUI hands
+it the window's context, headless code a standalone EGL one."""
+from __future__ import annotations
+
+import os
+
+import moderngl
+
+from app.mesh.load import load_mesh
+from app.mesh.model import PreparedMesh
+from app.render.frame import FrameMatrices, cull_mode, frame_uniforms
+from app.render.gpu_mesh import GpuMesh
+from app.render.programs import ProgramCache
+from app.render.uniforms import set_uniforms
+from app.render.variant import Variant
+from app.scene.model import MeshSpec, Scene
+
+
+def mesh_key(spec: MeshSpec) -> tuple:
+    """Cache key of a mesh: its spec, plus the file's identity so an edited file reloads."""
+    if spec.source.startswith("builtin:"):
+        return (spec,)
+    try:
+        st = os.stat(spec.source)
+        return (spec, st.st_mtime_ns, st.st_size)
+    except OSError:
+        return (spec,)  # load_mesh will raise the clear error
+
+
+class Renderer:
+    """Meshes uploaded once per mesh, programs compiled once per variant; a
+    frame sets uniforms and draws, nothing more."""
+
+    def __init__(self, ctx: moderngl.Context):
+        self.ctx = ctx
+        self.programs = ProgramCache(ctx)
+        self._meshes: dict[tuple, GpuMesh] = {}
+
+    def gpu_mesh(self, spec: MeshSpec) -> GpuMesh:
+        key = mesh_key(spec)
+        mesh = self._meshes.get(key)
+        if mesh is None:
+            prepared = load_mesh(spec.source, spec.normalize, spec.crease_angle_deg)
+            mesh = self._meshes[key] = GpuMesh(self.ctx, prepared)
+        return mesh
+
+    def prepared_mesh(self, spec: MeshSpec) -> PreparedMesh:
+        return self.gpu_mesh(spec).mesh
+
+    def program(self, variant: Variant) -> moderngl.Program:
+        return self.programs.get("mesh", variant.defines(), geometry=variant.has_geometry_stage)
+
+    def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> None:
+        """Clear `viewport` of `target` to the background and draw the scene in it."""
+        mesh = self.gpu_mesh(scene.mesh)
+        program = self.program(Variant.of(scene))
+        x, y, width, height = viewport
+        matrices = FrameMatrices.of(scene, mesh.mesh, width, height)
+        set_uniforms(program, frame_uniforms(scene, matrices))
+        target.use()
+        target.viewport = viewport
+        self.ctx.scissor = viewport
+        target.clear(*scene.background, 1.0, depth=1.0)
+        self.ctx.scissor = None
+        self._set_state(cull_mode(scene, mesh.mesh, matrices))
+        mesh.vertex_array(self.ctx, program).render(moderngl.TRIANGLES)
+
+    def _set_state(self, cull: str | None) -> None:
+        flags = moderngl.DEPTH_TEST
+        if cull is not None:
+            flags |= moderngl.CULL_FACE
+            self.ctx.cull_face = cull
+        self.ctx.enable_only(flags)
+        self.ctx.front_face = "ccw"
+        self.ctx.depth_func = "<"
+
+    def forget_meshes(self) -> None:
+        """Drop every uploaded mesh (e.g. when the GUI opens another file)."""
+        for mesh in self._meshes.values():
+            mesh.release()
+        self._meshes.clear()
+
+    def release(self) -> None:
+        self.forget_meshes()
+        self.programs.release()

@@ -1,0 +1,28 @@
+"""Writing uniforms: float64 values cast to float32 only here, at upload."""
+from __future__ import annotations
+
+import numpy as np
+import moderngl
+
+# float32's largest finite value: a huge attenuation coefficient must stay finite
+# on the GPU (inf · 0 would be NaN).
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
+def set_uniforms(program: moderngl.Program, values: dict) -> None:
+    """Write each value to the uniform of that name, skipping names the
+    compiler optimised away (moderngl raises KeyError for those)."""
+    for name, value in values.items():
+        if name in program:
+            program[name].write(as_float32(value))
+
+
+def as_float32(value) -> bytes:
+    """Bytes for a uniform (arrays row after row; see `column_major` for matrices)."""
+    array = np.asarray(value, dtype=np.float64)
+    return np.clip(array, -FLOAT32_MAX, FLOAT32_MAX).astype(np.float32).tobytes()
+
+
+def column_major(matrix: np.ndarray) -> np.ndarray:
+    """A matrix laid out the way GLSL reads a mat3/mat4 uniform."""
+    return np.ascontiguousarray(np.asarray(matrix, dtype=np.float64).T)

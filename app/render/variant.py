@@ -1,0 +1,41 @@
+"""Which program a scene needs: only its discrete choices (shading mode,
+two-sidedness, the number and types of its lights) pick a variant. Everything a
+slider moves is a uniform."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from app.scene.model import Scene
+
+_LIGHT_FUNCTIONS = {"point": "point_light", "directional": "directional_light", "spot": "spot_light"}
+
+
+@dataclass(frozen=True)
+class Variant:
+    shading: str
+    two_sided: bool
+    light_types: tuple[str, ...]
+
+    @classmethod
+    def of(cls, scene: Scene) -> "Variant":
+        return cls(scene.shading, scene.two_sided, tuple(l.type for l in scene.lights))
+
+    def defines(self) -> dict[str, str]:
+        """The #define set of this variant (the program cache key)."""
+        defines = {f"SHADING_{self.shading.upper()}": "1", "NUM_LIGHTS": str(len(self.light_types))}
+        if self.two_sided:
+            defines["TWO_SIDED"] = "1"
+        for kind in sorted(set(self.light_types)):
+            defines[f"HAS_{kind.upper()}"] = "1"
+        for i, kind in enumerate(self.light_types):
+            defines[f"LIGHT_{i}"] = _LIGHT_FUNCTIONS[kind]
+        return defines
+
+    @property
+    def has_geometry_stage(self) -> bool:
+        return self.shading == "flat"
+
+    @property
+    def reads_normals(self) -> bool:
+        """Flat shading derives the face normal; it binds no normal attribute."""
+        return self.shading != "flat"

@@ -1,0 +1,145 @@
+// The mesh program, one file for the three shading modes (spec: "Shading modes").
+// The prelude defines SHADING_FLAT, SHADING_GOURAUD or SHADING_PHONG, TWO_SIDED
+// when back faces are lit with the flipped normal, and the light set of phong.glsl.
+
+#if defined VERTEX_SHADER
+
+in vec3 in_position;           // mesh-local, re-centred in float64 before upload
+uniform mat4 u_model_view;     // local -> eye
+uniform mat4 u_projection;     // eye -> clip
+
+#ifdef SHADING_FLAT
+out vec3 g_position;           // eye space, to the geometry stage
+void main() {
+    vec4 p = u_model_view * vec4(in_position, 1.0);
+    g_position = p.xyz;
+    gl_Position = u_projection * p;
+}
+#else
+in vec3 in_normal;             // mesh-local; zero where the file's normal was unusable
+uniform mat3 u_normal_matrix;  // inverse transpose of model-view's 3x3
+
+// The normal in eye space, unit, or zero when it has no direction.
+vec3 eye_normal() {
+    vec3 n = u_normal_matrix * in_normal;
+    float len = length(n);
+    return len > 0.0 ? n / len : vec3(0.0);
+}
+#endif
+
+#ifdef SHADING_GOURAUD
+#include "phong"
+out vec3 v_front;              // clamped vertex colour, lit with the normal as given
+#ifdef TWO_SIDED
+out vec3 v_back;               // the same with the normal flipped
+#endif
+void main() {
+    vec4 p = u_model_view * vec4(in_position, 1.0);
+    vec3 n = eye_normal();
+    v_front = phong(p.xyz, n);
+#ifdef TWO_SIDED
+    v_back = phong(p.xyz, -n);
+#endif
+    gl_Position = u_projection * p;
+}
+#endif
+
+#ifdef SHADING_PHONG
+out vec3 v_position;           // eye space
+out vec3 v_normal;             // eye space, unit at the vertices
+void main() {
+    vec4 p = u_model_view * vec4(in_position, 1.0);
+    v_position = p.xyz;
+    v_normal = eye_normal();
+    gl_Position = u_projection * p;
+}
+#endif
+
+#elif defined GEOMETRY_SHADER
+// Flat shading: the model once per triangle, at its centroid, with the face's
+// geometric normal; the whole triangle gets that colour.
+#include "phong"
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+in vec3 g_position[];          // eye space
+uniform float u_front_sign;    // -1 when the model transform mirrors: front and back swap
+flat out vec3 f_front;
+#ifdef TWO_SIDED
+flat out vec3 f_back;
+#endif
+
+// Normalised cross product of the edges, counter-clockwise front in mesh
+// space. The edges are scaled first so tiny meshes do not underflow float32.
+vec3 face_normal() {
+    vec3 e1 = g_position[1] - g_position[0];
+    vec3 e2 = g_position[2] - g_position[0];
+    float scale = max(max(abs(e1.x), abs(e1.y)), max(abs(e1.z), max(abs(e2.x), max(abs(e2.y), abs(e2.z)))));
+    if (!(scale > 0.0)) return vec3(0.0);
+    return u_front_sign * cross(e1 / scale, e2 / scale);
+}
+
+void main() {
+    vec3 face_centre = (g_position[0] + g_position[1] + g_position[2]) / 3.0;
+    vec3 n = face_normal();
+    vec3 front = phong(face_centre, n);
+#ifdef TWO_SIDED
+    vec3 back = phong(face_centre, -n);
+#endif
+    for (int k = 0; k < 3; ++k) {
+        gl_Position = gl_in[k].gl_Position;
+        f_front = front;
+#ifdef TWO_SIDED
+        f_back = back;
+#endif
+        EmitVertex();
+    }
+    EndPrimitive();
+}
+
+#elif defined FRAGMENT_SHADER
+out vec4 frag_colour;
+
+#if defined SHADING_FLAT
+flat in vec3 f_front;
+#ifdef TWO_SIDED
+flat in vec3 f_back;
+#endif
+vec3 shaded() {
+#ifdef TWO_SIDED
+    return gl_FrontFacing ? f_front : f_back;
+#else
+    return f_front;
+#endif
+}
+
+#elif defined SHADING_GOURAUD
+in vec3 v_front;
+#ifdef TWO_SIDED
+in vec3 v_back;
+#endif
+vec3 shaded() {
+#ifdef TWO_SIDED
+    return gl_FrontFacing ? v_front : v_back;
+#else
+    return v_front;
+#endif
+}
+
+#else
+#include "phong"
+in vec3 v_position;            // eye space, interpolated
+in vec3 v_normal;              // eye space, interpolated: renormalised in phong()
+vec3 shaded() {
+#ifdef TWO_SIDED
+    vec3 n = gl_FrontFacing ? v_normal : -v_normal;
+#else
+    vec3 n = v_normal;
+#endif
+    return phong(v_position, n);
+}
+#endif
+
+void main() {
+    frag_colour = vec4(shaded(), 1.0);
+}
+#endif
