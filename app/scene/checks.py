@@ -48,7 +48,9 @@ def describe(value: Any) -> str:
 
 def _describe_number(value: numbers.Real) -> str:
     if isinstance(value, numbers.Integral):
-        return str(int(value))
+        digits = str(int(value))
+        # Keeps the message one readable line for absurd integers like 10**400.
+        return digits if len(digits) <= 20 else f"an integer of {len(digits.lstrip('-'))} digits"
     x = float(value)
     if math.isnan(x):
         return "NaN"
