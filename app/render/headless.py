@@ -4,9 +4,18 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from app.render.context import create_headless_context
+from app.render.context import create_headless_context, max_framebuffer_size
 from app.render.renderer import Renderer
+from app.scene.errors import SceneError
 from app.scene.model import Scene
+
+
+def check_image_size(width: int, height: int, limit: int) -> None:
+    """Refuse a size the GL cannot allocate, before anything is allocated."""
+    for key, value in (("width", width), ("height", height)):
+        if not 1 <= value <= limit:
+            raise SceneError("<render>", f"image.{key}",
+                             f"expected a whole number from 1 to {limit} (this GL's maximum), got {value}")
 
 
 class HeadlessRenderer:
@@ -24,6 +33,7 @@ class HeadlessRenderer:
         self.width, self.height = int(width), int(height)
         self._owns_ctx = ctx is None
         self.ctx = ctx or create_headless_context()
+        check_image_size(self.width, self.height, max_framebuffer_size(self.ctx))
         self.renderer = Renderer(self.ctx)
         self._float = float_target
         dtype = "f4" if float_target else "f1"

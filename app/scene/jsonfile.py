@@ -97,8 +97,9 @@ def dumps(data: dict) -> str:
     return "{\n" + ",\n".join(members) + "\n}\n"
 
 
-def write_atomic(path: str | os.PathLike, text: str) -> None:
-    """Replace `path` by `text` so that readers see the old file or the new, never a part.
+def write_atomic(path: str | os.PathLike, content: str | bytes) -> None:
+    """Replace `path` by `content` (text as UTF-8, or bytes) so that readers see
+    the old file or the new, never a part.
 
     The text goes to a temporary file in the same folder (so os.replace is a
     rename on one file system), is flushed to disk, then renamed over `path`.
@@ -109,8 +110,9 @@ def write_atomic(path: str | os.PathLike, text: str) -> None:
     # os.open with 0o666 lets the umask decide the mode, as for a plain open().
     fd = os.open(temp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
+        data = content.encode("utf-8") if isinstance(content, str) else content
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
             f.flush()
             os.fsync(f.fileno())
         os.replace(temp, path)

@@ -1,0 +1,59 @@
+"""Shared fixtures: one EGL context for the whole session (as moderngl's own
+tests do), renderers per image size on it, and GL error checks around tests."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+SHARED = Path(__file__).resolve().parents[2] / "shared"
+
+
+@pytest.fixture(scope="session")
+def gl_context():
+    from app.render.context import create_headless_context
+    ctx = create_headless_context()
+    yield ctx
+    ctx.release()
+
+
+class RenderPool:
+    """HeadlessRenderers on one context, one per (size, target kind)."""
+
+    def __init__(self, ctx):
+        self.ctx = ctx
+        self._renderers = {}
+
+    def get(self, width, height, float_target=True):
+        from app.render.headless import HeadlessRenderer
+        key = (width, height, float_target)
+        if key not in self._renderers:
+            self._renderers[key] = HeadlessRenderer(width, height, float_target=float_target, ctx=self.ctx)
+        return self._renderers[key]
+
+    def render(self, scene, width=None, height=None, float_target=True) -> np.ndarray:
+        """The frame as float colours (or uint8 with float_target=False)."""
+        width = width or scene.image.width
+        height = height or scene.image.height
+        return self.get(width, height, float_target).render(scene)
+
+    def close(self):
+        for r in self._renderers.values():
+            r.close()
+
+
+@pytest.fixture(scope="session")
+def pool(gl_context):
+    p = RenderPool(gl_context)
+    yield p
+    p.close()
+
+
+@pytest.fixture(autouse=True)
+def no_gl_errors(request):
+    """Every test that used GL leaves no GL error behind."""
+    yield
+    if "gl_context" in request.fixturenames or "pool" in request.fixturenames:
+        ctx = request.getfixturevalue("gl_context")
+        assert ctx.error == "GL_NO_ERROR"

@@ -1,0 +1,84 @@
+"""Comparing GPU frames with the float64 ray-cast reference, on interior pixels."""
+from __future__ import annotations
+
+import numpy as np
+
+from app.mesh.load import load_mesh
+from app.model.lighting import cos_cutoff, lights_in_eye_space
+from app.model.raycast import render_reference
+from app.model.transforms import model_matrix, transform_points, view_matrix
+from app.scene.model import NO_CONE_DEG
+
+TOLERANCE = 2.0 / 255.0
+
+
+def prepared(scene):
+    return load_mesh(scene.mesh.source, scene.mesh.normalize, scene.mesh.crease_angle_deg)
+
+
+def neighbourhood_all(mask: np.ndarray) -> np.ndarray:
+    """True where the pixel and its 8 neighbours are all True."""
+    padded = np.pad(mask, 1, constant_values=False)
+    out = np.ones_like(mask)
+    h, w = mask.shape
+    for dy in range(3):
+        for dx in range(3):
+            out &= padded[dy:dy + h, dx:dx + w]
+    return out
+
+
+def same_triangle_neighbourhood(tri: np.ndarray) -> np.ndarray:
+    padded = np.pad(tri, 1, constant_values=-2)
+    h, w = tri.shape
+    out = tri >= 0
+    for dy in range(3):
+        for dx in range(3):
+            out &= padded[dy:dy + h, dx:dx + w] == tri
+    return out
+
+
+def _near_cone_edge(scene, points: np.ndarray) -> np.ndarray:
+    """Eye-space points whose spot factor is within a float32 hair of the cone's edge."""
+    near = np.zeros(points.shape[:-1], dtype=bool)
+    for el in lights_in_eye_space(scene.lights, view_matrix(scene.camera)):
+        if el.light.type != "spot" or el.light.cutoff_deg == NO_CONE_DEG:
+            continue
+        to_point = points - el.position
+        cos_theta = (to_point @ el.direction) / np.linalg.norm(to_point, axis=-1)
+        near |= np.abs(cos_theta - cos_cutoff(el.light.cutoff_deg)) < 2e-3
+    return near
+
+
+def interior_mask(scene, ref, mesh) -> np.ndarray:
+    """Pixels away from silhouettes, triangle edges (flat) and cone edges."""
+    mask = same_triangle_neighbourhood(ref.triangle) if scene.shading == "flat" \
+        else neighbourhood_all(ref.triangle >= 0)
+    model_view = view_matrix(scene.camera) @ model_matrix(scene.transform) @ mesh.to_object
+    eye_vertices = transform_points(model_view, mesh.positions)
+    corners = eye_vertices[mesh.faces]                                   # (F, 3, 3)
+    evaluation = {"flat": corners.mean(axis=1, keepdims=True), "gouraud": corners}.get(scene.shading)
+    if evaluation is not None:   # per-triangle evaluation points near the edge spoil the triangle
+        bad_triangle = _near_cone_edge(scene, evaluation).any(axis=1)
+        mask &= ~np.where(ref.triangle >= 0, bad_triangle[np.maximum(ref.triangle, 0)], False)
+    else:
+        pos = np.nan_to_num(ref.position)
+        mask &= neighbourhood_all(~_near_cone_edge(scene, pos))
+    return mask
+
+
+def compare(pool, scene, width=64, height=48):
+    """(gpu colours, reference, interior mask)."""
+    mesh = prepared(scene)
+    gpu = pool.render(scene, width, height)
+    ref = render_reference(scene, mesh, width, height)
+    return gpu, ref, interior_mask(scene, ref, mesh)
+
+
+def assert_matches_reference(pool, scene, width=64, height=48, min_pixels=100):
+    gpu, ref, mask = compare(pool, scene, width, height)
+    assert np.isfinite(gpu).all(), "NaN or Inf reached the framebuffer"
+    assert mask.sum() >= min_pixels, f"only {mask.sum()} interior pixels to compare"
+    diff = np.abs(gpu - ref.colour)[mask]
+    worst = diff.max()
+    assert worst <= TOLERANCE, f"max difference {worst * 255:.2f}/255 over {mask.sum()} pixels"
+    return gpu, ref, mask

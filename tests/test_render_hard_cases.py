@@ -1,0 +1,130 @@
+"""Numerical hard cases, each with an expected result, and never a NaN or Inf
+in a float32 framebuffer (an 8-bit one would hide them)."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from app.scene.model import Camera, Light, Material, MeshSpec, Scene, Transform
+from render_checks import assert_matches_reference, compare
+
+W, H = 64, 48
+GREY = Material(ambient=(0.2, 0.2, 0.2), diffuse=(0.6, 0.6, 0.6), specular=(0.5, 0.5, 0.5), shininess=30.0, name=None)
+PLANE = Scene(mesh=MeshSpec("builtin:plane"), camera=Camera(eye=(0.0, 0.0, 2.2)), material=GREY,
+              background=(0.0, 0.0, 0.0))
+SPHERE = PLANE.with_(mesh=MeshSpec("builtin:icosphere:3"), camera=Camera(eye=(0.0, 0.0, 3.0)))
+POINT = Light(type="point", position=(0.5, 0.6, 1.5))
+AMBIENT = 0.2 * 0.2  # ka · La
+
+
+def finite_render(pool, scene):
+    image = pool.render(scene, W, H)
+    assert np.isfinite(image).all()
+    return image
+
+
+def covered(image, background=0.0):
+    return np.any(image != background, axis=-1)
+
+
+@pytest.mark.parametrize("alpha", [0.0, 1e-4, 1.0, 128.0, 5000.0])
+@pytest.mark.parametrize("shading", ["gouraud", "phong"])
+def test_shininess_extremes_match_reference(pool, alpha, shading):
+    assert_matches_reference(pool, SPHERE.with_(shading=shading, lights=(POINT,),
+                                                material=replace(GREY, shininess=alpha)))
+
+
+def test_alpha_zero_is_a_constant_specular_on_the_lit_side(pool):
+    only_specular = Material((0, 0, 0), (0, 0, 0), (0.5, 0.5, 0.5), 0.0, None)
+    sun = Light(type="directional", direction=(0.0, 0.0, -1.0), ambient=(0, 0, 0))
+    image = finite_render(pool, SPHERE.with_(material=only_specular, lights=(sun,)))
+    on_sphere = image[covered(image)]
+    assert np.allclose(on_sphere, 0.5, atol=1e-6)  # every visible point faces this light
+
+
+def test_n_dot_l_exactly_zero_gives_ambient(pool):
+    """A directional light travelling along the plane: N·L = 0, ambient only."""
+    along = Light(type="directional", direction=(1.0, 0.0, 0.0))
+    image = finite_render(pool, PLANE.with_(lights=(along,)))
+    assert np.allclose(image[covered(image)], AMBIENT, atol=1e-6)
+
+
+def test_grazing_light_matches_reference(pool):
+    grazing = Light(type="directional", direction=(1.0, 0.0, -1e-3))
+    gpu, ref, mask = assert_matches_reference(pool, PLANE.with_(lights=(grazing,)), min_pixels=400)
+    assert gpu[mask].max() < AMBIENT + 0.01  # barely lit
+
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+def test_light_on_the_surface(pool, shading):
+    """A point light lying in the plane: N·L = 0 everywhere but at its foot."""
+    on_plane = Light(type="point", position=(0.2, 0.1, 0.0))
+    image = finite_render(pool, PLANE.with_(shading=shading, lights=(on_plane,)))
+    assert np.allclose(image[covered(image)], AMBIENT, atol=2.0 / 255)
+
+
+def test_light_on_the_sphere_surface_matches_reference(pool):
+    on_sphere = Light(type="point", position=(0.0, 0.0, 1.0), attenuation=(0.0, 0.0, 1.0))
+    assert_matches_reference(pool, SPHERE.with_(lights=(on_sphere,)))
+
+
+def test_attenuation_without_constant_term_saturates(pool):
+    """a = 0 with the light just above the plane: near it the light saturates to 1."""
+    close = Light(type="point", position=(0.0, 0.0, 0.01), attenuation=(0.0, 0.0, 1.0))
+    gpu, ref, mask = assert_matches_reference(pool, PLANE.with_(lights=(close,)), min_pixels=400)
+    assert gpu[H // 2, W // 2].min() == 1.0
+
+
+def test_huge_quadratic_attenuation_leaves_ambient(pool):
+    dark = Light(type="point", position=(0.5, 0.6, 1.5), attenuation=(1.0, 0.0, 1e30))
+    image = finite_render(pool, SPHERE.with_(lights=(dark,)))
+    assert np.allclose(image[covered(image)], AMBIENT, atol=1e-6)
+
+
+def test_attenuation_beyond_float32_stays_finite(pool):
+    dark = Light(type="point", position=(0.5, 0.6, 1.5), attenuation=(1e300, 1e300, 1e300))
+    image = finite_render(pool, SPHERE.with_(lights=(dark,)))
+    assert np.allclose(image[covered(image)], AMBIENT, atol=1e-6)
+
+
+def spot(**changes) -> Light:
+    return replace(Light(type="spot", position=(0.0, 0.0, 1.0), direction=(0.0, 0.0, -1.0)), **changes)
+
+
+@pytest.mark.parametrize("cutoff, exponent", [(90.0, 0.0), (90.0, 3.0), (30.0, 0.0), (30.0, 2000.0),
+                                              (180.0, 0.0), (180.0, 50.0), (5.0, 1.0)])
+def test_spot_cone_and_exponent_match_reference(pool, cutoff, exponent):
+    assert_matches_reference(pool, PLANE.with_(lights=(spot(cutoff_deg=cutoff, exponent=exponent),)),
+                             min_pixels=400)
+
+
+def test_no_cone_is_a_point_light(pool):
+    """cutoff 180 means spot factor 1 everywhere, whatever the exponent."""
+    as_spot = finite_render(pool, PLANE.with_(lights=(spot(cutoff_deg=180.0, exponent=50.0),)))
+    as_point = finite_render(pool, PLANE.with_(lights=(Light(type="point", position=(0.0, 0.0, 1.0)),)))
+    assert np.array_equal(as_spot, as_point)
+
+
+def test_cone_of_90_degrees_lights_the_whole_half_space(pool):
+    image = finite_render(pool, PLANE.with_(lights=(spot(cutoff_deg=90.0, exponent=0.0),)))
+    assert image[covered(image)].min() > AMBIENT + 0.05
+
+
+def test_spot_exponent_2000_is_a_pinpoint(pool):
+    image = finite_render(pool, PLANE.with_(lights=(spot(cutoff_deg=30.0, exponent=2000.0),)))
+    lit = image[..., 1] > AMBIENT + 0.02
+    assert lit[H // 2, W // 2] and 0 < lit.sum() < 60
+
+
+def test_outside_the_cone_is_ambient(pool):
+    narrow = spot(cutoff_deg=5.0, exponent=0.0, position=(0.0, 0.0, 1.0), direction=(0.0, 1.0, -1.0))
+    image = finite_render(pool, PLANE.with_(lights=(narrow,)))
+    assert np.allclose(image[H // 2, W // 2], AMBIENT, atol=1e-6)
+
+
+def test_zero_exponent_at_the_cone_edge(pool):
+    """0^0 = 1 in the spot factor: a 90° cone with exponent 0 lights grazing points too."""
+    low = spot(cutoff_deg=90.0, exponent=0.0, position=(0.0, 0.0, 0.5))
+    assert_matches_reference(pool, SPHERE.with_(lights=(low,)))
