@@ -1,0 +1,179 @@
+"""Glue between a moderngl-window ``WindowConfig`` and Dear ImGui.
+
+``ImguiWindow`` owns the ImGui context and an ``ImguiRenderer``; its
+``on_*`` methods take moderngl-window's callback arguments unchanged, so a
+``WindowConfig`` forwards each event and then asks ``want_capture_mouse`` /
+``want_capture_keyboard`` whether the event is still its own::
+
+    class Explorer(moderngl_window.WindowConfig):
+        aspect_ratio = None        # the default 16/9 letterboxes the viewport
+
+        def __init__(self, **kwargs):
+            super().__init__(**kwargs)
+            self.gui = ImguiWindow(self.wnd)
+
+        def on_render(self, time, frame_time):
+            ...                    # 3D scene first
+            self.gui.new_frame(frame_time)
+            imgui.text("hello")    # panels
+            self.gui.render()
+
+        def on_mouse_drag_event(self, x, y, dx, dy):
+            self.gui.on_mouse_drag_event(x, y, dx, dy)
+            if not self.gui.want_capture_mouse:
+                ...                # orbit the camera
+
+Starting a window without ``run_window_config``'s blocking loop (tests, or
+any caller that wants to run N frames), under Xvfb with the pyglet backend:
+
+1. ``DISPLAY`` must be set before pyglet is first imported: importing
+   ``pyglet.window`` (and so ``moderngl_window.context.pyglet``) opens the
+   display to make its shadow window. This module never imports pyglet.
+2. ``config = moderngl_window.create_window_config_instance(Cls,
+   args=["--window", "pyglet", "--vsync", "false"])``. ``args`` must be a
+   non-empty list: an empty one falls back to ``sys.argv`` (pytest's).
+3. Per frame, as ``run_window_config_instance`` does: ``config.wnd.clear(*
+   config.clear_color)``, ``config.wnd.use()``, ``config.wnd.render(t, dt)``,
+   ``config.wnd.swap_buffers()`` (which also dispatches pyglet's events).
+4. ``config.wnd.close()``; ``config.wnd.destroy()``.
+
+Mouse coordinates are window coordinates, y down, as moderngl-window reports
+them; ImGui draws over the whole framebuffer whatever the 3D viewport is.
+"""
+
+import moderngl_window
+from imgui_bundle import imgui
+
+from app.ui.imgui_renderer import ImguiRenderer
+
+# moderngl-window key names (BaseKeys) -> ImGui keys; letters and digits are added below.
+_NAMED_KEYS = {
+    "TAB": imgui.Key.tab, "LEFT": imgui.Key.left_arrow, "RIGHT": imgui.Key.right_arrow,
+    "UP": imgui.Key.up_arrow, "DOWN": imgui.Key.down_arrow, "PAGE_UP": imgui.Key.page_up,
+    "PAGE_DOWN": imgui.Key.page_down, "HOME": imgui.Key.home, "END": imgui.Key.end,
+    "INSERT": imgui.Key.insert, "DELETE": imgui.Key.delete, "SPACE": imgui.Key.space,
+    "BACKSPACE": imgui.Key.backspace, "ENTER": imgui.Key.enter, "ESCAPE": imgui.Key.escape,
+    "LEFT_SHIFT": imgui.Key.left_shift, "RIGHT_SHIFT": imgui.Key.right_shift,
+    "LEFT_CTRL": imgui.Key.left_ctrl, "CAPS_LOCK": imgui.Key.caps_lock,
+    "COMMA": imgui.Key.comma, "MINUS": imgui.Key.minus, "PERIOD": imgui.Key.period,
+    "SLASH": imgui.Key.slash, "SEMICOLON": imgui.Key.semicolon, "EQUAL": imgui.Key.equal,
+    "LEFT_BRACKET": imgui.Key.left_bracket, "RIGHT_BRACKET": imgui.Key.right_bracket,
+    "BACKSLASH": imgui.Key.backslash,
+}
+
+# moderngl-window mouse button ids (BaseWindow.mouse: left 1, right 2, middle 3)
+# -> ImGui button index (ImGuiMouseButton_: left 0, right 1, middle 2).
+_MOUSE_BUTTONS = {1: 0, 2: 1, 3: 2}
+
+
+def imgui_key_names() -> dict[str, imgui.Key]:
+    """Every moderngl-window key name this module forwards, with its ImGui key."""
+    names = dict(_NAMED_KEYS)
+    names.update({c: getattr(imgui.Key, c.lower()) for c in "ABCDEFGHIJKLMNOPQRSTUVWXYZ"})
+    names.update({f"NUMBER_{i}": getattr(imgui.Key, f"_{i}") for i in range(10)})
+    names.update({f"NUMPAD_{i}": getattr(imgui.Key, f"keypad{i}") for i in range(10)})
+    names.update({f"F{i}": getattr(imgui.Key, f"f{i}") for i in range(1, 13)})
+    return names
+
+
+def build_key_map(keys) -> dict:
+    """Map a window backend's key codes (``wnd.keys``) to ImGui keys, skipping undefined ones."""
+    key_map = {}
+    for name, imgui_key in imgui_key_names().items():
+        code = getattr(keys, name, "undefined")
+        if code != "undefined":
+            key_map[code] = imgui_key
+    return key_map
+
+
+class ImguiWindow:
+    """An ImGui context fed by one moderngl-window window and drawn into it."""
+
+    def __init__(self, wnd: moderngl_window.BaseWindow, ini_filename: str | None = None):
+        """Create the ImGui context and renderer for ``wnd``.
+
+        ``ini_filename`` None (the default) keeps ImGui from writing imgui.ini
+        into the working directory.
+        """
+        self.wnd = wnd
+        self.context = imgui.create_context()
+        imgui.set_current_context(self.context)
+        self.io = imgui.get_io()
+        self.io.set_ini_filename(ini_filename)
+        self.renderer = ImguiRenderer(wnd.ctx)
+        self._key_map = build_key_map(wnd.keys)
+        self.on_resize(*wnd.buffer_size)
+
+    @property
+    def want_capture_mouse(self) -> bool:
+        """True when ImGui uses the mouse (hovering or dragging a panel)."""
+        return self.io.want_capture_mouse
+
+    @property
+    def want_capture_keyboard(self) -> bool:
+        """True when ImGui uses the keyboard (a text field or navigation has focus)."""
+        return self.io.want_capture_keyboard
+
+    def new_frame(self, frame_time: float) -> None:
+        """Start an ImGui frame; call before any panel function."""
+        imgui.set_current_context(self.context)
+        self.io.delta_time = frame_time if frame_time > 0 else 1.0 / 60.0
+        imgui.new_frame()
+
+    def render(self) -> None:
+        """End the ImGui frame and draw it over the window's framebuffer."""
+        imgui.render()
+        self.renderer.render(imgui.get_draw_data(), self.wnd.fbo)
+
+    def release(self) -> None:
+        """Release GL objects and the ImGui context."""
+        imgui.set_current_context(self.context)
+        self.renderer.release()
+        imgui.destroy_context(self.context)
+
+    # -- moderngl-window callbacks, same signatures as WindowConfig's --------
+
+    def on_resize(self, width: int, height: int) -> None:
+        """Track the window size (ImGui units) and the framebuffer scale."""
+        window_width, window_height = self.wnd.size
+        self.io.display_size = (window_width, window_height)
+        self.io.display_framebuffer_scale = (width / window_width, height / window_height)
+
+    def on_key_event(self, key, action, modifiers) -> None:
+        """Forward a key press/release and the current modifier state."""
+        down = action == self.wnd.keys.ACTION_PRESS
+        self.io.add_key_event(imgui.Key.mod_ctrl, bool(modifiers.ctrl))
+        self.io.add_key_event(imgui.Key.mod_shift, bool(modifiers.shift))
+        self.io.add_key_event(imgui.Key.mod_alt, bool(modifiers.alt))
+        if key in self._key_map:
+            self.io.add_key_event(self._key_map[key], down)
+
+    def on_unicode_char_entered(self, char: str) -> None:
+        """Forward typed text."""
+        for c in char:
+            self.io.add_input_character(ord(c))
+
+    def on_mouse_position_event(self, x: int, y: int, dx: int, dy: int) -> None:
+        """Forward pointer motion with no button held."""
+        self.io.add_mouse_pos_event(x, y)
+
+    def on_mouse_drag_event(self, x: int, y: int, dx: int, dy: int) -> None:
+        """Forward pointer motion with a button held."""
+        self.io.add_mouse_pos_event(x, y)
+
+    def on_mouse_press_event(self, x: int, y: int, button: int) -> None:
+        """Forward a button press at (x, y)."""
+        self._mouse_button(x, y, button, True)
+
+    def on_mouse_release_event(self, x: int, y: int, button: int) -> None:
+        """Forward a button release at (x, y)."""
+        self._mouse_button(x, y, button, False)
+
+    def on_mouse_scroll_event(self, x_offset: float, y_offset: float) -> None:
+        """Forward wheel motion."""
+        self.io.add_mouse_wheel_event(x_offset, y_offset)
+
+    def _mouse_button(self, x: int, y: int, button: int, down: bool) -> None:
+        self.io.add_mouse_pos_event(x, y)
+        if button in _MOUSE_BUTTONS:
+            self.io.add_mouse_button_event(_MOUSE_BUTTONS[button], down)
