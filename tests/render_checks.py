@@ -44,15 +44,27 @@ def _near_cone_edge(scene, points: np.ndarray) -> np.ndarray:
         if el.light.type != "spot" or el.light.cutoff_deg == NO_CONE_DEG:
             continue
         to_point = points - el.position
-        cos_theta = (to_point @ el.direction) / np.linalg.norm(to_point, axis=-1)
-        near |= np.abs(cos_theta - cos_cutoff(el.light.cutoff_deg)) < 2e-3
+        with np.errstate(invalid="ignore", divide="ignore"):
+            cos_theta = (to_point @ el.direction) / np.linalg.norm(to_point, axis=-1)
+        near |= ~(np.abs(cos_theta - cos_cutoff(el.light.cutoff_deg)) >= 2e-3)
     return near
 
 
+def colour_range_3x3(colour: np.ndarray) -> np.ndarray:
+    """Largest channel spread of the reference over each pixel's 3x3 neighbourhood."""
+    padded = np.pad(colour, ((1, 1), (1, 1), (0, 0)), mode="edge")
+    h, w = colour.shape[:2]
+    stack = np.stack([padded[dy:dy + h, dx:dx + w] for dy in range(3) for dx in range(3)])
+    return np.ptp(stack, axis=0).max(axis=-1)
+
+
 def interior_mask(scene, ref, mesh) -> np.ndarray:
-    """Pixels away from silhouettes, triangle edges (flat) and cone edges."""
-    mask = same_triangle_neighbourhood(ref.triangle) if scene.shading == "flat" \
-        else neighbourhood_all(ref.triangle >= 0)
+    """Pixels away from silhouettes, triangle edges (flat) and cone edges. At a
+    flat edge the rasteriser may give the pixel to either triangle: such pixels
+    count only where both triangles' colours agree within 1/255."""
+    mask = neighbourhood_all(ref.triangle >= 0)
+    if scene.shading == "flat":
+        mask &= same_triangle_neighbourhood(ref.triangle) | (colour_range_3x3(ref.colour) <= 1.0 / 255.0)
     model_view = view_matrix(scene.camera) @ model_matrix(scene.transform) @ mesh.to_object
     eye_vertices = transform_points(model_view, mesh.positions)
     corners = eye_vertices[mesh.faces]                                   # (F, 3, 3)
@@ -66,7 +78,7 @@ def interior_mask(scene, ref, mesh) -> np.ndarray:
     return mask
 
 
-def compare(pool, scene, width=64, height=48):
+def compare(pool, scene, width=96, height=72):
     """(gpu colours, reference, interior mask)."""
     mesh = prepared(scene)
     gpu = pool.render(scene, width, height)
@@ -74,7 +86,7 @@ def compare(pool, scene, width=64, height=48):
     return gpu, ref, interior_mask(scene, ref, mesh)
 
 
-def assert_matches_reference(pool, scene, width=64, height=48, min_pixels=100):
+def assert_matches_reference(pool, scene, width=96, height=72, min_pixels=100):
     gpu, ref, mask = compare(pool, scene, width, height)
     assert np.isfinite(gpu).all(), "NaN or Inf reached the framebuffer"
     assert mask.sum() >= min_pixels, f"only {mask.sum()} interior pixels to compare"

@@ -74,7 +74,8 @@ def test_attenuation_without_constant_term_saturates(pool):
     """a = 0 with the light just above the plane: near it the light saturates to 1."""
     close = Light(type="point", position=(0.0, 0.0, 0.01), attenuation=(0.0, 0.0, 1.0))
     gpu, ref, mask = assert_matches_reference(pool, PLANE.with_(lights=(close,)), min_pixels=400)
-    assert gpu[H // 2, W // 2].min() == 1.0
+    h, w = gpu.shape[:2]
+    assert gpu[h // 2, w // 2].min() == 1.0
 
 
 def test_huge_quadratic_attenuation_leaves_ambient(pool):

@@ -48,11 +48,12 @@ def test_highlight_sits_where_r_dot_v_is_one(pool):
 
 
 def test_raising_ks_raises_the_highlight(pool):
-    dim = sphere(3, material=Material((0.1, 0.1, 0.1), (0.5, 0.5, 0.5), (0.3, 0.3, 0.3), 40.0))
-    bright = dim.with_(material=Material((0.1, 0.1, 0.1), (0.5, 0.5, 0.5), (0.8, 0.8, 0.8), 40.0))
+    dim = sphere(3, material=Material((0.1, 0.1, 0.1), (0.3, 0.3, 0.3), (0.2, 0.2, 0.2), 40.0))
+    bright = dim.with_(material=Material((0.1, 0.1, 0.1), (0.3, 0.3, 0.3), (0.5, 0.5, 0.5), 40.0))
     a, b = pool.render(dim, W, H), pool.render(bright, W, H)
     peak = np.unravel_index(np.argmax(a[..., 1]), a.shape[:2])
-    assert b[peak].min() > a[peak].min() + 0.3
+    assert a[peak].max() < 0.9                       # not saturated: the rise can show
+    assert b[peak].min() > a[peak].min() + 0.25      # 0.3 more ks at a highlight near R·V = 1
     assert (b >= a - 1e-6).all()  # nowhere darker
 
 

@@ -40,13 +40,20 @@ def test_sphere_several_lights(pool, shading):
 @pytest.mark.parametrize("kind", LIGHTS)
 @pytest.mark.parametrize("side", ("front", "back"))
 @pytest.mark.parametrize("two_sided", (True, False))
-def test_plane_sides(pool, shading, kind, side, two_sided):
-    """Front and back of a plane; lights on the side the camera looks from."""
+def test_plane_sides(pool, tmp_path, shading, kind, side, two_sided):
+    """Front and back of a plane; lights on the side the camera looks from.
+    Flat shading uses a two-triangle square (the built-in plane is a fine grid
+    whose triangles are too small to have interior pixels at this size)."""
     z = 1.0 if side == "front" else -1.0
+    plane = PLANE
+    if shading == "flat":
+        quad = tmp_path / "quad.obj"
+        quad.write_text("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n")
+        plane = PLANE.with_(mesh=MeshSpec(str(quad)))
     light = LIGHTS[kind]
     light = replace(light, position=(*light.position[:2], z * light.position[2]),
                     direction=(*light.direction[:2], z * light.direction[2]))
-    scene = PLANE.with_(shading=shading, two_sided=two_sided, lights=(light,),
+    scene = plane.with_(shading=shading, two_sided=two_sided, lights=(light,),
                         camera=Camera(eye=(0.3, 0.2, 2.2 * z)))
     gpu, ref, mask = assert_matches_reference(pool, scene, min_pixels=400)
     lit = ref.colour[mask].max()
@@ -81,7 +88,7 @@ def test_headlight(pool, shading):
     for eye in ((0.0, 0.0, 3.2), (2.0, 1.0, 2.2)):
         scene = SPHERE.with_(shading=shading, lights=(headlight,), camera=Camera(eye=eye))
         gpu, ref, mask = assert_matches_reference(pool, scene)
-        assert gpu[24, 32].max() > 0.3  # the centre of the view is always lit
+        assert gpu[36, 48].max() > 0.3  # the centre of the view is always lit
 
 
 def test_reference_detects_a_wrong_render(pool):

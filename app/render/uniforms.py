@@ -11,10 +11,16 @@ FLOAT32_MAX = float(np.finfo(np.float32).max)
 
 def set_uniforms(program: moderngl.Program, values: dict) -> None:
     """Write each value to the uniform of that name, skipping names the
-    compiler optimised away (moderngl raises KeyError for those)."""
+    compiler optimised away (moderngl raises KeyError for those). Per-light
+    arrays are lists, one entry a light."""
     for name, value in values.items():
-        if name in program:
-            program[name].write(as_float32(value))
+        if name not in program:
+            continue
+        uniform = program[name]
+        if isinstance(value, list):
+            # A per-light array the compiler trimmed past its last used index.
+            value = value[:uniform.array_length]
+        uniform.write(as_float32(value))
 
 
 def as_float32(value) -> bytes:

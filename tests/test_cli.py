@@ -1,0 +1,121 @@
+"""The `render` command as a user runs it: a PNG carrying its scene, or exit 2
+with one line on stderr and nothing written."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from app.api import load_scene, render_image
+from app.cli import main
+
+SMALL = {"image": {"width": 48, "height": 36}, "mesh": {"source": "builtin:icosphere:2"}}
+
+
+def write(path, data):
+    path.write_text(data if isinstance(data, str) else json.dumps(data), encoding="utf-8")
+    return path
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    return code, capsys.readouterr().err
+
+
+def test_render_writes_png_with_its_scene(tmp_path, capsys):
+    scene_file = write(tmp_path / "s.json", SMALL)
+    out = tmp_path / "out.png"
+    code, err = run(capsys, "render", str(scene_file), "--out", str(out), "--shading", "gouraud",
+                    "--material", "gold", "--size", "40x30")
+    assert (code, err) == (0, "")
+    image = np.asarray(Image.open(out).convert("RGB"))
+    assert image.shape == (30, 40, 3)
+    back = load_scene(out)  # the PNG loads back as the scene that made it
+    assert back.shading == "gouraud" and back.material.name == "gold" and back.image.width == 40
+    assert np.array_equal(render_image(back), image)
+
+
+def test_mesh_override_is_relative_to_the_working_folder(tmp_path, capsys, monkeypatch):
+    obj = tmp_path / "tri.obj"
+    obj.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    scene_file = write(tmp_path / "s.json", SMALL)
+    monkeypatch.chdir(tmp_path)
+    code, err = run(capsys, "render", str(scene_file), "--out", "o.png", "--mesh", "tri.obj")
+    assert code == 0, err
+    assert load_scene(tmp_path / "o.png").mesh.source == str(obj)
+
+
+BAD_SCENES = {
+    "malformed": ("{\"shading\": \"phong\",", "line 1"),
+    "wrong type": ({"shading": 3}, "shading"),
+    "out of range": ({"lights": [{"cutoff_deg": 95}]}, "lights[0].cutoff_deg"),
+    "non-finite": ("{\"background\": [NaN, 0, 0]}", "NaN"),
+    "unknown key": ({"lihgts": []}, "lihgts"),
+}
+
+
+@pytest.mark.parametrize("case", BAD_SCENES)
+def test_bad_scene_exits_2_with_one_line_and_no_file(tmp_path, capsys, case):
+    data, where = BAD_SCENES[case]
+    scene_file = write(tmp_path / "bad.json", data)
+    out = tmp_path / "out.png"
+    code, err = run(capsys, "render", str(scene_file), "--out", str(out))
+    assert code == 2
+    assert err.count("\n") == 1 and "bad.json" in err and where in err
+    assert not out.exists() and os.listdir(tmp_path) == ["bad.json"]
+
+
+@pytest.mark.parametrize("content, expected", [
+    ("", "empty"),
+    ("v 0 0 0\nv 1 0 0\n", "no faces"),
+    (b"\x00\xff\xfe\x89PNG garbage \x00\x01" * 50, "garbage.obj"),
+    ("v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "non-finite"),
+])
+def test_bad_mesh_exits_2(tmp_path, capsys, content, expected):
+    obj = tmp_path / "garbage.obj"
+    obj.write_bytes(content if isinstance(content, bytes) else content.encode())
+    scene_file = write(tmp_path / "s.json", {**SMALL, "mesh": {"source": "garbage.obj"}})
+    out = tmp_path / "out.png"
+    code, err = run(capsys, "render", str(scene_file), "--out", str(out))
+    assert code == 2 and err.count("\n") == 1 and expected in err.lower() and "garbage.obj" in err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("argv, expected", [
+    (["render", "missing.json", "--out", "o.png"], "missing.json"),
+    (["render", ".", "--out", "o.png"], "cannot read"),                 # a folder: unreadable
+    (["render", "{scene}", "--out", "o.png", "--size", "0x10"], "--size"),
+    (["render", "{scene}", "--out", "o.png", "--size", "99999x10"], "--size"),
+    (["render", "{scene}", "--out", "o.png", "--shading", "toon"], "--shading"),
+    (["render", "{scene}", "--out", "o.png", "--material", "unobtainium"], "unobtainium"),
+    (["render", "{scene}", "--out", "o.png", "--mesh", "builtin:icosphere:99"], "icosphere"),
+    (["render", "{scene}", "--out", "no/such/folder/o.png"], "cannot write"),
+    (["render", "{scene}"], "--out"),
+])
+def test_bad_command_line_exits_2(tmp_path, capsys, monkeypatch, argv, expected):
+    write(tmp_path / "s.json", SMALL)
+    monkeypatch.chdir(tmp_path)
+    argv = [a.replace("{scene}", "s.json") for a in argv]
+    code, err = run(capsys, *argv)
+    assert code == 2 and err.count("\n") == 1 and expected in err, err
+    assert sorted(os.listdir(tmp_path)) == ["s.json"]
+
+
+def test_console_script_renders_the_default_scene(tmp_path):
+    """The real process, as a user starts it: default scene to PNG."""
+    scene_file = write(tmp_path / "default.json", {})
+    out = tmp_path / "default.png"
+    done = subprocess.run([sys.executable, "-m", "app.cli", "render", str(scene_file), "--out", str(out)],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    image = np.asarray(Image.open(out).convert("RGB"))
+    assert image.shape == (600, 800, 3)
+    background = np.round(np.array([0.1, 0.1, 0.1]) * 255)
+    teapot = np.any(image != background, axis=-1)
+    assert 0.05 < teapot.mean() < 0.6          # the teapot is there, not filling the frame
+    assert image[teapot][:, 1].mean() > image[teapot][:, 0].mean()  # emerald is green

@@ -1,0 +1,99 @@
+"""Each scene runs a program holding only what it uses; sliders only set uniforms."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from app.render.frame import FrameMatrices, cull_mode
+from app.render.variant import Variant
+from app.scene.model import Camera, ImageSize, Light, MeshSpec, Scene, Transform
+from render_checks import prepared
+
+SPHERE = Scene(mesh=MeshSpec("builtin:icosphere:2"), image=ImageSize(64, 48))
+
+
+def uniforms_of(pool, scene):
+    program = pool.get(64, 48).renderer.program(Variant.of(scene))
+    return {name for name in program}
+
+
+def test_point_light_program_has_no_spot_or_direction_code(pool):
+    names = uniforms_of(pool, SPHERE.with_(lights=(Light(type="point"),)))
+    assert "u_light_attenuation" in names and "u_light_position" in names
+    assert not {"u_spot_cos_cutoff", "u_spot_exponent", "u_light_direction"} & names
+
+
+def test_directional_program_has_no_attenuation_code(pool):
+    names = uniforms_of(pool, SPHERE.with_(lights=(Light(type="directional"),)))
+    assert "u_light_direction" in names
+    assert not {"u_light_attenuation", "u_light_position", "u_spot_cos_cutoff"} & names
+
+
+def test_spot_program_has_cone_code(pool):
+    names = uniforms_of(pool, SPHERE.with_(lights=(Light(type="spot"),)))
+    assert {"u_spot_cos_cutoff", "u_spot_exponent", "u_light_attenuation", "u_light_direction"} <= names
+
+
+def test_flat_program_reads_no_normals(pool):
+    names = uniforms_of(pool, SPHERE.with_(shading="flat"))
+    assert "in_normal" not in names and "u_normal_matrix" not in names and "in_position" in names
+
+
+def test_variant_defines_name_each_light():
+    v = Variant.of(SPHERE.with_(lights=(Light(type="spot"), Light(type="point"), Light(type="spot"))))
+    d = v.defines()
+    assert d["NUM_LIGHTS"] == "3" and d["LIGHT_0"] == "spot_light" and d["LIGHT_1"] == "point_light"
+    assert "HAS_DIRECTIONAL" not in d and d["SHADING_PHONG"] == "1" and d["TWO_SIDED"] == "1"
+
+
+def test_sliders_never_recompile_or_reupload(pool):
+    r = pool.get(64, 48)
+    scene = SPHERE.with_(lights=(Light(type="spot"),))
+    r.render(scene)
+    compiled = r.renderer.programs.compile_count
+    mesh = r.renderer.gpu_mesh(scene.mesh)
+    images = []
+    for k in range(6):
+        light = replace(scene.lights[0], position=(1.0 + k * 0.1, 2.0, 2.0), cutoff_deg=20.0 + k,
+                        exponent=float(k), attenuation=(1.0, 0.1 * k, 0.0), diffuse=(1.0, 0.5, 0.1 * k))
+        material = replace(scene.material, shininess=10.0 + 20 * k, specular=(0.1 * k,) * 3)
+        images.append(r.render(scene.with_(lights=(light,), material=material,
+                                           transform=Transform(rotate_deg=(0.0, 10.0 * k, 0.0)))))
+    assert r.renderer.programs.compile_count == compiled
+    assert r.renderer.gpu_mesh(scene.mesh) is mesh and mesh.upload_count == 1
+    assert not np.array_equal(images[0], images[-1])  # the uniforms did change the picture
+
+
+def test_a_new_light_type_compiles_once(pool):
+    r = pool.get(64, 48)
+    scene = SPHERE.with_(lights=(Light(type="directional"), Light(type="point")))
+    r.render(scene)
+    count = r.renderer.programs.compile_count
+    r.render(scene.with_(shading="gouraud"))
+    r.render(scene.with_(shading="gouraud"))
+    r.render(scene)
+    assert r.renderer.programs.compile_count == count + 1
+
+
+@pytest.mark.parametrize("eye, scale, source, expected", [
+    ((0, 0, 3), (1, 1, 1), "builtin:icosphere:2", "back"),     # closed, eye outside
+    ((0, 0, 0.5), (1, 1, 1), "builtin:icosphere:2", None),     # eye inside the sphere
+    ((0, 0, 3), (-1, 1, 1), "builtin:icosphere:2", "front"),   # mirrored: the outside is the back
+    ((0, 0, 3), (1, 1, 1), "builtin:plane", None),             # open mesh: its back can be seen
+    ((0, 0, 0.5874), (1, 1, 1), "builtin:cube", None),         # near plane reaches into the cube (half side 0.5774)
+    ((0, 0, 0.6), (1, 1, 1), "builtin:cube", "back"),          # ...and now it does not
+])
+def test_back_faces_culled_only_where_none_can_be_seen(eye, scale, source, expected):
+    scene = SPHERE.with_(mesh=MeshSpec(source), camera=Camera(eye=eye), transform=Transform(scale=scale))
+    mesh = prepared(scene)
+    assert cull_mode(scene, mesh, FrameMatrices.of(scene, mesh, 64, 48)) == expected
+
+
+def test_culling_does_not_change_the_picture(pool, monkeypatch):
+    scene = SPHERE.with_(camera=Camera(eye=(0.5, 0.4, 2.5)))
+    culled = pool.render(scene)
+    import app.render.renderer as renderer_module
+    monkeypatch.setattr(renderer_module, "cull_mode", lambda *a: None)
+    assert np.array_equal(pool.render(scene), culled)
