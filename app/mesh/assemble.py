@@ -1,0 +1,59 @@
+"""Triangles with per-corner normal choices to shared-vertex MeshData.
+
+A GPU vertex carries one position and one normal, so a file vertex used with
+two different normals (a hard edge, per-face normals) becomes two vertices.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .errors import MeshError
+from .model import MeshData
+from .normals import corner_normals
+
+
+def assemble_mesh(positions: np.ndarray, faces: np.ndarray, corner_normal: np.ndarray | None,
+                  normal_table: np.ndarray, crease_angle_deg: float, name: str) -> MeshData:
+    """Build MeshData, computing normals for corners the source left without.
+
+    positions: (V, 3) float64; faces: (F, 3) vertex indices.
+    corner_normal: (F, 3) row of ``normal_table`` per corner, -1 for none
+    (None: no corner has one). normal_table: (N, 3) unit or zero normals.
+    """
+    if faces.shape[0] == 0:
+        raise MeshError(name, "no faces")
+    if corner_normal is None:
+        corner_normal = np.full(faces.shape, -1, np.int64)
+    missing = corner_normal < 0
+    table = normal_table
+    source = corner_normal
+    if np.any(missing):
+        computed = corner_normals(positions, faces, crease_angle_deg)
+        source = np.where(missing, computed.group + normal_table.shape[0], corner_normal)
+        table = np.concatenate((normal_table, computed.normals))
+    vertex_of_corner, vertex_position, vertex_source = split_vertices(faces, source)
+    return MeshData(
+        positions=positions[vertex_position],
+        normals=table[vertex_source],
+        faces=vertex_of_corner,
+        normals_from_file=not np.any(missing),
+        name=name,
+    )
+
+
+def split_vertices(faces: np.ndarray, source: np.ndarray):
+    """One vertex per distinct (position, normal) pair used by a corner.
+
+    Returns the new faces and, per new vertex, its position and normal rows.
+    Where every position is always used with the same normal (smooth files,
+    computed smooth normals) the file's vertices are kept as they are.
+    """
+    count = int(faces.max()) + 1
+    normal_of_vertex = np.zeros(count, np.int64)
+    normal_of_vertex[faces] = source
+    if np.array_equal(normal_of_vertex[faces], source):
+        return faces.astype(np.int64, copy=False), np.arange(count), normal_of_vertex
+    key = faces.astype(np.int64) * (int(source.max()) + 1) + source
+    unique_key, new_faces = np.unique(key, return_inverse=True)
+    width = int(source.max()) + 1
+    return new_faces.reshape(faces.shape), unique_key // width, unique_key % width
