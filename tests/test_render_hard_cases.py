@@ -129,3 +129,100 @@ def test_zero_exponent_at_the_cone_edge(pool):
     """0^0 = 1 in the spot factor: a 90° cone with exponent 0 lights grazing points too."""
     low = spot(cutoff_deg=90.0, exponent=0.0, position=(0.0, 0.0, 0.5))
     assert_matches_reference(pool, SPHERE.with_(lights=(low,)))
+
+
+def write_obj(path, vertices, faces, normals=None):
+    lines = ["v %.17g %.17g %.17g" % tuple(v) for v in vertices]
+    if normals is not None:
+        lines += ["vn %.17g %.17g %.17g" % tuple(n) for n in normals]
+        lines += ["f " + " ".join(f"{i + 1}//{i + 1}" for i in face) for face in faces]
+    else:
+        lines += ["f " + " ".join(str(i + 1) for i in face) for face in faces]
+    path.write_text("\n".join(lines) + "\n")
+    return str(path)
+
+
+def sphere_arrays(level=3):
+    from app.mesh.load import load_mesh
+    mesh = load_mesh(f"builtin:icosphere:{level}")
+    return mesh.positions, mesh.faces, mesh.normals
+
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+def test_mesh_far_from_the_origin_renders_as_at_the_origin(pool, tmp_path, shading):
+    """1e5 from the origin, not normalised: re-centring in float64 keeps float32 exact."""
+    v, f, n = sphere_arrays()
+    offset = np.array([1e5, -2e5, 1e5])
+    far = write_obj(tmp_path / "far.obj", v + offset, f, n)
+    near = write_obj(tmp_path / "near.obj", v, f, n)
+    light = Light(type="point", position=(1.5, 1.2, 2.0))
+    at_origin = SPHERE.with_(shading=shading, mesh=MeshSpec(near, normalize=False), lights=(light,))
+    moved = at_origin.with_(mesh=MeshSpec(far, normalize=False),
+                            camera=Camera(eye=tuple(offset + (0, 0, 3)), target=tuple(offset)),
+                            lights=(replace(light, position=tuple(offset + light.position)),))
+    a, b = finite_render(pool, at_origin), finite_render(pool, moved)
+    assert np.abs(a - b).max() <= 1.0 / 255
+    assert covered(a).mean() > 0.2
+
+
+@pytest.mark.parametrize("normalize", [True, False])
+def test_tiny_mesh_renders_as_a_unit_one(pool, tmp_path, normalize):
+    """A mesh at 1e-6 scale, normalised, or scaled back up by its transform."""
+    v, f, n = sphere_arrays()
+    tiny = write_obj(tmp_path / "tiny.obj", v * 1e-6, f)  # no normals: computed at that scale
+    unit = write_obj(tmp_path / "unit.obj", v, f)
+    scale = (1.0, 1.0, 1.0) if normalize else (1e6, 1e6, 1e6)
+    big = SPHERE.with_(mesh=MeshSpec(unit, normalize=normalize), lights=(POINT,))
+    small = big.with_(mesh=MeshSpec(tiny, normalize=normalize), transform=Transform(scale=scale))
+    a, b = finite_render(pool, big), finite_render(pool, small)
+    assert np.abs(a - b).max() <= 1.0 / 255
+    assert covered(a).mean() > 0.2
+
+
+def test_zero_and_unnormalised_normals_in_a_file(pool, tmp_path):
+    """Unnormalised normals light as their unit version; a zero normal makes its
+    corner ambient-only, and nothing becomes NaN."""
+    v = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], float)
+    f = [[0, 1, 2], [0, 2, 3]]
+    unit = write_obj(tmp_path / "unit.obj", v, f, np.tile([0.0, 0.0, 1.0], (4, 1)))
+    long = write_obj(tmp_path / "long.obj", v, f, np.tile([0.0, 0.0, 7.5], (4, 1)))
+    zero_corner = write_obj(tmp_path / "zero.obj", v, f, [[0, 0, 0], [0, 0, 1], [0, 0, 1], [0, 0, 1]])
+    light = Light(type="point", position=(0.0, 0.0, 1.0))
+    scene = PLANE.with_(lights=(light,), mesh=MeshSpec(unit), shading="gouraud")
+    a = finite_render(pool, scene)
+    b = finite_render(pool, scene.with_(mesh=MeshSpec(long)))
+    assert np.array_equal(a, b)
+    for shading in ("gouraud", "phong"):
+        gpu, ref, mask = assert_matches_reference(pool, scene.with_(mesh=MeshSpec(zero_corner), shading=shading),
+                                                  min_pixels=400)
+    # Gouraud: towards the zero corner (bottom left) the colour falls to ambient.
+    image = finite_render(pool, scene.with_(mesh=MeshSpec(zero_corner), shading="gouraud"))
+    h, w = image.shape[:2]
+    rows, cols = np.nonzero(covered(image))
+    corner = image[rows.max(), cols.min()]
+    assert corner.max() < image[h // 2, w // 2].max() * 0.5
+
+
+@pytest.mark.parametrize("shading", ["gouraud", "phong"])
+def test_thin_sheet_whose_normal_passes_through_zero(pool, tmp_path, shading):
+    """A double-sided strip with normals +z on the left edge and −z on the right:
+    the interpolated normal passes through zero along the middle. Left lit, right
+    dark (seen from the front with its normal pointing away), finite everywhere."""
+    v = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], float)
+    n = np.array([[0, 0, 1], [0, 0, -1], [0, 0, -1], [0, 0, 1]], float)
+    sheet = write_obj(tmp_path / "sheet.obj", v, [[0, 1, 2], [0, 2, 3]], n)
+    scene = PLANE.with_(mesh=MeshSpec(sheet), shading=shading,
+                        lights=(Light(type="directional", direction=(0.0, 0.0, -1.0)),))
+    gpu, ref, mask = compare(pool, scene)
+    assert np.isfinite(gpu).all()
+    h, w = gpu.shape[:2]
+    cols = np.arange(w)
+    away_from_middle = np.abs(cols - (w - 1) / 2.0) > 2
+    check = mask & away_from_middle[None, :]
+    assert np.abs(gpu - ref.colour)[check].max() <= 2.0 / 255
+    row = gpu[h // 2, covered(gpu)[h // 2]]
+    assert row[len(row) // 4].max() > 0.3          # normal towards the light
+    if shading == "phong":   # normal away from the light: ambient only
+        assert np.allclose(row[3 * len(row) // 4], AMBIENT, atol=1e-6)
+    else:                    # vertex colours lit | ambient, interpolated across
+        assert (np.diff(row[:, 1]) <= 1e-6).all() and row[-1, 1] < row[0, 1] - 0.3
