@@ -1,0 +1,98 @@
+"""Wavefront OBJ files, read faithfully by our own vectorised parser.
+
+trimesh 5.2.4 mishandles several things the scene format promises (see the
+commit that added this module): concave polygons, negative indices
+interleaved with faces, UTF-16 and the UTF-8 BOM, partial and degenerate
+normals, non-finite vertices. Reading the file ourselves is both faithful and
+fast: numpy parses each kind of record in one C call.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .assemble import assemble_mesh
+from .errors import MeshError
+from .model import MeshData
+from .normals import unit_normals
+from .obj_faces import parse_face_corners
+from .obj_numbers import PayloadError, parse_float_rows
+from .obj_records import ObjRecords, Records, split_records
+from .obj_text import ObjText, clean_obj_text
+from .polygons import triangulate
+
+
+def parse_obj(raw: bytes, name: str, crease_angle_deg: float = 180.0) -> MeshData:
+    """MeshData from the bytes of an OBJ file (``name`` is used in errors)."""
+    text = clean_obj_text(raw, name)
+    records = split_records(text.data)
+    where = _Locator(text, name)
+    positions = where.rows(records.vertices, "vertex")
+    _refuse_non_finite(positions, records.vertices, where)
+    normals = unit_normals(where.rows(records.normals, "normal"))
+    if records.faces.count == 0:
+        raise MeshError(name, "no faces")
+    try:
+        corners = parse_face_corners(records.faces.payload, records.faces.line_ends)
+    except PayloadError as exc:
+        raise where.error(records.faces, exc.row, f"face {exc.problem}") from None
+    vertex, normal = _resolve_corners(corners, records, where)
+    triangles = triangulate(positions[vertex], corners.sizes)
+    corner_normal = normal[triangles] if records.normals.count else None
+    return assemble_mesh(positions, vertex[triangles], corner_normal, normals,
+                         crease_angle_deg, name)
+
+
+class _Locator:
+    """Turns a record's row into the file's line number for error messages."""
+
+    def __init__(self, text: ObjText, name: str):
+        self.text, self.name = text, name
+
+    def error(self, records: Records, row: int, problem: str) -> MeshError:
+        line = self.text.line_number(int(records.lines[row]))
+        return MeshError(self.name, problem, line)
+
+    def rows(self, records: Records, what: str) -> np.ndarray:
+        try:
+            return parse_float_rows(records.payload, records.line_ends)
+        except PayloadError as exc:
+            raise self.error(records, exc.row, f"{what} {exc.problem}") from None
+
+
+def _refuse_non_finite(positions: np.ndarray, records: Records, where: _Locator) -> None:
+    bad = np.flatnonzero(~np.all(np.isfinite(positions), axis=1))
+    if bad.size == 0:
+        return
+    row = int(bad[0])
+    line = records.payload.split(b"\n")[row].split()
+    token = next((t for t in line if not np.all(np.isfinite(np.fromstring(t, sep=" ")))),
+                 b"?").decode()
+    raise where.error(records, row, f"vertex has non-finite coordinate {token!r}")
+
+
+def _resolve_corners(corners, records: ObjRecords, where: _Locator):
+    """0-based vertex and normal (-1: none) indices of every corner."""
+    face_lines = records.faces.lines
+    face_of_corner = np.repeat(np.arange(face_lines.shape[0]), corners.sizes)
+    vertex = _resolve(corners.vertex, records.vertices, face_lines, face_of_corner,
+                      where, records.faces, "vertex")
+    normal = np.full(corners.normal.shape, -1, np.int64)
+    given = corners.normal != 0
+    if np.any(given):
+        normal[given] = _resolve(corners.normal[given], records.normals, face_lines,
+                                 face_of_corner[given], where, records.faces, "normal")
+    return vertex, normal
+
+
+def _resolve(raw, elements: Records, face_lines, face_of_corner, where, faces, what):
+    """OBJ indices (1-based, or negative counting back from the elements read
+    so far) to 0-based ones, refusing 0 and anything out of range."""
+    read_so_far = np.searchsorted(elements.lines, face_lines)[face_of_corner]
+    index = np.where(raw > 0, raw - 1, read_so_far + raw)
+    bad = np.flatnonzero((raw == 0) | (index < 0) | (index >= elements.count))
+    if bad.size:
+        at = int(bad[0])
+        defined = f"{read_so_far[at]} defined so far" if raw[at] < 0 else f"{elements.count} defined"
+        problem = f"{what} index {raw[at]} out of range ({defined})"
+        raise where.error(faces, int(face_of_corner[at]), f"face {problem}")
+    return index
