@@ -6,6 +6,7 @@ import numpy as np
 
 from app.render.context import create_headless_context, max_framebuffer_size
 from app.render.renderer import Renderer
+from app.render.targets import OffscreenTarget
 from app.scene.errors import SceneError
 from app.scene.model import Scene
 
@@ -36,30 +37,17 @@ class HeadlessRenderer:
         check_image_size(self.width, self.height, max_framebuffer_size(self.ctx))
         self.renderer = Renderer(self.ctx)
         self._float = float_target
-        dtype = "f4" if float_target else "f1"
-        self._resolved = self._framebuffer(0, dtype)
-        self._msaa = self._framebuffer(samples, dtype) if samples > 0 else None
-        self._pixels = bytearray(self.width * self.height * 3 * (4 if float_target else 1))
-
-    def _framebuffer(self, samples: int, dtype: str) -> moderngl.Framebuffer:
-        size = (self.width, self.height)
-        colour = self.ctx.renderbuffer(size, 4, samples=samples, dtype=dtype)
-        depth = self.ctx.depth_renderbuffer(size, samples=samples)
-        return self.ctx.framebuffer(colour, depth)
+        self.target = OffscreenTarget(self.ctx, self.width, self.height, samples=samples,
+                                      dtype="f4" if float_target else "f1")
 
     def draw(self, scene: Scene) -> None:
         """Draw without reading back (benchmarks time this with ctx.finish())."""
-        target = self._msaa or self._resolved
-        self.renderer.draw(scene, target, (0, 0, self.width, self.height))
-        if self._msaa is not None:
-            self.ctx.copy_framebuffer(self._resolved, self._msaa)
+        self.renderer.draw(scene, self.target.framebuffer, self.target.viewport)
+        self.target.resolve()
 
     def read(self) -> np.ndarray:
         """The last frame as an H×W×3 array, row 0 at the top."""
-        dtype = "f4" if self._float else "f1"
-        self._resolved.read_into(self._pixels, components=3, dtype=dtype)
-        image = np.frombuffer(self._pixels, dtype=np.float32 if self._float else np.uint8)
-        return image.reshape(self.height, self.width, 3)[::-1].copy()
+        return self.target.read(resolve=False)  # draw() resolved
 
     def render(self, scene: Scene) -> np.ndarray:
         self.draw(scene)
@@ -69,10 +57,7 @@ class HeadlessRenderer:
         if self.ctx is None:
             return
         self.renderer.release()
-        for fbo in filter(None, (self._resolved, self._msaa)):
-            for attachment in (*fbo.color_attachments, fbo.depth_attachment):
-                attachment.release()
-            fbo.release()
+        self.target.release()
         if self._owns_ctx:
             self.ctx.release()
         self.ctx = None
