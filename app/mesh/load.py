@@ -1,0 +1,55 @@
+"""``load_mesh``: a scene's mesh source to a PreparedMesh."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from .builtins import PREFIX, builtin_mesh
+from .errors import MeshError
+from .foreign import FOREIGN_SUFFIXES, read_foreign
+from .model import MeshData, PreparedMesh
+from .obj_reader import parse_obj
+from .prepare import prepare
+
+
+def load_mesh(source: str, normalize: bool = True, crease_angle_deg: float = 180.0) -> PreparedMesh:
+    """Read a built-in (``builtin:teapot``...) or a mesh file and prepare it.
+
+    Relative paths are taken from the working directory (the scene loader
+    resolves them against the scene file first). Every bad input raises
+    MeshError with a one-line message.
+    """
+    return prepare(read_mesh(source, crease_angle_deg), normalize)
+
+
+def read_mesh(source: str, crease_angle_deg: float = 180.0) -> MeshData:
+    """The MeshData of a source, before re-centring and normalising."""
+    _check_crease(source, crease_angle_deg)
+    if source.startswith(PREFIX):
+        return builtin_mesh(source)
+    path = Path(source)
+    suffix = path.suffix.lower()
+    if suffix == ".obj":
+        return parse_obj(_read_bytes(path, source), source, crease_angle_deg)
+    if suffix in FOREIGN_SUFFIXES:
+        _read_bytes(path, source)  # same clear message for a missing file
+        return read_foreign(path, source, crease_angle_deg)
+    known = ", ".join(sorted([".obj", *FOREIGN_SUFFIXES]))
+    raise MeshError(source, f"unsupported mesh file type {suffix or '(none)'!r} (known: {known})")
+
+
+def _check_crease(source: str, crease_angle_deg: float) -> None:
+    if not (isinstance(crease_angle_deg, (int, float)) and math.isfinite(crease_angle_deg)
+            and 0.0 <= crease_angle_deg <= 180.0):
+        raise MeshError(source, f"crease_angle_deg must be from 0 to 180, got {crease_angle_deg!r}")
+
+
+def _read_bytes(path: Path, source: str) -> bytes:
+    try:
+        return path.read_bytes()
+    except FileNotFoundError:
+        raise MeshError(source, "no such file") from None
+    except IsADirectoryError:
+        raise MeshError(source, "is a directory, not a mesh file") from None
+    except OSError as exc:
+        raise MeshError(source, f"cannot read file: {exc.strerror or exc}") from None
