@@ -1,0 +1,117 @@
+"""The lights drawn in the 3D view: a marker at a point or spot light, the
+spot cone's edge at δ, a line (with an arrow head) along a directional
+light's direction. Lines from fixed template shapes uploaded once; each draw
+sets only uniforms (placement from the scene's own FrameMatrices)."""
+from __future__ import annotations
+
+import math
+
+import moderngl
+import numpy as np
+
+from app.model.lighting import lights_in_eye_space
+from app.render.frame import FrameMatrices
+from app.render.programs import ProgramCache
+from app.render.uniforms import column_major, set_uniforms
+from app.scene.model import NO_CONE_DEG, Scene
+
+RIM_SEGMENTS, SPOKES = 64, 8
+MARKER_SIZE = 0.035   # × eye-space depth: about the same size on screen at any distance
+ARROW_LENGTH = 0.6    # × camera distance: a directional light's line, ending at the target
+SELECTED_COLOUR, OTHER_COLOUR = (1.0, 0.85, 0.2), (0.75, 0.75, 0.75)
+
+
+def _marker() -> np.ndarray:
+    """Three axis lines and an octahedron's twelve edges, radius 1."""
+    tips = np.concatenate([np.identity(3), -np.identity(3)])
+    axes = [p for i in range(3) for p in (tips[i], tips[i + 3])]
+    edges = [p for i in range(6) for j in range(i + 1, 6) if i % 3 != j % 3 for p in (tips[i], tips[j])]
+    return np.array(axes + edges)
+
+
+def _cone() -> np.ndarray:
+    """(cos φ, sin φ, t) pairs: rim segments (t = 1) and spokes from the apex."""
+    phi = np.linspace(0.0, 2.0 * math.pi, RIM_SEGMENTS + 1)
+    rim = [(math.cos(a), math.sin(a), 1.0) for i in range(RIM_SEGMENTS) for a in (phi[i], phi[i + 1])]
+    spokes = [(math.cos(a), math.sin(a), t) for a in phi[:-1:RIM_SEGMENTS // SPOKES] for t in (0.0, 1.0)]
+    return np.array(rim + spokes)
+
+
+def _arrow() -> np.ndarray:
+    """A unit shaft along -z from the origin, with a four-line head at its end."""
+    head = [(0.0, 0.0, -1.0), (0.06, 0.0, -0.88), (0.0, 0.0, -1.0), (-0.06, 0.0, -0.88),
+            (0.0, 0.0, -1.0), (0.0, 0.06, -0.88), (0.0, 0.0, -1.0), (0.0, -0.06, -0.88)]
+    return np.array([(0.0, 0.0, 0.0), (0.0, 0.0, -1.0), *head])
+
+
+SHAPES = {"marker": _marker(), "cone": _cone(), "arrow": _arrow()}
+
+
+def placement(origin, axis, scale: float) -> np.ndarray:
+    """Template -> eye space: the template's -z along `axis`, scaled, at `origin`."""
+    back = -np.asarray(axis, dtype=np.float64)
+    back = back / np.linalg.norm(back) if np.linalg.norm(back) > 0 else np.array([0.0, 0.0, 1.0])
+    helper = np.array([0.0, 1.0, 0.0]) if abs(back[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    side = np.cross(helper, back)
+    side /= np.linalg.norm(side)
+    matrix = np.identity(4)
+    matrix[:3, 0], matrix[:3, 1], matrix[:3, 2] = side * scale, np.cross(back, side) * scale, back * scale
+    matrix[:3, 3] = origin
+    return matrix
+
+
+def light_shapes(scene: Scene, view: np.ndarray) -> list[tuple[int, str, np.ndarray, tuple | None]]:
+    """(light index, shape, placement, cone (sin δ, cos δ) or None) for every
+    line shape to draw, in eye space."""
+    target = view[:3, :3] @ np.asarray(scene.camera.target) + view[:3, 3]
+    distance = float(np.linalg.norm(target))
+    shapes = []
+    for index, eye_light in enumerate(lights_in_eye_space(scene.lights, view)):
+        light, position = eye_light.light, eye_light.position
+        if light.type == "directional":
+            length = ARROW_LENGTH * distance
+            shapes.append((index, "arrow", placement(target - eye_light.direction * length,
+                                                     eye_light.direction, length), None))
+            continue
+        depth = max(abs(position[2]), 1e-6)
+        shapes.append((index, "marker", placement(position, (0.0, 0.0, -1.0), MARKER_SIZE * depth), None))
+        if light.type == "spot" and light.cutoff_deg != NO_CONE_DEG:
+            reach = float(np.linalg.norm(target - position)) or 1.0
+            delta = math.radians(light.cutoff_deg)
+            shapes.append((index, "cone", placement(position, eye_light.direction, reach),
+                           (math.sin(delta), math.cos(delta))))
+    return shapes
+
+
+class LightOverlay:
+    """Draws `light_shapes` as lines over the scene, depth test off so a light
+    behind the mesh can still be found."""
+
+    def __init__(self, ctx: moderngl.Context, programs: ProgramCache):
+        self.ctx = ctx
+        self.program = programs.get("overlay", {})
+        vertices = np.concatenate(list(SHAPES.values())).astype(np.float32)
+        self.ranges, first = {}, 0
+        for name, shape in SHAPES.items():
+            self.ranges[name] = (first, len(shape))
+            first += len(shape)
+        self.buffer = ctx.buffer(vertices.tobytes())
+        self.vao = ctx.vertex_array(self.program, [(self.buffer, "3f", "in_shape")])
+
+    def draw(self, scene: Scene, matrices: FrameMatrices, target: moderngl.Framebuffer,
+             viewport: tuple[int, int, int, int], selected: int | None = None) -> None:
+        target.use()
+        target.viewport = viewport
+        self.ctx.enable_only(moderngl.NOTHING)
+        for index, shape, place, cone in light_shapes(scene, matrices.view):
+            set_uniforms(self.program, {
+                "u_placement": column_major(place), "u_projection": column_major(matrices.projection),
+                "u_cone": cone or (0.0, 1.0),
+                "u_colour": SELECTED_COLOUR if index == selected else OTHER_COLOUR})
+            self.program["u_is_cone"].value = int(cone is not None)
+            first, count = self.ranges[shape]
+            self.vao.render(moderngl.LINES, vertices=count, first=first)
+
+    def release(self) -> None:
+        self.vao.release()
+        self.buffer.release()

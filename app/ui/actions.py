@@ -1,0 +1,163 @@
+"""Carrying out the requests panels queue: opening, saving, screenshots,
+dialogs, camera framing. A bad file becomes a red status line and leaves the
+state as it was; nothing is replaced without the user's yes; every write is
+atomic (app.scene.jsonfile.write_atomic underneath)."""
+from __future__ import annotations
+
+import os
+from dataclasses import replace
+from pathlib import Path
+from typing import Protocol
+
+from app.scene.io import list_presets, save_preset, save_scene
+from app.scene.materials import load_preset_file
+from app.scene.model import MeshSpec
+from app.ui import camera as orbit
+from app.ui.files import USER_ERRORS, open_file
+from app.ui.paths import user_presets_dir
+from app.ui.settings import add_recent
+from app.ui.state import (CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, RESET_CAMERA, SAVE_PRESET,
+                          SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo, Request, UiState)
+
+
+class Host(Protocol):
+    """What the window provides: everything that needs its GL context."""
+    def mesh_info(self, spec: MeshSpec) -> MeshInfo: ...           # loads; MeshError if it cannot
+    def mesh_sphere(self, state: UiState) -> tuple[tuple, float]: ...  # world-space bounding sphere
+    def view_aspect(self) -> float: ...
+    def screenshot(self, state: UiState, path: Path, include_ui: bool) -> None: ...
+    def choose(self, state: UiState, purpose: str) -> UiState: ...
+
+
+def describe(exc: Exception) -> str:
+    """One line for the status bar."""
+    if isinstance(exc, OSError) and exc.strerror:
+        return f"{exc.filename}: {exc.strerror}" if exc.filename else exc.strerror
+    return str(exc)
+
+
+def preset_choices() -> tuple[tuple[str, str], ...]:
+    return tuple((name, str(path)) for name, path in list_presets([user_presets_dir()]))
+
+
+def with_json_suffix(path: str) -> str:
+    return path if Path(path).suffix else path + ".json"
+
+
+def asks_first(state: UiState, request: Request, what: str) -> UiState | None:
+    """The state asking to confirm, if `request` would replace a file unasked."""
+    if request.confirmed or not os.path.exists(request.path):
+        return None
+    question = f"{request.path} exists. Replace it with the current {what}?"
+    return state.with_(confirm=Confirm(question, replace(request, confirmed=True)))
+
+
+def use_mesh(state: UiState, spec: MeshSpec, host: Host) -> UiState:
+    info = host.mesh_info(spec)  # raises before anything changes
+    return state.with_(scene=replace(state.scene, mesh=spec), mesh=info)
+
+
+def apply_mesh_change(before: UiState, after: UiState, host: Host) -> UiState:
+    """A panel changed the mesh spec: load it, or undo the change and say why."""
+    if after.scene.mesh == before.scene.mesh:
+        return after
+    try:
+        return use_mesh(after, after.scene.mesh, host).report(f"Mesh: {after.scene.mesh.source}")
+    except USER_ERRORS as exc:
+        return after.with_(scene=replace(after.scene, mesh=before.scene.mesh)).report(describe(exc), True)
+
+
+def open_any(state: UiState, request: Request, host: Host) -> UiState:
+    opened = open_file(request.path)
+    state = state.with_(settings=add_recent(state.settings, opened.path))
+    if opened.kind == "mesh":
+        return open_mesh(state, replace(request, path=opened.path), host)
+    if opened.kind == "preset":
+        return state.with_(scene=replace(state.scene, material=opened.material)).report(
+            f"Material: {opened.material.name}")
+    info = host.mesh_info(opened.scene.mesh)
+    is_scene_file = opened.path.lower().endswith(".json")
+    return state.with_(scene=opened.scene, mesh=info, selected_light=0,
+                       scene_path=opened.path if is_scene_file else None,
+                       scene_path_confirmed=False).report(f"Opened {opened.path}")
+
+
+def open_mesh(state: UiState, request: Request, host: Host) -> UiState:
+    path = os.path.abspath(request.path)
+    state = use_mesh(state, replace(state.scene.mesh, source=path), host)
+    return state.with_(settings=add_recent(state.settings, path)).report(f"Mesh: {path}")
+
+
+def save_scene_to(state: UiState, request: Request, host: Host) -> UiState:
+    request = replace(request, path=with_json_suffix(request.path))
+    if os.path.isdir(request.path):
+        return host.choose(state, SAVE_SCENE)
+    pending = asks_first(state, request, "scene")
+    if pending:
+        return pending
+    save_scene(state.scene, request.path)
+    return state.with_(scene_path=request.path, scene_path_confirmed=True,
+                       settings=add_recent(state.settings, request.path)).report(f"Saved {request.path}")
+
+
+def save_preset_to(state: UiState, request: Request, host: Host) -> UiState:
+    request = replace(request, path=with_json_suffix(request.path))
+    pending = asks_first(state, request, "material")
+    if pending:
+        return pending
+    material = replace(state.scene.material, name=Path(request.path).stem)
+    save_preset(material, request.path)
+    return state.with_(scene=replace(state.scene, material=material),
+                       presets=preset_choices()).report(f"Saved preset {request.path}")
+
+
+def load_preset(state: UiState, request: Request, host: Host) -> UiState:
+    material = load_preset_file(Path(request.path))
+    return state.with_(scene=replace(state.scene, material=material)).report(f"Material: {material.name}")
+
+
+def screenshot(state: UiState, request: Request, host: Host) -> UiState:
+    from app.ui.capture import next_screenshot_path
+
+    folder = Path(state.settings.screenshot_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    path = Path(request.path) if request.path else next_screenshot_path(folder)
+    pending = asks_first(state, replace(request, path=str(path)), "screenshot")
+    if pending:
+        return pending
+    host.screenshot(state, path, request.include_ui)
+    return state.report(f"Screenshot: {path}")
+
+
+def set_screenshot_dir(state: UiState, request: Request, host: Host) -> UiState:
+    Path(request.path).mkdir(parents=True, exist_ok=True)
+    settings = replace(state.settings, screenshot_dir=os.path.abspath(request.path))
+    return state.with_(settings=settings).report(f"Screenshots go to {settings.screenshot_dir}")
+
+
+def recamera(state: UiState, request: Request, host: Host) -> UiState:
+    centre, radius = host.mesh_sphere(state)
+    aspect = host.view_aspect()
+    camera = (orbit.reset(centre, radius, aspect) if request.kind == RESET_CAMERA
+              else orbit.frame(state.scene.camera, centre, radius, aspect))
+    return state.with_(scene=replace(state.scene, camera=camera))
+
+
+HANDLERS = {
+    OPEN: open_any, OPEN_MESH: open_mesh, SAVE_SCENE: save_scene_to, SAVE_PRESET: save_preset_to,
+    LOAD_PRESET: load_preset, SCREENSHOT: screenshot, SET_SCREENSHOT_DIR: set_screenshot_dir,
+    CHOOSE: lambda state, request, host: host.choose(state, request.path),
+    RESET_CAMERA: recamera, FRAME_MESH: recamera,
+}
+
+
+def run_requests(state: UiState, host: Host) -> UiState:
+    """Carry out the queued requests in order; each failure is reported and
+    leaves the state as the request found it."""
+    pending, state = state.requests, state.with_(requests=())
+    for request in pending:
+        try:
+            state = HANDLERS[request.kind](state, request, host)
+        except USER_ERRORS as exc:
+            state = state.report(describe(exc), error=True)
+    return state

@@ -1,0 +1,169 @@
+"""The Lighting Explorer window: a moderngl-window WindowConfig drawing the
+scene with the shared Renderer, the ImGui panels beside it, and routing
+input to the camera only when ImGui does not want it."""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, replace
+
+import moderngl_window
+
+from app.scene.model import MeshSpec
+from app.ui.actions import apply_mesh_change, describe, run_requests
+from app.ui.commands import run_command
+from app.ui.compose import bar_heights, draw_ui
+from app.ui.files import USER_ERRORS
+from app.ui.host import WindowHost
+from app.ui.imgui_window import ImguiWindow
+from app.ui.input import MouseDrag, key_command, scroll
+from app.ui.layout import Layout
+from app.ui.session import Autosaver
+from app.ui.state import OPEN, FrameStats, UiState
+from app.ui.style import apply_style
+from app.ui.view3d import View3D
+
+CLEAR_COLOUR = (0.16, 0.16, 0.17)
+
+
+@dataclass
+class Startup:
+    """What the window starts with (built by app.ui.main before it opens)."""
+    state: UiState
+    session: Autosaver
+    settings: Autosaver
+
+
+class ExplorerWindow(moderngl_window.WindowConfig):
+    title = "Lighting Explorer"
+    window_size = (1280, 720)
+    aspect_ratio = None          # the default 16/9 would letterbox the viewport
+    resizable = True
+    vsync = True
+    gl_version = (3, 3)
+    clear_color = (*CLEAR_COLOUR, 1.0)
+    startup: Startup             # set on a subclass by app.ui.main.window_class
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.gui = ImguiWindow(self.wnd)
+        apply_style()
+        self.view = View3D(self.ctx, CLEAR_COLOUR)
+        self.host = WindowHost(self.view, lambda: self.layout.viewport())
+        self.drag = MouseDrag()
+        self.pointer = (0.0, 0.0)
+        self.session, self.settings_saver = self.startup.session, self.startup.settings
+        self.layout = self._layout()
+        self.state = self._with_mesh(self.startup.state)
+
+    def _with_mesh(self, state: UiState) -> UiState:
+        """Load the starting mesh; a missing or bad one falls back to the teapot."""
+        try:
+            return state.with_(mesh=self.host.mesh_info(state.scene.mesh))
+        except USER_ERRORS as exc:
+            scene = replace(state.scene, mesh=MeshSpec())
+            state = state.with_(scene=scene).report(f"{describe(exc)}; showing the teapot instead", True)
+            return state.with_(mesh=self.host.mesh_info(scene.mesh))
+
+    def _layout(self) -> Layout:
+        width, height = self.wnd.size
+        buffer_width, buffer_height = self.wnd.buffer_size
+        menu, status = bar_heights()
+        return Layout(width, height, menu, status, (buffer_width / width, buffer_height / height))
+
+    # -- one frame ------------------------------------------------------------
+
+    def on_render(self, time_s: float, frame_time: float) -> None:
+        self.gui.new_frame(frame_time)
+        self.layout = self._layout()
+        before = self.state
+        state = draw_ui(before, self.layout)
+        state = apply_mesh_change(before, state, self.host)
+        state = run_requests(self.host.poll_dialogs(state), self.host)
+        self.state = state
+        self._draw_scene()
+        with self.view.timer.span("ui"):
+            self.gui.render()
+        self._finish_frame()
+
+    def _draw_scene(self) -> None:
+        try:
+            self.view.draw(self.state, self.wnd.fbo, self.layout.viewport())
+        except USER_ERRORS as exc:  # e.g. the mesh file vanished while dropped from the GPU
+            self.state = self._with_mesh(self.state.with_(scene=replace(self.state.scene, mesh=MeshSpec())))
+            self.state = self.state.report(describe(exc), True)
+
+    def _finish_frame(self) -> None:
+        try:
+            path = self.host.finish_capture(self.wnd.buffer_size)
+            if path:
+                self.state = self.state.report(f"Screenshot: {path}")
+        except OSError as exc:
+            self.state = self.state.report(describe(exc), True)
+        self.view.timer.end_frame()
+        timer = self.view.timer
+        self.state = self.state.with_(stats=FrameStats(timer.ms("scene"), timer.ms("ui")))
+        self._persist(time.monotonic())
+
+    def _persist(self, now: float | None = None) -> None:
+        """Autosave the scene and settings when changed (every few seconds; now=None: at once)."""
+        for saver, value in ((self.session, self.state.scene), (self.settings_saver, self.state.settings)):
+            error = saver.maybe_save(value, now) if now is not None else saver.flush(value)
+            if error:
+                self.state = self.state.report(error, True)
+
+    def shutdown(self) -> None:
+        """Save the session and settings, release GL objects."""
+        self._persist(None)
+        self.view.release()
+        self.gui.release()
+
+    # -- events ---------------------------------------------------------------
+
+    def _modal_open(self) -> bool:
+        return self.state.dialog is not None or self.state.confirm is not None
+
+    def on_resize(self, width: int, height: int) -> None:
+        self.gui.on_resize(width, height)
+        self.view.drop_msaa()
+
+    def on_close(self) -> None:
+        self._persist(None)
+
+    def on_key_event(self, key, action, modifiers) -> None:
+        self.gui.on_key_event(key, action, modifiers)
+        if action != self.wnd.keys.ACTION_PRESS or self.gui.want_capture_keyboard or self._modal_open():
+            return
+        command = key_command(self.wnd.keys, key, modifiers)
+        if command:
+            self.state = run_command(self.state, command)
+
+    def on_unicode_char_entered(self, char: str) -> None:
+        self.gui.on_unicode_char_entered(char)
+
+    def on_mouse_position_event(self, x, y, dx, dy) -> None:
+        self.gui.on_mouse_position_event(x, y, dx, dy)
+        self.pointer = (x, y)
+
+    def on_mouse_press_event(self, x, y, button) -> None:
+        self.gui.on_mouse_press_event(x, y, button)
+        self.pointer = (x, y)
+        if not self.gui.want_capture_mouse and self.layout.in_view(x, y) and not self._modal_open():
+            self.drag.press(button, bool(self.wnd.modifiers.ctrl), bool(self.wnd.modifiers.shift))
+
+    def on_mouse_drag_event(self, x, y, dx, dy) -> None:
+        self.gui.on_mouse_drag_event(x, y, dx, dy)
+        self.pointer = (x, y)
+        self.state = self.drag.move(self.state, dx, dy, round(self.layout.view_rect[3]))
+
+    def on_mouse_release_event(self, x, y, button) -> None:
+        self.gui.on_mouse_release_event(x, y, button)
+        self.drag.release(button)
+
+    def on_mouse_scroll_event(self, x_offset, y_offset) -> None:
+        self.gui.on_mouse_scroll_event(x_offset, y_offset)
+        if not self.gui.want_capture_mouse and self.layout.in_view(*self.pointer) and not self._modal_open():
+            self.state = scroll(self.state, y_offset)
+
+    def on_files_dropped_event(self, x, y, paths) -> None:
+        for path in paths:
+            self.state = self.state.ask(OPEN, str(path))

@@ -1,0 +1,115 @@
+"""Orbit camera and light dragging, in float64 numpy on Scene.camera itself:
+the saved scene reproduces the view, and nothing here knows about the mouse.
+
+Angles are per pixel of mouse motion; y grows downwards (window coordinates).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from app.scene.model import Camera, Light
+
+ORBIT_DEG_PER_PIXEL = 0.4
+ZOOM_PER_STEP = 0.9  # distance factor per wheel notch (towards the target)
+MAX_PITCH_DEG = 89.0  # keeps `up` off the view direction (scenes refuse parallel)
+# Distance = radius / sin(fov/2) * margin; 3·sin(22.5°) makes a unit-radius mesh
+# framed at the default 45° land exactly on the default eye (0, 0, 3).
+FRAME_MARGIN = 3.0 * math.sin(math.radians(22.5))
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v)
+
+
+def _tuple(v) -> tuple[float, float, float]:
+    return tuple(float(c) for c in v)
+
+
+def rotation(axis: np.ndarray, degrees: float) -> np.ndarray:
+    """3x3 rotation by `degrees` about the unit `axis` (right-handed, Rodrigues)."""
+    x, y, z = _unit(np.asarray(axis, dtype=np.float64))
+    c, s = math.cos(math.radians(degrees)), math.sin(math.radians(degrees))
+    k = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    return np.identity(3) + s * k + (1.0 - c) * (k @ k)
+
+
+def camera_axes(camera: Camera) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(right, true up, forward) unit vectors of the camera in world space."""
+    forward = _unit(np.subtract(camera.target, camera.eye))
+    right = _unit(np.cross(forward, camera.up))
+    return right, np.cross(right, forward), forward
+
+
+def _pitch(offset: np.ndarray, up: np.ndarray) -> float:
+    """Elevation of `offset` above the plane perpendicular to `up`, degrees."""
+    sine = np.dot(_unit(offset), _unit(up))
+    return math.degrees(math.asin(max(-1.0, min(1.0, sine))))
+
+
+def orbit(camera: Camera, dx: float, dy: float) -> Camera:
+    """Turn the eye around the target: yaw about `up`, pitch about the camera's
+    right axis, pitch clamped so the view never lines up with `up`."""
+    up = _unit(np.asarray(camera.up, dtype=np.float64))
+    right, _, _ = camera_axes(camera)
+    offset = np.subtract(camera.eye, camera.target)
+    offset = rotation(up, -dx * ORBIT_DEG_PER_PIXEL) @ offset
+    pitch = _pitch(offset, up)
+    wanted = max(-MAX_PITCH_DEG, min(MAX_PITCH_DEG, pitch + dy * ORBIT_DEG_PER_PIXEL))
+    right = _unit(np.cross(-offset, up))
+    offset = rotation(right, -(wanted - pitch)) @ offset
+    return replace(camera, eye=_tuple(np.add(camera.target, offset)))
+
+
+def pan(camera: Camera, dx: float, dy: float, viewport_height: int) -> Camera:
+    """Slide eye and target together so the target plane follows the pointer."""
+    right, true_up, _ = camera_axes(camera)
+    distance = float(np.linalg.norm(np.subtract(camera.eye, camera.target)))
+    per_pixel = 2.0 * distance * math.tan(math.radians(camera.fov_y_deg) / 2.0) / max(viewport_height, 1)
+    shift = (-dx * right + dy * true_up) * per_pixel
+    return replace(camera, eye=_tuple(np.add(camera.eye, shift)), target=_tuple(np.add(camera.target, shift)))
+
+
+def zoom(camera: Camera, steps: float) -> Camera:
+    """Move the eye towards (steps > 0) or away from the target, staying
+    between twice the near plane and half the far plane."""
+    offset = np.subtract(camera.eye, camera.target)
+    distance = float(np.linalg.norm(offset))
+    wanted = distance * ZOOM_PER_STEP ** steps
+    wanted = max(2.0 * camera.near, min(0.5 * camera.far, wanted))
+    return replace(camera, eye=_tuple(np.add(camera.target, offset * (wanted / distance))))
+
+
+def frame(camera: Camera, centre, radius: float, aspect: float = 1.0) -> Camera:
+    """Look at a bounding sphere from the current direction so it fills the view."""
+    half_fov = math.radians(camera.fov_y_deg) / 2.0
+    if aspect < 1.0:  # a tall view: the horizontal field of view is the narrower
+        half_fov = math.atan(math.tan(half_fov) * aspect)
+    distance = max(radius, 1e-9) / math.sin(half_fov) * FRAME_MARGIN
+    direction = _unit(np.subtract(camera.eye, camera.target))
+    far = max(camera.far, 4.0 * (distance + radius))
+    near = min(camera.near, 0.01 * distance)
+    return replace(camera, target=_tuple(centre), eye=_tuple(np.add(centre, direction * distance)),
+                   near=near, far=far)
+
+
+def reset(centre, radius: float, aspect: float = 1.0) -> Camera:
+    """The default view direction, framed on the mesh (the default camera for a
+    normalised mesh)."""
+    return frame(Camera(), centre, radius, aspect)
+
+
+def drag_light(light: Light, camera: Camera, view: np.ndarray, dx: float, dy: float) -> Light:
+    """Move a light on the sphere around the camera's target, following the
+    pointer on screen. The whole light turns rigidly, so a spot aimed at the
+    target stays aimed at it; a directional light turns its direction."""
+    right, true_up, _ = camera_axes(camera)
+    turn = rotation(true_up, dx * ORBIT_DEG_PER_PIXEL) @ rotation(right, dy * ORBIT_DEG_PER_PIXEL)
+    pivot = np.asarray(camera.target, dtype=np.float64)
+    if light.space == "camera":  # positions in eye space: turn there, about the target seen from the eye
+        to_eye = view[:3, :3]
+        turn, pivot = to_eye @ turn @ to_eye.T, to_eye @ pivot + view[:3, 3]
+    position = pivot + turn @ np.subtract(light.position, pivot)
+    return replace(light, position=_tuple(position), direction=_tuple(turn @ np.asarray(light.direction)))

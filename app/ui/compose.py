@@ -1,0 +1,68 @@
+"""One frame of the user interface: the menu bar, the docked panel column,
+the status line and the popups, placed by the Layout. imgui only."""
+from __future__ import annotations
+
+from imgui_bundle import imgui
+
+from app.ui.layout import Layout
+from app.ui.panels.capture import capture_panel
+from app.ui.panels.dialogs import confirm_panel, path_dialog_panel
+from app.ui.panels.help import help_panel
+from app.ui.panels.lights import light_panel
+from app.ui.panels.material import material_panel
+from app.ui.panels.menu import menu_panel
+from app.ui.panels.mesh import mesh_panel
+from app.ui.panels.shading import shading_panel
+from app.ui.panels.status import status_panel
+from app.ui.panels.view import view_panel
+from app.ui.state import UiState
+from app.ui.widgets import ImguiWidgets, Widgets
+
+SIDE_PANELS = (shading_panel, material_panel, light_panel, mesh_panel, view_panel, capture_panel)
+LABEL_WIDTH = 110.0
+_FIXED = (imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_resize | imgui.WindowFlags_.no_collapse
+          | imgui.WindowFlags_.no_saved_settings | imgui.WindowFlags_.no_bring_to_front_on_focus)
+
+
+def bar_heights() -> tuple[float, float]:
+    """(menu bar, status line) heights for the current font and style."""
+    return imgui.get_frame_height(), imgui.get_frame_height() + 2.0
+
+
+def _fixed_window(name: str, rect, flags: int = 0) -> bool:
+    x, y, w, h = rect
+    imgui.set_next_window_pos((x, y))
+    imgui.set_next_window_size((w, h))
+    visible, _ = imgui.begin(name, None, _FIXED | flags)
+    return visible
+
+
+def side_column(state: UiState, ui: Widgets, layout: Layout) -> UiState:
+    if _fixed_window("Lighting Explorer", layout.side_rect, imgui.WindowFlags_.no_title_bar):
+        imgui.push_item_width(-LABEL_WIDTH)  # editors fill the column, labels keep their room
+        for panel in SIDE_PANELS:
+            state = panel(state, ui)
+        imgui.pop_item_width()
+    imgui.end()
+    return state
+
+
+def status_line(state: UiState, ui: Widgets, layout: Layout) -> UiState:
+    flags = imgui.WindowFlags_.no_title_bar | imgui.WindowFlags_.no_scrollbar
+    if _fixed_window("##status", layout.status_rect, flags):
+        state = status_panel(state, ui)
+    imgui.end()
+    return state
+
+
+def draw_ui(state: UiState, layout: Layout, ui: Widgets | None = None) -> UiState:
+    """Every panel, in an imgui frame the caller has begun."""
+    ui = ui or ImguiWidgets()
+    if imgui.begin_main_menu_bar():
+        state = menu_panel(state, ui)
+        imgui.end_main_menu_bar()
+    state = side_column(state, ui, layout)
+    state = status_line(state, ui, layout)
+    state = help_panel(state, ui)
+    state = path_dialog_panel(state, ui)
+    return confirm_panel(state, ui)

@@ -1,0 +1,56 @@
+"""GPU frame times from GL timer queries (ctx.query(time=True)), not the
+Python clock: a draw call returns long before the GPU has finished it.
+
+Reading a query's result waits for the GPU, so each frame's queries are read
+back `depth` frames later, when they are long done, and averaged over a short
+window so the number on screen is readable.
+"""
+from __future__ import annotations
+
+from collections import deque
+from contextlib import contextmanager
+
+import moderngl
+
+DEPTH = 3            # frames between a query and its read-back
+AVERAGE_FRAMES = 20
+
+
+class GpuTimer:
+    """Named GPU spans per frame: `with timer.span("scene"): ...`, then
+    `timer.end_frame()` once per frame; `timer.ms("scene")` is the average."""
+
+    def __init__(self, ctx: moderngl.Context, names=("scene", "ui"), depth: int = DEPTH):
+        self._slots = [{name: ctx.query(time=True) for name in names} for _ in range(depth)]
+        self._used = [set() for _ in range(depth)]
+        self._frame = 0
+        self._history = {name: deque(maxlen=AVERAGE_FRAMES) for name in names}
+
+    @contextmanager
+    def span(self, name: str):
+        """Time the GL commands issued inside the block (spans must not nest)."""
+        slot = self._frame % len(self._slots)
+        with self._slots[slot][name]:
+            yield
+        self._used[slot].add(name)
+
+    def end_frame(self) -> None:
+        """Move on; collect the results of the slot the next frame will reuse."""
+        self._frame += 1
+        slot = self._frame % len(self._slots)
+        for name in self._used[slot]:
+            self._history[name].append(self._slots[slot][name].elapsed / 1e6)  # ns -> ms
+        self._used[slot].clear()
+
+    def ms(self, name: str) -> float | None:
+        """The average of the last measured frames, or None before the first."""
+        history = self._history[name]
+        return sum(history) / len(history) if history else None
+
+    def last_ms(self, name: str) -> float | None:
+        history = self._history[name]
+        return history[-1] if history else None
+
+    def release(self) -> None:
+        """moderngl 5.13 queries have no release(): they go with the context."""
+        self._slots.clear()

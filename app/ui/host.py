@@ -1,0 +1,105 @@
+"""The window's side of app.ui.actions.Host: what needs the GL context (mesh
+uploads, offscreen screenshots, the window read-back) or a live dialog."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from app.model.transforms import model_matrix
+from app.render.context import max_framebuffer_size
+from app.render.headless import check_image_size
+from app.scene.model import MeshSpec
+from app.screenshot import write_png
+from app.ui.capture import read_window, render_view, sized
+from app.ui.dialogs import PURPOSES, NativeDialog, in_window_dialog, native_available, relisted
+from app.ui.state import MeshInfo, UiState
+from app.ui.view3d import View3D
+
+MAX_RESIDENT_MESHES = 3  # meshes kept on the GPU: the current one and a few to go back to
+
+
+class WindowHost:
+    """Carries out requests on the window's context for app.ui.actions."""
+
+    def __init__(self, view: View3D, viewport_of):
+        self.view = view
+        self.viewport_of = viewport_of        # () -> the 3D view's GL viewport
+        self.native: NativeDialog | None = None
+        self.pending_capture: tuple[Path, object, int] | None = None  # (path, scene, frames to wait)
+        self._resident: set[MeshSpec] = set()
+        self._spheres: dict[MeshSpec, tuple[np.ndarray, np.ndarray, float]] = {}
+
+    # -- meshes ---------------------------------------------------------------
+
+    def mesh_info(self, spec: MeshSpec) -> MeshInfo:
+        """Load (or find) the mesh on the GPU; MeshError if it cannot be read."""
+        if spec not in self._resident and len(self._resident) >= MAX_RESIDENT_MESHES:
+            self.view.renderer.forget_meshes()  # a draw reloads whatever it still needs
+            self._resident.clear()
+        data = self.view.renderer.prepared_mesh(spec).data
+        self._resident.add(spec)
+        return MeshInfo(spec.source, data.triangle_count, data.vertex_count, data.normals_from_file)
+
+    def mesh_sphere(self, state: UiState) -> tuple[tuple, float]:
+        """World-space centre and radius of the mesh (largest vertex distance)."""
+        spec = state.scene.mesh
+        if spec not in self._spheres:
+            mesh = self.view.renderer.prepared_mesh(spec)
+            centre = (mesh.bounds_min + mesh.bounds_max) / 2.0
+            radius = float(np.linalg.norm(mesh.positions - centre, axis=1).max())
+            self._spheres[spec] = (mesh.to_object, centre, radius)
+        to_object, centre, radius = self._spheres[spec]
+        matrix = model_matrix(state.scene.transform) @ to_object
+        world_centre = matrix[:3, :3] @ centre + matrix[:3, 3]
+        return tuple(world_centre), radius * float(np.linalg.norm(matrix[:3, :3], 2))
+
+    def view_aspect(self) -> float:
+        _, _, width, height = self.viewport_of()
+        return width / height
+
+    # -- screenshots ----------------------------------------------------------
+
+    def screenshot(self, state: UiState, path: Path, include_ui: bool) -> None:
+        _, _, width, height = self.viewport_of()
+        if include_ui:  # read after next frame's UI pass, when menus have closed
+            self.pending_capture = (path, sized(state.scene, width, height), 1)
+            return
+        width, height = state.settings.screenshot_size or (width, height)
+        check_image_size(width, height, max_framebuffer_size(self.view.ctx))
+        scene = sized(state.scene, width, height)
+        image = render_view(self.view.renderer, scene, width, height, state.settings.msaa_samples)
+        write_png(path, image, scene)
+
+    def finish_capture(self, framebuffer_size) -> Path | None:
+        """At the end of a frame: write a pending whole-window shot when due."""
+        if self.pending_capture is None:
+            return None
+        path, scene, wait = self.pending_capture
+        if wait > 0:
+            self.pending_capture = (path, scene, wait - 1)
+            return None
+        self.pending_capture = None
+        write_png(path, read_window(self.view.ctx, *framebuffer_size), scene)
+        return path
+
+    # -- dialogs --------------------------------------------------------------
+
+    def choose(self, state: UiState, purpose: str) -> UiState:
+        if native_available():
+            self.native = NativeDialog(state, purpose)
+            return state
+        return state.with_(dialog=in_window_dialog(state, purpose))
+
+    def poll_dialogs(self, state: UiState) -> UiState:
+        """A native dialog's answer becomes a request; the in-window one is re-listed."""
+        if state.dialog is not None:
+            state = state.with_(dialog=relisted(state.dialog))
+        if self.native is None:
+            return state
+        answered, path = self.native.poll()
+        if not answered:
+            return state
+        purpose, self.native = self.native.purpose, None
+        # The desktop's save dialog has already asked before replacing a file.
+        return state.ask(purpose, path, confirmed=PURPOSES[purpose].mode == "save") if path else state

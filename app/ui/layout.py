@@ -1,0 +1,50 @@
+"""Where things sit in the window: the menu bar on top, the panel column
+docked on the left at a fixed width, the status line at the bottom, and the
+3D view in the rectangle left over (the Renderer's viewport), so panels never
+cover the picture."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+SIDE_WIDTH = 380.0  # window units; wide enough for a labelled 3-vector drag
+
+
+@dataclass(frozen=True)
+class Layout:
+    """Window units (y down, as ImGui and the mouse events use) and the
+    framebuffer scale that turns them into pixels."""
+    width: float
+    height: float
+    menu_height: float
+    status_height: float
+    scale: tuple[float, float] = (1.0, 1.0)
+    side_width: float = SIDE_WIDTH
+
+    @property
+    def side_rect(self) -> tuple[float, float, float, float]:
+        """(x, y, w, h) of the panel column."""
+        return 0.0, self.menu_height, self.side_width, self.height - self.menu_height - self.status_height
+
+    @property
+    def status_rect(self) -> tuple[float, float, float, float]:
+        return 0.0, self.height - self.status_height, self.width, self.status_height
+
+    @property
+    def view_rect(self) -> tuple[float, float, float, float]:
+        """(x, y, w, h) of the 3D view, window units, y down; at least 1x1."""
+        side = min(self.side_width, self.width - 1.0)
+        height = max(1.0, self.height - self.menu_height - self.status_height)
+        return side, self.menu_height, max(1.0, self.width - side), height
+
+    def viewport(self) -> tuple[int, int, int, int]:
+        """The 3D view as a GL viewport: framebuffer pixels, origin bottom left."""
+        x, y, w, h = self.view_rect
+        sx, sy = self.scale
+        left, top = round(x * sx), round(y * sy)
+        right, bottom = round((x + w) * sx), round((y + h) * sy)
+        framebuffer_height = round(self.height * sy)
+        return left, framebuffer_height - bottom, max(1, right - left), max(1, bottom - top)
+
+    def in_view(self, x: float, y: float) -> bool:
+        vx, vy, vw, vh = self.view_rect
+        return vx <= x < vx + vw and vy <= y < vy + vh

@@ -1,0 +1,93 @@
+"""Starting the window: `lighting-explorer [SCENE] [--mesh M] [--material P]`.
+
+With no scene the last session is restored (or the default scene on a first
+start); the command-line flags apply on top. The frame loop is our own (not
+run_window_config's) so the session is saved however the loop ends and tests
+can run a given number of frames.
+"""
+from __future__ import annotations
+
+import logging
+import os
+import time
+
+from app.overrides import apply_overrides
+from app.render.context import ContextError
+from app.scene.model import Scene
+from app.ui.actions import preset_choices
+from app.ui.paths import session_path, settings_path
+from app.ui.session import Autosaver, load_session
+from app.ui.settings import load_settings, save_settings
+from app.ui.state import Status, UiState
+
+log = logging.getLogger(__name__)
+FRAME_BUDGET_S = 1.0 / 60.0  # without working vsync (Xvfb, llvmpipe) idle frames would spin a core
+
+
+def initial_state(scene_path: str | None, mesh: str | None, material: str | None) -> tuple[UiState, Scene | None]:
+    """(the starting state, the scene the session file holds). A bad scene
+    named on the command line raises SceneError (the CLI exits 2); a bad
+    session file is set aside and reported in the window."""
+    from app.api import load_scene
+
+    saved, message = load_session(session_path())
+    scene = load_scene(scene_path) if scene_path else (saved or Scene())
+    scene = apply_overrides(scene, mesh=mesh, material=material)
+    own_file = scene_path and scene_path.lower().endswith(".json")
+    state = UiState(scene=scene, settings=load_settings(settings_path()), presets=preset_choices(),
+                    scene_path=os.path.abspath(scene_path) if own_file else None,
+                    status=Status(message or "", error=bool(message)), show_help=saved is None)
+    return state, saved
+
+
+def window_class(startup):
+    """An ExplorerWindow subclass carrying `startup` (moderngl-window makes the instance)."""
+    from app.ui.app import ExplorerWindow
+    return type("LightingExplorer", (ExplorerWindow,), {"startup": startup})
+
+
+def open_window(state: UiState, saved: Scene | None, size=(1280, 720), visible: bool = True):
+    """Create the window (pyglet backend) and its config instance."""
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise ContextError("no display to open a window on (DISPLAY is not set); "
+                           "use `lighting-explorer render` without one")
+    import moderngl_window
+
+    from app.ui.app import Startup
+
+    settings = state.settings
+    startup = Startup(state, Autosaver(session_path(), saved=saved),
+                      Autosaver(settings_path(), write=save_settings, saved=settings))
+    cls = window_class(startup)
+    cls.window_size, cls.visible = tuple(size), visible
+    return moderngl_window.create_window_config_instance(
+        cls, args=["--window", "pyglet", "--vsync", "true"])
+
+
+def run_frames(config, frames: int | None = None, pace: bool = True) -> None:
+    """Run the frame loop until the window closes (or `frames` frames)."""
+    wnd, count, last = config.wnd, 0, time.perf_counter()
+    while not wnd.is_closing and (frames is None or count < frames):
+        now = time.perf_counter()
+        wnd.clear(*config.clear_color)
+        wnd.use()
+        wnd.render(now, now - last)
+        wnd.swap_buffers()
+        count, last = count + 1, now
+        spare = FRAME_BUDGET_S - (time.perf_counter() - now)
+        if pace and spare > 0:
+            time.sleep(spare)
+
+
+def run_window(scene_path: str | None = None, *, mesh: str | None = None,
+               material: str | None = None) -> int:
+    """The GUI entry point of app.cli; returns the exit status."""
+    state, saved = initial_state(scene_path, mesh, material)
+    config = open_window(state, saved)
+    try:
+        run_frames(config)
+    finally:
+        config.shutdown()
+        config.wnd.close()
+        config.wnd.destroy()
+    return 0

@@ -1,0 +1,1 @@
+"""Panels: each a function (UiState, Widgets) -> UiState calling only widgets."""

@@ -1,0 +1,28 @@
+"""One colour as a colour editor plus a strength slider (see app.ui.colour)."""
+from __future__ import annotations
+
+from app.ui.colour import strength, tint, with_strength
+from app.ui.state import UiState
+from app.ui.widgets import Widgets
+
+
+def _clamped(rgb, top: float | None) -> tuple[float, float, float]:
+    return tuple(min(max(0.0, float(c)), top if top is not None else float("inf")) for c in rgb)
+
+
+def colour_row(state: UiState, ui: Widgets, key: str, label: str, rgb, max_strength: float,
+               hdr: bool = False) -> tuple[UiState, tuple[float, float, float]]:
+    """Draw the editor and slider for `rgb`; return the state (with the tint
+    remembered) and the colour to keep. Material colours stay in [0, 1]
+    (max_strength 1), light colours may exceed 1 (hdr)."""
+    top = None if hdr else 1.0
+    rgb = tuple(rgb)
+    picked = _clamped(ui.colour(f"{label}##{key}", rgb, hdr=hdr), top)
+    remembered = state.remembered_tint(key)
+    value = ui.slider(f"strength##{key}", strength(picked), 0.0, max_strength, "%.3f")
+    ui.tooltip(f"{label}: strength (largest channel); the colour keeps its hue")
+    if value != strength(picked):
+        picked = _clamped(with_strength(picked, value, remembered), top)
+    if strength(picked) > 0.0:
+        state = state.remember_tint(key, tint(picked)) if tint(picked) != remembered else state
+    return state, picked

@@ -1,0 +1,76 @@
+"""Modal popups: the in-window file chooser (where the desktop has no native
+dialog) and the confirmation asked before anything is replaced."""
+from __future__ import annotations
+
+import os
+from dataclasses import replace
+
+from app.ui.state import PathDialog, UiState
+from app.ui.widgets import Widgets
+
+DIALOG_ID = "###path_dialog"  # one imgui id whatever the title says
+LIST_ROWS = 12
+OK_LABELS = {"open": "Open", "save": "Save", "folder": "Choose this folder"}
+
+
+def chosen_path(dialog: PathDialog) -> str:
+    """The typed name, relative to the listed folder unless absolute ('~' expanded)."""
+    name = os.path.expanduser(dialog.name.strip())
+    return os.path.normpath(os.path.join(dialog.folder, name)) if name else dialog.folder
+
+
+def folder_list(dialog: PathDialog, ui: Widgets) -> PathDialog:
+    """Folders first (a click enters), then the files that fit (a click picks)."""
+    if ui.begin_list("##entries", LIST_ROWS):
+        if ui.selectable("../", False):
+            dialog = replace(dialog, folder=os.path.dirname(dialog.folder.rstrip(os.sep)) or os.sep)
+        for entry in dialog.entries:
+            label = entry.name + (os.sep if entry.is_dir else "")
+            if ui.selectable(f"{label}##entry", entry.name == dialog.name):
+                dialog = (replace(dialog, folder=os.path.join(dialog.folder, entry.name), name="")
+                          if entry.is_dir else replace(dialog, name=entry.name))
+        ui.end_list()
+    return dialog
+
+
+def path_dialog_panel(state: UiState, ui: Widgets) -> UiState:
+    """On OK the dialog's purpose becomes a request for the chosen path."""
+    dialog = state.dialog
+    if dialog is None or not ui.begin_modal(dialog.title + DIALOG_ID):
+        return state
+    ui.text(dialog.folder, dim=True)
+    if dialog.extensions:
+        ui.text("Showing " + ", ".join(dialog.extensions), dim=True)
+    dialog = folder_list(dialog, ui)
+    label = "Folder name" if dialog.mode == "folder" else "File name or path"
+    dialog = replace(dialog, name=ui.input_text(label, dialog.name))
+    if dialog.error:
+        ui.text(dialog.error, error=True)
+    if ui.button(OK_LABELS[dialog.mode]):
+        state = state.with_(dialog=None).ask(dialog.purpose, chosen_path(dialog))
+        ui.close_modal()
+    else:
+        ui.same_line()
+        if ui.button("Cancel"):
+            dialog = None
+            ui.close_modal()
+        state = state.with_(dialog=dialog)
+    ui.end_modal()
+    return state
+
+
+def confirm_panel(state: UiState, ui: Widgets) -> UiState:
+    """Replace / Cancel; only Replace issues the pending write."""
+    confirm = state.confirm
+    if confirm is None or not ui.begin_modal("Replace file?###confirm"):
+        return state
+    ui.text(confirm.question)
+    if ui.button("Replace"):
+        state = state.with_(confirm=None, requests=(*state.requests, confirm.request))
+        ui.close_modal()
+    ui.same_line()
+    if ui.button("Cancel##confirm"):
+        state = state.with_(confirm=None).report("Nothing was written.")
+        ui.close_modal()
+    ui.end_modal()
+    return state

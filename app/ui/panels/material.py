@@ -1,0 +1,51 @@
+"""Material panel: ka, kd, ks, the exponent α, and presets."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+from app.scene.model import Material
+from app.ui.panels.colour_row import colour_row
+from app.ui.state import CHOOSE, LOAD_PRESET, SAVE_PRESET, UiState
+from app.ui.widgets import Widgets
+
+MAX_SHININESS = 2048.0  # α beyond 1000 gives a pin-point highlight; the slider is logarithmic
+CUSTOM = "(edited)"
+TERMS = (("ambient", "Ambient ka"), ("diffuse", "Diffuse kd"), ("specular", "Specular ks"))
+
+
+def preset_picker(state: UiState, ui: Widgets) -> UiState:
+    """A combo over the shipped and the user's presets; picking one loads it."""
+    names = [name for name, _ in state.presets]
+    current = state.scene.material.name if state.scene.material.name in names else CUSTOM
+    chosen = ui.combo("Preset", names if current != CUSTOM else [CUSTOM, *names], current)
+    if chosen != current and chosen in names:
+        state = state.ask(LOAD_PRESET, dict(state.presets)[chosen])
+    if ui.button("Load preset..."):
+        state = state.ask(CHOOSE, LOAD_PRESET)
+    ui.same_line()
+    if ui.button("Save preset..."):
+        state = state.ask(CHOOSE, SAVE_PRESET)
+    return state
+
+
+def material_editors(state: UiState, ui: Widgets) -> tuple[UiState, Material]:
+    material = state.scene.material
+    colours = {}
+    for term, label in TERMS:
+        state, colours[term] = colour_row(state, ui, f"material.{term}", label,
+                                          getattr(material, term), 1.0)
+    shininess = ui.slider("Shininess α", material.shininess, 0.0, MAX_SHININESS, "%.1f", log=True)
+    ui.tooltip("The Phong exponent (logarithmic; ctrl+click to type any value >= 0)")
+    edited = replace(material, shininess=max(0.0, float(shininess)), **colours)
+    return state, edited
+
+
+def material_panel(state: UiState, ui: Widgets) -> UiState:
+    """Presets first, then the four terms; an edit drops the preset's name."""
+    if not ui.header("Material"):
+        return state
+    state = preset_picker(state, ui)
+    state, edited = material_editors(state, ui)
+    if edited == state.scene.material:
+        return state
+    return state.with_(scene=replace(state.scene, material=replace(edited, name=None)))

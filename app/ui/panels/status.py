@@ -1,0 +1,27 @@
+"""The status line: GPU frame time and triangle count, always visible, then
+the last message (errors in red)."""
+from __future__ import annotations
+
+from app.ui.state import UiState
+from app.ui.widgets import Widgets
+
+
+def _ms(value: float | None) -> str:
+    return "…" if value is None else f"{value:.1f} ms"
+
+
+def frame_summary(state: UiState) -> str:
+    """e.g. 'GPU 3D 4.1 ms + UI 0.6 ms | 16,256 triangles | Phong'."""
+    stats = state.stats
+    triangles = f"{state.mesh.triangles:,} triangles" if state.mesh else "no mesh"
+    msaa = f" | MSAA {state.settings.msaa_samples}x" if state.settings.msaa_samples else ""
+    return (f"GPU 3D {_ms(stats.scene_ms)} + UI {_ms(stats.ui_ms)} | {triangles} | "
+            f"{state.scene.shading.capitalize()}{msaa}")
+
+
+def status_panel(state: UiState, ui: Widgets) -> UiState:
+    ui.text(frame_summary(state), dim=True)
+    if state.status.text:
+        ui.same_line()
+        ui.text("  " + state.status.text, error=state.status.error)
+    return state

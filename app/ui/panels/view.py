@@ -1,0 +1,46 @@
+"""View panel: camera buttons, field of view, background, MSAA, light marker."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+from app.ui.settings import MSAA_CHOICES
+from app.ui.state import FRAME_MESH, RESET_CAMERA, UiState
+from app.ui.widgets import Widgets
+
+MSAA_LABELS = {0: "Off", 2: "2x", 4: "4x", 8: "8x"}
+
+
+def camera_rows(state: UiState, ui: Widgets) -> UiState:
+    if ui.button("Reset camera (R)"):
+        state = state.ask(RESET_CAMERA)
+    ui.same_line()
+    if ui.button("Frame mesh (F)"):
+        state = state.ask(FRAME_MESH)
+    camera = state.scene.camera
+    fov = ui.slider("Field of view", camera.fov_y_deg, 5.0, 120.0, "%.0f°")
+    if fov != camera.fov_y_deg:
+        state = state.with_(scene=replace(state.scene, camera=replace(camera, fov_y_deg=float(fov))))
+    ui.text("Left drag: orbit. Right or middle drag: pan. Wheel: zoom.", dim=True)
+    return state
+
+
+def look_rows(state: UiState, ui: Widgets) -> UiState:
+    background = ui.colour("Background", state.scene.background)
+    if background != tuple(state.scene.background):
+        clamped = tuple(min(1.0, max(0.0, float(c))) for c in background)
+        state = state.with_(scene=replace(state.scene, background=clamped))
+    settings = state.settings
+    labels = [MSAA_LABELS[n] for n in MSAA_CHOICES]
+    msaa = MSAA_CHOICES[labels.index(ui.combo("MSAA", labels, MSAA_LABELS[settings.msaa_samples]))]
+    ui.tooltip("Anti-aliasing; under software GL it costs 3-6x per frame")
+    show = ui.checkbox("Show light markers", settings.show_light)
+    ui.tooltip("Marker at point and spot lights, the cone's edge, a directional light's line")
+    if (msaa, show) != (settings.msaa_samples, settings.show_light):
+        state = state.with_(settings=replace(settings, msaa_samples=msaa, show_light=show))
+    return state
+
+
+def view_panel(state: UiState, ui: Widgets) -> UiState:
+    if not ui.header("View"):
+        return state
+    return look_rows(camera_rows(state, ui), ui)

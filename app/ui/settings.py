@@ -1,0 +1,82 @@
+"""Window preferences kept between runs (settings.json in the config folder):
+recent files, the screenshot folder and size, MSAA, the light marker.
+
+Tolerant on read: an unknown or ill-typed entry falls back to its default and
+a file that is not JSON is set aside, so a bad file never stops the window.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field, fields, replace
+from pathlib import Path
+
+from app.scene.jsonfile import write_atomic
+from app.ui.paths import default_screenshots_dir, ensure_parent
+from app.ui.session import set_aside
+
+MAX_RECENT = 10
+MSAA_CHOICES = (0, 2, 4, 8)  # 0 = off: under software GL MSAA costs 3-6x per frame
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Preferences; `screenshot_size` None means the 3D view's own size."""
+    recent: tuple[str, ...] = ()
+    screenshot_dir: str = field(default_factory=lambda: str(default_screenshots_dir()))
+    screenshot_size: tuple[int, int] | None = None
+    msaa_samples: int = 0
+    show_light: bool = True
+
+
+def add_recent(settings: Settings, path: str) -> Settings:
+    """`path` first in the recent list, without duplicates, at most MAX_RECENT."""
+    recent = (path, *(p for p in settings.recent if p != path))[:MAX_RECENT]
+    return replace(settings, recent=recent)
+
+
+def _valid(name: str, value) -> bool:
+    if name == "recent":
+        return isinstance(value, list) and all(isinstance(p, str) for p in value)
+    if name == "screenshot_dir":
+        return isinstance(value, str) and bool(value)
+    if name == "screenshot_size":
+        return value is None or (isinstance(value, list) and len(value) == 2
+                                 and all(isinstance(n, int) and 1 <= n <= 16384 for n in value))
+    if name == "msaa_samples":
+        return value in MSAA_CHOICES
+    return isinstance(value, bool)
+
+
+def settings_from_dict(data) -> Settings:
+    """Settings from parsed JSON, keeping defaults for anything unusable."""
+    default = Settings()
+    if not isinstance(data, dict):
+        return default
+    values = {}
+    for f in fields(Settings):
+        value = data.get(f.name, getattr(default, f.name))
+        if f.name in data and _valid(f.name, value):
+            values[f.name] = tuple(value) if isinstance(value, list) else value
+    return replace(default, **values)
+
+
+def load_settings(path: Path) -> Settings:
+    """The saved settings, or the defaults (a corrupt file is set aside)."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError:
+        return Settings()
+    try:
+        return settings_from_dict(json.loads(text))
+    except ValueError:
+        try:
+            set_aside(path)
+        except OSError:
+            pass
+        return Settings()
+
+
+def save_settings(settings: Settings, path: Path) -> None:
+    """Write atomically (OSError propagates: the caller reports it)."""
+    ensure_parent(path)
+    write_atomic(path, json.dumps(asdict(settings), indent=2) + "\n")

@@ -1,0 +1,132 @@
+"""The window's state as plain, immutable data. Panels are functions from one
+UiState to the next; what needs the file system or the GPU they ask for as a
+Request, which the window carries out after the frame (app.ui.actions)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+from app.scene.model import Scene
+from app.ui.settings import Settings
+
+# Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
+# may replace an existing file.
+OPEN = "open"                    # a scene, mesh, preset or PNG, by its content
+OPEN_MESH = "open_mesh"
+LOAD_PRESET = "load_preset"      # path of a preset file
+SAVE_SCENE = "save_scene"
+SAVE_PRESET = "save_preset"
+SCREENSHOT = "screenshot"        # path "" = a new name in the screenshots folder
+SET_SCREENSHOT_DIR = "set_screenshot_dir"
+CHOOSE = "choose"                # open a file dialog; path = the dialog purpose
+RESET_CAMERA = "reset_camera"
+FRAME_MESH = "frame_mesh"
+
+
+@dataclass(frozen=True)
+class Request:
+    kind: str
+    path: str = ""
+    confirmed: bool = False
+    include_ui: bool = False     # screenshots: the whole window, panels included
+
+
+@dataclass(frozen=True)
+class Status:
+    """The status line: the last thing that happened, errors in red."""
+    text: str = ""
+    error: bool = False
+
+
+@dataclass(frozen=True)
+class MeshInfo:
+    """What the mesh panel reports about the loaded mesh."""
+    name: str
+    triangles: int
+    vertices: int
+    normals_from_file: bool
+
+
+@dataclass(frozen=True)
+class FrameStats:
+    """GPU times of the last measured frame (GL timer queries), milliseconds."""
+    scene_ms: float | None = None
+    ui_ms: float | None = None
+
+
+@dataclass(frozen=True)
+class DialogEntry:
+    name: str
+    is_dir: bool
+
+
+@dataclass(frozen=True)
+class PathDialog:
+    """The in-window file chooser, used where no native dialog exists.
+
+    purpose: the Request kind the chosen path goes to (OPEN, SAVE_SCENE, ...).
+    mode: "open", "save" or "folder". `entries` lists `listed`; the window
+    re-lists when `folder` moves away from it.
+    """
+    purpose: str
+    mode: str
+    title: str
+    folder: str
+    name: str = ""
+    extensions: tuple[str, ...] = ()
+    entries: tuple[DialogEntry, ...] = ()
+    listed: str = ""
+    error: str = ""
+
+
+@dataclass(frozen=True)
+class Confirm:
+    """A yes/no question; yes issues `request`."""
+    question: str
+    request: Request
+
+
+@dataclass(frozen=True)
+class UiState:
+    scene: Scene
+    settings: Settings = field(default_factory=Settings)
+    selected_light: int = 0
+    tints: tuple[tuple[str, tuple[float, float, float]], ...] = ()  # last hue per colour, see colour.py
+    presets: tuple[tuple[str, str], ...] = ()  # (name, path): shipped then the user's
+    mesh: MeshInfo | None = None
+    drafts: tuple[tuple[str, float], ...] = ()  # sliders applied on release, while dragged
+    scene_path: str | None = None      # the scene file Ctrl+S writes
+    scene_path_confirmed: bool = False  # the user agreed to (over)write scene_path
+    requests: tuple[Request, ...] = ()
+    dialog: PathDialog | None = None
+    confirm: Confirm | None = None
+    status: Status = field(default_factory=Status)
+    stats: FrameStats = field(default_factory=FrameStats)
+    show_help: bool = False
+
+    def with_(self, **changes) -> "UiState":
+        return replace(self, **changes)
+
+    def ask(self, kind: str, path: str = "", **options) -> "UiState":
+        """This state with one more request queued."""
+        return replace(self, requests=(*self.requests, Request(kind, path, **options)))
+
+    def remembered_tint(self, key: str) -> tuple[float, float, float]:
+        return dict(self.tints).get(key, (1.0, 1.0, 1.0))
+
+    def remember_tint(self, key: str, tint) -> "UiState":
+        tints = dict(self.tints)
+        tints[key] = tuple(tint)
+        return replace(self, tints=tuple(sorted(tints.items())))
+
+    def draft(self, key: str, value: float) -> float:
+        return dict(self.drafts).get(key, value)
+
+    def with_draft(self, key: str, value: float | None) -> "UiState":
+        """Remember (or, with None, forget) a slider's value while it is dragged."""
+        drafts = {k: v for k, v in self.drafts if k != key}
+        if value is not None:
+            drafts[key] = value
+        return replace(self, drafts=tuple(sorted(drafts.items())))
+
+    def report(self, text: str, error: bool = False) -> "UiState":
+        return replace(self, status=Status(text, error))

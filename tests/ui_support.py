@@ -1,0 +1,155 @@
+"""Shared helpers for the window tests (tests/test_ui_*.py): a private Xvfb
+display, a config folder in a temporary directory, the real window with a
+given number of frames, and a scripted Widgets for testing panels as
+functions. Import the fixtures into a test module with
+`from ui_support import xvfb_display, ui_home  # noqa: F401`."""
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+SCREEN = "1600x1000x24"
+
+
+def _free_display() -> int | None:
+    for number in range(99, 140):
+        if not (Path(f"/tmp/.X11-unix/X{number}").exists() or Path(f"/tmp/.X{number}-lock").exists()):
+            return number
+    return None
+
+
+@pytest.fixture(scope="module")
+def xvfb_display():
+    """Start Xvfb on a free display, export DISPLAY, stop it afterwards."""
+    if shutil.which("Xvfb") is None:
+        pytest.skip("Xvfb not installed")
+    number = _free_display()
+    if number is None:
+        pytest.skip("no free X display number")
+    server = subprocess.Popen(["Xvfb", f":{number}", "-nolisten", "tcp", "-screen", "0", SCREEN],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    socket, deadline = Path(f"/tmp/.X11-unix/X{number}"), time.monotonic() + 10
+    while not socket.exists() and server.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    if not socket.exists():
+        server.kill()
+        pytest.skip(f"Xvfb :{number} did not start")
+    old = os.environ.get("DISPLAY")
+    os.environ["DISPLAY"] = f":{number}"
+    yield f":{number}"
+    server.terminate()
+    server.wait(timeout=10)
+    if old is None:
+        os.environ.pop("DISPLAY", None)
+    else:
+        os.environ["DISPLAY"] = old
+
+
+@pytest.fixture(scope="module")
+def ui_home(tmp_path_factory):
+    """XDG_CONFIG_HOME and XDG_PICTURES_DIR in a temporary folder; the
+    in-window file chooser instead of any desktop dialog."""
+    home = tmp_path_factory.mktemp("ui_home")
+    names = ("XDG_CONFIG_HOME", "XDG_PICTURES_DIR", "LIGHTING_EXPLORER_NO_NATIVE_DIALOGS")
+    old = {name: os.environ.get(name) for name in names}
+    os.environ.update({"XDG_CONFIG_HOME": str(home / "config"), "XDG_PICTURES_DIR": str(home / "pictures"),
+                       "LIGHTING_EXPLORER_NO_NATIVE_DIALOGS": "1"})
+    yield home
+    for name, value in old.items():
+        if value is None:
+            os.environ.pop(name, None)
+        else:
+            os.environ[name] = value
+
+
+def open_explorer(scene_path=None, size=(1280, 720), **overrides):
+    """The real window (pyglet, on the current DISPLAY), past two frames."""
+    from app.ui.main import initial_state, open_window, run_frames
+
+    state, saved = initial_state(scene_path, overrides.get("mesh"), overrides.get("material"))
+    config = open_window(state, saved, size=size)
+    run_frames(config, 2, pace=False)
+    return config
+
+
+def close_explorer(config) -> None:
+    config.shutdown()
+    config.wnd.close()
+    config.wnd.destroy()
+
+
+def frames(config, count: int = 1) -> None:
+    from app.ui.main import run_frames
+    run_frames(config, count, pace=False)
+    assert config.ctx.error == "GL_NO_ERROR"
+
+
+def screen_after_frame(config) -> np.ndarray:
+    """Run one frame and return the window's pixels (read before the swap)."""
+    from app.ui.capture import read_window
+
+    captured = {}
+    original = config.gui.render
+
+    def render_and_read():
+        original()
+        captured["image"] = read_window(config.ctx, *config.wnd.buffer_size)
+    config.gui.render = render_and_read
+    try:
+        frames(config, 1)
+    finally:
+        config.gui.render = original
+    return captured["image"]
+
+
+class ScriptedWidgets:
+    """Widgets that play a user's edit: `edits` maps a label to the value the
+    widget returns this frame, `clicks` names the buttons (and selectables,
+    menu items) pressed. Everything else returns its input unchanged.
+    `seen` lists every label drawn, in order."""
+
+    def __init__(self, edits=None, clicks=()):
+        self.edits, self.clicks, self.seen = dict(edits or {}), set(clicks), []
+        self._last_edited = False
+
+    def _value(self, label, value):
+        self.seen.append(label)
+        self._last_edited = label in self.edits
+        return self.edits.get(label, value)
+
+    def header(self, label, default_open=True): self.seen.append(label); return True
+    def text(self, text, error=False, dim=False): self.seen.append(("text", text, error))
+    def separator(self): pass
+    def key_row(self, key, text): self.seen.append(("key", key, text))
+    def same_line(self): pass
+    def tooltip(self, text): pass
+    def radio(self, label, options, current): return self._value(label, current)
+    def combo(self, label, options, current): return self._value(label, current)
+    def slider(self, label, value, lo, hi, fmt="%.3f", log=False): return self._value(label, value)
+    def slider_int(self, label, value, lo, hi): return self._value(label, value)
+    def drag(self, label, value, speed, lo=0.0, hi=0.0, fmt="%.3f"): return self._value(label, value)
+    def drag3(self, label, value, speed, fmt="%.3f"): return tuple(self._value(label, value))
+    def colour(self, label, rgb, hdr=False): return tuple(self._value(label, rgb))
+    def checkbox(self, label, value): return self._value(label, value)
+    def input_text(self, label, text): return self._value(label, text)
+    def input_int2(self, label, value): return tuple(self._value(label, value))
+    def committed(self): return self._last_edited  # a scripted edit is a whole drag and release
+    def active(self): return False
+    def button(self, label): self.seen.append(label); return label in self.clicks
+    def selectable(self, label, selected): self.seen.append(label); return label in self.clicks
+    def begin_modal(self, title): self.seen.append(title); return True
+    def close_modal(self): pass
+    def end_modal(self): pass
+    def begin_window(self, title): self.seen.append(title); return True, "close:" + title not in self.clicks
+    def end_window(self): pass
+    def begin_menu(self, label): self.seen.append(label); return True
+    def end_menu(self): pass
+    def menu_item(self, label, shortcut="", enabled=True): self.seen.append(label); return label in self.clicks
+    def begin_list(self, label, rows): return True
+    def end_list(self): pass
