@@ -78,6 +78,30 @@ def test_closed_flags_of_the_builtins():
     assert not load_mesh("builtin:teapot").closed
 
 
+def test_closed_files_stay_closed_when_vertices_are_split_per_normal():
+    from pathlib import Path
+    shared = Path(__file__).resolve().parents[2] / "shared" / "meshes"
+    blub = load_mesh(str(shared / "blub_lowres.obj"))  # one normal per face
+    assert blub.data.vertex_count == 3 * 1886 and blub.closed
+    assert load_mesh(str(shared / "box.obj")).closed
+    assert not load_mesh(str(shared / "polygonfaces.obj")).closed
+
+
+def test_position_ids_from_the_loader_survive_dropping_unused_vertices(tmp_path):
+    # Unused vertex first, and every tetrahedron corner written twice.
+    points = np.concatenate([[[9.0, 9, 9]], TETRA, TETRA])
+    faces = np.concatenate([TETRA_FACES[:2] + 1, TETRA_FACES[2:] + 5])
+    data = read_mesh(write_obj(tmp_path, points, faces))
+    assert data.position_ids is not None
+    prepared = prepare(data, normalize=True)
+    ids = prepared.data.position_ids
+    assert ids.shape == (prepared.data.vertex_count,)
+    same_id = ids[:, None] == ids[None, :]
+    same_place = np.all(prepared.data.positions[:, None] == prepared.data.positions[None], axis=2)
+    np.testing.assert_array_equal(same_id, same_place)
+    assert prepared.closed  # only through welding the doubled corners
+
+
 def test_a_flipped_face_makes_a_mesh_not_closed():
     sphere = icosphere(1)
     faces = sphere.faces.copy()

@@ -8,8 +8,10 @@ from __future__ import annotations
 import numpy as np
 
 from .errors import MeshError
+from .grouping import bits_for, group_keys
 from .model import MeshData
 from .normals import corner_normals
+from .weld import weld_exact
 
 
 def assemble_mesh(positions: np.ndarray, faces: np.ndarray, corner_normal: np.ndarray | None,
@@ -27,8 +29,11 @@ def assemble_mesh(positions: np.ndarray, faces: np.ndarray, corner_normal: np.nd
     missing = corner_normal < 0
     table = normal_table
     source = corner_normal
+    # Welding the file's vertices once serves both smoothing and, passed on
+    # as position_ids, the closed test after vertices are split.
+    welded = weld_exact(positions)
     if np.any(missing):
-        computed = corner_normals(positions, faces, crease_angle_deg)
+        computed = corner_normals(positions, faces, crease_angle_deg, welded)
         source = np.where(missing, computed.group + normal_table.shape[0], corner_normal)
         table = np.concatenate((normal_table, computed.normals))
     vertex_of_corner, vertex_position, vertex_source = split_vertices(faces, source)
@@ -38,6 +43,7 @@ def assemble_mesh(positions: np.ndarray, faces: np.ndarray, corner_normal: np.nd
         faces=vertex_of_corner,
         normals_from_file=not np.any(missing),
         name=name,
+        position_ids=welded[0][vertex_position],
     )
 
 
@@ -53,7 +59,8 @@ def split_vertices(faces: np.ndarray, source: np.ndarray):
     normal_of_vertex[faces] = source
     if np.array_equal(normal_of_vertex[faces], source):
         return faces.astype(np.int64, copy=False), np.arange(count), normal_of_vertex
-    key = faces.astype(np.int64) * (int(source.max()) + 1) + source
-    unique_key, new_faces = np.unique(key, return_inverse=True)
     width = int(source.max()) + 1
+    key = faces.reshape(-1).astype(np.int64) * width + source.reshape(-1)
+    new_faces, _, unique_key = group_keys(key, bits_for(count * width - 1))
+    unique_key = unique_key.astype(np.int64)
     return new_faces.reshape(faces.shape), unique_key // width, unique_key % width

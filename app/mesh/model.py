@@ -15,13 +15,17 @@ class MeshData:
                zero or non-finite normal (that corner is lit by ambient only).
     faces:     (F, 3) int64 indices into positions, counter-clockwise front.
     normals_from_file: True when the normals are the file's (or analytic, for
-               built-ins), False when computed from the faces.
+               built-ins), False when computed from the faces (all or some).
+    position_ids: optional (V,) int64, equal exactly where positions are equal.
+               Loaders that already merged vertices by position pass it on so
+               that preparing does not redo that for millions of split vertices.
     """
     positions: np.ndarray
     normals: np.ndarray
     faces: np.ndarray
     normals_from_file: bool
     name: str = ""
+    position_ids: np.ndarray | None = None
 
     @property
     def triangle_count(self) -> int:

@@ -13,19 +13,35 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .grouping import bits_for, group_keys, sort_with_order
 from .weld import weld_exact
+
+
+# Squared lengths in this range are computed without overflow or loss.
+_SAFE_SQUARED = (1e-250, 1e250)
 
 
 def unit_normals(normals: np.ndarray) -> np.ndarray:
     """Rows scaled to unit length in float64; zero or non-finite rows become 0."""
     normals = np.asarray(normals, np.float64)
+    squared = np.einsum("ij,ij->i", normals, normals)
+    ordinary = (squared > _SAFE_SQUARED[0]) & (squared < _SAFE_SQUARED[1])
+    unit = normals / np.sqrt(np.where(ordinary, squared, 1.0))[:, None]
+    special = np.flatnonzero(~ordinary)
+    if special.size:
+        unit[special] = _careful_unit(normals[special])
+    return unit
+
+
+def _careful_unit(normals: np.ndarray) -> np.ndarray:
+    """Unit rows for tiny, huge, zero or non-finite vectors (zero for the last two)."""
     finite = np.all(np.isfinite(normals), axis=1)
     safe = np.where(finite[:, None], normals, 0.0)
     # Dividing by the largest component first keeps tiny and huge vectors
     # from underflowing or overflowing when squared.
-    largest = np.max(np.abs(safe), axis=1, keepdims=True)
+    largest = np.abs(safe).max(axis=1, keepdims=True)
     scaled = np.divide(safe, largest, out=np.zeros_like(safe), where=largest > 0)
-    length = np.linalg.norm(scaled, axis=1, keepdims=True)
+    length = np.sqrt(np.einsum("ij,ij->i", scaled, scaled))[:, None]
     return np.divide(scaled, length, out=np.zeros_like(scaled), where=length > 0)
 
 
@@ -36,49 +52,56 @@ class CornerNormals:
     normals: np.ndarray  # (G, 3) float64, unit or exactly zero
 
 
-def corner_normals(positions: np.ndarray, faces: np.ndarray,
-                   crease_angle_deg: float = 180.0) -> CornerNormals:
+def corner_normals(positions: np.ndarray, faces: np.ndarray, crease_angle_deg: float = 180.0,
+                   welded: tuple[np.ndarray, int] | None = None) -> CornerNormals:
     """Angle-weighted normals for every corner of ``faces``.
 
-    Vertices at the same position are smoothed together. With a crease angle
-    of 180 each position gets one normal; below, each fan of faces around it
-    that is joined by smooth edges does. A zero-area face adds nothing.
+    Vertices at the same position are smoothed together (``welded``: the
+    result of weld_exact(positions) if the caller has it). With a crease
+    angle of 180 each position gets one normal; below, each fan of faces
+    around it that is joined by smooth edges does. A zero-area face adds
+    nothing.
     """
-    welded, count = weld_exact(positions)
+    welded, count = welded if welded is not None else weld_exact(positions)
     corners = welded[faces]
     face_normal, corner_angle = face_geometry(positions, faces)
-    weight = corner_angle[:, :, None] * face_normal[:, None, :]
     if crease_angle_deg >= 180.0:
-        group, count = corners, count
+        group = corners
     else:
         group, count = _smooth_fans(corners, face_normal, crease_angle_deg)
-    return CornerNormals(group, unit_normals(_sum_by(group, weight, count)))
+    return CornerNormals(group, unit_normals(_sum_by(group, corner_angle, face_normal, count)))
+
+
+# Coordinates up to this size have edge cross products far from overflow and
+# underflow; beyond it the mesh is rescaled first.
+_PLAIN_RANGE = (1e-100, 1e100)
 
 
 def face_geometry(positions: np.ndarray, faces: np.ndarray):
     """Unit face normals (zero for zero-area faces) and (F, 3) corner angles."""
-    # A power-of-two rescale is exact and keeps cross products of 1e-200 or
-    # 1e200 sized edges from underflowing or overflowing.
-    largest = float(np.max(np.abs(positions))) if positions.size else 0.0
-    scale = np.ldexp(1.0, -np.frexp(largest)[1]) if largest > 0 else 1.0
-    corner = positions[faces] * scale
-    edge_next = np.roll(corner, -1, axis=1) - corner
-    edge_prev = np.roll(corner, 1, axis=1) - corner
-    cross = np.cross(edge_next[:, 0], edge_prev[:, 0])
-    twice_area = np.linalg.norm(cross, axis=1)
+    largest = float(np.abs(positions).max()) if positions.size else 0.0
+    if largest and not _PLAIN_RANGE[0] < largest < _PLAIN_RANGE[1]:
+        # A power-of-two rescale is exact: same directions, same angles.
+        positions = positions * np.ldexp(1.0, -int(np.frexp(largest)[1]))
+    a, b, c = positions[faces[:, 0]], positions[faces[:, 1]], positions[faces[:, 2]]
+    ab, bc, ca = b - a, c - b, a - c
+    cross = np.cross(ab, -ca)
+    twice_area = np.sqrt(np.einsum("fc,fc->f", cross, cross))
     unit = np.divide(cross, twice_area[:, None], out=np.zeros_like(cross),
                      where=twice_area[:, None] > 0)
-    # |a x b| is the same at every corner, so atan2(|a x b|, a . b) gives all
-    # three angles without two more cross products.
-    dots = np.einsum("fkc,fkc->fk", edge_next, edge_prev)
+    # |u x v| is twice the area at every corner, so atan2(2 area, u . v)
+    # gives all three angles without two more cross products.
+    dots = -np.stack([np.einsum("fc,fc->f", ab, ca), np.einsum("fc,fc->f", bc, ab),
+                      np.einsum("fc,fc->f", ca, bc)], axis=1)
     return unit, np.arctan2(twice_area[:, None], dots)
 
 
-def _sum_by(group: np.ndarray, weight: np.ndarray, count: int) -> np.ndarray:
+def _sum_by(group: np.ndarray, angle: np.ndarray, face_normal: np.ndarray,
+            count: int) -> np.ndarray:
+    """Per group, the sum of angle-weighted normals of its corners."""
     flat_group = group.reshape(-1)
-    flat_weight = weight.reshape(-1, 3)
-    return np.stack([np.bincount(flat_group, flat_weight[:, c], minlength=count)
-                     for c in range(3)], axis=1)
+    return np.stack([np.bincount(flat_group, (angle * face_normal[:, c:c + 1]).reshape(-1),
+                                 minlength=count) for c in range(3)], axis=1)
 
 
 def _smooth_fans(corners: np.ndarray, face_normal: np.ndarray,
@@ -86,31 +109,31 @@ def _smooth_fans(corners: np.ndarray, face_normal: np.ndarray,
     """Group corners that share a position and are joined by smooth edges."""
     first, second = _corner_pairs_across_smooth_edges(corners, face_normal, crease_angle_deg)
     labels = connected_components(corners.size, first, second)
-    _, group = np.unique(labels, return_inverse=True)
-    return group.reshape(corners.shape), int(group.max()) + 1 if group.size else 0
+    group, representative, _ = group_keys(labels, bits_for(corners.size - 1))
+    return group.reshape(corners.shape), int(representative.shape[0])
 
 
 def _corner_pairs_across_smooth_edges(corners, face_normal, crease_angle_deg):
     """Pairs of corner ids (3f+k) at the same vertex of two smoothly joined faces."""
     start = corners.reshape(-1)
-    end = np.roll(corners, -1, axis=1).reshape(-1)
+    end = corners[:, [1, 2, 0]].reshape(-1)
     half_edge = np.flatnonzero(start != end)
     low = np.minimum(start[half_edge], end[half_edge])
     high = np.maximum(start[half_edge], end[half_edge])
-    key = low * (int(corners.max()) + 1) + high
-    order = np.argsort(key, kind="stable")
-    key, half_edge = key[order], half_edge[order]
+    width = int(corners.max()) + 1
+    key, order = sort_with_order(low * width + high, bits_for(width * width - 1))
+    half_edge = half_edge[order]
     # An edge is a hinge when exactly two half-edges share it.
     same = key[1:] == key[:-1]
     lone_before = np.concatenate(([True], ~same[:-1]))
     lone_after = np.concatenate((~same[1:], [True]))
     hinge = np.flatnonzero(same & lone_before & lone_after)
     one, two = half_edge[hinge], half_edge[hinge + 1]
-    face_one, face_two = one // 3, two // 3
-    cosine = np.einsum("ec,ec->e", face_normal[face_one], face_normal[face_two])
-    smooth = cosine >= np.cos(np.radians(crease_angle_deg))
-    # A zero-area face has no direction: it joins nothing.
-    smooth &= (np.abs(face_normal[face_one]).sum(1) > 0) & (np.abs(face_normal[face_two]).sum(1) > 0)
+    normal_one, normal_two = face_normal[one // 3], face_normal[two // 3]
+    cosine = np.einsum("ec,ec->e", normal_one, normal_two)
+    # A zero-area face (zero normal) has no direction: it joins nothing.
+    directed = np.any(normal_one != 0, axis=1) & np.any(normal_two != 0, axis=1)
+    smooth = directed & (cosine >= np.cos(np.radians(crease_angle_deg)))
     one, two = one[smooth], two[smooth]
     one_next = one - one % 3 + (one % 3 + 1) % 3
     two_next = two - two % 3 + (two % 3 + 1) % 3

@@ -46,15 +46,18 @@ def split_records(data: bytes) -> ObjRecords:
     buf = np.frombuffer(data, np.uint8)
     ends = np.flatnonzero(buf == NEWLINE)
     starts = np.concatenate(([0], ends[:-1] + 1))
-    if np.any(buf[starts] == SPACE):
+    # A writable copy (keywords get blanked) padded so that the bytes after
+    # a short last line can be read without bounds checks.
+    work = np.full(buf.shape[0] + 2, NEWLINE, np.uint8)
+    work[:buf.shape[0]] = buf
+    first, second, third = work[starts], work[starts + 1], work[starts + 2]
+    if np.any(first == SPACE):
         return split_records(strip_leading_spaces(data))
-    first, second, third = (_byte_at(buf, starts + k) for k in range(3))
-    after_one = (second == SPACE) | (second == NEWLINE)
-    after_two = (third == SPACE) | (third == NEWLINE)
+    after_one = second <= SPACE  # space or newline: the only bytes that low
+    after_two = third <= SPACE
     is_vertex = (first == _V) & after_one
     is_normal = (first == _V) & (second == _N) & after_two
     is_face = (first == _F) & after_one
-    work = buf.copy()
     work[starts[is_vertex | is_normal | is_face]] = SPACE
     work[starts[is_normal] + 1] = SPACE
     return ObjRecords(
@@ -63,14 +66,6 @@ def split_records(data: bytes) -> ObjRecords:
         faces=_gather(work, starts, ends, np.flatnonzero(is_face)),
         line_count=int(ends.shape[0]),
     )
-
-
-def _byte_at(buf: np.ndarray, index: np.ndarray) -> np.ndarray:
-    """buf[index], with a newline past the end (the last line is short)."""
-    inside = index < buf.shape[0]
-    out = np.full(index.shape, NEWLINE, np.uint8)
-    out[inside] = buf[index[inside]]
-    return out
 
 
 def _gather(work: np.ndarray, starts: np.ndarray, ends: np.ndarray,

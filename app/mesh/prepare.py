@@ -20,20 +20,27 @@ def prepare(data: MeshData, normalize: bool) -> PreparedMesh:
     the centre, so float32 positions stay precise far from the origin.
     """
     data = drop_unused_vertices(data)
-    centre = bounding_box_centre(data.positions)
+    low, high = column_bounds(data.positions)
+    # Halving before adding cannot overflow, even near the float64 maximum.
+    centre = low / 2 + high / 2
     local = data.positions - centre
+    # Rounding is monotonic, so the box of the moved (and scaled) points is
+    # the moved (and scaled) box: no second pass over the vertices.
+    low, high = low - centre, high - centre
     to_object = np.eye(4)
     if normalize:
-        local = local / _radius(local, data.name)
+        radius = _radius(local, low, high, data.name)
+        local /= radius
+        low, high = low / radius, high / radius
     else:
         to_object[:3, 3] = centre
     return PreparedMesh(
         data=data,
         positions=local,
         to_object=to_object,
-        closed=is_closed(data.positions, data.faces),
-        bounds_min=local.min(axis=0),
-        bounds_max=local.max(axis=0),
+        closed=is_closed(data.positions, data.faces, data.position_ids),
+        bounds_min=low,
+        bounds_max=high,
     )
 
 
@@ -44,32 +51,44 @@ def drop_unused_vertices(data: MeshData) -> MeshData:
     if used.all():
         return data
     new_index = np.cumsum(used) - 1
+    ids = data.position_ids[used] if data.position_ids is not None else None
     return dataclasses.replace(
         data, positions=data.positions[used], normals=data.normals[used],
-        faces=new_index[data.faces])
+        faces=new_index[data.faces], position_ids=ids)
 
 
-def bounding_box_centre(positions: np.ndarray) -> np.ndarray:
-    # Halving before adding cannot overflow, even near the float64 maximum.
-    return positions.min(axis=0) / 2 + positions.max(axis=0) / 2
+def column_bounds(positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per-axis minimum and maximum.
+
+    Reducing each column is much faster than min(axis=0) over (n, 3) rows.
+    """
+    low = np.array([positions[:, k].min() for k in range(3)])
+    high = np.array([positions[:, k].max() for k in range(3)])
+    return low, high
 
 
-def _radius(local: np.ndarray, name: str) -> float:
+def _radius(local: np.ndarray, low: np.ndarray, high: np.ndarray, name: str) -> float:
     """Largest distance from the origin, without overflow at 1e200 and beyond."""
-    largest = float(np.max(np.abs(local)))
+    largest = float(max(-low.min(), high.max()))
     if largest == 0.0:
         raise MeshError(name or "mesh", "all vertices are at one point: cannot normalise")
-    return largest * float(np.max(np.linalg.norm(local / largest, axis=1)))
+    scaled = local / largest
+    return largest * float(np.sqrt(np.einsum("ij,ij->i", scaled, scaled).max()))
 
 
-def is_closed(positions: np.ndarray, faces: np.ndarray) -> bool:
+def is_closed(positions: np.ndarray, faces: np.ndarray,
+              position_ids: np.ndarray | None = None) -> bool:
     """Every edge shared by exactly two faces that run it in opposite directions.
 
-    Vertices are merged by exact position first, since files split them at
-    normal seams. Faces that collapse to an edge (a repeated vertex) are left
-    out: they cover nothing and would otherwise pair with themselves.
+    Vertices are merged by exact position first (or by ``position_ids``,
+    which say the same), since files split them at normal seams. Faces that
+    collapse to an edge (a repeated vertex) are left out: they cover nothing
+    and would otherwise pair with themselves.
     """
-    welded, count = weld_exact(positions)
+    if position_ids is None:
+        welded, count = weld_exact(positions)
+    else:
+        welded, count = position_ids, int(position_ids.max()) + 1 if position_ids.size else 0
     corners = welded[faces]
     proper = (corners[:, 0] != corners[:, 1]) & (corners[:, 1] != corners[:, 2]) & \
              (corners[:, 2] != corners[:, 0])

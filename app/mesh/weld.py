@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .grouping import bits_for, group_keys
+
 # splitmix64's finaliser: every input bit affects every output bit, which
 # grid-like coordinates (differing only in a few mantissa bits) need.
 _M1, _M2 = np.uint64(0xBF58476D1CE4E5B9), np.uint64(0x94D049BB133111EB)
@@ -16,34 +18,23 @@ _S1, _S2, _S3 = np.uint64(30), np.uint64(27), np.uint64(31)
 def weld_exact(positions: np.ndarray) -> tuple[np.ndarray, int]:
     """(V,) ids, equal exactly when positions are equal, and how many ids.
 
-    One sort of a 64-bit hash of each position is much faster than a
-    lexicographic sort of rows; a hash collision is detected and then the
-    exact (slower) row sort decides.
+    One sort of a hash of each position is much faster than a lexicographic
+    sort of rows; a hash collision is detected exactly and handled.
     """
     if positions.shape[0] == 0:
         return np.zeros(0, np.int64), 0
     bits = _position_bits(positions)
-    key = _mix(_mix(_mix(bits[:, 0]) ^ bits[:, 1]) ^ bits[:, 2])
-    ids, representative = group_equal(key)
-    if np.array_equal(bits[representative[ids]], bits):
-        return ids, int(representative.shape[0])
+    full_hash = _mix(_mix(_mix(bits[:, 0]) ^ bits[:, 1]) ^ bits[:, 2])
+    # First the hash's top bits, packed with the index for a fast sort; a
+    # collision there (likely only for millions of points) retries with the
+    # whole hash, and one in 64 bits falls back to sorting the rows.
+    index_bits = bits_for(positions.shape[0] - 1)
+    for key, key_bits in ((full_hash >> np.uint64(index_bits), 64 - index_bits),
+                          (full_hash, 64)):
+        ids, representative, _ = group_keys(key, key_bits)
+        if np.array_equal(bits[representative[ids]], bits):
+            return ids, int(representative.shape[0])
     return _weld_by_rows(bits)
-
-
-def group_equal(key: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Group ids (0..G-1, in key order) and one member index per group.
-
-    np.unique with return_inverse uses a stable sort; the unstable default
-    sort is several times faster and any member will do as representative.
-    """
-    order = np.argsort(key)
-    sorted_key = key[order]
-    starts = np.empty(key.shape[0], bool)
-    starts[:1] = True
-    np.not_equal(sorted_key[1:], sorted_key[:-1], out=starts[1:])
-    ids = np.empty(key.shape[0], np.int64)
-    ids[order] = np.cumsum(starts) - 1
-    return ids, order[starts]
 
 
 def _mix(x: np.ndarray) -> np.ndarray:
