@@ -121,6 +121,27 @@ def test_concave_polygon_is_covered_exactly(tmp_path):
     assert not np.any((centroid[:, 0] > 1) & (centroid[:, 1] > 1))
 
 
+@pytest.mark.parametrize("start", range(4))
+def test_concave_quad_is_split_along_its_inner_diagonal(tmp_path, start):
+    # An arrowhead: corner (1, 1) is reflex. Written from each corner in turn.
+    dart = np.roll(np.array([[0, 0], [1, 1], [2, 0], [1, 3]]), -start, axis=0)
+    text = "".join(f"v {x} {y} 0\n" for x, y in dart) + "f 1 2 3 4\n"
+    mesh = read_mesh(write_obj(tmp_path, text))
+    areas = triangle_areas(mesh.positions, mesh.faces)
+    assert areas.sum() == pytest.approx(2.0)
+    assert np.all(signed_normals(mesh.positions, mesh.faces)[:, 2] > 0)
+
+
+def test_polygon_seen_whole_from_its_first_corner_stays_a_fan(tmp_path):
+    # The L written from its reflex corner: that corner sees everything.
+    start = L_SHAPE.index((1, 1))
+    points = L_SHAPE[start:] + L_SHAPE[:start]
+    text = "".join(f"v {x} {y} 0\n" for x, y in points) + "f 1 2 3 4 5 6\n"
+    mesh = read_mesh(write_obj(tmp_path, text))
+    np.testing.assert_array_equal(mesh.positions[mesh.faces[:, 0]], [[1, 1, 0]] * 4)
+    assert triangle_areas(mesh.positions, mesh.faces).sum() == pytest.approx(3.0)
+
+
 def test_concave_polygon_out_of_plane_is_clipped_in_its_own_plane(tmp_path):
     # The same L, tilted and moved: ear clipping uses the best-fit plane.
     rotation = np.linalg.qr(np.array([[1.0, 2, 3], [0, 1, 4], [5, 6, 0]]))[0]

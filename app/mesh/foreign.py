@@ -72,6 +72,8 @@ def _part_arrays(mesh, transform: np.ndarray, name: str):
     # Normals the loader found in the file sit in the cache before anything
     # asks for them; trimesh would otherwise compute them on first access.
     normals = mesh._cache.cache.get("vertex_normals") if "vertex_normals" in mesh._cache else None
+    if normals is not None and np.shape(normals) != positions.shape:
+        normals = None  # not one per vertex: not usable as vertex normals
     linear = transform[:3, :3]
     positions = positions @ linear.T + transform[:3, 3]
     if normals is not None:

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .grouping import bits_for, group_keys, sort_with_order
+from .vectors import cross, dot, length
 from .weld import weld_exact
 
 
@@ -85,14 +86,13 @@ def face_geometry(positions: np.ndarray, faces: np.ndarray):
         positions = positions * np.ldexp(1.0, -int(np.frexp(largest)[1]))
     a, b, c = positions[faces[:, 0]], positions[faces[:, 1]], positions[faces[:, 2]]
     ab, bc, ca = b - a, c - b, a - c
-    cross = np.cross(ab, -ca)
-    twice_area = np.sqrt(np.einsum("fc,fc->f", cross, cross))
-    unit = np.divide(cross, twice_area[:, None], out=np.zeros_like(cross),
+    normal = cross(ab, -ca)
+    twice_area = length(normal)
+    unit = np.divide(normal, twice_area[:, None], out=np.zeros_like(normal),
                      where=twice_area[:, None] > 0)
     # |u x v| is twice the area at every corner, so atan2(2 area, u . v)
     # gives all three angles without two more cross products.
-    dots = -np.stack([np.einsum("fc,fc->f", ab, ca), np.einsum("fc,fc->f", bc, ab),
-                      np.einsum("fc,fc->f", ca, bc)], axis=1)
+    dots = -np.stack([dot(ab, ca), dot(bc, ab), dot(ca, bc)], axis=1)
     return unit, np.arctan2(twice_area[:, None], dots)
 
 

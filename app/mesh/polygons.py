@@ -1,9 +1,10 @@
 """Polygons to triangles that exactly cover them.
 
 A convex polygon is a fan from its first corner (what the OBJ spec and every
-reader expect). A concave one is ear-clipped in its best-fit plane: a fan
-from a corner that cannot see the whole polygon would add triangles outside
-it and cover part of it twice.
+reader expect), and so is any polygon that corner sees whole (no fan
+triangle turns over). Other concave ones are ear-clipped in their best-fit
+plane: a fan from a corner that cannot see the whole polygon would add
+triangles outside it and cover part of it twice.
 
 A clearly non-planar polygon (the shared polygonfaces.obj lifts one corner
 of a square by half its side) has no exact cover at all: its projection onto
@@ -14,10 +15,12 @@ from __future__ import annotations
 
 import numpy as np
 
-# Turns this much against the polygon's normal (relative to the edge lengths)
-# are rounding, not concavity: nearly collinear corners stay in a fan.
-_CONVEX_TOLERANCE = 1e-12
-# A corner farther than this from the best-fit plane (relative to the
+from .vectors import cross, dot, length
+
+# Fan triangles turned this little against the polygon's normal (relative to
+# their size) are rounding, not concavity: nearly collinear corners stay a fan.
+_TURN_TOLERANCE = 1e-12
+# A corner farther than this from the polygon's plane (relative to the
 # polygon's size) makes the polygon non-planar.
 _PLANAR_TOLERANCE = 1e-3
 
@@ -52,38 +55,49 @@ def _triangulate_same_size(points: np.ndarray, corners: np.ndarray) -> np.ndarra
     if size == 3:
         return fans
     polygons = points[corners]
-    for m in np.flatnonzero(~_is_convex(polygons) & _is_planar(polygons)):
-        order = ear_clip(points[corners[m]])
+    for m in np.flatnonzero(~_fan_is_exact(polygons)):
+        order = ear_clip(polygons[m])
         fans[m] = corners[m][order]
     return fans
 
 
 def newell_normal(polygons: np.ndarray) -> np.ndarray:
-    """(m, 3) area-weighted normals of (m, k, 3) polygons (Newell's method)."""
-    centred = polygons - polygons.mean(axis=1, keepdims=True)
-    return np.cross(centred, np.roll(centred, -1, axis=1)).sum(axis=1)
+    """(m, 3) normals of (m, k, 3) polygons, twice their vector area (Newell).
+
+    It is the sum of the fan triangles' normals, whatever the polygon's shape.
+    """
+    return _fan_normals(polygons).sum(axis=1)
 
 
-def _is_planar(polygons: np.ndarray) -> np.ndarray:
-    """Whether each polygon's corners lie close to its best-fit plane."""
-    normal = newell_normal(polygons)
-    length = np.linalg.norm(normal, axis=1, keepdims=True)
-    unit = np.divide(normal, length, out=np.zeros_like(normal), where=length > 0)
-    centred = polygons - polygons.mean(axis=1, keepdims=True)
-    height = np.abs(np.einsum("mkc,mc->mk", centred, unit)).max(axis=1)
-    size = np.linalg.norm(centred, axis=2).max(axis=1)
+def _fan_normals(polygons: np.ndarray) -> np.ndarray:
+    """(m, k-2, 3) normals (twice the area) of the triangles fanning from corner 0."""
+    spokes = polygons[:, 1:] - polygons[:, :1]
+    return cross(spokes[:, :-1], spokes[:, 1:])
+
+
+def _fan_is_exact(polygons: np.ndarray) -> np.ndarray:
+    """Whether the fan from corner 0 covers each polygon exactly.
+
+    It does when no fan triangle turns against the polygon's normal (the
+    polygon is convex, or star-shaped around corner 0), and, by convention,
+    for clearly non-planar polygons, which nothing covers exactly.
+    """
+    fan = _fan_normals(polygons)
+    normal = fan.sum(axis=1)
+    normal_length = length(normal)
+    agree = dot(fan, normal[:, None, :])
+    against = agree < -_TURN_TOLERANCE * length(fan) * normal_length[:, None]
+    return ~np.any(against, axis=1) | ~_is_planar(polygons, normal, normal_length)
+
+
+def _is_planar(polygons: np.ndarray, normal: np.ndarray, normal_length: np.ndarray) -> np.ndarray:
+    """Whether each polygon's corners lie close to the plane through corner 0."""
+    spokes = polygons[:, 1:] - polygons[:, :1]
+    unit = np.divide(normal, normal_length[:, None], out=np.zeros_like(normal),
+                     where=normal_length[:, None] > 0)
+    height = np.abs(dot(spokes, unit[:, None, :])).max(axis=1)
+    size = length(spokes).max(axis=1)
     return height <= _PLANAR_TOLERANCE * size
-
-
-def _is_convex(polygons: np.ndarray) -> np.ndarray:
-    """Whether each polygon turns the same way as its normal at every corner."""
-    normal = newell_normal(polygons)
-    incoming = polygons - np.roll(polygons, 1, axis=1)
-    outgoing = np.roll(incoming, -1, axis=1)
-    turn = np.einsum("mkc,mc->mk", np.cross(incoming, outgoing), normal)
-    scale = (np.linalg.norm(incoming, axis=2) * np.linalg.norm(outgoing, axis=2)
-             * np.linalg.norm(normal, axis=1, keepdims=True))
-    return np.all(turn >= -_CONVEX_TOLERANCE * scale, axis=1)
 
 
 def ear_clip(polygon: np.ndarray) -> np.ndarray:
@@ -103,11 +117,8 @@ def ear_clip(polygon: np.ndarray) -> np.ndarray:
 def _plane_coordinates(polygon: np.ndarray) -> np.ndarray:
     """2D coordinates in the best-fit plane, counter-clockwise seen from its normal."""
     normal = newell_normal(polygon[None])[0]
-    length = np.linalg.norm(normal)
-    if length == 0.0:
-        normal = np.array([0.0, 0.0, 1.0])
-    else:
-        normal = normal / length
+    size = float(length(normal))
+    normal = normal / size if size > 0 else np.array([0.0, 0.0, 1.0])
     helper = np.eye(3)[np.argmin(np.abs(normal))]
     u = np.cross(helper, normal)
     u /= np.linalg.norm(u)

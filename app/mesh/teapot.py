@@ -61,6 +61,7 @@ def bernstein(t: np.ndarray) -> np.ndarray:
 
 
 def bernstein_derivative(t: np.ndarray) -> np.ndarray:
+    """(n, 4) derivatives of the cubic Bernstein basis at parameters t."""
     s = 1.0 - t
     return np.stack([-3 * s * s, 3 * s * s - 6 * t * s, 6 * t * s - 3 * t * t, 3 * t * t], axis=-1)
 
