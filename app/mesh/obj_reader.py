@@ -72,27 +72,54 @@ def _refuse_non_finite(positions: np.ndarray, records: Records, where: _Locator)
 
 def _resolve_corners(corners, records: ObjRecords, where: _Locator):
     """0-based vertex and normal (-1: none) indices of every corner."""
-    face_lines = records.faces.lines
-    face_of_corner = np.repeat(np.arange(face_lines.shape[0]), corners.sizes)
-    vertex = _resolve(corners.vertex, records.vertices, face_lines, face_of_corner,
-                      where, records.faces, "vertex")
+    faces = _FaceIndex(records.faces, corners.sizes)
+    vertex = _resolve(corners.vertex, np.arange(corners.vertex.shape[0]), records.vertices,
+                      faces, where, "vertex")
     normal = np.full(corners.normal.shape, -1, np.int64)
-    given = corners.normal != 0
-    if np.any(given):
-        normal[given] = _resolve(corners.normal[given], records.normals, face_lines,
-                                 face_of_corner[given], where, records.faces, "normal")
+    given = np.flatnonzero(corners.normal != 0)
+    if given.size == corners.normal.shape[0]:
+        normal = _resolve(corners.normal, np.arange(given.size), records.normals,
+                          faces, where, "normal")
+    elif given.size:
+        normal[given] = _resolve(corners.normal[given], given, records.normals,
+                                 faces, where, "normal")
     return vertex, normal
 
 
-def _resolve(raw, elements: Records, face_lines, face_of_corner, where, faces, what):
+class _FaceIndex:
+    """Which face each corner belongs to, worked out only when needed."""
+
+    def __init__(self, faces: Records, sizes: np.ndarray):
+        self.records, self.sizes = faces, sizes
+        self._of_corner = None
+
+    def of_corner(self, corner: np.ndarray) -> np.ndarray:
+        if self._of_corner is None:
+            self._of_corner = np.repeat(np.arange(self.sizes.shape[0]), self.sizes)
+        return self._of_corner[corner]
+
+
+def _resolve(raw, corner, elements: Records, faces: _FaceIndex, where, what):
     """OBJ indices (1-based, or negative counting back from the elements read
-    so far) to 0-based ones, refusing 0 and anything out of range."""
-    read_so_far = np.searchsorted(elements.lines, face_lines)[face_of_corner]
-    index = np.where(raw > 0, raw - 1, read_so_far + raw)
+    so far) to 0-based ones, refusing 0 and anything out of range.
+
+    raw: the indices as written; corner: which corner each belongs to.
+    """
+    if raw.shape[0] and raw.min() > 0:  # no relative indices: the usual case
+        read_so_far = None
+        index = raw - 1
+    else:
+        face = faces.of_corner(corner)
+        read_so_far = np.searchsorted(elements.lines, faces.records.lines)[face]
+        index = np.where(raw > 0, raw - 1, read_so_far + raw)
     bad = np.flatnonzero((raw == 0) | (index < 0) | (index >= elements.count))
     if bad.size:
         at = int(bad[0])
-        defined = f"{read_so_far[at]} defined so far" if raw[at] < 0 else f"{elements.count} defined"
+        if raw[at] < 0:
+            defined = f"{read_so_far[at]} defined so far"
+        else:
+            defined = f"{elements.count} defined"
         problem = f"{what} index {raw[at]} out of range ({defined})"
-        raise where.error(faces, int(face_of_corner[at]), f"face {problem}")
+        raise where.error(faces.records, int(faces.of_corner(corner[at:at + 1])[0]),
+                          f"face {problem}")
     return index
