@@ -312,7 +312,7 @@ def test_non_finite_vertex_refuses_the_file_naming_the_line(tmp_path, bad):
     ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "line 4: face vertex index 4 out of range (3 defined)"),
     ("v 0 0 0\nv 1 0 0\nf -3 -2 -1\nv 0 1 0\n", "line 3: face vertex index -3 out of range (2 defined so far)"),
     ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "line 4: face vertex index 0 out of range"),
-    ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "line 4: face face needs at least 3 corners"),
+    ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "line 4: face needs at least 3 corners, has 2"),
     ("v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "line 1: vertex needs 3 numbers, has 2"),
     ("v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n", "line 2: vertex 'zero' is not a number"),
     ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3.5\n", "line 4: face '3.5' is not an index"),

@@ -25,7 +25,7 @@ _SAFE_SQUARED = (1e-250, 1e250)
 def unit_normals(normals: np.ndarray) -> np.ndarray:
     """Rows scaled to unit length in float64; zero or non-finite rows become 0."""
     normals = np.asarray(normals, np.float64)
-    squared = np.einsum("ij,ij->i", normals, normals)
+    squared = dot(normals, normals)
     ordinary = (squared > _SAFE_SQUARED[0]) & (squared < _SAFE_SQUARED[1])
     unit = normals / np.sqrt(np.where(ordinary, squared, 1.0))[:, None]
     special = np.flatnonzero(~ordinary)
@@ -42,8 +42,8 @@ def _careful_unit(normals: np.ndarray) -> np.ndarray:
     # from underflowing or overflowing when squared.
     largest = np.abs(safe).max(axis=1, keepdims=True)
     scaled = np.divide(safe, largest, out=np.zeros_like(safe), where=largest > 0)
-    length = np.sqrt(np.einsum("ij,ij->i", scaled, scaled))[:, None]
-    return np.divide(scaled, length, out=np.zeros_like(scaled), where=length > 0)
+    size = length(scaled)[:, None]
+    return np.divide(scaled, size, out=np.zeros_like(scaled), where=size > 0)
 
 
 @dataclass(frozen=True)

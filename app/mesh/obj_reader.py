@@ -36,7 +36,7 @@ def parse_obj(raw: bytes, name: str, crease_angle_deg: float = 180.0) -> MeshDat
     except PayloadError as exc:
         raise where.error(records.faces, exc.row, f"face {exc.problem}") from None
     vertex, normal = _resolve_corners(corners, records, where)
-    triangles = triangulate(positions[vertex], corners.sizes)
+    triangles = triangulate(positions, vertex, corners.sizes)
     corner_normal = normal[triangles] if records.normals.count else None
     return assemble_mesh(positions, vertex[triangles], corner_normal, normals,
                          crease_angle_deg, name)

@@ -25,16 +25,17 @@ _TURN_TOLERANCE = 1e-12
 _PLANAR_TOLERANCE = 1e-3
 
 
-def triangulate(points: np.ndarray, sizes: np.ndarray) -> np.ndarray:
+def triangulate(positions: np.ndarray, corner_vertex: np.ndarray, sizes: np.ndarray) -> np.ndarray:
     """Triangles of polygons given corner by corner, faces in file order.
 
-    points: (C, 3) the position of every corner, polygons concatenated.
-    sizes:  (F,) corners per polygon (each >= 3).
+    positions: (V, 3); corner_vertex: (C,) the vertex of every corner,
+    polygons concatenated; sizes: (F,) corners per polygon (each >= 3).
     Returns (sum(sizes - 2), 3) int64 indices into the corners, keeping each
     polygon's orientation.
     """
     if np.all(sizes == 3):
         return np.arange(3 * sizes.shape[0], dtype=np.int64).reshape(-1, 3)
+    points = positions[corner_vertex]
     first_corner = np.cumsum(sizes) - sizes
     first_triangle = np.cumsum(sizes - 2) - (sizes - 2)
     triangles = np.empty((int((sizes - 2).sum()), 3), np.int64)
