@@ -57,7 +57,7 @@ def pow0(x: np.ndarray, alpha: float) -> np.ndarray:
         return np.where(x > 0.0, np.power(np.maximum(x, 0.0), alpha), 0.0)
 
 
-def _unit_or(v: np.ndarray, fallback: np.ndarray) -> np.ndarray:
+def unit_or(v: np.ndarray, fallback: np.ndarray) -> np.ndarray:
     """v normalised per row; rows shorter than DEGENERATE_LENGTH become fallback."""
     length = np.linalg.norm(v, axis=-1, keepdims=True)
     ok = length > DEGENERATE_LENGTH
@@ -92,7 +92,7 @@ def light_vector(eye_light: EyeLight, P: np.ndarray, N: np.ndarray):
         return L, np.ones(P.shape[0]), np.full(P.shape[0], np.inf)
     to_light = eye_light.position - P
     d = np.linalg.norm(to_light, axis=-1)
-    L = _unit_or(to_light, N)
+    L = unit_or(to_light, N)
     a, b, c = light.attenuation
     denominator = np.maximum(a + b * d + c * d * d, MIN_ATTENUATION_DENOMINATOR)
     return L, 1.0 / denominator, d
@@ -126,7 +126,7 @@ def shade(P, N, material: Material, eye_lights) -> np.ndarray:
     """Unclamped intensity I = Σ I_light at eye-space points P with normals N."""
     P = np.asarray(P, dtype=np.float64).reshape(-1, 3)
     N, has_normal = valid_normals(np.asarray(N).reshape(-1, 3))
-    V = _unit_or(-P, N)
+    V = unit_or(-P, N)
     total = np.zeros_like(P)
     for el in eye_lights:
         total += light_terms(el, material, P, N, V)["total"]

@@ -73,7 +73,7 @@ def render_reference(scene: Scene, mesh: PreparedMesh, width: int, height: int) 
     view = view_matrix(scene.camera)
     model_view = view @ model_matrix(scene.transform) @ mesh.to_object
     eye_vertices = transform_points(model_view, mesh.positions)
-    eye_normals = _eye_normals(mesh.normals, model_view)
+    eye_normals = eye_normals(mesh.normals, model_view)
     rays = pixel_rays(width, height, scene.camera.fov_y_deg).reshape(-1, 3)
     cam = scene.camera
     tri, depth, u, v = nearest_hits(rays, eye_vertices, mesh.faces, cam.near, cam.far)
@@ -103,7 +103,7 @@ def _shade_hits(scene, eye_vertices, eye_normals, faces, bary, points, side, fac
     return final_colour(shade(points, side * normal, m, lights))
 
 
-def _eye_normals(normals: np.ndarray, model_view: np.ndarray) -> np.ndarray:
+def eye_normals(normals: np.ndarray, model_view: np.ndarray) -> np.ndarray:
     n = normals @ normal_matrix(model_view).T
     length = np.linalg.norm(n, axis=1, keepdims=True)
     return np.where(length > 0, n / np.where(length > 0, length, 1.0), 0.0)
