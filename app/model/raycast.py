@@ -73,7 +73,7 @@ def render_reference(scene: Scene, mesh: PreparedMesh, width: int, height: int) 
     view = view_matrix(scene.camera)
     model_view = view @ model_matrix(scene.transform) @ mesh.to_object
     eye_vertices = transform_points(model_view, mesh.positions)
-    eye_normals = eye_normals(mesh.normals, model_view)
+    vertex_normals = eye_normals(mesh.normals, model_view)
     rays = pixel_rays(width, height, scene.camera.fov_y_deg).reshape(-1, 3)
     cam = scene.camera
     tri, depth, u, v = nearest_hits(rays, eye_vertices, mesh.faces, cam.near, cam.far)
@@ -85,7 +85,7 @@ def render_reference(scene: Scene, mesh: PreparedMesh, width: int, height: int) 
     front = np.einsum("ij,ij->i", geometric, points) < 0.0
     lights = lights_in_eye_space(scene.lights, view)
     side = np.where(front | (not scene.two_sided), 1.0, -1.0)[:, None]
-    colour = _shade_hits(scene, eye_vertices, eye_normals, faces, bary, points, side,
+    colour = _shade_hits(scene, eye_vertices, vertex_normals, faces, bary, points, side,
                          geometric * (-1.0 if mirrors(model_view) else 1.0), lights)
     return _assemble(scene, width, height, hit, tri, front, points, colour)
 
