@@ -1,0 +1,66 @@
+"""`lighting-explorer bench [--out DIR] [--quick] [--size WxH]`."""
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+import time
+
+from app.bench.config import FULL, QUICK
+from app.bench.output import ensure_out_dir, write_report
+from app.bench.run import run_benchmark
+from app.cli import UsageError
+from app.overrides import parse_size
+
+DEFAULT_OUT = "bench-report"
+# The float64 truth peaks near 250 bytes a pixel: 4096x4096 is about 4 GB.
+# The GL's own (possibly lower) limit is checked once the context exists.
+SIZE_LIMIT = 4096
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # one line, not usage + error
+        raise UsageError(f"{self.prog}: {message} (see --help)")
+
+
+def bench_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="lighting-explorer bench",
+                     description="Measure speed against error of flat, Gouraud and Phong shading on the "
+                                 "icosphere (levels 0-7) against the exact sphere; write report.md, "
+                                 "report.csv and speed_vs_error.png.")
+    parser.add_argument("--out", default=DEFAULT_OUT, metavar="DIR",
+                        help=f"folder for the report (default {DEFAULT_OUT}/)")
+    parser.add_argument("--quick", action="store_true",
+                        help="fewer levels and frames at 256x192: under a minute on software GL")
+    parser.add_argument("--size", metavar="WxH", help="render size (default 640x480, or 256x192 with --quick)")
+    return parser
+
+
+def run_bench(argv: list[str], progress=None) -> int:
+    """Run the bench as the command line says; 0 on success."""
+    args = bench_parser().parse_args(argv)
+    config = QUICK if args.quick else FULL
+    if args.size is not None:
+        size = parse_size(args.size, SIZE_LIMIT)
+        config = config.with_size(size.width, size.height)
+    say = progress or (lambda line: print(line, flush=True))
+    _writable(args.out, ensure_out_dir)
+    started = time.perf_counter()
+    say(f"bench: {config.width}x{config.height}, levels {config.levels[0]}-{config.levels[-1]}, "
+        f"{config.frames} frames after {config.warmup} warm-up")
+    result = run_benchmark(config, say)
+    paths = _writable(args.out, lambda out: write_report(result, out, "lighting-explorer bench " + shlex.join(argv)))
+    say(f"bench: wrote {', '.join(str(p) for p in paths)} in {time.perf_counter() - started:.1f} s")
+    return 0
+
+
+def _writable(out: str, write):
+    """write(out), with a file-system failure turned into one line for the user."""
+    try:
+        return write(out)
+    except OSError as exc:
+        raise UsageError(f"{out}: cannot write the report there: {exc.strerror or exc}") from None
+
+
+if __name__ == "__main__":
+    sys.exit(run_bench(sys.argv[1:]))

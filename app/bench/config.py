@@ -1,0 +1,29 @@
+"""What one bench run measures: image size, subdivision levels, frame counts."""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+FULL_SIZE = (640, 480)
+QUICK_SIZE = (256, 192)
+
+
+@dataclass(frozen=True)
+class BenchConfig:
+    """Settings of a run. `levels` are the icosphere subdivisions swept for every
+    scene and shading mode; `uber_levels` (a subset) are where the uber program
+    is timed against the specialised one. Times are medians of `frames` frames
+    after `warmup` untimed ones."""
+    width: int = FULL_SIZE[0]
+    height: int = FULL_SIZE[1]
+    levels: tuple[int, ...] = tuple(range(8))
+    frames: int = 30
+    warmup: int = 3
+    uber_levels: tuple[int, ...] = (3, 5)
+
+    def with_size(self, width: int, height: int) -> "BenchConfig":
+        return replace(self, width=width, height=height)
+
+
+FULL = BenchConfig()
+QUICK = BenchConfig(width=QUICK_SIZE[0], height=QUICK_SIZE[1], levels=tuple(range(6)),
+                    frames=10, warmup=2, uber_levels=(5,))

@@ -1,0 +1,72 @@
+"""A whole run: the sweep over scenes × modes × levels, then the uber program
+against the specialised one at a few levels. Progress one line a measurement."""
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import moderngl
+
+from app.bench.config import BenchConfig
+from app.bench.measure import Bench, Measurement
+from app.bench.scenes import BenchScene, bench_scenes
+from app.scene.model import SHADING_MODES
+
+
+@dataclass(frozen=True)
+class UberCheck:
+    """The uber frame against the specialised one: largest channel difference."""
+    scene: str
+    shading: str
+    level: int
+    max_difference: int
+
+
+@dataclass
+class BenchResult:
+    """Everything the report is made of."""
+    config: BenchConfig
+    gl_renderer: str
+    gl_version: str
+    measurements: list[Measurement] = field(default_factory=list)
+    uber_checks: list[UberCheck] = field(default_factory=list)
+
+    def rows(self, program: str = "specialised") -> list[Measurement]:
+        return [m for m in self.measurements if m.program == program]
+
+
+def progress_line(index: int, total: int, m: Measurement) -> str:
+    e = m.error
+    return (f"[{index:3d}/{total}] {m.scene:<17} {m.program:<18} {m.shading:<7} N={m.level} "
+            f"{m.triangles:>7} tris  wall {m.times.wall_ms:8.3f} ms  gpu {m.times.gpu_ms:8.3f} ms  "
+            f"RMSE {e.rmse:6.2f}  max {e.max_error:3d}  >1 {100 * e.share_over_1:5.1f}%  "
+            f"silhouette {e.silhouette_pixels} px")
+
+
+def run_benchmark(config: BenchConfig, progress: Callable[[str], None] = print,
+                  ctx: moderngl.Context | None = None,
+                  scenes: list[BenchScene] | None = None) -> BenchResult:
+    """Measure every scene (the standard six unless given) as `config` says."""
+    scenes = scenes or bench_scenes(config.width, config.height)
+    sweep = [(s, mode, level) for s in scenes for mode in SHADING_MODES for level in config.levels]
+    pairs = [(s, mode, level) for s in scenes for mode in SHADING_MODES for level in config.uber_levels]
+    total = len(sweep) + 2 * len(pairs)
+    with Bench(config.width, config.height, ctx) as bench:
+        result = BenchResult(config, bench.ctx.info["GL_RENDERER"], bench.ctx.info["GL_VERSION"])
+        report = _reporter(result, progress, total)
+        for scene, mode, level in sweep:
+            report(bench.measure(scene, mode, level, "specialised", config.frames, config.warmup))
+        for scene, mode, level in pairs:
+            specialised, uber, difference = bench.measure_pair(scene, mode, level, config.frames, config.warmup)
+            report(specialised)
+            report(uber)
+            result.uber_checks.append(UberCheck(scene.name, mode, level, difference))
+    return result
+
+
+def _reporter(result: BenchResult, progress: Callable[[str], None], total: int):
+    """Records a measurement and prints its line."""
+    def report(m: Measurement) -> None:
+        result.measurements.append(m)
+        progress(progress_line(len(result.measurements), total, m))
+    return report

@@ -1,0 +1,72 @@
+"""The one program that holds every feature (app/shaders/mesh_uber.glsl), drawn
+with the same meshes, uniforms and GL state as the specialised variants."""
+from __future__ import annotations
+
+import moderngl
+import numpy as np
+
+from app.render.frame import FrameMatrices, cull_mode, frame_uniforms
+from app.render.renderer import Renderer
+from app.render.uniforms import as_float32
+from app.scene.model import LIGHT_TYPES, MAX_LIGHTS, SHADING_MODES, Scene
+
+UBER_DEFINES = {"NUM_LIGHTS": str(MAX_LIGHTS), "HAS_POINT": "1", "HAS_DIRECTIONAL": "1",
+                "HAS_SPOT": "1", **{f"LIGHT_{i}": "uber_light" for i in range(MAX_LIGHTS)}}
+
+
+def uber_program(renderer: Renderer) -> moderngl.Program:
+    """The uber program, compiled once in the renderer's program cache."""
+    return renderer.programs.get("mesh_uber", UBER_DEFINES, geometry=True)
+
+
+def switch_uniforms(scene: Scene) -> dict[str, list[int]]:
+    """The integer uniforms that stand in for the variant's #defines."""
+    return {"u_shading": [SHADING_MODES.index(scene.shading)],
+            "u_two_sided": [int(scene.two_sided)],
+            "u_num_lights": [len(scene.lights)],
+            "u_light_type": [LIGHT_TYPES.index(light.type) for light in scene.lights]}
+
+
+def _padded(data: bytes, uniform) -> bytes:
+    """Per-light arrays hold the scene's lights; the rest of the 8 slots are zero."""
+    size = uniform.array_length * uniform.element_size
+    return data[:size].ljust(size, b"\0")
+
+
+def write_uber_uniforms(program: moderngl.Program, scene: Scene, matrices: FrameMatrices) -> None:
+    """frame_uniforms (as float32) plus the switches (as int32); names the
+    compiler dropped are skipped."""
+    for name, value in frame_uniforms(scene, matrices).items():
+        if name in program:
+            program[name].write(_padded(as_float32(value), program[name]))
+    for name, value in switch_uniforms(scene).items():
+        if name in program:
+            program[name].write(_padded(np.asarray(value, np.int32).tobytes(), program[name]))
+
+
+def draw_uber(renderer: Renderer, scene: Scene, target: moderngl.Framebuffer,
+              viewport: tuple[int, int, int, int]) -> None:
+    """Renderer.draw with the uber program in place of the scene's variant."""
+    ctx = renderer.ctx
+    mesh = renderer.gpu_mesh(scene.mesh)
+    program = uber_program(renderer)
+    matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
+    write_uber_uniforms(program, scene, matrices)
+    target.use()
+    target.viewport = viewport
+    ctx.scissor = viewport
+    target.clear(*scene.background, 1.0, depth=1.0)
+    ctx.scissor = None
+    _set_state(ctx, cull_mode(scene, mesh.mesh, matrices))
+    mesh.vertex_array(ctx, program).render(moderngl.TRIANGLES)
+
+
+def _set_state(ctx: moderngl.Context, cull: str | None) -> None:
+    """The state Renderer.draw sets (depth test, culling as the scene allows)."""
+    flags = moderngl.DEPTH_TEST
+    if cull is not None:
+        flags |= moderngl.CULL_FACE
+        ctx.cull_face = cull
+    ctx.enable_only(flags)
+    ctx.front_face = "ccw"
+    ctx.depth_func = "<"
