@@ -1,5 +1,8 @@
-"""Shared fixtures: one EGL context for the whole session (as moderngl's own
-tests do), renderers per image size on it, and GL error checks around tests."""
+"""Shared fixtures: one EGL context per test module, renderers per image size
+on it, and GL error checks around tests.
+
+Per module, not per session: while an EGL context is alive, moderngl cannot
+detect the GLX context of a window that a later (window) test opens."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -10,7 +13,7 @@ import pytest
 SHARED = Path(__file__).resolve().parents[2] / "shared"
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def gl_context():
     from app.render.context import create_headless_context
     ctx = create_headless_context()
@@ -43,7 +46,7 @@ class RenderPool:
             r.close()
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def pool(gl_context):
     p = RenderPool(gl_context)
     yield p
@@ -57,3 +60,10 @@ def no_gl_errors(request):
     if "gl_context" in request.fixturenames or "pool" in request.fixturenames:
         ctx = request.getfixturevalue("gl_context")
         assert ctx.error == "GL_NO_ERROR"
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Window tests first: once libEGL has made a context in this process,
+    moderngl's GLX detection in a window made later fails (a GL dispatch
+    quirk of Mesa/glvnd), while EGL contexts made after a window work."""
+    items.sort(key=lambda item: 0 if item.path.name.startswith("test_ui_") else 1)

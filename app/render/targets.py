@@ -60,7 +60,12 @@ class OffscreenTarget:
         return image.reshape(self.height, self.width, 3)[::-1].copy()
 
     def release(self) -> None:
-        for fbo in filter(None, (self.resolved, self.multisampled)):
+        mine = [fbo for fbo in (self.resolved, self.multisampled) if fbo is not None]
+        if any(self.ctx.fbo is fbo for fbo in mine):
+            # moderngl rebinds its current framebuffer by name when making the
+            # next one: a deleted name there is GL_INVALID_OPERATION.
+            self.ctx.detect_framebuffer(0).use()
+        for fbo in mine:
             for attachment in (*fbo.color_attachments, fbo.depth_attachment):
                 attachment.release()
             fbo.release()
