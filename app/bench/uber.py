@@ -5,7 +5,6 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from app.render.frame import FrameMatrices, cull_mode, frame_uniforms
 from app.render.renderer import Renderer
 from app.render.uniforms import as_float32
 from app.scene.model import LIGHT_TYPES, MAX_LIGHTS, SHADING_MODES, Scene
@@ -33,10 +32,10 @@ def _padded(data: bytes, uniform) -> bytes:
     return data[:size].ljust(size, b"\0")
 
 
-def write_uber_uniforms(program: moderngl.Program, scene: Scene, matrices: FrameMatrices) -> None:
-    """frame_uniforms (as float32) plus the switches (as int32); names the
+def write_uber_uniforms(program: moderngl.Program, scene: Scene, uniforms: dict) -> None:
+    """The frame's uniforms (as float32) plus the switches (as int32); names the
     compiler dropped are skipped."""
-    for name, value in frame_uniforms(scene, matrices).items():
+    for name, value in uniforms.items():
         if name in program:
             program[name].write(_padded(as_float32(value), program[name]))
     for name, value in switch_uniforms(scene).items():
@@ -47,26 +46,5 @@ def write_uber_uniforms(program: moderngl.Program, scene: Scene, matrices: Frame
 def draw_uber(renderer: Renderer, scene: Scene, target: moderngl.Framebuffer,
               viewport: tuple[int, int, int, int]) -> None:
     """Renderer.draw with the uber program in place of the scene's variant."""
-    ctx = renderer.ctx
-    mesh = renderer.gpu_mesh(scene.mesh)
-    program = uber_program(renderer)
-    matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
-    write_uber_uniforms(program, scene, matrices)
-    target.use()
-    target.viewport = viewport
-    ctx.scissor = viewport
-    target.clear(*scene.background, 1.0, depth=1.0)
-    ctx.scissor = None
-    _set_state(ctx, cull_mode(scene, mesh.mesh, matrices))
-    mesh.vertex_array(ctx, program).render(moderngl.TRIANGLES)
-
-
-def _set_state(ctx: moderngl.Context, cull: str | None) -> None:
-    """The state Renderer.draw sets (depth test, culling as the scene allows)."""
-    flags = moderngl.DEPTH_TEST
-    if cull is not None:
-        flags |= moderngl.CULL_FACE
-        ctx.cull_face = cull
-    ctx.enable_only(flags)
-    ctx.front_face = "ccw"
-    ctx.depth_func = "<"
+    renderer.draw_with(uber_program(renderer), lambda program, uniforms: write_uber_uniforms(program, scene, uniforms),
+                       scene, target, viewport)

@@ -3,6 +3,7 @@ it the window's context, headless code a standalone EGL one."""
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 
 import moderngl
 
@@ -52,11 +53,15 @@ class Renderer:
 
     def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> None:
         """Clear `viewport` of `target` to the background and draw the scene in it."""
+        self.draw_with(self.program(Variant.of(scene)), set_uniforms, scene, target, viewport)
+
+    def draw_with(self, program: moderngl.Program, write_uniforms: Callable[[moderngl.Program, dict], None],
+                  scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> None:
+        """`draw` with another program (the benchmarks' all-features one) and
+        its own way of writing the frame's uniforms."""
         mesh = self.gpu_mesh(scene.mesh)
-        program = self.program(Variant.of(scene))
-        x, y, width, height = viewport
-        matrices = FrameMatrices.of(scene, mesh.mesh, width, height)
-        set_uniforms(program, frame_uniforms(scene, matrices))
+        matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
+        write_uniforms(program, frame_uniforms(scene, matrices))
         target.use()
         target.viewport = viewport
         self.ctx.scissor = viewport

@@ -59,6 +59,7 @@ void main() {
 // Flat shading: the model once per triangle, at its centroid, with the face's
 // geometric normal; the whole triangle gets that colour.
 #include "phong"
+#include "face"
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
 in vec3 g_position[];          // eye space
@@ -68,19 +69,10 @@ flat out vec3 f_front;
 flat out vec3 f_back;
 #endif
 
-// Normalised cross product of the edges, counter-clockwise front in mesh
-// space. The edges are scaled first so tiny meshes do not underflow float32.
-vec3 face_normal() {
-    vec3 e1 = g_position[1] - g_position[0];
-    vec3 e2 = g_position[2] - g_position[0];
-    float scale = max(max(abs(e1.x), abs(e1.y)), max(abs(e1.z), max(abs(e2.x), max(abs(e2.y), abs(e2.z)))));
-    if (!(scale > 0.0)) return vec3(0.0);
-    return u_front_sign * cross(e1 / scale, e2 / scale);
-}
 
 void main() {
     vec3 face_centre = (g_position[0] + g_position[1] + g_position[2]) / 3.0;
-    vec3 n = face_normal();
+    vec3 n = face_normal(g_position[0], g_position[1], g_position[2], u_front_sign);
     vec3 front = phong(face_centre, n);
 #ifdef TWO_SIDED
     vec3 back = phong(face_centre, -n);

@@ -22,6 +22,7 @@ uniform int u_light_type[NUM_LIGHTS];    // LIGHT_*
 
 vec3 uber_light(int i, vec3 P, vec3 N, vec3 V);
 #include "phong"
+#include "face"
 
 // Light i of any type at eye-space P, unit N and V; nothing for an unused slot.
 vec3 uber_light(int i, vec3 P, vec3 N, vec3 V) {
@@ -76,14 +77,6 @@ out vec3 v_normal;             // eye space, unit at the corners
 out vec3 v_front;
 out vec3 v_back;
 
-// As mesh.glsl's: normalised cross product of the scaled edges, CCW front.
-vec3 face_normal() {
-    vec3 e1 = g_position[1] - g_position[0];
-    vec3 e2 = g_position[2] - g_position[0];
-    float scale = max(max(abs(e1.x), abs(e1.y)), max(abs(e1.z), max(abs(e2.x), max(abs(e2.y), abs(e2.z)))));
-    if (!(scale > 0.0)) return vec3(0.0);
-    return u_front_sign * cross(e1 / scale, e2 / scale);
-}
 
 void main() {
     bool flat_shading = u_shading == SHADING_FLAT;
@@ -91,7 +84,7 @@ void main() {
     vec3 face_back = vec3(0.0);
     if (flat_shading) {
         vec3 face_centre = (g_position[0] + g_position[1] + g_position[2]) / 3.0;
-        vec3 n = face_normal();
+        vec3 n = face_normal(g_position[0], g_position[1], g_position[2], u_front_sign);
         face_front = phong(face_centre, n);
         face_back = u_two_sided != 0 ? phong(face_centre, -n) : face_front;
     }
