@@ -2,12 +2,14 @@
 display, a config folder in a temporary directory, the real window with a
 given number of frames, and a scripted Widgets for testing panels as
 functions. Import the fixtures into a test module with
-`from ui_support import xvfb_display, ui_home  # noqa: F401`."""
+`from ui_support import xvfb_display  # noqa: F401`."""
 from __future__ import annotations
 
+import importlib
 import os
 import shutil
 import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -26,7 +28,12 @@ def _free_display() -> int | None:
 
 @pytest.fixture(scope="module")
 def xvfb_display():
-    """Start Xvfb on a free display, export DISPLAY, stop it afterwards."""
+    """Start Xvfb on a free display for this module's windows; stop it afterwards.
+
+    The display is handed to child processes only: pyglet binds to the
+    display it first sees and dies (XIO fatal error) once that server is gone,
+    so a window never opens inside the pytest process itself (see window_test).
+    """
     if shutil.which("Xvfb") is None:
         pytest.skip("Xvfb not installed")
     number = _free_display()
@@ -40,40 +47,48 @@ def xvfb_display():
     if not socket.exists():
         server.kill()
         pytest.skip(f"Xvfb :{number} did not start")
-    old = os.environ.get("DISPLAY")
-    os.environ["DISPLAY"] = f":{number}"
     yield f":{number}"
     server.terminate()
     server.wait(timeout=10)
-    if old is None:
-        os.environ.pop("DISPLAY", None)
-    else:
-        os.environ["DISPLAY"] = old
 
 
-@pytest.fixture(scope="module")
-def ui_home(tmp_path_factory):
-    """XDG_CONFIG_HOME and XDG_PICTURES_DIR in a temporary folder; the
-    in-window file chooser instead of any desktop dialog."""
-    home = tmp_path_factory.mktemp("ui_home")
-    names = ("XDG_CONFIG_HOME", "XDG_PICTURES_DIR", "LIGHTING_EXPLORER_NO_NATIVE_DIALOGS")
-    old = {name: os.environ.get(name) for name in names}
-    os.environ.update({"XDG_CONFIG_HOME": str(home / "config"), "XDG_PICTURES_DIR": str(home / "pictures"),
-                       "LIGHTING_EXPLORER_NO_NATIVE_DIALOGS": "1"})
-    yield home
-    for name, value in old.items():
-        if value is None:
-            os.environ.pop(name, None)
-        else:
-            os.environ[name] = value
+def window_test(body):
+    """Turn `body(tmp: Path)` into a test that runs it in a fresh Python
+    process on the module's Xvfb, with XDG_CONFIG_HOME and XDG_PICTURES_DIR
+    in `tmp` and the in-window file chooser. The child's assertion traceback
+    fails the test; a traceback or ERROR anywhere in its log fails it too."""
+    def test(xvfb_display, tmp_path):
+        run_in_child(body.__module__, body.__name__, xvfb_display, tmp_path)
+    test.__name__, test.__doc__, test.body = body.__name__, body.__doc__, body
+    return test
 
 
-def open_explorer(scene_path=None, size=(1280, 720), **overrides):
-    """The real window (pyglet, on the current DISPLAY), past two frames."""
+def child_env(display: str, tmp: Path) -> dict:
+    tests = str(Path(__file__).resolve().parent)
+    return {**os.environ, "DISPLAY": display, "XDG_CONFIG_HOME": str(tmp / "config"),
+            "XDG_PICTURES_DIR": str(tmp / "pictures"), "LIGHTING_EXPLORER_NO_NATIVE_DIALOGS": "1",
+            "PYTHONPATH": os.pathsep.join(filter(None, (tests, os.environ.get("PYTHONPATH"))))}
+
+
+def run_in_child(module: str, name: str, display: str, tmp: Path, timeout: float = 300) -> str:
+    proc = subprocess.run([sys.executable, __file__, module, name, str(tmp)], env=child_env(display, tmp),
+                          capture_output=True, text=True, timeout=timeout)
+    log = proc.stdout + proc.stderr
+    (tmp / "child.log").write_text(log)
+    if proc.returncode != 0:
+        pytest.fail(f"{name} failed in its window process (exit {proc.returncode}):\n{log[-6000:]}")
+    bad = [line for line in log.splitlines() if "Traceback" in line or " ERROR " in line]
+    assert not bad, f"the window's log has errors:\n{log[-6000:]}"
+    return log
+
+
+def open_explorer(scene_path=None, size=(1280, 720), show_help=False, **overrides):
+    """The real window (pyglet, on the current DISPLAY), past two frames; the
+    first-start Help window is hidden unless asked for (it covers the view)."""
     from app.ui.main import initial_state, open_window, run_frames
 
     state, saved = initial_state(scene_path, overrides.get("mesh"), overrides.get("material"))
-    config = open_window(state, saved, size=size)
+    config = open_window(state.with_(show_help=show_help), saved, size=size)
     run_frames(config, 2, pace=False)
     return config
 
@@ -153,3 +168,8 @@ class ScriptedWidgets:
     def menu_item(self, label, shortcut="", enabled=True): self.seen.append(label); return label in self.clicks
     def begin_list(self, label, rows): return True
     def end_list(self): pass
+
+
+if __name__ == "__main__":  # the child process of window_test: module, test name, tmp folder
+    module_name, test_name, folder = sys.argv[1:4]
+    getattr(importlib.import_module(module_name), test_name).body(Path(folder))

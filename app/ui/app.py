@@ -21,6 +21,7 @@ from app.ui.session import Autosaver
 from app.ui.state import OPEN, FrameStats, UiState
 from app.ui.style import apply_style
 from app.ui.view3d import View3D
+from app.ui.widgets import ImguiWidgets
 
 CLEAR_COLOUR = (0.16, 0.16, 0.17)
 
@@ -50,6 +51,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.view = View3D(self.ctx, CLEAR_COLOUR)
         self.host = WindowHost(self.view, lambda: self.layout.viewport())
         self.drag = MouseDrag()
+        self.widgets = ImguiWidgets()
         self.pointer = (0.0, 0.0)
         self.session, self.settings_saver = self.startup.session, self.startup.settings
         self.layout = self._layout()
@@ -76,7 +78,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.gui.new_frame(frame_time)
         self.layout = self._layout()
         before = self.state
-        state = draw_ui(before, self.layout)
+        state = draw_ui(before, self.layout, self.widgets)
         state = apply_mesh_change(before, state, self.host)
         state = run_requests(self.host.poll_dialogs(state), self.host)
         self.state = state

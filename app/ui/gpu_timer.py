@@ -14,6 +14,7 @@ import moderngl
 
 DEPTH = 3            # frames between a query and its read-back
 AVERAGE_FRAMES = 20
+UNAVAILABLE_NS = 2**32 - 1
 
 
 class GpuTimer:
@@ -39,7 +40,9 @@ class GpuTimer:
         self._frame += 1
         slot = self._frame % len(self._slots)
         for name in self._used[slot]:
-            self._history[name].append(self._slots[slot][name].elapsed / 1e6)  # ns -> ms
+            elapsed_ns = self._slots[slot][name].elapsed
+            if 0 <= elapsed_ns < UNAVAILABLE_NS:  # Mesa has answered 2**32 - 1 for a first query
+                self._history[name].append(elapsed_ns / 1e6)
         self._used[slot].clear()
 
     def ms(self, name: str) -> float | None:

@@ -56,7 +56,20 @@ class Widgets(Protocol):
 
 
 class ImguiWidgets:
-    """Widgets drawn by Dear ImGui in the current window."""
+    """Widgets drawn by Dear ImGui in the current window.
+
+    Set `rects` to a dict and every labelled widget records its screen
+    rectangle (x0, y0, x1, y1) there: scripted sessions use it to point
+    xdotool at a slider without hard-coding the layout.
+    """
+
+    def __init__(self):
+        self.rects: dict[str, tuple[float, float, float, float]] | None = None
+
+    def _note(self, label: str) -> None:
+        if self.rects is not None:
+            lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
+            self.rects[label] = (lo.x, lo.y, hi.x, hi.y)
 
     def header(self, label, default_open=True):
         flags = imgui.TreeNodeFlags_.default_open if default_open else 0
@@ -99,47 +112,59 @@ class ImguiWidgets:
         options = list(options)
         index = options.index(current) if current in options else -1
         changed, index = imgui.combo(label, index, options)
+        self._note(label)
         return options[index] if changed and 0 <= index < len(options) else current
 
     def slider(self, label, value, lo, hi, fmt="%.3f", log=False):
         flags = imgui.SliderFlags_.logarithmic if log else 0
         changed, new = imgui.slider_float(label, float(value), lo, hi, fmt, flags)
+        self._note(label)
         return new if changed else value
 
     def slider_int(self, label, value, lo, hi):
         changed, new = imgui.slider_int(label, int(value), lo, hi)
+        self._note(label)
         return new if changed else value
 
     def drag(self, label, value, speed, lo=0.0, hi=0.0, fmt="%.3f"):
         changed, new = imgui.drag_float(label, float(value), speed, lo, hi, fmt)
+        self._note(label)
         return new if changed else value
 
     def drag3(self, label, value, speed, fmt="%.3f"):
         changed, new = imgui.drag_float3(label, [float(c) for c in value], speed, 0.0, 0.0, fmt)
+        self._note(label)
         return tuple(new) if changed else tuple(value)
 
     def colour(self, label, rgb, hdr=False):
         flags = imgui.ColorEditFlags_.float | (imgui.ColorEditFlags_.hdr if hdr else 0)
         changed, new = imgui.color_edit3(label, [float(c) for c in rgb], flags)
+        self._note(label)
         return tuple(new) if changed else tuple(rgb)
 
     def checkbox(self, label, value):
         changed, new = imgui.checkbox(label, value)
+        self._note(label)
         return new if changed else value
 
     def button(self, label):
-        return imgui.button(label)
+        clicked = imgui.button(label)
+        self._note(label)
+        return clicked
 
     def selectable(self, label, selected):
         clicked, _ = imgui.selectable(label, selected)
+        self._note(label)
         return clicked
 
     def input_text(self, label, text):
         changed, new = imgui.input_text(label, text)
+        self._note(label)
         return new if changed else text
 
     def input_int2(self, label, value):
         changed, new = imgui.input_int2(label, list(value))
+        self._note(label)
         return tuple(new) if changed else tuple(value)
 
     def committed(self):
@@ -171,13 +196,16 @@ class ImguiWidgets:
         imgui.end()
 
     def begin_menu(self, label):
-        return imgui.begin_menu(label)
+        opened = imgui.begin_menu(label)
+        self._note(label)
+        return opened
 
     def end_menu(self):
         imgui.end_menu()
 
     def menu_item(self, label, shortcut="", enabled=True):
         clicked, _ = imgui.menu_item(label, shortcut, False, enabled)
+        self._note(label)
         return clicked
 
     def begin_list(self, label, rows):

@@ -18,11 +18,10 @@ def colour_row(state: UiState, ui: Widgets, key: str, label: str, rgb, max_stren
     top = None if hdr else 1.0
     rgb = tuple(rgb)
     picked = _clamped(ui.colour(f"{label}##{key}", rgb, hdr=hdr), top)
-    remembered = state.remembered_tint(key)
     value = ui.slider(f"strength##{key}", strength(picked), 0.0, max_strength, "%.3f")
     ui.tooltip(f"{label}: strength (largest channel); the colour keeps its hue")
-    if value != strength(picked):
-        picked = _clamped(with_strength(picked, value, remembered), top)
-    if strength(picked) > 0.0:
-        state = state.remember_tint(key, tint(picked)) if tint(picked) != remembered else state
-    return state, picked
+    if value == strength(picked):
+        return state, picked
+    if strength(picked) > 0.0 and value <= 0.0:  # about to lose the hue: keep it for later
+        state = state.remember_tint(key, tint(picked))
+    return state, _clamped(with_strength(picked, value, state.remembered_tint(key)), top)

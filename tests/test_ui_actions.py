@@ -1,0 +1,162 @@
+"""Requests carried out (app.ui.actions) with a stand-in for the window's GL
+side: opening files by their content, saving without overwriting unasked,
+bad files leaving the state as it was, presets round-tripping through the
+GUI's own buttons and file chooser."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from app.scene.io import save_scene
+from app.scene.model import Material, MeshSpec, Scene
+from app.screenshot import write_png
+from app.ui.actions import apply_mesh_change, preset_choices, run_requests
+from app.ui.dialogs import in_window_dialog
+from app.ui.panels.dialogs import confirm_panel, path_dialog_panel
+from app.ui.panels.material import material_panel
+from app.ui.settings import Settings
+from app.ui.state import MeshInfo, OPEN, SAVE_SCENE, SCREENSHOT, UiState
+from ui_support import ScriptedWidgets
+
+CUBE_OBJ = """v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1
+f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"""
+
+
+class FakeHost:
+    """The window's side without a window: meshes loaded on the CPU only."""
+
+    def __init__(self):
+        self.shots = []
+
+    def mesh_info(self, spec):
+        from app.mesh.load import load_mesh
+        data = load_mesh(spec.source, spec.normalize, spec.crease_angle_deg).data
+        return MeshInfo(spec.source, data.triangle_count, data.vertex_count, data.normals_from_file)
+
+    def mesh_sphere(self, state):
+        return (0.0, 0.0, 0.0), 1.0
+
+    def view_aspect(self):
+        return 4 / 3
+
+    def screenshot(self, state, path, include_ui):
+        write_png(path, np.zeros((4, 4, 3), np.uint8), state.scene)
+        self.shots.append(Path(path))
+
+    def choose(self, state, purpose):
+        return state.with_(dialog=in_window_dialog(state, purpose))
+
+
+@pytest.fixture
+def home(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path / "config"))
+    return tmp_path
+
+
+@pytest.fixture
+def state(home):
+    return UiState(scene=Scene(), settings=Settings(screenshot_dir=str(home / "shots")),
+                   presets=preset_choices())
+
+
+def run(state, *requests):
+    for kind, path in requests:
+        state = state.ask(kind, str(path))
+    return run_requests(state, FakeHost())
+
+
+def test_open_by_content_mesh_scene_preset(state, home):
+    obj = home / "cube.obj"
+    obj.write_text(CUBE_OBJ)
+    new = run(state, (OPEN, obj))
+    assert new.scene.mesh.source == str(obj) and new.mesh.triangles == 12 and not new.status.error
+    assert new.settings.recent[0] == str(obj)
+    scene_file = home / "s.json"
+    save_scene(Scene(shading="flat"), scene_file)
+    new = run(new, (OPEN, scene_file))
+    assert new.scene.shading == "flat" and new.scene_path == str(scene_file)
+    preset = home / "p.json"
+    preset.write_text(json.dumps({"ambient": [0, 0, 0], "diffuse": [1, 0, 0], "specular": [0, 0, 0],
+                                  "shininess": 5}))
+    new = run(new, (OPEN, preset))
+    assert new.scene.material.diffuse == (1, 0, 0) and new.scene.shading == "flat"
+
+
+@pytest.mark.parametrize("name, content", [
+    ("bad.obj", "v 0 0 nan\nf 1 1 1\n"),
+    ("bad.json", "{\"lights\": []}"),
+    ("notjson.json", "{oops"),
+    ("picture.png", "not a png"),
+    ("model.xyz", "?"),
+    ("missing.obj", None),
+])
+def test_bad_file_reports_and_changes_nothing(state, home, name, content):
+    path = home / name
+    if content is not None:
+        path.write_text(content)
+    new = run(state, (OPEN, path))
+    assert new.status.error and new.status.text
+    assert new.scene == state.scene and new.settings == state.settings
+
+
+def test_bad_mesh_from_a_panel_is_undone(state):
+    after = state.with_(scene=state.scene.with_(mesh=MeshSpec(source="builtin:nonsense")))
+    new = apply_mesh_change(state, after, FakeHost())
+    assert new.scene.mesh == state.scene.mesh and new.status.error and "nonsense" in new.status.text
+
+
+def test_save_scene_asks_before_replacing(state, home):
+    target = home / "scene.json"
+    new = run(state, (SAVE_SCENE, target))
+    assert target.exists() and new.scene_path == str(target) and new.confirm is None
+    before = target.read_bytes()
+    changed = new.with_(scene=new.scene.with_(shading="gouraud"))
+    asked = run(changed.with_(scene_path_confirmed=False), (SAVE_SCENE, target))
+    assert asked.confirm is not None and target.read_bytes() == before
+    cancelled = confirm_panel(asked, ScriptedWidgets(clicks={"Cancel##confirm"}))
+    assert cancelled.confirm is None and not cancelled.requests and target.read_bytes() == before
+    replaced = run_requests(confirm_panel(asked, ScriptedWidgets(clicks={"Replace"})), FakeHost())
+    assert json.loads(target.read_text())["shading"] == "gouraud" and replaced.confirm is None
+
+
+def test_screenshot_goes_to_a_new_name_in_the_chosen_folder(state, home):
+    first = run(state, (SCREENSHOT, ""))
+    second = run(first, (SCREENSHOT, ""))
+    shots = sorted((home / "shots").glob("*.png"))
+    assert len(shots) == 2 and not second.status.error
+
+
+def test_in_window_chooser_lists_folders_and_files(state, home):
+    (home / "sub").mkdir()
+    (home / "a.obj").write_text(CUBE_OBJ)
+    (home / "notes.txt").write_text("x")
+    dialog = in_window_dialog(state.with_(settings=Settings(recent=(str(home / "a.obj"),))), "open_mesh")
+    assert [(e.name, e.is_dir) for e in dialog.entries] == [("sub", True), ("a.obj", False)]
+    picked = path_dialog_panel(state.with_(dialog=dialog), ScriptedWidgets(clicks={"a.obj##entry"}))
+    assert picked.dialog.name == "a.obj"
+    opened = path_dialog_panel(picked, ScriptedWidgets(clicks={"Open"}))
+    assert opened.dialog is None and opened.requests[-1].path == str(home / "a.obj")
+
+
+def test_preset_round_trip_through_the_gui(state, home):
+    """Save preset... -> chooser -> Save writes the user's preset; after an
+    edit, picking it in the preset list brings the material back."""
+    gold = Material((0.24725, 0.1995, 0.0745), (0.75164, 0.60648, 0.22648),
+                    (0.628281, 0.555802, 0.366065), 51.2, "gold")
+    state = state.with_(scene=state.scene.with_(material=gold))
+    state = run_requests(material_panel(state, ScriptedWidgets(clicks={"Save preset..."})), FakeHost())
+    assert state.dialog is not None and state.dialog.folder == str(home / "config/lighting-explorer/presets")
+    state = path_dialog_panel(state, ScriptedWidgets({"File name or path": "my gold"}, clicks={"Save"}))
+    state = run_requests(state, FakeHost())
+    saved = home / "config/lighting-explorer/presets/my gold.json"
+    assert saved.exists() and ("my gold", str(saved)) in state.presets
+    edited = material_panel(state, ScriptedWidgets({"Shininess α": 3.0}))
+    assert edited.scene.material.shininess == 3.0
+    picked = run_requests(material_panel(edited, ScriptedWidgets({"Preset": "my gold"})), FakeHost())
+    assert picked.scene.material == Material(gold.ambient, gold.diffuse, gold.specular, 51.2, "my gold")
+    again = run_requests(material_panel(picked, ScriptedWidgets(clicks={"Save preset..."})), FakeHost())
+    again = run_requests(path_dialog_panel(again, ScriptedWidgets(clicks={"Save"})), FakeHost())
+    assert again.confirm is not None, "saving over the existing preset must ask first"
