@@ -96,11 +96,14 @@ class BareDraw:
                                     ctx.buffer(mesh.faces.astype("u4")), index_element_size=4)
         self.fbo = ctx.framebuffer(ctx.renderbuffer((WIDTH, HEIGHT)), ctx.depth_renderbuffer((WIDTH, HEIGHT)))
 
-    def frame(self) -> np.ndarray:
+    def draw(self) -> None:
         self.fbo.use()
         self.fbo.clear(0.1, 0.1, 0.1, 1.0)
         self.ctx.enable_only(moderngl.DEPTH_TEST | (moderngl.CULL_FACE if self.cull else 0))
         self.vao.render()
+
+    def frame(self) -> np.ndarray:
+        self.draw()
         return np.frombuffer(self.fbo.read(components=3), np.uint8).reshape(HEIGHT, WIDTH, 3)[::-1].copy()
 
 
@@ -111,12 +114,17 @@ def bench_frames(frames: int) -> list[tuple]:
         for level in (3, 5, 7):
             scene = scene_for(level)
             tris = load_mesh(scene.mesh.source).faces.shape[0]
-            core_ms = median_ms(lambda: core.render(scene), ctx, frames)
-            bare_cull = median_ms(BareDraw(ctx, scene, True).frame, ctx, frames)
-            bare_all = median_ms(BareDraw(ctx, scene, False).frame, ctx, frames)
-            rows.append((tris, core_ms, bare_cull, bare_all))
-            print(f"icosphere:{level} {tris} tris: core {core_ms:.1f} ms, bare culled {bare_cull:.1f} ms, "
-                  f"bare unculled {bare_all:.1f} ms", flush=True)
+            culled, unculled = BareDraw(ctx, scene, True), BareDraw(ctx, scene, False)
+            # Interleaved so that load from other processes hits both alike.
+            row = [tris]
+            for core_step, bare_step, bare_all_step in ((lambda: core.render(scene), culled.frame, unculled.frame),
+                                                        (lambda: core.draw(scene), culled.draw, unculled.draw)):
+                row += [median_ms(core_step, ctx, frames), median_ms(bare_step, ctx, frames),
+                        median_ms(bare_all_step, ctx, frames)]
+            rows.append(tuple(row))
+            print(f"icosphere:{level} {tris} tris: core/bare/bare-unculled, with read "
+                  f"{row[1]:.1f}/{row[2]:.1f}/{row[3]:.1f} ms, draw only {row[4]:.1f}/{row[5]:.1f}/{row[6]:.1f} ms",
+                  flush=True)
         return rows, ctx.info["GL_RENDERER"], ctx.info["GL_VERSION"]
 
 
@@ -171,6 +179,11 @@ def cpu_name() -> str:
     return platform.processor()
 
 
+def _row(tris, core_ms, bare_cull, bare_all) -> str:
+    return (f"| {tris:,} | {core_ms:.1f} | {bare_cull:.1f} | {core_ms / bare_cull:.2f} | "
+            f"{bare_all:.1f} | {bare_all / bare_cull:.2f}x |")
+
+
 def report(frames_rows, renderer, version, load_rows, cli_s, frames: int) -> str:
     import os
     lines = [
@@ -183,12 +196,15 @@ def report(frames_rows, renderer, version, load_rows, cli_s, frames: int) -> str
         "",
         "## Frame time: the core against a bare moderngl draw-and-read",
         "",
-        "| triangles | HeadlessRenderer.render (ms) | bare draw+read, culled (ms) | ratio | bare, no culling (ms) | culling speed-up |",
+        "Draw and read back (`HeadlessRenderer.render` against `draw` + `fbo.read` + flip):",
+        "",
+        "| triangles | core (ms) | bare, culled (ms) | ratio core/bare | bare, no culling (ms) | culling speed-up |",
         "|---:|---:|---:|---:|---:|---:|",
     ]
-    for tris, core_ms, bare_cull, bare_all in frames_rows:
-        lines.append(f"| {tris:,} | {core_ms:.1f} | {bare_cull:.1f} | {core_ms / bare_cull:.2f} | "
-                     f"{bare_all:.1f} | {bare_all / bare_cull:.2f}x |")
+    lines += [_row(r[0], *r[1:4]) for r in frames_rows]
+    lines += ["", "Draw only (`HeadlessRenderer.draw` against the bare draw, each + `ctx.finish()`):", "",
+              lines[-len(frames_rows) - 2], lines[-len(frames_rows) - 1]]
+    lines += [_row(r[0], *r[4:7]) for r in frames_rows]
     lines += ["", "## Loading and preparing a large OBJ (normalize on, best of 3)", "",
               "| triangles | normals in file | file size (MB) | load + prepare (s) |", "|---:|:---:|---:|---:|"]
     for tris, with_normals, seconds, size in load_rows:
