@@ -85,6 +85,13 @@ def test_open_by_content_mesh_scene_preset(state, home):
     assert new.scene.material.diffuse == (1, 0, 0) and new.scene.shading == "flat"
 
 
+def test_open_our_png_loads_its_scene_but_never_saves_over_it(state, home):
+    png = home / "shot.png"
+    write_png(png, np.zeros((2, 2, 3), np.uint8), Scene(shading="gouraud"))
+    new = run(state.with_(scene_path=str(home / "old.json"), scene_path_confirmed=True), (OPEN, png))
+    assert new.scene.shading == "gouraud" and new.scene_path is None and not new.status.error
+
+
 @pytest.mark.parametrize("name, content", [
     ("bad.obj", "v 0 0 nan\nf 1 1 1\n"),
     ("bad.json", "{\"lights\": []}"),

@@ -5,14 +5,13 @@ from __future__ import annotations
 
 import json
 import math
-import os
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from app.model.transforms import view_matrix
-from app.scene.io import save_scene, scene_from_dict, scene_to_dict
+from app.scene.io import scene_from_dict, scene_to_dict
 from app.scene.model import Camera, Light, Scene
 from app.ui import camera as orbit
 from app.ui.layout import Layout

@@ -109,6 +109,29 @@ def test_scripted_user_session(tmp):
         user.click("Open")
         material = config.state.scene.material
         assert (material.shininess, material.name) == (saved_material.shininess, "session_preset")
+
+        scene = config.state.scene
+        user.move(*centre)
+        user.run("keydown", "shift")
+        user.drag(centre, (centre[0] - 120, centre[1] + 30))
+        user.run("keyup", "shift")
+        moved = config.state.scene.lights[0].position
+        assert moved != scene.lights[0].position and config.state.scene.camera == scene.camera
+        radius = lambda p: float(np.linalg.norm(np.subtract(p, scene.camera.target)))  # noqa: E731
+        assert radius(moved) == pytest.approx(radius(scene.lights[0].position))
+
+        user.run("key", "ctrl+s")
+        assert config.state.dialog is not None and config.state.dialog.purpose == "save_scene"
+        user.click("File name or path")
+        user.run("key", "ctrl+a")
+        user.run("type", "--delay", "20", "my_scene", frames_after=3 * len("my_scene") + 5)
+        user.click("Save")
+        assert load_scene(tmp / "my_scene.json") == config.state.scene
+        user.move(*centre)
+        user.run("key", "1")
+        user.run("key", "ctrl+s")  # the user has chosen this file: Save now writes it at once
+        assert config.state.dialog is None and config.state.confirm is None
+        assert load_scene(tmp / "my_scene.json").shading == "flat"
         final = config.state.scene
     finally:
         close_explorer(config)

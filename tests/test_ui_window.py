@@ -222,3 +222,52 @@ def test_corrupt_session_is_set_aside_and_a_good_one_restored(tmp):
         assert config.state.scene.shading == "flat" and not config.state.status.error
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_msaa_and_resize_keep_the_view_beside_the_panels(tmp):
+    from app.ui.state import SCREENSHOT
+
+    config = open_explorer()
+    try:
+        plain = view_region(config, screen_after_frame(config))
+        config.state = config.state.with_(settings=replace(config.state.settings, msaa_samples=4))
+        smooth = view_region(config, screen_after_frame(config))
+        edges = np.abs(smooth.astype(int) - plain).max(axis=2) > 8
+        assert 0 < edges.mean() < 0.05, "MSAA should change the silhouette's pixels only"
+        config.state = config.state.ask(SCREENSHOT)
+        frames(config, 1)
+        assert len(new_shots(tmp)) == 1 and not config.state.status.error
+        config.wnd.size = (1000, 640)
+        frames(config, 4)
+        assert config.wnd.buffer_size == (1000, 640)
+        x, y, w, h = config.layout.viewport()
+        assert (x, x + w) == (380, 1000) and y + h < 640 and h > 500
+        resized = screen_after_frame(config)
+        background = np.round(np.asarray(config.state.scene.background) * 255)
+        view = view_region(config, resized)
+        assert view.shape == (h, w, 3)
+        covered = np.abs(view.astype(int) - background).max(axis=2) > 3
+        assert 0.05 < covered.mean() < 0.9
+    finally:
+        close_explorer(config)
+
+
+@window_test
+def test_idle_window_draws_rarely_and_wakes_on_input(tmp):
+    import time
+
+    from app.ui.main import IDLE_FPS, run_frames
+
+    config = open_explorer()
+    try:
+        config.last_activity = time.perf_counter() - 10
+        start = time.perf_counter()
+        run_frames(config, 3, pace=True)
+        assert time.perf_counter() - start > 1.5 / IDLE_FPS, "an idle window kept drawing at full rate"
+        config.wnd.mouse_position_event_func(600, 300, 1, 1)
+        start = time.perf_counter()
+        run_frames(config, 6, pace=True)
+        assert time.perf_counter() - start < 6 / IDLE_FPS, "input did not wake the window"
+    finally:
+        close_explorer(config)

@@ -3,6 +3,7 @@ scene with the shared Renderer, the ImGui panels beside it, and routing
 input to the camera only when ImGui does not want it."""
 from __future__ import annotations
 
+import os
 import time
 from dataclasses import dataclass, replace
 
@@ -24,6 +25,11 @@ from app.ui.view3d import View3D
 from app.ui.widgets import ImguiWidgets
 
 CLEAR_COLOUR = (0.16, 0.16, 0.17)
+IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw less often
+
+
+def window_title(scene_path: str | None) -> str:
+    return f"{os.path.basename(scene_path)} - Lighting Explorer" if scene_path else "Lighting Explorer"
 
 
 @dataclass
@@ -56,6 +62,16 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.session, self.settings_saver = self.startup.session, self.startup.settings
         self.layout = self._layout()
         self.state = self._with_mesh(self.startup.state)
+        self.last_activity = time.perf_counter()
+        self.wnd.title = window_title(self.state.scene_path)
+
+    def idle(self, now: float) -> bool:
+        """Nothing to show that the last frame did not (app.ui.main paces by it)."""
+        busy = self.host.native is not None or self.host.pending_capture is not None
+        return not busy and now - self.last_activity > IDLE_AFTER_S
+
+    def _active(self) -> None:
+        self.last_activity = time.perf_counter()
 
     def _with_mesh(self, state: UiState) -> UiState:
         """Load the starting mesh; a missing or bad one falls back to the teapot."""
@@ -81,6 +97,11 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         state = draw_ui(before, self.layout, self.widgets)
         state = apply_mesh_change(before, state, self.host)
         state = run_requests(self.host.poll_dialogs(state), self.host)
+        if (state.scene, state.settings, state.dialog, state.confirm) != \
+                (before.scene, before.settings, before.dialog, before.confirm):
+            self._active()
+        if state.scene_path != before.scene_path:
+            self.wnd.title = window_title(state.scene_path)
         self.state = state
         self._draw_scene()
         with self.view.timer.span("ui"):
@@ -125,6 +146,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         return self.state.dialog is not None or self.state.confirm is not None
 
     def on_resize(self, width: int, height: int) -> None:
+        self._active()
         self.gui.on_resize(width, height)
         self.view.drop_msaa()
 
@@ -132,6 +154,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self._persist(None)
 
     def on_key_event(self, key, action, modifiers) -> None:
+        self._active()
         self.gui.on_key_event(key, action, modifiers)
         if action != self.wnd.keys.ACTION_PRESS or self.gui.want_capture_keyboard or self._modal_open():
             return
@@ -140,32 +163,39 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.state = run_command(self.state, command)
 
     def on_unicode_char_entered(self, char: str) -> None:
+        self._active()
         self.gui.on_unicode_char_entered(char)
 
     def on_mouse_position_event(self, x, y, dx, dy) -> None:
+        self._active()
         self.gui.on_mouse_position_event(x, y, dx, dy)
         self.pointer = (x, y)
 
     def on_mouse_press_event(self, x, y, button) -> None:
+        self._active()
         self.gui.on_mouse_press_event(x, y, button)
         self.pointer = (x, y)
         if not self.gui.want_capture_mouse and self.layout.in_view(x, y) and not self._modal_open():
             self.drag.press(button, bool(self.wnd.modifiers.ctrl), bool(self.wnd.modifiers.shift))
 
     def on_mouse_drag_event(self, x, y, dx, dy) -> None:
+        self._active()
         self.gui.on_mouse_drag_event(x, y, dx, dy)
         self.pointer = (x, y)
         self.state = self.drag.move(self.state, dx, dy, round(self.layout.view_rect[3]))
 
     def on_mouse_release_event(self, x, y, button) -> None:
+        self._active()
         self.gui.on_mouse_release_event(x, y, button)
         self.drag.release(button)
 
     def on_mouse_scroll_event(self, x_offset, y_offset) -> None:
+        self._active()
         self.gui.on_mouse_scroll_event(x_offset, y_offset)
         if not self.gui.want_capture_mouse and self.layout.in_view(*self.pointer) and not self._modal_open():
             self.state = scroll(self.state, y_offset)
 
     def on_files_dropped_event(self, x, y, paths) -> None:
+        self._active()
         for path in paths:
             self.state = self.state.ask(OPEN, str(path))

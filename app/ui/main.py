@@ -22,6 +22,7 @@ from app.ui.state import Status, UiState
 
 log = logging.getLogger(__name__)
 FRAME_BUDGET_S = 1.0 / 60.0  # without working vsync (Xvfb, llvmpipe) idle frames would spin a core
+IDLE_FPS = 4.0  # enough for ImGui's text cursor to blink
 
 
 def initial_state(scene_path: str | None, mesh: str | None, material: str | None) -> tuple[UiState, Scene | None]:
@@ -64,12 +65,31 @@ def open_window(state: UiState, saved: Scene | None, size=(1280, 720), visible: 
         cls, args=["--window", "pyglet", "--vsync", "true"])
 
 
+def dispatch_events(wnd) -> bool:
+    """Let pyglet deliver pending input without drawing; False if it cannot."""
+    native = getattr(wnd, "_window", None)  # moderngl-window has no public poll
+    if native is None or not hasattr(native, "dispatch_events"):
+        return False
+    native.dispatch_events()
+    return True
+
+
 def run_frames(config, frames: int | None = None, pace: bool = True) -> None:
-    """Run the frame loop until the window closes (or `frames` frames)."""
+    """Run the frame loop until the window closes (or `frames` frames).
+
+    With `pace`, frames are at most 60 a second, and an idle window (no input
+    or change for a second) draws only IDLE_FPS frames a second while still
+    taking events at once: the last picture stays on screen meanwhile.
+    """
     wnd, count, last = config.wnd, 0, time.perf_counter()
     while not wnd.is_closing and (frames is None or count < frames):
         now = time.perf_counter()
-        wnd.clear(*config.clear_color)
+        if pace and config.idle(now) and now - last < 1.0 / IDLE_FPS and dispatch_events(wnd):
+            time.sleep(0.01)
+            continue
+        # No whole-window clear: the 3D pass clears its viewport and the
+        # opaque menu bar, panel column and status line cover the rest (a
+        # 1280x720 clear costs 2.5 ms under llvmpipe, a quarter of a frame).
         wnd.use()
         wnd.render(now, now - last)
         wnd.swap_buffers()
