@@ -124,7 +124,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.state = self.state.report(describe(exc), True)
         self.view.timer.end_frame()
         timer = self.view.timer
-        self.state = self.state.with_(stats=FrameStats(timer.ms("scene"), timer.ms("ui")))
+        self.state = self.state.with_(stats=FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software))
         self._persist(time.monotonic())
 
     def _persist(self, now: float | None = None) -> None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 import os
+import signal
 import time
 
 from app.overrides import apply_overrides
@@ -104,9 +105,15 @@ def run_window(scene_path: str | None = None, *, mesh: str | None = None,
     """The GUI entry point of app.cli; returns the exit status."""
     state, saved = initial_state(scene_path, mesh, material)
     config = open_window(state, saved)
+    # A desktop session ending (SIGTERM) closes the window like its close
+    # button, so the loop ends and the session is saved.
+    # Only a flag here: closing the pyglet window inside the handler would
+    # pull it from under the frame being drawn.
+    previous = signal.signal(signal.SIGTERM, lambda *_: setattr(config.wnd, "is_closing", True))
     try:
         run_frames(config)
     finally:
+        signal.signal(signal.SIGTERM, previous)
         config.shutdown()
         config.wnd.close()
         config.wnd.destroy()

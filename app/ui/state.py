@@ -48,9 +48,12 @@ class MeshInfo:
 
 @dataclass(frozen=True)
 class FrameStats:
-    """GPU times of the last measured frame (GL timer queries), milliseconds."""
+    """GPU times of the last measured frames (GL timer queries), milliseconds.
+    `partial` marks a GL whose timer queries miss work (Mesa's llvmpipe
+    rasterises on worker threads outside the query)."""
     scene_ms: float | None = None
     ui_ms: float | None = None
+    partial: bool = False
 
 
 @dataclass(frozen=True)

@@ -24,6 +24,7 @@ class View3D:
         self.timer = GpuTimer(ctx)
         self.clear_colour = clear_colour
         self._msaa: OffscreenTarget | None = None
+        self.software = "llvmpipe" in ctx.info.get("GL_RENDERER", "").lower()
 
     def _msaa_target(self, size: tuple[int, int], samples: int) -> OffscreenTarget:
         """A window-sized multisampled target, remade when the size or count changes."""

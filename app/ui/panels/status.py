@@ -15,7 +15,8 @@ def frame_summary(state: UiState) -> str:
     stats = state.stats
     triangles = f"{state.mesh.triangles:,} triangles" if state.mesh else "no mesh"
     msaa = f" | MSAA {state.settings.msaa_samples}x" if state.settings.msaa_samples else ""
-    return (f"GPU 3D {_ms(stats.scene_ms)} + UI {_ms(stats.ui_ms)} | {triangles} | "
+    partial = " (software GL: timer queries see part of the work)" if stats.partial else ""
+    return (f"GPU 3D {_ms(stats.scene_ms)} + UI {_ms(stats.ui_ms)}{partial} | {triangles} | "
             f"{state.scene.shading.capitalize()}{msaa}")
 
 
