@@ -27,6 +27,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from app.mesh.load import load_mesh  # noqa: E402
+from benchmarks.million_obj import write_million_triangle_obj  # noqa: E402
 from app.render.headless import HeadlessRenderer  # noqa: E402
 from app.render.frame import FrameMatrices, frame_uniforms  # noqa: E402
 from app.scene.model import Camera, ImageSize, Light, MeshSpec, Scene  # noqa: E402
@@ -145,17 +146,28 @@ def write_obj(path: Path, with_normals: bool) -> int:
 def bench_load() -> list[tuple]:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "million.obj"
+        tris = write_million_triangle_obj(path, per_face_normals=True)
+        seconds = _best_load(path)
+        rows.append((tris, "one per face", seconds, path.stat().st_size / 1e6))
+        print(f"load {tris} tris, one normal per face: {seconds:.2f} s", flush=True)
         for with_normals in (True, False):
             path = Path(tmp) / "big.obj"
             tris = write_obj(path, with_normals)
-            times = []
-            for _ in range(3):
-                start = time.perf_counter()
-                load_mesh(str(path), True, 180.0)
-                times.append(time.perf_counter() - start)
-            rows.append((tris, with_normals, min(times), path.stat().st_size / 1e6))
-            print(f"load {tris} tris, normals in file {with_normals}: {min(times):.2f} s", flush=True)
+            seconds = _best_load(path)
+            rows.append((tris, "per vertex" if with_normals else "none (computed)", seconds,
+                         path.stat().st_size / 1e6))
+            print(f"load {tris} tris, normals in file {with_normals}: {seconds:.2f} s", flush=True)
     return rows
+
+
+def _best_load(path: Path) -> float:
+    times = []
+    for _ in range(3):
+        start = time.perf_counter()
+        load_mesh(str(path), True, 180.0)
+        times.append(time.perf_counter() - start)
+    return min(times)
 
 
 def bench_cli(runs: int = 5) -> float:
@@ -206,9 +218,9 @@ def report(frames_rows, renderer, version, load_rows, cli_s, frames: int) -> str
               lines[-len(frames_rows) - 2], lines[-len(frames_rows) - 1]]
     lines += [_row(r[0], *r[4:7]) for r in frames_rows]
     lines += ["", "## Loading and preparing a large OBJ (normalize on, best of 3)", "",
-              "| triangles | normals in file | file size (MB) | load + prepare (s) |", "|---:|:---:|---:|---:|"]
+              "| triangles | normals in file | file size (MB) | load + prepare (s) |", "|---:|:---|---:|---:|"]
     for tris, with_normals, seconds, size in load_rows:
-        lines.append(f"| {tris:,} | {'yes' if with_normals else 'no (computed)'} | {size:.0f} | {seconds:.2f} |")
+        lines.append(f"| {tris:,} | {with_normals} | {size:.0f} | {seconds:.2f} |")
     lines += ["", "## `lighting-explorer render` of the default scene", "",
               f"Process start to PNG (800x600 teapot), median of 5 runs: **{cli_s:.2f} s**.", ""]
     return "\n".join(lines)

@@ -31,12 +31,12 @@ TOLERANCE = 2  # 8-bit steps: float colours are rounded once when blended into t
 def xvfb_display():
     """Start Xvfb on the first free display :99..:120, export DISPLAY, stop it afterwards."""
     if shutil.which("Xvfb") is None:
-        pytest.skip("Xvfb not installed")
+        pytest.fail("Xvfb is not installed: ./install.sh installs it")
     for number in range(99, 121):
         if not (Path(f"/tmp/.X11-unix/X{number}").exists() or Path(f"/tmp/.X{number}-lock").exists()):
             break
     else:
-        pytest.skip("no free X display number in :99..:120")
+        pytest.fail("no free X display number in :99..:120")
     server = subprocess.Popen(
         ["Xvfb", f":{number}", "-nolisten", "tcp", "-screen", "0", "1024x768x24"],
         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
@@ -47,7 +47,7 @@ def xvfb_display():
         time.sleep(0.05)
     if not socket.exists():
         server.kill()
-        pytest.skip(f"Xvfb :{number} did not start")
+        pytest.fail(f"Xvfb :{number} did not start")
     old_display = os.environ.get("DISPLAY")
     os.environ["DISPLAY"] = f":{number}"
     yield f":{number}"
@@ -244,7 +244,7 @@ def test_mouse_drag_through_window_callbacks_moves_slider(app):
 
 def test_real_x_mouse_events_move_slider(app):
     if shutil.which("xdotool") is None:
-        pytest.skip("xdotool not installed")
+        pytest.fail("xdotool is not installed: ./install.sh installs it")
     wx, wy = app.wnd.position
     sx0, sy0, sx1, sy1 = app.slider_rect
     y = wy + (sy0 + sy1) // 2

@@ -35,10 +35,10 @@ def xvfb_display():
     so a window never opens inside the pytest process itself (see window_test).
     """
     if shutil.which("Xvfb") is None:
-        pytest.skip("Xvfb not installed")
+        pytest.fail("Xvfb is not installed: ./install.sh installs it")
     number = _free_display()
     if number is None:
-        pytest.skip("no free X display number")
+        pytest.fail("no free X display number")
     server = subprocess.Popen(["Xvfb", f":{number}", "-nolisten", "tcp", "-screen", "0", SCREEN],
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     socket, deadline = Path(f"/tmp/.X11-unix/X{number}"), time.monotonic() + 10
@@ -46,7 +46,7 @@ def xvfb_display():
         time.sleep(0.05)
     if not socket.exists():
         server.kill()
-        pytest.skip(f"Xvfb :{number} did not start")
+        pytest.fail(f"Xvfb :{number} did not start")
     yield f":{number}"
     server.terminate()
     server.wait(timeout=10)

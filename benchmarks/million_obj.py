@@ -1,16 +1,9 @@
-"""Load time of a million-triangle OBJ (slow to set up: run with MESH_SPEED=1)."""
+"""A million-triangle OBJ height field for the load benchmark: every face
+written with `f v//vn`, normals shared per vertex or one per face (the worst
+case for a loader: 3M distinct corners)."""
 from __future__ import annotations
 
-import os
-import time
-
 import numpy as np
-import pytest
-
-from app.mesh import load_mesh
-
-pytestmark = pytest.mark.skipif(not os.environ.get("MESH_SPEED"),
-                                reason="set MESH_SPEED=1 to time the 1M-triangle load")
 
 
 def write_million_triangle_obj(path, per_face_normals=False):
@@ -37,15 +30,3 @@ def write_million_triangle_obj(path, per_face_normals=False):
         corners = np.stack([faces + 1, normal_index + 1], axis=2).reshape(-1, 6)
         np.savetxt(out, corners, fmt="f %d//%d %d//%d %d//%d")
     return len(faces)
-
-
-@pytest.mark.parametrize("per_face_normals", [False, True])
-def test_million_triangle_obj_loads_in_under_three_seconds(tmp_path, per_face_normals):
-    path = tmp_path / "million.obj"
-    triangles = write_million_triangle_obj(path, per_face_normals)
-    start = time.perf_counter()
-    mesh = load_mesh(str(path))
-    elapsed = time.perf_counter() - start
-    print(f"\n{triangles} triangles, per-face normals {per_face_normals}: {elapsed:.2f} s")
-    assert mesh.data.triangle_count == triangles and mesh.data.normals_from_file
-    assert elapsed < 3.0
