@@ -44,7 +44,8 @@ def test_flat_program_reads_no_normals(pool):
 def test_variant_defines_name_each_light():
     v = Variant.of(SPHERE.with_(lights=(Light(type="spot"), Light(type="point"), Light(type="spot"))))
     d = v.defines()
-    assert d["NUM_LIGHTS"] == "3" and d["LIGHT_0"] == "spot_light" and d["LIGHT_1"] == "point_light"
+    assert d["NUM_LIGHTS"] == "3"
+    assert d["LIGHT_SUM(P, N, V)"] == "(spot_light(0, P, N, V) + point_light(1, P, N, V) + spot_light(2, P, N, V))"
     assert "HAS_DIRECTIONAL" not in d and d["SHADING_PHONG"] == "1" and d["TWO_SIDED"] == "1"
 
 

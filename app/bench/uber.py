@@ -6,11 +6,12 @@ import moderngl
 import numpy as np
 
 from app.render.renderer import Renderer
+from app.render.variant import light_sum
 from app.render.uniforms import as_float32
 from app.scene.model import LIGHT_TYPES, MAX_LIGHTS, SHADING_MODES, Scene
 
 UBER_DEFINES = {"NUM_LIGHTS": str(MAX_LIGHTS), "HAS_POINT": "1", "HAS_DIRECTIONAL": "1",
-                "HAS_SPOT": "1", **{f"LIGHT_{i}": "uber_light" for i in range(MAX_LIGHTS)}}
+                "HAS_SPOT": "1", "LIGHT_SUM(P, N, V)": light_sum(["uber_light"] * MAX_LIGHTS)}
 
 
 def uber_program(renderer: Renderer) -> moderngl.Program:

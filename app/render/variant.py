@@ -10,6 +10,11 @@ from app.scene.model import Scene
 _LIGHT_FUNCTIONS = {"point": "point_light", "directional": "directional_light", "spot": "spot_light"}
 
 
+def light_sum(functions: list[str]) -> str:
+    """The body of the LIGHT_SUM macro: light i lit by functions[i]."""
+    return "(" + " + ".join(f"{fn}({i}, P, N, V)" for i, fn in enumerate(functions)) + ")"
+
+
 @dataclass(frozen=True)
 class Variant:
     shading: str
@@ -27,8 +32,7 @@ class Variant:
             defines["TWO_SIDED"] = "1"
         for kind in sorted(set(self.light_types)):
             defines[f"HAS_{kind.upper()}"] = "1"
-        for i, kind in enumerate(self.light_types):
-            defines[f"LIGHT_{i}"] = _LIGHT_FUNCTIONS[kind]
+        defines["LIGHT_SUM(P, N, V)"] = light_sum([_LIGHT_FUNCTIONS[k] for k in self.light_types])
         return defines
 
     @property

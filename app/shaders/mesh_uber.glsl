@@ -6,7 +6,7 @@
 // same outputs, so it renders the pixels the specialised program does.
 //
 // The prelude defines NUM_LIGHTS 8 (MAX_LIGHTS), HAS_POINT, HAS_DIRECTIONAL and
-// HAS_SPOT (all light code compiled in), and LIGHT_0 … LIGHT_7 as uber_light.
+// HAS_SPOT (all light code compiled in), and LIGHT_SUM over 8 uber_light calls.
 
 const int SHADING_FLAT = 0;
 const int SHADING_GOURAUD = 1;

@@ -2,9 +2,10 @@
 // the flat (geometry stage), Gouraud (vertex stage) and Phong (fragment stage)
 // programs. Everything is in eye space: the camera at the origin looking down -z.
 //
-// The prelude defines NUM_LIGHTS, LIGHT_<i> (the function lighting light i:
-// point_light, directional_light or spot_light) and HAS_POINT / HAS_DIRECTIONAL
-// / HAS_SPOT, so a program carries only the code its scene's lights use.
+// The prelude defines NUM_LIGHTS, LIGHT_SUM(P, N, V) (the sum of each light's
+// function: e.g. point_light(0, P, N, V) + spot_light(1, P, N, V)) and
+// HAS_POINT / HAS_DIRECTIONAL / HAS_SPOT, so a program carries only the code
+// its scene's lights use.
 // Material and light colours arrive premultiplied (kd⊙Ld, ks⊙Ls per light, and
 // the summed ambient Σ ka⊙La), computed in float64 on the CPU.
 
@@ -98,27 +99,6 @@ vec3 phong(vec3 P, vec3 n) {
     vec3 N = n / n_length;
     float p_length = length(P);
     vec3 V = p_length > DEGENERATE_LENGTH ? -P / p_length : N;
-    vec3 sum = u_ambient + LIGHT_0(0, P, N, V);
-#if NUM_LIGHTS > 1
-    sum += LIGHT_1(1, P, N, V);
-#endif
-#if NUM_LIGHTS > 2
-    sum += LIGHT_2(2, P, N, V);
-#endif
-#if NUM_LIGHTS > 3
-    sum += LIGHT_3(3, P, N, V);
-#endif
-#if NUM_LIGHTS > 4
-    sum += LIGHT_4(4, P, N, V);
-#endif
-#if NUM_LIGHTS > 5
-    sum += LIGHT_5(5, P, N, V);
-#endif
-#if NUM_LIGHTS > 6
-    sum += LIGHT_6(6, P, N, V);
-#endif
-#if NUM_LIGHTS > 7
-    sum += LIGHT_7(7, P, N, V);
-#endif
+    vec3 sum = u_ambient + LIGHT_SUM(P, N, V);
     return clamp(sum, 0.0, 1.0);
 }
