@@ -1,0 +1,77 @@
+"""How far a shading mode's picture is from the per-fragment reference, in
+8-bit levels: the per-pixel error (largest channel difference), RMSE and max
+over the pixels the mesh covers in both pictures, and the heat colour map.
+
+The GPU heat map (app/shaders/error_map.glsl) does the same integer
+arithmetic as `heat_colours`, so the two agree exactly."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+LEVELS = 255
+# Colour-map stops (position, RGB 0-255), an approximation of matplotlib's
+# "inferno": dark for no error, perceptually ordered, readable at small values.
+HEAT_STOPS = ((0.0, (0, 0, 4)), (0.14, (40, 11, 84)), (0.29, (101, 21, 110)), (0.43, (159, 42, 99)),
+              (0.57, (212, 72, 66)), (0.71, (245, 125, 21)), (0.86, (250, 193, 39)), (1.0, (252, 255, 164)))
+UNCOVERED = (48, 48, 52)   # pixels where either picture shows background
+SCALES = ("auto", "4", "16", "32", "64", "255")   # the heat map's full-scale choices, in levels
+
+
+@dataclass(frozen=True)
+class ErrorStats:
+    """Over the pixels covered in both pictures, all channels, 8-bit levels."""
+    rmse: float
+    max_level: int
+    covered: int       # pixels counted
+    pixels: int        # pixels in the picture
+
+
+def error_levels(current: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """|current − reference| per pixel, the largest channel, in levels (H×W int)."""
+    diff = np.abs(current.astype(np.int16) - reference.astype(np.int16))
+    return diff.max(axis=2).astype(np.int32)
+
+
+def error_stats(current: np.ndarray, reference: np.ndarray, covered: np.ndarray) -> ErrorStats:
+    """RMSE and max of |current − reference| over `covered` pixels (uint8 images)."""
+    diff = np.abs(current.astype(np.int16) - reference.astype(np.int16))[covered]
+    if diff.size == 0:
+        return ErrorStats(0.0, 0, 0, int(covered.size))
+    rmse = float(np.sqrt(np.mean(diff.astype(np.float64) ** 2)))
+    return ErrorStats(rmse, int(diff.max()), int(covered.sum()), int(covered.size))
+
+
+def full_scale(choice: str, stats: ErrorStats | None) -> int:
+    """Levels shown as the top colour: the current max for "auto" (at least 1)."""
+    if choice == "auto":
+        return max(1, stats.max_level if stats else 1)
+    return int(choice)
+
+
+def heat_lut() -> np.ndarray:
+    """(256, 3) uint8: the colour of each of 256 steps from 0 to full scale."""
+    t = np.linspace(0.0, 1.0, LEVELS + 1)
+    stops = np.array([s for s, _ in HEAT_STOPS])
+    colours = np.array([c for _, c in HEAT_STOPS], dtype=np.float64)
+    channels = [np.interp(t, stops, colours[:, k]) for k in range(3)]
+    return np.round(np.stack(channels, axis=1)).astype(np.uint8)
+
+
+def lut_index(levels: np.ndarray, scale: int) -> np.ndarray:
+    """Integer step of each error level: round(255·level/scale), clamped to 255."""
+    levels = np.minimum(np.asarray(levels, dtype=np.int64), scale)
+    return np.minimum(LEVELS, (levels * LEVELS + scale // 2) // scale)
+
+
+def heat_colours(levels: np.ndarray, covered: np.ndarray, scale: int) -> np.ndarray:
+    """The heat map as H×W×3 uint8 (UNCOVERED outside the mesh)."""
+    image = heat_lut()[lut_index(levels, scale)]
+    image[~covered] = UNCOVERED
+    return image
+
+
+def legend_ticks(scale: int, count: int = 5) -> list[int]:
+    """Whole levels from 0 to `scale` for the legend's labels (no repeats)."""
+    return sorted({int(round(scale * k / (count - 1))) for k in range(count)})

@@ -1,0 +1,97 @@
+"""The error view on the GPU: the scene drawn in its own shading mode and
+again per fragment (Phong, the reference) into texture targets, the heat map
+of their difference drawn by app/shaders/error_map.glsl, and the numbers
+(RMSE, max) from the same two pictures read back once.
+
+Nothing is redone while the scene and size stay the same: an idle frame
+only draws the cached heat map. Programs come from the renderer's cache, so
+a slider never recompiles."""
+from __future__ import annotations
+
+import moderngl
+import numpy as np
+
+from app.analysis.error_stats import UNCOVERED, ErrorStats, error_stats, heat_lut
+from app.render.renderer import Renderer
+from app.render.texture_target import TextureTarget
+from app.render.uniforms import set_uniforms
+from app.scene.model import Scene
+
+REFERENCE_MODE = "phong"
+
+
+def reference_scene(scene: Scene) -> Scene:
+    """The per-fragment reference of `scene`: the same scene shaded in Phong mode."""
+    return scene.with_(shading=REFERENCE_MODE)
+
+
+class ErrorMap:
+    """`update(scene, size)` renders and measures when something changed;
+    `draw(target, viewport, scale)` shows the heat map."""
+
+    def __init__(self, renderer: Renderer):
+        self.renderer, self.ctx = renderer, renderer.ctx
+        self.program = renderer.programs.get("error_map", {})
+        self.vao = self.ctx.vertex_array(self.program, [])
+        lut = heat_lut()
+        self.lut = self.ctx.texture((len(lut), 1), 3, lut.tobytes())
+        self.lut.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        self.current: TextureTarget | None = None
+        self.reference: TextureTarget | None = None
+        self.stats: ErrorStats | None = None
+        self._key = None
+        self.update_count = 0      # for tests: idle frames must not recompute
+
+    def _targets(self, size: tuple[int, int]) -> None:
+        if self.current is None or self.current.size != size:
+            self.drop_targets()
+            self.current = TextureTarget(self.ctx, *size)
+            self.reference = TextureTarget(self.ctx, *size)
+
+    def update(self, scene: Scene, size: tuple[int, int]) -> ErrorStats:
+        """Render both pictures and measure them, unless already done for this scene and size."""
+        key = (scene, tuple(size))
+        if key == self._key:
+            return self.stats
+        self._targets(tuple(size))
+        for target, shown in ((self.current, scene), (self.reference, reference_scene(scene))):
+            self.renderer.draw(shown, target.framebuffer, target.viewport)
+        self.ctx.enable_only(moderngl.NOTHING)
+        covered = self.current.covered() & self.reference.covered()
+        self.stats = error_stats(self.current.read_colour(), self.reference.read_colour(), covered)
+        self._key, self.update_count = key, self.update_count + 1
+        return self.stats
+
+    def pictures(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(current, reference, covered) as last rendered, for tests and the probe."""
+        covered = self.current.covered() & self.reference.covered()
+        return self.current.read_colour(), self.reference.read_colour(), covered
+
+    def draw(self, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int], scale: int) -> None:
+        """The heat map of the last update over `viewport` of `target`."""
+        units = {"u_current": 0, "u_reference": 1, "u_current_depth": 2, "u_reference_depth": 3, "u_lut": 4}
+        textures = (self.current.colour, self.reference.colour, self.current.depth,
+                    self.reference.depth, self.lut)
+        for texture, unit in zip(textures, units.values()):
+            texture.use(unit)
+        for name, unit in units.items():
+            if name in self.program:
+                self.program[name].value = unit
+        self.program["u_scale"].value = max(1, int(scale))
+        set_uniforms(self.program, {"u_uncovered": np.array(UNCOVERED) / 255.0})
+        target.use()
+        target.viewport = viewport
+        self.ctx.enable_only(moderngl.NOTHING)
+        self.vao.render(moderngl.TRIANGLES, vertices=3)
+
+    def drop_targets(self) -> None:
+        for target in (self.current, self.reference):
+            if target is not None:
+                target.release()
+        self.current = self.reference = None
+        self._key = None
+
+    def release(self) -> None:
+        self.drop_targets()
+        self.vao.release()
+        self.lut.release()

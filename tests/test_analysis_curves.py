@@ -1,0 +1,88 @@
+"""The plot curves equal the spec's formulas at their sample points, and the
+probe marks sit on them (numpy only)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from app.analysis.curves import (attenuation_curve, attenuation_range, lobe_curve, probe_marks,
+                                 spot_angles, spot_curve)
+from app.mesh.load import load_mesh
+from app.model.lighting import lights_in_eye_space
+from app.model.probe import probe_pixel
+from app.model.transforms import view_matrix
+from app.scene.model import Camera, Light, Material, MeshSpec, Scene
+
+
+@pytest.mark.parametrize("abc", [(1.0, 0.0, 0.0), (1.0, 0.5, 0.25), (0.0, 0.0, 1.0), (0.2, 1.5, 0.0)])
+def test_attenuation_is_one_over_the_quadratic(abc):
+    a, b, c = abc
+    curve = attenuation_curve(abc, 6.0)
+    assert curve.x[0] == 0.0 and curve.x[-1] == pytest.approx(6.0)
+    d = curve.x[1:]            # d = 0 with a = 0 saturates instead of dividing by zero
+    assert np.allclose(curve.y[1:], 1.0 / (a + b * d + c * d * d), rtol=1e-12)
+    assert np.all(np.isfinite(curve.y))
+
+
+def test_attenuation_range_reaches_the_probed_point():
+    assert attenuation_range(2.0, None) == 4.0
+    assert attenuation_range(2.0, 10.0) == pytest.approx(12.5)
+    assert attenuation_range(0.0, math.inf) == 1.0
+
+
+@pytest.mark.parametrize("exponent", [0.0, 1.0, 2.0, 7.5, 128.0])
+@pytest.mark.parametrize("cutoff", [5.0, 30.0, 60.0, 90.0])
+def test_spot_curve(cutoff, exponent):
+    curve = spot_curve(cutoff, exponent)
+    assert curve.y[0] == 1.0                                   # θ = 0: cos 0 ^ e = 1 for any e
+    inside = curve.x <= cutoff
+    expected = np.cos(np.radians(curve.x[inside])) ** exponent
+    assert np.allclose(curve.y[inside], expected, rtol=1e-9, atol=1e-12)
+    assert np.all(curve.y[~inside] == 0.0)                     # 0 just outside δ and beyond
+    just_outside = np.flatnonzero(curve.x > cutoff)[0]
+    assert 0.0 < curve.x[just_outside] - cutoff <= 1e-5 * cutoff
+    assert curve.x[just_outside - 1] == cutoff and np.all(np.diff(curve.x) > 0)
+
+
+def test_spot_curve_without_a_cone_is_one_everywhere():
+    curve = spot_curve(180.0, 10.0)
+    assert curve.x[-1] == 180.0 and np.all(curve.y == 1.0)
+
+
+def test_spot_angles_go_past_the_edge():
+    assert spot_angles(30.0)[-1] == pytest.approx(37.5)
+    assert spot_angles(2.0)[-1] == pytest.approx(7.0)
+    assert spot_angles(170.0)[-1] == 180.0
+
+
+@pytest.mark.parametrize("alpha", [0.0, 1.0, 10.0, 76.8])
+def test_specular_lobe_is_cos_phi_to_the_alpha(alpha):
+    curve = lobe_curve(alpha)
+    assert curve.x[0] == -90.0 and curve.x[-1] == 90.0
+    expected = np.maximum(np.cos(np.radians(curve.x)), 0.0) ** alpha
+    if alpha > 0:
+        expected[np.abs(curve.x) == 90.0] = 0.0                # pow0: 0^α = 0
+    assert np.allclose(curve.y, expected, atol=1e-12)
+    assert curve.y[len(curve.y) // 2] == 1.0                   # φ = 0
+
+
+def test_probe_marks_lie_on_the_curves():
+    light = Light(type="spot", position=(0.5, 0.4, 3.0), direction=(-0.1, -0.1, -1.0), cutoff_deg=35.0,
+                  exponent=3.0, attenuation=(1.0, 0.2, 0.05))
+    scene = Scene(mesh=MeshSpec("builtin:icosphere:3"), camera=Camera(eye=(0.0, 0.0, 3.0)), lights=(light,),
+                  material=Material(shininess=20.0))
+    mesh = load_mesh("builtin:icosphere:3", True, 180.0)
+    probe = probe_pixel(scene, mesh, 64, 64, 36, 28)
+    axis = lights_in_eye_space(scene.lights, view_matrix(scene.camera))[0].direction
+    marks = probe_marks(probe, 0, axis, 20.0)
+    d, att = marks.attenuation
+    assert att == pytest.approx(1.0 / (1.0 + 0.2 * d + 0.05 * d * d), rel=1e-12)
+    theta, spot = marks.spot
+    assert 0.0 < spot and spot == pytest.approx(math.cos(math.radians(theta)) ** 3.0, rel=1e-9)
+    phi, lobe = marks.lobe
+    assert lobe == pytest.approx(max(math.cos(math.radians(phi)), 0.0) ** 20.0, rel=1e-9, abs=1e-300)
+    terms = probe.lights[0].terms
+    ks_ls = np.multiply(scene.material.specular, light.specular)
+    assert np.allclose(terms["specular"], ks_ls * lobe)

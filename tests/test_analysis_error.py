@@ -1,0 +1,125 @@
+"""The error view: |mode − per-fragment reference| is zero for Phong against
+itself and not for Gouraud on a shiny sphere; the GPU heat map equals the
+numpy colour map of the same levels; RMSE and max are over pixels covered in
+both pictures; nothing is re-rendered, recompiled or re-uploaded unless the
+scene changes."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from app.analysis.error_stats import (UNCOVERED, error_levels, error_stats, full_scale, heat_colours,
+                                      heat_lut, legend_ticks, lut_index)
+from app.render.error_map import ErrorMap
+from app.render.renderer import Renderer
+from app.render.targets import OffscreenTarget
+from app.scene.model import Light, Material, MeshSpec, Scene
+
+SIZE = (96, 72)
+SHINY = Material((0.05, 0.05, 0.05), (0.5, 0.4, 0.3), (1.0, 1.0, 1.0), 80.0, None)
+SPHERE = Scene(mesh=MeshSpec("builtin:icosphere:2"), material=SHINY,
+               lights=(Light(position=(1.0, 1.5, 3.0)),))
+
+
+@pytest.fixture(scope="module")
+def error_map(gl_context):
+    renderer = Renderer(gl_context)
+    em = ErrorMap(renderer)
+    yield em
+    em.release()
+    renderer.release()
+
+
+def heat_on_gpu(em: ErrorMap, scale: int) -> np.ndarray:
+    target = OffscreenTarget(em.ctx, *SIZE)
+    try:
+        em.draw(target.framebuffer, target.viewport, scale)
+        return target.read()
+    finally:
+        target.release()
+
+
+def test_phong_against_itself_is_zero_everywhere(error_map):
+    stats = error_map.update(SPHERE.with_(shading="phong"), SIZE)
+    assert stats.rmse == 0.0 and stats.max_level == 0
+    assert 0.2 * stats.pixels < stats.covered < stats.pixels
+    _, _, covered = error_map.pictures()
+    heat = heat_on_gpu(error_map, full_scale("auto", stats))
+    assert np.all(heat[covered] == heat_lut()[0])
+    assert np.all(heat[~covered] == UNCOVERED)
+
+
+def test_gouraud_on_a_shiny_sphere_misses_the_highlight(error_map):
+    stats = error_map.update(SPHERE.with_(shading="gouraud"), SIZE)
+    assert stats.max_level > 40 and stats.rmse > 1.0
+    current, reference, covered = error_map.pictures()
+    levels = error_levels(current, reference)
+    worst = np.unravel_index(np.argmax(np.where(covered, levels, -1)), levels.shape)
+    assert reference[worst].max() > current[worst].max()       # the reference's highlight is brighter
+    flat = error_map.update(SPHERE.with_(shading="flat"), SIZE)
+    assert flat.max_level > 40 and flat.rmse > 1.0
+
+
+@pytest.mark.parametrize("scale", ["auto", "4", "255"])
+def test_gpu_heat_map_equals_the_numpy_colour_map(error_map, scale):
+    stats = error_map.update(SPHERE.with_(shading="gouraud"), SIZE)
+    current, reference, covered = error_map.pictures()
+    levels_scale = full_scale(scale, stats)
+    expected = heat_colours(error_levels(current, reference), covered, levels_scale)
+    assert np.array_equal(heat_on_gpu(error_map, levels_scale), expected)
+
+
+def test_pictures_are_the_renderers_and_stats_are_over_covered_pixels(error_map, pool):
+    scene = SPHERE.with_(shading="gouraud")
+    stats = error_map.update(scene, SIZE)
+    current, reference, covered = error_map.pictures()
+    assert np.array_equal(current, pool.render(scene, *SIZE, float_target=False))
+    assert np.array_equal(reference, pool.render(scene.with_(shading="phong"), *SIZE, float_target=False))
+    diff = np.abs(current.astype(float) - reference.astype(float))[covered]
+    assert stats.rmse == pytest.approx(np.sqrt((diff ** 2).mean()))
+    assert stats.max_level == diff.max() and stats.covered == covered.sum()
+    background = np.round(np.asarray(scene.background) * 255)
+    assert np.all(current[~covered] == background)
+
+
+def test_updates_only_when_the_scene_or_size_changes(error_map):
+    scene = SPHERE.with_(shading="gouraud")
+    error_map.update(scene, SIZE)
+    count, compiles = error_map.update_count, error_map.renderer.programs.compile_count
+    mesh = error_map.renderer.gpu_mesh(scene.mesh)
+    for _ in range(5):                                          # idle frames
+        error_map.update(scene, SIZE)
+    assert error_map.update_count == count
+    for shininess in (10.0, 20.0, 40.0):                        # a slider moves
+        error_map.update(scene.with_(material=replace(SHINY, shininess=shininess)), SIZE)
+    assert error_map.update_count == count + 3
+    assert error_map.renderer.programs.compile_count == compiles
+    assert error_map.renderer.gpu_mesh(scene.mesh) is mesh and mesh.upload_count == 1
+    error_map.update(scene, (SIZE[0] + 8, SIZE[1]))
+    assert error_map.update_count == count + 4
+
+
+def test_error_stats_by_hand():
+    a = np.zeros((2, 2, 3), np.uint8)
+    b = a.copy()
+    b[0, 0] = (3, 0, 0)
+    b[1, 1] = (0, 200, 0)                                       # not covered: ignored
+    covered = np.array([[True, True], [True, False]])
+    stats = error_stats(a, b, covered)
+    assert stats.max_level == 3 and stats.covered == 3 and stats.pixels == 4
+    assert stats.rmse == pytest.approx(np.sqrt(9 / 9))
+    assert error_levels(a, b).tolist() == [[3, 0], [0, 200]]
+    assert error_stats(a, b, np.zeros((2, 2), bool)).rmse == 0.0
+
+
+def test_colour_map_and_legend():
+    lut = heat_lut()
+    assert lut.shape == (256, 3) and lut.dtype == np.uint8
+    luminance = lut.astype(float) @ [0.2126, 0.7152, 0.0722]
+    assert np.all(np.diff(luminance) > 0)                      # brighter with the error
+    assert lut_index(np.array([0, 1, 2, 4, 9]), 4).tolist() == [0, 64, 128, 255, 255]
+    assert lut_index(np.arange(256), 255).tolist() == list(range(256))
+    assert legend_ticks(4) == [0, 1, 2, 3, 4] and legend_ticks(1) == [0, 1]
+    assert full_scale("auto", None) == 1 and full_scale("16", None) == 16
