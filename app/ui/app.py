@@ -11,6 +11,8 @@ import moderngl_window
 
 from app.scene.model import MeshSpec
 from app.ui.actions import apply_mesh_change, describe, run_requests
+from app.ui.analysis_input import AnalysisGesture
+from app.ui.analysis_view import AnalysisView
 from app.ui.commands import run_command
 from app.ui.compose import bar_heights, draw_ui
 from app.ui.files import USER_ERRORS
@@ -18,11 +20,11 @@ from app.ui.host import WindowHost
 from app.ui.imgui_window import ImguiWindow
 from app.ui.input import MouseDrag, key_command, scroll
 from app.ui.layout import Layout
+from app.ui.plots import ImguiAnalysisWidgets, PlotContext
 from app.ui.session import Autosaver
 from app.ui.state import OPEN, FrameStats, UiState
 from app.ui.style import apply_style
 from app.ui.view3d import View3D
-from app.ui.widgets import ImguiWidgets
 
 CLEAR_COLOUR = (0.16, 0.16, 0.17)
 IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw less often
@@ -53,11 +55,14 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self.gui = ImguiWindow(self.wnd)
+        self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
+        self.analysis = AnalysisView(self.view)
+        self.gesture = AnalysisGesture()
         self.host = WindowHost(self.view, lambda: self.layout.viewport())
         self.drag = MouseDrag()
-        self.widgets = ImguiWidgets()
+        self.widgets = ImguiAnalysisWidgets()
         self.pointer = (0.0, 0.0)
         self.session, self.settings_saver = self.startup.session, self.startup.settings
         self.layout = self._layout()
@@ -110,7 +115,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def _draw_scene(self) -> None:
         try:
-            self.view.draw(self.state, self.wnd.fbo, self.layout.viewport())
+            self.state = self.analysis.draw(self.state, self.wnd.fbo, self.layout)
         except USER_ERRORS as exc:  # e.g. the mesh file vanished while dropped from the GPU
             self.state = self._with_mesh(self.state.with_(scene=replace(self.state.scene, mesh=MeshSpec())))
             self.state = self.state.report(describe(exc), True)
@@ -137,7 +142,9 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def shutdown(self) -> None:
         """Save the session and settings, release GL objects."""
         self._persist(None)
+        self.analysis.release()
         self.view.release()
+        self.plot_context.release()
         self.gui.release()
 
     # -- events ---------------------------------------------------------------
@@ -176,17 +183,23 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.gui.on_mouse_press_event(x, y, button)
         self.pointer = (x, y)
         if not self.gui.want_capture_mouse and self.layout.in_view(x, y) and not self._modal_open():
-            self.drag.press(button, bool(self.wnd.modifiers.ctrl), bool(self.wnd.modifiers.shift))
+            taken = self.gesture.press(self.state, self.layout, x, y, button, bool(self.wnd.modifiers.alt))
+            if taken is not None:  # a probe or the wipe's divider, not the camera
+                self.state = taken
+            else:
+                self.drag.press(button, bool(self.wnd.modifiers.ctrl), bool(self.wnd.modifiers.shift))
 
     def on_mouse_drag_event(self, x, y, dx, dy) -> None:
         self._active()
         self.gui.on_mouse_drag_event(x, y, dx, dy)
         self.pointer = (x, y)
+        self.state = self.gesture.move(self.state, self.layout, x, y)
         self.state = self.drag.move(self.state, dx, dy, round(self.layout.view_rect[3]))
 
     def on_mouse_release_event(self, x, y, button) -> None:
         self._active()
         self.gui.on_mouse_release_event(x, y, button)
+        self.gesture.release(button)
         self.drag.release(button)
 
     def on_mouse_scroll_event(self, x_offset, y_offset) -> None:

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from app.ui.analysis_commands import ANALYSIS_COMMANDS, ANALYSIS_MOUSE_HELP, run_analysis_command
 from app.ui.state import CHOOSE, FRAME_MESH, OPEN, RESET_CAMERA, SAVE_SCENE, SCREENSHOT, UiState
 
 
@@ -23,6 +24,7 @@ COMMANDS = (
     Command("open", "Ctrl+O", "Open a scene, mesh, preset or screenshot"),
     Command("save_scene", "Ctrl+S", "Save the scene"),
     Command("help", "F1", "Show or hide this help"),
+    *(Command(*entry) for entry in ANALYSIS_COMMANDS),
 )
 MOUSE_HELP = (
     ("Left drag", "orbit the camera around its target"),
@@ -30,6 +32,7 @@ MOUSE_HELP = (
     ("Wheel", "zoom"),
     ("Ctrl or Shift + left drag", "move the selected light around the target"),
     ("Drop a file", "open it (OBJ/PLY/STL/OFF/GLB, scene or preset JSON, our PNGs)"),
+    *ANALYSIS_MOUSE_HELP,
 )
 
 
@@ -51,5 +54,7 @@ def run_command(state: UiState, name: str) -> UiState:
         return state.ask(CHOOSE, OPEN)
     if name == "help":
         return state.with_(show_help=not state.show_help)
+    if name in ("view_mode", "probe_tool"):
+        return run_analysis_command(state, name)
     simple = {"screenshot": SCREENSHOT, "reset_camera": RESET_CAMERA, "frame_mesh": FRAME_MESH}
     return state.ask(simple[name])

@@ -5,6 +5,7 @@ from __future__ import annotations
 from imgui_bundle import imgui
 
 from app.ui.layout import Layout
+from app.ui.panels.analysis_window import analysis_window
 from app.ui.panels.capture import capture_panel
 from app.ui.panels.dialogs import confirm_panel, path_dialog_panel
 from app.ui.panels.help import help_panel
@@ -15,8 +16,10 @@ from app.ui.panels.mesh import mesh_panel
 from app.ui.panels.shading import shading_panel
 from app.ui.panels.status import status_panel
 from app.ui.panels.view import view_panel
+from app.ui.panels.view_overlay import view_overlay
+from app.ui.plots import ImguiAnalysisWidgets
 from app.ui.state import UiState
-from app.ui.widgets import ImguiWidgets, Widgets
+from app.ui.widgets import Widgets
 
 SIDE_PANELS = (shading_panel, material_panel, light_panel, mesh_panel, view_panel, capture_panel)
 LABEL_WIDTH = 110.0
@@ -57,12 +60,13 @@ def status_line(state: UiState, ui: Widgets, layout: Layout) -> UiState:
 
 def draw_ui(state: UiState, layout: Layout, ui: Widgets | None = None) -> UiState:
     """Every panel, in an imgui frame the caller has begun."""
-    ui = ui or ImguiWidgets()
+    ui = ui or ImguiAnalysisWidgets()
     if imgui.begin_main_menu_bar():
         state = menu_panel(state, ui)
         imgui.end_main_menu_bar()
     state = side_column(state, ui, layout)
     state = status_line(state, ui, layout)
+    state = analysis_window(view_overlay(state, ui, layout), ui, layout)
     state = help_panel(state, ui)
     state = path_dialog_panel(state, ui)
     return confirm_panel(state, ui)

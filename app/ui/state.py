@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from app.scene.model import Scene
+from app.ui.analysis_state import AnalysisState
 from app.ui.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
@@ -105,6 +106,7 @@ class UiState:
     status: Status = field(default_factory=Status)
     stats: FrameStats = field(default_factory=FrameStats)
     show_help: bool = False
+    analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)

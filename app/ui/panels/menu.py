@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import os
 
+from app.ui.analysis_commands import analysis_menu_items
 from app.ui.commands import run_command
 from app.ui.state import CHOOSE, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, UiState
 from app.ui.widgets import Widgets
@@ -54,6 +55,8 @@ def view_menu(state: UiState, ui: Widgets) -> UiState:
         state = run_command(state, "reset_camera")
     if ui.menu_item("Frame mesh", "F"):
         state = run_command(state, "frame_mesh")
+    ui.separator()
+    state = analysis_menu_items(state, ui)
     ui.end_menu()
     return state
 

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from app.ui.panels.analysis import view_mode_rows
+from app.ui.panels.probe import probe_tool_rows
 from app.ui.settings import MSAA_CHOICES
 from app.ui.state import FRAME_MESH, RESET_CAMERA, UiState
 from app.ui.widgets import Widgets
@@ -43,4 +45,7 @@ def look_rows(state: UiState, ui: Widgets) -> UiState:
 def view_panel(state: UiState, ui: Widgets) -> UiState:
     if not ui.header("View"):
         return state
+    state = view_mode_rows(state, ui)  # Single / Compare / Error first: the views the panel is about
+    state = probe_tool_rows(state, ui)
+    ui.separator()
     return look_rows(camera_rows(state, ui), ui)

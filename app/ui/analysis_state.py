@@ -1,0 +1,48 @@
+"""What the speed-against-error tools show, as plain data: the view mode
+(one picture, the three shading modes side by side or as a wipe, or the
+error heat map), the probed pixel and what was found there, and the error
+numbers. Kept in UiState.analysis; the window fills in `probe` and `error`
+(they need the mesh and the GPU), panels only read them."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+from app.analysis.error_stats import ErrorStats
+from app.model.probe import Probe
+
+SINGLE, COMPARE, ERROR = "single", "compare", "error"
+VIEW_MODES = (SINGLE, COMPARE, ERROR)
+VIEW_LABELS = {SINGLE: "Single", COMPARE: "Compare", ERROR: "Error"}
+SIDE_BY_SIDE, WIPE = "side by side", "wipe"
+COMPARE_LAYOUTS = (SIDE_BY_SIDE, WIPE)
+COMPARE_MODES = ("flat", "gouraud", "phong")
+
+
+@dataclass(frozen=True)
+class ProbeTarget:
+    """A pixel of one pane of the 3D view: column, row (row 0 at the top) in
+    a pane of `size` framebuffer pixels."""
+    pane: int
+    pixel: tuple[int, int]
+    size: tuple[int, int]
+
+
+@dataclass(frozen=True)
+class AnalysisState:
+    view_mode: str = SINGLE
+    compare_layout: str = SIDE_BY_SIDE
+    wipe_modes: tuple[str, str] = ("gouraud", "phong")   # left of the divider, right of it
+    wipe_split: float = 0.5                              # divider, fraction of the view's width
+    error_scale: str = "auto"                            # app.analysis.error_stats.SCALES
+    probe_tool: bool = False                             # left click probes instead of orbiting
+    show_window: bool = False                            # the Analysis window (probe numbers, plots)
+    probe_at: ProbeTarget | None = None
+    probe: Probe | None = field(default=None, compare=False)   # found at probe_at (None: background)
+    error: ErrorStats | None = None                      # of the error view's last picture
+    pane_ms: tuple[tuple[str, float], ...] = ()          # GPU time per compare pane (mode, ms)
+
+    def with_(self, **changes) -> "AnalysisState":
+        return replace(self, **changes)
+
+    def cleared_probe(self) -> "AnalysisState":
+        return replace(self, probe_at=None, probe=None)

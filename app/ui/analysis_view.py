@@ -1,0 +1,150 @@
+"""Drawing the 3D view for the speed-against-error tools: one picture, the
+three shading modes side by side (or a wipe between two), the error heat
+map; the probed point's vectors over whichever pane holds it. Fills in what
+the panels read (state.analysis.probe and .error): the probe from the
+float64 model, the error numbers from the GPU pictures, both only when the
+scene, the probed pixel or the size changed."""
+from __future__ import annotations
+
+import time
+from collections import deque
+
+import moderngl
+
+from app.analysis.error_stats import full_scale
+from app.model.probe import probe_pixel
+from app.model.transforms import projection_matrix
+from app.render.error_map import ErrorMap
+from app.render.frame import FrameMatrices
+from app.render.probe_overlay import ProbeOverlay
+from app.render.wipe import Wipe
+from app.ui.analysis_state import COMPARE, COMPARE_MODES, ERROR, WIPE, AnalysisState, ProbeTarget
+from app.ui.layout import Layout
+from app.ui.panes import Pane, view_panes
+from app.ui.state import UiState
+from app.ui.view3d import View3D
+
+
+AVERAGE_FRAMES = 20
+
+
+class PaneClock:
+    """Wall-clock milliseconds per compare pane, the GL finished before and
+    after each (timer queries miss llvmpipe's worker threads), averaged."""
+
+    def __init__(self, ctx: moderngl.Context, names):
+        self.ctx = ctx
+        self.history = {name: deque(maxlen=AVERAGE_FRAMES) for name in names}
+
+    def time(self, name: str, draw) -> None:
+        self.ctx.finish()
+        start = time.perf_counter()
+        draw()
+        self.ctx.finish()
+        self.history[name].append((time.perf_counter() - start) * 1e3)
+
+    def timings(self) -> tuple[tuple[str, float], ...]:
+        return tuple((name, sum(h) / len(h)) for name, h in self.history.items() if h)
+
+
+def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
+    """The probed pixel kept at the same place in a pane that changed size."""
+    if target.size == pane.size:
+        return target
+    (x, y), (w, h), (nw, nh) = target.pixel, target.size, pane.size
+    return ProbeTarget(target.pane, (min(nw - 1, x * nw // w), min(nh - 1, y * nh // h)), pane.size)
+
+
+class AnalysisView:
+    """Draws through the window's View3D (its renderer, programs and meshes)."""
+
+    def __init__(self, view: View3D):
+        self.view, self.ctx = view, view.ctx
+        self.error_map = ErrorMap(view.renderer)
+        self.wipe = Wipe(view.renderer)
+        self.probe_overlay = ProbeOverlay(view.ctx, view.renderer.programs)
+        self.pane_clock = PaneClock(view.ctx, COMPARE_MODES)
+        self._probe_key, self._probe = None, None
+        self.probe_count = 0        # for tests: probes only when something changed
+
+    def draw(self, state: UiState, screen: moderngl.Framebuffer, layout: Layout) -> UiState:
+        """Draw the current view mode into `screen`; the state with fresh probe and error numbers."""
+        analysis = state.analysis
+        panes = view_panes(layout, analysis)
+        if analysis.view_mode in (COMPARE, ERROR):
+            with self.view.timer.span("scene"):
+                state = (self._draw_compare(state, screen, panes, layout.viewport()) if analysis.view_mode == COMPARE
+                         else self._draw_error(state, screen, panes[0]))
+        else:
+            self.view.draw(state, screen, panes[0].viewport)
+        state = self._update_probe(state, panes)
+        self._draw_probe(state, screen, panes)
+        self.ctx.enable_only(moderngl.NOTHING)
+        return state
+
+    # -- view modes -----------------------------------------------------------
+
+    def _draw_compare(self, state: UiState, screen, panes: list[Pane], layout_viewport) -> UiState:
+        analysis = state.analysis
+        if analysis.compare_layout == WIPE:
+            self.wipe.draw(state.scene, analysis.wipe_modes, analysis.wipe_split, screen, panes[0].viewport)
+            return state
+        self._clear_view(screen, layout_viewport)
+        for pane in panes:
+            scene = state.scene.with_(shading=pane.shading)
+            self.pane_clock.time(pane.shading, lambda: self._draw_scene(state, scene, screen, pane.viewport))
+        timings = self.pane_clock.timings()
+        return state if timings == analysis.pane_ms else state.with_(analysis=analysis.with_(pane_ms=timings))
+
+    def _clear_view(self, screen, viewport) -> None:
+        """The gaps between panes: the window is not cleared as a whole."""
+        self.ctx.scissor = viewport
+        screen.use()
+        screen.viewport = viewport
+        screen.clear(*self.view.clear_colour, 1.0)
+        self.ctx.scissor = None
+
+    def _draw_scene(self, state: UiState, scene, screen, viewport) -> None:
+        """One pane as the single view draws it (no MSAA: panes share the screen)."""
+        self.view.renderer.draw(scene, screen, viewport)
+        if state.settings.show_light:
+            mesh = self.view.renderer.prepared_mesh(scene.mesh)
+            matrices = FrameMatrices.of(scene, mesh, viewport[2], viewport[3])
+            self.view.overlay.draw(scene, matrices, screen, viewport, state.selected_light)
+
+    def _draw_error(self, state: UiState, screen, pane: Pane) -> UiState:
+        stats = self.error_map.update(state.scene, pane.size)
+        self.error_map.draw(screen, pane.viewport, full_scale(state.analysis.error_scale, stats))
+        if stats == state.analysis.error:
+            return state
+        return state.with_(analysis=state.analysis.with_(error=stats))
+
+    # -- the probe ------------------------------------------------------------
+
+    def _update_probe(self, state: UiState, panes: list[Pane]) -> UiState:
+        analysis: AnalysisState = state.analysis
+        target = analysis.probe_at
+        if target is None or target.pane >= len(panes):
+            return state if target is None and analysis.probe is None else state.with_(analysis=analysis.cleared_probe())
+        target = resized_target(target, panes[target.pane])
+        key = (state.scene, target)
+        if key != self._probe_key:
+            mesh = self.view.renderer.prepared_mesh(state.scene.mesh)
+            self._probe = probe_pixel(state.scene, mesh, *target.size, *target.pixel)
+            self._probe_key, self.probe_count = key, self.probe_count + 1
+        if target == analysis.probe_at and self._probe is analysis.probe:
+            return state
+        return state.with_(analysis=analysis.with_(probe_at=target, probe=self._probe))
+
+    def _draw_probe(self, state: UiState, screen, panes: list[Pane]) -> None:
+        analysis = state.analysis
+        if analysis.probe is None or analysis.probe_at is None:
+            return
+        pane = panes[analysis.probe_at.pane]
+        projection = projection_matrix(state.scene.camera, *pane.size)
+        self.probe_overlay.draw(analysis.probe, projection, screen, pane.viewport)
+
+    def release(self) -> None:
+        self.error_map.release()
+        self.wipe.release()
+        self.probe_overlay.release()

@@ -1,0 +1,62 @@
+"""The View panel's analysis rows: Single / Compare / Error, the compare
+layout (side by side, or a wipe between two modes), and the error view's
+numbers and colour-map scale."""
+from __future__ import annotations
+
+from app.analysis.error_stats import SCALES, ErrorStats
+from app.scene.model import SHADING_MODES
+from app.ui.analysis_state import (COMPARE, ERROR, VIEW_LABELS, VIEW_MODES, WIPE,
+                                   AnalysisState)
+from app.ui.state import UiState
+from app.ui.widgets import Widgets
+
+MODE_LABELS = {"flat": "Flat", "gouraud": "Gouraud", "phong": "Phong"}
+SCALE_LABELS = {s: ("auto (max)" if s == "auto" else f"{s} levels") for s in SCALES}
+LAYOUT_LABELS = {"side by side": "Side by side", "wipe": "Wipe"}
+
+
+def error_text(stats: ErrorStats | None) -> str:
+    """The numbers under the heat map, in 8-bit levels."""
+    if stats is None:
+        return "Measuring..."
+    if stats.covered == 0:
+        return "No pixel shows the mesh."
+    return f"RMSE {stats.rmse:.3f}, max {stats.max_level} levels over {stats.covered} pixels"
+
+
+def _choice(ui: Widgets, label: str, labels: dict, current: str) -> str:
+    names = list(labels)
+    shown = ui.combo(label, [labels[n] for n in names], labels[current])
+    return names[[labels[n] for n in names].index(shown)]
+
+
+def compare_rows(analysis: AnalysisState, ui: Widgets) -> AnalysisState:
+    layout = _choice(ui, "Compare as", LAYOUT_LABELS, analysis.compare_layout)
+    analysis = analysis.with_(compare_layout=layout)
+    if layout != WIPE:
+        return analysis
+    left = _choice(ui, "Left of divider", {m: MODE_LABELS[m] for m in SHADING_MODES}, analysis.wipe_modes[0])
+    right = _choice(ui, "Right of divider", {m: MODE_LABELS[m] for m in SHADING_MODES}, analysis.wipe_modes[1])
+    ui.text("Drag the divider in the view.", dim=True)
+    return analysis.with_(wipe_modes=(left, right))
+
+
+def error_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
+    mode = MODE_LABELS[state.scene.shading]
+    ui.text(f"|{mode} - Phong (per fragment)|, largest channel", dim=True)
+    ui.text(error_text(analysis.error))
+    scale = _choice(ui, "Colour scale", SCALE_LABELS, analysis.error_scale)
+    return analysis.with_(error_scale=scale)
+
+
+def view_mode_rows(state: UiState, ui: Widgets) -> UiState:
+    """Single / Compare / Error (key V cycles) and each mode's options."""
+    analysis = state.analysis
+    labels = [VIEW_LABELS[m] for m in VIEW_MODES]
+    chosen = ui.radio("view mode", labels, VIEW_LABELS[analysis.view_mode])
+    edited = analysis.with_(view_mode=VIEW_MODES[labels.index(chosen)])
+    if edited.view_mode == COMPARE:
+        edited = compare_rows(edited, ui)
+    elif edited.view_mode == ERROR:
+        edited = error_rows(state, edited, ui)
+    return state if edited == analysis else state.with_(analysis=edited)

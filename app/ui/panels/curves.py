@@ -1,0 +1,74 @@
+"""Plots panel: the selected light's attenuation against distance, its spot
+factor against the angle θ off the axis, and the material's specular lobe
+against the angle φ between R and V, each with the probed point marked.
+The arrays come from app.analysis.curves; drawing is the widgets' job."""
+from __future__ import annotations
+
+import numpy as np
+
+from app.analysis.curves import (attenuation_curve, attenuation_range, lobe_curve, probe_marks,
+                                 spot_curve)
+from app.model.lighting import lights_in_eye_space
+from app.model.transforms import view_matrix
+from app.ui.state import UiState
+
+Y_HEADROOM = 1.05
+
+
+def marks_for(state: UiState, index: int):
+    """ProbeMarks of light `index` at the probed point, or None without a probe."""
+    probe = state.analysis.probe
+    if probe is None or index >= len(probe.lights):
+        return None
+    axis = lights_in_eye_space(state.scene.lights, view_matrix(state.scene.camera))[index].direction
+    return probe_marks(probe, index, axis, state.scene.material.shininess)
+
+
+def light_to_target(state: UiState, index: int) -> float:
+    light, camera = state.scene.lights[index], state.scene.camera
+    target = np.asarray(camera.target, dtype=np.float64)
+    if light.space == "camera":  # the target as the eye sees it: straight ahead
+        target = np.array([0.0, 0.0, -np.linalg.norm(np.subtract(camera.eye, camera.target))])
+    return float(np.linalg.norm(np.subtract(light.position, target)))
+
+
+def attenuation_plot(state: UiState, ui, index: int, marks) -> None:
+    light = state.scene.lights[index]
+    if light.type == "directional":
+        ui.text("Attenuation: 1 (a directional light has no distance).", dim=True)
+        return
+    mark = marks.attenuation if marks else None
+    d_max = attenuation_range(light_to_target(state, index), mark[0] if mark else None)
+    curve = attenuation_curve(light.attenuation, d_max)
+    a, b, c = light.attenuation
+    ui.plot(f"1/({a:g} + {b:g}d + {c:g}d²)##attenuation", curve, "distance d", "attenuation", mark,
+            Y_HEADROOM * float(curve.y.max()))
+
+
+def spot_plot(state: UiState, ui, index: int, marks) -> None:
+    light = state.scene.lights[index]
+    cone = "no cone" if light.cutoff_deg == 180.0 else f"δ = {light.cutoff_deg:g}°"
+    mark = marks.spot if marks and light.type == "spot" else None
+    ui.plot(f"spot: cos(θ)^{light.exponent:g}, {cone}##spot", spot_curve(light.cutoff_deg, light.exponent),
+            "θ (degrees)", "spot factor", mark, Y_HEADROOM)
+    if light.type != "spot":
+        ui.text("(Spot lights only: this light's spot factor is 1.)", dim=True)
+
+
+def lobe_plot(state: UiState, ui, marks) -> None:
+    alpha = state.scene.material.shininess
+    ui.plot(f"specular lobe: cos(φ)^{alpha:g}##lobe", lobe_curve(alpha), "φ between R and V (degrees)",
+            "(R·V)^α", marks.lobe if marks else None, Y_HEADROOM)
+
+
+def curves_panel(state: UiState, ui) -> UiState:
+    """Three live plots for the selected light (ui: AnalysisWidgets)."""
+    if not ui.header("Plots"):
+        return state
+    index = min(state.selected_light, len(state.scene.lights) - 1)
+    marks = marks_for(state, index)
+    ui.text(f"Light {index + 1}" + (", probed point marked" if marks else ""), dim=True)
+    attenuation_plot(state, ui, index, marks)
+    spot_plot(state, ui, index, marks)
+    lobe_plot(state, ui, marks)
+    return state

@@ -1,0 +1,81 @@
+"""Labels over the 3D view: each compare pane's mode (and GPU time), the
+wipe's two modes, the error view's colour legend and numbers, and N, L, V, R
+at the tips of the probe's arrows. ui: AnalysisWidgets (window units)."""
+from __future__ import annotations
+
+import numpy as np
+
+from app.analysis.error_stats import full_scale, heat_lut, legend_ticks
+from app.model.transforms import projection_matrix
+from app.render.probe_overlay import arrow_length, eye_to_pixel, probe_arrows
+from app.ui.analysis_state import COMPARE, ERROR, WIPE
+from app.ui.layout import Layout
+from app.ui.panels.analysis import MODE_LABELS, error_text
+from app.ui.panes import pixel_to_window, view_panes
+from app.ui.state import UiState
+
+MARGIN = 8.0
+LEGEND_SIZE = (260.0, 14.0)
+LEGEND_STEPS = 64
+
+
+def pane_label(mode: str, pane_ms: dict) -> str:
+    ms = pane_ms.get(mode)
+    return MODE_LABELS[mode] + (f"  {ms:.2f} ms" if ms is not None else "")
+
+
+def compare_labels(state: UiState, ui, layout: Layout) -> None:
+    analysis = state.analysis
+    panes = view_panes(layout, analysis)
+    if analysis.compare_layout == WIPE:
+        x, y, w, _ = panes[0].rect
+        left, right = analysis.wipe_modes
+        split = x + analysis.wipe_split * w
+        ui.label(x + MARGIN, y + MARGIN, MODE_LABELS[left])
+        ui.label(split + MARGIN, y + MARGIN, MODE_LABELS[right])
+        return
+    timings = dict(analysis.pane_ms)
+    for pane in panes:
+        x, y, _, _ = pane.rect
+        ui.label(x + MARGIN, y + MARGIN, pane_label(pane.shading, timings))
+
+
+def error_legend(state: UiState, ui, layout: Layout) -> None:
+    x, y, w, h = layout.view_rect
+    analysis = state.analysis
+    ui.label(x + MARGIN, y + MARGIN, f"Error: |{MODE_LABELS[state.scene.shading]} - Phong (per fragment)|")
+    scale = full_scale(analysis.error_scale, analysis.error)
+    colours = heat_lut()[np.linspace(0, len(heat_lut()) - 1, LEGEND_STEPS).round().astype(int)]
+    ticks = [(level / scale, str(level)) for level in legend_ticks(scale)]
+    if analysis.error is not None and analysis.error.max_level > scale:   # the top colour is saturated
+        ticks[-1] = (1.0, f"{scale}+")
+    bar_w, bar_h = min(LEGEND_SIZE[0], w - 4 * MARGIN), LEGEND_SIZE[1]
+    rect = (x + 2 * MARGIN, y + h - 4 * MARGIN - bar_h, bar_w, bar_h)
+    ui.colour_bar(rect, colours, ticks, "levels (8-bit).  " + error_text(analysis.error))
+
+
+def probe_labels(state: UiState, ui, layout: Layout) -> None:
+    analysis = state.analysis
+    probe, at = analysis.probe, analysis.probe_at
+    panes = view_panes(layout, analysis)
+    if probe is None or at is None or at.pane >= len(panes):
+        return
+    pane = panes[at.pane]
+    projection = projection_matrix(state.scene.camera, *pane.size)
+    length = arrow_length(probe)
+    for arrow in probe_arrows(probe):
+        tip = eye_to_pixel(arrow.tip(1.08 * length), projection, *pane.size)
+        if tip is not None:
+            x, y = pixel_to_window(layout, pane, *tip)
+            ui.label(x - 4.0, y - 8.0, arrow.label, arrow.colour)
+
+
+def view_overlay(state: UiState, ui, layout: Layout) -> UiState:
+    """Everything drawn over the 3D view this frame; changes nothing."""
+    mode = state.analysis.view_mode
+    if mode == COMPARE:
+        compare_labels(state, ui, layout)
+    elif mode == ERROR:
+        error_legend(state, ui, layout)
+    probe_labels(state, ui, layout)
+    return state

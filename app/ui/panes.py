@@ -1,0 +1,82 @@
+"""Where the 3D view's pictures go: one pane (single and error views, and the
+wipe), or three side by side (compare), in window units and as GL viewports;
+and which pixel of which pane the pointer is over."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from app.ui.analysis_state import COMPARE, COMPARE_MODES, SIDE_BY_SIDE, AnalysisState
+from app.ui.layout import Layout
+
+PANE_GAP = 4.0           # window units between compare panes
+# moderngl-window's pyglet backend reports y = height - y_pyglet, and pyglet's
+# y is height - 1 - (X11 row): the reported y is the pixel row + 1.
+POINTER_ROW_OFFSET = 1.0
+
+
+@dataclass(frozen=True)
+class Pane:
+    """One picture in the 3D view: `rect` (x, y, w, h) in window units, y
+    down; `viewport` (left, bottom, w, h) in framebuffer pixels, as GL wants;
+    the shading mode it shows (None: the scene's own)."""
+    rect: tuple[float, float, float, float]
+    viewport: tuple[int, int, int, int]
+    shading: str | None = None
+
+    @property
+    def size(self) -> tuple[int, int]:
+        return self.viewport[2], self.viewport[3]
+
+
+def gl_viewport(layout: Layout, rect) -> tuple[int, int, int, int]:
+    """A window-unit rectangle as a GL viewport (rounded as Layout.viewport)."""
+    x, y, w, h = rect
+    sx, sy = layout.scale
+    left, top = round(x * sx), round(y * sy)
+    right, bottom = round((x + w) * sx), round((y + h) * sy)
+    return left, round(layout.height * sy) - bottom, max(1, right - left), max(1, bottom - top)
+
+
+def split_rect(rect, count: int, gap: float = PANE_GAP) -> list[tuple[float, float, float, float]]:
+    """`count` equal rectangles side by side, `gap` apart."""
+    x, y, w, h = rect
+    width = max(1.0, (w - gap * (count - 1)) / count)
+    return [(x + i * (width + gap), y, width, h) for i in range(count)]
+
+
+def view_panes(layout: Layout, analysis: AnalysisState) -> list[Pane]:
+    """The panes of the current view mode."""
+    if analysis.view_mode == COMPARE and analysis.compare_layout == SIDE_BY_SIDE:
+        rects = split_rect(layout.view_rect, len(COMPARE_MODES))
+        return [Pane(r, gl_viewport(layout, r), m) for r, m in zip(rects, COMPARE_MODES)]
+    return [Pane(layout.view_rect, layout.viewport())]
+
+
+def pane_pixel(layout: Layout, pane: Pane, x: float, y: float) -> tuple[int, int] | None:
+    """The pane's pixel (column, row from its top) under the pointer at window
+    position (x, y) as moderngl-window reports it, or None outside the pane."""
+    sx, sy = layout.scale
+    left, bottom, width, height = pane.viewport
+    top = round(layout.height * sy) - bottom - height
+    column = math.floor(x * sx) - left
+    row = math.floor((y - POINTER_ROW_OFFSET) * sy) - top
+    return (column, row) if 0 <= column < width and 0 <= row < height else None
+
+
+def pixel_at(layout: Layout, analysis: AnalysisState, x: float, y: float):
+    """(pane index, pane, pixel) under the pointer, or None (a gap, the panels)."""
+    for index, pane in enumerate(view_panes(layout, analysis)):
+        pixel = pane_pixel(layout, pane, x, y)
+        if pixel is not None:
+            return index, pane, pixel
+    return None
+
+
+def pixel_to_window(layout: Layout, pane: Pane, column: float, row: float) -> tuple[float, float]:
+    """Inverse of pane_pixel for drawing: a pane pixel position (fractional,
+    row from the top) in window units, where imgui draws labels."""
+    sx, sy = layout.scale
+    left, bottom, _, height = pane.viewport
+    top = round(layout.height * sy) - bottom - height
+    return (left + column) / sx, (top + row) / sy
