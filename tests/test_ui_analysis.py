@@ -20,7 +20,7 @@ import pytest
 from ui_support import close_explorer, frames, open_explorer, screen_after_frame, window_test, xvfb_display  # noqa: F401
 
 if shutil.which("xdotool") is None:
-    pytest.skip("xdotool not installed", allow_module_level=True)
+    pytest.fail("xdotool is not installed: ./install.sh installs it", pytrace=False)
 
 
 def xdo(config, *args: str, frames_after: int = 3) -> None:
