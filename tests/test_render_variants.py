@@ -92,9 +92,25 @@ def test_back_faces_culled_only_where_none_can_be_seen(eye, scale, source, expec
     assert cull_mode(scene, mesh, FrameMatrices.of(scene, mesh, 64, 48)) == expected
 
 
-def test_culling_does_not_change_the_picture(pool, monkeypatch):
-    scene = SPHERE.with_(camera=Camera(eye=(0.5, 0.4, 2.5)))
-    culled = pool.render(scene)
+def test_culling_does_not_change_the_picture(gl_context, monkeypatch):
+    from app.render.headless import HeadlessRenderer
     import app.render.renderer as renderer_module
+    scene = SPHERE.with_(camera=Camera(eye=(0.5, 0.4, 2.5)))
+    with HeadlessRenderer(64, 48, ctx=gl_context) as culling:
+        culled = culling.render(scene)
+        assert culling.renderer._written  # it did decide a cull mode
     monkeypatch.setattr(renderer_module, "cull_mode", lambda *a: None)
-    assert np.array_equal(pool.render(scene), culled)
+    with HeadlessRenderer(64, 48, ctx=gl_context) as drawing_all:
+        assert np.array_equal(drawing_all.render(scene), culled)
+
+
+def test_an_unchanged_frame_writes_no_uniforms(pool, monkeypatch):
+    import app.render.renderer as renderer_module
+    r = pool.get(64, 48)
+    scene = SPHERE.with_(camera=Camera(eye=(0.2, 0.4, 2.5)))
+    first = r.render(scene)
+    calls = []
+    monkeypatch.setattr(renderer_module, "frame_uniforms", lambda *a: calls.append(a) or {})
+    assert np.array_equal(r.render(scene), first) and calls == []
+    r.render(scene.with_(camera=Camera(eye=(0.3, 0.4, 2.5))))
+    assert len(calls) == 1

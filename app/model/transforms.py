@@ -11,12 +11,17 @@ def _unit(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v)
 
 
+def cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a × b for two 3-vectors (np.cross costs ten times more on this size)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
 def look_at(eye, target, up) -> np.ndarray:
     """World-to-eye matrix: the eye at the origin looking down -z (gluLookAt)."""
     eye = np.asarray(eye, dtype=np.float64)
     forward = _unit(np.asarray(target, dtype=np.float64) - eye)
-    side = _unit(np.cross(forward, np.asarray(up, dtype=np.float64)))
-    true_up = np.cross(side, forward)
+    side = _unit(cross3(forward, np.asarray(up, dtype=np.float64)))
+    true_up = cross3(side, forward)
     view = np.identity(4)
     view[0, :3], view[1, :3], view[2, :3] = side, true_up, -forward
     view[:3, 3] = -view[:3, :3] @ eye

@@ -72,7 +72,9 @@ def cull_mode(scene: Scene, mesh: PreparedMesh, matrices: FrameMatrices) -> str 
     eye_local = to_local[:3, 3]
     gap = np.maximum(np.maximum(mesh.bounds_min - eye_local, eye_local - mesh.bounds_max), 0.0)
     reach = _near_reach(scene, matrices.projection)
-    if np.linalg.norm(gap) <= reach * np.linalg.norm(to_local[:3, :3], 2):
+    # The Frobenius norm bounds how far eye-space lengths stretch in local space
+    # (it is at least the spectral norm, and needs no SVD).
+    if np.linalg.norm(gap) <= reach * np.linalg.norm(to_local[:3, :3]):
         return None
     return "front" if mirrors(matrices.model_view) else "back"
 

@@ -36,6 +36,11 @@ class Renderer:
         self.ctx = ctx
         self.programs = ProgramCache(ctx)
         self._meshes: dict[tuple, GpuMesh] = {}
+        self._variants: dict[Variant, moderngl.Program] = {}
+        # Per program: the (scene, viewport, mesh) its uniforms were last written
+        # for, and that frame's cull mode. A frame that changes nothing (an idle
+        # GUI frame, a benchmark) then costs no Python work beyond the draw.
+        self._written: dict[int, tuple[tuple, str | None]] = {}
 
     def gpu_mesh(self, spec: MeshSpec) -> GpuMesh:
         key = mesh_key(spec)
@@ -49,7 +54,11 @@ class Renderer:
         return self.gpu_mesh(spec).mesh
 
     def program(self, variant: Variant) -> moderngl.Program:
-        return self.programs.get("mesh", variant.defines(), geometry=variant.has_geometry_stage)
+        program = self._variants.get(variant)
+        if program is None:
+            program = self._variants[variant] = self.programs.get(
+                "mesh", variant.defines(), geometry=variant.has_geometry_stage)
+        return program
 
     def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> None:
         """Clear `viewport` of `target` to the background and draw the scene in it."""
@@ -60,15 +69,26 @@ class Renderer:
         """`draw` with another program (the benchmarks' all-features one) and
         its own way of writing the frame's uniforms."""
         mesh = self.gpu_mesh(scene.mesh)
-        matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
-        write_uniforms(program, frame_uniforms(scene, matrices))
+        cull = self._write_frame(program, write_uniforms, scene, mesh, tuple(viewport))
         target.use()
         target.viewport = viewport
         self.ctx.scissor = viewport
         target.clear(*scene.background, 1.0, depth=1.0)
         self.ctx.scissor = None
-        self._set_state(cull_mode(scene, mesh.mesh, matrices))
+        self._set_state(cull)
         mesh.vertex_array(self.ctx, program).render(moderngl.TRIANGLES)
+
+    def _write_frame(self, program, write_uniforms, scene: Scene, mesh: GpuMesh, viewport: tuple) -> str | None:
+        """Write the frame's uniforms unless they already hold exactly these; the cull mode."""
+        key = (scene, viewport, id(mesh), write_uniforms)
+        written = self._written.get(program.glo)
+        if written is not None and written[0] == key:
+            return written[1]
+        matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
+        write_uniforms(program, frame_uniforms(scene, matrices))
+        cull = cull_mode(scene, mesh.mesh, matrices)
+        self._written[program.glo] = (key, cull)
+        return cull
 
     def _set_state(self, cull: str | None) -> None:
         flags = moderngl.DEPTH_TEST
@@ -84,7 +104,9 @@ class Renderer:
         for mesh in self._meshes.values():
             mesh.release()
         self._meshes.clear()
+        self._written.clear()
 
     def release(self) -> None:
         self.forget_meshes()
         self.programs.release()
+        self._variants.clear()
