@@ -3,15 +3,7 @@
 // divider. Both pictures are the renderer's own output at the view's size.
 
 #if defined VERTEX_SHADER
-
-out vec2 v_uv;
-
-void main() {
-    // One triangle covering the viewport, from gl_VertexID alone (no buffers).
-    vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-    v_uv = corner;
-    gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
+#include "fullscreen"
 
 #elif defined FRAGMENT_SHADER
 
