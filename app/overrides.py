@@ -9,6 +9,7 @@ from pathlib import Path
 from app.scene.errors import SceneError
 from app.scene.io import load_preset
 from app.scene.model import SHADING_MODES, ImageSize, Scene
+from app.scene.validate import DEFAULT_MAX_SIZE
 
 _SIZE = re.compile(r"^\s*(\d+)\s*[xX×]\s*(\d+)\s*$")
 
@@ -30,7 +31,7 @@ def mesh_source(text: str) -> str:
 
 def apply_overrides(scene: Scene, *, size: str | None = None, shading: str | None = None,
                     mesh: str | None = None, material: str | None = None,
-                    max_size: int = 16384) -> Scene:
+                    max_size: int = DEFAULT_MAX_SIZE) -> Scene:
     """The scene with each given flag replacing the file's value."""
     if size is not None:
         scene = replace(scene, image=parse_size(size, max_size))
@@ -41,5 +42,10 @@ def apply_overrides(scene: Scene, *, size: str | None = None, shading: str | Non
     if mesh is not None:
         scene = replace(scene, mesh=replace(scene.mesh, source=mesh_source(mesh)))
     if material is not None:
-        scene = replace(scene, material=load_preset(material))
+        try:
+            scene = replace(scene, material=load_preset(material))
+        except SceneError as exc:  # name the flag the user typed, not "<preset>"
+            if exc.source != "<preset>":
+                raise
+            raise SceneError("--material", exc.path, exc.message) from None
     return scene

@@ -89,6 +89,7 @@ def test_updates_only_when_the_scene_or_size_changes(error_map):
     error_map.update(scene, SIZE)
     count, compiles = error_map.update_count, error_map.renderer.programs.compile_count
     mesh = error_map.renderer.gpu_mesh(scene.mesh)
+    uploads = error_map.renderer.upload_count
     for _ in range(5):                                          # idle frames
         error_map.update(scene, SIZE)
     assert error_map.update_count == count
@@ -96,7 +97,7 @@ def test_updates_only_when_the_scene_or_size_changes(error_map):
         error_map.update(scene.with_(material=replace(SHINY, shininess=shininess)), SIZE)
     assert error_map.update_count == count + 3
     assert error_map.renderer.programs.compile_count == compiles
-    assert error_map.renderer.gpu_mesh(scene.mesh) is mesh and mesh.upload_count == 1
+    assert error_map.renderer.gpu_mesh(scene.mesh) is mesh and error_map.renderer.upload_count == uploads
     error_map.update(scene, (SIZE[0] + 8, SIZE[1]))
     assert error_map.update_count == count + 4
 

@@ -75,9 +75,22 @@ def test_scaled_rotated_model(pool, shading):
 
 @pytest.mark.parametrize("shading", SHADINGS)
 def test_mirroring_transform(pool, shading):
-    """A mirroring scale swaps which side is the front, the same way in every mode."""
-    scene = SPHERE.with_(shading=shading, lights=(POINT,), transform=Transform(scale=(-1.0, 1.0, 1.0)))
-    assert_matches_reference(pool, scene)
+    """A mirroring scale swaps which side is the front (scene-format.md), the
+    same way in every mode: the sphere's outside, now wound clockwise on screen,
+    is a back face. Two-sided lighting flips its normal inwards, so the side
+    facing the light shows ambient only; one-sided lighting lights it with the
+    normal as given, as if unmirrored (the icosphere is symmetric in x)."""
+    plain = SPHERE.with_(shading=shading, lights=(POINT,))
+    mirrored = plain.with_(transform=Transform(scale=(-1.0, 1.0, 1.0)))
+    lit, _, mask = assert_matches_reference(pool, plain)
+    inside_out, _, _ = assert_matches_reference(pool, mirrored)
+    ambient = np.multiply(SPHERE.material.ambient, POINT.ambient)
+    facing_light = mask & (lit[..., 1] > 0.3)
+    assert facing_light.sum() > 100
+    assert np.allclose(inside_out[facing_light], ambient, atol=1.0 / 255)
+    one_sided, _, _ = assert_matches_reference(pool, mirrored.with_(two_sided=False))
+    plain_one_sided = pool.render(plain.with_(two_sided=False), 96, 72)
+    assert np.abs(one_sided - plain_one_sided)[mask].max() <= 2.0 / 255
 
 
 @pytest.mark.parametrize("shading", SHADINGS)
@@ -89,6 +102,18 @@ def test_headlight(pool, shading):
         scene = SPHERE.with_(shading=shading, lights=(headlight,), camera=Camera(eye=eye))
         gpu, ref, mask = assert_matches_reference(pool, scene)
         assert gpu[36, 48].max() > 0.3  # the centre of the view is always lit
+
+
+@pytest.mark.parametrize("shading", SHADINGS)
+def test_8bit_output_is_the_rounded_reference(pool, shading):
+    """The saved picture: round(255·I) per channel, within 2 levels inside."""
+    from render_checks import compare
+    scene = SPHERE.with_(shading=shading, lights=(POINT, SPOT))
+    _, ref, mask = compare(pool, scene)
+    image = pool.render(scene, 96, 72, float_target=False)
+    assert image.dtype == np.uint8
+    expected = np.round(255.0 * ref.colour)
+    assert np.abs(image.astype(float) - expected)[mask].max() <= 2
 
 
 def test_reference_detects_a_wrong_render(pool):

@@ -55,6 +55,7 @@ def test_sliders_never_recompile_or_reupload(pool):
     r.render(scene)
     compiled = r.renderer.programs.compile_count
     mesh = r.renderer.gpu_mesh(scene.mesh)
+    uploads = r.renderer.upload_count
     images = []
     for k in range(6):
         light = replace(scene.lights[0], position=(1.0 + k * 0.1, 2.0, 2.0), cutoff_deg=20.0 + k,
@@ -63,7 +64,7 @@ def test_sliders_never_recompile_or_reupload(pool):
         images.append(r.render(scene.with_(lights=(light,), material=material,
                                            transform=Transform(rotate_deg=(0.0, 10.0 * k, 0.0)))))
     assert r.renderer.programs.compile_count == compiled
-    assert r.renderer.gpu_mesh(scene.mesh) is mesh and mesh.upload_count == 1
+    assert r.renderer.gpu_mesh(scene.mesh) is mesh and r.renderer.upload_count == uploads
     assert not np.array_equal(images[0], images[-1])  # the uniforms did change the picture
 
 
@@ -98,7 +99,8 @@ def test_culling_does_not_change_the_picture(gl_context, monkeypatch):
     scene = SPHERE.with_(camera=Camera(eye=(0.5, 0.4, 2.5)))
     with HeadlessRenderer(64, 48, ctx=gl_context) as culling:
         culled = culling.render(scene)
-        assert culling.renderer._written  # it did decide a cull mode
+        (_, cull), = culling.renderer._written.values()
+        assert cull == "back"  # this frame did cull
     monkeypatch.setattr(renderer_module, "cull_mode", lambda *a: None)
     with HeadlessRenderer(64, 48, ctx=gl_context) as drawing_all:
         assert np.array_equal(drawing_all.render(scene), culled)

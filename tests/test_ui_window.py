@@ -160,6 +160,7 @@ def test_sliders_and_camera_drags_never_recompile_or_reupload(tmp):
         frames(config, 3)  # every program this scene needs is compiled now
         renderer = config.view.renderer
         compiled, mesh = renderer.programs.compile_count, renderer.gpu_mesh(config.state.scene.mesh)
+        uploads = renderer.upload_count
         before = config.state.scene
         drag_slider(config, "Shininess α", 0.9)
         drag_slider(config, "Cone δ##light0", 0.3)
@@ -177,7 +178,7 @@ def test_sliders_and_camera_drags_never_recompile_or_reupload(tmp):
         assert after.lights[0].diffuse != before.lights[0].diffuse
         assert after.camera.eye != before.camera.eye
         assert renderer.programs.compile_count == compiled, "a slider recompiled a program"
-        assert renderer.gpu_mesh(after.mesh) is mesh and mesh.upload_count == 1, "a slider re-uploaded"
+        assert renderer.gpu_mesh(after.mesh) is mesh and renderer.upload_count == uploads, "a slider re-uploaded"
     finally:
         close_explorer(config)
 

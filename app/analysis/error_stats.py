@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import functools
+
 import numpy as np
 
 LEVELS = 255
@@ -50,8 +52,10 @@ def full_scale(choice: str, stats: ErrorStats | None) -> int:
     return int(choice)
 
 
+@functools.cache
 def heat_lut() -> np.ndarray:
-    """(256, 3) uint8: the colour of each of 256 steps from 0 to full scale."""
+    """(256, 3) uint8: the colour of each of 256 steps from 0 to full scale
+    (computed once; callers must not modify it)."""
     t = np.linspace(0.0, 1.0, LEVELS + 1)
     stops = np.array([s for s, _ in HEAT_STOPS])
     colours = np.array([c for _, c in HEAT_STOPS], dtype=np.float64)

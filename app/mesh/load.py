@@ -28,6 +28,8 @@ def read_mesh(source: str, crease_angle_deg: float = 180.0) -> MeshData:
     if source.startswith(PREFIX):
         return builtin_mesh(source)
     path = Path(source)
+    if path.is_dir():
+        raise MeshError(source, "is a directory, not a mesh file")
     suffix = path.suffix.lower()
     if suffix == ".obj":
         return parse_obj(_read_bytes(path, source), source, crease_angle_deg)

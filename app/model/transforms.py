@@ -75,7 +75,8 @@ def normal_matrix(model_view: np.ndarray) -> np.ndarray:
 
 def mirrors(model_view: np.ndarray) -> bool:
     """True when the transform mirrors (negative determinant): front and back swap."""
-    return bool(np.linalg.det(model_view[:3, :3]) < 0.0)
+    sign, _ = np.linalg.slogdet(model_view[:3, :3])  # the sign alone: det may overflow
+    return bool(sign < 0.0)
 
 
 def transform_points(matrix: np.ndarray, points: np.ndarray) -> np.ndarray:

@@ -17,7 +17,6 @@ class GpuMesh:
         self.normals = ctx.buffer(np.ascontiguousarray(mesh.normals, dtype=np.float32))
         self.indices = ctx.buffer(np.ascontiguousarray(mesh.faces, dtype=np.uint32))
         self._arrays: dict[int, moderngl.VertexArray] = {}
-        self.upload_count = 1  # for tests: sliders must never re-upload
 
     def vertex_array(self, ctx: moderngl.Context, program: moderngl.Program) -> moderngl.VertexArray:
         """The VAO binding this mesh to `program` (made once per program)."""

@@ -41,6 +41,7 @@ class Renderer:
         # for, and that frame's cull mode. A frame that changes nothing (an idle
         # GUI frame, a benchmark) then costs no Python work beyond the draw.
         self._written: dict[int, tuple[tuple, str | None]] = {}
+        self.upload_count = 0  # meshes uploaded so far: tests check sliders never re-upload
 
     def gpu_mesh(self, spec: MeshSpec) -> GpuMesh:
         key = mesh_key(spec)
@@ -48,6 +49,7 @@ class Renderer:
         if mesh is None:
             prepared = load_mesh(spec.source, spec.normalize, spec.crease_angle_deg)
             mesh = self._meshes[key] = GpuMesh(self.ctx, prepared)
+            self.upload_count += 1
         return mesh
 
     def prepared_mesh(self, spec: MeshSpec) -> PreparedMesh:

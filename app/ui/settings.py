@@ -13,6 +13,7 @@ from pathlib import Path
 from app.scene.jsonfile import write_atomic
 from app.ui.paths import default_screenshots_dir, ensure_parent
 from app.ui.session import set_aside
+from app.scene.validate import DEFAULT_MAX_SIZE
 
 MAX_RECENT = 10
 MSAA_CHOICES = (0, 2, 4, 8)  # 0 = off: under software GL MSAA costs 3-6x per frame
@@ -41,7 +42,7 @@ def _valid(name: str, value) -> bool:
         return isinstance(value, str) and bool(value)
     if name == "screenshot_size":
         return value is None or (isinstance(value, list) and len(value) == 2
-                                 and all(isinstance(n, int) and 1 <= n <= 16384 for n in value))
+                                 and all(isinstance(n, int) and 1 <= n <= DEFAULT_MAX_SIZE for n in value))
     if name == "msaa_samples":
         return value in MSAA_CHOICES
     return isinstance(value, bool)

@@ -5,10 +5,11 @@ from dataclasses import replace
 
 from app.ui.state import CHOOSE, SCREENSHOT, SET_SCREENSHOT_DIR, UiState
 from app.ui.widgets import Widgets
+from app.scene.validate import DEFAULT_MAX_SIZE
 
 VIEW_SIZE, CUSTOM_SIZE = "3D view size", "Custom"
 DEFAULT_CUSTOM = (1920, 1080)
-MAX_SIDE = 16384
+MAX_SIDE = DEFAULT_MAX_SIZE
 
 
 def size_rows(state: UiState, ui: Widgets) -> UiState:

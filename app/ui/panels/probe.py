@@ -45,6 +45,9 @@ def light_rows(ui: Widgets, index: int, kind: str, light: LightProbe) -> None:
 def point_rows(ui: Widgets, probe: Probe, size) -> None:
     face = "front" if probe.front else "back"
     ui.text(f"Pixel {probe.pixel} of {size[0]}x{size[1]}, triangle {probe.triangle} ({face} face)")
+    # The probe reports the model itself at this point (interpolated normal,
+    # per fragment); flat and Gouraud pixels show their approximation of it.
+    ui.text("Evaluated per fragment at this point (flat and Gouraud approximate it).", dim=True)
     ui.key_row("P (eye)", value_text(probe.position))
     ui.key_row("N", value_text(probe.normal))
     ui.key_row("V", value_text(probe.view))
