@@ -8,6 +8,7 @@ from app.scene.model import Camera, Transform
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
+    v = v / np.abs(v).max()  # first to about 1: the squared length of 1e200 would overflow
     return v / np.linalg.norm(v)
 
 
