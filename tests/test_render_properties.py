@@ -3,7 +3,6 @@ what each shading mode does to a highlight."""
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 from app.model.sphere import render_sphere_truth, sphere_hits
 from app.model.lighting import lights_in_eye_space

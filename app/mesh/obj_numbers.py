@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .obj_records import NEWLINE, SPACE
+from .obj_records import SPACE
 
 
 class PayloadError(Exception):

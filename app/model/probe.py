@@ -9,8 +9,7 @@ import numpy as np
 
 from app.mesh.model import PreparedMesh
 from app.model.lighting import ambient_only, light_terms, lights_in_eye_space, unit_or, valid_normals
-from app.model.raycast import eye_normals, nearest_hits, pixel_rays
-from app.model.transforms import model_matrix, transform_points, view_matrix
+from app.model.raycast import interpolated_normals, pixel_rays, surface_hits
 from app.scene.model import Scene
 
 TERM_NAMES = ("ambient", "diffuse", "specular", "attenuation", "spot", "n_dot_l", "r_dot_v", "total")
@@ -50,22 +49,12 @@ class Probe:
 
 def probe_pixel(scene: Scene, mesh: PreparedMesh, width: int, height: int, x: int, y: int) -> Probe | None:
     """Probe pixel column x, row y (row 0 at the top); None if it shows background."""
-    view = view_matrix(scene.camera)
-    model_view = view @ model_matrix(scene.transform) @ mesh.to_object
     ray = pixel_rays(width, height, scene.camera.fov_y_deg)[y, x][None]
-    eye_vertices = transform_points(model_view, mesh.positions)
-    tri, depth, u, v = nearest_hits(ray, eye_vertices, mesh.faces, scene.camera.near, scene.camera.far)
-    if tri[0] < 0:
+    hits = surface_hits(scene, mesh, ray)
+    if not hits.hit[0]:
         return None
-    face = mesh.faces[tri[0]]
-    point = ray[0] * depth[0]
-    corners = eye_vertices[face]
-    front = float(np.cross(corners[1] - corners[0], corners[2] - corners[0]) @ point) < 0.0
-    bary = np.array([1.0 - u[0] - v[0], u[0], v[0]])
-    normal = bary @ eye_normals(mesh.normals[face], model_view)
-    if scene.two_sided and not front:
-        normal = -normal
-    return _evaluate(scene, view, (x, y), int(tri[0]), front, point, normal)
+    return _evaluate(scene, hits.view, (x, y), int(hits.triangle[0]), bool(hits.front[0]),
+                     hits.points[0], interpolated_normals(hits)[0])
 
 
 def _evaluate(scene, view, pixel, triangle, front, point, normal) -> Probe:

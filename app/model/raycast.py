@@ -68,39 +68,66 @@ def nearest_hits(rays, vertices, faces, near, far):
     return tri, depth, bu, bv
 
 
-def render_reference(scene: Scene, mesh: PreparedMesh, width: int, height: int) -> ReferenceImage:
-    """The scene as the spec defines it, in float64."""
+@dataclass(frozen=True)
+class SurfaceHits:
+    """Where rays from the eye meet the mesh, in eye space: what every shading
+    mode (and the probe) evaluates the model from."""
+    view: np.ndarray
+    model_view: np.ndarray
+    eye_vertices: np.ndarray     # (V, 3)
+    vertex_normals: np.ndarray   # (V, 3) unit or zero
+    hit: np.ndarray              # (R,) rays that hit
+    triangle: np.ndarray         # (R,) triangle index, -1 for none
+    faces: np.ndarray            # (H, 3) the hit triangles' corners
+    bary: np.ndarray             # (H, 3) barycentric weights of the hit points
+    points: np.ndarray           # (H, 3) hit points
+    face_normals: np.ndarray     # (H, 3) geometric normals, the mesh's counter-clockwise front
+    front: np.ndarray            # (H,) seen from the front (counter-clockwise on screen)
+    side: np.ndarray             # (H, 1) +1, or -1 where two-sided lighting flips the normal
+
+
+def surface_hits(scene: Scene, mesh: PreparedMesh, rays: np.ndarray) -> SurfaceHits:
+    """Nearest hits of eye-space rays (z = -1 steps) within [near, far]."""
     view = view_matrix(scene.camera)
     model_view = view @ model_matrix(scene.transform) @ mesh.to_object
     eye_vertices = transform_points(model_view, mesh.positions)
-    vertex_normals = eye_normals(mesh.normals, model_view)
-    rays = pixel_rays(width, height, scene.camera.fov_y_deg).reshape(-1, 3)
     cam = scene.camera
     tri, depth, u, v = nearest_hits(rays, eye_vertices, mesh.faces, cam.near, cam.far)
     hit = tri >= 0
     faces = mesh.faces[tri[hit]]
-    bary = np.stack([1.0 - u[hit] - v[hit], u[hit], v[hit]], axis=1)
     points = rays[hit] * depth[hit, None]
-    geometric = _face_normals(eye_vertices, faces)  # counter-clockwise front, eye space
-    front = np.einsum("ij,ij->i", geometric, points) < 0.0
-    lights = lights_in_eye_space(scene.lights, view)
+    on_screen = _face_normals(eye_vertices, faces)  # counter-clockwise on screen
+    front = np.einsum("ij,ij->i", on_screen, points) < 0.0
     side = np.where(front | (not scene.two_sided), 1.0, -1.0)[:, None]
-    colour = _shade_hits(scene, eye_vertices, vertex_normals, faces, bary, points, side,
-                         geometric * (-1.0 if mirrors(model_view) else 1.0), lights)
-    return _assemble(scene, width, height, hit, tri, front, points, colour)
+    return SurfaceHits(view, model_view, eye_vertices, eye_normals(mesh.normals, model_view), hit, tri,
+                       faces, np.stack([1.0 - u[hit] - v[hit], u[hit], v[hit]], axis=1), points,
+                       on_screen * (-1.0 if mirrors(model_view) else 1.0), front, side)
 
 
-def _shade_hits(scene, eye_vertices, eye_normals, faces, bary, points, side, face_normals, lights):
-    m = scene.material
+def render_reference(scene: Scene, mesh: PreparedMesh, width: int, height: int) -> ReferenceImage:
+    """The scene as the spec defines it, in float64."""
+    rays = pixel_rays(width, height, scene.camera.fov_y_deg).reshape(-1, 3)
+    hits = surface_hits(scene, mesh, rays)
+    colour = _shade_hits(scene, hits, lights_in_eye_space(scene.lights, hits.view))
+    return _assemble(scene, width, height, hits.hit, hits.triangle, hits.front, hits.points, colour)
+
+
+def interpolated_normals(hits: SurfaceHits) -> np.ndarray:
+    """Per-fragment normals at the hits (not renormalised), flipped where two-sided."""
+    return hits.side * np.einsum("ik,ikj->ij", hits.bary, hits.vertex_normals[hits.faces])
+
+
+def _shade_hits(scene, hits: SurfaceHits, lights):
+    m, faces, side = scene.material, hits.faces, hits.side
     if scene.shading == "flat":
-        centroid = eye_vertices[faces].mean(axis=1)
-        return final_colour(shade(centroid, side * face_normals, m, lights))
+        centroid = hits.eye_vertices[faces].mean(axis=1)
+        return final_colour(shade(centroid, side * hits.face_normals, m, lights))
     if scene.shading == "gouraud":
-        corner_colours = [final_colour(shade(eye_vertices[faces[:, k]], side * eye_normals[faces[:, k]], m, lights))
+        corner_colours = [final_colour(shade(hits.eye_vertices[faces[:, k]],
+                                             side * hits.vertex_normals[faces[:, k]], m, lights))
                           for k in range(3)]
-        return sum(bary[:, k, None] * corner_colours[k] for k in range(3))
-    normal = np.einsum("ik,ikj->ij", bary, eye_normals[faces])
-    return final_colour(shade(points, side * normal, m, lights))
+        return sum(hits.bary[:, k, None] * corner_colours[k] for k in range(3))
+    return final_colour(shade(hits.points, interpolated_normals(hits), m, lights))
 
 
 def eye_normals(normals: np.ndarray, model_view: np.ndarray) -> np.ndarray:
