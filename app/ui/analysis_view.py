@@ -15,7 +15,6 @@ from app.analysis.error_stats import full_scale
 from app.model.probe import probe_pixel
 from app.model.transforms import projection_matrix
 from app.render.error_map import ErrorMap
-from app.render.frame import FrameMatrices
 from app.render.probe_overlay import ProbeOverlay
 from app.render.wipe import Wipe
 from app.ui.analysis_state import COMPARE, COMPARE_MODES, ERROR, WIPE, AnalysisState, ProbeTarget
@@ -106,11 +105,7 @@ class AnalysisView:
 
     def _draw_scene(self, state: UiState, scene, screen, viewport) -> None:
         """One pane as the single view draws it (no MSAA: panes share the screen)."""
-        self.view.renderer.draw(scene, screen, viewport)
-        if state.settings.show_light:
-            mesh = self.view.renderer.prepared_mesh(scene.mesh)
-            matrices = FrameMatrices.of(scene, mesh, viewport[2], viewport[3])
-            self.view.overlay.draw(scene, matrices, screen, viewport, state.selected_light)
+        self.view.draw_scene(state, scene, screen, viewport)
 
     def _draw_error(self, state: UiState, screen, pane: Pane) -> UiState:
         stats = self.error_map.update(state.scene, pane.size)

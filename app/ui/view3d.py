@@ -45,15 +45,15 @@ class View3D:
             if samples:
                 target = self._msaa_target(screen.size, samples)
                 target.framebuffer.clear(*self.clear_colour, 1.0)
-                self._draw(state, target.framebuffer, viewport)
+                self.draw_scene(state, state.scene, target.framebuffer, viewport)
                 # Resolving blit straight into the window: same size, one pass.
                 self.ctx.copy_framebuffer(screen, target.multisampled)
             else:
                 self.drop_msaa()
-                self._draw(state, screen, viewport)
+                self.draw_scene(state, state.scene, screen, viewport)
 
-    def _draw(self, state: UiState, framebuffer, viewport) -> None:
-        scene = state.scene
+    def draw_scene(self, state: UiState, scene, framebuffer, viewport) -> None:
+        """`scene` (the state's, or a compare pane's variant of it) and its light markers."""
         self.renderer.draw(scene, framebuffer, viewport)
         if state.settings.show_light:
             mesh = self.renderer.prepared_mesh(scene.mesh)
