@@ -24,6 +24,8 @@ from app.ui.state import Status, UiState
 log = logging.getLogger(__name__)
 FRAME_BUDGET_S = 1.0 / 60.0  # without working vsync (Xvfb, llvmpipe) idle frames would spin a core
 IDLE_FPS = 4.0  # enough for ImGui's text cursor to blink
+# A first start shows the teapot, not a help window over it; the status line says where help is.
+FIRST_HINT = "F1: keys and mouse (left drag orbits, wheel zooms, Ctrl+drag moves the light)"
 
 
 def initial_state(scene_path: str | None, mesh: str | None, material: str | None) -> tuple[UiState, Scene | None]:
@@ -36,9 +38,9 @@ def initial_state(scene_path: str | None, mesh: str | None, material: str | None
     scene = load_scene(scene_path) if scene_path else (saved or Scene())
     scene = apply_overrides(scene, mesh=mesh, material=material)
     own_file = scene_path and scene_path.lower().endswith(".json")
+    status = Status(message, error=True) if message else Status(FIRST_HINT if saved is None else "")
     state = UiState(scene=scene, settings=load_settings(settings_path()), presets=preset_choices(),
-                    scene_path=os.path.abspath(scene_path) if own_file else None,
-                    status=Status(message or "", error=bool(message)), show_help=saved is None)
+                    scene_path=os.path.abspath(scene_path) if own_file else None, status=status)
     return state, saved
 
 
