@@ -17,14 +17,17 @@ class OffscreenTarget:
     """
 
     def __init__(self, ctx: moderngl.Context, width: int, height: int, *, samples: int = 0,
-                 dtype: str = "f1"):
+                 dtype: str = "f1", readable: bool = True):
         self.ctx = ctx
         self.width, self.height = int(width), int(height)
         self.samples, self.dtype = int(samples), dtype
-        self.resolved = self._framebuffer(0)
         self.multisampled = self._framebuffer(self.samples) if self.samples > 0 else None
+        # A multisampled target the caller resolves elsewhere (the window blits
+        # it straight to the screen) needs no single-sample copy to read from.
+        readable = readable or self.multisampled is None
+        self.resolved = self._framebuffer(0) if readable else None
         itemsize = 4 if dtype == "f4" else 1
-        self._pixels = bytearray(self.width * self.height * 3 * itemsize)
+        self._pixels = bytearray(self.width * self.height * 3 * itemsize) if readable else None
 
     def _framebuffer(self, samples: int) -> moderngl.Framebuffer:
         size = (self.width, self.height)
@@ -47,7 +50,7 @@ class OffscreenTarget:
 
     def resolve(self) -> None:
         """Average the samples into the single-sample framebuffer (no-op without MSAA)."""
-        if self.multisampled is not None:
+        if self.multisampled is not None and self.resolved is not None:
             self.ctx.copy_framebuffer(self.resolved, self.multisampled)
 
     def read(self, resolve: bool = True) -> np.ndarray:

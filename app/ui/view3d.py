@@ -30,7 +30,7 @@ class View3D:
         """A window-sized multisampled target, remade when the size or count changes."""
         if self._msaa is None or (self._msaa.size, self._msaa.samples) != (size, samples):
             self.drop_msaa()
-            self._msaa = OffscreenTarget(self.ctx, *size, samples=samples)
+            self._msaa = OffscreenTarget(self.ctx, *size, samples=samples, readable=False)
         return self._msaa
 
     def drop_msaa(self) -> None:
