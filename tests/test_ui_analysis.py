@@ -35,21 +35,8 @@ def point_at(config, x: int, y: int) -> None:
 
 
 def view_pixels(config) -> np.ndarray:
-    """Run one frame and return the window's pixels after the 3D pass, before
-    the UI pass draws panels and labels over them."""
-    from app.ui.capture import read_window
-
-    captured, original = {}, config.gui.render
-
-    def read_then_render():
-        captured["image"] = read_window(config.ctx, *config.wnd.buffer_size)
-        original()
-    config.gui.render = read_then_render
-    try:
-        frames(config, 1)
-    finally:
-        config.gui.render = original
-    return captured["image"]
+    """The window's pixels after the 3D pass, before the UI pass draws over them."""
+    return screen_after_frame(config, before_ui=True)
 
 
 def region(config, window: np.ndarray, viewport) -> np.ndarray:

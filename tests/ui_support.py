@@ -105,17 +105,25 @@ def frames(config, count: int = 1) -> None:
     assert config.ctx.error == "GL_NO_ERROR"
 
 
-def screen_after_frame(config) -> np.ndarray:
-    """Run one frame and return the window's pixels (read before the swap)."""
+def screen_after_frame(config, before_ui: bool = False) -> np.ndarray:
+    """Run one frame and return the window's pixels (read before the swap):
+    after the UI pass, or with `before_ui` after the 3D pass only, before the
+    panels and labels are drawn over it."""
     from app.ui.capture import read_window
 
     captured = {}
     original = config.gui.render
 
-    def render_and_read():
-        original()
+    def read():
         captured["image"] = read_window(config.ctx, *config.wnd.buffer_size)
-    config.gui.render = render_and_read
+
+    def render_with_read():
+        if before_ui:
+            read()
+        original()
+        if not before_ui:
+            read()
+    config.gui.render = render_with_read
     try:
         frames(config, 1)
     finally:
