@@ -116,3 +116,28 @@ def test_an_unchanged_frame_writes_no_uniforms(pool, monkeypatch):
     assert np.array_equal(r.render(scene), first) and calls == []
     r.render(scene.with_(camera=Camera(eye=(0.3, 0.4, 2.5))))
     assert len(calls) == 1
+
+
+def test_an_edited_mesh_file_reloads_and_a_broken_edit_keeps_the_mesh(gl_context, tmp_path):
+    """The window shows a file being edited elsewhere: a rewrite reloads it
+    (the old upload released), a half-written or removed file keeps what was shown."""
+    import os
+    from app.render.headless import HeadlessRenderer
+    obj = tmp_path / "m.obj"
+    obj.write_text("v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n")
+    scene = SPHERE.with_(mesh=MeshSpec(str(obj)), lights=(Light(type="directional", direction=(0, 0, -1)),))
+    with HeadlessRenderer(64, 48, ctx=gl_context) as r:
+        triangle = r.render(scene)
+        obj.write_text("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nf 1 2 3 4\n")
+        os.utime(obj, ns=(1, 10**18))  # a new mtime, whatever the clock's resolution
+        square = r.render(scene)
+        assert r.renderer.upload_count == 2 and covered(square) > covered(triangle)
+        obj.write_text("v -1 -1 0\nv 1 -1 0\nf 1 2 3\n")  # a broken edit
+        os.utime(obj, ns=(1, 2 * 10**18))
+        assert np.array_equal(r.render(scene), square) and r.renderer.upload_count == 2
+        obj.unlink()
+        assert np.array_equal(r.render(scene), square)
+
+
+def covered(image) -> int:
+    return int(np.any(image != image[0, 0], axis=-1).sum())

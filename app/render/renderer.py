@@ -7,6 +7,7 @@ from collections.abc import Callable
 
 import moderngl
 
+from app.mesh.errors import MeshError
 from app.mesh.load import load_mesh
 from app.mesh.model import PreparedMesh
 from app.render.frame import FrameMatrices, cull_mode, frame_uniforms
@@ -17,15 +18,16 @@ from app.render.variant import Variant
 from app.scene.model import MeshSpec, Scene
 
 
-def mesh_key(spec: MeshSpec) -> tuple:
-    """Cache key of a mesh: its spec, plus the file's identity so an edited file reloads."""
+def file_identity(spec: MeshSpec) -> tuple | None:
+    """What changes when a mesh file is edited (one stat); None for built-ins
+    and for a file that cannot be stat'ed (load_mesh then says why)."""
     if spec.source.startswith("builtin:"):
-        return (spec,)
+        return None
     try:
         st = os.stat(spec.source)
-        return (spec, st.st_mtime_ns, st.st_size)
     except OSError:
-        return (spec,)  # load_mesh will raise the clear error
+        return None
+    return (st.st_mtime_ns, st.st_size)
 
 
 class Renderer:
@@ -35,7 +37,7 @@ class Renderer:
     def __init__(self, ctx: moderngl.Context):
         self.ctx = ctx
         self.programs = ProgramCache(ctx)
-        self._meshes: dict[tuple, GpuMesh] = {}
+        self._meshes: dict[MeshSpec, tuple[tuple | None, GpuMesh]] = {}  # spec -> (file identity, mesh)
         self._variants: dict[Variant, moderngl.Program] = {}
         # Per program: the (scene, viewport, mesh) its uniforms were last written
         # for, and that frame's cull mode. A frame that changes nothing (an idle
@@ -44,12 +46,26 @@ class Renderer:
         self.upload_count = 0  # meshes uploaded so far: tests check sliders never re-upload
 
     def gpu_mesh(self, spec: MeshSpec) -> GpuMesh:
-        key = mesh_key(spec)
-        mesh = self._meshes.get(key)
-        if mesh is None:
+        """The mesh on the GPU, uploaded once; reloaded when its file is edited.
+        A file that fails to reload (half written, removed) keeps the mesh
+        already shown, and is not read again until it changes once more."""
+        identity = file_identity(spec)
+        held = self._meshes.get(spec)
+        if held is not None and held[0] == identity:
+            return held[1]
+        try:
             prepared = load_mesh(spec.source, spec.normalize, spec.crease_angle_deg)
-            mesh = self._meshes[key] = GpuMesh(self.ctx, prepared)
-            self.upload_count += 1
+        except MeshError:
+            if held is None:
+                raise
+            self._meshes[spec] = (identity, held[1])
+            return held[1]
+        if held is not None:
+            held[1].release()
+            self._written.clear()  # uniforms were written for the old mesh's placement
+        mesh = GpuMesh(self.ctx, prepared)
+        self._meshes[spec] = (identity, mesh)
+        self.upload_count += 1
         return mesh
 
     def prepared_mesh(self, spec: MeshSpec) -> PreparedMesh:
@@ -103,7 +119,7 @@ class Renderer:
 
     def forget_meshes(self) -> None:
         """Drop every uploaded mesh (e.g. when the GUI opens another file)."""
-        for mesh in self._meshes.values():
+        for _, mesh in self._meshes.values():
             mesh.release()
         self._meshes.clear()
         self._written.clear()
