@@ -10,7 +10,7 @@ import numpy as np
 from app.render.headless import HeadlessRenderer
 from app.scene import io as scene_io
 from app.scene.model import Scene
-from app.screenshot import is_png, read_png_scene
+from app.scene.png import is_png, read_png_scene
 
 
 def load_scene(path_or_dict: str | os.PathLike | Mapping, *,

@@ -55,7 +55,7 @@ def run_render(argv: list[str]) -> int:
     from app.api import load_scene
     from app.overrides import apply_overrides
     from app.render.headless import HeadlessRenderer
-    from app.screenshot import write_png
+    from app.scene.png import write_png
 
     args = render_parser().parse_args(argv)
     scene = apply_overrides(load_scene(args.scene), size=args.size, shading=args.shading,
@@ -71,7 +71,7 @@ def run_render(argv: list[str]) -> int:
 
 def run_gui(argv: list[str]) -> int:
     args = gui_parser().parse_args(argv)
-    from app.ui.main import run_window
+    from app.ui.window.main import run_window
     return run_window(args.scene, mesh=args.mesh, material=args.material)
 
 

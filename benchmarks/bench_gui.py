@@ -64,7 +64,7 @@ def median_ms(action, ctx, frames: int) -> float:
 
 def measure(config, source: str, msaa: int, frames: int) -> dict:
     from app.render.targets import OffscreenTarget
-    from app.ui.main import run_frames
+    from app.ui.window.main import run_frames
 
     state = config.state
     scene = replace(state.scene, mesh=replace(state.scene.mesh, source=source))
@@ -103,7 +103,7 @@ def main() -> int:
     home = tempfile.mkdtemp(prefix="bench_gui_")
     os.environ["XDG_CONFIG_HOME"] = home  # never touch the user's session
     try:
-        from app.ui.main import initial_state, open_window
+        from app.ui.window.main import initial_state, open_window
         state, saved = initial_state(None, None, None)
         config = open_window(state.with_(show_help=False), saved)
         try:

@@ -3,8 +3,8 @@ scripted widgets that also record plots, labels and colour bars."""
 from __future__ import annotations
 
 from app.scene.model import Scene
-from app.ui.analysis_state import AnalysisState
-from app.ui.state import UiState
+from app.ui.analysis.state import AnalysisState
+from app.ui.state.ui_state import UiState
 from ui_support import ScriptedWidgets
 
 

@@ -11,13 +11,13 @@ from app.analysis.error_stats import ErrorStats
 from app.mesh.load import load_mesh
 from app.model.probe import probe_pixel
 from app.scene.model import Camera, Light, Material, MeshSpec, Scene
-from app.ui.analysis_state import COMPARE, ERROR, SINGLE, WIPE, ProbeTarget
-from app.ui.layout import Layout
-from app.ui.panels.analysis import error_text, view_mode_rows
-from app.ui.panels.analysis_window import analysis_window
-from app.ui.panels.curves import curves_panel
-from app.ui.panels.view_overlay import view_overlay
-from app.ui.panes import view_panes
+from app.ui.analysis.state import COMPARE, ERROR, SINGLE, WIPE, ProbeTarget
+from app.ui.window.layout import Layout
+from app.ui.analysis.view_rows import error_text, view_mode_rows
+from app.ui.analysis.window import analysis_window
+from app.ui.analysis.curves_panel import curves_panel
+from app.ui.analysis.labels import view_overlay
+from app.ui.view.panes import view_panes
 from analysis_support import ScriptedAnalysisWidgets, analysis_state
 
 SPOT = Light(type="spot", position=(0.0, 0.5, 3.0), direction=(0.0, -0.15, -1.0), cutoff_deg=25.0,

@@ -12,12 +12,12 @@ import pytest
 
 from app.render.targets import OffscreenTarget
 from app.scene.model import Light, Material, MeshSpec, Scene
-from app.ui.analysis_state import COMPARE, ERROR, WIPE, ProbeTarget
-from app.ui.analysis_view import AnalysisView
-from app.ui.layout import Layout
-from app.ui.panes import view_panes
-from app.ui.settings import Settings
-from app.ui.view3d import View3D
+from app.ui.analysis.state import COMPARE, ERROR, WIPE, ProbeTarget
+from app.ui.analysis.draw import AnalysisView
+from app.ui.window.layout import Layout
+from app.ui.view.panes import view_panes
+from app.ui.state.settings import Settings
+from app.ui.view.draw import View3D
 from analysis_support import analysis_state
 
 LAYOUT = Layout(640.0, 360.0, 20.0, 22.0, side_width=190.0)

@@ -1,4 +1,4 @@
-"""Requests carried out (app.ui.actions) with a stand-in for the window's GL
+"""Requests carried out (app.ui.state.actions) with a stand-in for the window's GL
 side: opening files by their content, saving without overwriting unasked,
 bad files leaving the state as it was, presets round-tripping through the
 GUI's own buttons and file chooser."""
@@ -12,13 +12,13 @@ import pytest
 
 from app.scene.io import save_scene
 from app.scene.model import Material, MeshSpec, Scene
-from app.screenshot import write_png
-from app.ui.actions import apply_mesh_change, preset_choices, run_requests
-from app.ui.dialogs import in_window_dialog
+from app.scene.png import write_png
+from app.ui.state.actions import apply_mesh_change, preset_choices, run_requests
+from app.ui.window.dialogs import in_window_dialog
 from app.ui.panels.dialogs import confirm_panel, path_dialog_panel
 from app.ui.panels.material import material_panel
-from app.ui.settings import Settings
-from app.ui.state import MeshInfo, OPEN, SAVE_SCENE, SCREENSHOT, UiState
+from app.ui.state.settings import Settings
+from app.ui.state.ui_state import MeshInfo, OPEN, SAVE_SCENE, SCREENSHOT, UiState
 from ui_support import ScriptedWidgets
 
 CUBE_OBJ = """v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1

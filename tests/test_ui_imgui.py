@@ -63,7 +63,7 @@ def make_config_class():
     """A WindowConfig showing one ImGui panel with a text and a slider at a fixed place."""
     import moderngl_window
 
-    from app.ui.imgui_window import ImguiWindow
+    from app.ui.window.imgui_window import ImguiWindow
 
     class PanelConfig(moderngl_window.WindowConfig):
         title, window_size, aspect_ratio = "imgui test", SIZE, None

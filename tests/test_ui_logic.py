@@ -13,10 +13,10 @@ import pytest
 from app.model.transforms import view_matrix
 from app.scene.io import scene_from_dict, scene_to_dict
 from app.scene.model import Camera, Light, Scene
-from app.ui import camera as orbit
-from app.ui.layout import Layout
-from app.ui.session import Autosaver, load_session
-from app.ui.settings import MAX_RECENT, Settings, add_recent, load_settings, save_settings
+from app.ui.view import camera as orbit
+from app.ui.window.layout import Layout
+from app.ui.state.session import Autosaver, load_session
+from app.ui.state.settings import MAX_RECENT, Settings, add_recent, load_settings, save_settings
 
 
 def distance(camera):
@@ -79,7 +79,7 @@ def test_layout_puts_the_view_beside_the_panels():
 
 
 def test_keys_map_to_commands_only_with_the_right_modifiers():
-    from app.ui.input import key_command
+    from app.ui.view.input import key_command
 
     keys = SimpleNamespace(O=1, S=2, NUMBER_1=3, NUMBER_2=4, NUMBER_3=5, NUMPAD_1=6, NUMPAD_2=7,
                            NUMPAD_3=8, F12=9, R=10, F=11, F1=12)
@@ -133,7 +133,7 @@ def test_settings_tolerate_bad_entries_and_keep_recent_short(tmp_path):
 
 
 def test_xdg_config_home_decides_the_folder(monkeypatch, tmp_path):
-    from app.ui.paths import config_dir, session_path
+    from app.ui.state.paths import config_dir, session_path
 
     monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path))
     assert session_path() == tmp_path / "lighting-explorer" / "session.json"
@@ -164,7 +164,7 @@ def test_overlay_draws_the_cone_edge_and_timer_reports(gl_context):
     from app.render.overlay import LightOverlay
     from app.render.renderer import Renderer
     from app.render.targets import OffscreenTarget
-    from app.ui.gpu_timer import GpuTimer
+    from app.ui.view.gpu_timer import GpuTimer
 
     spot = Light(type="spot", position=(0.0, 3.0, 0.0), direction=(0.0, -1.0, 0.0), cutoff_deg=30.0)
     scene = Scene(lights=(spot,))

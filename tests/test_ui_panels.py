@@ -9,14 +9,14 @@ from dataclasses import replace
 import pytest
 
 from app.scene.model import Light, Scene
-from app.ui.panels.capture import capture_panel
+from app.ui.panels.screenshot import capture_panel
 from app.ui.panels.lights import light_panel
 from app.ui.panels.material import material_panel
 from app.ui.panels.mesh import mesh_panel
 from app.ui.panels.shading import shading_panel
 from app.ui.panels.view import view_panel
-from app.ui.settings import Settings
-from app.ui.state import CHOOSE, LOAD_PRESET, SAVE_PRESET, SCREENSHOT, UiState
+from app.ui.state.settings import Settings
+from app.ui.state.ui_state import CHOOSE, LOAD_PRESET, SAVE_PRESET, SCREENSHOT, UiState
 from ui_support import ScriptedWidgets
 
 PANELS = (shading_panel, material_panel, light_panel, mesh_panel, view_panel, capture_panel)

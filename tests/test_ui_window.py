@@ -47,8 +47,8 @@ def new_shots(tmp: Path, before=()) -> list[Path]:
 @window_test
 def test_screenshot_of_the_view_and_of_the_window(tmp):
     from app.api import load_scene, render_image
-    from app.ui.capture import sized
-    from app.ui.state import SCREENSHOT
+    from app.ui.view.screenshot import sized
+    from app.ui.state.ui_state import SCREENSHOT
 
     config = open_explorer()
     try:
@@ -87,7 +87,7 @@ def test_window_shows_what_the_render_command_gives(tmp):
     """A light switched to spot and aimed, δ and the exponent changed through
     the light panel, shading switched by the keys 1 and 2: the 3D view's
     pixels equal `lighting-explorer render` of the same scene within 2/255."""
-    from app.ui.capture import sized
+    from app.ui.view.screenshot import sized
     from app.ui.panels.lights import light_panel
 
     config = open_explorer()
@@ -227,7 +227,7 @@ def test_corrupt_session_is_set_aside_and_a_good_one_restored(tmp):
 
 @window_test
 def test_msaa_and_resize_keep_the_view_beside_the_panels(tmp):
-    from app.ui.state import SCREENSHOT
+    from app.ui.state.ui_state import SCREENSHOT
 
     config = open_explorer()
     try:
@@ -258,7 +258,7 @@ def test_msaa_and_resize_keep_the_view_beside_the_panels(tmp):
 def test_idle_window_draws_rarely_and_wakes_on_input(tmp):
     import time
 
-    from app.ui.main import IDLE_FPS, run_frames
+    from app.ui.window.main import IDLE_FPS, run_frames
 
     config = open_explorer()
     try:

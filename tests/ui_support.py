@@ -85,7 +85,7 @@ def run_in_child(module: str, name: str, display: str, tmp: Path, timeout: float
 def open_explorer(scene_path=None, size=(1280, 720), show_help=False, **overrides):
     """The real window (pyglet, on the current DISPLAY), past two frames; the
     first-start Help window is hidden unless asked for (it covers the view)."""
-    from app.ui.main import initial_state, open_window, run_frames
+    from app.ui.window.main import initial_state, open_window, run_frames
 
     state, saved = initial_state(scene_path, overrides.get("mesh"), overrides.get("material"))
     config = open_window(state.with_(show_help=show_help), saved, size=size)
@@ -100,7 +100,7 @@ def close_explorer(config) -> None:
 
 
 def frames(config, count: int = 1) -> None:
-    from app.ui.main import run_frames
+    from app.ui.window.main import run_frames
     run_frames(config, count, pace=False)
     assert config.ctx.error == "GL_NO_ERROR"
 
@@ -109,7 +109,7 @@ def screen_after_frame(config, before_ui: bool = False) -> np.ndarray:
     """Run one frame and return the window's pixels (read before the swap):
     after the UI pass, or with `before_ui` after the 3D pass only, before the
     panels and labels are drawn over it."""
-    from app.ui.capture import read_window
+    from app.ui.view.screenshot import read_window
 
     captured = {}
     original = config.gui.render

@@ -1,8 +1,8 @@
-"""One colour as a colour editor plus a strength slider (see app.ui.colour)."""
+"""One colour as a colour editor plus a strength slider (see app.ui.panels.colour)."""
 from __future__ import annotations
 
-from app.ui.colour import strength, tint, with_strength
-from app.ui.state import UiState
+from app.ui.panels.colour import strength, tint, with_strength
+from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 from dataclasses import replace
 
-from app.ui.state import PathDialog, UiState
+from app.ui.state.ui_state import PathDialog, UiState
 from app.ui.widgets import Widgets
 
 DIALOG_ID = "###path_dialog"  # one imgui id whatever the title says

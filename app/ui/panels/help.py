@@ -1,8 +1,8 @@
 """Help panel: every key and mouse gesture, in a window of its own (F1)."""
 from __future__ import annotations
 
-from app.ui.commands import COMMANDS, MOUSE_HELP
-from app.ui.state import UiState
+from app.ui.state.commands import COMMANDS, MOUSE_HELP
+from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
 

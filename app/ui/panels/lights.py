@@ -8,7 +8,7 @@ import numpy as np
 
 from app.scene.model import LIGHT_SPACES, LIGHT_TYPES, MAX_LIGHTS, NO_CONE_DEG, Light, Scene
 from app.ui.panels.colour_row import colour_row
-from app.ui.state import UiState
+from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
 MAX_LIGHT_STRENGTH = 10.0

@@ -5,7 +5,7 @@ from dataclasses import replace
 
 from app.scene.model import Material
 from app.ui.panels.colour_row import colour_row
-from app.ui.state import CHOOSE, LOAD_PRESET, SAVE_PRESET, UiState
+from app.ui.state.ui_state import CHOOSE, LOAD_PRESET, SAVE_PRESET, UiState
 from app.ui.widgets import Widgets
 
 MAX_SHININESS = 2048.0  # α beyond 1000 gives a pin-point highlight; the slider is logarithmic

@@ -3,9 +3,9 @@ from __future__ import annotations
 
 import os
 
-from app.ui.analysis_commands import analysis_menu_items
-from app.ui.commands import run_command
-from app.ui.state import CHOOSE, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, UiState
+from app.ui.analysis.commands import analysis_menu_items
+from app.ui.state.commands import run_command
+from app.ui.state.ui_state import CHOOSE, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, UiState
 from app.ui.widgets import Widgets
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 from dataclasses import replace
 
-from app.ui.state import CHOOSE, OPEN_MESH, UiState
+from app.ui.state.ui_state import CHOOSE, OPEN_MESH, UiState
 from app.ui.widgets import Widgets
 
 BUILTINS = ("teapot", "plane", "cube", "torus", "icosphere")

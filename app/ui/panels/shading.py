@@ -4,7 +4,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from app.scene.model import SHADING_MODES
-from app.ui.state import UiState
+from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
 SHADING_LABELS = {"flat": "Flat", "gouraud": "Gouraud", "phong": "Phong"}

@@ -2,7 +2,7 @@
 the last message (errors in red)."""
 from __future__ import annotations
 
-from app.ui.state import UiState
+from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
 

@@ -3,10 +3,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from app.ui.panels.analysis import view_mode_rows
-from app.ui.panels.probe import probe_tool_rows
-from app.ui.settings import MSAA_CHOICES
-from app.ui.state import FRAME_MESH, RESET_CAMERA, UiState
+from app.ui.analysis.view_rows import view_mode_rows
+from app.ui.analysis.probe_panel import probe_tool_rows
+from app.ui.state.settings import MSAA_CHOICES
+from app.ui.state.ui_state import FRAME_MESH, RESET_CAMERA, UiState
 from app.ui.widgets import Widgets
 
 MSAA_LABELS = {0: "Off", 2: "2x", 4: "4x", 8: "8x"}

@@ -10,21 +10,21 @@ from dataclasses import dataclass, replace
 import moderngl_window
 
 from app.scene.model import MeshSpec
-from app.ui.actions import apply_mesh_change, describe, run_requests
-from app.ui.analysis_input import AnalysisGesture
-from app.ui.analysis_view import AnalysisView
-from app.ui.commands import run_command
-from app.ui.compose import bar_heights, draw_ui
-from app.ui.files import USER_ERRORS
-from app.ui.host import WindowHost
-from app.ui.imgui_window import ImguiWindow
-from app.ui.input import MouseDrag, key_command, scroll
-from app.ui.layout import Layout
-from app.ui.plots import ImguiAnalysisWidgets, PlotContext
-from app.ui.session import Autosaver
-from app.ui.state import OPEN, FrameStats, UiState
-from app.ui.style import apply_style
-from app.ui.view3d import View3D
+from app.ui.state.actions import apply_mesh_change, describe, run_requests
+from app.ui.analysis.input import AnalysisGesture
+from app.ui.analysis.draw import AnalysisView
+from app.ui.state.commands import run_command
+from app.ui.window.compose import bar_heights, draw_ui
+from app.ui.state.files import USER_ERRORS
+from app.ui.window.host import WindowHost
+from app.ui.window.imgui_window import ImguiWindow
+from app.ui.view.input import MouseDrag, key_command, scroll
+from app.ui.window.layout import Layout
+from app.ui.analysis.plots import ImguiAnalysisWidgets, PlotContext
+from app.ui.state.session import Autosaver
+from app.ui.state.ui_state import OPEN, FrameStats, UiState
+from app.ui.window.style import apply_style
+from app.ui.view.draw import View3D
 
 CLEAR_COLOUR = (0.16, 0.16, 0.17)
 IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw less often
@@ -36,7 +36,7 @@ def window_title(scene_path: str | None) -> str:
 
 @dataclass
 class Startup:
-    """What the window starts with (built by app.ui.main before it opens)."""
+    """What the window starts with (built by app.ui.window.main before it opens)."""
     state: UiState
     session: Autosaver
     settings: Autosaver
@@ -50,7 +50,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     vsync = True
     gl_version = (3, 3)
     clear_color = (*CLEAR_COLOUR, 1.0)
-    startup: Startup             # set on a subclass by app.ui.main.window_class
+    startup: Startup             # set on a subclass by app.ui.window.main.window_class
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
@@ -71,7 +71,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.wnd.title = window_title(self.state.scene_path)
 
     def idle(self, now: float) -> bool:
-        """Nothing to show that the last frame did not (app.ui.main paces by it)."""
+        """Nothing to show that the last frame did not (app.ui.window.main paces by it)."""
         busy = self.host.native is not None or self.host.pending_capture is not None
         return not busy and now - self.last_activity > IDLE_AFTER_S
 

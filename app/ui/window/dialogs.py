@@ -9,9 +9,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from app.scene.materials import presets_dir
-from app.ui.files import MESH_SUFFIXES, SCENE_SUFFIXES
-from app.ui.paths import user_presets_dir
-from app.ui.state import (LOAD_PRESET, OPEN, OPEN_MESH, SAVE_PRESET, SAVE_SCENE, SET_SCREENSHOT_DIR,
+from app.ui.state.files import MESH_SUFFIXES, SCENE_SUFFIXES
+from app.ui.state.paths import user_presets_dir
+from app.ui.state.ui_state import (LOAD_PRESET, OPEN, OPEN_MESH, SAVE_PRESET, SAVE_SCENE, SET_SCREENSHOT_DIR,
                           DialogEntry, PathDialog, UiState)
 
 NATIVE_TOOLS = ("zenity", "kdialog", "qarma", "matedialog")

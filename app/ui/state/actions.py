@@ -12,11 +12,11 @@ from typing import Protocol
 from app.scene.io import list_presets, save_preset, save_scene
 from app.scene.materials import load_preset_file
 from app.scene.model import MeshSpec
-from app.ui import camera as orbit
-from app.ui.files import USER_ERRORS, open_file
-from app.ui.paths import user_presets_dir
-from app.ui.settings import add_recent
-from app.ui.state import (CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, RESET_CAMERA, SAVE_PRESET,
+from app.ui.view import camera as orbit
+from app.ui.state.files import USER_ERRORS, open_file
+from app.ui.state.paths import user_presets_dir
+from app.ui.state.settings import add_recent
+from app.ui.state.ui_state import (CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, RESET_CAMERA, SAVE_PRESET,
                           SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo, Request, UiState)
 
 
@@ -117,7 +117,7 @@ def load_preset(state: UiState, request: Request, host: Host) -> UiState:
 
 
 def screenshot(state: UiState, request: Request, host: Host) -> UiState:
-    from app.ui.capture import next_screenshot_path
+    from app.ui.view.screenshot import next_screenshot_path
 
     folder = Path(state.settings.screenshot_dir)
     folder.mkdir(parents=True, exist_ok=True)

@@ -10,7 +10,7 @@ from app.analysis.curves import (attenuation_curve, attenuation_range, lobe_curv
                                  spot_curve)
 from app.model.lighting import lights_in_eye_space
 from app.model.transforms import view_matrix
-from app.ui.state import UiState
+from app.ui.state.ui_state import UiState
 
 Y_HEADROOM = 1.05
 

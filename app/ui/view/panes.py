@@ -6,8 +6,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from app.ui.analysis_state import COMPARE, COMPARE_MODES, SIDE_BY_SIDE, AnalysisState
-from app.ui.layout import Layout
+from app.ui.analysis.state import COMPARE, COMPARE_MODES, SIDE_BY_SIDE, AnalysisState
+from app.ui.window.layout import Layout
 
 PANE_GAP = 4.0           # window units between compare panes
 # moderngl-window's pyglet backend reports y = height - y_pyglet, and pyglet's

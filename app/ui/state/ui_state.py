@@ -1,13 +1,13 @@
 """The window's state as plain, immutable data. Panels are functions from one
 UiState to the next; what needs the file system or the GPU they ask for as a
-Request, which the window carries out after the frame (app.ui.actions)."""
+Request, which the window carries out after the frame (app.ui.state.actions)."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
 from app.scene.model import Scene
-from app.ui.analysis_state import AnalysisState
-from app.ui.settings import Settings
+from app.ui.analysis.state import AnalysisState
+from app.ui.state.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
 # may replace an existing file.

@@ -8,11 +8,11 @@ import numpy as np
 from app.analysis.error_stats import full_scale, heat_lut, legend_ticks
 from app.model.transforms import projection_matrix
 from app.render.probe_overlay import arrow_length, eye_to_pixel, probe_arrows
-from app.ui.analysis_state import COMPARE, ERROR, WIPE
-from app.ui.layout import Layout
-from app.ui.panels.analysis import MODE_LABELS, error_text
-from app.ui.panes import pixel_to_window, view_panes
-from app.ui.state import UiState
+from app.ui.analysis.state import COMPARE, ERROR, WIPE
+from app.ui.window.layout import Layout
+from app.ui.analysis.view_rows import MODE_LABELS, error_text
+from app.ui.view.panes import pixel_to_window, view_panes
+from app.ui.state.ui_state import UiState
 
 MARGIN = 8.0
 LEGEND_SIZE = (260.0, 14.0)

@@ -2,11 +2,11 @@
 (single, compare, error), P switches the probe tool."""
 from __future__ import annotations
 
-from app.ui.analysis_state import VIEW_LABELS, VIEW_MODES
-from app.ui.state import UiState
+from app.ui.analysis.state import VIEW_LABELS, VIEW_MODES
+from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
-# (name, key as shown, description), made into app.ui.commands.Command there.
+# (name, key as shown, description), made into app.ui.state.commands.Command there.
 ANALYSIS_COMMANDS = (
     ("view_mode", "V", "Next view: single, compare (flat | Gouraud | Phong), error map"),
     ("probe_tool", "P", "Probe tool on/off: left click probes a point instead of orbiting"),

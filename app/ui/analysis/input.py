@@ -5,11 +5,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from app.ui.analysis_state import COMPARE, WIPE, ProbeTarget
-from app.ui.input import LEFT
-from app.ui.layout import Layout
-from app.ui.panes import pixel_at
-from app.ui.state import UiState
+from app.ui.analysis.state import COMPARE, WIPE, ProbeTarget
+from app.ui.view.input import LEFT
+from app.ui.window.layout import Layout
+from app.ui.view.panes import pixel_at
+from app.ui.state.ui_state import UiState
 
 DIVIDER_REACH = 6.0   # window units either side of the wipe's divider that grab it
 

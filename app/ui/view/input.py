@@ -5,15 +5,15 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from app.model.transforms import view_matrix
-from app.ui import camera as orbit
-from app.ui.analysis_commands import analysis_keys
-from app.ui.state import UiState
+from app.ui.view import camera as orbit
+from app.ui.analysis.commands import analysis_keys
+from app.ui.state.ui_state import UiState
 
 LEFT, RIGHT, MIDDLE = 1, 2, 3  # moderngl-window's button numbers
 
 
 def key_command(keys, key, modifiers) -> str | None:
-    """The command a key press stands for (see app.ui.commands), or None."""
+    """The command a key press stands for (see app.ui.state.commands), or None."""
     if modifiers.ctrl:
         return {keys.O: "open", keys.S: "save_scene"}.get(key)
     table = {keys.NUMBER_1: "flat", keys.NUMBER_2: "gouraud", keys.NUMBER_3: "phong",

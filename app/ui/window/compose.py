@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from imgui_bundle import imgui
 
-from app.ui.layout import Layout
-from app.ui.panels.analysis_window import analysis_window
-from app.ui.panels.capture import capture_panel
+from app.ui.window.layout import Layout
+from app.ui.analysis.window import analysis_window
+from app.ui.panels.screenshot import capture_panel
 from app.ui.panels.dialogs import confirm_panel, path_dialog_panel
 from app.ui.panels.help import help_panel
 from app.ui.panels.lights import light_panel
@@ -16,9 +16,9 @@ from app.ui.panels.mesh import mesh_panel
 from app.ui.panels.shading import shading_panel
 from app.ui.panels.status import status_panel
 from app.ui.panels.view import view_panel
-from app.ui.panels.view_overlay import view_overlay
-from app.ui.plots import ImguiAnalysisWidgets
-from app.ui.state import UiState
+from app.ui.analysis.labels import view_overlay
+from app.ui.analysis.plots import ImguiAnalysisWidgets
+from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
 SIDE_PANELS = (shading_panel, material_panel, light_panel, mesh_panel, view_panel, capture_panel)

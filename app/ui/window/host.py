@@ -1,4 +1,4 @@
-"""The window's side of app.ui.actions.Host: what needs the GL context (mesh
+"""The window's side of app.ui.state.actions.Host: what needs the GL context (mesh
 uploads, offscreen screenshots, the window read-back) or a live dialog."""
 from __future__ import annotations
 
@@ -10,17 +10,17 @@ from app.model.transforms import model_matrix
 from app.render.context import max_framebuffer_size
 from app.render.headless import check_image_size
 from app.scene.model import MeshSpec
-from app.screenshot import write_png
-from app.ui.capture import read_window, render_view, sized
-from app.ui.dialogs import PURPOSES, NativeDialog, in_window_dialog, native_available, relisted
-from app.ui.state import MeshInfo, UiState
-from app.ui.view3d import View3D
+from app.scene.png import write_png
+from app.ui.view.screenshot import read_window, render_view, sized
+from app.ui.window.dialogs import PURPOSES, NativeDialog, in_window_dialog, native_available, relisted
+from app.ui.state.ui_state import MeshInfo, UiState
+from app.ui.view.draw import View3D
 
 MAX_RESIDENT_MESHES = 3  # meshes kept on the GPU: the current one and a few to go back to
 
 
 class WindowHost:
-    """Carries out requests on the window's context for app.ui.actions."""
+    """Carries out requests on the window's context for app.ui.state.actions."""
 
     def __init__(self, view: View3D, viewport_of):
         self.view = view

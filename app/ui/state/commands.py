@@ -3,8 +3,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from app.ui.analysis_commands import ANALYSIS_COMMANDS, ANALYSIS_MOUSE_HELP, run_analysis_command
-from app.ui.state import CHOOSE, FRAME_MESH, OPEN, RESET_CAMERA, SAVE_SCENE, SCREENSHOT, UiState
+from app.ui.analysis.commands import ANALYSIS_COMMANDS, ANALYSIS_MOUSE_HELP, run_analysis_command
+from app.ui.state.ui_state import CHOOSE, FRAME_MESH, OPEN, RESET_CAMERA, SAVE_SCENE, SCREENSHOT, UiState
 
 
 @dataclass(frozen=True)

@@ -9,8 +9,8 @@ from app.render.frame import FrameMatrices
 from app.render.overlay import LightOverlay
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
-from app.ui.gpu_timer import GpuTimer
-from app.ui.state import UiState
+from app.ui.view.gpu_timer import GpuTimer
+from app.ui.state.ui_state import UiState
 
 
 class View3D:

@@ -3,10 +3,10 @@ movable window first placed along the right edge of the 3D view. Opened
 from the View panel or by probing; closing it ends the probe tool."""
 from __future__ import annotations
 
-from app.ui.layout import Layout
-from app.ui.panels.curves import curves_panel
-from app.ui.panels.probe import probe_panel
-from app.ui.state import UiState
+from app.ui.window.layout import Layout
+from app.ui.analysis.curves_panel import curves_panel
+from app.ui.analysis.probe_panel import probe_panel
+from app.ui.state.ui_state import UiState
 
 WINDOW_WIDTH = 370.0
 MARGIN = 8.0

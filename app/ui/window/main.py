@@ -15,11 +15,11 @@ import time
 from app.overrides import apply_overrides
 from app.render.context import ContextError
 from app.scene.model import Scene
-from app.ui.actions import preset_choices
-from app.ui.paths import session_path, settings_path
-from app.ui.session import Autosaver, load_session
-from app.ui.settings import load_settings, save_settings
-from app.ui.state import Status, UiState
+from app.ui.state.actions import preset_choices
+from app.ui.state.paths import session_path, settings_path
+from app.ui.state.session import Autosaver, load_session
+from app.ui.state.settings import load_settings, save_settings
+from app.ui.state.ui_state import Status, UiState
 
 log = logging.getLogger(__name__)
 FRAME_BUDGET_S = 1.0 / 60.0  # without working vsync (Xvfb, llvmpipe) idle frames would spin a core
@@ -46,7 +46,7 @@ def initial_state(scene_path: str | None, mesh: str | None, material: str | None
 
 def window_class(startup):
     """An ExplorerWindow subclass carrying `startup` (moderngl-window makes the instance)."""
-    from app.ui.app import ExplorerWindow
+    from app.ui.window.app import ExplorerWindow
     return type("LightingExplorer", (ExplorerWindow,), {"startup": startup})
 
 
@@ -57,7 +57,7 @@ def open_window(state: UiState, saved: Scene | None, size=(1280, 720), visible: 
                            "use `lighting-explorer render` without one")
     import moderngl_window
 
-    from app.ui.app import Startup
+    from app.ui.window.app import Startup
 
     settings = state.settings
     startup = Startup(state, Autosaver(session_path(), saved=saved),

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from app.analysis.error_stats import SCALES, ErrorStats
 from app.scene.model import SHADING_MODES
-from app.ui.analysis_state import (COMPARE, ERROR, VIEW_LABELS, VIEW_MODES, WIPE,
+from app.ui.analysis.state import (COMPARE, ERROR, VIEW_LABELS, VIEW_MODES, WIPE,
                                    AnalysisState)
-from app.ui.state import UiState
+from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
 MODE_LABELS = {"flat": "Flat", "gouraud": "Gouraud", "phong": "Phong"}

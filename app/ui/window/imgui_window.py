@@ -44,7 +44,7 @@ them; ImGui draws over the whole framebuffer whatever the 3D viewport is.
 import moderngl_window
 from imgui_bundle import imgui
 
-from app.ui.imgui_renderer import ImguiRenderer
+from app.ui.window.imgui_renderer import ImguiRenderer
 
 # moderngl-window key names (BaseKeys) -> ImGui keys; letters and digits are added below.
 _NAMED_KEYS = {

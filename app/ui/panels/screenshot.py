@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from app.ui.state import CHOOSE, SCREENSHOT, SET_SCREENSHOT_DIR, UiState
+from app.ui.state.ui_state import CHOOSE, SCREENSHOT, SET_SCREENSHOT_DIR, UiState
 from app.ui.widgets import Widgets
 from app.scene.validate import DEFAULT_MAX_SIZE
 

@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 from app.model.probe import LightProbe, Probe
-from app.ui.state import UiState
+from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
 DIGITS = 4

@@ -17,11 +17,11 @@ from app.model.transforms import projection_matrix
 from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
 from app.render.wipe import Wipe
-from app.ui.analysis_state import COMPARE, COMPARE_MODES, ERROR, WIPE, AnalysisState, ProbeTarget
-from app.ui.layout import Layout
-from app.ui.panes import Pane, view_panes
-from app.ui.state import UiState
-from app.ui.view3d import View3D
+from app.ui.analysis.state import COMPARE, COMPARE_MODES, ERROR, WIPE, AnalysisState, ProbeTarget
+from app.ui.window.layout import Layout
+from app.ui.view.panes import Pane, view_panes
+from app.ui.state.ui_state import UiState
+from app.ui.view.draw import View3D
 
 
 AVERAGE_FRAMES = 20
