@@ -12,7 +12,7 @@ from app.mesh.load import load_mesh
 from app.model.lighting import light_terms, lights_in_eye_space, unit_or
 from app.model.probe import probe_pixel
 from app.model.transforms import projection_matrix, view_matrix
-from app.render.probe_overlay import eye_to_pixel, probe_arrows
+from app.model.probe_arrows import eye_to_pixel, probe_arrows
 from app.scene.model import Camera, Light, Material, MeshSpec, Scene
 from app.ui.analysis.input import AnalysisGesture
 from app.ui.analysis.state import COMPARE, WIPE, ProbeTarget

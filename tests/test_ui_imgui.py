@@ -73,7 +73,7 @@ def make_config_class():
             super().__init__(**kwargs)
             self.gui = ImguiWindow(self.wnd)
             self.value, self.big_text, self.wide_button, self.focused = 0.5, None, False, False
-            self.rect_count = 0
+            self.rect_count, self.log_range = 0, None
             self.text_rect = self.slider_rect = self.big_text_rect = None
 
         def on_render(self, time, frame_time):
@@ -86,7 +86,11 @@ def make_config_class():
             imgui.text("Hello, Phong!")
             self.text_rect = _item_rect()
             imgui.set_next_item_width(SLIDER_WIDTH)
-            _, self.value = imgui.slider_float("shininess", self.value, 0.0, 1.0)
+            if self.log_range:  # the Material panel's α slider: 0 to log_range, logarithmic
+                _, self.value = imgui.slider_float("shininess", self.value, 0.0, self.log_range, "%.1f",
+                                                   imgui.SliderFlags_.logarithmic)
+            else:
+                _, self.value = imgui.slider_float("shininess", self.value, 0.0, 1.0)
             x0, y0, _, y1 = _item_rect()  # the item rect includes the label: keep the frame
             self.slider_rect = x0, y0, x0 + SLIDER_WIDTH, y1
             if self.big_text:
@@ -186,12 +190,26 @@ def assert_close(pixel, expected) -> None:
     assert np.abs(pixel.astype(int) - expected).max() <= TOLERANCE, (pixel, expected)
 
 
+def gl_texture_size(texture_id: int) -> tuple[int, int] | None:
+    """The (width, height) of a GL texture by its name, from GL itself; None if it is none."""
+    libgl = ctypes.CDLL(ctypes.util.find_library("GL"))
+    gl_texture_2d, gl_width, gl_height = 0x0DE1, 0x1000, 0x1001
+    if not libgl.glIsTexture(texture_id):
+        return None
+    width, height = ctypes.c_int(), ctypes.c_int()
+    libgl.glBindTexture(gl_texture_2d, texture_id)
+    libgl.glGetTexLevelParameteriv(gl_texture_2d, 0, gl_width, ctypes.byref(width))
+    libgl.glGetTexLevelParameteriv(gl_texture_2d, 0, gl_height, ctypes.byref(height))
+    libgl.glBindTexture(gl_texture_2d, 0)
+    return width.value, height.value
+
+
 def test_font_atlas_created_through_texture_protocol(app):
     textures = list(imgui.get_platform_io().textures)
     assert textures, "ImGui registered no texture"
     for tex in textures:
         assert tex.status == imgui.ImTextureStatus.ok
-        assert app.gui.renderer._textures[tex.tex_id].size == (tex.width, tex.height)
+        assert gl_texture_size(tex.tex_id) == (tex.width, tex.height)  # ImTextureID is the GL name
     assert app.ctx.error == "GL_NO_ERROR"
 
 
@@ -242,6 +260,27 @@ def test_mouse_drag_through_window_callbacks_moves_slider(app):
     assert app.value > 0.95, app.value
 
 
+def test_scripted_track_positions_match_imgui_logarithmic_slider(app):
+    """tests/ui_support.Track models ImGui's slider mapping; check it against ImGui's own."""
+    from ui_support import Track
+
+    wnd = app.wnd
+    sx0, sy0, sx1, sy1 = app.slider_rect
+    x, y = (sx0 + sx1) // 2, (sy0 + sy1) // 2  # the track's centre: ratio 0.5 whatever the grab size
+    app.log_range, app.value = 2048.0, 1.0
+    try:
+        wnd.mouse_position_event_func(x, y, 0, 0)
+        run_frames(app, 2)
+        wnd.mouse_press_event_func(x, y, wnd.mouse.left)
+        run_frames(app, 2)
+        wnd.mouse_release_event_func(x, y, wnd.mouse.left)
+        run_frames(app, 2)
+        expected = Track(0.5).value(0.0, 2048.0, "%.1f", log=True)
+        assert abs(app.value - expected) < 0.05 * expected, (app.value, expected)
+    finally:
+        app.log_range, app.value = None, 0.5
+
+
 def test_real_x_mouse_events_move_slider(app):
     if shutil.which("xdotool") is None:
         pytest.fail("xdotool is not installed: ./install.sh installs it")
@@ -270,10 +309,11 @@ def test_key_events_reach_imgui(app):
 
 
 def test_new_glyphs_update_and_grow_the_atlas(app, monkeypatch):
-    renderer, calls = app.gui.renderer, []
+    renderer, calls, destroyed = app.gui.renderer, [], []
     for name in ("_create_texture", "_update_texture", "_destroy_texture"):
         original = getattr(renderer, name)
-        monkeypatch.setattr(renderer, name, lambda tex, f=original, n=name: (calls.append(n), f(tex)))
+        monkeypatch.setattr(renderer, name, lambda tex, f=original, n=name: (
+            calls.append(n), n == "_destroy_texture" and destroyed.append(tex.tex_id), f(tex)))
     app.big_text = ("Gouraud", 30.0)
     pixels = run_frames(app, 3)
     assert "_update_texture" in calls
@@ -284,8 +324,12 @@ def test_new_glyphs_update_and_grow_the_atlas(app, monkeypatch):
     app.big_text = None
     run_frames(app, 2)
     assert app.ctx.error == "GL_NO_ERROR"
-    live = {tex.tex_id for tex in imgui.get_platform_io().textures if tex.status == imgui.ImTextureStatus.ok}
-    assert live == set(renderer._textures)
+    textures = list(imgui.get_platform_io().textures)
+    live = {tex.tex_id for tex in textures if tex.status == imgui.ImTextureStatus.ok}
+    assert live and all(gl_texture_size(tex.tex_id) == (tex.width, tex.height)
+                        for tex in textures if tex.tex_id in live)
+    # The atlas ImGui replaced was deleted in GL (unless GL reused its name for a live one).
+    assert destroyed and all(gl_texture_size(i) is None for i in destroyed if i not in live)
 
 
 def test_scissor_clips_wide_item_to_panel(app):
@@ -307,8 +351,11 @@ def test_draw_list_larger_than_initial_buffers(app):
     app.rect_count = 6000  # 24000 vertices, 36000 indices: past the initial reservation
     pixels = run_frames(app, 2)
     app.rect_count = 0
-    assert app.gui.renderer._vertices.size >= 24000 * imgui.VERTEX_SIZE
+    # The red square comes after the 24000 vertices in the same draw list: it
+    # shows only if the buffers grew to hold them all.
     assert_close(pixels[RED_SQUARE[1] + 5, RED_SQUARE[0] + 5], np.array([255, 0, 0]))
+    x, y = PANEL_POS[0] + 10 + 5999 % 200, PANEL_POS[1] + 120 + 5999 // 200 % 10  # the last grey rect
+    assert_close(pixels[y, x], np.array([128, 128, 128]))
 
 
 def test_gl_state_of_3d_pass_survives_ui_pass(app):

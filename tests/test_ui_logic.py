@@ -79,7 +79,7 @@ def test_layout_puts_the_view_beside_the_panels():
 
 
 def test_keys_map_to_commands_only_with_the_right_modifiers():
-    from app.ui.view.input import key_command
+    from app.ui.state.keys import key_command
 
     keys = SimpleNamespace(O=1, S=2, NUMBER_1=3, NUMBER_2=4, NUMBER_3=5, NUMPAD_1=6, NUMPAD_2=7,
                            NUMPAD_3=8, F12=9, R=10, F=11, F1=12)

@@ -17,7 +17,7 @@ from app.ui.panels.shading import shading_panel
 from app.ui.panels.view import view_panel
 from app.ui.state.settings import Settings
 from app.ui.state.ui_state import CHOOSE, LOAD_PRESET, SAVE_PRESET, SCREENSHOT, UiState
-from ui_support import ScriptedWidgets
+from ui_support import ScriptedWidgets, Track
 
 PANELS = (shading_panel, material_panel, light_panel, mesh_panel, view_panel, capture_panel)
 
@@ -66,10 +66,16 @@ def test_material_strength_scales_keeping_hue_even_through_zero():
     assert back.scene.material.diffuse == pytest.approx(kd)
 
 
+def shininess_at(track: float) -> float:
+    return material_panel(base_state(), ScriptedWidgets({"Shininess α": Track(track)})).scene.material.shininess
+
+
 def test_shininess_slider_is_logarithmic_and_reaches_past_1000():
-    ui = ScriptedWidgets({"Shininess α": 1500.0})
-    new = material_panel(base_state(), ui)
-    assert new.scene.material.shininess == 1500.0
+    assert shininess_at(1.0) > 1000.0                     # the right end: a pin-point highlight
+    assert 1.0 < shininess_at(0.5) < 50.0                 # half way is ~14, not 1024: logarithmic
+    assert shininess_at(0.25) < shininess_at(0.5) / 5.0   # equal steps multiply
+    typed = material_panel(base_state(), ScriptedWidgets({"Shininess α": 5000.0}))
+    assert typed.scene.material.shininess == 5000.0      # ctrl+click typing goes past the end
 
 
 def test_preset_picker_and_buttons_queue_requests():

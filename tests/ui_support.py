@@ -131,14 +131,36 @@ def screen_after_frame(config, before_ui: bool = False) -> np.ndarray:
     return captured["image"]
 
 
+class Track:
+    """A slider dragged to a place on its track: 0.0 the left end, 1.0 the
+    right end. ScriptedWidgets turns it into the value ImGui would give, through
+    the slider's range and (logarithmic) mapping; a plain number in `edits` is
+    a value typed with ctrl+click, which ImGui takes even outside the range."""
+
+    def __init__(self, at: float):
+        self.at = at
+
+    def value(self, lo: float, hi: float, fmt: str, log: bool) -> float:
+        t = min(max(self.at, 0.0), 1.0)
+        if t in (0.0, 1.0) or not log:
+            return lo + t * (hi - lo)
+        # ImGui's ScaleValueFromRatioT for a logarithmic slider from lo >= 0: a
+        # zero end is moved to 10^-(decimals of fmt) so the log is defined.
+        decimals = int(fmt.split(".")[1][0]) if "." in fmt else 3
+        epsilon = 0.1 ** decimals
+        lo_fudged, hi_fudged = max(lo, epsilon), max(hi, epsilon)
+        return lo_fudged * (hi_fudged / lo_fudged) ** t
+
+
 class ScriptedWidgets:
     """Widgets that play a user's edit: `edits` maps a label to the value the
-    widget returns this frame, `clicks` names the buttons (and selectables,
+    widget returns this frame (for a slider, a Track position or a typed value), `clicks` names the buttons (and selectables,
     menu items) pressed. Everything else returns its input unchanged.
     `seen` lists every label drawn, in order."""
 
     def __init__(self, edits=None, clicks=()):
         self.edits, self.clicks, self.seen = dict(edits or {}), set(clicks), []
+        self.shortcuts = {}  # menu item label -> the shortcut shown beside it
         self._last_edited = False
 
     def _value(self, label, value):
@@ -154,8 +176,14 @@ class ScriptedWidgets:
     def tooltip(self, text): pass
     def radio(self, label, options, current): return self._value(label, current)
     def combo(self, label, options, current): return self._value(label, current)
-    def slider(self, label, value, lo, hi, fmt="%.3f", log=False): return self._value(label, value)
-    def slider_int(self, label, value, lo, hi): return self._value(label, value)
+    def slider(self, label, value, lo, hi, fmt="%.3f", log=False):
+        new = self._value(label, value)
+        return new.value(lo, hi, fmt, log) if isinstance(new, Track) else new
+
+    def slider_int(self, label, value, lo, hi):
+        new = self._value(label, value)
+        return round(new.value(lo, hi, "%.0f", False)) if isinstance(new, Track) else new
+
     def drag(self, label, value, speed, lo=0.0, hi=0.0, fmt="%.3f"): return self._value(label, value)
     def drag3(self, label, value, speed, fmt="%.3f"): return tuple(self._value(label, value))
     def colour(self, label, rgb, hdr=False): return tuple(self._value(label, rgb))
@@ -173,7 +201,11 @@ class ScriptedWidgets:
     def end_window(self): pass
     def begin_menu(self, label): self.seen.append(label); return True
     def end_menu(self): pass
-    def menu_item(self, label, shortcut="", enabled=True): self.seen.append(label); return label in self.clicks
+    def menu_item(self, label, shortcut="", enabled=True):
+        self.seen.append(label)
+        self.shortcuts[label] = shortcut
+        return label in self.clicks
+
     def begin_list(self, label, rows): return True
     def end_list(self): pass
 

@@ -7,10 +7,11 @@ import numpy as np
 
 from app.analysis.error_stats import full_scale, heat_lut, legend_ticks
 from app.model.transforms import projection_matrix
-from app.render.probe_overlay import arrow_length, eye_to_pixel, probe_arrows
+from app.model.probe_arrows import arrow_length, eye_to_pixel, probe_arrows
 from app.ui.analysis.state import COMPARE, ERROR, WIPE
 from app.ui.window.layout import Layout
-from app.ui.analysis.view_rows import MODE_LABELS, error_text
+from app.ui.analysis.view_rows import error_text
+from app.ui.state.shading import SHADING_LABELS
 from app.ui.view.panes import pixel_to_window, view_panes
 from app.ui.state.ui_state import UiState
 
@@ -21,7 +22,7 @@ LEGEND_STEPS = 64
 
 def pane_label(mode: str, pane_ms: dict) -> str:
     ms = pane_ms.get(mode)
-    return MODE_LABELS[mode] + (f"  {ms:.2f} ms" if ms is not None else "")
+    return SHADING_LABELS[mode] + (f"  {ms:.2f} ms" if ms is not None else "")
 
 
 def compare_labels(state: UiState, ui, layout: Layout) -> None:
@@ -31,8 +32,8 @@ def compare_labels(state: UiState, ui, layout: Layout) -> None:
         x, y, w, _ = panes[0].rect
         left, right = analysis.wipe_modes
         split = x + analysis.wipe_split * w
-        ui.label(x + MARGIN, y + MARGIN, MODE_LABELS[left])
-        ui.label(split + MARGIN, y + MARGIN, MODE_LABELS[right])
+        ui.label(x + MARGIN, y + MARGIN, SHADING_LABELS[left])
+        ui.label(split + MARGIN, y + MARGIN, SHADING_LABELS[right])
         return
     timings = dict(analysis.pane_ms)
     for pane in panes:
@@ -43,7 +44,7 @@ def compare_labels(state: UiState, ui, layout: Layout) -> None:
 def error_legend(state: UiState, ui, layout: Layout) -> None:
     x, y, w, h = layout.view_rect
     analysis = state.analysis
-    ui.label(x + MARGIN, y + MARGIN, f"Error: |{MODE_LABELS[state.scene.shading]} - Phong (per fragment)|")
+    ui.label(x + MARGIN, y + MARGIN, f"Error: |{SHADING_LABELS[state.scene.shading]} - Phong (per fragment)|")
     scale = full_scale(analysis.error_scale, analysis.error)
     colours = heat_lut()[np.linspace(0, len(heat_lut()) - 1, LEGEND_STEPS).round().astype(int)]
     ticks = [(level / scale, str(level)) for level in legend_ticks(scale)]

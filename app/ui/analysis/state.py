@@ -9,13 +9,13 @@ from dataclasses import dataclass, field, replace
 
 from app.analysis.error_stats import ErrorStats
 from app.model.probe import Probe
+from app.scene.model import SHADING_MODES
 
 SINGLE, COMPARE, ERROR = "single", "compare", "error"
 VIEW_MODES = (SINGLE, COMPARE, ERROR)
 VIEW_LABELS = {SINGLE: "Single", COMPARE: "Compare", ERROR: "Error"}
 SIDE_BY_SIDE, WIPE = "side by side", "wipe"
-COMPARE_LAYOUTS = (SIDE_BY_SIDE, WIPE)
-COMPARE_MODES = ("flat", "gouraud", "phong")
+COMPARE_MODES = SHADING_MODES   # one pane per mode, in the scene's order
 
 
 @dataclass(frozen=True)

@@ -5,14 +5,14 @@ from __future__ import annotations
 
 from app.analysis.error_stats import SCALES, ErrorStats
 from app.scene.model import SHADING_MODES
-from app.ui.analysis.state import (COMPARE, ERROR, VIEW_LABELS, VIEW_MODES, WIPE,
+from app.ui.analysis.state import (COMPARE, ERROR, SIDE_BY_SIDE, VIEW_LABELS, VIEW_MODES, WIPE,
                                    AnalysisState)
+from app.ui.state.shading import SHADING_LABELS
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
-MODE_LABELS = {"flat": "Flat", "gouraud": "Gouraud", "phong": "Phong"}
 SCALE_LABELS = {s: ("auto (max)" if s == "auto" else f"{s} levels") for s in SCALES}
-LAYOUT_LABELS = {"side by side": "Side by side", "wipe": "Wipe"}
+LAYOUT_LABELS = {SIDE_BY_SIDE: "Side by side", WIPE: "Wipe"}
 
 
 def error_text(stats: ErrorStats | None) -> str:
@@ -35,14 +35,14 @@ def compare_rows(analysis: AnalysisState, ui: Widgets) -> AnalysisState:
     analysis = analysis.with_(compare_layout=layout)
     if layout != WIPE:
         return analysis
-    left = _choice(ui, "Left of divider", {m: MODE_LABELS[m] for m in SHADING_MODES}, analysis.wipe_modes[0])
-    right = _choice(ui, "Right of divider", {m: MODE_LABELS[m] for m in SHADING_MODES}, analysis.wipe_modes[1])
+    left = _choice(ui, "Left of divider", {m: SHADING_LABELS[m] for m in SHADING_MODES}, analysis.wipe_modes[0])
+    right = _choice(ui, "Right of divider", {m: SHADING_LABELS[m] for m in SHADING_MODES}, analysis.wipe_modes[1])
     ui.text("Drag the divider in the view.", dim=True)
     return analysis.with_(wipe_modes=(left, right))
 
 
 def error_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
-    mode = MODE_LABELS[state.scene.shading]
+    mode = SHADING_LABELS[state.scene.shading]
     ui.text(f"|{mode} - Phong (per fragment)|, largest channel", dim=True)
     ui.text(error_text(analysis.error))
     scale = _choice(ui, "Colour scale", SCALE_LABELS, analysis.error_scale)

@@ -1,7 +1,7 @@
 """Help panel: every key and mouse gesture, in a window of its own (F1)."""
 from __future__ import annotations
 
-from app.ui.state.commands import COMMANDS, MOUSE_HELP
+from app.ui.state.keys import BINDINGS, MOUSE
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
@@ -12,10 +12,10 @@ def help_panel(state: UiState, ui: Widgets) -> UiState:
         return state
     visible, still_open = ui.begin_window("Help")
     if visible:
-        for command in COMMANDS:
-            ui.key_row(command.key, command.description)
+        for binding in BINDINGS:
+            ui.key_row(binding.key, binding.description)
         ui.separator()
-        for gesture, effect in MOUSE_HELP:
+        for gesture, effect in MOUSE:
             ui.key_row(gesture, effect)
         ui.text("Keys act when no text field has the keyboard; the mouse works "
                 "the view when it is not over a panel.", dim=True)

@@ -3,10 +3,18 @@ from __future__ import annotations
 
 import os
 
+from app.scene.model import SHADING_MODES
 from app.ui.analysis.commands import analysis_menu_items
 from app.ui.state.commands import run_command
+from app.ui.state.keys import key_of
+from app.ui.state.shading import SHADING_LABELS
 from app.ui.state.ui_state import CHOOSE, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, UiState
 from app.ui.widgets import Widgets
+
+
+def command_item(state: UiState, ui: Widgets, label: str, command: str) -> UiState:
+    """A menu item that runs a key's command, its key shown beside it."""
+    return run_command(state, command) if ui.menu_item(label, key_of(command)) else state
 
 
 def recent_menu(state: UiState, ui: Widgets) -> UiState:
@@ -25,19 +33,16 @@ def recent_menu(state: UiState, ui: Widgets) -> UiState:
 def file_menu(state: UiState, ui: Widgets) -> UiState:
     if not ui.begin_menu("File"):
         return state
-    if ui.menu_item("Open...", "Ctrl+O"):
-        state = run_command(state, "open")
+    state = command_item(state, ui, "Open...", "open")
     state = recent_menu(state, ui)
     if ui.menu_item("Open mesh..."):
         state = state.ask(CHOOSE, OPEN_MESH)
     ui.separator()
-    if ui.menu_item("Save scene", "Ctrl+S"):
-        state = run_command(state, "save_scene")
+    state = command_item(state, ui, "Save scene", "save_scene")
     if ui.menu_item("Save scene as..."):
         state = state.ask(CHOOSE, SAVE_SCENE)
     ui.separator()
-    if ui.menu_item("Screenshot", "F12"):
-        state = state.ask(SCREENSHOT)
+    state = command_item(state, ui, "Screenshot", "screenshot")
     if ui.menu_item("Screenshot with panels"):
         state = state.ask(SCREENSHOT, include_ui=True)
     ui.end_menu()
@@ -47,14 +52,11 @@ def file_menu(state: UiState, ui: Widgets) -> UiState:
 def view_menu(state: UiState, ui: Widgets) -> UiState:
     if not ui.begin_menu("View"):
         return state
-    for name, label, key in (("flat", "Flat", "1"), ("gouraud", "Gouraud", "2"), ("phong", "Phong", "3")):
-        if ui.menu_item(f"{label} shading", key):
-            state = run_command(state, name)
+    for mode in SHADING_MODES:
+        state = command_item(state, ui, f"{SHADING_LABELS[mode]} shading", mode)
     ui.separator()
-    if ui.menu_item("Reset camera", "R"):
-        state = run_command(state, "reset_camera")
-    if ui.menu_item("Frame mesh", "F"):
-        state = run_command(state, "frame_mesh")
+    state = command_item(state, ui, "Reset camera", "reset_camera")
+    state = command_item(state, ui, "Frame mesh", "frame_mesh")
     ui.separator()
     state = analysis_menu_items(state, ui)
     ui.end_menu()
@@ -64,7 +66,6 @@ def view_menu(state: UiState, ui: Widgets) -> UiState:
 def menu_panel(state: UiState, ui: Widgets) -> UiState:
     state = view_menu(file_menu(state, ui), ui)
     if ui.begin_menu("Help"):
-        if ui.menu_item("Keys and mouse", "F1"):
-            state = run_command(state, "help")
+        state = command_item(state, ui, "Keys and mouse", "help")
         ui.end_menu()
     return state

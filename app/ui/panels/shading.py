@@ -4,16 +4,9 @@ from __future__ import annotations
 from dataclasses import replace
 
 from app.scene.model import SHADING_MODES
+from app.ui.state.shading import SHADING_HINTS, SHADING_LABELS
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
-
-SHADING_LABELS = {"flat": "Flat", "gouraud": "Gouraud", "phong": "Phong"}
-SHADING_HINTS = {
-    "flat": "once per triangle, at its centroid, with the face normal",
-    "gouraud": "once per vertex, colours interpolated",
-    "phong": "once per pixel, normals interpolated",
-}
-
 
 def shading_panel(state: UiState, ui: Widgets) -> UiState:
     """Flat / Gouraud / Phong (keys 1, 2, 3) and two-sided lighting."""

@@ -2,6 +2,7 @@
 the last message (errors in red)."""
 from __future__ import annotations
 
+from app.ui.state.shading import SHADING_LABELS
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
@@ -17,7 +18,7 @@ def frame_summary(state: UiState) -> str:
     msaa = f" | MSAA {state.settings.msaa_samples}x" if state.settings.msaa_samples else ""
     partial = " (software GL: timer queries see part of the work)" if stats.partial else ""
     return (f"GPU 3D {_ms(stats.scene_ms)} + UI {_ms(stats.ui_ms)}{partial} | {triangles} | "
-            f"{state.scene.shading.capitalize()}{msaa}")
+            f"{SHADING_LABELS[state.scene.shading]}{msaa}")
 
 
 def status_panel(state: UiState, ui: Widgets) -> UiState:

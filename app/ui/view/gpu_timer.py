@@ -50,10 +50,6 @@ class GpuTimer:
         history = self._history[name]
         return sum(history) / len(history) if history else None
 
-    def last_ms(self, name: str) -> float | None:
-        history = self._history[name]
-        return history[-1] if history else None
-
     def release(self) -> None:
         """moderngl 5.13 queries have no release(): they go with the context."""
         self._slots.clear()

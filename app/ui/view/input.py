@@ -6,21 +6,9 @@ from dataclasses import dataclass, replace
 
 from app.model.transforms import view_matrix
 from app.ui.view import camera as orbit
-from app.ui.analysis.commands import analysis_keys
 from app.ui.state.ui_state import UiState
 
 LEFT, RIGHT, MIDDLE = 1, 2, 3  # moderngl-window's button numbers
-
-
-def key_command(keys, key, modifiers) -> str | None:
-    """The command a key press stands for (see app.ui.state.commands), or None."""
-    if modifiers.ctrl:
-        return {keys.O: "open", keys.S: "save_scene"}.get(key)
-    table = {keys.NUMBER_1: "flat", keys.NUMBER_2: "gouraud", keys.NUMBER_3: "phong",
-             keys.NUMPAD_1: "flat", keys.NUMPAD_2: "gouraud", keys.NUMPAD_3: "phong",
-             keys.F12: "screenshot", keys.R: "reset_camera", keys.F: "frame_mesh", keys.F1: "help",
-             **analysis_keys(keys)}
-    return table.get(key)
 
 
 @dataclass

@@ -18,10 +18,11 @@ from app.ui.window.compose import bar_heights, draw_ui
 from app.ui.state.files import USER_ERRORS
 from app.ui.window.host import WindowHost
 from app.ui.window.imgui_window import ImguiWindow
-from app.ui.view.input import MouseDrag, key_command, scroll
+from app.ui.view.input import MouseDrag, scroll
 from app.ui.window.layout import Layout
 from app.ui.analysis.plots import ImguiAnalysisWidgets, PlotContext
 from app.ui.state.session import Autosaver
+from app.ui.state.keys import key_command
 from app.ui.state.ui_state import OPEN, FrameStats, UiState
 from app.ui.window.style import apply_style
 from app.ui.view.draw import View3D

@@ -104,10 +104,6 @@ class ImguiRenderer:
         self._textures[texture.glo] = texture
         return texture.glo
 
-    def remove_texture(self, texture: moderngl.Texture) -> None:
-        """Forget a texture added by ``register_texture`` (it is not released)."""
-        self._textures.pop(texture.glo, None)
-
     def update_textures(self) -> None:
         """Apply every pending create/update/destroy request ImGui has queued."""
         for tex in imgui.get_platform_io().textures:

@@ -1,0 +1,71 @@
+"""Every key binding and mouse gesture, once. The keyboard handling
+(app.ui.view.input), the menu bar's shortcut hints, the Help panel and the key
+tables in README.md and docs/gui.md (checked by a test) all read these."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from app.ui.state.shading import SHADING_LABELS
+
+
+@dataclass(frozen=True)
+class Binding:
+    name: str          # the command it runs (app.ui.state.commands.run_command)
+    key: str           # as shown to the user: "F12", "Ctrl+O", "1"
+    description: str
+
+    @property
+    def ctrl(self) -> bool:
+        return self.key.startswith("Ctrl+")
+
+    def key_names(self) -> tuple[str, ...]:
+        """moderngl-window's key attribute names for it (a digit: the row and the keypad)."""
+        bare = self.key.removeprefix("Ctrl+")
+        return (f"NUMBER_{bare}", f"NUMPAD_{bare}") if bare.isdigit() else (bare.upper(),)
+
+
+BINDINGS = (
+    *(Binding(mode, str(i + 1), f"{label} shading") for i, (mode, label) in enumerate(SHADING_LABELS.items())),
+    Binding("screenshot", "F12", "Screenshot of the 3D view (scene embedded)"),
+    Binding("reset_camera", "R", "Reset the camera (default view, framed on the mesh)"),
+    Binding("frame_mesh", "F", "Frame the mesh from the current direction"),
+    Binding("open", "Ctrl+O", "Open a scene, mesh, preset or screenshot"),
+    Binding("save_scene", "Ctrl+S", "Save the scene"),
+    Binding("help", "F1", "Show or hide the help (keys and mouse)"),
+    Binding("view_mode", "V", "Next view: single, compare (flat | Gouraud | Phong), error map"),
+    Binding("probe_tool", "P", "Probe tool on/off: left click probes a point instead of orbiting"),
+)
+MOUSE = (
+    ("Left drag", "orbit the camera around its target"),
+    ("Right or middle drag", "pan"),
+    ("Wheel", "zoom"),
+    ("Ctrl or Shift + left drag", "move the selected light around the target"),
+    ("Alt + left click", "probe the point under the pointer (see the Analysis window)"),
+    ("Drag the wipe's divider", "move it (View: Compare as Wipe)"),
+    ("Drop a file", "open it (OBJ/PLY/STL/OFF/GLB, scene or preset JSON, our PNGs)"),
+)
+_BY_NAME = {b.name: b for b in BINDINGS}
+KEYS_BEGIN, KEYS_END = "<!-- keys: from app/ui/state/keys.py -->", "<!-- end of keys -->"
+
+
+def key_of(name: str) -> str:
+    """The key shown beside a command (in the menu)."""
+    return _BY_NAME[name].key
+
+
+def key_command(keys, key, modifiers) -> str | None:
+    """The command a key press stands for, or None. keys: the backend's key
+    codes (a key it lacks is skipped); Ctrl must match exactly, Shift is ignored."""
+    for binding in BINDINGS:
+        if binding.ctrl == bool(modifiers.ctrl) and any(
+                getattr(keys, name, None) == key for name in binding.key_names()):
+            return binding.name
+    return None
+
+
+def keys_markdown() -> str:
+    """The table README.md and docs/gui.md carry between their keys markers."""
+    rows = [(f"`{b.key}`", b.description) for b in BINDINGS] + list(MOUSE)
+    cell = lambda text: text.replace("|", "\\|")  # a bare | would split the cell
+    return "\n".join([KEYS_BEGIN, "| Input | Action |", "|---|---|",
+                      *(f"| {cell(i)} | {cell(a)} |" for i, a in rows), KEYS_END])
