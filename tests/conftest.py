@@ -1,8 +1,5 @@
 """Shared fixtures: one EGL context per test module, renderers per image size
-on it, and GL error checks around tests.
-
-Per module, not per session: while an EGL context is alive, moderngl cannot
-detect the GLX context of a window that a later (window) test opens."""
+on it, and GL error checks around tests."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -16,9 +13,11 @@ SHARED = Path(__file__).resolve().parents[2] / "shared"
 @pytest.fixture(scope="module")
 def gl_context():
     from app.render.context import create_headless_context
+    from app.render.current import release_headless_current
     ctx = create_headless_context()
     yield ctx
     ctx.release()
+    release_headless_current()  # a window a later test opens must find no EGL context current
 
 
 class RenderPool:
@@ -58,12 +57,8 @@ def no_gl_errors(request):
     """Every test that used GL leaves no GL error behind."""
     yield
     if "gl_context" in request.fixturenames or "pool" in request.fixturenames:
+        from app.render.current import made_current
         ctx = request.getfixturevalue("gl_context")
-        assert ctx.error == "GL_NO_ERROR"
+        with made_current(ctx):  # a renderer of its own may have been current since
+            assert ctx.error == "GL_NO_ERROR"
 
-
-def pytest_collection_modifyitems(session, config, items):
-    """Window tests first: once libEGL has made a context in this process,
-    moderngl's GLX detection in a window made later fails (a GL dispatch
-    quirk of Mesa/glvnd), while EGL contexts made after a window work."""
-    items.sort(key=lambda item: 0 if item.path.name.startswith("test_ui_") else 1)

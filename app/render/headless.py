@@ -5,6 +5,7 @@ import moderngl
 import numpy as np
 
 from app.render.context import create_headless_context, max_framebuffer_size
+from app.render.current import made_current, release_headless_current, window_set_aside
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.scene.errors import SceneError
@@ -24,6 +25,10 @@ class HeadlessRenderer:
     (meshes, programs, the framebuffer) across calls. Use as a context manager
     or call close().
 
+    Each call makes this renderer's context current first (see
+    app.render.current), so several renderers, and a window, can be open in
+    one process and used in any order.
+
     `float_target=True` renders into a float32 framebuffer (render returns
     float32 colours): tests use it to see a NaN that an 8-bit target would hide.
     `samples` > 0 renders with MSAA and resolves before reading.
@@ -33,21 +38,27 @@ class HeadlessRenderer:
                  ctx: moderngl.Context | None = None):
         self.width, self.height = int(width), int(height)
         self._owns_ctx = ctx is None
-        self.ctx = ctx or create_headless_context()
-        check_image_size(self.width, self.height, max_framebuffer_size(self.ctx))
-        self.renderer = Renderer(self.ctx)
+        if ctx is None:
+            with window_set_aside():
+                ctx = create_headless_context()
+        self.ctx = ctx
+        with made_current(self.ctx):
+            check_image_size(self.width, self.height, max_framebuffer_size(self.ctx))
+            self.renderer = Renderer(self.ctx)
+            self.target = OffscreenTarget(self.ctx, self.width, self.height, samples=samples,
+                                          dtype="f4" if float_target else "f1")
         self._float = float_target
-        self.target = OffscreenTarget(self.ctx, self.width, self.height, samples=samples,
-                                      dtype="f4" if float_target else "f1")
 
     def draw(self, scene: Scene) -> None:
         """Draw without reading back (benchmarks time this with ctx.finish())."""
-        self.renderer.draw(scene, self.target.framebuffer, self.target.viewport)
-        self.target.resolve()
+        with made_current(self.ctx):
+            self.renderer.draw(scene, self.target.framebuffer, self.target.viewport)
+            self.target.resolve()
 
     def read(self) -> np.ndarray:
         """The last frame as an H×W×3 array, row 0 at the top."""
-        return self.target.read(resolve=False)  # draw() resolved
+        with made_current(self.ctx):
+            return self.target.read(resolve=False)  # draw() resolved
 
     def render(self, scene: Scene) -> np.ndarray:
         self.draw(scene)
@@ -56,10 +67,12 @@ class HeadlessRenderer:
     def close(self) -> None:
         if self.ctx is None:
             return
-        self.renderer.release()
-        self.target.release()
-        if self._owns_ctx:
-            self.ctx.release()
+        with made_current(self.ctx):
+            self.renderer.release()
+            self.target.release()
+            if self._owns_ctx:
+                self.ctx.release()
+                release_headless_current()  # a destroyed context stays current until unbound
         self.ctx = None
 
     def __enter__(self) -> "HeadlessRenderer":

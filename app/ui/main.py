@@ -14,6 +14,7 @@ import time
 
 from app.overrides import apply_overrides
 from app.render.context import ContextError
+from app.render.current import release_headless_current
 from app.scene.model import Scene
 from app.ui.actions import preset_choices
 from app.ui.paths import session_path, settings_path
@@ -64,6 +65,7 @@ def open_window(state: UiState, saved: Scene | None, size=(1280, 720), visible: 
                       Autosaver(settings_path(), write=save_settings, saved=settings))
     cls = window_class(startup)
     cls.window_size, cls.visible = tuple(size), visible
+    release_headless_current()  # a window's GLX context cannot become current over an EGL one
     return moderngl_window.create_window_config_instance(
         cls, args=["--window", "pyglet", "--vsync", "true"])
 
