@@ -88,3 +88,8 @@ class Scene:
     def with_(self, **changes) -> "Scene":
         """A copy with some fields replaced (dataclasses.replace, shorter)."""
         return replace(self, **changes)
+
+    def _repr_png_(self) -> bytes:
+        """How Jupyter shows a Scene: a small picture of it, rendered headless."""
+        from app.preview import preview_png  # rendering sits above this plain-data module
+        return preview_png(self)
