@@ -7,25 +7,12 @@ output file.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
-EXIT_BAD_INPUT = 2
+from app.command_line import EXIT_BAD_INPUT, PROG, Parser, UsageError, error_line, user_errors
 
-
-class UsageError(Exception):
-    """A malformed command line."""
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):  # one line, not usage + error
-        raise UsageError(f"{self.prog}: {message} (see --help)")
-
-
-def _user_errors() -> tuple[type[BaseException], ...]:
-    from app.mesh.errors import MeshError
-    from app.render.context import ContextError
-    from app.scene.errors import SceneError
-    return (SceneError, MeshError, ContextError, UsageError)
+__all__ = ["EXIT_BAD_INPUT", "UsageError", "main"]
 
 
 def _scene_arguments(parser: argparse.ArgumentParser) -> None:
@@ -34,7 +21,7 @@ def _scene_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def render_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="lighting-explorer render", description="Render a scene to PNG without a window.")
+    parser = Parser(prog=f"{PROG} render", description="Render a scene to PNG without a window.")
     parser.add_argument("scene", metavar="SCENE.json", help="a scene file (or one of our PNGs)")
     parser.add_argument("--out", required=True, metavar="OUT.png")
     parser.add_argument("--size", metavar="WxH")
@@ -44,7 +31,7 @@ def render_parser() -> argparse.ArgumentParser:
 
 
 def gui_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="lighting-explorer",
+    parser = Parser(prog=PROG,
                      description="Explore the Phong lighting model. Subcommands: render, bench.")
     parser.add_argument("scene", nargs="?", metavar="SCENE.json", help="open this scene (default scene if none)")
     _scene_arguments(parser)
@@ -70,9 +57,20 @@ def run_render(argv: list[str]) -> int:
 
 
 def run_gui(argv: list[str]) -> int:
+    if argv and not argv[0].startswith("-"):
+        _refuse_unknown_subcommand(argv[0])
     args = gui_parser().parse_args(argv)
     from app.ui.main import run_window
     return run_window(args.scene, mesh=args.mesh, material=args.material)
+
+
+def _refuse_unknown_subcommand(scene: str) -> None:
+    """A bare word that is no file (`lighting-explorer rendr`) is a mistyped
+    subcommand, not a scene to open in a window."""
+    if os.path.exists(scene) or os.path.splitext(scene)[1] or os.sep in scene:
+        return
+    raise UsageError(f"no subcommand or scene file named {scene!r} "
+                     f"(subcommands: {', '.join(SUBCOMMANDS)}; see {PROG} --help)")
 
 
 def run_bench(argv: list[str]) -> int:
@@ -80,14 +78,16 @@ def run_bench(argv: list[str]) -> int:
     return bench(argv)
 
 
+SUBCOMMANDS = {"render": run_render, "bench": run_bench}
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
-    commands = {"render": run_render, "bench": run_bench}
-    command = commands.get(argv[0]) if argv else None
+    command = SUBCOMMANDS.get(argv[0]) if argv else None
     try:
         return command(argv[1:]) if command else run_gui(argv)
-    except _user_errors() as exc:
-        print(f"lighting-explorer: {exc}", file=sys.stderr)
+    except user_errors() as exc:
+        print(error_line(exc), file=sys.stderr)
         return EXIT_BAD_INPUT
 
 

@@ -119,3 +119,46 @@ def test_console_script_renders_the_default_scene(tmp_path):
     teapot = np.any(image != background, axis=-1)
     assert 0.05 < teapot.mean() < 0.6          # the teapot is there, not filling the frame
     assert image[teapot][:, 1].mean() > image[teapot][:, 0].mean()  # emerald is green
+
+
+@pytest.mark.parametrize("argv, named", [
+    (["s.json", "now"], "now"),
+    (["--frob"], "--frob"),
+    (["render", "s.json", "--out", "o.png", "--frob"], "--frob"),
+    (["bench", "--frob"], "--frob"),
+])
+def test_an_unknown_argument_gets_one_line_with_one_prefix(tmp_path, capsys, monkeypatch, argv, named):
+    write(tmp_path / "s.json", SMALL)
+    monkeypatch.chdir(tmp_path)
+    code, err = run(capsys, *argv)
+    assert code == 2 and err.count("\n") == 1, err
+    assert err.startswith("lighting-explorer: unrecognized arguments: " + named), err
+    assert err.count("lighting-explorer:") == 1 and "lighting-explorer: lighting-explorer" not in err
+    assert sorted(os.listdir(tmp_path)) == ["s.json"]
+
+
+@pytest.mark.parametrize("argv", [["frobnicate"], ["rendr", "s.json", "--out", "o.png"]])
+def test_a_mistyped_subcommand_is_refused_not_opened_as_a_scene(tmp_path, capsys, monkeypatch, argv):
+    write(tmp_path / "s.json", SMALL)
+    monkeypatch.chdir(tmp_path)
+    code, err = run(capsys, *argv)
+    assert code == 2 and err.count("\n") == 1, err
+    assert err.startswith(f"lighting-explorer: no subcommand or scene file named '{argv[0]}' "
+                          "(subcommands: render, bench;"), err
+    assert sorted(os.listdir(tmp_path)) == ["s.json"]
+
+
+def test_the_console_script_refuses_an_unknown_argument_with_one_prefix():
+    done = subprocess.run([sys.executable, "-m", "app.cli", "render", "s.json", "--out", "o.png", "--frob"],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2
+    assert done.stderr == ("lighting-explorer: unrecognized arguments: --frob "
+                           "(see lighting-explorer render --help)\n")
+
+
+def test_the_command_modules_import_without_a_cycle():
+    """app.bench.cli stands on the shared parser module, not on app.cli."""
+    code = ("import sys; import app.bench.cli; "
+            "assert 'app.cli' not in sys.modules, 'app.bench.cli imports app.cli'")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr

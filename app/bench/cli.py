@@ -1,7 +1,6 @@
 """`lighting-explorer bench [--out DIR] [--quick] [--size WxH]`."""
 from __future__ import annotations
 
-import argparse
 import shlex
 import sys
 import time
@@ -9,7 +8,7 @@ import time
 from app.bench.config import FULL, QUICK
 from app.bench.output import ensure_out_dir, write_report
 from app.bench.run import run_benchmark
-from app.cli import UsageError
+from app.command_line import PROG, Parser, UsageError
 from app.overrides import parse_size
 
 DEFAULT_OUT = "bench-report"
@@ -18,13 +17,8 @@ DEFAULT_OUT = "bench-report"
 SIZE_LIMIT = 4096
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):  # one line, not usage + error
-        raise UsageError(f"{self.prog}: {message} (see --help)")
-
-
-def bench_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="lighting-explorer bench",
+def bench_parser() -> Parser:
+    parser = Parser(prog=f"{PROG} bench",
                      description="Measure speed against error of flat, Gouraud and Phong shading on the "
                                  "icosphere (levels 0-7) against the exact sphere; write report.md, "
                                  "report.csv and speed_vs_error.png.")

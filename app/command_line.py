@@ -1,0 +1,34 @@
+"""What every `lighting-explorer` subcommand shares: its argument parser,
+the error a malformed command line raises, and how a user's mistake is shown
+(one line on stderr with one program prefix, exit status 2)."""
+from __future__ import annotations
+
+import argparse
+
+PROG = "lighting-explorer"
+EXIT_BAD_INPUT = 2
+
+
+class UsageError(Exception):
+    """A malformed command line (or an output the command cannot write)."""
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse that raises UsageError with one line instead of printing usage
+    and exiting. The line names no program: `error_line` adds the one prefix."""
+
+    def error(self, message: str):
+        raise UsageError(f"{message} (see {self.prog} --help)")
+
+
+def user_errors() -> tuple[type[BaseException], ...]:
+    """The exceptions that are a user's mistake: one line, never a traceback."""
+    from app.mesh.errors import MeshError
+    from app.render.context import ContextError
+    from app.scene.errors import SceneError
+    return (SceneError, MeshError, ContextError, UsageError)
+
+
+def error_line(exc: BaseException) -> str:
+    """The one stderr line for a user's mistake, with the program's name once."""
+    return f"{PROG}: {exc}"
