@@ -74,11 +74,8 @@ class ErrorMap:
                     self.reference.depth, self.lut)
         for texture, unit in zip(textures, units.values()):
             texture.use(unit)
-        for name, unit in units.items():
-            if name in self.program:
-                self.program[name].value = unit
-        self.program["u_scale"].value = max(1, int(scale))
-        set_uniforms(self.program, {"u_uncovered": np.array(UNCOVERED) / 255.0})
+        set_uniforms(self.program, {**units, "u_scale": max(1, int(scale)),
+                                    "u_uncovered": np.array(UNCOVERED) / 255.0})
         target.use()
         target.viewport = viewport
         self.ctx.enable_only(moderngl.NOTHING)

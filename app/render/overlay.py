@@ -107,8 +107,8 @@ class LightOverlay:
             set_uniforms(self.program, {
                 "u_placement": column_major(place), "u_projection": column_major(matrices.projection),
                 "u_cone": cone or (0.0, 1.0),
-                "u_colour": SELECTED_COLOUR if index == selected else OTHER_COLOUR})
-            self.program["u_is_cone"].value = int(cone is not None)
+                "u_colour": SELECTED_COLOUR if index == selected else OTHER_COLOUR,
+                "u_is_cone": int(cone is not None)})
             first, count = self.ranges[shape]
             self.vao.render(moderngl.LINES, vertices=count, first=first)
 

@@ -77,7 +77,7 @@ class ProbeOverlay:
         target.use()
         target.viewport = viewport
         self.ctx.enable_only(moderngl.NOTHING)
-        self.program["u_is_cone"].value = 0
+        set_uniforms(self.program, {"u_is_cone": 0})
         length = arrow_length(probe)
         self._shape("marker", placement(probe.position, (0.0, 0.0, -1.0), POINT_SIZE / ARROW_SIZE * length),
                     COLOURS["P"], projection)

@@ -12,7 +12,8 @@ FLOAT32_MAX = float(np.finfo(np.float32).max)
 def set_uniforms(program: moderngl.Program, values: dict) -> None:
     """Write each value to the uniform of that name, skipping names the
     compiler optimised away (moderngl raises KeyError for those). Per-light
-    arrays are lists, one entry a light."""
+    arrays are lists, one entry a light. int, bool and sampler uniforms (a
+    texture unit) get int32, unsigned ones uint32, the rest float32."""
     for name, value in values.items():
         if name not in program:
             continue
@@ -20,7 +21,14 @@ def set_uniforms(program: moderngl.Program, values: dict) -> None:
         if isinstance(value, list):
             # A per-light array the compiler trimmed past its last used index.
             value = value[:uniform.array_length]
-        uniform.write(as_float32(value))
+        uniform.write(_packed(value, uniform.fmt[-1]))
+
+
+def _packed(value, kind: str) -> bytes:
+    """Bytes of `value` for a uniform whose moderngl format ends in `kind`."""
+    if kind in "iI":
+        return np.asarray(value, dtype=np.int64).astype(np.int32 if kind == "i" else np.uint32).tobytes()
+    return as_float32(value)
 
 
 def as_float32(value) -> bytes:

@@ -47,10 +47,8 @@ class Wipe:
         self._render(scene, modes, size)
         for unit, side in enumerate(self.sides):
             side.colour.use(unit)
-        self.program["u_left"].value, self.program["u_right"].value = 0, 1
-        self.program["u_split"].value = split_column(split, size[0])
-        self.program["u_line_width"].value = LINE_WIDTH
-        set_uniforms(self.program, {"u_line_colour": LINE_COLOUR})
+        set_uniforms(self.program, {"u_left": 0, "u_right": 1, "u_split": split_column(split, size[0]),
+                                    "u_line_width": LINE_WIDTH, "u_line_colour": LINE_COLOUR})
         target.use()
         target.viewport = viewport
         self.ctx.enable_only(moderngl.NOTHING)
