@@ -29,6 +29,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from app.mesh.load import load_mesh  # noqa: E402
 from benchmarks.million_obj import write_million_triangle_obj  # noqa: E402
 from app.render.headless import HeadlessRenderer  # noqa: E402
+from app.render.readback import rows_top_first  # noqa: E402
 from app.render.frame import FrameMatrices, frame_uniforms  # noqa: E402
 from app.scene.model import Camera, ImageSize, Light, MeshSpec, Scene  # noqa: E402
 
@@ -105,7 +106,7 @@ class BareDraw:
 
     def frame(self) -> np.ndarray:
         self.draw()
-        return np.frombuffer(self.fbo.read(components=3), np.uint8).reshape(HEIGHT, WIDTH, 3)[::-1].copy()
+        return rows_top_first(self.fbo.read(components=3), (HEIGHT, WIDTH, 3))
 
 
 def bench_frames(frames: int) -> list[tuple]:

@@ -19,6 +19,8 @@ import numpy as np
 import pytest
 from imgui_bundle import imgui
 
+from app.render.readback import rows_top_first
+
 SIZE = (640, 480)
 CLEAR = (0.2, 0.4, 0.6, 1.0)
 PANEL_POS, PANEL_SIZE, SLIDER_WIDTH = (40, 40), (300, 150), 200
@@ -173,7 +175,7 @@ def read_screen(config) -> np.ndarray:
     # framebuffer, which sets GL_INVALID_OPERATION and then reads GL_BACK anyway:
     # drop that error here so the check after each frame's render stays strict.
     config.ctx.error
-    return np.frombuffer(data, np.uint8).reshape(SIZE[1], SIZE[0], 3)[::-1]
+    return rows_top_first(data, (SIZE[1], SIZE[0], 3))
 
 
 def over_clear(colour, alpha=None, under=CLEAR[:3]) -> np.ndarray:

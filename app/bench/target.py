@@ -5,6 +5,8 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
+from app.render.readback import rows_top_first
+
 CLEARED_DEPTH = 1.0
 
 
@@ -22,12 +24,11 @@ class BenchTarget:
     def read_colour(self) -> np.ndarray:
         """H×W×3 uint8, row 0 at the top."""
         data = self.framebuffer.read(components=3, dtype="f1")
-        return np.frombuffer(data, np.uint8).reshape(self.height, self.width, 3)[::-1].copy()
+        return rows_top_first(data, (self.height, self.width, 3))
 
     def read_coverage(self) -> np.ndarray:
         """H×W bool: True where a fragment was written, row 0 at the top."""
-        depth = np.frombuffer(self._depth.read(), np.float32).reshape(self.height, self.width)
-        return depth[::-1] < CLEARED_DEPTH
+        return rows_top_first(self._depth.read(), (self.height, self.width), np.float32) < CLEARED_DEPTH
 
     def release(self) -> None:
         """Free the GL objects. Framebuffer 0 is bound first: moderngl rebinds the

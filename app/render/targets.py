@@ -7,6 +7,8 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
+from app.render.readback import rows_top_first
+
 
 class OffscreenTarget:
     """A colour + depth framebuffer of `width`×`height`.
@@ -59,8 +61,8 @@ class OffscreenTarget:
         if resolve:
             self.resolve()
         self.resolved.read_into(self._pixels, components=3, dtype=self.dtype)
-        image = np.frombuffer(self._pixels, dtype=np.float32 if self.dtype == "f4" else np.uint8)
-        return image.reshape(self.height, self.width, 3)[::-1].copy()
+        return rows_top_first(self._pixels, (self.height, self.width, 3),
+                              np.float32 if self.dtype == "f4" else np.uint8)
 
     def release(self) -> None:
         mine = [fbo for fbo in (self.resolved, self.multisampled) if fbo is not None]

@@ -6,6 +6,8 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
+from app.render.readback import rows_top_first
+
 
 class TextureTarget:
     """RGBA8 colour and depth textures of `width`×`height`, nearest filtering."""
@@ -32,12 +34,12 @@ class TextureTarget:
     def read_colour(self) -> np.ndarray:
         """H×W×3 uint8, row 0 at the top."""
         data = self.colour.read()
-        return np.frombuffer(data, np.uint8).reshape(self.height, self.width, 4)[::-1, :, :3].copy()
+        return rows_top_first(data, (self.height, self.width, 4))[:, :, :3]
 
     def read_depth(self) -> np.ndarray:
         """H×W float32 window depth (1.0 where nothing was drawn), row 0 at the top."""
         data = self.depth.read()
-        return np.frombuffer(data, np.float32).reshape(self.height, self.width)[::-1].copy()
+        return rows_top_first(data, (self.height, self.width), np.float32)
 
     def covered(self) -> np.ndarray:
         """H×W bool: the mesh was drawn there."""

@@ -10,6 +10,7 @@ from pathlib import Path
 import moderngl
 import numpy as np
 
+from app.render.readback import rows_top_first
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.scene.model import ImageSize, Scene
@@ -50,4 +51,4 @@ def read_window(ctx: moderngl.Context, width: int, height: int) -> np.ndarray:
     # framebuffer too, which sets GL_INVALID_OPERATION and reads GL_BACK
     # anyway: drop that error so later checks see only real ones.
     ctx.error
-    return np.frombuffer(data, np.uint8).reshape(height, width, 3)[::-1].copy()
+    return rows_top_first(data, (height, width, 3))
