@@ -97,10 +97,12 @@ def test_culling_does_not_change_the_picture(gl_context, monkeypatch):
     from app.render.headless import HeadlessRenderer
     import app.render.renderer as renderer_module
     scene = SPHERE.with_(camera=Camera(eye=(0.5, 0.4, 2.5)))
+    decided = []
+    monkeypatch.setattr(renderer_module, "cull_mode",
+                        lambda *a, cull=renderer_module.cull_mode: decided.append(cull(*a)) or decided[-1])
     with HeadlessRenderer(64, 48, ctx=gl_context) as culling:
         culled = culling.render(scene)
-        (_, cull), = culling.renderer._written.values()
-        assert cull == "back"  # this frame did cull
+    assert decided == ["back"]  # this frame did cull
     monkeypatch.setattr(renderer_module, "cull_mode", lambda *a: None)
     with HeadlessRenderer(64, 48, ctx=gl_context) as drawing_all:
         assert np.array_equal(drawing_all.render(scene), culled)
@@ -116,6 +118,36 @@ def test_an_unchanged_frame_writes_no_uniforms(pool, monkeypatch):
     assert np.array_equal(r.render(scene), first) and calls == []
     r.render(scene.with_(camera=Camera(eye=(0.3, 0.4, 2.5))))
     assert len(calls) == 1
+
+
+def test_the_uniform_writer_runs_only_when_the_frame_changes(pool):
+    """Renderer.draw_with's writer is the hook: an unchanged frame calls it
+    not at all, a changed camera or viewport once."""
+    from app.render.uniforms import set_uniforms
+    from app.render.variant import Variant
+    r = pool.get(64, 48)
+    scene = SPHERE.with_(camera=Camera(eye=(0.1, 0.4, 2.5)))
+    program = r.renderer.program(Variant.of(scene))
+    writes = []
+
+    def counting(program, values):
+        writes.append(sorted(values))
+        set_uniforms(program, values)
+
+    def frame(scene, viewport=r.target.viewport):
+        r.renderer.draw_with(program, counting, scene, r.target.framebuffer, viewport)
+        return r.read()
+
+    first = frame(scene)
+    assert len(writes) == 1 and "u_model_view" in writes[0]
+    for _ in range(3):
+        np.testing.assert_array_equal(frame(scene), first)
+    assert len(writes) == 1
+    frame(scene.with_(camera=Camera(eye=(0.3, 0.4, 2.5))))
+    frame(scene, viewport=(0, 0, 32, 24))
+    assert len(writes) == 3
+    np.testing.assert_array_equal(frame(scene), first)   # back to the first frame: written again
+    assert len(writes) == 4
 
 
 def test_an_edited_mesh_file_reloads_and_a_broken_edit_keeps_the_mesh(gl_context, tmp_path):
