@@ -18,7 +18,6 @@ from app.render.headless import check_image_size
 from app.render.renderer import Renderer
 
 PAIRED = "specialised-paired"  # the specialised program timed in turn with the uber one
-PROGRAMS = ("specialised", PAIRED, "uber")
 
 
 @dataclass(frozen=True)

@@ -38,8 +38,3 @@ class Variant:
     @property
     def has_geometry_stage(self) -> bool:
         return self.shading == "flat"
-
-    @property
-    def reads_normals(self) -> bool:
-        """Flat shading derives the face normal; it binds no normal attribute."""
-        return self.shading != "flat"

@@ -1,8 +1,6 @@
 """The one error a scene or preset file can raise: where it is and what was wrong."""
 from __future__ import annotations
 
-NO_FILE = "<scene>"  # `source` when the data did not come from a file
-
 
 class SceneError(ValueError):
     """Invalid scene or preset input, located by file and key path.
