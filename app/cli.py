@@ -38,21 +38,31 @@ def gui_parser() -> argparse.ArgumentParser:
     return parser
 
 
+RENDER_STEPS = ("reading the scene", "loading the mesh", "drawing", "writing the PNG")
+
+
 def run_render(argv: list[str]) -> int:
     from app.api import load_scene
     from app.overrides import apply_overrides
     from app.render.headless import HeadlessRenderer
+    from app.progress import Progress
     from app.screenshot import write_png
 
     args = render_parser().parse_args(argv)
-    scene = apply_overrides(load_scene(args.scene), size=args.size, shading=args.shading,
-                            mesh=args.mesh, material=args.material)
-    with HeadlessRenderer(scene.image.width, scene.image.height) as renderer:
-        image = renderer.render(scene)
-    try:
-        write_png(args.out, image, scene)
-    except OSError as exc:
-        raise UsageError(f"{args.out}: cannot write the PNG: {exc.strerror or exc}") from None
+    with Progress("render", steps=RENDER_STEPS) as progress:
+        scene = apply_overrides(load_scene(args.scene), size=args.size, shading=args.shading,
+                                mesh=args.mesh, material=args.material)
+        with HeadlessRenderer(scene.image.width, scene.image.height) as renderer:
+            progress.next()
+            renderer.prepare(scene)
+            progress.next()
+            image = renderer.render(scene)
+        progress.next()
+        try:
+            write_png(args.out, image, scene)
+        except OSError as exc:
+            raise UsageError(f"{args.out}: cannot write the PNG: {exc.strerror or exc}") from None
+        progress.next()
     return 0
 
 

@@ -7,9 +7,10 @@ import time
 
 from app.bench.config import FULL, QUICK
 from app.bench.output import ensure_out_dir, write_report
-from app.bench.run import run_benchmark
+from app.bench.run import measurement_count, run_benchmark
 from app.command_line import PROG, Parser, UsageError
 from app.overrides import parse_size
+from app.progress import Progress
 
 DEFAULT_OUT = "bench-report"
 # The float64 truth peaks near 250 bytes a pixel: 4096x4096 is about 4 GB.
@@ -37,13 +38,20 @@ def run_bench(argv: list[str], progress=None) -> int:
     if args.size is not None:
         size = parse_size(args.size, SIZE_LIMIT)
         config = config.with_size(size.width, size.height)
-    say = progress or (lambda line: print(line, flush=True))
     _writable(args.out, ensure_out_dir)
     started = time.perf_counter()
-    say(f"bench: {config.width}x{config.height}, levels {config.levels[0]}-{config.levels[-1]}, "
-        f"{config.frames} frames after {config.warmup} warm-up")
-    result = run_benchmark(config, say)
-    paths = _writable(args.out, lambda out: write_report(result, out, "lighting-explorer bench " + shlex.join(argv)))
+    with Progress("bench", measurement_count(config) + 1, unit="step") as bar:  # + writing the report
+        say = progress or bar.say
+
+        def measured(line: str) -> None:
+            say(line)
+            bar.advance()
+
+        say(f"bench: {config.width}x{config.height}, levels {config.levels[0]}-{config.levels[-1]}, "
+            f"{config.frames} frames after {config.warmup} warm-up")
+        result = run_benchmark(config, measured)
+        paths = _writable(args.out, lambda out: write_report(result, out, f"{PROG} bench " + shlex.join(argv)))
+        bar.advance()
     say(f"bench: wrote {', '.join(str(p) for p in paths)} in {time.perf_counter() - started:.1f} s")
     return 0
 

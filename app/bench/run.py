@@ -43,13 +43,25 @@ def progress_line(index: int, total: int, m: Measurement) -> str:
             f"silhouette {e.silhouette_pixels} px")
 
 
+def _plan(config: BenchConfig, scenes: list[BenchScene] | None):
+    """(the sweep's (scene, mode, level)s, the uber pairs' (scene, mode, level)s)."""
+    scenes = scenes or bench_scenes(config.width, config.height)
+    sweep = [(s, mode, level) for s in scenes for mode in SHADING_MODES for level in config.levels]
+    pairs = [(s, mode, level) for s in scenes for mode in SHADING_MODES for level in config.uber_levels]
+    return sweep, pairs
+
+
+def measurement_count(config: BenchConfig, scenes: list[BenchScene] | None = None) -> int:
+    """How many measurements (progress lines) a run makes: a pair counts two."""
+    sweep, pairs = _plan(config, scenes)
+    return len(sweep) + 2 * len(pairs)
+
+
 def run_benchmark(config: BenchConfig, progress: Callable[[str], None] = print,
                   ctx: moderngl.Context | None = None,
                   scenes: list[BenchScene] | None = None) -> BenchResult:
     """Measure every scene (the standard six unless given) as `config` says."""
-    scenes = scenes or bench_scenes(config.width, config.height)
-    sweep = [(s, mode, level) for s in scenes for mode in SHADING_MODES for level in config.levels]
-    pairs = [(s, mode, level) for s in scenes for mode in SHADING_MODES for level in config.uber_levels]
+    sweep, pairs = _plan(config, scenes)
     total = len(sweep) + 2 * len(pairs)
     with Bench(config.width, config.height, ctx) as bench:
         result = BenchResult(config, bench.ctx.info["GL_RENDERER"], bench.ctx.info["GL_VERSION"])

@@ -49,6 +49,12 @@ class HeadlessRenderer:
                                           dtype="f4" if float_target else "f1")
         self._float = float_target
 
+    def prepare(self, scene: Scene) -> None:
+        """Load and upload the scene's mesh now (draw does it on first use):
+        the command line shows loading as its own step."""
+        with made_current(self.ctx):
+            self.renderer.gpu_mesh(scene.mesh)
+
     def draw(self, scene: Scene) -> None:
         """Draw without reading back (benchmarks time this with ctx.finish())."""
         with made_current(self.ctx):
