@@ -90,6 +90,20 @@ def test_a_renderer_made_after_others_closed_renders_alone(references):
         np.testing.assert_array_equal(again.render(scene_list[0]), references[0])
 
 
+def test_a_bench_beside_a_renderer_measures_its_own_frames(references):
+    from app.bench.measure import Bench
+    from app.bench.scenes import bench_scenes
+    case = bench_scenes(64, 48)[0]
+    with Bench(64, 48) as alone:
+        expected = alone.image(case, "phong", 2)
+    with Bench(64, 48) as bench, HeadlessRenderer(*SIZES[0]) as renderer:
+        renderer.render(scenes()[0])          # its context is current now
+        image, coverage = bench.image(case, "phong", 2)
+        np.testing.assert_array_equal(image, expected[0])
+        np.testing.assert_array_equal(coverage, expected[1])
+        np.testing.assert_array_equal(renderer.render(scenes()[0]), references[0])
+
+
 def _view(config) -> np.ndarray:
     """The window's 3D view after one more frame (the panels and status line
     change from frame to frame: the timings)."""

@@ -13,7 +13,8 @@ from app.bench.target import BenchTarget
 from app.bench.timing import FrameClock, FrameTimes
 from app.bench.uber import draw_uber
 from app.model.sphere import render_sphere_truth
-from app.render.context import create_headless_context, max_framebuffer_size
+from app.render.context import max_framebuffer_size
+from app.render.current import made_current, new_headless_context, release_headless_current
 from app.render.headless import check_image_size
 from app.render.renderer import Renderer
 
@@ -43,11 +44,12 @@ class Bench:
 
     def __init__(self, width: int, height: int, ctx: moderngl.Context | None = None):
         self._owns_ctx = ctx is None
-        self.ctx = ctx or create_headless_context()
-        check_image_size(width, height, max_framebuffer_size(self.ctx))
-        self.renderer = Renderer(self.ctx)
-        self.target = BenchTarget(self.ctx, width, height)
-        self.clock = FrameClock(self.ctx)
+        self.ctx = ctx or new_headless_context()
+        with made_current(self.ctx):  # moderngl draws with the current context (app.render.current)
+            check_image_size(width, height, max_framebuffer_size(self.ctx))
+            self.renderer = Renderer(self.ctx)
+            self.target = BenchTarget(self.ctx, width, height)
+            self.clock = FrameClock(self.ctx)
         self._truths: dict[str, tuple[np.ndarray, np.ndarray]] = {}
 
     def truth(self, bench_scene: BenchScene) -> tuple[np.ndarray, np.ndarray]:
@@ -72,28 +74,31 @@ class Bench:
 
     def image(self, bench_scene: BenchScene, shading: str, level: int, program: str = "specialised"):
         """(H×W×3 uint8 frame, coverage mask)."""
-        self.draw(bench_scene, shading, level, program)
-        return self.target.read_colour(), self.target.read_coverage()
+        with made_current(self.ctx):
+            self.draw(bench_scene, shading, level, program)
+            return self.target.read_colour(), self.target.read_coverage()
 
     def measure(self, bench_scene: BenchScene, shading: str, level: int, program: str,
                 frames: int, warmup: int) -> Measurement:
         """Time `frames` frames, then compare the last with the truth."""
-        frame = self.draw(bench_scene, shading, level, program)
-        times = self.clock.time(frame, frames, warmup)
-        return self._row(bench_scene, shading, level, program, times, self.target.read_colour(),
-                         self.target.read_coverage())
+        with made_current(self.ctx):
+            frame = self.draw(bench_scene, shading, level, program)
+            times = self.clock.time(frame, frames, warmup)
+            image, coverage = self.target.read_colour(), self.target.read_coverage()
+        return self._row(bench_scene, shading, level, program, times, image, coverage)
 
     def measure_pair(self, bench_scene: BenchScene, shading: str, level: int,
                      frames: int, warmup: int) -> tuple[Measurement, Measurement, int]:
         """The specialised and the uber program timed frame by frame in turn:
         (specialised row, uber row, largest channel difference of their frames)."""
-        draws = [self.draw(bench_scene, shading, level, p) for p in ("specialised", "uber")]
-        times = self.clock.time_interleaved(draws, frames, warmup)
-        rows, images = [], []
-        for program, label, t in zip(("specialised", "uber"), (PAIRED, "uber"), times):
-            image, coverage = self.image(bench_scene, shading, level, program)
-            rows.append(self._row(bench_scene, shading, level, label, t, image, coverage))
-            images.append(image)
+        with made_current(self.ctx):
+            draws = [self.draw(bench_scene, shading, level, p) for p in ("specialised", "uber")]
+            times = self.clock.time_interleaved(draws, frames, warmup)
+            rows, images = [], []
+            for program, label, t in zip(("specialised", "uber"), (PAIRED, "uber"), times):
+                image, coverage = self.image(bench_scene, shading, level, program)
+                rows.append(self._row(bench_scene, shading, level, label, t, image, coverage))
+                images.append(image)
         return rows[0], rows[1], max_level_difference(*images)
 
     def _row(self, bench_scene: BenchScene, shading: str, level: int, program: str,
@@ -106,10 +111,12 @@ class Bench:
                            self.target.width, self.target.height, times, error)
 
     def close(self) -> None:
-        self.target.release()
-        self.renderer.release()
-        if self._owns_ctx:
-            self.ctx.release()
+        with made_current(self.ctx):
+            self.target.release()
+            self.renderer.release()
+            if self._owns_ctx:
+                self.ctx.release()
+                release_headless_current()  # a destroyed context stays current until unbound
 
     def __enter__(self) -> "Bench":
         return self

@@ -18,7 +18,7 @@ from functools import lru_cache
 
 import moderngl
 
-from app.render.context import ContextError
+from app.render.context import ContextError, create_headless_context
 
 
 class _Library:
@@ -97,3 +97,11 @@ def made_current(ctx: moderngl.Context):
         if egl.eglGetCurrentContext is not None and not egl.eglGetCurrentContext():
             raise ContextError("cannot make the headless OpenGL context current on this thread")
         yield ctx
+
+
+def new_headless_context() -> moderngl.Context:
+    """A standalone EGL context, made with a window's context set aside (EGL
+    cannot become current over GLX); it is current when this returns unless a
+    window's context was, which is current again."""
+    with window_set_aside():
+        return create_headless_context()

@@ -4,8 +4,8 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from app.render.context import create_headless_context, max_framebuffer_size
-from app.render.current import made_current, release_headless_current, window_set_aside
+from app.render.context import max_framebuffer_size
+from app.render.current import made_current, new_headless_context, release_headless_current
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.scene.errors import SceneError
@@ -38,10 +38,7 @@ class HeadlessRenderer:
                  ctx: moderngl.Context | None = None):
         self.width, self.height = int(width), int(height)
         self._owns_ctx = ctx is None
-        if ctx is None:
-            with window_set_aside():
-                ctx = create_headless_context()
-        self.ctx = ctx
+        self.ctx = ctx or new_headless_context()
         with made_current(self.ctx):
             check_image_size(self.width, self.height, max_framebuffer_size(self.ctx))
             self.renderer = Renderer(self.ctx)
