@@ -150,5 +150,9 @@ def test_a_renderer_made_after_the_window_keeps_working_with_it(tmp):
         with HeadlessRenderer(*SIZES[0]) as renderer:
             reference = renderer.render(scene)
             _check_window_and_renderer(config, renderer, scene, reference)
+        view = _view(config)
+        with HeadlessRenderer(*SIZES[0], ctx=config.ctx) as on_the_window:  # its context, not set aside
+            np.testing.assert_array_equal(on_the_window.render(scene), reference)
+        np.testing.assert_array_equal(_view(config), view)
     finally:
         close_explorer(config)

@@ -1,7 +1,11 @@
 """The one place headless GL contexts are made."""
 from __future__ import annotations
 
+import weakref
+
 import moderngl
+
+_HEADLESS: "weakref.WeakSet[moderngl.Context]" = weakref.WeakSet()
 
 
 class ContextError(RuntimeError):
@@ -11,10 +15,17 @@ class ContextError(RuntimeError):
 def create_headless_context() -> moderngl.Context:
     """A standalone EGL context (Mesa's llvmpipe where there is no GPU)."""
     try:
-        return moderngl.create_standalone_context(backend="egl", require=330)
+        ctx = moderngl.create_standalone_context(backend="egl", require=330)
     except Exception as exc:  # moderngl raises plain Exception subclasses here
         raise ContextError(f"cannot create a headless OpenGL context through EGL: {exc} "
                            "(install Mesa's EGL and software GL: libegl1 libgl1-mesa-dri)") from exc
+    _HEADLESS.add(ctx)
+    return ctx
+
+
+def is_headless(ctx: moderngl.Context) -> bool:
+    """Made by create_headless_context (a window's context is not)."""
+    return ctx in _HEADLESS
 
 
 def max_framebuffer_size(ctx: moderngl.Context) -> int:

@@ -18,7 +18,7 @@ from functools import lru_cache
 
 import moderngl
 
-from app.render.context import ContextError, create_headless_context
+from app.render.context import ContextError, create_headless_context, is_headless
 
 
 class _Library:
@@ -90,7 +90,11 @@ def window_set_aside():
 def made_current(ctx: moderngl.Context):
     """Run the block with `ctx` (a standalone EGL context) current. A window's
     GLX context current before is current again after; otherwise `ctx` stays
-    current, so code that uses it directly (as tests do) keeps working."""
+    current, so code that uses it directly (as tests do) keeps working. A
+    window's own context (not headless) is left to its window: the block runs as is."""
+    if not is_headless(ctx):
+        yield ctx
+        return
     with window_set_aside():
         ctx.__enter__()  # glcontext's enter is eglMakeCurrent for this context
         egl = _egl()
