@@ -44,8 +44,8 @@ RENDER_STEPS = ("reading the scene", "loading the mesh", "drawing", "writing the
 def run_render(argv: list[str]) -> int:
     from app.api import load_scene
     from app.overrides import apply_overrides
-    from app.render.headless import HeadlessRenderer
     from app.progress import Progress
+    from app.render.headless import HeadlessRenderer
     from app.screenshot import write_png
 
     args = render_parser().parse_args(argv)

@@ -14,6 +14,7 @@ SINGLE, COMPARE, ERROR = "single", "compare", "error"
 VIEW_MODES = (SINGLE, COMPARE, ERROR)
 VIEW_LABELS = {SINGLE: "Single", COMPARE: "Compare", ERROR: "Error"}
 SIDE_BY_SIDE, WIPE = "side by side", "wipe"
+COMPARE_LAYOUTS = (SIDE_BY_SIDE, WIPE)
 COMPARE_MODES = ("flat", "gouraud", "phong")
 
 
