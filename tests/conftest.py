@@ -13,7 +13,10 @@ SHARED = Path(__file__).resolve().parents[2] / "shared"
 @pytest.fixture(scope="module")
 def gl_context():
     from app.render.context import create_headless_context
-    from app.render.current import release_headless_current
+    from app.render.current import release_headless_current, release_window_current
+    # Tests use this context directly, not through made_current: no window's
+    # context (pyglet's shadow one, after a window test) may be current.
+    release_window_current()
     ctx = create_headless_context()
     yield ctx
     ctx.release()

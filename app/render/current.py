@@ -71,13 +71,22 @@ def release_headless_current() -> None:
     egl.eglMakeCurrent(egl.eglGetCurrentDisplay(), None, None, None)
 
 
+def release_window_current() -> None:
+    """Make no GLX context current on this thread. After a pyglet window
+    closes, pyglet makes its hidden shadow window's context current: code
+    that then uses an EGL context directly (not through made_current) calls
+    this first."""
+    window = _current_glx()
+    if window is not None:
+        _glx().glXMakeContextCurrent(window[0], 0, 0, None)
+
+
 @contextmanager
 def window_set_aside():
     """Run the block with no GLX context current (EGL cannot be made current
     over one); the window's context, if one was current, is current again after."""
     window = _current_glx()
-    if window is not None:
-        _glx().glXMakeContextCurrent(window[0], 0, 0, None)
+    release_window_current()
     try:
         yield
     finally:
