@@ -80,9 +80,22 @@ def run_bench(argv: list[str]) -> int:
     return bench(argv)
 
 
+def run_sweep(argv: list[str]) -> int:
+    from app.sweep.cli import run_sweep as sweep, sweep_arguments
+    parser = _Parser(prog="lighting-explorer sweep", description="Render a contact sheet of one or two varied keys.")
+    return sweep(sweep_arguments(parser).parse_args(argv))
+
+
+def run_export_glsl(argv: list[str]) -> int:
+    from app.export.cli import export_arguments, run_export
+    parser = _Parser(prog="lighting-explorer export-glsl", description="Write the scene's program as standalone GLSL.")
+    return run_export(export_arguments(parser).parse_args(argv))
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
-    commands = {"render": run_render, "bench": run_bench}
+    commands = {"render": run_render, "bench": run_bench, "sweep": run_sweep,
+                "export-glsl": run_export_glsl}
     command = commands.get(argv[0]) if argv else None
     try:
         return command(argv[1:]) if command else run_gui(argv)

@@ -1,0 +1,126 @@
+"""Rendering a sweep's cells in worker processes, each with its own headless
+renderer, progressively: finished cells come back one by one, in the order
+they finish, and the run can be cancelled at any time.
+
+Worker processes are started with "spawn": a forked child would inherit the
+parent's GL state (a window's context, an EGL display) which it must not use.
+
+    run = SweepRun(sweep, jobs=4)          # starts rendering at once
+    for cell, image in run: ...            # blocking, as they finish (CLI, a thread)
+    run.poll()                             # or: what finished since, never blocks (a UI frame)
+    run.cancel()                           # from any thread
+"""
+from __future__ import annotations
+
+import multiprocessing
+import os
+import threading
+from collections.abc import Iterator
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+
+import numpy as np
+
+from app.scene.errors import SceneError
+from app.scene.model import Scene
+from app.sweep.plan import Cell, Sweep, cells
+
+_renderer = None  # the worker's HeadlessRenderer, made once per process
+
+
+def default_jobs() -> int:
+    """One worker per core this process may run on."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def _start_worker(width: int, height: int, threads_each: int) -> None:
+    global _renderer
+    # llvmpipe starts one raster thread per core in every context: with a worker
+    # per core that is cores² threads fighting over the cores.
+    os.environ.setdefault("LP_NUM_THREADS", str(threads_each))
+    from app.render.headless import HeadlessRenderer
+    _renderer = HeadlessRenderer(width, height)
+
+
+def _render_cell(scene: Scene) -> np.ndarray | str:
+    """The cell's picture, or the one-line message of a user error (a bad mesh
+    file): the errors' own types do not all survive pickling back."""
+    from app.mesh.errors import MeshError
+    from app.render.context import ContextError
+    try:
+        return _renderer.render(scene)
+    except (MeshError, SceneError, ContextError) as exc:
+        return str(exc)
+
+
+class SweepRun:
+    """A sweep being rendered by `jobs` worker processes (default one per core)."""
+
+    def __init__(self, sweep: Sweep, jobs: int | None = None):
+        self.sweep = sweep
+        self.cells = cells(sweep)
+        self.total = len(self.cells)
+        jobs = max(1, min(jobs or default_jobs(), self.total))
+        threads_each = max(1, default_jobs() // jobs)
+        self._pool = ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn"),
+                                         initializer=_start_worker,
+                                         initargs=(sweep.size.width, sweep.size.height, threads_each))
+        self._pending: dict[Future, Cell] = {self._pool.submit(_render_cell, c.scene): c for c in self.cells}
+        self._cancelled = threading.Event()
+        self._lock = threading.Lock()
+        self.finished = 0
+
+    @property
+    def done(self) -> bool:
+        return self._cancelled.is_set() or not self._pending
+
+    def _collect(self, timeout: float | None) -> list[tuple[Cell, np.ndarray]]:
+        with self._lock:
+            if self.done:
+                return []
+            ready, _ = wait(list(self._pending), timeout=timeout, return_when=FIRST_COMPLETED)
+            out = [(self._pending.pop(f), f) for f in ready if not f.cancelled()]
+        results = [(cell, self._result(cell, future)) for cell, future in out]
+        self.finished += len(results)
+        if not self._pending:
+            self._pool.shutdown(wait=False)
+        return results
+
+    def _result(self, cell: Cell, future: Future) -> np.ndarray:
+        result = future.result()
+        if isinstance(result, str):
+            self.cancel()
+            raise SceneError(f"sweep cell (row {cell.row + 1}, column {cell.column + 1})", "", result)
+        return result
+
+    def poll(self) -> list[tuple[Cell, np.ndarray]]:
+        """The cells finished since the last call; never blocks."""
+        return self._collect(timeout=0)
+
+    def __iter__(self) -> Iterator[tuple[Cell, np.ndarray]]:
+        """Blocks until each cell finishes; stops early once cancelled."""
+        while not self.done:
+            # A short wait, so a cancel from another thread is seen promptly.
+            yield from self._collect(timeout=0.2)
+
+    def cancel(self) -> None:
+        """Stop: cells not started are dropped, workers end after their current one."""
+        self._cancelled.set()
+        self._pool.shutdown(wait=False, cancel_futures=True)
+
+    def close(self) -> None:
+        self.cancel()
+
+    def __enter__(self) -> "SweepRun":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def render_cells(sweep: Sweep, jobs: int | None = None) -> dict[tuple[int, int], np.ndarray]:
+    """Every cell's picture by (row, column), blocking until all are done."""
+    with SweepRun(sweep, jobs) as run:
+        return {cell.index: image for cell, image in run}
