@@ -1,0 +1,92 @@
+"""The scene's current program as standalone GLSL 330 core: mesh.vert, mesh.frag
+and, for flat shading, mesh.geom.
+
+Built from the very source the renderer compiles (`Variant.defines`,
+`stage_source`, `shader_source`), then made standalone: includes inlined, the
+blocks this variant does not take removed, and every uniform but the three
+matrices baked in as a constant holding the value the renderer would upload.
+
+    export_glsl(scene, out_dir) -> list of the files written
+    stage_sources(scene, mesh) -> {file name: GLSL text}
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from app.export.constants import bake_uniforms
+from app.export.preprocess import inline_includes, resolve_conditionals
+from app.mesh.load import load_mesh
+from app.mesh.model import PreparedMesh
+from app.render.frame import FrameMatrices, frame_uniforms
+from app.render.programs import shader_source, stage_source
+from app.render.variant import Variant
+from app.scene.jsonfile import write_atomic
+from app.scene.model import Scene
+
+PROGRAM = "mesh"  # app/shaders/mesh.glsl, the program Renderer.program compiles
+# What a user's program sets; everything else is a constant.
+KEPT_UNIFORMS = frozenset({"u_model_view", "u_projection", "u_normal_matrix"})
+# The stage macros of programs.py, each with the file it is written to.
+STAGE_FILES = {"VERTEX_SHADER": "mesh.vert", "GEOMETRY_SHADER": "mesh.geom", "FRAGMENT_SHADER": "mesh.frag"}
+README = "README.txt"
+
+
+def _header(scene: Scene) -> str:
+    lights = ", ".join(light.type for light in scene.lights)
+    return (f"// Lighting Explorer, exported: {scene.shading} shading, lights: {lights}.\n"
+            "// Standalone GLSL 330 core. Every scene value is a constant; set the uniforms\n"
+            "// u_model_view, u_projection and u_normal_matrix. See README.txt.\n")
+
+
+def _tidy(source: str) -> str:
+    """No #line (the numbers belonged to the unexpanded file), no runs of blank lines."""
+    lines = [line.rstrip() for line in source.split("\n") if not line.lstrip().startswith("#line")]
+    out: list[str] = []
+    for line in lines:
+        if line or (out and out[-1]):
+            out.append(line)
+    return "\n".join(out).strip("\n") + "\n"
+
+
+def frame_values(scene: Scene, mesh: PreparedMesh) -> tuple[FrameMatrices, dict]:
+    """The matrices and every uniform value of the scene's frame at its image size."""
+    matrices = FrameMatrices.of(scene, mesh, scene.image.width, scene.image.height)
+    return matrices, frame_uniforms(scene, matrices)
+
+
+def stage_sources(scene: Scene, mesh: PreparedMesh) -> dict[str, str]:
+    """{file name: standalone GLSL} for each stage of the scene's variant."""
+    variant = Variant.of(scene)
+    defines = variant.defines()
+    _, values = frame_values(scene, mesh)
+    body = inline_includes(shader_source(PROGRAM), shader_source)
+    out = {}
+    for macro, name in STAGE_FILES.items():
+        if macro == "GEOMETRY_SHADER" and not variant.has_geometry_stage:
+            continue
+        source = stage_source(body, macro, defines)
+        stage_defines = {**defines, macro: "1"}
+        standalone = resolve_conditionals(source, stage_defines)
+        out[name] = _header(scene) + _tidy(bake_uniforms(standalone, values, KEPT_UNIFORMS))
+    return out
+
+
+def load_scene_mesh(scene: Scene) -> PreparedMesh:
+    return load_mesh(scene.mesh.source, scene.mesh.normalize, scene.mesh.crease_angle_deg)
+
+
+def export_glsl(scene: Scene, out_dir: str | os.PathLike, mesh: PreparedMesh | None = None) -> list[Path]:
+    """Write the scene's program and a README.txt into `out_dir` (made if
+    missing); every text is built before the first file is written."""
+    from app.export.readme import readme_text
+    mesh = mesh if mesh is not None else load_scene_mesh(scene)
+    files = stage_sources(scene, mesh)
+    files[README] = readme_text(scene, mesh, sorted(files))
+    folder = Path(out_dir)
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, text in files.items():
+        write_atomic(folder / name, text)
+        written.append(folder / name)
+    return written

@@ -1,0 +1,72 @@
+"""README.txt for an exported program: what the files are, what a host program
+must set, and the scene's own matrices, so the export can reproduce its picture."""
+from __future__ import annotations
+
+import numpy as np
+
+from app.mesh.model import PreparedMesh
+from app.render.frame import cull_mode
+from app.scene.model import Scene
+
+_MATRIX_DOCS = (
+    ("u_model_view", "model_view", "mat4", "mesh-local -> eye space (view x model)"),
+    ("u_projection", "projection", "mat4", "eye -> clip space (perspective)"),
+    ("u_normal_matrix", "normal", "mat3", "inverse transpose of u_model_view's upper 3x3"),
+)
+
+
+def _matrix_rows(matrix: np.ndarray) -> list[str]:
+    return ["    [" + ", ".join(f"{x: .9g}" for x in row) + "]" for row in np.asarray(matrix)]
+
+
+def _stages(scene: Scene, files: list[str]) -> list[str]:
+    lines = [f"- {name}" for name in files if name.startswith("mesh.")]
+    if scene.shading == "flat":
+        lines.append("  Flat shading: the geometry stage lights each triangle once, at its centroid,")
+        lines.append("  with the face's own normal; the vertex stage reads only in_position.")
+    return lines
+
+
+def readme_text(scene: Scene, mesh: PreparedMesh, files: list[str]) -> str:
+    """The README for this scene's export (files: the names written beside it)."""
+    from app.export.glsl import frame_values
+    matrices, _ = frame_values(scene, mesh)
+    cull = cull_mode(scene, mesh, matrices)
+    lights = ", ".join(f"{l.type} ({l.space} space)" for l in scene.lights)
+    lines = [
+        "Lighting Explorer: the scene's program as standalone GLSL 330 core",
+        "",
+        f"Shading: {scene.shading}. Two-sided: {str(scene.two_sided).lower()}. Lights: {lights}.",
+        "",
+        "Files (no #include; compile them as one program):",
+        *_stages(scene, files),
+        "",
+        "Every scene value (material, lights, the ambient sum, the front-face sign) is baked",
+        "in as a constant, written so each float reads back as exactly the float32 the",
+        "program uploads. Colours are premultiplied (kd*Ld, ks*Ls per light), and lights",
+        "are in eye space for the scene's camera: a host that moves its camera moves the",
+        "lights with it. Export again after changing the scene.",
+        "Drawn as below, the pixels equal Lighting Explorer's render of the scene; a compiler",
+        "that simplifies pow(x, 1.0) or pow(x, 2.0) once the exponent is a constant may put",
+        "a few pixels one 8-bit level away.",
+        "",
+        "Set only these uniforms (column-major, as GLSL reads them):",
+        *[f"- {name} ({kind}): {what}" for name, _, kind, what in _MATRIX_DOCS],
+        "",
+        "Attributes (vec3, mesh-local coordinates):",
+        "- in_position",
+        "- in_normal (not read by flat shading)",
+        "Mesh-local means the mesh as Lighting Explorer prepares it: its bounding box centred",
+        "at the origin and, with mesh.normalize, scaled so the farthest vertex is at distance 1;",
+        "for other coordinates fold that step into u_model_view.",
+        "",
+        "GL state: depth test with GL_LESS, counter-clockwise front faces, clear to",
+        f"the background {list(scene.background)} (linear RGB); "
+        + ("no face culling." if cull is None else f"{cull}-face culling is safe for this scene."),
+        "",
+        f"The scene's own values at its image size {scene.image.width}x{scene.image.height}"
+        " (rows as written, not transposed):",
+    ]
+    for name, field, kind, _ in _MATRIX_DOCS:
+        lines += [f"{name} =", *_matrix_rows(getattr(matrices, field))]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,135 @@
+"""export-glsl: the exported files compile alone in a bare moderngl program and,
+drawn with the scene's matrices, give render's pixels exactly."""
+from __future__ import annotations
+
+import json
+import re
+
+import moderngl
+import numpy as np
+import pytest
+
+from app.api import load_scene
+from app.cli import main
+from app.export.constants import float_literal
+from app.export.glsl import export_glsl, load_scene_mesh
+from app.render.frame import FrameMatrices, cull_mode
+from app.render.uniforms import column_major
+
+W, H = 64, 48
+LIGHTS = {
+    "point": {"type": "point", "position": [1.5, 2, 2], "attenuation": [1, 0.1, 0.02]},
+    "directional": {"type": "directional", "direction": [-1, -0.5, -1], "space": "camera"},
+    "spot": {"type": "spot", "position": [0, 0.5, 3], "direction": [0, -0.2, -1],
+             "cutoff_deg": 20, "exponent": 3.5},
+}
+
+
+def scene_for(shading, light, **extra):
+    return load_scene({"mesh": {"source": "builtin:torus"}, "shading": shading,
+                       "transform": {"rotate_deg": [40, 20, 0]}, "lights": [LIGHTS[light]],
+                       "material": "gold", "image": {"width": W, "height": H}, **extra})
+
+
+def draw_exported(ctx, folder, scene):
+    """A program of our own: the exported files, the mesh, the three matrices."""
+    stages = {"vertex_shader": "mesh.vert", "fragment_shader": "mesh.frag", "geometry_shader": "mesh.geom"}
+    sources = {arg: (folder / name).read_text() for arg, name in stages.items() if (folder / name).exists()}
+    program = ctx.program(**sources)
+    mesh = load_scene_mesh(scene)
+    matrices = FrameMatrices.of(scene, mesh, W, H)
+    for name, matrix in (("u_model_view", matrices.model_view), ("u_projection", matrices.projection),
+                         ("u_normal_matrix", matrices.normal)):
+        if name in program:  # flat shading never reads the normal matrix
+            program[name].write(column_major(matrix).astype("f4").tobytes())
+    content = [(ctx.buffer(mesh.positions.astype("f4")), "3f", "in_position")]
+    if "in_normal" in program:
+        content.append((ctx.buffer(mesh.normals.astype("f4")), "3f", "in_normal"))
+    vao = ctx.vertex_array(program, content, ctx.buffer(mesh.faces.astype("u4")), index_element_size=4)
+    fbo = ctx.framebuffer(ctx.renderbuffer((W, H), 4), ctx.depth_renderbuffer((W, H)))
+    fbo.use()
+    fbo.clear(*scene.background, 1.0, depth=1.0)
+    cull = cull_mode(scene, mesh, matrices)
+    ctx.enable_only(moderngl.DEPTH_TEST | (moderngl.CULL_FACE if cull else 0))
+    if cull:
+        ctx.cull_face = cull
+    ctx.front_face, ctx.depth_func = "ccw", "<"
+    vao.render(moderngl.TRIANGLES)
+    image = np.frombuffer(fbo.read(components=3), np.uint8).reshape(H, W, 3)[::-1]
+    ctx.detect_framebuffer(0).use()  # never leave a released framebuffer bound
+    for thing in (vao, program, fbo, *fbo.color_attachments, fbo.depth_attachment, *[c[0] for c in content]):
+        thing.release()
+    return image
+
+
+CASES = [(s, l) for s in ("flat", "gouraud", "phong") for l in LIGHTS]
+
+
+@pytest.mark.parametrize("shading, light", CASES)
+def test_exported_program_draws_renders_pixels(gl_context, pool, tmp_path, shading, light):
+    scene = scene_for(shading, light)
+    export_glsl(scene, tmp_path)
+    exported = draw_exported(gl_context, tmp_path, scene)
+    rendered = pool.render(scene, float_target=False)
+    assert (exported != scene.background).any()  # the mesh is in the picture
+    assert np.array_equal(exported, rendered), np.abs(exported.astype(int) - rendered).max()
+
+
+def test_mirrored_one_sided_scene_matches_too(gl_context, pool, tmp_path):
+    scene = scene_for("flat", "point", two_sided=False, transform={"scale": [-1, 1, 1]})
+    export_glsl(scene, tmp_path)
+    assert "const float u_front_sign = -1.0;" in (tmp_path / "mesh.geom").read_text()
+    assert np.array_equal(draw_exported(gl_context, tmp_path, scene), pool.render(scene, float_target=False))
+
+
+@pytest.mark.parametrize("shading", ["flat", "phong"])
+def test_files_are_standalone_with_only_the_matrices_left_as_uniforms(tmp_path, shading):
+    export_glsl(scene_for(shading, "spot"), tmp_path)
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert names == (["README.txt", "mesh.frag", "mesh.geom", "mesh.vert"] if shading == "flat"
+                     else ["README.txt", "mesh.frag", "mesh.vert"])
+    glsl = "".join((tmp_path / n).read_text() for n in names if n.startswith("mesh."))
+    assert "#include" not in glsl and "#line" not in glsl and "#if" not in glsl
+    uniforms = set(re.findall(r"^\s*uniform\s+\w+\s+(\w+)", glsl, re.M))
+    assert uniforms == ({"u_model_view", "u_projection"} if shading == "flat"
+                        else {"u_model_view", "u_projection", "u_normal_matrix"})
+    attributes = set(re.findall(r"^\s*in\s+vec3\s+(\w+);", (tmp_path / "mesh.vert").read_text(), re.M))
+    assert attributes == ({"in_position"} if shading == "flat" else {"in_position", "in_normal"})
+    readme = (tmp_path / "README.txt").read_text()
+    assert all(word in readme for word in ("u_model_view", "u_normal_matrix", "in_position", "330 core"))
+
+
+def test_float_literals_read_back_as_the_same_float32():
+    values = np.array([0.1, 1 / 3, 76.8, 1e-30, 3.4e38, -2.0, 0.633 * 0.2, 1.0], dtype=np.float32)
+    literals = [float_literal(v) for v in values]
+    assert np.array_equal(np.array([float(t) for t in literals], dtype=np.float32), values)
+    assert all(("." in t or "e" in t) for t in literals)  # never a bare int in a float context
+
+
+def test_cli_writes_the_folder_and_refuses_bad_input(tmp_path, capsys):
+    scene_file = tmp_path / "s.json"
+    scene_file.write_text(json.dumps({"shading": "gouraud", "mesh": {"source": "builtin:cube"}}))
+    assert main(["export-glsl", str(scene_file), "--out", str(tmp_path / "out")]) == 0
+    assert (tmp_path / "out" / "mesh.vert").is_file() and not (tmp_path / "out" / "mesh.geom").exists()
+    scene_file.write_text(json.dumps({"shading": "gouraud", "mesh": {"source": "missing.obj"}}))
+    assert main(["export-glsl", str(scene_file), "--out", str(tmp_path / "bad")]) == 2
+    err = capsys.readouterr().err
+    assert "missing.obj" in err and err.count("\n") == 1
+    assert not (tmp_path / "bad").exists()
+
+
+@pytest.mark.parametrize("shading, alpha, exponent", [("gouraud", 0.5, 2.0), ("phong", 128.0, 1.0)])
+def test_exponents_a_compiler_may_simplify_stay_within_one_level(gl_context, pool, tmp_path,
+                                                                 shading, alpha, exponent):
+    """Once an exponent is a constant, Mesa turns pow(x, 1.0) into x and pow(x, 2.0)
+    into x*x, where the renderer's uniform runs the general pow: a pixel may then
+    round to the next 8-bit level (the renderer's own tests allow 1/255)."""
+    material = {"ambient": [0.1, 0.1, 0.1], "diffuse": [0.5, 0.4, 0.3], "specular": [0.9, 0.9, 0.9],
+                "shininess": alpha}
+    light = {**LIGHTS["spot"], "exponent": exponent, "cutoff_deg": 25}
+    scene = load_scene({"mesh": {"source": "builtin:torus"}, "shading": shading, "lights": [light],
+                        "material": material, "image": {"width": W, "height": H}})
+    export_glsl(scene, tmp_path)
+    difference = np.abs(draw_exported(gl_context, tmp_path, scene).astype(int)
+                        - pool.render(scene, float_target=False))
+    assert difference.max() <= 1 and (difference.max(axis=2) > 0).mean() < 0.01
