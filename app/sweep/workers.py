@@ -15,16 +15,21 @@ from __future__ import annotations
 import multiprocessing
 import os
 import threading
+import time
 from collections.abc import Iterator
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 
 import numpy as np
 
+from app.mesh.errors import MeshError
+from app.render.context import ContextError
 from app.scene.errors import SceneError
 from app.scene.model import Scene
 from app.sweep.plan import Cell, Sweep, cells
 
 _renderer = None  # the worker's HeadlessRenderer, made once per process
+_startup_error: str | None = None  # why it could not be made (no EGL, a size above the GL's limit)
 
 
 def default_jobs() -> int:
@@ -36,19 +41,22 @@ def default_jobs() -> int:
 
 
 def _start_worker(width: int, height: int, threads_each: int) -> None:
-    global _renderer
+    global _renderer, _startup_error
     # llvmpipe starts one raster thread per core in every context: with a worker
     # per core that is cores² threads fighting over the cores.
     os.environ.setdefault("LP_NUM_THREADS", str(threads_each))
     from app.render.headless import HeadlessRenderer
-    _renderer = HeadlessRenderer(width, height)
+    try:
+        _renderer = HeadlessRenderer(width, height)
+    except (ContextError, SceneError) as exc:  # said once per cell, not as a broken pool
+        _startup_error = str(exc)
 
 
 def _render_cell(scene: Scene) -> np.ndarray | str:
     """The cell's picture, or the one-line message of a user error (a bad mesh
     file): the errors' own types do not all survive pickling back."""
-    from app.mesh.errors import MeshError
-    from app.render.context import ContextError
+    if _startup_error is not None:
+        return _startup_error
     try:
         return _renderer.render(scene)
     except (MeshError, SceneError, ContextError) as exc:
@@ -76,6 +84,11 @@ class SweepRun:
     def done(self) -> bool:
         return self._cancelled.is_set() or not self._pending
 
+    @property
+    def dropped(self) -> int:
+        """Cells a cancel stopped before they started."""
+        return sum(f.cancelled() for f in self._pending)
+
     def _collect(self, timeout: float | None) -> list[tuple[Cell, np.ndarray]]:
         with self._lock:
             if self.done:
@@ -89,7 +102,11 @@ class SweepRun:
         return results
 
     def _result(self, cell: Cell, future: Future) -> np.ndarray:
-        result = future.result()
+        try:
+            result = future.result()
+        except BrokenProcessPool as exc:  # a worker died (killed, out of memory)
+            self.cancel()
+            raise ContextError(f"a sweep worker process ended unexpectedly: {exc}") from None
         if isinstance(result, str):
             self.cancel()
             raise SceneError(f"sweep cell (row {cell.row + 1}, column {cell.column + 1})", "", result)
@@ -111,7 +128,13 @@ class SweepRun:
         self._pool.shutdown(wait=False, cancel_futures=True)
 
     def close(self) -> None:
+        """Cancel, then wait for the workers to exit (at most their current cell)."""
         self.cancel()
+        # The pool cancels the queued cells from its own thread, a moment later;
+        # a cell a worker already holds ends with its render. Polled: wait()
+        # never returns for a future the pool cancels without notifying.
+        while not all(f.done() for f in self._pending):
+            time.sleep(0.02)
 
     def __enter__(self) -> "SweepRun":
         return self

@@ -1,0 +1,117 @@
+"""sweep: every cell of the sheet is render's picture of that cell's scene, the
+PNG carries the rectangles, scenes and the sweep, and bad keys or values exit
+2 with one line and no file."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from app.api import load_scene
+from app.cli import main
+from app.sweep.keys import parse_value
+from app.sweep.plan import cells, make_sweep, split_values
+from app.sweep.sheet import read_sheet_json
+from app.sweep.workers import SweepRun
+
+SCENE = {"mesh": {"source": "builtin:icosphere:2"}, "image": {"width": 40, "height": 30}}
+
+
+@pytest.fixture
+def scene_file(tmp_path):
+    path = tmp_path / "scene.json"
+    path.write_text(json.dumps(SCENE))
+    return path
+
+
+def cell_pixels(sheet: np.ndarray, rect) -> np.ndarray:
+    x, y, w, h = rect
+    return sheet[y:y + h, x:x + w]
+
+
+def test_each_cell_is_render_of_its_scene_and_the_sheet_renders_again(pool, tmp_path, scene_file, capsys):
+    out = tmp_path / "sheet.png"
+    code = main(["sweep", str(scene_file), "--vary", "material.shininess=3,100", "--vary", "shading=flat,phong",
+                 "--size", "32x24", "--jobs", "2", "--out", str(out)])
+    assert (code, capsys.readouterr().err) == (0, "")
+    sheet = np.asarray(Image.open(out).convert("RGB"))
+    embedded = read_sheet_json(out)
+    assert [(c["row"], c["column"]) for c in embedded["cells"]] == [(0, 0), (0, 1), (1, 0), (1, 1)]
+    for cell in embedded["cells"]:
+        scene = load_scene(cell["scene"])
+        assert (scene.image.width, scene.image.height) == (32, 24)
+        assert scene.material.shininess == (3.0, 100.0)[cell["column"]]
+        assert scene.shading == ("flat", "phong")[cell["row"]]
+        assert np.array_equal(cell_pixels(sheet, cell["rect"]), pool.render(scene, float_target=False))
+    assert len({tuple(c["rect"]) for c in embedded["cells"]}) == 4
+    assert load_scene(out).material.shininess == 76.8  # the sheet opens as its base scene
+
+    again = tmp_path / "again.png"
+    assert main(["sweep", str(out), "--jobs", "1", "--out", str(again)]) == 0
+    assert np.array_equal(np.asarray(Image.open(again).convert("RGB")), sheet)
+    assert read_sheet_json(again)["sweep"] == embedded["sweep"]
+
+
+BAD = {
+    "unknown key": (["--vary", "material.shine=3,10"], "material.shine"),
+    "out of range": (["--vary", "lights[0].cutoff_deg=30,95"], "lights[0].cutoff_deg"),
+    "not a number": (["--vary", "material.shininess=3,abc"], "material.shininess"),
+    "bad choice": (["--vary", "shading=flat,wavy"], "shading"),
+    "no such light": (["--vary", "lights[2].exponent=1"], "lights[2].exponent"),
+    "three keys": (["--vary", "shading=flat", "--vary", "two_sided=true", "--vary", "material.shininess=3"],
+                   "--vary"),
+    "no values": (["--vary", "shading="], "shading"),
+    "bad size": (["--vary", "shading=flat", "--size", "0x10"], "--size"),
+    "bad jobs": (["--vary", "shading=flat", "--jobs", "many"], "--jobs"),
+}
+
+
+@pytest.mark.parametrize("case", BAD)
+def test_bad_input_exits_2_with_one_line_and_writes_nothing(tmp_path, scene_file, capsys, case):
+    arguments, named = BAD[case]
+    out = tmp_path / "sheet.png"
+    assert main(["sweep", str(scene_file), *arguments, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert named in err and err.count("\n") == 1
+    assert list(tmp_path.iterdir()) == [scene_file]
+
+
+def test_values_are_parsed_by_the_type_the_key_holds():
+    assert parse_value("false", True, "two_sided") is False
+    assert parse_value("30", 45.0, "lights[0].cutoff_deg") == 30.0
+    assert parse_value("0.5", [0.2, 0.4, 0.6], "material.specular") == [0.1, 0.2, 0.3]  # a strength
+    assert parse_value("[1, 0, 0]", [0.2, 0.4, 0.6], "material.specular") == [1, 0, 0]
+    assert parse_value("gold", {"shininess": 76.8}, "material") == "gold"
+    assert split_values("[1,0,0],[0,1,0], 2") == ["[1,0,0]", "[0,1,0]", "2"]
+
+
+def test_a_vary_value_is_checked_by_the_scene_validation_with_every_other_value():
+    base = load_scene(SCENE)
+    sweep = make_sweep(base, ["material.specular=0,1", "lights[0].attenuation[2]=0,0.5"], "8x6")
+    scenes = [c.scene for c in cells(sweep)]
+    assert [s.material.specular for s in scenes[:2]] == [(0.0, 0.0, 0.0), base.material.specular]
+    assert [s.lights[0].attenuation for s in scenes[::2]] == [(1.0, 0.0, 0.0), (1.0, 0.0, 0.5)]
+    with pytest.raises(ValueError, match=r"material\.specular=2: material\.specular.*\[0, 1\]"):
+        make_sweep(base, ["material.specular=2"])  # ks x 2 leaves [0, 1]
+
+
+def test_run_hands_back_each_cell_once_as_it_finishes():
+    sweep = make_sweep(load_scene(SCENE), ["material.shininess=1,2,3,4"], "8x6")
+    seen = {}
+    with SweepRun(sweep, jobs=1) as run:
+        while not run.done:
+            for cell, image in run.poll():  # never blocks: a UI frame calls this
+                assert cell.index not in seen
+                seen[cell.index] = image
+    assert sorted(seen) == [(0, 0), (0, 1), (0, 2), (0, 3)] and run.finished == 4
+    assert all(image.shape == (6, 8, 3) for image in seen.values())
+
+
+def test_cancel_drops_the_cells_not_started():
+    sweep = make_sweep(load_scene(SCENE), ["material.shininess=1,2,3,4,5,6,7,8"], "8x6")
+    with SweepRun(sweep, jobs=1) as run:
+        run.cancel()  # the worker is still starting: at most two cells were handed to it
+        assert list(run) == [] and run.poll() == [] and run.done
+    assert run.finished == 0 and run.dropped >= 6
