@@ -115,3 +115,10 @@ def test_cancel_drops_the_cells_not_started():
         run.cancel()  # the worker is still starting: at most two cells were handed to it
         assert list(run) == [] and run.poll() == [] and run.done
     assert run.finished == 0 and run.dropped >= 6
+
+
+def test_a_key_inside_another_varied_key_is_applied_after_it():
+    sweep = make_sweep(load_scene(SCENE), ["material.specular=[0,0,0],[1,1,1]", "material=gold,ruby"], "8x6")
+    scenes = {c.index: c.scene for c in cells(sweep)}
+    assert scenes[(1, 0)].material.diffuse == load_scene({"material": "ruby"}).material.diffuse
+    assert [scenes[(1, c)].material.specular for c in (0, 1)] == [(0.0, 0.0, 0.0), (1.0, 1.0, 1.0)]

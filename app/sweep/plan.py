@@ -122,18 +122,27 @@ def make_sweep(base: Scene, vary_arguments: list[str], size: str | None = None) 
     return sweep
 
 
+def _settings(sweep: Sweep, row: int, column: int) -> list[tuple[str, Any]]:
+    """The (key, value) pairs of one cell, a key before any key inside it
+    (`material` before `material.specular`), so neither undoes the other."""
+    pairs = [(sweep.columns.key, sweep.columns.values[column])]
+    if sweep.rows:
+        pairs.append((sweep.rows.key, sweep.rows.values[row]))
+    return sorted(pairs, key=lambda pair: len(parse_key(pair[0])))
+
+
 def cells(sweep: Sweep) -> list[Cell]:
     """Every combination, row by row, each a validated scene at the cell size."""
     data = scene_to_dict(sweep.base)
     data["image"] = {"width": sweep.size.width, "height": sweep.size.height}
-    rows = sweep.rows.values if sweep.rows else (None,)
+    rows, columns = sweep.shape
     out = []
-    for (r, row_value), (c, column_value) in itertools.product(enumerate(rows),
-                                                                enumerate(sweep.columns.values)):
-        cell = with_value(data, sweep.columns.key, column_value)
+    for r, c in itertools.product(range(rows), range(columns)):
+        cell = data
+        for key, value in _settings(sweep, r, c):
+            cell = with_value(cell, key, value)
         origin = f"--vary {sweep.columns.key}={sweep.columns.labels[c]}"
         if sweep.rows:
-            cell = with_value(cell, sweep.rows.key, row_value)
             origin += f" with {sweep.rows.key}={sweep.rows.labels[r]}"
         out.append(Cell(r, c, _validate(cell, origin)))
     return out
