@@ -1,4 +1,4 @@
-"""The console script `lighting-explorer`: the GUI, `render` and `bench`.
+"""The console script `lighting-explorer`: the GUI, `render`, `bench`, `sweep` and `export-glsl`.
 
 Exit status 0 on success, 2 on bad input with one line on stderr saying what
 was wrong and where, never a traceback for a user's mistake, never a partial
@@ -45,7 +45,7 @@ def render_parser() -> argparse.ArgumentParser:
 
 def gui_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="lighting-explorer",
-                     description="Explore the Phong lighting model. Subcommands: render, bench.")
+                     description="Explore the Phong lighting model. Subcommands: render, bench, sweep, export-glsl.")
     parser.add_argument("scene", nargs="?", metavar="SCENE.json", help="open this scene (default scene if none)")
     _scene_arguments(parser)
     return parser

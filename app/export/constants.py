@@ -34,6 +34,9 @@ def value_literal(glsl_type: str, components: np.ndarray) -> str:
 
 def constant_declaration(glsl_type: str, name: str, size: str | None, value) -> str:
     """`const TYPE NAME = …;` (or an array `const TYPE NAME[N] = TYPE[N](…);`)."""
+    if glsl_type in ("int", "bool") and size is None:
+        literal = str(bool(value)).lower() if glsl_type == "bool" else str(int(value))
+        return f"const {glsl_type} {name} = {literal};"
     if glsl_type not in _COMPONENTS:
         raise ValueError(f"cannot bake a uniform of type {glsl_type} ({name})")
     floats = np.frombuffer(as_float32(value), dtype=np.float32).reshape(-1, _COMPONENTS[glsl_type])
