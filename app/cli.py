@@ -1,4 +1,4 @@
-"""The console script `lighting-explorer`: the GUI, `render` and `bench`.
+"""The console script `lighting-explorer`: the GUI, `render`, `bench`, `sweep` and `export-glsl`.
 
 Exit status 0 on success, 2 on bad input with one line on stderr saying what
 was wrong and where, never a traceback for a user's mistake, never a partial
@@ -32,7 +32,7 @@ def render_parser() -> argparse.ArgumentParser:
 
 def gui_parser() -> argparse.ArgumentParser:
     parser = Parser(prog=PROG,
-                     description="Explore the Phong lighting model. Subcommands: render, bench.")
+                    description="Explore the Phong lighting model. Subcommands: render, bench, sweep, export-glsl.")
     parser.add_argument("scene", nargs="?", metavar="SCENE.json", help="open this scene (default scene if none)")
     _scene_arguments(parser)
     return parser
@@ -88,7 +88,19 @@ def run_bench(argv: list[str]) -> int:
     return bench(argv)
 
 
-SUBCOMMANDS = {"render": run_render, "bench": run_bench}
+def run_sweep(argv: list[str]) -> int:
+    from app.sweep.cli import run_sweep as sweep, sweep_arguments
+    parser = Parser(prog=f"{PROG} sweep", description="Render a contact sheet of one or two varied keys.")
+    return sweep(sweep_arguments(parser).parse_args(argv))
+
+
+def run_export_glsl(argv: list[str]) -> int:
+    from app.export.cli import export_arguments, run_export
+    parser = Parser(prog=f"{PROG} export-glsl", description="Write the scene's program as standalone GLSL.")
+    return run_export(export_arguments(parser).parse_args(argv))
+
+
+SUBCOMMANDS = {"render": run_render, "bench": run_bench, "sweep": run_sweep, "export-glsl": run_export_glsl}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -18,5 +18,5 @@ def preview_png(scene: Scene) -> bytes:
     """PNG bytes of the scene rendered headless at `preview_size`, carrying the
     scene like a screenshot does."""
     from app.api import render_image
-    from app.screenshot import png_bytes
+    from app.scene.png import png_bytes
     return png_bytes(render_image(scene, *preview_size(scene)), scene)

@@ -8,7 +8,7 @@ import pytest
 from PIL import Image
 
 from app.api import load_scene, render_image
-from app.screenshot import SCENE_CHUNK_KEY
+from app.scene.png import SCENE_CHUNK_KEY
 
 
 def decode(png: bytes) -> Image.Image:
