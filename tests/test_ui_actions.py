@@ -18,7 +18,7 @@ from app.ui.window.dialogs import in_window_dialog
 from app.ui.panels.dialogs import confirm_panel, path_dialog_panel
 from app.ui.panels.material import material_panel
 from app.ui.state.settings import Settings
-from app.ui.state.ui_state import MeshInfo, OPEN, SAVE_SCENE, SCREENSHOT, UiState
+from app.ui.state.ui_state import CANCEL_LOAD, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, LoadProgress, MeshInfo, UiState
 from ui_support import ScriptedWidgets
 
 CUBE_OBJ = """v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1
@@ -36,6 +36,12 @@ class FakeHost:
         data = load_mesh(spec.source, spec.normalize, spec.crease_angle_deg).data
         return MeshInfo(spec.source, data.triangle_count, data.vertex_count, data.normals_from_file)
 
+    def show_mesh(self, state, spec, finish):
+        return finish(state, self.mesh_info(spec))
+
+    def cancel_loading(self):
+        return None
+
     def mesh_sphere(self, state):
         return (0.0, 0.0, 0.0), 1.0
 
@@ -48,6 +54,27 @@ class FakeHost:
 
     def choose(self, state, purpose):
         return state.with_(dialog=in_window_dialog(state, purpose))
+
+
+class LoadingHost(FakeHost):
+    """Loads every mesh "off the UI thread": nothing is shown until `complete`."""
+
+    def __init__(self):
+        super().__init__()
+        self.pending = None  # (spec, finish)
+
+    def show_mesh(self, state, spec, finish):
+        self.pending = (spec, finish)
+        return state.with_(loading=LoadProgress(spec.source, None, 1, 3, "reading", 0.0))
+
+    def cancel_loading(self):
+        spec, self.pending = (self.pending or (None, None))[0], None
+        return spec
+
+    def complete(self, state):
+        spec, finish = self.pending
+        self.pending = None
+        return finish(state.with_(loading=None), self.mesh_info(spec))
 
 
 @pytest.fixture
@@ -113,6 +140,49 @@ def test_bad_mesh_from_a_panel_is_undone(state):
     after = state.with_(scene=state.scene.with_(mesh=MeshSpec(source="builtin:nonsense")))
     new = apply_mesh_change(state, after, FakeHost())
     assert new.scene.mesh == state.scene.mesh and new.status.error and "nonsense" in new.status.text
+
+
+def test_a_mesh_still_loading_leaves_the_old_one_shown_until_it_is_ready(state, home):
+    obj = home / "cube.obj"
+    obj.write_text(CUBE_OBJ)
+    host = LoadingHost()
+    waiting = run_requests(state.ask(OPEN_MESH, str(obj)), host)
+    assert waiting.scene == state.scene and waiting.loading is not None
+    assert waiting.settings.recent == ()  # listed once it is shown, not before
+    edited = waiting.with_(scene=waiting.scene.with_(shading="flat"))  # the user goes on meanwhile
+    shown = host.complete(edited)
+    assert shown.scene.mesh.source == str(obj) and shown.mesh.triangles == 12 and shown.loading is None
+    assert shown.scene.shading == "flat" and shown.settings.recent == (str(obj),)
+
+
+def test_a_panels_mesh_change_waits_for_the_load(state):
+    host = LoadingHost()
+    after = state.with_(scene=state.scene.with_(mesh=MeshSpec(source="builtin:cube")))
+    waiting = apply_mesh_change(state, after, host)
+    assert waiting.scene.mesh == state.scene.mesh and waiting.loading is not None
+    assert host.complete(waiting).scene.mesh.source == "builtin:cube"
+
+
+def test_opening_a_scene_waits_for_its_mesh_then_takes_it_whole(state, home):
+    scene_file = home / "s.json"
+    save_scene(Scene(shading="gouraud", mesh=MeshSpec(source="builtin:torus")), scene_file)
+    host = LoadingHost()
+    waiting = run_requests(state.ask(OPEN, str(scene_file)), host)
+    assert waiting.scene == state.scene and waiting.scene_path is None
+    shown = host.complete(waiting)
+    assert shown.scene.shading == "gouraud" and shown.scene.mesh.source == "builtin:torus"
+    assert shown.scene_path == str(scene_file)
+
+
+def test_cancelling_a_load_keeps_everything_and_says_so(state, home):
+    obj = home / "cube.obj"
+    obj.write_text(CUBE_OBJ)
+    host = LoadingHost()
+    waiting = run_requests(state.ask(OPEN_MESH, str(obj)), host)
+    stopped = run_requests(waiting.ask(CANCEL_LOAD), host)
+    assert host.pending is None and stopped.loading is None and stopped.scene == state.scene
+    assert "cube.obj" in stopped.status.text and not stopped.status.error
+    assert run_requests(stopped.ask(CANCEL_LOAD), host).status == stopped.status  # nothing to stop
 
 
 def test_save_scene_asks_before_replacing(state, home):

@@ -12,7 +12,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from ui_support import close_explorer, frames, open_explorer, window_test, xvfb_display  # noqa: F401
+from ui_support import close_explorer, frames, loaded, open_explorer, window_test, xvfb_display  # noqa: F401
 
 if shutil.which("xdotool") is None:
     pytest.fail("xdotool is not installed: ./install.sh installs it", pytrace=False)
@@ -89,6 +89,7 @@ def test_scripted_user_session(tmp):
         (tmp / "pyramid.obj").write_text(OBJ)
         config.wnd.files_dropped_event_func(int(centre[0]), int(centre[1]), [str(tmp / "pyramid.obj")])
         frames(config, 2)
+        loaded(config)  # read off the UI thread
         assert config.state.scene.mesh.source == str(tmp / "pyramid.obj")
         assert config.state.mesh.triangles == 6 and not config.state.status.error
 

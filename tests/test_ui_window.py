@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ui_support import (ScriptedWidgets, close_explorer, frames, open_explorer, screen_after_frame,
+from ui_support import (ScriptedWidgets, close_explorer, frames, loaded, open_explorer, screen_after_frame,
                         window_test, xvfb_display)  # noqa: F401
 
 SHOTS = "pictures/lighting-explorer"
@@ -195,6 +195,7 @@ def test_bad_dropped_files_keep_the_window_and_the_scene(tmp):
         for name in (*bad, "missing.obj"):
             config.wnd.files_dropped_event_func(500, 300, [str(tmp / name)])
             frames(config, 2)
+            loaded(config)  # meshes are read off the UI thread
             assert config.state.status.error, f"{name}: no error shown"
             assert Path(name).stem in config.state.status.text or name in config.state.status.text
             assert config.state.scene == scene

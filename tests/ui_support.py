@@ -105,6 +105,22 @@ def frames(config, count: int = 1) -> None:
     assert config.ctx.error == "GL_NO_ERROR"
 
 
+def frames_until(config, done, timeout_s: float = 120.0) -> int:
+    """Run frames until `done()` (a mesh loads off the UI thread); how many it took."""
+    deadline, count = time.monotonic() + timeout_s, 0
+    while not done():
+        assert time.monotonic() < deadline, "gave up waiting"
+        frames(config, 1)
+        count += 1
+    return count
+
+
+def loaded(config) -> int:
+    """Frames (at least one: a dropped file is opened in the next) until no mesh is loading."""
+    frames(config, 1)
+    return 1 + frames_until(config, lambda: config.state.loading is None and not config.host.loading)
+
+
 def screen_after_frame(config, before_ui: bool = False) -> np.ndarray:
     """Run one frame and return the window's pixels (read before the swap):
     after the UI pass, or with `before_ui` after the 3D pass only, before the
@@ -206,6 +222,7 @@ class ScriptedWidgets:
         self.shortcuts[label] = shortcut
         return label in self.clicks
 
+    def progress(self, fraction, text): self.seen.append(("progress", fraction, text))
     def begin_list(self, label, rows): return True
     def end_list(self): pass
 

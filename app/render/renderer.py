@@ -60,6 +60,17 @@ class Renderer:
                 raise
             self._meshes[spec] = (identity, held[1])
             return held[1]
+        return self.adopt_mesh(spec, prepared, identity)
+
+    def holds_mesh(self, spec: MeshSpec) -> bool:
+        """Whether drawing `spec` needs no loading: uploaded, its file unchanged since."""
+        held = self._meshes.get(spec)
+        return held is not None and held[0] == file_identity(spec)
+
+    def adopt_mesh(self, spec: MeshSpec, prepared: PreparedMesh, identity: tuple | None) -> GpuMesh:
+        """Upload a mesh prepared elsewhere (the window reads files on a worker
+        thread) as `spec`'s; `identity`: file_identity(spec) from before it was read."""
+        held = self._meshes.get(spec)
         if held is not None:
             held[1].release()
             self._written.clear()  # uniforms were written for the old mesh's placement

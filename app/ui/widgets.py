@@ -53,6 +53,7 @@ class Widgets(Protocol):
     def end_menu(self) -> None: ...
     def menu_item(self, label: str, shortcut: str = "", enabled: bool = True) -> bool: ...
     def end_modal(self) -> None: ...
+    def progress(self, fraction: float, text: str) -> None: ...
 
 
 class ImguiWidgets:
@@ -207,6 +208,9 @@ class ImguiWidgets:
         clicked, _ = imgui.menu_item(label, shortcut, False, enabled)
         self._note(label)
         return clicked
+
+    def progress(self, fraction, text):
+        imgui.progress_bar(fraction, (-1.0, 0.0), text)
 
     def begin_list(self, label, rows):
         """A scrolling list box `rows` lines tall and as wide as the window."""

@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 from dataclasses import replace
 
-from app.ui.state.ui_state import CHOOSE, OPEN_MESH, UiState
+from app.ui.state.ui_state import CANCEL_LOAD, CHOOSE, OPEN_MESH, LoadProgress, UiState
 from app.ui.widgets import Widgets
 
 BUILTINS = ("teapot", "plane", "cube", "torus", "icosphere")
@@ -72,10 +72,32 @@ def mesh_facts(state: UiState, ui: Widgets) -> None:
     ui.text(f"{info.triangles:,} triangles, {info.vertices:,} vertices; normals {origin}", dim=True)
 
 
+def size_text(size_bytes: int | None) -> str:
+    return "" if size_bytes is None else f" ({size_bytes / 1e6:.1f} MB)"
+
+
+def loading_text(progress: LoadProgress) -> str:
+    """e.g. 'Loading bunny.obj (48.2 MB): preparing, 3.4 s'."""
+    return f"Loading {progress.name}{size_text(progress.size_bytes)}: {progress.stage}, {progress.elapsed_s:.1f} s"
+
+
+def loading_rows(state: UiState, ui: Widgets) -> UiState:
+    """The load in progress: its steps done so far, and a way to stop it."""
+    progress = state.loading
+    ui.text(loading_text(progress))
+    ui.progress((progress.step - 1) / progress.steps, f"step {progress.step} of {progress.steps}: {progress.stage}")
+    if ui.button("Stop loading"):
+        state = state.ask(CANCEL_LOAD)
+    ui.tooltip("Esc also stops it; the mesh shown stays until a new one is ready")
+    return state
+
+
 def mesh_panel(state: UiState, ui: Widgets) -> UiState:
     if not ui.header("Mesh"):
         return state
     mesh_facts(state, ui)
+    if state.loading is not None:
+        state = loading_rows(state, ui)
     if ui.button("Open mesh..."):
         state = state.ask(CHOOSE, OPEN_MESH)
     ui.tooltip("OBJ, PLY, STL, OFF, glTF/GLB (or drop a file on the window)")

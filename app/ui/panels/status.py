@@ -2,6 +2,7 @@
 the last message (errors in red)."""
 from __future__ import annotations
 
+from app.ui.panels.mesh import loading_text
 from app.ui.state.shading import SHADING_LABELS
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
@@ -23,7 +24,10 @@ def frame_summary(state: UiState) -> str:
 
 def status_panel(state: UiState, ui: Widgets) -> UiState:
     ui.text(frame_summary(state), dim=True)
-    if state.status.text:
+    if state.loading is not None:  # until it is done, the load is the news
+        ui.same_line()
+        ui.text(f"  {loading_text(state.loading)} (Esc stops)")
+    elif state.status.text:
         ui.same_line()
         ui.text("  " + state.status.text, error=state.status.error)
     return state

@@ -7,6 +7,7 @@ from __future__ import annotations
 import os
 from dataclasses import replace
 from pathlib import Path
+from collections.abc import Callable
 from typing import Protocol
 
 from app.scene.io import list_presets, save_preset, save_scene
@@ -16,13 +17,21 @@ from app.ui.view import camera as orbit
 from app.ui.state.files import USER_ERRORS, open_file
 from app.ui.state.paths import user_presets_dir
 from app.ui.state.settings import add_recent
-from app.ui.state.ui_state import (CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, RESET_CAMERA, SAVE_PRESET,
-                          SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo, Request, UiState)
+from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, RESET_CAMERA,
+                                   SAVE_PRESET, SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo,
+                                   Request, UiState)
+
+
+Finish = Callable[[UiState, MeshInfo], UiState]
 
 
 class Host(Protocol):
     """What the window provides: everything that needs its GL context."""
-    def mesh_info(self, spec: MeshSpec) -> MeshInfo: ...           # loads; MeshError if it cannot
+    # Calls finish(state, MeshInfo) once the mesh can be drawn: at once (MeshError if it
+    # cannot be read), or after loading it off the UI thread, the state meanwhile with
+    # `loading` set and the old mesh shown. Any load still pending is dropped first.
+    def show_mesh(self, state: UiState, spec: MeshSpec, finish: Finish) -> UiState: ...
+    def cancel_loading(self) -> MeshSpec | None: ...
     def mesh_sphere(self, state: UiState) -> tuple[tuple, float]: ...  # world-space bounding sphere
     def view_aspect(self) -> float: ...
     def screenshot(self, state: UiState, path: Path, include_ui: bool) -> None: ...
@@ -52,40 +61,56 @@ def asks_first(state: UiState, request: Request, what: str) -> UiState | None:
     return state.with_(confirm=Confirm(question, replace(request, confirmed=True)))
 
 
-def use_mesh(state: UiState, spec: MeshSpec, host: Host) -> UiState:
-    info = host.mesh_info(spec)  # raises before anything changes
-    return state.with_(scene=replace(state.scene, mesh=spec), mesh=info)
+def use_mesh(state: UiState, spec: MeshSpec, host: Host, message: str, recent: str | None = None) -> UiState:
+    """Show `spec`'s mesh once it is ready (the current one until then), then
+    say `message` (and list `recent` among the recent files)."""
+    def finish(state: UiState, info: MeshInfo) -> UiState:
+        settings = add_recent(state.settings, recent) if recent else state.settings
+        return state.with_(scene=replace(state.scene, mesh=spec), mesh=info, settings=settings).report(message)
+    return host.show_mesh(state, spec, finish)  # raises before anything changes
 
 
 def apply_mesh_change(before: UiState, after: UiState, host: Host) -> UiState:
-    """A panel changed the mesh spec: load it, or undo the change and say why."""
+    """A panel changed the mesh spec: keep showing the old mesh until the new
+    one is loaded, or undo the change and say why."""
     if after.scene.mesh == before.scene.mesh:
         return after
+    spec, kept = after.scene.mesh, after.with_(scene=replace(after.scene, mesh=before.scene.mesh))
     try:
-        return use_mesh(after, after.scene.mesh, host).report(f"Mesh: {after.scene.mesh.source}")
+        return use_mesh(kept, spec, host, f"Mesh: {spec.source}")
     except USER_ERRORS as exc:
-        return after.with_(scene=replace(after.scene, mesh=before.scene.mesh)).report(describe(exc), True)
+        return kept.report(describe(exc), True)
+
+
+def cancel_load(state: UiState, request: Request, host: Host) -> UiState:
+    spec = host.cancel_loading()
+    if spec is None:
+        return state
+    return state.with_(loading=None).report(f"Stopped loading {os.path.basename(spec.source)}; the mesh shown stays")
 
 
 def open_any(state: UiState, request: Request, host: Host) -> UiState:
+    """A mesh, scene, preset or PNG; a file is listed as recent once it is shown."""
     opened = open_file(request.path)
-    state = state.with_(settings=add_recent(state.settings, opened.path))
     if opened.kind == "mesh":
         return open_mesh(state, replace(request, path=opened.path), host)
     if opened.kind == "preset":
-        return state.with_(scene=replace(state.scene, material=opened.material)).report(
+        return state.with_(scene=replace(state.scene, material=opened.material),
+                           settings=add_recent(state.settings, opened.path)).report(
             f"Material: {opened.material.name}")
-    info = host.mesh_info(opened.scene.mesh)
     is_scene_file = opened.path.lower().endswith(".json")
-    return state.with_(scene=opened.scene, mesh=info, selected_light=0,
-                       scene_path=opened.path if is_scene_file else None,
-                       scene_path_confirmed=False).report(f"Opened {opened.path}")
+
+    def finish(state: UiState, info: MeshInfo) -> UiState:  # the whole scene, once its mesh is ready
+        return state.with_(scene=opened.scene, mesh=info, selected_light=0,
+                           settings=add_recent(state.settings, opened.path),
+                           scene_path=opened.path if is_scene_file else None,
+                           scene_path_confirmed=False).report(f"Opened {opened.path}")
+    return host.show_mesh(state, opened.scene.mesh, finish)
 
 
 def open_mesh(state: UiState, request: Request, host: Host) -> UiState:
     path = os.path.abspath(request.path)
-    state = use_mesh(state, replace(state.scene.mesh, source=path), host)
-    return state.with_(settings=add_recent(state.settings, path)).report(f"Mesh: {path}")
+    return use_mesh(state, replace(state.scene.mesh, source=path), host, f"Mesh: {path}", recent=path)
 
 
 def save_scene_to(state: UiState, request: Request, host: Host) -> UiState:
@@ -147,7 +172,7 @@ HANDLERS = {
     OPEN: open_any, OPEN_MESH: open_mesh, SAVE_SCENE: save_scene_to, SAVE_PRESET: save_preset_to,
     LOAD_PRESET: load_preset, SCREENSHOT: screenshot, SET_SCREENSHOT_DIR: set_screenshot_dir,
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
-    RESET_CAMERA: recamera, FRAME_MESH: recamera,
+    RESET_CAMERA: recamera, FRAME_MESH: recamera, CANCEL_LOAD: cancel_load,
 }
 
 

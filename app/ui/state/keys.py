@@ -34,6 +34,7 @@ BINDINGS = (
     Binding("help", "F1", "Show or hide the help (keys and mouse)"),
     Binding("view_mode", "V", "Next view: single, compare (flat | Gouraud | Phong), error map"),
     Binding("probe_tool", "P", "Probe tool on/off: left click probes a point instead of orbiting"),
+    Binding("cancel_load", "Escape", "Stop loading a mesh (the one shown stays)"),
 )
 MOUSE = (
     ("Left drag", "orbit the camera around its target"),

@@ -21,6 +21,7 @@ SET_SCREENSHOT_DIR = "set_screenshot_dir"
 CHOOSE = "choose"                # open a file dialog; path = the dialog purpose
 RESET_CAMERA = "reset_camera"
 FRAME_MESH = "frame_mesh"
+CANCEL_LOAD = "cancel_load"      # drop the mesh being loaded; the shown one stays
 
 
 @dataclass(frozen=True)
@@ -55,6 +56,18 @@ class FrameStats:
     scene_ms: float | None = None
     ui_ms: float | None = None
     partial: bool = False
+
+
+@dataclass(frozen=True)
+class LoadProgress:
+    """A mesh being read off the UI thread, for the status line and the Mesh
+    panel: which file, how big, which of the `steps` it is on, for how long."""
+    name: str
+    size_bytes: int | None
+    step: int          # 1-based
+    steps: int
+    stage: str         # "reading", "preparing", "uploading"
+    elapsed_s: float
 
 
 @dataclass(frozen=True)
@@ -106,6 +119,7 @@ class UiState:
     status: Status = field(default_factory=Status)
     stats: FrameStats = field(default_factory=FrameStats)
     show_help: bool = False
+    loading: LoadProgress | None = None  # a mesh being loaded; scene.mesh is still the shown one
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
 
     def with_(self, **changes) -> "UiState":

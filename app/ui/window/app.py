@@ -56,6 +56,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self.gui = ImguiWindow(self.wnd)
+        self.wnd.exit_key = None  # Esc cancels a mesh being loaded; closing is the window's own button
         self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
@@ -73,7 +74,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def idle(self, now: float) -> bool:
         """Nothing to show that the last frame did not (app.ui.window.main paces by it)."""
-        busy = self.host.native is not None or self.host.pending_capture is not None
+        busy = self.host.native is not None or self.host.pending_capture is not None or self.host.loading
         return not busy and now - self.last_activity > IDLE_AFTER_S
 
     def _active(self) -> None:
@@ -99,7 +100,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def on_render(self, time_s: float, frame_time: float) -> None:
         self.gui.new_frame(frame_time)
         self.layout = self._layout()
-        before = self.state
+        before = self.state = self.host.poll_loading(self.state)
         state = draw_ui(before, self.layout, self.widgets)
         state = apply_mesh_change(before, state, self.host)
         state = run_requests(self.host.poll_dialogs(state), self.host)
@@ -143,6 +144,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def shutdown(self) -> None:
         """Save the session and settings, release GL objects."""
         self._persist(None)
+        self.host.cancel_loading()
         self.analysis.release()
         self.view.release()
         self.plot_context.release()

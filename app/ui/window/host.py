@@ -13,10 +13,17 @@ from app.scene.model import MeshSpec
 from app.scene.png import write_png
 from app.ui.view.screenshot import read_window, render_view, sized
 from app.ui.window.dialogs import PURPOSES, NativeDialog, in_window_dialog, native_available, relisted
+from app.ui.state.actions import Finish, describe
+from app.ui.state.files import USER_ERRORS
 from app.ui.state.ui_state import MeshInfo, UiState
 from app.ui.view.draw import View3D
+from app.ui.window.mesh_loader import MeshJob, MeshLoader
 
 MAX_RESIDENT_MESHES = 3  # meshes kept on the GPU: the current one and a few to go back to
+
+
+def _info(spec: MeshSpec, data) -> MeshInfo:
+    return MeshInfo(spec.source, data.triangle_count, data.vertex_count, data.normals_from_file)
 
 
 class WindowHost:
@@ -28,18 +35,62 @@ class WindowHost:
         self.native: NativeDialog | None = None
         self.pending_capture: tuple[Path, object, int] | None = None  # (path, scene, frames to wait)
         self._resident: set[MeshSpec] = set()
+        self.loader = MeshLoader()
+        self._to_upload: MeshJob | None = None  # read and prepared: uploaded next frame
         self._spheres: dict[MeshSpec, tuple[np.ndarray, np.ndarray, float]] = {}
 
     # -- meshes ---------------------------------------------------------------
 
     def mesh_info(self, spec: MeshSpec) -> MeshInfo:
-        """Load (or find) the mesh on the GPU; MeshError if it cannot be read."""
+        """Load (or find) the mesh on the GPU, on this thread; MeshError if it cannot be read."""
+        self._make_room(spec)
+        data = self.view.renderer.prepared_mesh(spec).data
+        self._resident.add(spec)
+        return _info(spec, data)
+
+    def _make_room(self, spec: MeshSpec) -> None:
         if spec not in self._resident and len(self._resident) >= MAX_RESIDENT_MESHES:
             self.view.renderer.forget_meshes()  # a draw reloads whatever it still needs
             self._resident.clear()
-        data = self.view.renderer.prepared_mesh(spec).data
-        self._resident.add(spec)
-        return MeshInfo(spec.source, data.triangle_count, data.vertex_count, data.normals_from_file)
+
+    def show_mesh(self, state: UiState, spec: MeshSpec, finish: Finish) -> UiState:
+        """finish(state, MeshInfo) at once for a built-in or a mesh already on
+        the GPU; otherwise once read and prepared off the UI thread (see poll_loading)."""
+        self.cancel_loading()
+        if spec.source.startswith("builtin:") or self.view.renderer.holds_mesh(spec):
+            return finish(state.with_(loading=None), self.mesh_info(spec))
+        self.loader.start(spec, finish)
+        return state.with_(loading=self.loader.progress())
+
+    def cancel_loading(self) -> MeshSpec | None:
+        """Drop the pending load (the mesh shown stays); the spec it was for, or None."""
+        job, self._to_upload = self._to_upload, None
+        dropped = self.loader.cancel()
+        return dropped or (job.spec if job else None)
+
+    @property
+    def loading(self) -> bool:
+        return self.loader.job is not None or self._to_upload is not None
+
+    def poll_loading(self, state: UiState) -> UiState:
+        """Once a frame: the load's progress; a finished mesh is shown as
+        "uploading" for one frame, then uploaded (GL: this thread) and handed
+        to its finish. A file that cannot be read is reported, nothing changed."""
+        if self._to_upload is not None:
+            job, self._to_upload = self._to_upload, None
+            self._make_room(job.spec)
+            data = self.view.renderer.adopt_mesh(job.spec, job.result, job.identity).mesh.data
+            self._resident.add(job.spec)
+            return job.finish(state.with_(loading=None), _info(job.spec, data))
+        job = self.loader.finished()
+        if job is None:
+            return state.with_(loading=self.loader.progress()) if state.loading or self.loading else state
+        if job.error is None:
+            self._to_upload = job
+            return state.with_(loading=job.progress())
+        if isinstance(job.error, USER_ERRORS):
+            return state.with_(loading=None).report(describe(job.error), True)
+        raise job.error  # a bug, not a bad file: as loud as on the UI thread
 
     def mesh_sphere(self, state: UiState) -> tuple[tuple, float]:
         """World-space centre and radius of the mesh (largest vertex distance)."""
