@@ -189,7 +189,7 @@ class ScriptedWidgets:
     def separator(self): pass
     def key_row(self, key, text): self.seen.append(("key", key, text))
     def same_line(self): pass
-    def tooltip(self, text): pass
+    def tooltip(self, text): self.seen.append(("tooltip", text))
     def radio(self, label, options, current): return self._value(label, current)
     def combo(self, label, options, current): return self._value(label, current)
     def slider(self, label, value, lo, hi, fmt="%.3f", log=False):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from app.ui.panels.mesh import loading_text
 from app.ui.state.shading import SHADING_LABELS
-from app.ui.state.ui_state import UiState
+from app.ui.state.ui_state import FrameStats, UiState
 from app.ui.widgets import Widgets
 
 
@@ -12,18 +12,28 @@ def _ms(value: float | None) -> str:
     return "…" if value is None else f"{value:.1f} ms"
 
 
+WALL_HINT = ("Software GL: timer queries miss the rasterisation (done on worker threads), so this is "
+             "the wall time from a frame's start to its swap, averaged over 20 frames")
+GPU_HINT = "GPU time of the 3D and UI passes from GL timer queries, averaged over 20 frames"
+
+
+def frame_time(stats: FrameStats) -> str:
+    """'frame 8.9 ms (wall)' under software GL, else 'GPU 3D 4.1 ms + UI 0.6 ms'."""
+    if stats.partial:
+        return f"frame {_ms(stats.wall_ms)} (wall)"
+    return f"GPU 3D {_ms(stats.scene_ms)} + UI {_ms(stats.ui_ms)}"
+
+
 def frame_summary(state: UiState) -> str:
-    """e.g. 'GPU 3D 4.1 ms + UI 0.6 ms | 16,256 triangles | Phong'."""
-    stats = state.stats
+    """e.g. 'frame 8.9 ms (wall) | 16,256 triangles | Phong'."""
     triangles = f"{state.mesh.triangles:,} triangles" if state.mesh else "no mesh"
     msaa = f" | MSAA {state.settings.msaa_samples}x" if state.settings.msaa_samples else ""
-    partial = " (software GL: timer queries see part of the work)" if stats.partial else ""
-    return (f"GPU 3D {_ms(stats.scene_ms)} + UI {_ms(stats.ui_ms)}{partial} | {triangles} | "
-            f"{SHADING_LABELS[state.scene.shading]}{msaa}")
+    return f"{frame_time(state.stats)} | {triangles} | {SHADING_LABELS[state.scene.shading]}{msaa}"
 
 
 def status_panel(state: UiState, ui: Widgets) -> UiState:
     ui.text(frame_summary(state), dim=True)
+    ui.tooltip(WALL_HINT if state.stats.partial else GPU_HINT)
     if state.loading is not None:  # until it is done, the load is the news
         ui.same_line()
         ui.text(f"  {loading_text(state.loading)} (Esc stops)")

@@ -50,12 +50,15 @@ class MeshInfo:
 
 @dataclass(frozen=True)
 class FrameStats:
-    """GPU times of the last measured frames (GL timer queries), milliseconds.
-    `partial` marks a GL whose timer queries miss work (Mesa's llvmpipe
-    rasterises on worker threads outside the query)."""
+    """Times of the last frames, milliseconds: GPU times of the 3D and UI
+    passes (GL timer queries), and each frame's wall time from its start to
+    its swap. `partial` marks a GL whose timer queries miss work (Mesa's
+    llvmpipe rasterises on worker threads outside the query): the wall time
+    is the honest number there."""
     scene_ms: float | None = None
     ui_ms: float | None = None
     partial: bool = False
+    wall_ms: float | None = None
 
 
 @dataclass(frozen=True)

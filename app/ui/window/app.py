@@ -15,6 +15,7 @@ from app.ui.analysis.input import AnalysisGesture
 from app.ui.analysis.draw import AnalysisView
 from app.ui.state.commands import run_command
 from app.ui.window.compose import bar_heights, draw_ui
+from app.ui.window.frame_clock import FrameClock
 from app.ui.state.files import USER_ERRORS
 from app.ui.window.host import WindowHost
 from app.ui.window.imgui_window import ImguiWindow
@@ -56,6 +57,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self.gui = ImguiWindow(self.wnd)
+        self.frame_clock = FrameClock()  # fed by app.ui.window.main.run_frames, around render and swap
         self.wnd.exit_key = None  # Esc cancels a mesh being loaded; closing is the window's own button
         self.plot_context = PlotContext()
         apply_style()
@@ -131,7 +133,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.state = self.state.report(describe(exc), True)
         self.view.timer.end_frame()
         timer = self.view.timer
-        self.state = self.state.with_(stats=FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software))
+        stats = FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software, self.frame_clock.ms())
+        self.state = self.state.with_(stats=stats)
         self._persist(time.monotonic())
 
     def _persist(self, now: float | None = None) -> None:

@@ -96,6 +96,7 @@ def run_frames(config, frames: int | None = None, pace: bool = True) -> None:
         wnd.use()
         wnd.render(now, now - last)
         wnd.swap_buffers()
+        config.frame_clock.add(time.perf_counter() - now)
         count, last = count + 1, now
         spare = FRAME_BUDGET_S - (time.perf_counter() - now)
         if pace and spare > 0:
