@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from app.ui.state.keys import key_of
 from app.ui.state.ui_state import CHOOSE, SCREENSHOT, SET_SCREENSHOT_DIR, UiState
 from app.ui.widgets import Widgets
 from app.scene.validate import DEFAULT_MAX_SIZE
@@ -32,7 +33,7 @@ def capture_panel(state: UiState, ui: Widgets) -> UiState:
     if ui.button("Change folder..."):
         state = state.ask(CHOOSE, SET_SCREENSHOT_DIR)
     state = size_rows(state, ui)
-    if ui.button("Screenshot (F12)"):
+    if ui.button(f"Screenshot ({key_of('screenshot')})"):
         state = state.ask(SCREENSHOT)
     ui.tooltip("The 3D view without panels, the scene embedded in the PNG")
     ui.same_line()

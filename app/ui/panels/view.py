@@ -6,6 +6,7 @@ from dataclasses import replace
 from app.ui.analysis.view_rows import view_mode_rows
 from app.ui.analysis.probe_panel import probe_tool_rows
 from app.ui.state.settings import MSAA_CHOICES
+from app.ui.state.keys import key_of
 from app.ui.state.ui_state import FRAME_MESH, RESET_CAMERA, UiState
 from app.ui.widgets import Widgets
 
@@ -13,10 +14,10 @@ MSAA_LABELS = {0: "Off", 2: "2x", 4: "4x", 8: "8x"}
 
 
 def camera_rows(state: UiState, ui: Widgets) -> UiState:
-    if ui.button("Reset camera (R)"):
+    if ui.button(f"Reset camera ({key_of('reset_camera')})"):
         state = state.ask(RESET_CAMERA)
     ui.same_line()
-    if ui.button("Frame mesh (F)"):
+    if ui.button(f"Frame mesh ({key_of('frame_mesh')})"):
         state = state.ask(FRAME_MESH)
     camera = state.scene.camera
     fov = ui.slider("Field of view", camera.fov_y_deg, 5.0, 120.0, "%.0f°")

@@ -19,13 +19,14 @@ from app.ui.state.actions import preset_choices
 from app.ui.state.paths import session_path, settings_path
 from app.ui.state.session import Autosaver, load_session
 from app.ui.state.settings import load_settings, save_settings
+from app.ui.state.keys import key_of
 from app.ui.state.ui_state import Status, UiState
 
 log = logging.getLogger(__name__)
 FRAME_BUDGET_S = 1.0 / 60.0  # without working vsync (Xvfb, llvmpipe) idle frames would spin a core
 IDLE_FPS = 4.0  # enough for ImGui's text cursor to blink
 # A first start shows the teapot, not a help window over it; the status line says where help is.
-FIRST_HINT = "F1: keys and mouse (left drag orbits, wheel zooms, Ctrl+drag moves the light)"
+FIRST_HINT = f"{key_of('help')}: keys and mouse (left drag orbits, wheel zooms, Ctrl+drag moves the light)"
 
 
 def initial_state(scene_path: str | None, mesh: str | None, material: str | None) -> tuple[UiState, Scene | None]:
