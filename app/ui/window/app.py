@@ -76,7 +76,9 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def idle(self, now: float) -> bool:
         """Nothing to show that the last frame did not (app.ui.window.main paces by it)."""
-        busy = self.host.native is not None or self.host.pending_capture is not None or self.host.loading
+        # A mesh loading is not busy: 4 frames a second show its progress and
+        # leave the cores (llvmpipe draws on them too) to the loader.
+        busy = self.host.native is not None or self.host.pending_capture is not None
         return not busy and now - self.last_activity > IDLE_AFTER_S
 
     def _active(self) -> None:
