@@ -15,6 +15,7 @@ from app.ui.analysis.input import AnalysisGesture
 from app.ui.analysis.draw import AnalysisView
 from app.ui.state.commands import run_command
 from app.ui.window.compose import bar_heights, draw_ui
+from app.ui.window.frame_clock import FrameClock
 from app.ui.state.files import USER_ERRORS
 from app.ui.window.host import WindowHost
 from app.ui.window.imgui_window import ImguiWindow
@@ -56,6 +57,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self.gui = ImguiWindow(self.wnd)
+        self.frame_clock = FrameClock()  # fed by app.ui.window.main.run_frames, around render and swap
+        self.wnd.exit_key = None  # Esc cancels a mesh being loaded; closing is the window's own button
         self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
@@ -73,6 +76,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def idle(self, now: float) -> bool:
         """Nothing to show that the last frame did not (app.ui.window.main paces by it)."""
+        # A mesh loading is not busy: 4 frames a second show its progress and
+        # leave the cores (llvmpipe draws on them too) to the loader.
         busy = self.host.native is not None or self.host.pending_capture is not None
         return not busy and now - self.last_activity > IDLE_AFTER_S
 
@@ -99,7 +104,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def on_render(self, time_s: float, frame_time: float) -> None:
         self.gui.new_frame(frame_time)
         self.layout = self._layout()
-        before = self.state
+        before = self.state = self.host.poll_loading(self.state)
         state = draw_ui(before, self.layout, self.widgets)
         state = apply_mesh_change(before, state, self.host)
         state = run_requests(self.host.poll_dialogs(state), self.host)
@@ -130,7 +135,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.state = self.state.report(describe(exc), True)
         self.view.timer.end_frame()
         timer = self.view.timer
-        self.state = self.state.with_(stats=FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software))
+        stats = FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software, self.frame_clock.ms())
+        self.state = self.state.with_(stats=stats)
         self._persist(time.monotonic())
 
     def _persist(self, now: float | None = None) -> None:
@@ -143,6 +149,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def shutdown(self) -> None:
         """Save the session and settings, release GL objects."""
         self._persist(None)
+        self.host.cancel_loading()
         self.analysis.release()
         self.view.release()
         self.plot_context.release()
