@@ -1,0 +1,27 @@
+#version 330 core
+#define VERTEX_SHADER 1
+#define HAS_DIRECTIONAL 1
+#define HAS_POINT 1
+#define HAS_SPOT 1
+#define LIGHT_SUM(P, N, V) (point_light(0, P, N, V) + directional_light(1, P, N, V) + spot_light(2, P, N, V) + point_light(3, P, N, V))
+#define NUM_LIGHTS 4
+#define SHADING_PHONG 1
+#define TWO_SIDED 1
+in vec3 in_position;
+uniform mat4 u_model_view;
+uniform mat4 u_projection;
+in vec3 in_normal;
+uniform mat3 u_normal_matrix;
+vec3 eye_normal() {
+vec3 n = u_normal_matrix * in_normal;
+float len = length(n);
+return len > 0.0 ? n / len : vec3(0.0);
+}
+out vec3 v_position;
+out vec3 v_normal;
+void main() {
+vec4 p = u_model_view * vec4(in_position, 1.0);
+v_position = p.xyz;
+v_normal = eye_normal();
+gl_Position = u_projection * p;
+}
