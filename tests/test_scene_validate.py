@@ -78,7 +78,7 @@ REFUSED = [
     ({"material": {"ambient": [0, 0, 0], "diffuse": [0, 0, 0], "specular": [0, 0, 0],
                    "shininess": -1}}, "material.shininess"),
     ({"material": {"ambient": [0, 0, 0], "diffuse": [0, 0, 0], "specular": [0, 0, 0],
-                   "shininess": 1, "emission": [0, 0, 0]}}, "material.emission"),
+                   "shininess": 1, "emission": [0, -1, 0]}}, "material.emission[1]"),
     ({"material": {"ambient": [0, 0, 0], "diffuse": [0, 0, 0], "specular": [0, 0, 0],
                    "shininess": 1, "name": 7}}, "material.name"),
 ]

@@ -62,6 +62,9 @@ def scene_to_dict(scene: Scene) -> dict:
     """
     data = _plain(scene)
     data["material"] = material_to_dict(scene.material)
+    for light in data["lights"]:
+        if light["type"] != "spot":
+            del light["edge_deg"]  # a soft edge belongs to spot lights only
     return data
 
 

@@ -16,7 +16,7 @@ from .checks import Where, describe, read_number, read_object, read_string, read
 from .jsonfile import dumps, read_json, write_atomic
 from .model import Material
 
-PRESET_KEYS = ("format", "name", "ambient", "diffuse", "specular", "shininess")
+PRESET_KEYS = ("format", "name", "ambient", "diffuse", "specular", "shininess", "emission")
 REQUIRED_KEYS = ("ambient", "diffuse", "specular", "shininess")
 
 # app/scene/materials.py -> app/ ; the repository root is one above.
@@ -60,7 +60,13 @@ def material_from_dict(value: Any, where: Where, default_name: str | None = None
         shininess=read_number(obj["shininess"], where.key("shininess"),
                               lambda a: a >= 0.0, "a number >= 0"),
         name=name,
+        emission=_read_emission(obj["emission"], where.key("emission")) if "emission" in obj else (0.0, 0.0, 0.0),
     )
+
+
+def _read_emission(value: Any, where: Where) -> tuple[float, float, float]:
+    """Emission is a light the surface gives off: RGB >= 0, it may exceed 1."""
+    return read_vector(value, where, lambda c: c >= 0.0, "a number >= 0")
 
 
 def _preset_names(folder: Path) -> dict[str, Path]:
@@ -122,9 +128,12 @@ def preset_to_dict(material: Material) -> dict:
 
 
 def material_to_dict(material: Material) -> dict:
-    """The inline form used inside a scene: name (if any), then the four terms."""
+    """The inline form used inside a scene: name (if any), then the four terms,
+    and the emission where there is one (files without it mean black)."""
     terms = {"ambient": list(material.ambient), "diffuse": list(material.diffuse),
              "specular": list(material.specular), "shininess": material.shininess}
+    if any(material.emission):
+        terms["emission"] = list(material.emission)
     return ({"name": material.name} if material.name is not None else {}) | terms
 
 

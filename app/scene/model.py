@@ -14,6 +14,19 @@ LIGHT_TYPES = ("point", "directional", "spot")
 LIGHT_SPACES = ("world", "camera")
 NO_CONE_DEG = 180.0  # cutoff_deg meaning "no cone" (spot factor 1, as in OpenGL)
 MAX_LIGHTS = 8
+SPECULAR_MODELS = ("phong", "blinn")
+VIEWERS = ("local", "infinite")
+OUTPUTS = ("linear", "srgb")
+# Each classic mistake and the shading modes it acts in (spec: "Classic
+# mistakes, on purpose"); elsewhere it has nothing to act on and is ignored.
+MISTAKE_MODES = {
+    "lecture_interpolation": ("phong",),
+    "no_renormalize": ("phong",),
+    "model_view_normals": ("gouraud", "phong"),
+    "specular_everywhere": SHADING_MODES,
+    "affine_interpolation": ("gouraud", "phong"),
+}
+MISTAKES = tuple(MISTAKE_MODES)
 
 
 @dataclass(frozen=True)
@@ -24,6 +37,7 @@ class Material:
     specular: Vec3 = (0.633, 0.727811, 0.633)
     shininess: float = 76.8
     name: str | None = "emerald"
+    emission: Vec3 = (0.0, 0.0, 0.0)  # added once to the sum (GL_EMISSION)
 
 
 @dataclass(frozen=True)
@@ -39,6 +53,27 @@ class Light:
     attenuation: Vec3 = (1.0, 0.0, 0.0)
     cutoff_deg: float = 30.0
     exponent: float = 0.0
+    edge_deg: float = 0.0  # spot lights: width of the soft cone edge (0 = hard cutoff)
+
+
+@dataclass(frozen=True)
+class Lighting:
+    """The options beyond the lecture and the classic mistakes (spec:
+    "Options beyond the lecture"); the defaults are the lecture's model."""
+    specular: str = "phong"
+    viewer: str = "local"
+    ambient_attenuated: bool = False
+    global_ambient: Vec3 = (0.0, 0.0, 0.0)
+    output: str = "linear"
+    dither: bool = False
+    mistakes: tuple[str, ...] = ()
+
+
+LECTURE = Lighting()
+# OpenGL 1.x fixed-function lighting (GL 1.5 §2.14.1, GL_LIGHT_MODEL_LOCAL_VIEWER false).
+OPENGL1 = Lighting(specular="blinn", viewer="infinite", ambient_attenuated=True,
+                   global_ambient=(0.2, 0.2, 0.2))
+LIGHTING_SHORTHANDS = {"lecture": LECTURE, "opengl1": OPENGL1}
 
 
 @dataclass(frozen=True)
@@ -82,6 +117,7 @@ class Scene:
     camera: Camera = field(default_factory=Camera)
     lights: tuple[Light, ...] = (Light(),)
     material: Material = field(default_factory=Material)
+    lighting: Lighting = field(default_factory=Lighting)
     background: Vec3 = (0.1, 0.1, 0.1)
     image: ImageSize = field(default_factory=ImageSize)
 

@@ -14,6 +14,7 @@ from typing import Any
 from .checks import (Where, choice, number, read_bool, read_list, read_record, read_string,
                      read_whole, vec3)
 from .geometry import is_zero, parallel, subtract
+from .lighting import read_lighting
 from .materials import material_from_value
 from .model import (LIGHT_SPACES, LIGHT_TYPES, MAX_LIGHTS, NO_CONE_DEG, SHADING_MODES, Camera,
                     ImageSize, Light, MeshSpec, Scene, Transform)
@@ -90,12 +91,25 @@ def read_light(value: Any, where: Where) -> Light:
         "specular": vec3(*_NON_NEGATIVE), "attenuation": vec3(*_NON_NEGATIVE),
         "cutoff_deg": number(_valid_cutoff, "a number in (0, 90] or exactly 180"),
         "exponent": number(*_NON_NEGATIVE),
+        "edge_deg": number(*_NON_NEGATIVE),
     })
+    _check_edge(light, value, where)
     if is_zero(light.attenuation):
         where.key("attenuation").fail("must not be all zero (the light would be infinitely bright)")
     if light.type != "point" and is_zero(light.direction):
         where.key("direction").fail(f"a {light.type} light needs a non-zero direction")
     return light
+
+
+def _check_edge(light: Light, value: Any, where: Where) -> None:
+    """edge_deg only on a spot light, from 0 to its cutoff_deg."""
+    if "edge_deg" not in value:
+        return
+    if light.type != "spot":
+        where.key("edge_deg").fail(f"only a spot light has a soft edge (this light is {light.type})")
+    if light.edge_deg > light.cutoff_deg:
+        where.key("edge_deg").fail(f"expected a number from 0 to cutoff_deg ({light.cutoff_deg!r}), "
+                                   f"got {light.edge_deg!r}")
 
 
 def read_lights(value: Any, where: Where) -> tuple[Light, ...]:
@@ -128,6 +142,7 @@ def scene_from_dict(data: Any, *, source: str = "<scene>", base_dir: str | os.Pa
         "camera": read_camera,
         "lights": read_lights,
         "material": lambda v, w: material_from_value(v, w, base),
+        "lighting": read_lighting,
         "background": vec3(*_UNIT),
         "image": lambda v, w: read_image(v, w, max_size),
     })
