@@ -1,6 +1,7 @@
 """What the GL compiles from an assembled stage source: includes inlined,
-inactive #if branches dropped, object-like macros defined in the text expanded,
-comments, #line directives and blank lines removed, whitespace collapsed.
+inactive #if branches dropped, macros expanded (and their #define lines
+dropped), comments, #line directives and blank lines removed, whitespace
+collapsed.
 
 Just enough of the C preprocessor for our shaders (`#if defined A || defined
 B`, `#ifdef`, `#ifndef`, `#elif defined`, `#else`, `#endif`, `#define`,
@@ -30,10 +31,49 @@ def _condition(expr: str, macros: dict[str, str]) -> bool:
     return bool(eval(python, {}, {}))  # noqa: S307 - only True/False/and/or/not remain
 
 
+def _call_args(line: str, start: int) -> tuple[list[str], int]:
+    """The comma-separated arguments of the call whose '(' is at `start`, and the end."""
+    depth, args, current = 0, [], ""
+    for k in range(start, len(line)):
+        c = line[k]
+        if c == "(":
+            depth += 1
+            if depth == 1:
+                continue
+        elif c == ")":
+            depth -= 1
+            if depth == 0:
+                return args + [current.strip()], k + 1
+        elif c == "," and depth == 1:
+            args.append(current.strip())
+            current = ""
+            continue
+        current += c
+    raise ValueError(f"unbalanced call in: {line}")
+
+
+def _expand_call(line: str, name: str, params: list[str], body: str) -> str:
+    while (m := re.search(rf"\b{name}\s*\(", line)) is not None:
+        args, end = _call_args(line, m.end() - 1)
+        text = body
+        for param, arg in zip(params, args):
+            text = re.sub(rf"\b{param}\b", lambda _: arg, text)
+        line = line[:m.start()] + text + line[end:]
+    return line
+
+
 def _expand(line: str, macros: dict[str, str]) -> str:
-    for name, value in macros.items():
-        if "(" not in name:
-            line = re.sub(rf"\b{name}\b", value, line)
+    """Object-like and function-like macros, until none is left."""
+    for _ in range(8):
+        before = line
+        for name, value in macros.items():
+            if "(" in name:
+                head, _, params = name.partition("(")
+                line = _expand_call(line, head, [p.strip() for p in params.rstrip(")").split(",")], value)
+            else:
+                line = re.sub(rf"\b{name}\b", lambda _: value, line)
+        if line == before:
+            break
     return line
 
 
@@ -64,8 +104,7 @@ def program_text(source: str, includes: dict[str, str]) -> str:
                 if "(" in name and ")" not in name:  # LIGHT_SUM(P, N, V): the name has spaces
                     head, _, value = rest.partition(")")
                     name, value = head + ")", value.strip()
-                macros[name] = value
-                out.append(line)
+                macros[name] = value  # its effect is in the expanded text
             elif active and word not in ("line",):
                 out.append(line)
             continue

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from app.scene.model import NO_CONE_DEG, Light, Material
+from app.scene.model import LECTURE, NO_CONE_DEG, Light, Lighting, Material
 
 # Below this length a vector has no direction (a normal through zero, a light
 # or eye at the point itself). The GPU uses the same threshold.
@@ -32,6 +32,14 @@ class EyeLight:
 def cos_cutoff(cutoff_deg: float) -> float:
     """cos δ, exact at 90° (where cos would leave 6e-17 and let the back half leak)."""
     return 0.0 if cutoff_deg == 90.0 else float(np.cos(np.radians(cutoff_deg)))
+
+
+def cos_inner(light: Light) -> float:
+    """cos γ, γ = cutoff_deg − edge_deg: where a soft edge reaches full
+    strength (cos δ itself for a hard edge)."""
+    if light.type != "spot" or light.edge_deg == 0.0 or light.cutoff_deg == NO_CONE_DEG:
+        return cos_cutoff(light.cutoff_deg)
+    return float(np.cos(np.radians(light.cutoff_deg - light.edge_deg)))
 
 
 def lights_in_eye_space(lights, view: np.ndarray) -> list[EyeLight]:
@@ -64,24 +72,42 @@ def unit_or(v: np.ndarray, fallback: np.ndarray) -> np.ndarray:
     return np.where(ok, v / np.where(ok, length, 1.0), fallback)
 
 
-def valid_normals(N: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(unit normals, mask of points that have one); others get ambient only."""
+def valid_normals(N: np.ndarray, renormalize: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """(unit normals, mask of points that have one); others get ambient only
+    (zero rows). `renormalize=False` (the no_renormalize mistake) keeps the
+    length of the normals that have a direction."""
     N = np.asarray(N, dtype=np.float64)
     finite = np.all(np.isfinite(N), axis=-1)
     N = np.where(finite[:, None], N, 0.0)
     length = np.linalg.norm(N, axis=-1)
     ok = finite & (length > DEGENERATE_LENGTH)
-    return np.where(ok[:, None], N / np.where(ok, length, 1.0)[:, None], 0.0), ok
+    scale = np.where(ok, length, 1.0)[:, None] if renormalize else 1.0
+    return np.where(ok[:, None], N / scale, 0.0), ok
+
+
+def edge_factor(light: Light, cos_theta: np.ndarray) -> np.ndarray:
+    """1 inside the cone and 0 outside (hard edge, edge_deg = 0), or the
+    smoothstep t²(3 − 2t) of t = clamp((cosθ − cos δ)/(cos γ − cos δ), 0, 1)."""
+    cos_delta, cos_gamma = cos_cutoff(light.cutoff_deg), cos_inner(light)
+    if not cos_gamma > cos_delta:
+        return np.where(cos_theta >= cos_delta, 1.0, 0.0)
+    t = np.clip((cos_theta - cos_delta) / (cos_gamma - cos_delta), 0.0, 1.0)
+    return t * t * (3.0 - 2.0 * t)
+
+
+def spot_terms(eye_light: EyeLight, L: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(spot factor, edge factor): edge · cosθ^e; both 1 everywhere without a cone."""
+    light = eye_light.light
+    if light.type != "spot" or light.cutoff_deg == NO_CONE_DEG:
+        return np.ones(L.shape[0]), np.ones(L.shape[0])
+    cos_theta = -L @ eye_light.direction
+    edge = edge_factor(light, cos_theta)
+    return edge * pow0(np.maximum(cos_theta, 0.0), light.exponent), edge
 
 
 def spot_factor(eye_light: EyeLight, L: np.ndarray) -> np.ndarray:
-    """cosθ^e inside the cone, 0 outside; 1 everywhere for no cone (δ = 180)."""
-    light = eye_light.light
-    if light.type != "spot" or light.cutoff_deg == NO_CONE_DEG:
-        return np.ones(L.shape[0])
-    cos_theta = -L @ eye_light.direction
-    inside = cos_theta >= cos_cutoff(light.cutoff_deg)
-    return np.where(inside, pow0(np.maximum(cos_theta, 0.0), light.exponent), 0.0)
+    """edge · cosθ^e inside the cone, 0 outside; 1 everywhere for no cone (δ = 180)."""
+    return spot_terms(eye_light, L)[0]
 
 
 def light_vector(eye_light: EyeLight, P: np.ndarray, N: np.ndarray):
@@ -98,39 +124,77 @@ def light_vector(eye_light: EyeLight, P: np.ndarray, N: np.ndarray):
     return L, 1.0 / denominator, d
 
 
-def light_terms(eye_light: EyeLight, material: Material, P, N, V) -> dict:
-    """Every term of one light's equation at unit normals N (rows of zeros are
-    not allowed here: callers mask them). Returned arrays are per point."""
-    light = eye_light.light
-    L, att, d = light_vector(eye_light, P, N)
-    n_dot_l = np.einsum("ij,ij->i", N, L)
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.einsum("ij,ij->i", a, b)
+
+
+def surface_terms(light: Light, material: Material, N, L, V, att_spot, lighting: Lighting = LECTURE,
+                  mistakes=(), normalize_r: bool = False) -> dict:
+    """One light's diffuse, specular and total given N, L, V and att·spot per
+    point. Zero rows of N light nothing but the ambient. `mistakes` are the
+    ones active in the shading mode; `normalize_r` is the lecture's listing 1."""
+    n_dot_l = _dot(N, L)
     R = 2.0 * N * n_dot_l[:, None] - L
-    r_dot_v = np.einsum("ij,ij->i", R, V)
-    lobe = np.where(n_dot_l > 0.0, pow0(np.maximum(r_dot_v, 0.0), material.shininess), 0.0)
-    spot = spot_factor(eye_light, L)
-    ambient = np.multiply(material.ambient, light.ambient)
+    if normalize_r:
+        R = unit_or(R, np.zeros_like(R))
+    H = unit_or(L + V, N)
+    r_dot_v, n_dot_h = _dot(R, V), _dot(N, H)
+    lobe = pow0(np.maximum(n_dot_h if lighting.specular == "blinn" else r_dot_v, 0.0), material.shininess)
+    has_normal = np.any(N != 0.0, axis=-1)
+    lit_side = has_normal if "specular_everywhere" in mistakes else n_dot_l > 0.0
+    lobe = np.where(lit_side, lobe, 0.0)
+    ambient = np.broadcast_to(np.multiply(material.ambient, light.ambient), N.shape)
     diffuse = np.multiply(material.diffuse, light.diffuse) * np.maximum(n_dot_l, 0.0)[:, None]
     specular = np.multiply(material.specular, light.specular) * lobe[:, None]
-    total = ambient + (att * spot)[:, None] * (diffuse + specular)
-    return {"L": L, "R": R, "d": d, "n_dot_l": n_dot_l, "r_dot_v": r_dot_v,
-            "attenuation": att, "spot": spot, "ambient": np.broadcast_to(ambient, P.shape),
-            "diffuse": diffuse, "specular": specular, "total": total}
+    if lighting.ambient_attenuated:
+        total = att_spot[:, None] * (ambient + diffuse + specular)
+    else:
+        total = ambient + att_spot[:, None] * (diffuse + specular)
+    return {"R": R, "H": H, "n_dot_l": n_dot_l, "r_dot_v": r_dot_v, "n_dot_h": n_dot_h,
+            "ambient": ambient, "diffuse": diffuse, "specular": specular, "total": total}
 
 
-def ambient_only(material: Material, eye_lights, count: int) -> np.ndarray:
-    amb = sum(np.multiply(material.ambient, el.light.ambient) for el in eye_lights)
-    return np.broadcast_to(np.asarray(amb, dtype=np.float64), (count, 3)).copy()
+def light_terms(eye_light: EyeLight, material: Material, P, N, V, lighting: Lighting = LECTURE,
+                mistakes=()) -> dict:
+    """Every term of one light's equation at normals N (unit, or zero rows for
+    points without one, which get the ambient only). Arrays are per point."""
+    L, att, d = light_vector(eye_light, P, N)
+    spot, edge = spot_terms(eye_light, L)
+    terms = surface_terms(eye_light.light, material, N, L, V, att * spot, lighting, mistakes)
+    return {"L": L, "d": d, "attenuation": att, "spot": spot, "edge": edge, **terms}
 
 
-def shade(P, N, material: Material, eye_lights) -> np.ndarray:
-    """Unclamped intensity I = Σ I_light at eye-space points P with normals N."""
+def constant_terms(material: Material, lighting: Lighting) -> np.ndarray:
+    """emission + ka⊙global_ambient: added once to the sum."""
+    return np.add(material.emission, np.multiply(material.ambient, lighting.global_ambient))
+
+
+def view_vectors(P: np.ndarray, N: np.ndarray, lighting: Lighting) -> np.ndarray:
+    """V = normalize(−P) (N where the eye is at the point), or (0, 0, 1) for the infinite viewer."""
+    if lighting.viewer == "infinite":
+        return np.broadcast_to(np.array([0.0, 0.0, 1.0]), P.shape)
+    return unit_or(-P, N)
+
+
+def shade(P, N, material: Material, eye_lights, lighting: Lighting = LECTURE, mistakes=()) -> np.ndarray:
+    """Unclamped intensity I = emission + ka⊙global_ambient + Σ I_light at
+    eye-space points P with normals N; `mistakes` are those active in the mode.
+    A point without a normal gets the ambient terms only."""
     P = np.asarray(P, dtype=np.float64).reshape(-1, 3)
-    N, has_normal = valid_normals(np.asarray(N).reshape(-1, 3))
-    V = unit_or(-P, N)
-    total = np.zeros_like(P)
+    N, _ = valid_normals(np.asarray(N).reshape(-1, 3), renormalize="no_renormalize" not in mistakes)
+    V = view_vectors(P, N, lighting)
+    total = np.broadcast_to(constant_terms(material, lighting), P.shape).copy()
     for el in eye_lights:
-        total += light_terms(el, material, P, N, V)["total"]
-    return np.where(has_normal[:, None], total, ambient_only(material, eye_lights, len(P)))
+        total += light_terms(el, material, P, N, V, lighting, mistakes)["total"]
+    return total
+
+
+def ambient_only(material: Material, eye_lights, count: int, lighting: Lighting = LECTURE,
+                 P: np.ndarray | None = None) -> np.ndarray:
+    """What a point without a normal gets: the constant terms and each light's
+    ambient (attenuated and cut by the cone when the ambient is attenuated)."""
+    P = np.zeros((count, 3)) if P is None else np.asarray(P, dtype=np.float64).reshape(-1, 3)
+    return shade(P, np.zeros_like(P), material, eye_lights, lighting)
 
 
 def final_colour(intensity: np.ndarray) -> np.ndarray:

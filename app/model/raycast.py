@@ -9,8 +9,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.mesh.model import PreparedMesh
+from app.model.interpolation import shade_gouraud, shade_phong
 from app.model.lighting import final_colour, lights_in_eye_space, shade
-from app.model.transforms import mirrors, model_matrix, normal_matrix, transform_points, view_matrix
+from app.model.output import encode_output
+from app.model.transforms import (mirrors, model_matrix, normal_matrix, projection_matrix,
+                                  transform_points, view_matrix)
+from app.scene.lighting import active_mistakes
 from app.scene.model import Scene
 
 
@@ -99,7 +103,9 @@ def surface_hits(scene: Scene, mesh: PreparedMesh, rays: np.ndarray) -> SurfaceH
     on_screen = _face_normals(eye_vertices, faces)  # counter-clockwise on screen
     front = np.einsum("ij,ij->i", on_screen, points) < 0.0
     side = np.where(front | (not scene.two_sided), 1.0, -1.0)[:, None]
-    return SurfaceHits(view, model_view, eye_vertices, eye_normals(mesh.normals, model_view), hit, tri,
+    model_view_normals = "model_view_normals" in active_mistakes(scene.lighting, scene.shading)
+    normals = eye_normals(mesh.normals, model_view, model_view_normals)
+    return SurfaceHits(view, model_view, eye_vertices, normals, hit, tri,
                        faces, np.stack([1.0 - u[hit] - v[hit], u[hit], v[hit]], axis=1), points,
                        on_screen * (-1.0 if mirrors(model_view) else 1.0), front, side)
 
@@ -108,7 +114,8 @@ def render_reference(scene: Scene, mesh: PreparedMesh, width: int, height: int) 
     """The scene as the spec defines it, in float64."""
     rays = pixel_rays(width, height, scene.camera.fov_y_deg).reshape(-1, 3)
     hits = surface_hits(scene, mesh, rays)
-    colour = _shade_hits(scene, hits, lights_in_eye_space(scene.lights, hits.view))
+    projection = projection_matrix(scene.camera, width, height)
+    colour = _shade_hits(scene, hits, lights_in_eye_space(scene.lights, hits.view), projection)
     return _assemble(scene, width, height, hits.hit, hits.triangle, hits.front, hits.points, colour)
 
 
@@ -117,21 +124,39 @@ def interpolated_normals(hits: SurfaceHits) -> np.ndarray:
     return hits.side * np.einsum("ik,ikj->ij", hits.bary, hits.vertex_normals[hits.faces])
 
 
-def _shade_hits(scene, hits: SurfaceHits, lights):
+def screen_barycentrics(hits: SurfaceHits, projection: np.ndarray) -> np.ndarray:
+    """Weights of the hit points in screen space (NDC x, y), not in eye space:
+    what `noperspective` interpolates with (the affine_interpolation mistake)."""
+    def ndc(points):
+        clip = points @ projection[:3, :3].T + projection[:3, 3]
+        w = points @ projection[3, :3] + projection[3, 3]
+        return clip[..., :2] / w[..., None]
+    corners = ndc(hits.eye_vertices[hits.faces])                  # (H, 3, 2)
+    p = ndc(hits.points)                                           # (H, 2)
+    e1, e2, d = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0], p - corners[:, 0]
+    det = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
+    u = (d[:, 0] * e2[:, 1] - d[:, 1] * e2[:, 0]) / det
+    v = (e1[:, 0] * d[:, 1] - e1[:, 1] * d[:, 0]) / det
+    return np.stack([1.0 - u - v, u, v], axis=1)
+
+
+def _shade_hits(scene, hits: SurfaceHits, lights, projection: np.ndarray):
     m, faces, side = scene.material, hits.faces, hits.side
+    mistakes = active_mistakes(scene.lighting, scene.shading)
     if scene.shading == "flat":
         centroid = hits.eye_vertices[faces].mean(axis=1)
-        return final_colour(shade(centroid, side * hits.face_normals, m, lights))
+        return final_colour(shade(centroid, side * hits.face_normals, m, lights, scene.lighting, mistakes))
+    bary = screen_barycentrics(hits, projection) if "affine_interpolation" in mistakes else hits.bary
     if scene.shading == "gouraud":
-        corner_colours = [final_colour(shade(hits.eye_vertices[faces[:, k]],
-                                             side * hits.vertex_normals[faces[:, k]], m, lights))
-                          for k in range(3)]
-        return sum(hits.bary[:, k, None] * corner_colours[k] for k in range(3))
-    return final_colour(shade(hits.points, interpolated_normals(hits), m, lights))
+        return shade_gouraud(scene, hits, lights, bary, mistakes)
+    return shade_phong(scene, hits, lights, bary, mistakes)
 
 
-def eye_normals(normals: np.ndarray, model_view: np.ndarray) -> np.ndarray:
-    n = normals @ normal_matrix(model_view).T
+def eye_normals(normals: np.ndarray, model_view: np.ndarray, model_view_normals: bool = False) -> np.ndarray:
+    """Unit eye-space normals (zero where none) through the normal matrix, or,
+    for the model_view_normals mistake, through model-view's 3×3 itself."""
+    matrix = model_view[:3, :3] if model_view_normals else normal_matrix(model_view)
+    n = normals @ matrix.T
     length = np.linalg.norm(n, axis=1, keepdims=True)
     return np.where(length > 0, n / np.where(length > 0, length, 1.0), 0.0)
 
@@ -147,6 +172,7 @@ def _assemble(scene, width, height, hit, tri, front, points, colour) -> Referenc
     image = np.empty((width * height, 3))
     image[:] = scene.background
     image[hit] = colour
+    image = encode_output(image, scene.lighting.output)
     front_all = np.zeros(width * height, dtype=bool)
     front_all[hit] = front
     pos = np.full((width * height, 3), np.nan)

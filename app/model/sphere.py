@@ -1,11 +1,13 @@
 """Ground truth for the unit sphere: every pixel centre ray-cast against the
 exact sphere (no mesh) and lit per pixel in float64 with the exact normal.
-What the Phong mode converges to as the icosphere is refined."""
+What the Phong mode converges to as the icosphere is refined. The lighting
+options apply (Blinn's truth is Blinn's); mistakes do not (no mesh to get wrong)."""
 from __future__ import annotations
 
 import numpy as np
 
 from app.model.lighting import final_colour, lights_in_eye_space, shade
+from app.model.output import encode_output
 from app.model.raycast import pixel_rays
 from app.model.transforms import model_matrix, normal_matrix, view_matrix
 from app.scene.model import Scene
@@ -42,5 +44,6 @@ def render_sphere_truth(scene: Scene, width: int, height: int) -> tuple[np.ndarr
     lights = lights_in_eye_space(scene.lights, view_matrix(scene.camera))
     colour = np.empty((width * height, 3))
     colour[:] = scene.background
-    colour[hit] = final_colour(shade(eye_points[hit], normals[hit], scene.material, lights))
+    colour[hit] = final_colour(shade(eye_points[hit], normals[hit], scene.material, lights, scene.lighting))
+    colour = encode_output(colour, scene.lighting.output)
     return colour.reshape(height, width, 3), hit.reshape(height, width)

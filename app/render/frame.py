@@ -7,7 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.mesh.model import PreparedMesh
-from app.model.lighting import cos_cutoff, lights_in_eye_space
+from app.model.lighting import cos_cutoff, cos_inner, lights_in_eye_space
+from app.model.output import encode_output
 from app.model.transforms import (mirrors, model_matrix, normal_matrix, projection_matrix,
                                   view_matrix)
 from app.render.uniforms import column_major
@@ -31,13 +32,24 @@ class FrameMatrices:
                    normal_matrix(model_view))
 
 
+def constant_terms(scene: Scene) -> np.ndarray:
+    """The part of the sum that is the same at every point: emission +
+    ka⊙global_ambient, plus Σ ka⊙La unless the ambient is attenuated."""
+    m, lighting = scene.material, scene.lighting
+    constant = np.add(m.emission, np.multiply(m.ambient, lighting.global_ambient))
+    if not lighting.ambient_attenuated:
+        constant = constant + np.sum([np.multiply(m.ambient, l.ambient) for l in scene.lights], axis=0)
+    return constant
+
+
 def light_uniforms(scene: Scene, view: np.ndarray) -> dict:
     """Light and material uniforms, colours premultiplied in float64."""
     m = scene.material
     eye_lights = lights_in_eye_space(scene.lights, view)
     lights = [el.light for el in eye_lights]
     return {
-        "u_ambient": np.sum([np.multiply(m.ambient, l.ambient) for l in lights], axis=0),
+        "u_ambient": constant_terms(scene),
+        "u_light_ambient": [np.multiply(m.ambient, l.ambient) for l in lights],
         "u_shininess": m.shininess,
         "u_light_diffuse": [np.multiply(m.diffuse, l.diffuse) for l in lights],
         "u_light_specular": [np.multiply(m.specular, l.specular) for l in lights],
@@ -47,10 +59,24 @@ def light_uniforms(scene: Scene, view: np.ndarray) -> dict:
         "u_spot_cos_cutoff": [NO_CONE_COS if l.cutoff_deg == NO_CONE_DEG else cos_cutoff(l.cutoff_deg)
                               for l in lights],
         "u_spot_exponent": [l.exponent for l in lights],
+        "u_spot_cos_inner": [cos_inner(l) for l in lights],
     }
 
 
-def frame_uniforms(scene: Scene, matrices: FrameMatrices) -> dict:
+def output_uniforms(scene: Scene, viewport: tuple[int, int, int, int]) -> dict:
+    """What the dither needs to index pixels from the top-left of the saved
+    image (the viewport), and the background for the background pass."""
+    return {"u_pixel_origin": viewport[:2], "u_image_height": float(viewport[3]),
+            "u_background": scene.background}
+
+
+def clear_colour(scene: Scene) -> tuple[float, float, float]:
+    """The background as written to the picture (sRGB-encoded for srgb output)."""
+    return tuple(float(c) for c in encode_output(np.asarray(scene.background, dtype=np.float64),
+                                                 scene.lighting.output))
+
+
+def frame_uniforms(scene: Scene, matrices: FrameMatrices, viewport: tuple[int, int, int, int] | None = None) -> dict:
     """Every uniform the mesh program may read (the unused ones are skipped)."""
     values = {
         "u_model_view": column_major(matrices.model_view),
@@ -59,6 +85,8 @@ def frame_uniforms(scene: Scene, matrices: FrameMatrices) -> dict:
         "u_front_sign": -1.0 if mirrors(matrices.model_view) else 1.0,
     }
     values.update(light_uniforms(scene, matrices.view))
+    if viewport is not None:
+        values.update(output_uniforms(scene, viewport))
     return values
 
 

@@ -10,7 +10,7 @@ import moderngl
 from app.mesh.errors import MeshError
 from app.mesh.load import load_mesh
 from app.mesh.model import PreparedMesh
-from app.render.frame import FrameMatrices, cull_mode, frame_uniforms
+from app.render.frame import FrameMatrices, clear_colour, cull_mode, frame_uniforms, output_uniforms
 from app.render.gpu_mesh import GpuMesh
 from app.render.programs import ProgramCache
 from app.render.uniforms import set_uniforms
@@ -44,6 +44,7 @@ class Renderer:
         # GUI frame, a benchmark) then costs no Python work beyond the draw.
         self._written: dict[int, tuple[tuple, str | None]] = {}
         self.upload_count = 0  # meshes uploaded so far: tests check sliders never re-upload
+        self._background_vaos: dict[int, moderngl.VertexArray] = {}
 
     def gpu_mesh(self, spec: MeshSpec) -> GpuMesh:
         """The mesh on the GPU, uploaded once; reloaded when its file is edited.
@@ -91,8 +92,10 @@ class Renderer:
         target.use()
         target.viewport = viewport
         self.ctx.scissor = viewport
-        target.clear(*scene.background, 1.0, depth=1.0)
+        target.clear(*clear_colour(scene), 1.0, depth=1.0)
         self.ctx.scissor = None
+        if scene.lighting.dither:
+            self._draw_dithered_background(scene, viewport)
         self._set_state(cull)
         mesh.vertex_array(self.ctx, program).render(moderngl.TRIANGLES)
 
@@ -103,10 +106,21 @@ class Renderer:
         if written is not None and written[0] == key:
             return written[1]
         matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
-        write_uniforms(program, frame_uniforms(scene, matrices))
+        write_uniforms(program, frame_uniforms(scene, matrices, viewport))
         cull = cull_mode(scene, mesh.mesh, matrices)
         self._written[program.glo] = (key, cull)
         return cull
+
+    def _draw_dithered_background(self, scene: Scene, viewport: tuple[int, int, int, int]) -> None:
+        """Each background pixel dithered where it sits (a clear writes one value)."""
+        defines = {"DITHER": "1", **({"OUTPUT_SRGB": "1"} if scene.lighting.output == "srgb" else {})}
+        program = self.programs.get("background", defines)
+        set_uniforms(program, output_uniforms(scene, tuple(viewport)))
+        self.ctx.enable_only(moderngl.NOTHING)
+        vao = self._background_vaos.get(program.glo)
+        if vao is None:
+            vao = self._background_vaos[program.glo] = self.ctx.vertex_array(program, [])
+        vao.render(moderngl.TRIANGLES, vertices=3)
 
     def _set_state(self, cull: str | None) -> None:
         flags = moderngl.DEPTH_TEST
@@ -126,5 +140,8 @@ class Renderer:
 
     def release(self) -> None:
         self.forget_meshes()
+        for vao in self._background_vaos.values():
+            vao.release()
+        self._background_vaos.clear()
         self.programs.release()
         self._variants.clear()

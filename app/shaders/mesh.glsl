@@ -1,6 +1,16 @@
 // The mesh program, one file for the three shading modes (spec: "Shading modes").
 // The prelude defines SHADING_FLAT, SHADING_GOURAUD or SHADING_PHONG, TWO_SIDED
 // when back faces are lit with the flipped normal, and the light set of phong.glsl.
+// Options and mistakes that act here (each guarding only its own code):
+//   MISTAKE_MODEL_VIEW_NORMALS, MISTAKE_AFFINE_INTERPOLATION,
+//   MISTAKE_LECTURE_INTERPOLATION (with LECTURE_VERTEX(P, N, V) from the prelude),
+//   OUTPUT_SRGB and DITHER (output.glsl).
+
+#ifdef MISTAKE_AFFINE_INTERPOLATION
+#define INTERPOLATED noperspective  // on purpose: linear in screen space
+#else
+#define INTERPOLATED
+#endif
 
 #if defined VERTEX_SHADER
 
@@ -21,7 +31,11 @@ uniform mat3 u_normal_matrix;  // inverse transpose of model-view's 3x3
 
 // The normal in eye space, unit, or zero when it has no direction.
 vec3 eye_normal() {
+#ifdef MISTAKE_MODEL_VIEW_NORMALS
+    vec3 n = mat3(u_model_view) * in_normal;  // on purpose: not the inverse transpose
+#else
     vec3 n = u_normal_matrix * in_normal;
+#endif
     float len = length(n);
     return len > 0.0 ? n / len : vec3(0.0);
 }
@@ -29,9 +43,9 @@ vec3 eye_normal() {
 
 #ifdef SHADING_GOURAUD
 #include "phong"
-out vec3 v_front;              // clamped vertex colour, lit with the normal as given
+INTERPOLATED out vec3 v_front; // clamped vertex colour, lit with the normal as given
 #ifdef TWO_SIDED
-out vec3 v_back;               // the same with the normal flipped
+INTERPOLATED out vec3 v_back;  // the same with the normal flipped
 #endif
 void main() {
     vec4 p = u_model_view * vec4(in_position, 1.0);
@@ -44,9 +58,24 @@ void main() {
 }
 #endif
 
-#ifdef SHADING_PHONG
-out vec3 v_position;           // eye space
-out vec3 v_normal;             // eye space, unit at the vertices
+#if defined SHADING_PHONG && defined MISTAKE_LECTURE_INTERPOLATION
+// The lecture's Phong vertex shader: L, V and att·spot per vertex, interpolated.
+#include "phong"
+INTERPOLATED out vec3 v_normal;                  // eye space, unit at the vertices
+INTERPOLATED out vec3 v_view;                    // unit at the vertices
+INTERPOLATED out vec3 v_to_light[NUM_LIGHTS];    // unit at the vertices
+INTERPOLATED out float v_att_spot[NUM_LIGHTS];
+void main() {
+    vec4 p = u_model_view * vec4(in_position, 1.0);
+    v_normal = eye_normal();
+    float p_length = length(p.xyz);
+    v_view = p_length > DEGENERATE_LENGTH ? -p.xyz / p_length : v_normal;
+    LECTURE_VERTEX(p.xyz, v_normal);
+    gl_Position = u_projection * p;
+}
+#elif defined SHADING_PHONG
+INTERPOLATED out vec3 v_position; // eye space
+INTERPOLATED out vec3 v_normal;   // eye space, unit at the vertices
 void main() {
     vec4 p = u_model_view * vec4(in_position, 1.0);
     v_position = p.xyz;
@@ -105,9 +134,9 @@ vec3 shaded() {
 }
 
 #elif defined SHADING_GOURAUD
-in vec3 v_front;
+INTERPOLATED in vec3 v_front;
 #ifdef TWO_SIDED
-in vec3 v_back;
+INTERPOLATED in vec3 v_back;
 #endif
 vec3 shaded() {
 #ifdef TWO_SIDED
@@ -117,10 +146,25 @@ vec3 shaded() {
 #endif
 }
 
+#elif defined MISTAKE_LECTURE_INTERPOLATION
+#include "phong"
+INTERPOLATED in vec3 v_normal;                   // not renormalised, on purpose
+INTERPOLATED in vec3 v_view;
+INTERPOLATED in vec3 v_to_light[NUM_LIGHTS];
+INTERPOLATED in float v_att_spot[NUM_LIGHTS];
+vec3 shaded() {
+#ifdef TWO_SIDED
+    vec3 N = gl_FrontFacing ? v_normal : -v_normal;
+#else
+    vec3 N = v_normal;
+#endif
+    return lecture_phong(N, v_view, v_to_light, v_att_spot);
+}
+
 #else
 #include "phong"
-in vec3 v_position;            // eye space, interpolated
-in vec3 v_normal;              // eye space, interpolated: renormalised in phong()
+INTERPOLATED in vec3 v_position; // eye space, interpolated
+INTERPOLATED in vec3 v_normal;   // eye space, interpolated: renormalised in phong()
 vec3 shaded() {
 #ifdef TWO_SIDED
     vec3 n = gl_FrontFacing ? v_normal : -v_normal;
@@ -131,7 +175,14 @@ vec3 shaded() {
 }
 #endif
 
+#if defined OUTPUT_SRGB || defined DITHER
+#include "output"
+void main() {
+    frag_colour = vec4(written_value(shaded()), 1.0);
+}
+#else
 void main() {
     frag_colour = vec4(shaded(), 1.0);
 }
+#endif
 #endif

@@ -8,13 +8,24 @@
 // its scene's lights use.
 // Material and light colours arrive premultiplied (kd⊙Ld, ks⊙Ls per light, and
 // the summed ambient Σ ka⊙La), computed in float64 on the CPU.
+//
+// Options beyond the lecture and classic mistakes (spec: "Options beyond the
+// lecture", "Classic mistakes, on purpose") are defines, each guarding only its
+// own code; without any of them this file is the lecture's model, line for line:
+//   SPECULAR_BLINN, VIEWER_INFINITE, AMBIENT_ATTENUATED, SOFT_EDGE,
+//   MISTAKE_SPECULAR_EVERYWHERE, MISTAKE_NO_RENORMALIZE, MISTAKE_LECTURE_INTERPOLATION.
+// Emission and the global ambient need no code: they are constant terms of the
+// sum, added into u_ambient in float64 on the CPU.
 
 // Below this length a vector has no direction (same threshold as the float64 reference).
 const float DEGENERATE_LENGTH = 1e-12;
 // Floor of the attenuation denominator: with a = 0 at d = 0 the light saturates.
 const float MIN_ATTENUATION_DENOMINATOR = 1e-30;
 
-uniform vec3 u_ambient;                      // Σ ka⊙La over all lights
+uniform vec3 u_ambient;                      // emission + ka⊙global_ambient + Σ ka⊙La (unless attenuated)
+#ifdef AMBIENT_ATTENUATED
+uniform vec3 u_light_ambient[NUM_LIGHTS];    // ka⊙La, inside att·spot·(…)
+#endif
 uniform float u_shininess;                   // α
 uniform vec3 u_light_diffuse[NUM_LIGHTS];    // kd⊙Ld
 uniform vec3 u_light_specular[NUM_LIGHTS];   // ks⊙Ls
@@ -29,6 +40,9 @@ uniform vec3 u_light_direction[NUM_LIGHTS];  // eye space, unit: the way the lig
 uniform float u_spot_cos_cutoff[NUM_LIGHTS]; // cos δ; below -1 means no cone (δ = 180)
 uniform float u_spot_exponent[NUM_LIGHTS];
 #endif
+#ifdef SOFT_EDGE
+uniform float u_spot_cos_inner[NUM_LIGHTS];  // cos γ, γ = δ − edge; equal to cos δ for a hard edge
+#endif
 
 // x^a with 0^a = 0 for a > 0 and x^0 = 1: GLSL's pow is undefined for x <= 0.
 float pow0(float x, float a) {
@@ -36,6 +50,44 @@ float pow0(float x, float a) {
     return x > 0.0 ? pow(x, a) : 0.0;
 }
 
+#if defined SPECULAR_BLINN || defined MISTAKE_SPECULAR_EVERYWHERE || defined MISTAKE_LECTURE_INTERPOLATION
+#if defined SPECULAR_BLINN
+// Blinn: (N·H)^α with the halfway vector H (N where L + V has no direction).
+float specular_lobe(vec3 N, vec3 L, vec3 V, float n_dot_l) {
+    vec3 h = L + V;
+    float h_length = length(h);
+    vec3 H = h_length > DEGENERATE_LENGTH ? h / h_length : N;
+    return pow0(max(dot(N, H), 0.0), u_shininess);
+}
+#elif defined MISTAKE_LECTURE_INTERPOLATION
+// The lecture's listing 1: R = normalize(2N(N·L) − L) from interpolated N and L
+// (0 where that has no direction).
+float specular_lobe(vec3 N, vec3 L, vec3 V, float n_dot_l) {
+    vec3 r = 2.0 * N * n_dot_l - L;
+    float r_length = length(r);
+    vec3 R = r_length > DEGENERATE_LENGTH ? r / r_length : vec3(0.0);
+    return pow0(max(dot(R, V), 0.0), u_shininess);
+}
+#else
+float specular_lobe(vec3 N, vec3 L, vec3 V, float n_dot_l) {
+    vec3 R = 2.0 * N * n_dot_l - L;
+    return pow0(max(dot(R, V), 0.0), u_shininess);
+}
+#endif
+
+vec3 diffuse_specular(int i, vec3 N, vec3 L, vec3 V) {
+    float n_dot_l = dot(N, L);
+#ifdef MISTAKE_SPECULAR_EVERYWHERE
+    // On purpose: the highlight is added on the unlit side too. A zero normal
+    // (ambient only) still gets none.
+    if (all(equal(N, vec3(0.0)))) return vec3(0.0);
+    return u_light_diffuse[i] * max(n_dot_l, 0.0) + u_light_specular[i] * specular_lobe(N, L, V, n_dot_l);
+#else
+    if (n_dot_l <= 0.0) return vec3(0.0);
+    return u_light_diffuse[i] * n_dot_l + u_light_specular[i] * specular_lobe(N, L, V, n_dot_l);
+#endif
+}
+#else
 // kd⊙Ld·(N·L) + ks⊙Ls·(R·V)^α, the specular only on the lit side. N, L, V unit.
 vec3 diffuse_specular(int i, vec3 N, vec3 L, vec3 V) {
     float n_dot_l = dot(N, L);
@@ -44,6 +96,14 @@ vec3 diffuse_specular(int i, vec3 N, vec3 L, vec3 V) {
     return u_light_diffuse[i] * n_dot_l
          + u_light_specular[i] * pow0(max(dot(R, V), 0.0), u_shininess);
 }
+#endif
+
+#ifdef AMBIENT_ATTENUATED
+// OpenGL 1.x: the light's ambient is attenuated and cut by the cone with the rest.
+#define LIGHT_TERMS(i, N, L, V) (u_light_ambient[i] + diffuse_specular(i, N, L, V))
+#else
+#define LIGHT_TERMS(i, N, L, V) diffuse_specular(i, N, L, V)
+#endif
 
 #if defined HAS_POINT || defined HAS_SPOT
 // Unit vector from P towards the light; N where the light sits on the point.
@@ -63,17 +123,34 @@ float attenuation(int i, float d) {
 vec3 point_light(int i, vec3 P, vec3 N, vec3 V) {
     float d;
     vec3 L = to_light(i, P, N, d);
-    return attenuation(i, d) * diffuse_specular(i, N, L, V);
+    return attenuation(i, d) * LIGHT_TERMS(i, N, L, V);
 }
 #endif
 
 #ifdef HAS_DIRECTIONAL
 vec3 directional_light(int i, vec3 P, vec3 N, vec3 V) {
-    return diffuse_specular(i, N, -u_light_direction[i], V);
+    return LIGHT_TERMS(i, N, -u_light_direction[i], V);
 }
 #endif
 
-#ifdef HAS_SPOT
+#if defined HAS_SPOT && defined SOFT_EDGE
+// edge · cosθ^e, the edge a smoothstep from the cutoff δ in to γ = δ − edge_deg
+// (a hard step where edge_deg = 0); 1 everywhere without a cone.
+float spot_factor(int i, vec3 L) {
+    float cos_cutoff = u_spot_cos_cutoff[i];
+    if (cos_cutoff < -1.5) return 1.0;
+    float cos_theta = dot(-L, u_light_direction[i]);
+    float cos_inner = u_spot_cos_inner[i];
+    float edge;
+    if (cos_inner > cos_cutoff) {
+        float t = clamp((cos_theta - cos_cutoff) / (cos_inner - cos_cutoff), 0.0, 1.0);
+        edge = t * t * (3.0 - 2.0 * t);
+    } else {
+        edge = cos_theta >= cos_cutoff ? 1.0 : 0.0;
+    }
+    return edge * pow0(max(cos_theta, 0.0), u_spot_exponent[i]);
+}
+#elif defined HAS_SPOT
 // cosθ^e inside the cone, 0 outside, 1 everywhere without a cone.
 float spot_factor(int i, vec3 L) {
     float cos_cutoff = u_spot_cos_cutoff[i];
@@ -87,7 +164,7 @@ vec3 spot_light(int i, vec3 P, vec3 N, vec3 V) {
     vec3 L = to_light(i, P, N, d);
     float spot = spot_factor(i, L);
     if (spot == 0.0) return vec3(0.0);
-    return attenuation(i, d) * spot * diffuse_specular(i, N, L, V);
+    return attenuation(i, d) * spot * LIGHT_TERMS(i, N, L, V);
 }
 #endif
 
@@ -95,10 +172,68 @@ vec3 spot_light(int i, vec3 P, vec3 N, vec3 V) {
 // (not yet normalised; a zero or non-finite one gets ambient only).
 vec3 phong(vec3 P, vec3 n) {
     float n_length = length(n);
+#ifdef AMBIENT_ATTENUATED
+    // Ambient only, each light's still attenuated and cut by its cone (N = 0 lights nothing else).
+    if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length))
+        return clamp(u_ambient + LIGHT_SUM(P, vec3(0.0), vec3(0.0)), 0.0, 1.0);
+#else
     if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length)) return clamp(u_ambient, 0.0, 1.0);
+#endif
+#ifdef MISTAKE_NO_RENORMALIZE
+    vec3 N = n;  // on purpose: the length interpolation left it
+#else
     vec3 N = n / n_length;
+#endif
+#ifdef VIEWER_INFINITE
+    vec3 V = vec3(0.0, 0.0, 1.0);  // every point sees the eye straight along +z
+#else
     float p_length = length(P);
     vec3 V = p_length > DEGENERATE_LENGTH ? -P / p_length : N;
+#endif
     vec3 sum = u_ambient + LIGHT_SUM(P, N, V);
     return clamp(sum, 0.0, 1.0);
 }
+
+#ifdef MISTAKE_LECTURE_INTERPOLATION
+// The lecture's own Phong shader (listing 1), on purpose: L and att·spot are
+// evaluated per vertex (the *_vertex functions, called by the prelude's
+// LECTURE_VERTEX), interpolated, and used in the fragment without renormalising.
+#if defined HAS_POINT
+float point_vertex(int i, vec3 P, vec3 N, out vec3 L) {
+    float d;
+    L = to_light(i, P, N, d);
+    return attenuation(i, d);
+}
+#endif
+#if defined HAS_DIRECTIONAL
+float directional_vertex(int i, vec3 P, vec3 N, out vec3 L) {
+    L = -u_light_direction[i];
+    return 1.0;
+}
+#endif
+#if defined HAS_SPOT
+float spot_vertex(int i, vec3 P, vec3 N, out vec3 L) {
+    float d;
+    L = to_light(i, P, N, d);
+    return attenuation(i, d) * spot_factor(i, L);
+}
+#endif
+
+vec3 lecture_phong(vec3 N, vec3 V, vec3 L[NUM_LIGHTS], float att_spot[NUM_LIGHTS]) {
+    float n_length = length(N);
+    bool has_normal = n_length > DEGENERATE_LENGTH && !isinf(n_length);
+    if (!has_normal) N = vec3(0.0);  // ambient only
+#ifdef VIEWER_INFINITE
+    V = vec3(0.0, 0.0, 1.0);
+#endif
+    vec3 sum = u_ambient;
+    for (int i = 0; i < NUM_LIGHTS; ++i) {
+        vec3 lit = has_normal ? diffuse_specular(i, N, L[i], V) : vec3(0.0);
+#ifdef AMBIENT_ATTENUATED
+        lit += u_light_ambient[i];
+#endif
+        sum += att_spot[i] * lit;
+    }
+    return clamp(sum, 0.0, 1.0);
+}
+#endif

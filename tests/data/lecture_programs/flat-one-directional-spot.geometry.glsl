@@ -1,10 +1,4 @@
 #version 330 core
-#define GEOMETRY_SHADER 1
-#define HAS_DIRECTIONAL 1
-#define HAS_SPOT 1
-#define LIGHT_SUM(P, N, V) (directional_light(0, P, N, V) + spot_light(1, P, N, V))
-#define NUM_LIGHTS 2
-#define SHADING_FLAT 1
 const float DEGENERATE_LENGTH = 1e-12;
 const float MIN_ATTENUATION_DENOMINATOR = 1e-30;
 uniform vec3 u_ambient;
@@ -58,7 +52,7 @@ if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length)) return clamp(u_ambient, 
 vec3 N = n / n_length;
 float p_length = length(P);
 vec3 V = p_length > DEGENERATE_LENGTH ? -P / p_length : N;
-vec3 sum = u_ambient + LIGHT_SUM(P, N, V);
+vec3 sum = u_ambient + (directional_light(0, P, N, V) + spot_light(1, P, N, V));
 return clamp(sum, 0.0, 1.0);
 }
 vec3 face_normal(vec3 p0, vec3 p1, vec3 p2, float front_sign) {

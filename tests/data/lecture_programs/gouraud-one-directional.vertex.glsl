@@ -1,9 +1,4 @@
 #version 330 core
-#define VERTEX_SHADER 1
-#define HAS_DIRECTIONAL 1
-#define LIGHT_SUM(P, N, V) (directional_light(0, P, N, V))
-#define NUM_LIGHTS 1
-#define SHADING_GOURAUD 1
 in vec3 in_position;
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
@@ -41,7 +36,7 @@ if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length)) return clamp(u_ambient, 
 vec3 N = n / n_length;
 float p_length = length(P);
 vec3 V = p_length > DEGENERATE_LENGTH ? -P / p_length : N;
-vec3 sum = u_ambient + LIGHT_SUM(P, N, V);
+vec3 sum = u_ambient + (directional_light(0, P, N, V));
 return clamp(sum, 0.0, 1.0);
 }
 out vec3 v_front;

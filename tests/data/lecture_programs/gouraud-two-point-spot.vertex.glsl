@@ -1,11 +1,4 @@
 #version 330 core
-#define VERTEX_SHADER 1
-#define HAS_POINT 1
-#define HAS_SPOT 1
-#define LIGHT_SUM(P, N, V) (point_light(0, P, N, V) + spot_light(1, P, N, V))
-#define NUM_LIGHTS 2
-#define SHADING_GOURAUD 1
-#define TWO_SIDED 1
 in vec3 in_position;
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
@@ -71,7 +64,7 @@ if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length)) return clamp(u_ambient, 
 vec3 N = n / n_length;
 float p_length = length(P);
 vec3 V = p_length > DEGENERATE_LENGTH ? -P / p_length : N;
-vec3 sum = u_ambient + LIGHT_SUM(P, N, V);
+vec3 sum = u_ambient + (point_light(0, P, N, V) + spot_light(1, P, N, V));
 return clamp(sum, 0.0, 1.0);
 }
 out vec3 v_front;

@@ -1,9 +1,4 @@
 #version 330 core
-#define VERTEX_SHADER 1
-#define HAS_SPOT 1
-#define LIGHT_SUM(P, N, V) (spot_light(0, P, N, V))
-#define NUM_LIGHTS 1
-#define SHADING_PHONG 1
 in vec3 in_position;
 uniform mat4 u_model_view;
 uniform mat4 u_projection;

@@ -1,12 +1,4 @@
 #version 330 core
-#define FRAGMENT_SHADER 1
-#define HAS_DIRECTIONAL 1
-#define HAS_POINT 1
-#define HAS_SPOT 1
-#define LIGHT_SUM(P, N, V) (point_light(0, P, N, V) + directional_light(1, P, N, V) + spot_light(2, P, N, V) + point_light(3, P, N, V))
-#define NUM_LIGHTS 4
-#define SHADING_PHONG 1
-#define TWO_SIDED 1
 out vec4 frag_colour;
 const float DEGENERATE_LENGTH = 1e-12;
 const float MIN_ATTENUATION_DENOMINATOR = 1e-30;
@@ -66,7 +58,7 @@ if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length)) return clamp(u_ambient, 
 vec3 N = n / n_length;
 float p_length = length(P);
 vec3 V = p_length > DEGENERATE_LENGTH ? -P / p_length : N;
-vec3 sum = u_ambient + LIGHT_SUM(P, N, V);
+vec3 sum = u_ambient + (point_light(0, P, N, V) + directional_light(1, P, N, V) + spot_light(2, P, N, V) + point_light(3, P, N, V));
 return clamp(sum, 0.0, 1.0);
 }
 in vec3 v_position;

@@ -1,12 +1,4 @@
 #version 330 core
-#define VERTEX_SHADER 1
-#define HAS_DIRECTIONAL 1
-#define HAS_POINT 1
-#define HAS_SPOT 1
-#define LIGHT_SUM(P, N, V) (point_light(0, P, N, V) + directional_light(1, P, N, V) + spot_light(2, P, N, V) + point_light(3, P, N, V))
-#define NUM_LIGHTS 4
-#define SHADING_PHONG 1
-#define TWO_SIDED 1
 in vec3 in_position;
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
