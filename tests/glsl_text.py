@@ -109,5 +109,5 @@ def program_text(source: str, includes: dict[str, str]) -> str:
                 out.append(line)
             continue
         if active and line:
-            out.append(_expand(line, macros))
+            out.append(" ".join(_expand(line, macros).split()))
     return "\n".join(out)

@@ -158,6 +158,9 @@ float spot_factor(int i, vec3 L) {
     float cos_theta = dot(-L, u_light_direction[i]);
     return cos_theta >= cos_cutoff ? pow0(max(cos_theta, 0.0), u_spot_exponent[i]) : 0.0;
 }
+#endif
+
+#ifdef HAS_SPOT
 
 vec3 spot_light(int i, vec3 P, vec3 N, vec3 V) {
     float d;
