@@ -29,7 +29,10 @@ from app.scene.model import Camera, ImageSize, Light, Scene, Transform
 
 FOV = 45.0
 SPHERE_CENTRE = np.array([0.0, 0.0, -3.0])  # eye space, for the default camera at (0, 0, 3)
-TINY = BenchConfig(width=64, height=48, levels=(0, 1, 2, 3, 4), frames=2, warmup=1, uber_levels=(2,))
+TINY = BenchConfig(width=64, height=48, levels=(0, 1, 2, 3, 4), frames=2, warmup=1, uber_levels=(2,),
+                   option_levels=(2,), blinn_lights=("point",))
+# Option cases priced per mode: seven options in all three modes, the mistakes where they act.
+OPTION_ROWS = 7 * 3 + 1 + 1 + 2 + 3 + 2
 
 
 # --- ground truth against pixels computed by hand -----------------------------------------
@@ -214,15 +217,18 @@ def test_outputs_exist_and_parse(tiny_run):
     result, lines, out = tiny_run
     assert sorted(p.name for p in out.iterdir()) == sorted(REPORT_FILES)
     rows = csv_rows(out)
-    assert len(rows) == len(result.measurements) == len(lines) == 6 * 3 * (5 + 2)
-    assert {r["program"] for r in rows} == {"specialised", "specialised-paired", "uber"}
+    assert len(rows) == len(result.measurements) == 6 * 3 * (5 + 2) + 2 * 3 * 5
+    assert len(lines) == len(rows) + OPTION_ROWS
+    assert {r["program"] for r in rows} == {"specialised", "specialised-paired", "uber", "blinn"}
     assert all(int(r["triangles"]) == 20 * 4 ** int(r["level"]) for r in rows)
     with Image.open(out / "speed_vs_error.png") as png:
         assert png.format == "PNG" and png.size[0] >= 800
     text = (out / "report.md").read_text(encoding="utf-8")
     for needle in ("- Machine:", "- GL: llvmpipe", "- Command: `lighting-explorer bench", "- Date:",
                    "| RMSE budget (levels) | cheapest |", "| ≤ 0.5 |", "| ≤ 1 |", "| ≤ 4 |",
-                   "Pareto front", "uber / specialised"):
+                   "Pareto front", "uber / specialised", "the cost of each option and mistake",
+                   "| specular blinn | phong | 2 |", "| mistake lecture_interpolation | phong | 2 |",
+                   "| dither | flat | 2 |", "## Blinn-Phong: speed against error", "`point/broad+blinn`"):
         assert needle in text
     assert all(c.max_difference <= 1 for c in result.uber_checks)
 
@@ -240,7 +246,8 @@ def highlight_between_vertices() -> BenchScene:
 
 
 def test_phong_beats_gouraud_when_the_highlight_falls_between_vertices(gl_context):
-    config = BenchConfig(width=64, height=64, levels=(0, 1, 2, 3), frames=1, warmup=0, uber_levels=())
+    config = BenchConfig(width=64, height=64, levels=(0, 1, 2, 3), frames=1, warmup=0, uber_levels=(),
+                         option_levels=(), blinn_lights=())
     result = run_benchmark(config, lambda line: None, ctx=gl_context, scenes=[highlight_between_vertices()])
     rmse = {(m.shading, m.level): m.error.rmse for m in result.measurements}
     for level in config.levels:
@@ -254,7 +261,9 @@ def test_bench_quick_command_writes_the_report(tmp_path, capsys):
     assert main(["bench", "--quick", "--out", str(tmp_path / "report")]) == 0
     assert all((tmp_path / "report" / name).stat().st_size > 0 for name in REPORT_FILES)
     printed = capsys.readouterr().out.splitlines()
-    assert sum(line.startswith("[") for line in printed) == 6 * 3 * (6 + 2)
+    assert sum(line.startswith("[") and not line.startswith("[option]") for line in printed) == \
+        6 * 3 * (6 + 2) + 2 * 3 * 6
+    assert sum(line.startswith("[option]") for line in printed) == OPTION_ROWS
 
 
 @pytest.mark.parametrize("argv, error", [(["--size", "0x10"], SceneError), (["--size", "9000x10"], SceneError),
@@ -274,3 +283,27 @@ def test_an_unwritable_out_folder_is_refused_before_measuring(tmp_path, capsys):
     assert main(["bench", "--quick", "--out", str(blocker / "report")]) == EXIT_BAD_INPUT
     captured = capsys.readouterr()
     assert "cannot write the report" in captured.err and captured.out == ""
+
+
+def test_option_costs_are_priced_against_the_lecture(tiny_run):
+    """Each option changes the picture it is priced on (else its program was not
+    the option's), and the lecture's frame is timed in the same turns."""
+    result, _, _ = tiny_run
+    assert len(result.option_costs) == OPTION_ROWS
+    for cost in result.option_costs:
+        assert cost.lecture.frames == cost.with_option.frames == TINY.frames
+        assert cost.triangles == 20 * 4 ** 2
+    changed = {c.option for c in result.option_costs if c.max_difference > 0}
+    assert {"specular blinn", "output srgb", "dither", "soft edge", "opengl1 (all four)"} <= changed
+
+
+def test_blinn_truth_is_blinns(gl_context):
+    """The Blinn sweep's error falls towards Blinn's exact sphere, not Phong's."""
+    from app.bench.scenes import blinn_scenes
+    scene = blinn_scenes(bench_scenes(64, 48), ("point",))[0]
+    with Bench(64, 48, gl_context) as bench:
+        fine = bench.measure(scene, "phong", 4, "blinn", 1, 0).error.rmse
+        colour, _ = bench.truth(scene)
+        phong_truth, _ = render_sphere_truth(scene.scene.with_(lighting=Scene().lighting), 64, 48)
+    assert fine < 1.0
+    assert np.abs(colour - phong_truth).max() > 10 / 255

@@ -11,14 +11,19 @@ QUICK_SIZE = (256, 192)
 class BenchConfig:
     """Settings of a run. `levels` are the icosphere subdivisions swept for every
     scene and shading mode; `uber_levels` (a subset) are where the uber program
-    is timed against the specialised one. Times are medians of `frames` frames
-    after `warmup` untimed ones."""
+    is timed against the specialised one; `option_levels` where each lighting
+    option and mistake is timed against the lecture's program. `blinn_lights`
+    are the bench lights whose scenes the speed-against-error sweep runs again
+    with the Blinn specular. Times are medians of `frames` frames after
+    `warmup` untimed ones."""
     width: int = FULL_SIZE[0]
     height: int = FULL_SIZE[1]
     levels: tuple[int, ...] = tuple(range(8))
     frames: int = 30
     warmup: int = 3
     uber_levels: tuple[int, ...] = (3, 5)
+    option_levels: tuple[int, ...] = (3, 6)
+    blinn_lights: tuple[str, ...] = ("point", "directional", "spot")
 
     def with_size(self, width: int, height: int) -> "BenchConfig":
         return replace(self, width=width, height=height)
@@ -26,4 +31,4 @@ class BenchConfig:
 
 FULL = BenchConfig()
 QUICK = BenchConfig(width=QUICK_SIZE[0], height=QUICK_SIZE[1], levels=tuple(range(6)),
-                    frames=10, warmup=2, uber_levels=(5,))
+                    frames=10, warmup=2, uber_levels=(5,), option_levels=(5,), blinn_lights=("point",))

@@ -8,7 +8,7 @@ import moderngl
 import numpy as np
 
 from app.bench.metrics import ImageError, image_error, max_level_difference
-from app.bench.scenes import BenchScene, at
+from app.bench.scenes import BenchScene, at, icosphere
 from app.bench.target import BenchTarget
 from app.bench.timing import FrameClock, FrameTimes
 from app.bench.uber import draw_uber
@@ -18,7 +18,8 @@ from app.render.headless import check_image_size
 from app.render.renderer import Renderer
 
 PAIRED = "specialised-paired"  # the specialised program timed in turn with the uber one
-PROGRAMS = ("specialised", PAIRED, "uber")
+BLINN = "blinn"  # the specialised program on the Blinn-specular sweep
+PROGRAMS = ("specialised", PAIRED, "uber", BLINN)
 
 
 @dataclass(frozen=True)
@@ -70,6 +71,15 @@ class Bench:
                 self.renderer.draw(scene, fbo, viewport)
         frame()
         return frame
+
+    def scene_at(self, scene, shading: str, level: int):
+        """Any scene with the bench icosphere at `level`, in `shading`."""
+        return scene.with_(shading=shading, mesh=icosphere(level))
+
+    def scene_draw(self, scene):
+        """A function that draws `scene` (specialised program) into the target."""
+        fbo, viewport = self.target.framebuffer, self.target.viewport
+        return lambda: self.renderer.draw(scene, fbo, viewport)
 
     def image(self, bench_scene: BenchScene, shading: str, level: int, program: str = "specialised"):
         """(H×W×3 uint8 frame, coverage mask)."""

@@ -5,6 +5,8 @@ from __future__ import annotations
 import statistics
 
 from app.bench.machine import MachineInfo
+from app.bench.measure import BLINN
+from app.bench.options import SOFT_EDGE_DEG
 from app.bench.run import BenchResult
 from app.bench.summary import (ERROR_BUDGETS, ModePoint, UberRow, cheapest_within, cost_clock,
                                mode_points, pareto_front, uber_rows)
@@ -103,9 +105,44 @@ def _uber_means(rows: list[UberRow], clock: str) -> list[str]:
             if parts else [])
 
 
+def option_section(result: BenchResult, clock: str) -> list[str]:
+    """The cost of each lighting option and mistake against the lecture's program."""
+    costs = result.option_costs
+    if not costs:
+        return []
+    lines = ["## Model only what a scene needs: the cost of each option and mistake", "",
+             "Each option's program (only its own code added, see `app/shaders/phong.glsl`) timed frame "
+             "by frame in turn with the lecture's on `spot/broad` (the spot given a "
+             f"{SOFT_EDGE_DEG:g}° soft edge for `soft edge`), in every mode where it acts. Times are the "
+             "cost clock's median / best frame, ms. Δ is the largest channel difference from the "
+             "lecture's picture, in levels (what the option changes).", "",
+             "| option | mode | N | triangles | lecture | with it | ratio (median) | (best) | Δ |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for c in costs:
+        lines.append(f"| {c.option} | {c.shading} | {c.level} | {c.triangles} | "
+                     f"{c.lecture.cost(clock):.3f} / {c.lecture.cost(clock, True):.3f} | "
+                     f"{c.with_option.cost(clock):.3f} / {c.with_option.cost(clock, True):.3f} | "
+                     f"{c.ratio(clock):.2f}× | {c.ratio(clock, True):.2f}× | {c.max_difference} |")
+    return lines + [""]
+
+
+def blinn_section(result: BenchResult, clock: str) -> list[str]:
+    """Speed against error again with the Blinn specular, against Blinn's exact sphere."""
+    points = mode_points(result.rows(BLINN))
+    if not points:
+        return []
+    scenes = ", ".join(f"`{n}`" for n in dict.fromkeys(m.scene for m in result.rows(BLINN)))
+    intro = ["## Blinn-Phong: speed against error", "",
+             "The same sweep with `lighting.specular = \"blinn\"` (same α), against the exact sphere lit "
+             f"with the Blinn specular. Scenes: {scenes}.", ""]
+    budgets = budget_table(points, clock)[1:]  # under this section's heading
+    return intro + ["### Error budgets"] + budgets + ["### Every mode and level"] + mode_table(points)[1:]
+
+
 def markdown(result: BenchResult, info: MachineInfo) -> str:
     clock = cost_clock(result.gl_renderer)
     points = mode_points(result.rows("specialised"))
     sections = (header(info, result, clock) + budget_table(points, clock) + pareto_section(points, clock)
-                + mode_table(points) + uber_section(result, clock))
+                + mode_table(points) + uber_section(result, clock) + option_section(result, clock)
+                + blinn_section(result, clock))
     return "\n".join(sections)

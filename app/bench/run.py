@@ -9,7 +9,9 @@ import moderngl
 
 from app.bench.config import BenchConfig
 from app.bench.measure import Bench, Measurement
-from app.bench.scenes import BenchScene, bench_scenes
+from app.bench.options import OptionCost, option_costs
+from app.bench.summary import cost_clock
+from app.bench.scenes import BenchScene, bench_scenes, blinn_scenes, option_base
 from app.scene.model import SHADING_MODES
 
 
@@ -30,6 +32,7 @@ class BenchResult:
     gl_version: str
     measurements: list[Measurement] = field(default_factory=list)
     uber_checks: list[UberCheck] = field(default_factory=list)
+    option_costs: list[OptionCost] = field(default_factory=list)
 
     def rows(self, program: str = "specialised") -> list[Measurement]:
         return [m for m in self.measurements if m.program == program]
@@ -50,7 +53,9 @@ def run_benchmark(config: BenchConfig, progress: Callable[[str], None] = print,
     scenes = scenes or bench_scenes(config.width, config.height)
     sweep = [(s, mode, level) for s in scenes for mode in SHADING_MODES for level in config.levels]
     pairs = [(s, mode, level) for s in scenes for mode in SHADING_MODES for level in config.uber_levels]
-    total = len(sweep) + 2 * len(pairs)
+    blinn = [(s, mode, level) for s in blinn_scenes(scenes, config.blinn_lights)
+             for mode in SHADING_MODES for level in config.levels]
+    total = len(sweep) + 2 * len(pairs) + len(blinn)
     with Bench(config.width, config.height, ctx) as bench:
         result = BenchResult(config, bench.ctx.info["GL_RENDERER"], bench.ctx.info["GL_VERSION"])
         report = _reporter(result, progress, total)
@@ -61,7 +66,18 @@ def run_benchmark(config: BenchConfig, progress: Callable[[str], None] = print,
             report(specialised)
             report(uber)
             result.uber_checks.append(UberCheck(scene.name, mode, level, difference))
+        for scene, mode, level in blinn:
+            report(bench.measure(scene, mode, level, "blinn", config.frames, config.warmup))
+        result.option_costs = option_costs(bench, option_base(config.width, config.height), config.option_levels,
+                                           config.frames, config.warmup,
+                                           lambda c: progress(option_line(c, result.gl_renderer)))
     return result
+
+
+def option_line(c: OptionCost, gl_renderer: str) -> str:
+    clock = cost_clock(gl_renderer)
+    return (f"[option] {c.option:<36} {c.shading:<7} N={c.level} lecture {c.lecture.cost(clock):8.3f} ms  "
+            f"with it {c.with_option.cost(clock):8.3f} ms  ×{c.ratio(clock):.2f}  Δ {c.max_difference} levels")
 
 
 def _reporter(result: BenchResult, progress: Callable[[str], None], total: int):

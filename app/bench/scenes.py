@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from app.scene.model import ImageSize, Light, Material, MeshSpec, Scene
+from app.scene.model import ImageSize, Light, Lighting, Material, MeshSpec, Scene
 
 ICOSPHERE = "builtin:icosphere:{level}"
 
@@ -32,7 +32,8 @@ class BenchScene:
 
     @property
     def name(self) -> str:
-        return f"{self.light}/{self.material}"
+        blinn = "+blinn" if self.scene.lighting.specular == "blinn" else ""
+        return f"{self.light}/{self.material}{blinn}"
 
 
 def icosphere(level: int) -> MeshSpec:
@@ -46,6 +47,18 @@ def bench_scenes(width: int, height: int) -> list[BenchScene]:
     return [BenchScene(light, material, Scene(lights=(LIGHTS[light],), material=MATERIALS[material],
                                               image=ImageSize(width, height)))
             for light in LIGHTS for material in MATERIALS]
+
+
+def blinn_scenes(scenes: list[BenchScene], lights: tuple[str, ...]) -> list[BenchScene]:
+    """Those of `scenes` lit by `lights`, with the Blinn specular (truth: Blinn's too)."""
+    return [BenchScene(b.light, b.material, b.scene.with_(lighting=Lighting(specular="blinn")))
+            for b in scenes if b.light in lights]
+
+
+def option_base(width: int, height: int) -> Scene:
+    """The scene options are priced on: the spot light (so a soft edge has a
+    cone to soften) and the broad material."""
+    return Scene(lights=(LIGHTS["spot"],), material=MATERIALS["broad"], image=ImageSize(width, height))
 
 
 def at(bench_scene: BenchScene, shading: str, level: int) -> Scene:
