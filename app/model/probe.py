@@ -73,8 +73,8 @@ def probe_pixel(scene: Scene, mesh: PreparedMesh, width: int, height: int, x: in
 
 def _evaluate(scene, view, pixel, triangle, front, point, normal) -> Probe:
     m, lighting = scene.material, scene.lighting
-    mistakes = tuple(x for x in active_mistakes(lighting, "phong") if x != "lecture_interpolation"
-                     and x in active_mistakes(lighting, scene.shading))
+    # Per fragment: the lecture's per-vertex interpolation has no meaning at one point.
+    mistakes = tuple(x for x in active_mistakes(lighting, scene.shading) if x != "lecture_interpolation")
     P = point[None]
     N, has = valid_normals(normal[None], renormalize="no_renormalize" not in mistakes)
     V = view_vectors(P, N, lighting)
