@@ -168,3 +168,13 @@ def test_soft_edge_matches_reference_and_softens(pool, shading):
         row = gpu[H // 2, :, 0]
         steps = np.abs(np.diff(row))
         assert steps.max() < 0.08 and row.max() > 0.3  # no jump of the hard cutoff's size
+
+
+@pytest.mark.parametrize("shading", ("gouraud", "phong"))
+def test_hard_and_soft_spots_in_one_program(pool, shading):
+    """SOFT_EDGE is on for the program as a whole; a spot without an edge in it
+    keeps the hard cutoff (cos γ = cos δ)."""
+    hard = replace(SPOT, edge_deg=0.0, position=(-0.3, 0.8, 2.5), direction=(0.1, -0.3, -1.0))
+    scene = SPHERE.with_(shading=shading, lights=(SPOT, hard))
+    assert "SOFT_EDGE" in Variant.of(scene).options
+    assert_matches_reference(pool, scene, W, H, min_pixels=80)
