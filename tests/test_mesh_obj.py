@@ -1,4 +1,4 @@
-"""OBJ reading: the shared meshes and every quirk the scene format promises."""
+"""OBJ reading: the test meshes and every quirk the scene format promises."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -8,7 +8,7 @@ import pytest
 
 from app.mesh import MeshError, load_mesh, read_mesh
 
-SHARED_MESHES = Path(__file__).resolve().parents[2] / "shared" / "meshes"
+MESHES = Path(__file__).resolve().parent / "data" / "meshes"  # sources in SOURCES.md there
 
 
 def triangle_areas(positions, faces):
@@ -34,10 +34,10 @@ def obj_file_lines(path, keyword):
     return rows
 
 
-# --- shared meshes -----------------------------------------------------------
+# --- test meshes -------------------------------------------------------------
 
 def test_blub_keeps_the_files_normals():
-    path = SHARED_MESHES / "blub_lowres.obj"
+    path = MESHES / "blub_lowres.obj"
     mesh = read_mesh(str(path))
     assert mesh.triangle_count == 1886
     assert mesh.normals_from_file
@@ -54,7 +54,7 @@ def test_blub_keeps_the_files_normals():
 
 
 def test_box_quads_become_twelve_triangles_with_missing_materials_ignored():
-    mesh = read_mesh(str(SHARED_MESHES / "box.obj"))
+    mesh = read_mesh(str(MESHES / "box.obj"))
     assert mesh.triangle_count == 12
     assert triangle_areas(mesh.positions, mesh.faces).sum() == pytest.approx(24.0)
     # The file's per-face normals point out of the cube it describes.
@@ -64,7 +64,7 @@ def test_box_quads_become_twelve_triangles_with_missing_materials_ignored():
 
 
 def test_negative_indices_give_the_same_geometry_as_box():
-    negative = read_mesh(str(SHARED_MESHES / "negative_indices.obj"))
+    negative = read_mesh(str(MESHES / "negative_indices.obj"))
     assert negative.triangle_count == 12
     corner = negative.positions[negative.faces]
     # Same unit cube [-1,1]^3: 12 triangles of area 2, all corners at +-1,
@@ -74,7 +74,7 @@ def test_negative_indices_give_the_same_geometry_as_box():
     centroid = corner.mean(axis=1)
     geometric = signed_normals(negative.positions, negative.faces)
     assert np.all(np.einsum("ij,ij->i", geometric, centroid) > 0)
-    assert load_mesh(str(SHARED_MESHES / "negative_indices.obj")).closed
+    assert load_mesh(str(MESHES / "negative_indices.obj")).closed
 
 
 def test_polygonfaces_pentagon_is_a_fan_of_three_triangles():
@@ -82,7 +82,7 @@ def test_polygonfaces_pentagon_is_a_fan_of_three_triangles():
     # at y = 0 and corner 5 is 500 above its back edge. No triangulation
     # covers it exactly, so it is read as every reader does, a fan from
     # corner 1: the square plus the triangle (1, 4, 5).
-    path = SHARED_MESHES / "polygonfaces.obj"
+    path = MESHES / "polygonfaces.obj"
     mesh = read_mesh(str(path))
     assert mesh.triangle_count == 3
     pentagon = np.array(obj_file_lines(path, "v"), float)

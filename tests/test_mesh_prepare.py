@@ -80,11 +80,11 @@ def test_closed_flags_of_the_builtins():
 
 def test_closed_files_stay_closed_when_vertices_are_split_per_normal():
     from pathlib import Path
-    shared = Path(__file__).resolve().parents[2] / "shared" / "meshes"
-    blub = load_mesh(str(shared / "blub_lowres.obj"))  # one normal per face
+    meshes = Path(__file__).resolve().parent / "data" / "meshes"
+    blub = load_mesh(str(meshes / "blub_lowres.obj"))  # one normal per face
     assert blub.data.vertex_count == 3 * 1886 and blub.closed
-    assert load_mesh(str(shared / "box.obj")).closed
-    assert not load_mesh(str(shared / "polygonfaces.obj")).closed
+    assert load_mesh(str(meshes / "box.obj")).closed
+    assert not load_mesh(str(meshes / "polygonfaces.obj")).closed
 
 
 def test_position_ids_from_the_loader_survive_dropping_unused_vertices(tmp_path):

@@ -3,19 +3,20 @@ from __future__ import annotations
 
 import csv
 import json
-from pathlib import Path
+from importlib import resources
 
 import pytest
 
 from app.scene import (Material, SceneError, list_presets, load_preset, preset_to_dict,
                        presets_dir, save_preset)
 
-TABLE = Path(__file__).resolve().parents[2] / "shared" / "data" / "classic-materials.tsv"
+# The table ships inside the package (app/data/), like the presets made from it.
+TABLE = resources.files("app") / "data" / "classic-materials.tsv"
 PRESET_KEYS = {"format", "name", "ambient", "diffuse", "specular", "shininess"}
 
 
 def table_rows() -> list[dict]:
-    assert TABLE.is_file(), f"the shared materials table is expected at {TABLE}"
+    assert TABLE.is_file(), f"the materials table is expected at {TABLE}"
     lines = [line for line in TABLE.read_text(encoding="utf-8").splitlines()
              if line and not line.startswith("#")]
     return list(csv.DictReader(lines, delimiter="\t"))
@@ -59,13 +60,20 @@ def test_emerald_is_the_default_material():
     assert load_preset("emerald") == Material()
 
 
-def test_list_presets_adds_user_folders_after_the_shipped_ones(tmp_path):
+def test_list_presets_puts_extra_folders_before_the_shipped_ones(tmp_path):
     save_preset(Material(name="mine"), tmp_path / "mine.json")
     save_preset(Material(name="fake"), tmp_path / "emerald.json")
     listed = dict(list_presets([tmp_path, tmp_path / "missing"]))
     assert listed["mine"] == tmp_path / "mine.json"
-    assert listed["emerald"] == presets_dir() / "emerald.json"
+    assert listed["emerald"] == tmp_path / "emerald.json"  # the same rule as the user's folder
+    assert listed["gold"] == presets_dir() / "gold.json"
     assert len(listed) == len(ROWS) + 1
+
+
+def test_shipped_presets_are_read_from_inside_the_package():
+    from importlib import resources
+    assert presets_dir() == resources.files("app") / "presets"
+    assert (presets_dir() / "gold.json").is_file()
 
 
 def test_load_preset_by_path(tmp_path):

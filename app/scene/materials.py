@@ -1,16 +1,26 @@
-"""Materials: inline objects, preset files and the `presets/` folder.
+"""Materials: inline objects, preset files, and presets found by name.
 
 A preset file is {"format": 1, "name": ..., "ambient": ..., "diffuse": ...,
 "specular": ..., "shininess": ...}; a scene's inline material has the same
 form. Colours are RGB or RGBA in [0, 1] (alpha checked, then dropped);
 shininess is the Phong exponent itself.
+
+A name is looked up first in the user's presets folder (app.userdirs), then
+among the presets shipped inside the package (app/presets/, read through
+importlib.resources): a preset the user saved under a shipped name is the one
+that name means on their machine, in the window, on the command line and in
+scene files alike.
 """
 from __future__ import annotations
 
 import os
 from collections.abc import Iterable, Mapping
+from importlib import resources
+from importlib.resources.abc import Traversable
 from pathlib import Path
 from typing import Any
+
+from app import userdirs
 
 from .checks import Where, describe, read_number, read_object, read_string, read_vector, read_whole
 from .jsonfile import dumps, read_json, write_atomic
@@ -19,19 +29,17 @@ from .model import Material
 PRESET_KEYS = ("format", "name", "ambient", "diffuse", "specular", "shininess")
 REQUIRED_KEYS = ("ambient", "diffuse", "specular", "shininess")
 
-# app/scene/materials.py -> app/ ; the repository root is one above.
-_PACKAGE_DIR = Path(__file__).resolve().parents[1]
+
+def presets_dir() -> Traversable:
+    """The shipped presets: `app/presets/`, inside the package in a checkout,
+    an editable install and a wheel alike."""
+    return resources.files("app") / "presets"
 
 
-def presets_dir() -> Path:
-    """The folder of shipped presets: `presets/` beside the `app` package.
-
-    A checkout (or editable install) has it at the repository root; a wheel
-    would carry it inside the package as `app/presets/`.
-    """
-    beside = _PACKAGE_DIR.parent / "presets"
-    inside = _PACKAGE_DIR / "presets"
-    return inside if inside.is_dir() and not beside.is_dir() else beside
+def preset_folders(extra_dirs: Iterable[str | os.PathLike] = ()) -> list:
+    """Where a preset name is looked up, in order, the first match winning:
+    the user's presets folder, then `extra_dirs`, then the shipped presets."""
+    return [userdirs.user_presets_dir(), *map(Path, extra_dirs), presets_dir()]
 
 
 def looks_like_path(text: str) -> bool:
@@ -63,39 +71,40 @@ def material_from_dict(value: Any, where: Where, default_name: str | None = None
     )
 
 
-def _preset_names(folder: Path) -> dict[str, Path]:
+def _preset_names(folder: Traversable) -> dict[str, Traversable]:
     try:
-        entries = sorted(folder.iterdir())
+        entries = sorted(folder.iterdir(), key=lambda p: p.name)
     except OSError:  # a user folder that does not exist (yet) has no presets
         return {}
-    return {p.stem: p for p in entries
-            if p.suffix == ".json" and not p.name.startswith(".") and p.is_file()}
+    return {p.name.removesuffix(".json"): p for p in entries
+            if p.name.endswith(".json") and not p.name.startswith(".") and p.is_file()}
 
 
-def list_presets(extra_dirs: Iterable[str | os.PathLike] = ()) -> list[tuple[str, Path]]:
-    """(name, path) of every preset in presets/ and then in `extra_dirs`.
+def list_presets(extra_dirs: Iterable[str | os.PathLike] = ()) -> list[tuple[str, Traversable]]:
+    """(name, path) of every preset a name reaches, sorted by name.
 
-    Sorted by name within each folder. A name already listed from an earlier
-    folder is skipped, as `load_preset(name)` would find the earlier one.
+    A name in several folders is listed once, with the file `load_preset(name)`
+    reads: the user's own before `extra_dirs` before the shipped one.
     """
-    found: dict[str, Path] = {}
-    for folder in (presets_dir(), *map(Path, extra_dirs)):
+    found: dict[str, Traversable] = {}
+    for folder in preset_folders(extra_dirs):
         for name, path in _preset_names(folder).items():
             found.setdefault(name, path)
-    return list(found.items())
+    return sorted(found.items())
 
 
-def load_preset_file(path: Path, source: str | None = None) -> Material:
-    """A Material from a preset file; a file without `name` is named by its stem."""
+def load_preset_file(path: Path | Traversable, source: str | None = None) -> Material:
+    """A Material from a preset file; a file without `name` is named by its file name."""
     source = str(path) if source is None else source
-    return material_from_dict(read_json(path, source), Where(source), default_name=path.stem)
+    return material_from_dict(read_json(path, source), Where(source), default_name=Path(path.name).stem)
 
 
 def _named_preset(name: str, where: Where) -> Material:
-    path = _preset_names(presets_dir()).get(name)
-    if path is None:
-        where.fail(f'no preset named "{name}" in {presets_dir()}')
-    return load_preset_file(path)
+    for folder in preset_folders():
+        path = _preset_names(folder).get(name)
+        if path is not None:
+            return load_preset_file(path)
+    where.fail(f'no preset named "{name}" in {userdirs.user_presets_dir()} or among the shipped presets')
 
 
 def material_from_value(value: Any, where: Where, base_dir: Path) -> Material:
@@ -110,7 +119,8 @@ def material_from_value(value: Any, where: Where, base_dir: Path) -> Material:
 
 
 def load_preset(name_or_path: str | os.PathLike) -> Material:
-    """A preset by name (from presets/) or by file path (relative to the cwd)."""
+    """A preset by name (the user's presets folder, then the shipped ones) or
+    by file path (relative to the cwd)."""
     if isinstance(name_or_path, str) and not looks_like_path(name_or_path):
         return _named_preset(name_or_path, Where("<preset>"))
     return load_preset_file(Path(name_or_path), str(name_or_path))
