@@ -104,6 +104,38 @@ def test_glb_node_transform_is_applied_with_its_normals(tmp_path):
         np.testing.assert_allclose(mesh.normals[at], [expected] * at.sum(), atol=1e-6)
 
 
+def test_glb_nested_nodes_compose_their_transforms(tmp_path):
+    trimesh = pytest.importorskip("trimesh")
+    part = trimesh.Trimesh(POINTS, FACES, process=False)
+    scene = trimesh.Scene()
+    parent = np.eye(4)
+    parent[:3, 3] = [0, 5, 0]
+    scene.graph.update(frame_from=scene.graph.base_frame, frame_to="parent", matrix=parent)
+    child = np.diag([2.0, 2.0, 2.0, 1.0])
+    scene.add_geometry(part, node_name="child", parent_node_name="parent", transform=child)
+    path = tmp_path / "nested.glb"
+    scene.export(str(path))
+    mesh = read_mesh(str(path))
+    assert not mesh.normals_from_file
+    np.testing.assert_allclose(mesh.positions[mesh.faces], (POINTS * 2 + [0, 5, 0])[FACES], atol=1e-6)
+
+
+def test_stl_with_two_solids_reads_both(tmp_path):
+    lines = []
+    for solid, offset in (("a", 0.0), ("b", 10.0)):
+        lines.append(f"solid {solid}")
+        for face in FACES:
+            lines += ["facet normal 0 0 0", "outer loop"]
+            lines += ["vertex %g %g %g" % tuple(POINTS[i] + [offset, 0, 0]) for i in face]
+            lines += ["endloop", "endfacet"]
+        lines.append(f"endsolid {solid}")
+    path = tmp_path / "two.stl"
+    path.write_text("\n".join(lines) + "\n")
+    mesh = read_mesh(str(path))
+    assert mesh.triangle_count == 8
+    assert mesh.positions[:, 0].min() == 0 and mesh.positions[:, 0].max() == 11
+
+
 @pytest.mark.parametrize("name,content", [
     ("garbage.ply", b"ply\nthis is not a header\n\x00\x01\x02"),
     ("garbage.stl", bytes(range(256)) * 3),

@@ -1,12 +1,14 @@
-"""PLY, STL, OFF and glTF files, read through trimesh and converted at once.
+"""PLY, STL, OFF and glTF files, read through trimesh's public loaders and
+converted at once.
 
 trimesh is imported here only, on first use: starting the program on the
 default scene (a built-in) must not pay for it.
 
-``trimesh.load(..., force="mesh")`` flattens scenes through a concatenation
-that drops the file's vertex normals (a PLY with nx/ny/nz comes back with
-normals recomputed), so scenes are flattened here instead, keeping normals
-only where the file had them.
+The format loaders (`trimesh.exchange.ply.load_ply`, `gltf.load_glb`, ...)
+return plain arrays, with `vertex_normals` only when the file has normals, so
+nothing here builds a trimesh.Trimesh (which would compute normals of its
+own) or looks into trimesh's private state. A glTF scene's node transforms
+are applied here, walking the loader's graph edges from the root.
 """
 from __future__ import annotations
 
@@ -34,24 +36,47 @@ def read_foreign(path: Path, name: str, crease_angle_deg: float) -> MeshData:
 
 
 def _load_parts(path: Path, name: str):
-    """(trimesh.Trimesh, 4x4 transform) for every triangle mesh in the file."""
+    """(arrays of one mesh, 4x4 transform) for every triangle mesh in the file."""
     try:
-        import trimesh
-        loaded = trimesh.load(str(path), file_type=FOREIGN_SUFFIXES[path.suffix.lower()],
-                              process=False)
+        placed = _placed_meshes(_read_with_trimesh(path))
     except Exception as exc:  # trimesh raises anything from KeyError to struct.error
         raise MeshError(name, _load_failure(path, exc)) from None
-    if isinstance(loaded, trimesh.Trimesh):
+    return [(mesh, transform) for mesh, transform in placed
+            if mesh.get("faces") is not None and np.size(mesh["faces"]) and "vertices" in mesh]
+
+
+def _read_with_trimesh(path: Path) -> dict:
+    """The loader's keyword arguments: one mesh, or {"geometry": ..., "graph": ...}."""
+    from trimesh.exchange import gltf, off, ply, stl
+    from trimesh.resolvers import FilePathResolver
+
+    kind = FOREIGN_SUFFIXES[path.suffix.lower()]
+    with open(path, "rb") as file:
+        if kind in ("glb", "gltf"):  # external buffers are looked up beside the file
+            load = gltf.load_glb if kind == "glb" else gltf.load_gltf
+            return load(file, resolver=FilePathResolver(str(path)))
+        return {"ply": ply.load_ply, "stl": stl.load_stl, "off": off.load_off}[kind](file)
+
+
+def _placed_meshes(loaded: dict):
+    """(mesh arrays, transform) pairs; a scene's meshes placed by its node graph."""
+    if "geometry" not in loaded:
         return [(loaded, np.eye(4))]
-    if not isinstance(loaded, trimesh.Scene):
-        return []
-    parts = []
-    for node in loaded.graph.nodes_geometry:
-        transform, geometry_name = loaded.graph[node]
-        mesh = loaded.geometry.get(geometry_name)
-        if isinstance(mesh, trimesh.Trimesh) and len(mesh.faces):
-            parts.append((mesh, np.asarray(transform, np.float64)))
-    return parts
+    geometry = loaded["geometry"]
+    if "graph" not in loaded:  # several solids in one STL: no transforms
+        return [(mesh, np.eye(4)) for mesh in geometry.values()]
+    world = {loaded.get("base_frame", "world"): np.eye(4)}
+    placed = []
+    # The loader lists every parent's edge before its children's edges.
+    for edge in loaded["graph"]:
+        parent = world.get(edge.get("frame_from"))
+        if parent is None:
+            continue  # not reachable from the root: not part of the scene
+        transform = parent @ np.asarray(edge.get("matrix", np.eye(4)), np.float64)
+        world[edge["frame_to"]] = transform
+        if edge.get("geometry") in geometry:
+            placed.append((geometry[edge["geometry"]], transform))
+    return placed
 
 
 def _load_failure(path: Path, exc: Exception) -> str:
@@ -63,15 +88,13 @@ def _load_failure(path: Path, exc: Exception) -> str:
     return f"cannot read {kind} file: {type(exc).__name__}: {exc}"
 
 
-def _part_arrays(mesh, transform: np.ndarray, name: str):
+def _part_arrays(mesh: dict, transform: np.ndarray, name: str):
     """float64 positions, int64 faces and file normals (or None) in scene space."""
-    positions = np.asarray(mesh.vertices, np.float64)
-    faces = np.asarray(mesh.faces, np.int64).reshape(-1, 3)
+    positions = np.asarray(mesh["vertices"], np.float64).reshape(-1, 3)
+    faces = np.asarray(mesh["faces"], np.int64).reshape(-1, 3)
     if faces.size and (faces.min() < 0 or faces.max() >= positions.shape[0]):
         raise MeshError(name, "a face refers to a vertex that does not exist")
-    # Normals the loader found in the file sit in the cache before anything
-    # asks for them; trimesh would otherwise compute them on first access.
-    normals = mesh._cache.cache.get("vertex_normals") if "vertex_normals" in mesh._cache else None
+    normals = mesh.get("vertex_normals")  # present only when the file has normals
     if normals is not None and np.shape(normals) != positions.shape:
         normals = None  # not one per vertex: not usable as vertex normals
     linear = transform[:3, :3]
