@@ -9,12 +9,12 @@ import pytest
 
 from app.scene import Material, Scene, SceneError, load_scene, save_preset
 
-SPEC = Path(__file__).resolve().parents[2] / "shared" / "spec" / "scene-format.md"
+SPEC = Path(__file__).resolve().parents[1] / "docs" / "scene-format.md"
 
 
 def spec_example() -> dict:
-    """The first ```json block of scene-format.md: the example (and default) scene."""
-    assert SPEC.is_file(), f"the shared spec is expected at {SPEC}"
+    """The first ```json block of docs/scene-format.md: the example (and default) scene."""
+    assert SPEC.is_file(), f"the scene format is documented at {SPEC}"
     block = re.search(r"```json\n(.*?)```", SPEC.read_text(encoding="utf-8"), re.DOTALL)
     return json.loads(block.group(1))
 
