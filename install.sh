@@ -6,7 +6,11 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
+PYTHON=${PYTHON:-python3}
 SYSTEM_PACKAGES=(libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri xvfb xdotool)
+# A bare Debian has no python3, and its python3 makes virtual environments only
+# with python3-venv (ensurepip).
+"$PYTHON" -c "import ensurepip, venv" 2>/dev/null || SYSTEM_PACKAGES+=(python3 python3-venv)
 missing=()
 for pkg in "${SYSTEM_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
@@ -18,7 +22,6 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 fi
 
-PYTHON=${PYTHON:-python3}
 [ -x .venv/bin/python ] || "$PYTHON" -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip >/dev/null 2>&1 || true
 .venv/bin/python -m pip install -q -e ".[dev]"
