@@ -1,4 +1,4 @@
-"""The lighting model of spec/lighting-model.md, evaluated in float64 numpy.
+"""The lighting model of docs/lighting-model.md, evaluated in float64 numpy.
 
 This is the independent reference the GPU is checked against, and what the
 pixel probe reports. Every function works on arrays of points: P (n, 3) and

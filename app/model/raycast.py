@@ -1,5 +1,5 @@
 """A float64 reference renderer: one ray per pixel centre, exact hits, the
-lighting model evaluated as spec/lighting-model.md says each shading mode
+lighting model evaluated as docs/lighting-model.md says each shading mode
 does. Slow (pixels × triangles) and meant for small images: it is what the GPU
 output is checked against, and it shares no code with the GPU path."""
 from __future__ import annotations

@@ -1,4 +1,4 @@
-// The Phong lighting model of spec/lighting-model.md, written once and shared by
+// The Phong lighting model of docs/lighting-model.md, written once and shared by
 // the flat (geometry stage), Gouraud (vertex stage) and Phong (fragment stage)
 // programs. Everything is in eye space: the camera at the origin looking down -z.
 //
