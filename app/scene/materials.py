@@ -36,7 +36,7 @@ def presets_dir() -> Traversable:
     return resources.files("app") / "presets"
 
 
-def preset_folders(extra_dirs: Iterable[str | os.PathLike] = ()) -> list:
+def preset_folders(extra_dirs: Iterable[str | os.PathLike] = ()) -> list[Path | Traversable]:
     """Where a preset name is looked up, in order, the first match winning:
     the user's presets folder, then `extra_dirs`, then the shipped presets."""
     return [userdirs.user_presets_dir(), *map(Path, extra_dirs), presets_dir()]
