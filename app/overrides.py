@@ -6,6 +6,7 @@ import re
 from dataclasses import replace
 from pathlib import Path
 
+from app.messages import quoted
 from app.scene.errors import SceneError
 from app.scene.io import load_preset
 from app.scene.model import SHADING_MODES, ImageSize, Scene
@@ -20,7 +21,7 @@ def parse_size(text: str, limit: int) -> ImageSize:
     width, height = (int(g) for g in match.groups()) if match else (0, 0)
     if not (match and 1 <= width <= limit and 1 <= height <= limit):
         raise SceneError("--size", "", f"expected WIDTHxHEIGHT with whole numbers from 1 to {limit}, "
-                                       f"got {text!r}")
+                                       f"got {quoted(text)}")
     return ImageSize(width, height)
 
 
@@ -37,7 +38,7 @@ def apply_overrides(scene: Scene, *, size: str | None = None, shading: str | Non
         scene = replace(scene, image=parse_size(size, max_size))
     if shading is not None:
         if shading not in SHADING_MODES:
-            raise SceneError("--shading", "", f"expected one of {', '.join(SHADING_MODES)}, got {shading!r}")
+            raise SceneError("--shading", "", f"expected one of {', '.join(SHADING_MODES)}, got {quoted(shading)}")
         scene = replace(scene, shading=shading)
     if mesh is not None:
         scene = replace(scene, mesh=replace(scene.mesh, source=mesh_source(mesh)))

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.messages import quoted
+
 from .errors import MeshError
 from .model import MeshData
 
@@ -35,9 +37,10 @@ def _teapot() -> MeshData:
 
 def _icosphere_level(name: str, source: str) -> int:
     text = name[len("icosphere:"):]
-    if not (text.isascii() and text.isdigit()) or int(text) > MAX_ICOSPHERE_LEVEL:
+    # The length test first: int() of thousands of digits is slow, then refused.
+    if not (text.isascii() and text.isdigit() and len(text) <= 3) or int(text) > MAX_ICOSPHERE_LEVEL:
         raise MeshError(source, f"icosphere level must be a whole number from 0 to "
-                                f"{MAX_ICOSPHERE_LEVEL}, got {text!r}")
+                                f"{MAX_ICOSPHERE_LEVEL}, got {quoted(text)}")
     return int(text)
 
 

@@ -1,6 +1,8 @@
 """The one exception type every bad mesh input raises."""
 from __future__ import annotations
 
+from app.messages import one_line, shown
+
 
 class MeshError(ValueError):
     """A mesh source that cannot be read or makes no sense.
@@ -14,6 +16,7 @@ class MeshError(ValueError):
         self.source = source
         self.problem = problem
         self.line = line
-        where = f"{source}: line {line}: " if line is not None else f"{source}: "
+        name = shown(source)  # a megabyte path would bury the problem
+        where = f"{name}: line {line}: " if line is not None else f"{name}: "
         # Keep the message on one line whatever the wrapped exception said.
-        super().__init__(" ".join((where + problem).split()))
+        super().__init__(one_line(where + problem))

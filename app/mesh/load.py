@@ -4,6 +4,8 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from app.messages import quoted
+
 from .builtins import PREFIX, builtin_mesh
 from .errors import MeshError
 from .foreign import FOREIGN_SUFFIXES, read_foreign
@@ -37,7 +39,8 @@ def read_mesh(source: str, crease_angle_deg: float = 180.0) -> MeshData:
         _read_bytes(path, source)  # same clear message for a missing file
         return read_foreign(path, source, crease_angle_deg)
     known = ", ".join(sorted([".obj", *FOREIGN_SUFFIXES]))
-    raise MeshError(source, f"unsupported mesh file type {suffix or '(none)'!r} (known: {known})")
+    kind = quoted(suffix) if suffix else "'(none)'"
+    raise MeshError(source, f"unsupported mesh file type {kind} (known: {known})")
 
 
 def _check_crease(source: str, crease_angle_deg: float) -> None:

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.messages import quoted
+
 from .obj_records import SPACE
 
 
@@ -84,5 +86,5 @@ def _first_bad_line(payload: bytes, dtype) -> tuple[int, str]:
             except ValueError:
                 text = token.decode("utf-8", "replace")
                 kind = "a number" if dtype == np.float64 else "an index"
-                return row, f"{text!r} is not {kind}"
+                return row, f"{quoted(text)} is not {kind}"
     return 0, "unreadable numbers"

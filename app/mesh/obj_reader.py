@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.messages import quoted
+
 from .assemble import assemble_mesh
 from .errors import MeshError
 from .model import MeshData
@@ -67,7 +69,7 @@ def _refuse_non_finite(positions: np.ndarray, records: Records, where: _Locator)
     line = records.payload.split(b"\n")[row].split()
     token = next((t for t in line if not np.all(np.isfinite(np.fromstring(t, sep=" ")))),
                  b"?").decode()
-    raise where.error(records, row, f"vertex has non-finite coordinate {token!r}")
+    raise where.error(records, row, f"vertex has non-finite coordinate {quoted(token)}")
 
 
 def _resolve_corners(corners, records: ObjRecords, where: _Locator):

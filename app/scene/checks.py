@@ -12,6 +12,8 @@ from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, NoReturn
 
+from app.messages import quoted
+
 from .errors import SceneError
 
 
@@ -36,7 +38,7 @@ def describe(value: Any) -> str:
     if value is None or isinstance(value, bool):
         return {None: "null", True: "true", False: "false"}[value]
     if isinstance(value, str):
-        return '"' + value.replace('"', '\\"') + '"'
+        return quoted(value, json_spelling=True)
     if isinstance(value, Mapping):
         return "an object"
     if isinstance(value, (list, tuple)):
@@ -48,15 +50,23 @@ def describe(value: Any) -> str:
 
 def _describe_number(value: numbers.Real) -> str:
     if isinstance(value, numbers.Integral):
-        digits = str(int(value))
-        # Keeps the message one readable line for absurd integers like 10**400.
-        return digits if len(digits) <= 20 else f"an integer of {len(digits.lstrip('-'))} digits"
+        # Keeps the message one readable line for absurd integers like 10**400;
+        # counted without str(), which refuses past 4300 digits.
+        digits = _decimal_digits(int(value))
+        return str(int(value)) if digits <= 20 else f"an integer of {digits} digits"
     x = float(value)
     if math.isnan(x):
         return "NaN"
     if math.isinf(x):
         return "Infinity" if x > 0 else "-Infinity"
     return repr(x)
+
+
+def _decimal_digits(n: int) -> int:
+    n = abs(n)
+    # 10**k <= n < 10**(k + 2), from n's bit length; one comparison settles it.
+    k = max(int((n.bit_length() - 1) * 0.30102999566398120), 0)
+    return k + 1 + (n >= 10 ** (k + 1))
 
 
 def read_object(value: Any, where: Where, allowed: Collection[str]) -> Mapping:

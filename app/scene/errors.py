@@ -1,6 +1,8 @@
 """The one error a scene or preset file can raise: where it is and what was wrong."""
 from __future__ import annotations
 
+from app.messages import one_line, shown
+
 NO_FILE = "<scene>"  # `source` when the data did not come from a file
 
 
@@ -22,9 +24,10 @@ class SceneError(ValueError):
         super().__init__(self._one_line())
 
     def _one_line(self) -> str:
-        parts = [self.source, self.path, self.message]
-        # Newlines would break the "one line on stderr" promise of the CLI.
-        return ": ".join(p for p in parts if p).replace("\n", " ")
+        parts = [shown(self.source), shown(self.path), self.message]
+        # Newlines would break the "one line on stderr" promise of the CLI, and
+        # a megabyte key or file name would bury what went wrong.
+        return one_line(": ".join(p for p in parts if p))
 
     def __reduce__(self):  # keep pickling (multiprocessing) working
         return (type(self), (self.source, self.path, self.message))

@@ -12,6 +12,8 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
+from app.messages import quoted
+
 from .checks import Where, describe, read_number, read_object, read_string, read_vector, read_whole
 from .jsonfile import dumps, read_json, write_atomic
 from .model import Material
@@ -94,7 +96,7 @@ def load_preset_file(path: Path, source: str | None = None) -> Material:
 def _named_preset(name: str, where: Where) -> Material:
     path = _preset_names(presets_dir()).get(name)
     if path is None:
-        where.fail(f'no preset named "{name}" in {presets_dir()}')
+        where.fail(f"no preset named {quoted(name, json_spelling=True)} in {presets_dir()}")
     return load_preset_file(path)
 
 
