@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import math
+import os
+import stat
 from pathlib import Path
 
 from app.messages import quoted
@@ -9,6 +11,7 @@ from app.messages import quoted
 from .builtins import PREFIX, builtin_mesh
 from .errors import MeshError
 from .foreign import FOREIGN_SUFFIXES, read_foreign
+from .limits import MAX_MESH_FILE_BYTES, check_file_size
 from .model import MeshData, PreparedMesh
 from .obj_reader import parse_obj
 from .prepare import prepare
@@ -30,7 +33,7 @@ def read_mesh(source: str, crease_angle_deg: float = 180.0) -> MeshData:
     if source.startswith(PREFIX):
         return builtin_mesh(source)
     path = Path(source)
-    if path.is_dir():
+    if _is_dir(path, source):
         raise MeshError(source, "is a directory, not a mesh file")
     suffix = path.suffix.lower()
     if suffix == ".obj":
@@ -49,9 +52,29 @@ def _check_crease(source: str, crease_angle_deg: float) -> None:
         raise MeshError(source, f"crease_angle_deg must be from 0 to 180, got {crease_angle_deg!r}")
 
 
-def _read_bytes(path: Path, source: str) -> bytes:
+def _is_dir(path: Path, source: str) -> bool:
     try:
-        return path.read_bytes()
+        return stat.S_ISDIR(os.stat(path).st_mode)
+    except (FileNotFoundError, NotADirectoryError):
+        return False  # said later, once the type is known to be a mesh's
+    except OSError as exc:  # a name too long, a folder without permission
+        raise MeshError(source, f"cannot read file: {exc.strerror or exc}") from None
+    except ValueError:  # os.stat refuses a NUL byte before asking the system
+        raise MeshError(source, "cannot read file: the name holds a NUL character") from None
+
+
+def _read_bytes(path: Path, source: str) -> bytes:
+    """The file's bytes, refused unread when it is not a plain file or over the size limit."""
+    try:
+        # Non-blocking, so that opening a FIFO returns at once to be refused.
+        with os.fdopen(os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0)), "rb") as f:
+            info = os.fstat(f.fileno())
+            if not stat.S_ISREG(info.st_mode):  # a FIFO or device would never end
+                raise MeshError(source, "is not a regular file")
+            check_file_size(info.st_size, source)
+            data = f.read(MAX_MESH_FILE_BYTES + 1)  # a file that grows while read
+        check_file_size(len(data), source)
+        return data
     except FileNotFoundError:
         raise MeshError(source, "no such file") from None
     except IsADirectoryError:

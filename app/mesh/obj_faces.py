@@ -110,7 +110,8 @@ def _corners_per_face(starts, line_ends) -> np.ndarray:
     sizes = tokens_per_line(starts, line_ends, uniform=guess or None)
     short = np.flatnonzero(sizes < 3)
     if short.size:
-        raise PayloadError(int(short[0]), f"needs at least 3 corners, has {sizes[short[0]]}")
+        raise PayloadError(int(short[0]), f"needs at least 3 corners, has {sizes[short[0]]}",
+                           short=True)
     return sizes
 
 

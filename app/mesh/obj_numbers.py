@@ -17,10 +17,11 @@ from .obj_records import SPACE
 class PayloadError(Exception):
     """A payload line is malformed; ``row`` is its index among the records."""
 
-    def __init__(self, row: int, problem: str):
+    def __init__(self, row: int, problem: str, short: bool = False):
         super().__init__(problem)
         self.row = row
         self.problem = problem
+        self.short = short  # too few numbers or corners on the line
 
 
 def token_starts(buf: np.ndarray) -> np.ndarray:
@@ -62,7 +63,7 @@ def parse_float_rows(payload: bytes, line_ends: np.ndarray) -> np.ndarray:
     counts = tokens_per_line(starts, line_ends, uniform=3)
     short = np.flatnonzero(counts < 3)
     if short.size:
-        raise PayloadError(int(short[0]), f"needs 3 numbers, has {counts[short[0]]}")
+        raise PayloadError(int(short[0]), f"needs 3 numbers, has {counts[short[0]]}", short=True)
     if values.shape[0] == 3 * rows:
         return values.reshape(rows, 3)
     first = np.cumsum(counts) - counts

@@ -17,7 +17,8 @@ from .errors import MeshError
 from .model import MeshData
 from .normals import unit_normals
 from .obj_faces import parse_face_corners
-from .obj_numbers import PayloadError, parse_float_rows
+from .limits import MAX_CORNERS, MAX_FACES, MAX_VERTICES, check_count
+from .obj_numbers import PayloadError, parse_float_rows, token_starts
 from .obj_records import ObjRecords, Records, split_records
 from .obj_text import ObjText, clean_obj_text
 from .polygons import triangulate
@@ -27,7 +28,8 @@ def parse_obj(raw: bytes, name: str, crease_angle_deg: float = 180.0) -> MeshDat
     """MeshData from the bytes of an OBJ file (``name`` is used in errors)."""
     text = clean_obj_text(raw, name)
     records = split_records(text.data)
-    where = _Locator(text, name)
+    _check_counts(records, name)
+    where = _Locator(text, raw, name)
     positions = where.rows(records.vertices, "vertex")
     _refuse_non_finite(positions, records.vertices, where)
     normals = unit_normals(where.rows(records.normals, "normal"))
@@ -36,7 +38,7 @@ def parse_obj(raw: bytes, name: str, crease_angle_deg: float = 180.0) -> MeshDat
     try:
         corners = parse_face_corners(records.faces.payload, records.faces.line_ends)
     except PayloadError as exc:
-        raise where.error(records.faces, exc.row, f"face {exc.problem}") from None
+        raise where.error(records.faces, exc.row, f"face {where.explain(records.faces, exc, 'an index')}") from None
     vertex, normal = _resolve_corners(corners, records, where)
     triangles = triangulate(positions, vertex, corners.sizes)
     corner_normal = normal[triangles] if records.normals.count else None
@@ -44,11 +46,23 @@ def parse_obj(raw: bytes, name: str, crease_angle_deg: float = 180.0) -> MeshDat
                          crease_angle_deg, name)
 
 
+def _check_counts(records: ObjRecords, name: str) -> None:
+    """The limits of app.mesh.limits, before any number is parsed."""
+    check_count(records.vertices.count, MAX_VERTICES, "vertices", name)
+    check_count(records.normals.count, MAX_VERTICES, "normals", name)
+    check_count(records.faces.count, MAX_FACES, "faces", name)
+    payload = records.faces.payload
+    # Each corner takes at least two bytes, so most files need no exact count.
+    if len(payload) // 2 > MAX_CORNERS:
+        corners = token_starts(np.frombuffer(payload, np.uint8)).shape[0]
+        check_count(corners, MAX_CORNERS, "face corners", name)
+
+
 class _Locator:
     """Turns a record's row into the file's line number for error messages."""
 
-    def __init__(self, text: ObjText, name: str):
-        self.text, self.name = text, name
+    def __init__(self, text: ObjText, raw: bytes, name: str):
+        self.text, self.raw, self.name = text, raw, name
 
     def error(self, records: Records, row: int, problem: str) -> MeshError:
         line = self.text.line_number(int(records.lines[row]))
@@ -58,7 +72,21 @@ class _Locator:
         try:
             return parse_float_rows(records.payload, records.line_ends)
         except PayloadError as exc:
-            raise self.error(records, exc.row, f"{what} {exc.problem}") from None
+            raise self.error(records, exc.row, f"{what} {self.explain(records, exc)}") from None
+
+    def explain(self, records: Records, exc: PayloadError, kind: str = "a number") -> str:
+        """The problem, naming the token a '#' cut short if that is why the
+        line came up short: MSVC writes NaN as ``1.#IND``."""
+        if not exc.short:
+            return exc.problem
+        logical = int(records.lines[exc.row])
+        as_written = clean_obj_text(self.raw, self.name, keep_comments=True).data
+        line = as_written.split(b"\n", logical + 1)[logical]
+        cut = next((t for t in line.split()[1:] if b"#" in t[1:]), None)
+        if cut is None:
+            return exc.problem
+        token = quoted(cut.decode("utf-8", "replace"))
+        return f"{exc.problem}: {token} is not {kind} (a '#' starts a comment)"
 
 
 def _refuse_non_finite(positions: np.ndarray, records: Records, where: _Locator) -> None:

@@ -48,8 +48,12 @@ class ObjText:
         return int(self._physical_line[logical_index]) + 1
 
 
-def clean_obj_text(raw: bytes, name: str) -> ObjText:
-    """Decode and normalise an OBJ file's bytes, refusing binary data."""
+def clean_obj_text(raw: bytes, name: str, keep_comments: bool = False) -> ObjText:
+    """Decode and normalise an OBJ file's bytes, refusing binary data.
+
+    keep_comments: leave trailing comments in (for messages that quote a
+    line as written); logical lines are the same either way.
+    """
     if not raw:
         raise MeshError(name, "file is empty")
     data = _decode(raw, name)
@@ -62,7 +66,7 @@ def clean_obj_text(raw: bytes, name: str) -> ObjText:
         data = _CONTINUATION.sub(b" ", data)
     if any(space in data for space in (b"\t", b"\r", b"\v", b"\f")):
         data = data.translate(_SPACES)
-    if b"#" in data:
+    if b"#" in data and not keep_comments:
         data = _strip_comments(data)
     if not data.endswith(b"\n"):
         data += b"\n"

@@ -15,9 +15,13 @@ from pathlib import Path
 from typing import Any
 
 from .errors import SceneError
+from .limits import MAX_JSON_BYTES, MAX_NUMBER_CHARS, check_json_depth, check_json_size
 
 # A JSON string, or one of the non-finite literals Python's json accepts.
 _STRING_OR_CONSTANT = re.compile(r'"(?:[^"\\]|\\.)*"|(-?Infinity|NaN)', re.DOTALL)
+# A JSON string, or a number at least MAX_NUMBER_CHARS + 1 characters long.
+_STRING_OR_LONG_NUMBER = re.compile(
+    r'"(?:[^"\\]|\\.)*"|(-?[0-9][0-9.eE+-]{%d,})' % MAX_NUMBER_CHARS, re.DOTALL)
 
 
 class JsonObject(dict):
@@ -38,22 +42,48 @@ def _line_column(text: str, pos: int) -> tuple[int, int]:
     return line, pos - (text.rfind("\n", 0, pos) + 1) + 1
 
 
+def _position(text: str, pattern: re.Pattern) -> str:
+    """'line L column C' of the first match of `pattern`'s group 1 outside strings.
+
+    json gives no position to its hooks; the first such token outside a
+    string is the one it is parsing, as parsing goes left to right.
+    """
+    match = next((m for m in pattern.finditer(text) if m.group(1)), None)
+    if match is None:  # cannot happen for text json has parsed this far
+        return "somewhere"
+    line, column = _line_column(text, match.start(1))
+    return f"line {line} column {column}"
+
+
 def _constant_refuser(text: str, source: str):
     def refuse(name: str) -> None:
-        # json gives no position to parse_constant; the first literal outside
-        # a string is the one it is parsing, as parsing goes left to right.
-        match = next(m for m in _STRING_OR_CONSTANT.finditer(text) if m.group(1))
-        line, column = _line_column(text, match.start(1))
-        raise SceneError(source, "", f"line {line} column {column}: {name} is not allowed "
-                                     "(every number must be finite)")
+        raise SceneError(source, "", f"{_position(text, _STRING_OR_CONSTANT)}: {name} is not "
+                                     "allowed (every number must be finite)")
     return refuse
 
 
+def _number_reader(text: str, source: str, convert):
+    def read(token: str):
+        # Also keeps int() from refusing (past 4300 digits) with a traceback.
+        if len(token) > MAX_NUMBER_CHARS:
+            raise SceneError(source, "", f"{_position(text, _STRING_OR_LONG_NUMBER)}: a number "
+                                         f"of {len(token)} characters (at most {MAX_NUMBER_CHARS})")
+        return convert(token)
+    return read
+
+
 def parse_json(text: str, source: str) -> Any:
-    """Parse JSON text; any problem is a SceneError naming line and column."""
+    """Parse JSON text; any problem is a SceneError naming line and column.
+
+    Texts over the limits of app.scene.limits are refused before parsing.
+    """
+    check_json_size(len(text), source, "the text")
+    check_json_depth(text, source)
     try:
         return json.loads(text, object_pairs_hook=_object_from_pairs,
-                          parse_constant=_constant_refuser(text, source))
+                          parse_constant=_constant_refuser(text, source),
+                          parse_int=_number_reader(text, source, int),
+                          parse_float=_number_reader(text, source, float))
     except json.JSONDecodeError as e:
         raise SceneError(source, "", f"invalid JSON at line {e.lineno} column {e.colno}: {e.msg}") from None
     except RecursionError:
@@ -63,7 +93,7 @@ def parse_json(text: str, source: str) -> Any:
 def read_text(path: Path, source: str) -> str:
     """A file's text as UTF-8 (a leading byte-order mark is dropped)."""
     try:
-        data = path.read_bytes()
+        data = _read_bounded(path, source)
     except OSError as e:
         raise SceneError(source, "", f"cannot read the file: {e.strerror or e}") from None
     try:
@@ -73,6 +103,15 @@ def read_text(path: Path, source: str) -> str:
                                      f"at offset {e.start})") from None
     # Editors on Windows write a BOM; it carries no meaning in UTF-8.
     return text.removeprefix("\ufeff")
+
+
+def _read_bounded(path: Path, source: str) -> bytes:
+    """The file's bytes, refused unread when over MAX_JSON_BYTES."""
+    with open(path, "rb") as f:
+        check_json_size(os.fstat(f.fileno()).st_size, source)
+        data = f.read(MAX_JSON_BYTES + 1)  # a file that grows while read
+    check_json_size(len(data), source)
+    return data
 
 
 def read_json(path: str | os.PathLike, source: str | None = None) -> Any:
