@@ -5,7 +5,6 @@ from __future__ import annotations
 import io
 import json
 import os
-import zlib
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +12,7 @@ import numpy as np
 from app.scene.errors import SceneError
 from app.scene.io import scene_to_dict
 from app.scene.jsonfile import parse_json, write_atomic
+from app.scene.png_text import read_png_text
 from app.scene.model import Scene
 
 SCENE_CHUNK_KEY = "lighting-explorer:scene"
@@ -37,16 +37,12 @@ def write_png(path: str | os.PathLike, image: np.ndarray, scene: Scene | None = 
 
 
 def read_png_scene(path: str | os.PathLike) -> dict:
-    """The scene dict embedded in one of our PNGs; SceneError if there is none."""
-    from PIL import Image, UnidentifiedImageError
+    """The scene dict embedded in one of our PNGs; SceneError if there is none.
 
+    Only the chunk list is read (app.scene.png_text), never the picture.
+    """
     source = str(path)
-    try:
-        with Image.open(path) as png:
-            png.load()
-            text = png.text.get(SCENE_CHUNK_KEY) if hasattr(png, "text") else None
-    except (OSError, UnidentifiedImageError, zlib.error, ValueError) as exc:
-        raise SceneError(source, "", f"cannot read the PNG: {exc}") from None
+    text = read_png_text(path, SCENE_CHUNK_KEY, source)
     if text is None:
         raise SceneError(source, "", "this PNG carries no Lighting Explorer scene")
     return parse_json(text, source)
