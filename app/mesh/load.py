@@ -11,7 +11,7 @@ from app.messages import quoted
 from .builtins import PREFIX, builtin_mesh
 from .errors import MeshError
 from .foreign import FOREIGN_SUFFIXES, read_foreign
-from .limits import MAX_MESH_FILE_BYTES, check_file_size
+from .limits import check_file_size
 from .model import MeshData, PreparedMesh
 from .obj_reader import parse_obj
 from .prepare import prepare
@@ -72,7 +72,9 @@ def _read_bytes(path: Path, source: str) -> bytes:
             if not stat.S_ISREG(info.st_mode):  # a FIFO or device would never end
                 raise MeshError(source, "is not a regular file")
             check_file_size(info.st_size, source)
-            data = f.read(MAX_MESH_FILE_BYTES + 1)  # a file that grows while read
+            # One byte more than the size shows a file growing while read; never
+            # ask for the limit itself, which read() would allocate at once.
+            data = f.read(info.st_size + 1)
         check_file_size(len(data), source)
         return data
     except FileNotFoundError:

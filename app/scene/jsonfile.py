@@ -108,8 +108,11 @@ def read_text(path: Path, source: str) -> str:
 def _read_bounded(path: Path, source: str) -> bytes:
     """The file's bytes, refused unread when over MAX_JSON_BYTES."""
     with open(path, "rb") as f:
-        check_json_size(os.fstat(f.fileno()).st_size, source)
-        data = f.read(MAX_JSON_BYTES + 1)  # a file that grows while read
+        size = os.fstat(f.fileno()).st_size
+        check_json_size(size, source)
+        # One byte more than the size shows a file growing while read (or a
+        # FIFO, whose size is 0); never ask for more, which read() would allocate.
+        data = f.read(size + 1) if size else f.read(MAX_JSON_BYTES + 1)
     check_json_size(len(data), source)
     return data
 

@@ -30,17 +30,24 @@ def read_png_text(path: str | os.PathLike, keyword: str, source: str) -> str | N
     """The text of the first tEXt/zTXt/iTXt chunk named `keyword`, or None
     if the PNG has none; SceneError if it is no PNG, corrupt or over the limit."""
     try:
-        # Non-blocking, so that opening a FIFO returns at once to be refused.
-        with os.fdopen(os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0)), "rb") as f:
-            if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
-                raise _Corrupt("not a regular file")
+        with _open_file(path, source) as f:
             return _find_text(f, keyword.encode("latin-1"), source)
     except OSError as exc:
         raise SceneError(source, "", f"cannot read the PNG: {exc.strerror or exc}") from None
-    except ValueError:  # the system was never asked: a NUL in the name
-        raise SceneError(source, "", "cannot read the PNG: the name holds a NUL character") from None
     except _Corrupt as exc:
         raise SceneError(source, "", f"cannot read the PNG: {exc}") from None
+
+
+def _open_file(path: str | os.PathLike, source: str) -> BinaryIO:
+    try:
+        # Non-blocking, so that opening a FIFO returns at once to be refused.
+        f = os.fdopen(os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0)), "rb")
+    except ValueError:  # the system was never asked: a NUL in the name
+        raise SceneError(source, "", "cannot read the PNG: the name holds a NUL character") from None
+    if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
+        f.close()
+        raise SceneError(source, "", "cannot read the PNG: not a regular file")
+    return f
 
 
 def _find_text(f: BinaryIO, keyword: bytes, source: str) -> str | None:

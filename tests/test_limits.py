@@ -1,0 +1,296 @@
+"""The readers' stated limits (docs/limits.md), and the inputs fuzzing and users
+found, kept as regression tests: each is refused with one short line, exit 2 on
+the command line, never a traceback."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import tracemalloc
+import zlib
+
+import numpy as np
+import pytest
+
+from app.api import load_scene
+from app.mesh import limits as mesh_limits
+from app.mesh import obj_reader
+from app.mesh.errors import MeshError
+from app.mesh.load import load_mesh
+from app.messages import MESSAGE_CHARS, one_line, quoted, shown
+from app.scene.errors import SceneError
+from app.scene.io import load_preset, scene_from_dict
+from app.scene.limits import MAX_JSON_BYTES, MAX_JSON_DEPTH, MAX_NUMBER_CHARS, MAX_PNG_TEXT_BYTES
+from app.scene.model import Scene
+from app.screenshot import png_bytes
+from fuzz_support import assert_one_line
+from test_fuzz_png import BASE, KEY, SIGNATURE, chunk
+
+SMALL = {"image": {"width": 8, "height": 6}, "mesh": {"source": "builtin:icosphere:1"}}
+TRIANGLE = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+MEGABYTE = 1_000_000  # "a 1 MB value", as the issue has it; under MAX_JSON_BYTES
+
+
+def render(tmp_path, scene_path):
+    """`lighting-explorer render` as a user runs it: (exit status, stderr)."""
+    out = tmp_path / "out.png"
+    done = subprocess.run([sys.executable, "-m", "app.cli", "render", str(scene_path), "--out", str(out)],
+                          capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert not out.exists()
+    return done.returncode, done.stderr
+
+
+def assert_refused(code, err, *expected):
+    assert code == 2, err[-2000:]
+    assert err.count("\n") == 1 and "Traceback" not in err, err[-2000:]
+    assert len(err) <= MESSAGE_CHARS + 40, f"{len(err)} characters"
+    for text in expected:
+        assert text in err, err
+
+
+def embed(scene_text: str) -> bytes:
+    """One of our PNGs, its scene text replaced by `scene_text`."""
+    itxt = KEY + b"\0\x01\x00\0\0" + zlib.compress(scene_text.encode())
+    image = [c for c in BASE if not c[0].endswith(b"Xt")]
+    return SIGNATURE + b"".join(chunk(k, d) for k, d in [image[0], (b"iTXt", itxt), *image[1:]])
+
+
+HUGE_NUMBER = '{"camera": {"far": 1' + "0" * 5000 + "}}"
+
+
+def test_number_past_4300_digits_in_a_scene_exits_2(tmp_path):
+    scene = tmp_path / "big.json"
+    scene.write_text(HUGE_NUMBER)
+    assert_refused(*render(tmp_path, scene), "big.json", "line 1 column 20",
+                   f"a number of 5001 characters (at most {MAX_NUMBER_CHARS})")
+
+
+def test_number_past_4300_digits_in_a_png_scene_exits_2(tmp_path):
+    png = tmp_path / "big.png"
+    png.write_bytes(embed(HUGE_NUMBER))
+    assert_refused(*render(tmp_path, png), "big.png", "a number of 5001 characters")
+
+
+@pytest.mark.parametrize("case, expected", [
+    ("mesh source", ("aaaa.obj (", "characters): cannot read file: File name too long")),
+    ("key", ("long.json: aaaa", f"({MEGABYTE} characters): unknown key")),
+    ("preset name", ('no preset named "aaaa', f"({MEGABYTE} characters) in")),
+])
+def test_megabyte_values_are_cut_in_the_message(tmp_path, case, expected):
+    long = "a" * MEGABYTE
+    data = {"mesh source": {**SMALL, "mesh": {"source": long + ".obj"}},
+            "key": {**SMALL, long: 1},
+            "preset name": {**SMALL, "material": long}}[case]
+    scene = tmp_path / "long.json"
+    scene.write_text(json.dumps(data))
+    assert_refused(*render(tmp_path, scene), *expected)
+
+
+def test_megabyte_coordinate_is_cut_in_the_message(tmp_path):
+    (tmp_path / "long.obj").write_text("v 1" + "2" * MEGABYTE + "x 0 0\n" + TRIANGLE)
+    scene = tmp_path / "s.json"
+    scene.write_text(json.dumps({**SMALL, "mesh": {"source": "long.obj"}}))
+    assert_refused(*render(tmp_path, scene), "line 1: vertex '12222", f"({MEGABYTE + 2} characters) is not a number")
+
+
+def test_msvc_nan_names_the_bad_token(tmp_path):
+    path = tmp_path / "ind.obj"
+    path.write_text("v 1.#IND -1.#IND 1.#IND\n" + TRIANGLE)
+    with pytest.raises(MeshError) as caught:
+        load_mesh(str(path))
+    assert str(caught.value) == (f"{path}: line 1: vertex needs 3 numbers, has 1: '1.#IND' is not "
+                                 "a number (a '#' starts a comment)")
+
+
+def test_a_comment_inside_a_face_names_the_corner(tmp_path):
+    path = tmp_path / "f.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2#3 3\n")
+    with pytest.raises(MeshError, match=r"line 4: face needs at least 3 corners, has 2: '2#3' is not an index"):
+        load_mesh(str(path))
+
+
+def test_a_short_line_without_a_comment_keeps_its_message(tmp_path):
+    path = tmp_path / "short.obj"
+    path.write_text("v 1 2 # three\n" + TRIANGLE)
+    with pytest.raises(MeshError, match=r"line 1: vertex needs 3 numbers, has 2$"):
+        load_mesh(str(path))
+
+
+# --- JSON limits ---------------------------------------------------------------
+
+def test_scene_file_over_the_size_limit_is_refused_unread(tmp_path):
+    path = tmp_path / "huge.json"
+    with open(path, "wb") as f:
+        f.truncate(MAX_JSON_BYTES + 1)  # sparse: its size says it all
+    with pytest.raises(SceneError, match=f"the file is {MAX_JSON_BYTES + 1} bytes, more than the {MAX_JSON_BYTES}"):
+        load_scene(path)
+    with pytest.raises(SceneError, match="more than the"):
+        load_preset(path)
+
+
+def test_scene_at_the_size_limit_is_parsed(tmp_path):
+    text = json.dumps(SMALL)
+    path = tmp_path / "padded.json"
+    path.write_text(text[:-1] + " " * (MAX_JSON_BYTES - len(text)) + "}")
+    assert path.stat().st_size == MAX_JSON_BYTES
+    assert load_scene(path).image.width == 8
+
+
+@pytest.mark.parametrize("depth, refused", [(MAX_JSON_DEPTH, False), (MAX_JSON_DEPTH + 1, True)])
+def test_nesting_past_the_depth_limit_is_refused_by_line(depth, refused, tmp_path):
+    # The top-level object is one level; "x" holds depth - 1 nested lists.
+    text = '{\n"two_sided": "[{\\"", "x":\n' + "[" * (depth - 1) + "]" * (depth - 1) + "}"
+    path = tmp_path / "deep.json"
+    path.write_text(text)
+    with pytest.raises(SceneError) as caught:
+        load_scene(path)
+    message = assert_one_line(caught.value)
+    if refused:
+        assert message.endswith(f"deep.json: line 3: nested more than {MAX_JSON_DEPTH} deep (a scene nests 4 deep)")
+    else:  # parsed, then refused for what it says; brackets in strings never count
+        assert message.endswith("deep.json: x: unknown key (expected one of: format, mesh, transform, "
+                                "shading, two_sided, camera, lights, material, background, image)")
+
+
+def test_escaped_quotes_do_not_hide_brackets_from_the_depth_check(tmp_path):
+    path = tmp_path / "deep.json"
+    path.write_text('{"a": "\\\\", "b": ' + "[" * 40 + "]" * 40 + "}")
+    with pytest.raises(SceneError, match="nested more than"):
+        load_scene(path)
+
+
+@pytest.mark.parametrize("token, refused", [
+    ("1" * MAX_NUMBER_CHARS, False), ("1" * (MAX_NUMBER_CHARS + 1), True),
+    ("0." + "1" * MAX_NUMBER_CHARS, True), ("-1e" + "9" * MAX_NUMBER_CHARS, True),
+])
+def test_number_length_limit(token, refused):
+    from app.scene.jsonfile import parse_json
+    before = '{"near": "' + "9" * 500 + '", "far": '  # a long string of digits is no number
+    text = before + token + "}"
+    if refused:
+        with pytest.raises(SceneError, match=f"line 1 column {len(before) + 1}: a number of {len(token)} characters"):
+            parse_json(text, "n.json")
+    else:
+        assert parse_json(text, "n.json")["far"] == int(token)
+
+
+def test_integer_past_4300_digits_in_a_dict_is_described_not_converted():
+    with pytest.raises(SceneError, match=r"camera.near: expected a finite number, got an integer of 5001 digits"):
+        scene_from_dict({"camera": {"near": 10 ** 5000}})
+
+
+# --- PNG limits ----------------------------------------------------------------
+
+def test_png_scene_chunk_over_the_limit_is_refused_unread(tmp_path):
+    path = tmp_path / "big.png"
+    text = json.dumps(SMALL) + " " * MAX_PNG_TEXT_BYTES
+    ihdr = BASE[0]
+    path.write_bytes(SIGNATURE + chunk(*ihdr) + chunk(b"tEXt", KEY + b"\0" + text.encode()) + chunk(b"IEND", b""))
+    with pytest.raises(SceneError, match=f"embedded scene text is {len(KEY) + 1 + len(text)} bytes, more than"):
+        load_scene(path)
+
+
+def test_png_scene_that_inflates_past_the_limit_is_refused(tmp_path):
+    path = tmp_path / "bomb.png"
+    bomb = zlib.compress(b" " * (64 << 20), 9)  # 64 KB that would inflate to 64 MB
+    path.write_bytes(SIGNATURE + chunk(*BASE[0]) + chunk(b"zTXt", KEY + b"\0\0" + bomb) + chunk(b"IEND", b""))
+    tracemalloc.start()
+    try:
+        with pytest.raises(SceneError, match=f"inflates past the {MAX_PNG_TEXT_BYTES} bytes"):
+            load_scene(path)
+        assert tracemalloc.get_traced_memory()[1] < 8 * MEGABYTE
+    finally:
+        tracemalloc.stop()
+
+
+def test_png_claiming_a_huge_picture_gives_its_scene_without_decoding(tmp_path):
+    png = png_bytes(np.zeros((2, 2, 3), np.uint8), Scene().with_(shading="flat"))
+    ihdr = bytearray(BASE[0][1])
+    ihdr[0:8] = (60000).to_bytes(4, "big") * 2  # 60000 x 60000: 10 GB of pixels
+    at = len(SIGNATURE)
+    path = tmp_path / "huge.png"
+    path.write_bytes(png[:at] + chunk(b"IHDR", bytes(ihdr)) + png[at + 25:])
+    assert load_scene(path).shading == "flat"
+
+
+def test_png_that_is_no_png(tmp_path):
+    path = tmp_path / "fake.png"
+    path.write_bytes(b"GIF89a" + b"\0" * 40)
+    with pytest.raises(SceneError, match="fake.png: cannot read the PNG: not a PNG file"):
+        load_scene(path)
+
+
+# --- mesh limits ---------------------------------------------------------------
+
+def test_mesh_file_over_the_size_limit_is_refused_unread(tmp_path):
+    path = tmp_path / "huge.obj"
+    with open(path, "wb") as f:
+        f.truncate(mesh_limits.MAX_MESH_FILE_BYTES + 1)
+    tracemalloc.start()
+    try:
+        with pytest.raises(MeshError, match=f"file is {mesh_limits.MAX_MESH_FILE_BYTES + 1} bytes, more than"):
+            load_mesh(str(path))
+        assert tracemalloc.get_traced_memory()[1] < MEGABYTE
+    finally:
+        tracemalloc.stop()
+
+
+@pytest.mark.parametrize("limit, text, expected", [
+    ("MAX_VERTICES", "v 0 0 0\n" * 4 + "f 1 2 3\n", "4 vertices, more than the 3"),
+    ("MAX_VERTICES", "vn 0 0 1\n" * 4 + TRIANGLE, "4 normals, more than the 3"),
+    ("MAX_FACES", TRIANGLE + "f 1 2 3\n" * 3, "4 faces, more than the 3"),
+])
+def test_record_counts_over_the_limit_are_refused(tmp_path, monkeypatch, limit, text, expected):
+    monkeypatch.setattr(obj_reader, limit, 3)
+    path = tmp_path / "many.obj"
+    path.write_text(text)
+    with pytest.raises(MeshError, match=expected):
+        load_mesh(str(path))
+
+
+def test_corner_count_over_the_limit_is_refused(tmp_path, monkeypatch):
+    monkeypatch.setattr(obj_reader, "MAX_CORNERS", 5)
+    path = tmp_path / "poly.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\nf 1 2 3\n")
+    with pytest.raises(MeshError, match="7 face corners, more than the 5"):
+        load_mesh(str(path))
+
+
+def test_fifo_mesh_is_refused_at_once(tmp_path):
+    path = tmp_path / "pipe.obj"
+    os.mkfifo(path)
+    with pytest.raises(MeshError, match="pipe.obj: is not a regular file"):
+        load_mesh(str(path))
+
+
+@pytest.mark.parametrize("source, expected", [
+    ("a\0b.obj", "the name holds a NUL character"),
+    ("/" + "d" * 5000 + ".obj", "File name too long"),
+    ("builtin:icosphere:" + "9" * 5000, "icosphere level must be a whole number from 0 to 8"),
+])
+def test_sources_the_system_refuses_are_mesh_errors(source, expected):
+    with pytest.raises(MeshError) as caught:
+        load_mesh(source)
+    assert expected in assert_one_line(caught.value)
+
+
+# --- the quoting helper --------------------------------------------------------
+
+def test_quoted_keeps_short_values_and_cuts_long_ones_in_the_middle():
+    assert quoted("nan") == "'nan'"
+    assert quoted("x" * 60) == repr("x" * 60)
+    long = "a" * 50 + "b" * 1000 + "c.obj"
+    assert quoted(long) == repr("a" * 40 + "…" + "b" * 15 + "c.obj") + " (1055 characters)"
+    assert quoted('say "hi"', json_spelling=True) == '"say \\"hi\\""'
+
+
+def test_shown_escapes_what_would_break_the_line_or_the_terminal():
+    assert shown("C:\\models\\tea pot.obj") == "C:\\models\\tea pot.obj"
+    assert shown("a\nb\x1b[2Jc\u2028") == "a\\nb\\x1b[2Jc\\u2028"
+    assert shown("é" * 500).endswith("(500 characters)")
+
+
+def test_one_line_flattens_and_bounds():
+    assert one_line("a\n b\r\n\tc") == "a b c"
+    assert len(one_line("x " * 5000)) == MESSAGE_CHARS
