@@ -32,7 +32,12 @@ def quoted(text: str, limit: int = QUOTED_CHARS, *, json_spelling: bool = False)
     """``repr(text)`` (or its JSON spelling) for a short value; a long one cut
     in the middle, with its length."""
     cut = _cut(text, limit)
-    spelled = json.dumps(cut, ensure_ascii=False) if json_spelling else repr(cut)
+    if not json_spelling:
+        return repr(cut) + _length_note(text, limit)
+    # json.dumps leaves C1 controls, U+2028 and lone surrogates as they are.
+    spelled = json.dumps(cut, ensure_ascii=False)
+    if not spelled.isprintable():
+        spelled = "".join(c if c.isprintable() else json.dumps(c)[1:-1] for c in spelled)
     return spelled + _length_note(text, limit)
 
 

@@ -294,3 +294,34 @@ def test_shown_escapes_what_would_break_the_line_or_the_terminal():
 def test_one_line_flattens_and_bounds():
     assert one_line("a\n b\r\n\tc") == "a b c"
     assert len(one_line("x " * 5000)) == MESSAGE_CHARS
+
+
+def test_json_spelling_escapes_what_json_dumps_leaves_raw():
+    assert quoted('a\x9b\u2028\ud800\x1bé"', json_spelling=True) == '"a\\u009b\\u2028\\ud800\\u001bé\\""'
+
+
+# --- files that are not files --------------------------------------------------
+
+def test_a_preset_a_scene_names_must_be_a_plain_file(tmp_path):
+    """A scene (from a PNG found anywhere) naming /dev/tty or a FIFO must not wait for ever."""
+    os.mkfifo(tmp_path / "pipe.json")
+    with pytest.raises(SceneError, match=r"material: .*pipe.json: cannot read the file: not a regular file|"
+                                         r"pipe.json: cannot read the file: not a regular file"):
+        scene_from_dict({"material": "pipe.json"}, base_dir=tmp_path)
+
+
+def test_a_scene_may_be_a_pipe(tmp_path):
+    """`lighting-explorer render <(make-scene)` reads the scene from a pipe."""
+    fifo = tmp_path / "scene.json"
+    os.mkfifo(fifo)
+    writer = subprocess.Popen(["sh", "-c", f"printf '%s' '{json.dumps(SMALL)}' > '{fifo}'"])
+    try:
+        assert load_scene(fifo).image.width == 8
+    finally:
+        writer.wait(timeout=30)
+
+
+@pytest.mark.parametrize("material", ["a\0.json", "x/\0"])
+def test_a_nul_in_a_preset_path_is_a_scene_error(tmp_path, material):
+    with pytest.raises(SceneError, match="the name holds a NUL character"):
+        scene_from_dict({"material": material}, base_dir=tmp_path)

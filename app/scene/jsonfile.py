@@ -11,6 +11,7 @@ import json
 import os
 import re
 import secrets
+import stat
 from pathlib import Path
 from typing import Any
 
@@ -90,10 +91,10 @@ def parse_json(text: str, source: str) -> Any:
         raise SceneError(source, "", "invalid JSON: nested too deeply") from None
 
 
-def read_text(path: Path, source: str) -> str:
+def read_text(path: Path, source: str, regular_only: bool = False) -> str:
     """A file's text as UTF-8 (a leading byte-order mark is dropped)."""
     try:
-        data = _read_bounded(path, source)
+        data = _read_bounded(path, source, regular_only)
     except OSError as e:
         raise SceneError(source, "", f"cannot read the file: {e.strerror or e}") from None
     try:
@@ -105,22 +106,41 @@ def read_text(path: Path, source: str) -> str:
     return text.removeprefix("\ufeff")
 
 
-def _read_bounded(path: Path, source: str) -> bytes:
-    """The file's bytes, refused unread when over MAX_JSON_BYTES."""
-    with open(path, "rb") as f:
-        size = os.fstat(f.fileno()).st_size
-        check_json_size(size, source)
-        # One byte more than the size shows a file growing while read (or a
-        # FIFO, whose size is 0); never ask for more, which read() would allocate.
-        data = f.read(size + 1) if size else f.read(MAX_JSON_BYTES + 1)
+def _read_bounded(path: Path, source: str, regular_only: bool) -> bytes:
+    """The file's bytes, refused unread when over MAX_JSON_BYTES.
+
+    regular_only: refuse a FIFO or device (a preset a scene names could be
+    /dev/tty, which would wait for ever); a scene given by the user may be
+    a pipe, as in `render <(make-scene)`.
+    """
+    try:
+        # Non-blocking, so that opening a FIFO returns at once to be looked at.
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except ValueError:  # the system was never asked: a NUL in the name
+        raise SceneError(source, "", "cannot read the file: the name holds a NUL character") from None
+    with os.fdopen(fd, "rb") as f:
+        info = os.fstat(f.fileno())
+        if stat.S_ISREG(info.st_mode):
+            check_json_size(info.st_size, source)
+            # One byte more than the size shows a file growing while read;
+            # never ask for the limit itself, which read() would allocate.
+            data = f.read(info.st_size + 1)
+    if not stat.S_ISREG(info.st_mode):
+        if regular_only:
+            raise SceneError(source, "", "cannot read the file: not a regular file")
+        with open(path, "rb") as pipe:  # opened again to wait for its writer
+            data = pipe.read(MAX_JSON_BYTES + 1)
     check_json_size(len(data), source)
     return data
 
 
-def read_json(path: str | os.PathLike, source: str | None = None) -> Any:
-    """Read and parse a JSON file; errors name `source` (default: the path)."""
+def read_json(path: str | os.PathLike, source: str | None = None, regular_only: bool = False) -> Any:
+    """Read and parse a JSON file; errors name `source` (default: the path).
+
+    regular_only: refuse anything but a plain file (see _read_bounded).
+    """
     source = str(path) if source is None else source
-    return parse_json(read_text(Path(path), source), source)
+    return parse_json(read_text(Path(path), source, regular_only), source)
 
 
 def _compact(value: Any) -> str:

@@ -90,7 +90,8 @@ def list_presets(extra_dirs: Iterable[str | os.PathLike] = ()) -> list[tuple[str
 def load_preset_file(path: Path, source: str | None = None) -> Material:
     """A Material from a preset file; a file without `name` is named by its stem."""
     source = str(path) if source is None else source
-    return material_from_dict(read_json(path, source), Where(source), default_name=path.stem)
+    data = read_json(path, source, regular_only=True)
+    return material_from_dict(data, Where(source), default_name=path.stem)
 
 
 def _named_preset(name: str, where: Where) -> Material:
