@@ -12,7 +12,9 @@ from app.scene.io import load_preset
 from app.scene.model import SHADING_MODES, ImageSize, Scene
 from app.scene.validate import DEFAULT_MAX_SIZE
 
-_SIZE = re.compile(r"^\s*(\d+)\s*[xX×]\s*(\d+)\s*$")
+# ASCII digits, at most 9: int() of thousands of digits fails (and any size
+# that long is out of range anyway).
+_SIZE = re.compile(r"^\s*([0-9]{1,9})\s*[xX×]\s*([0-9]{1,9})\s*$")
 
 
 def parse_size(text: str, limit: int) -> ImageSize:

@@ -188,3 +188,19 @@ def test_preset_files(tmp_path_factory, data):
         assert isinstance(result, Material)
         assert all(0.0 <= c <= 1.0 for c in (*result.ambient, *result.diffuse, *result.specular))
         assert math.isfinite(result.shininess) and result.shininess >= 0.0
+
+
+@st.composite
+def scene_dict_with_python_values(draw) -> dict:
+    """What a script may pass to load_scene(dict): values JSON cannot spell."""
+    tree = draw(scene_tree().filter(lambda t: isinstance(t, dict)))  # a non-dict is a TypeError
+    path = draw(st.sampled_from(list(_paths(tree))[1:] or [("format",)]))
+    value = draw(st.one_of(st.integers(4000, 6000).map(lambda n: -(10 ** n)), st.just(10 ** 5000),
+                           st.tuples(NUMBERS, NUMBERS, NUMBERS), st.just(float("nan")),
+                           st.just(b"bytes"), st.just({1: 2}), st.just(object())))
+    return _set(tree, path, value)
+
+
+@given(scene_dict_with_python_values())
+def test_scene_dicts_from_scripts(tree):
+    check_scene(outcome(lambda: load_scene(tree), SceneError))

@@ -325,3 +325,14 @@ def test_a_scene_may_be_a_pipe(tmp_path):
 def test_a_nul_in_a_preset_path_is_a_scene_error(tmp_path, material):
     with pytest.raises(SceneError, match="the name holds a NUL character"):
         scene_from_dict({"material": material}, base_dir=tmp_path)
+
+
+@pytest.mark.parametrize("size", ["9" * 5000 + "x10", "10x" + "9" * 5000, "١٠x١٠"])
+def test_size_flag_with_absurd_digits_is_refused(tmp_path, capsys, size):
+    from app.cli import main
+    scene = tmp_path / "s.json"
+    scene.write_text(json.dumps(SMALL))
+    code = main(["render", str(scene), "--out", str(tmp_path / "o.png"), "--size", size])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and "--size: expected WIDTHxHEIGHT" in err
+    assert len(err) < 300 and not (tmp_path / "o.png").exists()
