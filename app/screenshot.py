@@ -12,10 +12,8 @@ import numpy as np
 from app.scene.errors import SceneError
 from app.scene.io import scene_to_dict
 from app.scene.jsonfile import parse_json, write_atomic
-from app.scene.png_text import read_png_text
 from app.scene.model import Scene
-
-SCENE_CHUNK_KEY = "lighting-explorer:scene"
+from app.scene.png_text import SCENE_CHUNK_KEY, read_png_text
 
 
 def png_bytes(image: np.ndarray, scene: Scene | None = None) -> bytes:

@@ -6,6 +6,8 @@ chunk kind. Any bytes give a Scene or a SceneError of one bounded line.
 """
 from __future__ import annotations
 
+import io
+import json
 import struct
 import zlib
 
@@ -16,13 +18,24 @@ from hypothesis import strategies as st
 from app.api import load_scene
 from app.scene.errors import SceneError
 from app.scene.limits import MAX_PNG_TEXT_BYTES
+from app.scene.io import scene_to_dict
 from app.scene.model import Scene
-from app.screenshot import SCENE_CHUNK_KEY, png_bytes
+from app.scene.png_text import SCENE_CHUNK_KEY
 from fuzz_support import outcome
 from test_fuzz_scene import _text, check_scene, mutated_text, scene_text_with_tokens, scene_tree
 
 SIGNATURE = b"\x89PNG\r\n\x1a\n"
 KEY = SCENE_CHUNK_KEY.encode("latin-1")
+
+
+def png_bytes(image: np.ndarray, scene: Scene) -> bytes:
+    """A PNG written as the program writes its screenshots: Pillow, compressed iTXt."""
+    from PIL import Image, PngImagePlugin
+    info = PngImagePlugin.PngInfo()
+    info.add_itxt(SCENE_CHUNK_KEY, json.dumps(scene_to_dict(scene)), zip=True)
+    out = io.BytesIO()
+    Image.fromarray(image, "RGB").save(out, "PNG", pnginfo=info)
+    return out.getvalue()
 
 
 def chunk(kind: bytes, data: bytes, crc: int | None = None) -> bytes:

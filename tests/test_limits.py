@@ -23,9 +23,8 @@ from app.scene.errors import SceneError
 from app.scene.io import load_preset, scene_from_dict
 from app.scene.limits import MAX_JSON_BYTES, MAX_JSON_DEPTH, MAX_NUMBER_CHARS, MAX_PNG_TEXT_BYTES
 from app.scene.model import Scene
-from app.screenshot import png_bytes
 from fuzz_support import assert_one_line
-from test_fuzz_png import BASE, KEY, SIGNATURE, chunk
+from test_fuzz_png import BASE, KEY, SIGNATURE, chunk, png_bytes
 
 SMALL = {"image": {"width": 8, "height": 6}, "mesh": {"source": "builtin:icosphere:1"}}
 TRIANGLE = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"

@@ -16,6 +16,7 @@ from typing import BinaryIO
 from .errors import SceneError
 from .limits import MAX_PNG_TEXT_BYTES
 
+SCENE_CHUNK_KEY = "lighting-explorer:scene"  # the keyword of the chunk our PNGs carry
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 _TEXT_CHUNKS = (b"tEXt", b"zTXt", b"iTXt")
 _MAX_KEYWORD = 79  # the PNG specification's limit, plus its NUL below
