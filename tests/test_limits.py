@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 import tracemalloc
@@ -98,8 +99,31 @@ def test_msvc_nan_names_the_bad_token(tmp_path):
     path.write_text("v 1.#IND -1.#IND 1.#IND\n" + TRIANGLE)
     with pytest.raises(MeshError) as caught:
         load_mesh(str(path))
-    assert str(caught.value) == (f"{path}: line 1: vertex needs 3 numbers, has 1: '1.#IND' is not "
-                                 "a number (a '#' starts a comment)")
+    assert str(caught.value) == (f"{path}: line 1: vertex has non-finite coordinate '1.#IND' "
+                                 "(MSVC's spelling of NaN or infinity)")
+
+
+@pytest.mark.parametrize("line, token", [("v 1 2 3.#IND", "3.#IND"), ("\tv 0 -1.#QNAN 0", "-1.#QNAN"),
+                                         ("v 1e3 1.#INF 2", "1.#INF")])
+def test_msvc_special_in_the_last_place_is_not_read_as_a_number(tmp_path, line, token):
+    """'3.#IND' once read as 3.0: the '#' started a comment and left "3." behind."""
+    path = tmp_path / "ind.obj"
+    path.write_text(TRIANGLE + "v 9 \\\n9 9\n" + line + "\n")  # a continued line before it
+    with pytest.raises(MeshError, match=f"line 7: vertex has non-finite coordinate '{re.escape(token)}'"):
+        load_mesh(str(path))
+
+
+def test_msvc_special_in_a_comment_is_a_comment(tmp_path):
+    path = tmp_path / "ok.obj"
+    path.write_text("v 0 0 0 # was 1.#IND\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    assert load_mesh(str(path)).data.triangle_count == 1
+
+
+def test_msvc_nan_in_a_normal_names_the_token(tmp_path):
+    path = tmp_path / "n.obj"
+    path.write_text("vn 1.#IND 0 0\n" + TRIANGLE)
+    with pytest.raises(MeshError, match="line 1: normal needs 3 numbers, has 1: '1.#IND' is not a number"):
+        load_mesh(str(path))
 
 
 def test_a_comment_inside_a_face_names_the_corner(tmp_path):

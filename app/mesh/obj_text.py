@@ -28,6 +28,10 @@ _ALL_BUT_BINARY = bytes(c for c in range(256) if c not in _BINARY)
 _CONTINUATION = re.compile(rb"\\\r?\n")
 _COMMENT = re.compile(rb"#[^\n]*")
 _LEADING_SPACES = re.compile(rb"(?m)^[ \t]+")
+# MSVC's printf spells NaN and infinity "1.#IND", "-1.#QNAN", "1.#INF". The '#'
+# would start a comment and leave "1." behind, read as 1.0 without a word; in
+# a vertex line (before any real comment) such a token is refused by name.
+_MSVC_SPECIAL = re.compile(rb"(?m)^ *v +[^#\n]*?(?<![^ ])([-+]?[0-9]+\.#(?:IND|QNAN|SNAN|INF)[0-9]*)")
 # A handful of comments (a header) is dealt with by slicing, which beats a
 # regex pass over a large file; a file full of comments uses the regex.
 _MANY_COMMENTS = 10000
@@ -66,6 +70,8 @@ def clean_obj_text(raw: bytes, name: str, keep_comments: bool = False) -> ObjTex
         data = _CONTINUATION.sub(b" ", data)
     if any(space in data for space in (b"\t", b"\r", b"\v", b"\f")):
         data = data.translate(_SPACES)
+    if b".#" in data:
+        _refuse_msvc_specials(data, name, ObjText(data, physical_line))
     if b"#" in data and not keep_comments:
         data = _strip_comments(data)
     if not data.endswith(b"\n"):
@@ -97,6 +103,15 @@ def _refuse_binary(data: bytes, name: str) -> None:
     if data.translate(None, _ALL_BUT_BINARY):
         at = re.search(b"[" + re.escape(_BINARY) + b"]", data).start()
         raise MeshError(name, f"binary data at byte {at}: not an OBJ text file")
+
+
+def _refuse_msvc_specials(data: bytes, name: str, text: ObjText) -> None:
+    match = _MSVC_SPECIAL.search(data)
+    if match:
+        line = text.line_number(data.count(b"\n", 0, match.start()))
+        token = match.group(1).decode("ascii")
+        raise MeshError(name, f"vertex has non-finite coordinate {token!r} (MSVC's spelling of "
+                              "NaN or infinity)", line)
 
 
 def _strip_comments(data: bytes) -> bytes:
