@@ -19,8 +19,9 @@ from hypothesis import HealthCheck, event, settings
 from app.messages import MESSAGE_CHARS
 
 # Timing is never asserted (the machine is shared); a hang is caught by HANG_SECONDS.
-_COMMON = dict(deadline=None, suppress_health_check=[HealthCheck.too_slow,
-                                                    HealthCheck.data_too_large])
+# print_blob: a failure prints the line that replays it (@reproduce_failure).
+_COMMON = dict(deadline=None, print_blob=True,
+               suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 settings.register_profile("ci", max_examples=40, **_COMMON)
 settings.register_profile("long", max_examples=5000, **_COMMON)
 settings.register_profile("dev", max_examples=10, **_COMMON)
