@@ -359,3 +359,15 @@ def test_size_flag_with_absurd_digits_is_refused(tmp_path, capsys, size):
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and "--size: expected WIDTHxHEIGHT" in err
     assert len(err) < 300 and not (tmp_path / "o.png").exists()
+
+
+def test_png_of_endless_chunks_is_refused_at_the_chunk_limit(tmp_path, monkeypatch):
+    from app.scene import png_text
+    monkeypatch.setattr(png_text, "MAX_PNG_CHUNKS", 50)
+    path = tmp_path / "many.png"
+    path.write_bytes(SIGNATURE + chunk(*BASE[0]) + chunk(b"tIME", b"x" * 7) * 60 + chunk(b"IEND", b""))
+    with pytest.raises(SceneError, match="no scene among the first 50 chunks"):
+        load_scene(path)
+    monkeypatch.setattr(png_text, "MAX_PNG_CHUNKS", 62)
+    with pytest.raises(SceneError, match="carries no Lighting Explorer scene"):
+        load_scene(path)

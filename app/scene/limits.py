@@ -21,6 +21,9 @@ MAX_JSON_DEPTH = 32
 MAX_NUMBER_CHARS = 400
 # The scene text chunk of a PNG, compressed and after decompression.
 MAX_PNG_TEXT_BYTES = MAX_JSON_BYTES
+# Chunks walked looking for it: a 16384 x 16384 screenshot has ~12,000 (64 KB
+# of pixels each); a file of millions of empty chunks would take minutes.
+MAX_PNG_CHUNKS = 100_000
 
 _QUOTE, _BACKSLASH = ord('"'), ord("\\")
 _OPENERS, _CLOSERS = (ord("["), ord("{")), (ord("]"), ord("}"))

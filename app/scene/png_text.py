@@ -14,7 +14,7 @@ import zlib
 from typing import BinaryIO
 
 from .errors import SceneError
-from .limits import MAX_PNG_TEXT_BYTES
+from .limits import MAX_PNG_CHUNKS, MAX_PNG_TEXT_BYTES
 
 SCENE_CHUNK_KEY = "lighting-explorer:scene"  # the keyword of the chunk our PNGs carry
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -54,18 +54,18 @@ def _open_file(path: str | os.PathLike, source: str) -> BinaryIO:
 def _find_text(f: BinaryIO, keyword: bytes, source: str) -> str | None:
     if f.read(len(PNG_SIGNATURE)) != PNG_SIGNATURE:
         raise _Corrupt("not a PNG file (no PNG signature)")
-    first = True
-    while True:
+    for walked in range(MAX_PNG_CHUNKS):
         length, kind = _chunk_header(f)
-        if first and kind != b"IHDR":
+        if walked == 0 and kind != b"IHDR":
             raise _Corrupt("the first chunk is not IHDR")
-        first = False
         if kind == b"IEND":
             return None
         if kind in _TEXT_CHUNKS and _keyword_matches(f, keyword, length):
             _check_text_size(length, source, "compressed" if kind != b"tEXt" else "")
             return _text_of(kind, _chunk_data(f, kind, length), len(keyword) + 1, source)
         f.seek(length + 4, os.SEEK_CUR)  # the data and its CRC
+    raise SceneError(source, "", f"no scene among the first {MAX_PNG_CHUNKS} chunks "
+                                 "(a PNG of ours has it near the start)")
 
 
 def _chunk_header(f: BinaryIO) -> tuple[int, bytes]:
