@@ -38,7 +38,8 @@ def parse_obj(raw: bytes, name: str, crease_angle_deg: float = 180.0) -> MeshDat
     try:
         corners = parse_face_corners(records.faces.payload, records.faces.line_ends)
     except PayloadError as exc:
-        raise where.error(records.faces, exc.row, f"face {where.explain(records.faces, exc, 'an index')}") from None
+        problem = where.explain(records.faces, exc, "an index")
+        raise where.error(records.faces, exc.row, f"face {problem}") from None
     vertex, normal = _resolve_corners(corners, records, where)
     triangles = triangulate(positions, vertex, corners.sizes)
     corner_normal = normal[triangles] if records.normals.count else None

@@ -10,6 +10,8 @@ import re
 
 import numpy as np
 
+from app.messages import quoted
+
 from .errors import MeshError
 
 _UTF8_BOM = b"\xef\xbb\xbf"
@@ -109,8 +111,8 @@ def _refuse_msvc_specials(data: bytes, name: str, text: ObjText) -> None:
     match = _MSVC_SPECIAL.search(data)
     if match:
         line = text.line_number(data.count(b"\n", 0, match.start()))
-        token = match.group(1).decode("ascii")
-        raise MeshError(name, f"vertex has non-finite coordinate {token!r} (MSVC's spelling of "
+        token = quoted(match.group(1).decode("ascii"))
+        raise MeshError(name, f"vertex has non-finite coordinate {token} (MSVC's spelling of "
                               "NaN or infinity)", line)
 
 
