@@ -55,7 +55,7 @@ def near_valid_obj(draw) -> bytes:
     lines = [f"v {x!r} {y!r} {z!r}" for x, y, z in
              draw(st.lists(st.tuples(*[st.floats(-10, 10)] * 3), min_size=count, max_size=count))]
     lines += [f"f {a} {b} {c}" for a, b, c in
-              draw(st.lists(st.tuples(*[st.integers(1, count)] * 3), max_size=6))]
+              draw(st.lists(st.tuples(*[st.integers(1, count)] * 3), min_size=1, max_size=6))]
     for _ in range(draw(st.integers(0, 6))):
         lines.insert(draw(st.integers(0, len(lines))), draw(obj_line()))
     newline = draw(st.sampled_from(["\n", "\r\n", "\r", " \\\n"]))
@@ -66,6 +66,9 @@ def near_valid_obj(draw) -> bytes:
     return bom + text.encode(encoding, "surrogatepass")
 
 
+OBJ_BYTES = list(b" 0123456789./-+eE#\\\nvfnt\r")
+
+
 @st.composite
 def mutated(draw, base) -> bytes:
     """Bytes of `base` with a few flipped, cut, repeated or inserted."""
@@ -74,11 +77,12 @@ def mutated(draw, base) -> bytes:
         at = draw(st.integers(0, len(data)))
         action = draw(st.sampled_from(["flip", "cut", "insert", "repeat"]))
         if action == "flip" and at < len(data):
-            data[at] = draw(st.integers(0, 255))
+            data[at] = draw(st.one_of(st.sampled_from(OBJ_BYTES), st.integers(0, 255)))
         elif action == "cut":
             del data[at:at + draw(st.integers(1, 40))]
-        elif action == "insert":
-            data[at:at] = draw(st.binary(max_size=8))
+        elif action == "insert":  # mostly bytes an OBJ is made of, to get past the text checks
+            data[at:at] = draw(st.one_of(st.lists(st.sampled_from(OBJ_BYTES), max_size=8).map(bytes),
+                                         st.binary(max_size=8)))
         else:
             data[at:at] = data[at:at + draw(st.integers(1, 30))] * draw(st.integers(1, 20))
     return bytes(data)
