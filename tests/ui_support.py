@@ -196,6 +196,7 @@ class ScriptedWidgets:
     def selectable(self, label, selected): self.seen.append(label); return label in self.clicks
     def begin_modal(self, title): self.seen.append(title); return True
     def close_modal(self): pass
+    def escape_pressed(self): return "escape" in self.clicks
     def end_modal(self): pass
     def begin_window(self, title): self.seen.append(title); return True, "close:" + title not in self.clicks
     def end_window(self): pass

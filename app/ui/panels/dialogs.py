@@ -36,7 +36,10 @@ def folder_list(dialog: PathDialog, ui: Widgets) -> PathDialog:
 def path_dialog_panel(state: UiState, ui: Widgets) -> UiState:
     """On OK the dialog's purpose becomes a request for the chosen path."""
     dialog = state.dialog
-    if dialog is None or not ui.begin_modal(dialog.title + DIALOG_ID):
+    if dialog is None:
+        return state
+    escape = ui.escape_pressed()  # asked before the name field: Escape there cancels the edit only
+    if not ui.begin_modal(dialog.title + DIALOG_ID):
         return state
     ui.text(dialog.folder, dim=True)
     if dialog.extensions:
@@ -51,7 +54,7 @@ def path_dialog_panel(state: UiState, ui: Widgets) -> UiState:
         ui.close_modal()
     else:
         ui.same_line()
-        if ui.button("Cancel"):
+        if ui.button("Cancel") or escape:
             dialog = None
             ui.close_modal()
         state = state.with_(dialog=dialog)
@@ -60,17 +63,21 @@ def path_dialog_panel(state: UiState, ui: Widgets) -> UiState:
 
 
 def confirm_panel(state: UiState, ui: Widgets) -> UiState:
-    """Replace / Cancel; only Replace issues the pending write."""
+    """Yes (Replace, Quit without saving...) / Cancel; only yes issues the
+    pending request. Escape cancels."""
     confirm = state.confirm
-    if confirm is None or not ui.begin_modal("Replace file?###confirm"):
+    if confirm is None:
+        return state
+    escape = ui.escape_pressed()
+    if not ui.begin_modal(confirm.title + "###confirm"):
         return state
     ui.text(confirm.question)
-    if ui.button("Replace"):
+    if ui.button(confirm.yes):
         state = state.with_(confirm=None, requests=(*state.requests, confirm.request))
         ui.close_modal()
     ui.same_line()
-    if ui.button("Cancel##confirm"):
-        state = state.with_(confirm=None).report("Nothing was written.")
+    if ui.button("Cancel##confirm") or escape:
+        state = state.with_(confirm=None).report(confirm.cancelled)
         ui.close_modal()
     ui.end_modal()
     return state

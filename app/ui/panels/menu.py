@@ -45,6 +45,8 @@ def file_menu(state: UiState, ui: Widgets) -> UiState:
     state = command_item(state, ui, "Screenshot", "screenshot")
     if ui.menu_item("Screenshot with panels"):
         state = state.ask(SCREENSHOT, include_ui=True)
+    ui.separator()
+    state = command_item(state, ui, "Quit", "quit")
     ui.end_menu()
     return state
 

@@ -16,7 +16,7 @@ from app.ui.view import camera as orbit
 from app.ui.state.files import USER_ERRORS, open_file
 from app.ui.state.paths import user_presets_dir
 from app.ui.state.settings import add_recent
-from app.ui.state.ui_state import (CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, RESET_CAMERA, SAVE_PRESET,
+from app.ui.state.ui_state import (CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, QUIT, RESET_CAMERA, SAVE_PRESET,
                           SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo, Request, UiState)
 
 
@@ -67,19 +67,39 @@ def apply_mesh_change(before: UiState, after: UiState, host: Host) -> UiState:
         return after.with_(scene=replace(after.scene, mesh=before.scene.mesh)).report(describe(exc), True)
 
 
+def losing_changes(state: UiState, request: Request, question: str, yes: str) -> UiState | None:
+    """The state asking first, if `request` would drop unsaved changes unasked."""
+    if request.confirmed or not state.unsaved:
+        return None
+    return state.with_(confirm=Confirm(question, replace(request, confirmed=True), "Unsaved changes", yes,
+                                       "Nothing was lost: the scene is as it was."))
+
+
 def open_any(state: UiState, request: Request, host: Host) -> UiState:
     opened = open_file(request.path)
-    state = state.with_(settings=add_recent(state.settings, opened.path))
     if opened.kind == "mesh":
+        state = state.with_(settings=add_recent(state.settings, opened.path))
         return open_mesh(state, replace(request, path=opened.path), host)
     if opened.kind == "preset":
+        state = state.with_(settings=add_recent(state.settings, opened.path))
         return state.with_(scene=replace(state.scene, material=opened.material)).report(
             f"Material: {opened.material.name}")
+    pending = losing_changes(state, request, f"The scene has unsaved changes. Open {opened.path} instead?",
+                             "Open without saving")
+    if pending:
+        return pending
     info = host.mesh_info(opened.scene.mesh)
     is_scene_file = opened.path.lower().endswith(".json")
-    return state.with_(scene=opened.scene, mesh=info, selected_light=0,
+    return state.with_(scene=opened.scene, saved_scene=opened.scene, mesh=info, selected_light=0,
+                       settings=add_recent(state.settings, opened.path),
                        scene_path=opened.path if is_scene_file else None,
                        scene_path_confirmed=False).report(f"Opened {opened.path}")
+
+
+def quit_window(state: UiState, request: Request, host: Host) -> UiState:
+    pending = losing_changes(state, request, "The scene has unsaved changes (Ctrl+S saves them). Quit anyway?",
+                             "Quit without saving")
+    return pending or state.with_(quit=True)
 
 
 def open_mesh(state: UiState, request: Request, host: Host) -> UiState:
@@ -96,7 +116,7 @@ def save_scene_to(state: UiState, request: Request, host: Host) -> UiState:
     if pending:
         return pending
     save_scene(state.scene, request.path)
-    return state.with_(scene_path=request.path, scene_path_confirmed=True,
+    return state.with_(scene_path=request.path, scene_path_confirmed=True, saved_scene=state.scene,
                        settings=add_recent(state.settings, request.path)).report(f"Saved {request.path}")
 
 
@@ -147,7 +167,7 @@ HANDLERS = {
     OPEN: open_any, OPEN_MESH: open_mesh, SAVE_SCENE: save_scene_to, SAVE_PRESET: save_preset_to,
     LOAD_PRESET: load_preset, SCREENSHOT: screenshot, SET_SCREENSHOT_DIR: set_screenshot_dir,
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
-    RESET_CAMERA: recamera, FRAME_MESH: recamera,
+    RESET_CAMERA: recamera, FRAME_MESH: recamera, QUIT: quit_window,
 }
 
 

@@ -6,7 +6,7 @@ from dataclasses import replace
 
 from app.scene.model import SHADING_MODES
 from app.ui.analysis.commands import run_analysis_command
-from app.ui.state.ui_state import CHOOSE, FRAME_MESH, OPEN, RESET_CAMERA, SAVE_SCENE, SCREENSHOT, UiState
+from app.ui.state.ui_state import CHOOSE, FRAME_MESH, OPEN, QUIT, RESET_CAMERA, SAVE_SCENE, SCREENSHOT, UiState
 
 
 def save_scene(state: UiState) -> UiState:
@@ -29,5 +29,5 @@ def run_command(state: UiState, name: str) -> UiState:
         return state.with_(show_help=not state.show_help)
     if name in ("view_mode", "probe_tool"):
         return run_analysis_command(state, name)
-    simple = {"screenshot": SCREENSHOT, "reset_camera": RESET_CAMERA, "frame_mesh": FRAME_MESH}
+    simple = {"quit": QUIT, "screenshot": SCREENSHOT, "reset_camera": RESET_CAMERA, "frame_mesh": FRAME_MESH}
     return state.ask(simple[name])

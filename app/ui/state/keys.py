@@ -31,6 +31,7 @@ BINDINGS = (
     Binding("frame_mesh", "F", "Frame the mesh from the current direction"),
     Binding("open", "Ctrl+O", "Open a scene, mesh, preset or screenshot"),
     Binding("save_scene", "Ctrl+S", "Save the scene"),
+    Binding("quit", "Ctrl+Q", "Quit (asks first while the scene has unsaved changes)"),
     Binding("help", "F1", "Show or hide the help (keys and mouse)"),
     Binding("view_mode", "V", "Next view: single, compare (flat | Gouraud | Phong), error map"),
     Binding("probe_tool", "P", "Probe tool on/off: left click probes a point instead of orbiting"),

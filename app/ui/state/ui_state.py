@@ -21,6 +21,7 @@ SET_SCREENSHOT_DIR = "set_screenshot_dir"
 CHOOSE = "choose"                # open a file dialog; path = the dialog purpose
 RESET_CAMERA = "reset_camera"
 FRAME_MESH = "frame_mesh"
+QUIT = "quit"                    # confirmed: the user agreed to lose unsaved changes
 
 
 @dataclass(frozen=True)
@@ -84,9 +85,12 @@ class PathDialog:
 
 @dataclass(frozen=True)
 class Confirm:
-    """A yes/no question; yes issues `request`."""
+    """A yes/no question; yes issues `request`, no says `cancelled`."""
     question: str
     request: Request
+    title: str = "Replace file?"
+    yes: str = "Replace"
+    cancelled: str = "Nothing was written."
 
 
 @dataclass(frozen=True)
@@ -100,6 +104,8 @@ class UiState:
     drafts: tuple[tuple[str, float], ...] = ()  # sliders applied on release, while dragged
     scene_path: str | None = None      # the scene file Ctrl+S writes
     scene_path_confirmed: bool = False  # the user agreed to (over)write scene_path
+    saved_scene: Scene | None = None   # the scene as last opened or saved (None: the start's)
+    quit: bool = False                 # the window closes after this frame
     requests: tuple[Request, ...] = ()
     dialog: PathDialog | None = None
     confirm: Confirm | None = None
@@ -114,6 +120,11 @@ class UiState:
     def ask(self, kind: str, path: str = "", **options) -> "UiState":
         """This state with one more request queued."""
         return replace(self, requests=(*self.requests, Request(kind, path, **options)))
+
+    @property
+    def unsaved(self) -> bool:
+        """The scene differs from the one last opened, saved or started with."""
+        return self.saved_scene is not None and self.scene != self.saved_scene
 
     def remembered_tint(self, key: str) -> tuple[float, float, float]:
         return dict(self.tints).get(key, (1.0, 1.0, 1.0))

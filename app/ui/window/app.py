@@ -31,8 +31,10 @@ CLEAR_COLOUR = (0.16, 0.16, 0.17)
 IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw less often
 
 
-def window_title(scene_path: str | None) -> str:
-    return f"{os.path.basename(scene_path)} - Lighting Explorer" if scene_path else "Lighting Explorer"
+def window_title(scene_path: str | None, unsaved: bool = False) -> str:
+    """The scene file's name, marked with * while the scene has unsaved changes."""
+    mark = "*" if unsaved else ""
+    return f"{mark}{os.path.basename(scene_path)} - Lighting Explorer" if scene_path else f"{mark}Lighting Explorer"
 
 
 @dataclass
@@ -69,8 +71,17 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.layout = self._layout()
         self.state = self._with_mesh(self.startup.state)
         self.last_activity = time.perf_counter()
-        self.wnd.title = window_title(self.state.scene_path)
+        self.wnd.title = window_title(self.state.scene_path, self.state.unsaved)
+        self.wnd.exit_key = None  # moderngl-window quits on Escape; here Escape cancels
+        native = getattr(self.wnd, "_window", None)  # pyglet's: its close button asks first
+        if native is not None:
+            native.push_handlers(on_close=self._close_requested)
 
+    def _close_requested(self) -> bool:
+        """The window's close button: quit as File > Quit does (asking first if needed)."""
+        self._active()
+        self.state = run_command(self.state, "quit")
+        return True  # handled: pyglet's own handler would close at once
     def idle(self, now: float) -> bool:
         """Nothing to show that the last frame did not (app.ui.window.main paces by it)."""
         busy = self.host.native is not None or self.host.pending_capture is not None
@@ -106,8 +117,11 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         if (state.scene, state.settings, state.dialog, state.confirm) != \
                 (before.scene, before.settings, before.dialog, before.confirm):
             self._active()
-        if state.scene_path != before.scene_path:
-            self.wnd.title = window_title(state.scene_path)
+        title = window_title(state.scene_path, state.unsaved)  # keys change the state between frames too
+        if title != self.wnd.title:
+            self.wnd.title = title
+        if state.quit:
+            self.wnd.is_closing = True
         self.state = state
         self._draw_scene()
         with self.view.timer.span("ui"):

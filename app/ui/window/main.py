@@ -39,7 +39,7 @@ def initial_state(scene_path: str | None, mesh: str | None, material: str | None
     scene = apply_overrides(scene, mesh=mesh, material=material)
     own_file = scene_path and scene_path.lower().endswith(".json")
     status = Status(message, error=True) if message else Status(FIRST_HINT if saved is None else "")
-    state = UiState(scene=scene, settings=load_settings(settings_path()), presets=preset_choices(),
+    state = UiState(scene=scene, saved_scene=scene, settings=load_settings(settings_path()), presets=preset_choices(),
                     scene_path=os.path.abspath(scene_path) if own_file else None, status=status)
     return state, saved
 
