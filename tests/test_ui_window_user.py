@@ -74,3 +74,67 @@ def test_escape_cancels_and_quitting_asks_while_changes_are_unsaved(tmp):
         assert config.wnd.is_closing and config.state.confirm is None
     finally:
         close_explorer(config)
+
+
+def window_rect(title: str) -> tuple[float, float, float, float]:
+    """Where ImGui drew the window `title` in the last frame (window units)."""
+    from imgui_bundle import imgui
+    found = imgui.internal.find_window_by_name(title)
+    assert found is not None and found.was_active, f"no window {title!r} drawn"
+    return found.pos.x, found.pos.y, found.size.x, found.size.y
+
+
+def inside(rect, area) -> bool:
+    (x, y, w, h), (ax, ay, aw, ah) = rect, area
+    return ax - 0.5 <= x and ay - 0.5 <= y and x + w <= ax + aw + 0.5 and y + h <= ay + ah + 0.5
+
+
+def resize(config, size) -> None:
+    config.wnd.size = size
+    frames(config, 4)
+    assert config.wnd.size == size
+
+
+@window_test
+def test_windows_stay_inside_and_the_column_is_resizable_and_remembered(tmp):
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        config.state = config.state.with_(analysis=config.state.analysis.with_(show_window=True))
+        frames(config, 3)
+        for size in ((800, 600), (1600, 1000), (1280, 720)):  # docked: it follows the view's right edge
+            resize(config, size)
+            x, y, w, h = window_rect("Analysis")
+            vx, vy, vw, vh = config.layout.view_rect
+            assert inside((x, y, w, h), config.layout.view_rect), (size, (x, y, w, h))
+            assert abs((x + w) - (vx + vw)) < 12, f"at {size} the Analysis window left the view's right edge"
+
+        x, y, w, h = window_rect("Analysis")
+        user.drag((x + 60, y + 8), (x - 300, y + 80))  # by its title bar: now it floats
+        moved = window_rect("Analysis")
+        assert moved[0] < x - 200
+        resize(config, (800, 600))
+        assert inside(window_rect("Analysis"), config.layout.float_area), "a floating window left the screen"
+        config.state = config.state.with_(show_help=True)
+        resize(config, (500, 400))
+        assert inside(window_rect("Help"), config.layout.float_area), "the Help window is bigger than the screen"
+        assert inside(window_rect("Analysis"), config.layout.float_area)
+        _, _, view_width, _ = config.layout.view_rect
+        assert view_width >= 0.4 * 500, f"at 500x400 the 3D view is only {view_width} px wide"
+
+        config.state = config.state.with_(show_help=False, analysis=config.state.analysis.with_(show_window=False))
+        resize(config, (1100, 750))
+        edge_x, edge_y, _, edge_h = config.layout.splitter_rect
+        user.drag((edge_x + 3, edge_y + edge_h / 2), (edge_x + 103, edge_y + edge_h / 2))
+        assert abs(config.layout.view_rect[0] - (edge_x + 106)) <= 2, "dragging the column's edge did not widen it"
+        wide = config.state.settings.side_width
+        config.wnd.position = (150, 90)
+        frames(config, 2)
+    finally:
+        close_explorer(config)
+    config = open_explorer(size=None)
+    try:
+        assert config.wnd.size == (1100, 750) and config.wnd.position == (150, 90)
+        assert config.state.settings.side_width == wide and config.layout.column_width == wide
+    finally:
+        close_explorer(config)

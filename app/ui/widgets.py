@@ -47,6 +47,7 @@ class Widgets(Protocol):
     def close_modal(self) -> None: ...
     def escape_pressed(self) -> bool: ...
     def begin_window(self, title: str) -> tuple[bool, bool]: ...
+    def begin_float(self, title: str, rect) -> tuple[bool, bool]: ...
     def end_window(self) -> None: ...
     def begin_menu(self, label: str) -> bool: ...
     def begin_list(self, label: str, rows: int) -> bool: ...
@@ -54,6 +55,15 @@ class Widgets(Protocol):
     def end_menu(self) -> None: ...
     def menu_item(self, label: str, shortcut: str = "", enabled: bool = True) -> bool: ...
     def end_modal(self) -> None: ...
+
+
+def _window_rect() -> tuple[float, float, float, float]:
+    pos, size = imgui.get_window_pos(), imgui.get_window_size()
+    return pos.x, pos.y, size.x, size.y
+
+
+def _near(a, b, tolerance: float = 0.5) -> bool:
+    return all(abs(p - q) <= tolerance for p, q in zip(a, b))
 
 
 class ImguiWidgets:
@@ -66,6 +76,9 @@ class ImguiWidgets:
 
     def __init__(self):
         self.rects: dict[str, tuple[float, float, float, float]] | None = None
+        # Floating windows stay inside this (x, y, w, h); the window sets it each frame.
+        self.area: tuple[float, float, float, float] | None = None
+        self._docked: dict[str, tuple[float, float, float, float] | None] = {}  # title -> where placed
 
     def _note(self, label: str) -> None:
         if self.rects is not None:
@@ -194,8 +207,55 @@ class ImguiWidgets:
         """A closable floating window, first shown centred; (visible, still open)."""
         centre = imgui.get_main_viewport().get_center()
         imgui.set_next_window_pos(centre, imgui.Cond_.appearing, (0.5, 0.5))
+        self._limit_size()
         visible, still_open = imgui.begin(title, True, imgui.WindowFlags_.always_auto_resize)
+        self._keep_inside()
         return visible, bool(still_open)
+
+    def begin_float(self, title, rect):
+        """A movable, resizable, closable window docked at `rect` (x, y, w, h):
+        it follows `rect` as the layout changes until the user moves or
+        resizes it, then floats, kept inside `area`; (visible, still open)."""
+        rect = self._fitted(rect)
+        placed = self._docked.get(title, ())
+        if placed == ():
+            imgui.set_next_window_pos(rect[:2], imgui.Cond_.always)
+            imgui.set_next_window_size(rect[2:], imgui.Cond_.always)
+            placed = rect
+        if placed is None:  # a docked one is sized by `rect`: a constraint would look like the user's resize
+            self._limit_size()
+        visible, still_open = imgui.begin(title, True)
+        if placed is not None and not _near(_window_rect(), placed) and imgui.is_mouse_down(0):
+            placed = None  # the user moved or resized it: it floats from now on
+        if placed is not None and rect != placed:
+            imgui.set_window_pos(rect[:2])
+            imgui.set_window_size(rect[2:])
+            placed = rect
+        shown = self._keep_inside()
+        self._docked[title] = None if placed is None else shown
+        return visible, bool(still_open)
+
+    def _fitted(self, rect) -> tuple[float, float, float, float]:
+        """`rect` made no larger than the area and moved inside it."""
+        x, y, w, h = (float(v) for v in rect)
+        if self.area is None:
+            return x, y, w, h
+        ax, ay, aw, ah = self.area
+        w, h = min(w, aw), min(h, ah)
+        return min(max(x, ax), ax + aw - w), min(max(y, ay), ay + ah - h), w, h
+
+    def _limit_size(self) -> None:
+        """No floating window larger than the area (it scrolls instead)."""
+        if self.area is not None:
+            imgui.set_next_window_size_constraints((0.0, 0.0), self.area[2:])
+
+    def _keep_inside(self) -> tuple[float, float, float, float]:
+        """Move the current window back inside `area` where it sticks out; its rect."""
+        x, y, w, h = _window_rect()
+        inside = self._fitted((x, y, w, h))
+        if inside[:2] != (x, y):
+            imgui.set_window_pos(inside[:2])
+        return (*inside[:2], w, h)
 
     def end_window(self):
         imgui.end()

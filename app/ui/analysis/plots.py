@@ -26,7 +26,6 @@ class AnalysisWidgets(Widgets, Protocol):
              mark: tuple[float, float] | None = None, y_max: float = 1.05) -> None: ...
     def label(self, x: float, y: float, text: str, colour=(1.0, 1.0, 1.0)) -> None: ...
     def colour_bar(self, rect, colours: np.ndarray, ticks: list[tuple[float, str]], caption: str) -> None: ...
-    def begin_float(self, title: str, rect) -> tuple[bool, bool]: ...
 
 
 def _u32(rgba) -> int:
@@ -48,14 +47,6 @@ class PlotContext:
 class ImguiAnalysisWidgets(ImguiWidgets):
     """ImguiWidgets with implot plots and overlays on imgui's background draw
     list (over the 3D view, under any window)."""
-
-    def begin_float(self, title, rect):
-        """A movable, resizable, closable window first shown at rect; (visible, still open)."""
-        x, y, w, h = rect
-        imgui.set_next_window_pos((x, y), imgui.Cond_.first_use_ever)
-        imgui.set_next_window_size((w, h), imgui.Cond_.first_use_ever)
-        visible, still_open = imgui.begin(title, True)
-        return visible, bool(still_open)
 
     def plot(self, title, curve, x_label, y_label, mark=None, y_max=1.05):
         if not implot.begin_plot(title, (-1.0, PLOT_HEIGHT), _PLOT_FLAGS):

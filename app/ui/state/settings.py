@@ -1,5 +1,6 @@
 """Window preferences kept between runs (settings.json in the config folder):
-recent files, the screenshot folder and size, MSAA, the light marker.
+recent files, the screenshot folder and size, MSAA, the light marker, the
+window's size and place and the panel column's width.
 
 Tolerant on read: an unknown or ill-typed entry falls back to its default and
 a file that is not JSON is set aside, so a bad file never stops the window.
@@ -16,6 +17,7 @@ from app.ui.state.session import set_aside
 from app.scene.validate import DEFAULT_MAX_SIZE
 
 MAX_RECENT = 10
+MIN_WINDOW = 200  # a window restored smaller than this would be unusable
 MSAA_CHOICES = (0, 2, 4, 8)  # 0 = off: under software GL MSAA costs 3-6x per frame
 
 
@@ -27,6 +29,14 @@ class Settings:
     screenshot_size: tuple[int, int] | None = None
     msaa_samples: int = 0
     show_light: bool = True
+    window_size: tuple[int, int] | None = None       # None: the default 1280x720
+    window_position: tuple[int, int] | None = None   # None: where the desktop puts it
+    side_width: float = 380.0                        # the panel column, as the user dragged it
+
+
+def _int_pair(value, lo: int, hi: int) -> bool:
+    return (isinstance(value, list) and len(value) == 2
+            and all(isinstance(n, int) and not isinstance(n, bool) and lo <= n <= hi for n in value))
 
 
 def add_recent(settings: Settings, path: str) -> Settings:
@@ -45,6 +55,12 @@ def _valid(name: str, value) -> bool:
                                  and all(isinstance(n, int) and 1 <= n <= DEFAULT_MAX_SIZE for n in value))
     if name == "msaa_samples":
         return value in MSAA_CHOICES
+    if name == "window_size":
+        return value is None or _int_pair(value, MIN_WINDOW, DEFAULT_MAX_SIZE)
+    if name == "window_position":
+        return value is None or _int_pair(value, -DEFAULT_MAX_SIZE, DEFAULT_MAX_SIZE)
+    if name == "side_width":
+        return isinstance(value, (int, float)) and not isinstance(value, bool) and 100 <= value <= DEFAULT_MAX_SIZE
     return isinstance(value, bool)
 
 
@@ -57,7 +73,8 @@ def settings_from_dict(data) -> Settings:
     for f in fields(Settings):
         value = data.get(f.name, getattr(default, f.name))
         if f.name in data and _valid(f.name, value):
-            values[f.name] = tuple(value) if isinstance(value, list) else value
+            values[f.name] = (tuple(value) if isinstance(value, list)
+                              else float(value) if f.name == "side_width" else value)
     return replace(default, **values)
 
 

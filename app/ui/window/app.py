@@ -68,7 +68,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.widgets = ImguiAnalysisWidgets()
         self.pointer = (0.0, 0.0)
         self.session, self.settings_saver = self.startup.session, self.startup.settings
-        self.layout = self._layout()
+        self.layout = self._layout(self.startup.state.settings.side_width)
         self.state = self._with_mesh(self.startup.state)
         self.last_activity = time.perf_counter()
         self.wnd.title = window_title(self.state.scene_path, self.state.unsaved)
@@ -99,17 +99,18 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             state = state.with_(scene=scene).report(f"{describe(exc)}; showing the teapot instead", True)
             return state.with_(mesh=self.host.mesh_info(scene.mesh))
 
-    def _layout(self) -> Layout:
+    def _layout(self, side_width: float) -> Layout:
         width, height = self.wnd.size
         buffer_width, buffer_height = self.wnd.buffer_size
         menu, status = bar_heights()
-        return Layout(width, height, menu, status, (buffer_width / width, buffer_height / height))
+        return Layout(width, height, menu, status, (buffer_width / width, buffer_height / height), side_width)
 
     # -- one frame ------------------------------------------------------------
 
     def on_render(self, time_s: float, frame_time: float) -> None:
         self.gui.new_frame(frame_time)
-        self.layout = self._layout()
+        self.layout = self._layout(self.state.settings.side_width)
+        self.widgets.area = self.layout.float_area
         before = self.state
         state = draw_ui(before, self.layout, self.widgets)
         state = apply_mesh_change(before, state, self.host)
@@ -154,8 +155,15 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             if error:
                 self.state = self.state.report(error, True)
 
+    def _remember_window(self) -> None:
+        """The window's size and place, for the next start."""
+        placed = replace(self.state.settings, window_size=tuple(self.wnd.size),
+                         window_position=tuple(self.wnd.position))
+        self.state = self.state.with_(settings=placed)
+
     def shutdown(self) -> None:
-        """Save the session and settings, release GL objects."""
+        """Save the session and settings (with the window's size and place), release GL objects."""
+        self._remember_window()
         self._persist(None)
         self.analysis.release()
         self.view.release()

@@ -2,6 +2,8 @@
 the status line and the popups, placed by the Layout. imgui only."""
 from __future__ import annotations
 
+from dataclasses import replace
+
 from imgui_bundle import imgui
 
 from app.ui.window.layout import Layout
@@ -50,6 +52,33 @@ def side_column(state: UiState, ui: Widgets, layout: Layout) -> UiState:
     return state
 
 
+SPLITTER_COLOUR = (0.45, 0.45, 0.5, 1.0)   # 3.4:1 on the panel background
+SPLITTER_ACTIVE = (0.75, 0.75, 0.8, 1.0)
+
+
+def column_splitter(state: UiState, layout: Layout) -> UiState:
+    """The panel column's right edge: dragging it sets the column's width
+    (kept in the settings, within what Layout allows)."""
+    x, y, w, h = layout.splitter_rect
+    imgui.push_style_var(imgui.StyleVar_.window_padding, (0.0, 0.0))
+    imgui.push_style_var(imgui.StyleVar_.window_min_size, (1.0, 1.0))
+    flags = imgui.WindowFlags_.no_title_bar | imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_background
+    if _fixed_window("##column_edge", layout.splitter_rect, flags):
+        imgui.invisible_button("##column_edge", (w, h))
+        active, hovered = imgui.is_item_active(), imgui.is_item_hovered()
+        if active or hovered:
+            imgui.set_mouse_cursor(imgui.MouseCursor_.resize_ew)
+        colour = imgui.color_convert_float4_to_u32(imgui.ImVec4(*(SPLITTER_ACTIVE if active or hovered
+                                                                 else SPLITTER_COLOUR)))
+        imgui.get_window_draw_list().add_rect_filled((x + w / 2 - 1.0, y), (x + w / 2 + 1.0, y + h), colour)
+        if active and imgui.get_io().mouse_delta.x != 0.0:
+            wanted = replace(layout, side_width=imgui.get_io().mouse_pos.x + w / 2).column_width
+            state = state.with_(settings=replace(state.settings, side_width=float(round(wanted))))
+    imgui.end()
+    imgui.pop_style_var(2)
+    return state
+
+
 def status_line(state: UiState, ui: Widgets, layout: Layout) -> UiState:
     flags = imgui.WindowFlags_.no_title_bar | imgui.WindowFlags_.no_scrollbar
     if _fixed_window("##status", layout.status_rect, flags):
@@ -65,6 +94,7 @@ def draw_ui(state: UiState, layout: Layout, ui: Widgets | None = None) -> UiStat
         state = menu_panel(state, ui)
         imgui.end_main_menu_bar()
     state = side_column(state, ui, layout)
+    state = column_splitter(state, layout)
     state = status_line(state, ui, layout)
     state = analysis_window(view_overlay(state, ui, layout), ui, layout)
     state = help_panel(state, ui)

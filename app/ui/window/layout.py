@@ -1,12 +1,17 @@
 """Where things sit in the window: the menu bar on top, the panel column
-docked on the left at a fixed width, the status line at the bottom, and the
-3D view in the rectangle left over (the Renderer's viewport), so panels never
-cover the picture."""
+docked on the left (as wide as the user dragged its right edge, within limits
+that keep the 3D view usable), the status line at the bottom, and the 3D view
+in the rectangle left over (the Renderer's viewport), so panels never cover
+the picture. Floating windows are kept inside `float_area`."""
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 SIDE_WIDTH = 380.0  # window units; wide enough for a labelled 3-vector drag
+MIN_SIDE_WIDTH = 180.0  # labels and editors still side by side
+MIN_VIEW_WIDTH = 240.0  # the 3D view keeps at least this much, and
+VIEW_SHARE = 0.4        # at least this share of the window's width
+SPLITTER_WIDTH = 6.0    # the column's right edge, dragged to resize it
 
 
 @dataclass(frozen=True)
@@ -18,12 +23,31 @@ class Layout:
     menu_height: float
     status_height: float
     scale: tuple[float, float] = (1.0, 1.0)
-    side_width: float = SIDE_WIDTH
+    side_width: float = SIDE_WIDTH  # as the user wants it; `column_width` is what fits
+
+    @property
+    def column_width(self) -> float:
+        """The panel column's width, splitter included: the user's width
+        unless the 3D view would get less than its minimum."""
+        room = self.width - max(MIN_VIEW_WIDTH, VIEW_SHARE * self.width)
+        floor = min(MIN_SIDE_WIDTH, self.width - 1.0)
+        return max(floor, min(self.side_width, room))
 
     @property
     def side_rect(self) -> tuple[float, float, float, float]:
-        """(x, y, w, h) of the panel column."""
-        return 0.0, self.menu_height, self.side_width, self.height - self.menu_height - self.status_height
+        """(x, y, w, h) of the panel column (left of the splitter)."""
+        return (0.0, self.menu_height, max(1.0, self.column_width - SPLITTER_WIDTH),
+                self.height - self.menu_height - self.status_height)
+
+    @property
+    def splitter_rect(self) -> tuple[float, float, float, float]:
+        x, y, w, h = self.side_rect
+        return x + w, y, SPLITTER_WIDTH, h
+
+    @property
+    def float_area(self) -> tuple[float, float, float, float]:
+        """Where floating windows are kept: between the menu bar and the status line."""
+        return 0.0, self.menu_height, self.width, max(1.0, self.height - self.menu_height - self.status_height)
 
     @property
     def status_rect(self) -> tuple[float, float, float, float]:
@@ -32,7 +56,7 @@ class Layout:
     @property
     def view_rect(self) -> tuple[float, float, float, float]:
         """(x, y, w, h) of the 3D view, window units, y down; at least 1x1."""
-        side = min(self.side_width, self.width - 1.0)
+        side = self.column_width
         height = max(1.0, self.height - self.menu_height - self.status_height)
         return side, self.menu_height, max(1.0, self.width - side), height
 

@@ -50,8 +50,23 @@ def window_class(startup):
     return type("LightingExplorer", (ExplorerWindow,), {"startup": startup})
 
 
-def open_window(state: UiState, saved: Scene | None, size=(1280, 720), visible: bool = True):
-    """Create the window (pyglet backend) and its config instance."""
+DEFAULT_SIZE = (1280, 720)
+
+
+def on_a_screen(wnd, position) -> bool:
+    """Whether a window's top left corner at `position` is on the display (a
+    screen that has gone away would hide the window)."""
+    native = getattr(wnd, "_window", None)
+    screen = getattr(native, "screen", None)
+    if screen is None:
+        return False
+    x, y = position
+    return screen.x <= x < screen.x + screen.width - 50 and screen.y <= y < screen.y + screen.height - 50
+
+
+def open_window(state: UiState, saved: Scene | None, size=None, visible: bool = True):
+    """Create the window (pyglet backend) and its config instance, at the
+    given size or the one it had when it last closed, where it was then."""
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         raise ContextError("no display to open a window on (DISPLAY is not set); "
                            "use `lighting-explorer render` without one")
@@ -63,9 +78,12 @@ def open_window(state: UiState, saved: Scene | None, size=(1280, 720), visible: 
     startup = Startup(state, Autosaver(session_path(), saved=saved),
                       Autosaver(settings_path(), write=save_settings, saved=settings))
     cls = window_class(startup)
-    cls.window_size, cls.visible = tuple(size), visible
-    return moderngl_window.create_window_config_instance(
+    cls.window_size, cls.visible = tuple(size or settings.window_size or DEFAULT_SIZE), visible
+    config = moderngl_window.create_window_config_instance(
         cls, args=["--window", "pyglet", "--vsync", "true"])
+    if size is None and settings.window_position and on_a_screen(config.wnd, settings.window_position):
+        config.wnd.position = settings.window_position
+    return config
 
 
 def dispatch_events(wnd) -> bool:
