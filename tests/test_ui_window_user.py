@@ -138,3 +138,68 @@ def test_windows_stay_inside_and_the_column_is_resizable_and_remembered(tmp):
         assert config.state.settings.side_width == wide and config.layout.column_width == wide
     finally:
         close_explorer(config)
+
+
+def cube_obj(path, size: float, offset=(0.0, 0.0, 0.0)):
+    corners = [(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+    quads = [(1, 3, 4, 2), (5, 6, 8, 7), (1, 2, 6, 5), (3, 7, 8, 4), (1, 5, 7, 3), (2, 4, 8, 6)]
+    lines = [f"v {x * size + offset[0]!r} {y * size + offset[1]!r} {z * size + offset[2]!r}" for x, y, z in corners]
+    path.write_text("\n".join(lines + ["f " + " ".join(map(str, q)) for q in quads]) + "\n")
+    return str(path)
+
+
+def mesh_cover(config) -> float:
+    """The share of the 3D view's pixels that are not background (markers off)."""
+    import numpy as np
+    from test_ui_window import view_region
+    from ui_support import screen_after_frame
+    view = view_region(config, screen_after_frame(config)).astype(int)
+    background = np.round(np.asarray(config.state.scene.background) * 255)
+    return float((np.abs(view - background).max(axis=2) > 3).mean())
+
+
+@window_test
+def test_frame_and_normalise_always_bring_a_finite_mesh_into_view(tmp):
+    from app.scene.io import save_scene
+    from app.scene.model import MeshSpec, Scene
+    from app.ui.panels.mesh import mesh_panel
+    from ui_support import ScriptedWidgets
+
+    meshes = {"huge": cube_obj(tmp / "huge.obj", 1e20), "utm": cube_obj(tmp / "utm.obj", 50.0, (5e5, 4.65e6, 200.0)),
+              "far_off": cube_obj(tmp / "far_off.obj", 3e19, (1e20, 0.0, 0.0))}
+    for name, source in meshes.items():
+        save_scene(Scene(mesh=MeshSpec(source=source, normalize=False)), tmp / f"{name}.json")
+        config = open_explorer(str(tmp / f"{name}.json"))
+        user = user_of(config)
+        try:
+            config.state = config.state.with_(settings=replace(config.state.settings, show_light=False))
+            assert mesh_cover(config) == 0.0, f"{name}: the default camera sees it: the test proves nothing"
+            x, y, w, h = config.layout.view_rect
+            user.move(x + w / 2, y + h / 2)
+            user.run("key", "f", frames_after=3)
+            assert mesh_cover(config) > 0.05, f"{name}: F did not bring the mesh into view"
+            assert not config.state.status.error, config.state.status
+            config.state = config.state.with_(scene=config.state.scene.with_(camera=Scene().camera))
+            frames(config, 2)
+            assert mesh_cover(config) == 0.0
+            config.state = mesh_panel(config.state, ScriptedWidgets({"Normalise (centre, radius 1)": True}))
+            frames(config, 3)
+            assert config.state.scene.mesh.normalize and mesh_cover(config) > 0.05, \
+                f"{name}: ticking Normalise left the view empty"
+            config.state = mesh_panel(config.state, ScriptedWidgets({"Normalise (centre, radius 1)": False}))
+            frames(config, 3)
+            assert not config.state.scene.mesh.normalize and mesh_cover(config) > 0.05, \
+                f"{name}: unticking Normalise left the view empty"
+        finally:
+            close_explorer(config)
+
+    save_scene(Scene(mesh=MeshSpec(source=cube_obj(tmp / "speck.obj", 1.0, (1e20, 0.0, 0.0)), normalize=False)),
+               tmp / "speck.json")
+    config = open_explorer(str(tmp / "speck.json"))
+    try:  # a 1-unit cube 1e20 from the origin: float32 cannot place it; the window says so
+        config.state = config.state.ask("frame_mesh")
+        frames(config, 2)
+        status = config.state.status
+        assert status.error and "float32" in status.text and "Normalise" in status.text, status
+    finally:
+        close_explorer(config)

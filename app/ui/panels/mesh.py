@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 from dataclasses import replace
 
-from app.ui.state.ui_state import CHOOSE, OPEN_MESH, UiState
+from app.ui.state.ui_state import CHOOSE, FRAME_MESH, OPEN_MESH, UiState
 from app.ui.widgets import Widgets
 
 BUILTINS = ("teapot", "plane", "cube", "torus", "icosphere")
@@ -57,7 +57,9 @@ def preparation(state: UiState, ui: Widgets) -> UiState:
         changes["crease_angle_deg"] = max(0.0, min(180.0, float(crease)))
     if not changes:
         return state
-    return state.with_(scene=replace(state.scene, mesh=replace(spec, **changes)))
+    state = state.with_(scene=replace(state.scene, mesh=replace(spec, **changes)))
+    # Normalising moves and scales the mesh by its own size: frame it where it now is.
+    return state.ask(FRAME_MESH) if "normalize" in changes else state
 
 
 def mesh_facts(state: UiState, ui: Widgets) -> None:

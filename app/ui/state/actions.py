@@ -160,7 +160,12 @@ def recamera(state: UiState, request: Request, host: Host) -> UiState:
     aspect = host.view_aspect()
     camera = (orbit.reset(centre, radius, aspect) if request.kind == RESET_CAMERA
               else orbit.frame(state.scene.camera, centre, radius, aspect))
-    return state.with_(scene=replace(state.scene, camera=camera))
+    state = state.with_(scene=replace(state.scene, camera=camera))
+    if orbit.too_fine_for_float32(centre, radius):
+        where = ", ".join(f"{c:.3g}" for c in centre)
+        return state.report(f"The mesh (radius {radius:.3g}) is too small for its distance from the origin "
+                            f"({where}) to show at the GPU's float32 precision: tick Normalise in Mesh", True)
+    return state
 
 
 HANDLERS = {

@@ -18,6 +18,9 @@ MAX_PITCH_DEG = 89.0  # keeps `up` off the view direction (scenes refuse paralle
 # Distance = radius / sin(fov/2) * margin; 3·sin(22.5°) makes a unit-radius mesh
 # framed at the default 45° land exactly on the default eye (0, 0, 3).
 FRAME_MARGIN = 3.0 * math.sin(math.radians(22.5))
+_DEFAULT = Camera()
+_DEFAULT_DISTANCE = float(np.linalg.norm(np.subtract(_DEFAULT.eye, _DEFAULT.target)))
+NEAR_PER_DISTANCE, FAR_PER_DISTANCE = _DEFAULT.near / _DEFAULT_DISTANCE, _DEFAULT.far / _DEFAULT_DISTANCE
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -89,10 +92,25 @@ def frame(camera: Camera, centre, radius: float, aspect: float = 1.0) -> Camera:
         half_fov = math.atan(math.tan(half_fov) * aspect)
     distance = max(radius, 1e-9) / math.sin(half_fov) * FRAME_MARGIN
     direction = _unit(np.subtract(camera.eye, camera.target))
-    far = max(camera.far, 4.0 * (distance + radius))
-    near = min(camera.near, 0.01 * distance)
+    # Clip planes scale with the distance as the default camera's do (0.01
+    # and 100 at 3): a fixed near plane against a far one at 1e21 would leave
+    # the depth buffer no precision, and the mesh would vanish.
+    near = distance * NEAR_PER_DISTANCE
+    far = max(distance * FAR_PER_DISTANCE, 2.0 * (distance + radius))
     return replace(camera, target=_tuple(centre), eye=_tuple(np.add(centre, direction * distance)),
                    near=near, far=far)
+
+
+# The GPU takes positions as float32 (7 digits): a mesh smaller than this
+# share of its distance from the origin spans under ~100 representable steps
+# and shows coarse, collapsed or not at all.
+MIN_SIZE_PER_OFFSET = 1e-5
+
+
+def too_fine_for_float32(centre, radius: float) -> bool:
+    """Whether a mesh's bounding sphere is too small for its place to draw in float32."""
+    offset = float(np.abs(np.asarray(centre, dtype=np.float64)).max())
+    return radius < MIN_SIZE_PER_OFFSET * offset
 
 
 def reset(centre, radius: float, aspect: float = 1.0) -> Camera:
