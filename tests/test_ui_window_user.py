@@ -203,3 +203,45 @@ def test_frame_and_normalise_always_bring_a_finite_mesh_into_view(tmp):
         assert status.error and "float32" in status.text and "Normalise" in status.text, status
     finally:
         close_explorer(config)
+
+
+def test_fit_text_keeps_both_ends_and_cuts_only_when_needed():
+    from app.ui.panels.messages import fit_text
+    measure = lambda text: 7.0 * len(text)  # noqa: E731
+    path = "Saved /home/someone/projects/lighting/scenes/myscene.json"
+    assert fit_text(path, 7.0 * len(path), measure) == path
+    cut = fit_text(path, 7.0 * 30, measure)
+    assert len(cut) == 30 and cut.endswith("myscene.json") and cut.startswith("Saved") and "…" in cut
+
+
+@window_test
+def test_status_messages_stay_whole_on_hover_and_in_the_messages_window(tmp):
+    folder = tmp / "config" / "lighting-explorer"
+    folder.mkdir(parents=True)
+    (folder / "session.json").write_text("{\n  \"shading\": \"phong\",,\n}")
+    config = open_explorer(size=(800, 600))
+    user = user_of(config)
+    drawn = []
+    original = config.widgets.line
+    config.widgets.line = lambda text, error=False, dim=False: (drawn.append(text), original(text, error, dim))
+    try:
+        notice = config.state.status.text
+        assert config.state.status.error and "line 2" in notice and notice.endswith(notice.rstrip()), notice
+        long = "Saved " + str(tmp / "a folder with a long name" / "another one, longer still" / "myscene.json")
+        config.state = config.state.report(long)
+        frames(config, 2)
+        shown = drawn[-1]
+        assert shown != long and shown.endswith("myscene.json") and "…" in shown, shown
+        x, y, w, h = config.layout.status_rect
+        user.move(w - 40, y + h / 2)
+        frames(config, 3)
+        from imgui_bundle import imgui
+        tooltip = imgui.internal.find_window_by_name("##Tooltip_00")
+        assert tooltip is not None and tooltip.was_active, "no tooltip with the whole message"
+        assert inside(window_rect("##Tooltip_00"), (0, 0, 800, 600))
+        user.run("click", "1", frames_after=4)
+        assert config.state.show_messages
+        assert [m.text for m in config.state.messages] == [notice, long]
+        assert inside(window_rect("Messages"), config.layout.float_area)
+    finally:
+        close_explorer(config)

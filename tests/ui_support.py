@@ -161,6 +161,7 @@ class ScriptedWidgets:
     def __init__(self, edits=None, clicks=()):
         self.edits, self.clicks, self.seen = dict(edits or {}), set(clicks), []
         self.shortcuts = {}  # menu item label -> the shortcut shown beside it
+        self.width = 1000.0  # what avail_width reports
         self._last_edited = False
 
     def _value(self, label, value):
@@ -170,6 +171,10 @@ class ScriptedWidgets:
 
     def header(self, label, default_open=True): self.seen.append(label); return True
     def text(self, text, error=False, dim=False): self.seen.append(("text", text, error))
+    def line(self, text, error=False, dim=False): self.seen.append(("text", text, error))
+    def text_width(self, text): return 7.0 * len(text)  # a monospaced font, 7 units a character
+    def avail_width(self): return self.width
+    def item_clicked(self): return "clicked" in self.clicks  # plain items (a text) clicked
     def separator(self): pass
     def key_row(self, key, text): self.seen.append(("key", key, text))
     def same_line(self): pass
@@ -199,6 +204,7 @@ class ScriptedWidgets:
     def escape_pressed(self): return "escape" in self.clicks
     def end_modal(self): pass
     def begin_window(self, title): self.seen.append(title); return True, "close:" + title not in self.clicks
+    def begin_float(self, title, rect): return self.begin_window(title)
     def end_window(self): pass
     def begin_menu(self, label): self.seen.append(label); return True
     def end_menu(self): pass

@@ -17,12 +17,17 @@ from imgui_bundle import imgui
 ERROR_COLOUR = (1.0, 0.45, 0.4, 1.0)
 DIM_COLOUR = (0.65, 0.65, 0.65, 1.0)
 KEY_COLUMN = 170.0  # where Help's descriptions start
+TOOLTIP_WIDTH = 480.0
 
 
 class Widgets(Protocol):
     """What panels may draw. Labels follow imgui ("Text##id" hides "##id")."""
     def header(self, label: str, default_open: bool = True) -> bool: ...
     def text(self, text: str, error: bool = False, dim: bool = False) -> None: ...
+    def line(self, text: str, error: bool = False, dim: bool = False) -> None: ...  # one line, never wrapped
+    def text_width(self, text: str) -> float: ...
+    def avail_width(self) -> float: ...
+    def item_clicked(self) -> bool: ...
     def separator(self) -> None: ...
     def key_row(self, key: str, text: str) -> None: ...
     def same_line(self) -> None: ...
@@ -78,6 +83,7 @@ class ImguiWidgets:
         self.rects: dict[str, tuple[float, float, float, float]] | None = None
         # Floating windows stay inside this (x, y, w, h); the window sets it each frame.
         self.area: tuple[float, float, float, float] | None = None
+        self.hide_tooltips = False  # the window sets it while a whole-window shot is pending
         self._docked: dict[str, tuple[float, float, float, float] | None] = {}  # title -> where placed
 
     def _note(self, label: str) -> None:
@@ -90,10 +96,26 @@ class ImguiWidgets:
         return imgui.collapsing_header(label, flags)
 
     def text(self, text, error=False, dim=False):
-        if error or dim:
-            imgui.text_colored(ERROR_COLOUR if error else DIM_COLOUR, text)
-        else:
-            imgui.text_wrapped(text)
+        """Wrapped at the window's edge (an error's reason is at its end)."""
+        colour = ERROR_COLOUR if error else DIM_COLOUR if dim else None
+        if colour:
+            imgui.push_style_color(imgui.Col_.text, colour)
+        imgui.text_wrapped(text)
+        if colour:
+            imgui.pop_style_color()
+
+    def line(self, text, error=False, dim=False):
+        colour = ERROR_COLOUR if error else DIM_COLOUR if dim else None
+        imgui.text_colored(colour, text) if colour else imgui.text(text)
+
+    def text_width(self, text):
+        return imgui.calc_text_size(text).x
+
+    def avail_width(self):
+        return imgui.get_content_region_avail().x
+
+    def item_clicked(self):
+        return imgui.is_item_clicked()
 
     def separator(self):
         imgui.separator()
@@ -108,8 +130,12 @@ class ImguiWidgets:
         imgui.same_line()
 
     def tooltip(self, text):
-        if imgui.is_item_hovered():
-            imgui.set_tooltip(text)
+        if imgui.is_item_hovered() and not self.hide_tooltips:
+            imgui.begin_tooltip()
+            imgui.push_text_wrap_pos(TOOLTIP_WIDTH)  # a long message wraps instead of leaving the screen
+            imgui.text_unformatted(text)
+            imgui.pop_text_wrap_pos()
+            imgui.end_tooltip()
 
     def radio(self, label, options, current):
         chosen = current

@@ -41,7 +41,7 @@ def path_dialog_panel(state: UiState, ui: Widgets) -> UiState:
     escape = ui.escape_pressed()  # asked before the name field: Escape there cancels the edit only
     if not ui.begin_modal(dialog.title + DIALOG_ID):
         return state
-    ui.text(dialog.folder, dim=True)
+    ui.line(dialog.folder, dim=True)
     if dialog.extensions:
         ui.text("Showing " + ", ".join(dialog.extensions), dim=True)
     dialog = folder_list(dialog, ui)

@@ -69,5 +69,7 @@ def menu_panel(state: UiState, ui: Widgets) -> UiState:
     state = view_menu(file_menu(state, ui), ui)
     if ui.begin_menu("Help"):
         state = command_item(state, ui, "Keys and mouse", "help")
+        if ui.menu_item("Messages"):
+            state = state.with_(show_messages=True)
         ui.end_menu()
     return state

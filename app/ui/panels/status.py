@@ -2,6 +2,7 @@
 the last message (errors in red)."""
 from __future__ import annotations
 
+from app.ui.panels.messages import status_message
 from app.ui.state.shading import SHADING_LABELS
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
@@ -22,8 +23,8 @@ def frame_summary(state: UiState) -> str:
 
 
 def status_panel(state: UiState, ui: Widgets) -> UiState:
-    ui.text(frame_summary(state), dim=True)
+    ui.line(frame_summary(state), dim=True)
     if state.status.text:
         ui.same_line()
-        ui.text("  " + state.status.text, error=state.status.error)
+        state = status_message(state, ui)  # whole, or cut with the rest a hover and a click away
     return state

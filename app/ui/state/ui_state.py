@@ -24,6 +24,9 @@ FRAME_MESH = "frame_mesh"
 QUIT = "quit"                    # confirmed: the user agreed to lose unsaved changes
 
 
+MAX_MESSAGES = 100  # kept for the Messages window
+
+
 @dataclass(frozen=True)
 class Request:
     kind: str
@@ -112,6 +115,8 @@ class UiState:
     status: Status = field(default_factory=Status)
     stats: FrameStats = field(default_factory=FrameStats)
     show_help: bool = False
+    messages: tuple[Status, ...] = ()  # every message shown, oldest first (the Messages window)
+    show_messages: bool = False
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
 
     def with_(self, **changes) -> "UiState":
@@ -145,4 +150,6 @@ class UiState:
         return replace(self, drafts=tuple(sorted(drafts.items())))
 
     def report(self, text: str, error: bool = False) -> "UiState":
-        return replace(self, status=Status(text, error))
+        status = Status(text, error)
+        messages = (*self.messages, status)[-MAX_MESSAGES:] if text else self.messages
+        return replace(self, status=status, messages=messages)

@@ -14,6 +14,7 @@ from app.ui.panels.help import help_panel
 from app.ui.panels.lights import light_panel
 from app.ui.panels.material import material_panel
 from app.ui.panels.menu import menu_panel
+from app.ui.panels.messages import messages_window
 from app.ui.panels.mesh import mesh_panel
 from app.ui.panels.shading import shading_panel
 from app.ui.panels.status import status_panel
@@ -98,5 +99,6 @@ def draw_ui(state: UiState, layout: Layout, ui: Widgets | None = None) -> UiStat
     state = status_line(state, ui, layout)
     state = analysis_window(view_overlay(state, ui, layout), ui, layout)
     state = help_panel(state, ui)
+    state = messages_window(state, ui, layout)
     state = path_dialog_panel(state, ui)
     return confirm_panel(state, ui)

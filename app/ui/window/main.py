@@ -40,7 +40,8 @@ def initial_state(scene_path: str | None, mesh: str | None, material: str | None
     own_file = scene_path and scene_path.lower().endswith(".json")
     status = Status(message, error=True) if message else Status(FIRST_HINT if saved is None else "")
     state = UiState(scene=scene, saved_scene=scene, settings=load_settings(settings_path()), presets=preset_choices(),
-                    scene_path=os.path.abspath(scene_path) if own_file else None, status=status)
+                    scene_path=os.path.abspath(scene_path) if own_file else None, status=status,
+                    messages=(status,) if status.text else ())
     return state, saved
 
 
