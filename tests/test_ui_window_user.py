@@ -245,3 +245,46 @@ def test_status_messages_stay_whole_on_hover_and_in_the_messages_window(tmp):
         assert inside(window_rect("Messages"), config.layout.float_area)
     finally:
         close_explorer(config)
+
+
+def test_every_control_colour_stands_out_from_what_is_behind_it():
+    from imgui_bundle import imgui
+
+    from app.ui.window.style import CONTRASTS, apply_style, contrast_ratio
+    context = imgui.create_context()
+    try:
+        apply_style()
+        style = imgui.get_style()
+        colour = lambda name: style.color_(getattr(imgui.Col_, name))  # noqa: E731
+        for name, behind, least in CONTRASTS:
+            fg, bg = colour(name), colour(behind)
+            assert fg.w == 1.0 and bg.w == 1.0, f"{name} or {behind} is translucent: its contrast would vary"
+            ratio = contrast_ratio((fg.x, fg.y, fg.z), (bg.x, bg.y, bg.z))
+            assert ratio >= least, f"{name} on {behind}: {ratio:.2f}:1, below {least}:1"
+        assert style.frame_border_size >= 1.0, "controls have no outline"
+    finally:
+        imgui.destroy_context(context)
+
+
+@window_test
+def test_an_unchecked_checkbox_and_a_slider_track_show_their_edges_on_screen(tmp):
+    import numpy as np
+
+    from app.ui.window.style import contrast_ratio
+    from ui_support import screen_after_frame
+    config = open_explorer()
+    user_of(config)
+    try:
+        config.state = config.state.with_(scene=config.state.scene.with_(two_sided=False))
+        frames(config, 2)
+        screen = screen_after_frame(config).astype(float) / 255.0
+        for label in ("Two-sided lighting", "Shininess α"):
+            x0, y0, x1, y1 = (round(v) for v in config.widgets.rects[label])
+            middle = (y0 + y1) // 2
+            edge = screen[middle - 3:middle + 3, x0].mean(axis=0)
+            outside = screen[middle, x0 - 3]
+            ratio = contrast_ratio(edge, outside)
+            assert ratio >= 3.0, f"{label}: its edge is {ratio:.2f}:1 against the panel"
+            assert np.abs(outside - np.array([0.11, 0.11, 0.12])).max() < 2 / 255, "not sampling the panel"
+    finally:
+        close_explorer(config)
