@@ -288,3 +288,34 @@ def test_an_unchecked_checkbox_and_a_slider_track_show_their_edges_on_screen(tmp
             assert np.abs(outside - np.array([0.11, 0.11, 0.12])).max() < 2 / 255, "not sampling the panel"
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_the_file_chooser_takes_enter_and_goes_into_a_typed_folder(tmp):
+    folder = tmp / "meshes"
+    folder.mkdir()
+    cube_obj(folder / "cube.obj", 1.0)
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        recent = (str(tmp / "earlier.json"),)  # the chooser opens in the last file's folder: tmp
+        config.state = config.state.with_(settings=replace(config.state.settings, recent=recent))
+        x, y, w, h = config.layout.view_rect
+        user.move(x + w / 2, y + h / 2)
+        user.run("key", "ctrl+o", frames_after=4)
+        assert config.state.dialog.folder == str(tmp)
+        user.click("File name or path")
+        user.run("type", "--delay", "20", "meshes", frames_after=3 * len("meshes") + 5)
+        user.click("Open")
+        dialog = config.state.dialog
+        assert dialog is not None and dialog.folder == str(folder) and dialog.name == "", \
+            f"Open on a typed folder should enter it: {config.state.status}"
+        assert [e.name for e in dialog.entries] == ["cube.obj"]
+        user.click("File name or path")
+        user.run("type", "--delay", "20", "cube.obj", frames_after=3 * len("cube.obj") + 5)
+        user.run("key", "Return", frames_after=4)
+        assert config.state.dialog is None and config.state.scene.mesh.source == str(folder / "cube.obj"), \
+            config.state.status
+        assert config.state.mesh.triangles == 12
+    finally:
+        close_explorer(config)

@@ -45,6 +45,7 @@ class Widgets(Protocol):
     def button(self, label: str) -> bool: ...
     def selectable(self, label: str, selected: bool) -> bool: ...
     def input_text(self, label: str, text: str) -> str: ...
+    def submitted(self) -> bool: ...                 # Enter in the last input_text
     def input_int2(self, label: str, value: tuple[int, int]) -> tuple[int, int]: ...
     def committed(self) -> bool: ...
     def active(self) -> bool: ...
@@ -83,6 +84,7 @@ class ImguiWidgets:
         self.rects: dict[str, tuple[float, float, float, float]] | None = None
         # Floating windows stay inside this (x, y, w, h); the window sets it each frame.
         self.area: tuple[float, float, float, float] | None = None
+        self._submitted = False
         self.hide_tooltips = False  # the window sets it while a whole-window shot is pending
         self._docked: dict[str, tuple[float, float, float, float] | None] = {}  # title -> where placed
 
@@ -198,9 +200,13 @@ class ImguiWidgets:
         return clicked
 
     def input_text(self, label, text):
-        changed, new = imgui.input_text(label, text)
+        # The flag makes imgui answer True for Enter; the text follows every key anyway.
+        self._submitted, new = imgui.input_text(label, text, imgui.InputTextFlags_.enter_returns_true)
         self._note(label)
-        return new if changed else text
+        return new if new != text else text
+
+    def submitted(self):
+        return self._submitted
 
     def input_int2(self, label, value):
         changed, new = imgui.input_int2(label, list(value))

@@ -43,15 +43,19 @@ def path_dialog_panel(state: UiState, ui: Widgets) -> UiState:
         return state
     ui.line(dialog.folder, dim=True)
     if dialog.extensions:
-        ui.text("Showing " + ", ".join(dialog.extensions), dim=True)
+        ui.line("Showing " + ", ".join(dialog.extensions), dim=True)
     dialog = folder_list(dialog, ui)
     label = "Folder name" if dialog.mode == "folder" else "File name or path"
     dialog = replace(dialog, name=ui.input_text(label, dialog.name))
+    entered = ui.submitted()  # Enter in the name field is the OK button
     if dialog.error:
         ui.text(dialog.error, error=True)
-    if ui.button(OK_LABELS[dialog.mode]):
-        state = state.with_(dialog=None).ask(dialog.purpose, chosen_path(dialog))
-        ui.close_modal()
+    if ui.button(OK_LABELS[dialog.mode]) or entered:
+        if dialog.mode != "folder" and os.path.isdir(chosen_path(dialog)):  # a folder typed: go in
+            state = state.with_(dialog=replace(dialog, folder=chosen_path(dialog), name=""))
+        else:
+            state = state.with_(dialog=None).ask(dialog.purpose, chosen_path(dialog))
+            ui.close_modal()
     else:
         ui.same_line()
         if ui.button("Cancel") or escape:
