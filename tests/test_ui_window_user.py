@@ -319,3 +319,53 @@ def test_the_file_chooser_takes_enter_and_goes_into_a_typed_folder(tmp):
         assert config.state.mesh.triangles == 12
     finally:
         close_explorer(config)
+
+
+def overlaps(a, b) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+@window_test
+def test_eight_lights_a_new_spot_aims_and_its_cone_stays_near_the_mesh(tmp):
+    import numpy as np
+
+    from app.model.transforms import view_matrix
+    from app.render.overlay import CONE_LENGTH, light_shapes
+    from app.scene.model import MAX_LIGHTS
+    from app.ui.panels.lights import light_panel
+    from app.ui.view.draw import mesh_radius
+    from app.render.frame import FrameMatrices
+    from ui_support import ScriptedWidgets
+    config = open_explorer()
+    user_of(config)
+    try:
+        while len(config.state.scene.lights) < MAX_LIGHTS:
+            config.state = light_panel(config.state, ScriptedWidgets(clicks={"Add light"}))
+        widgets = ScriptedWidgets()
+        light_panel(config.state, widgets)
+        assert "Add light" not in widgets.seen and ("text", "8 lights, the most a scene has", False) in widgets.seen
+        config.state = config.state.with_(selected_light=7)
+        frames(config, 3)
+        rects = config.widgets.rects
+        from test_ui_window import bring_into_view
+        remove = bring_into_view(config, "Remove light")
+        last_row = config.widgets.rects["8: point##light7"]
+        assert not overlaps(remove, last_row), f"Remove light {remove} is drawn over the last light {last_row}"
+        assert rects["Remove light"][1] >= last_row[3] - 0.5
+
+        config.state = light_panel(config.state, ScriptedWidgets({"Type##light7": "spot"}))
+        spot, scene = config.state.scene.lights[7], config.state.scene
+        to_target = np.subtract(scene.camera.target, spot.position)
+        assert np.allclose(np.asarray(spot.direction), to_target / np.linalg.norm(to_target)), \
+            "a light switched to spot does not point at the target"
+        frames(config, 2)
+        mesh = config.view.renderer.prepared_mesh(scene.mesh)
+        matrices = FrameMatrices.of(scene, mesh, 900, 676)
+        size = mesh_radius(mesh, matrices)
+        assert 0.5 < size < 2.0  # the normalised teapot
+        (cone,) = [place for index, shape, place, _ in light_shapes(scene, view_matrix(scene.camera), size)
+                   if shape == "cone"]
+        length = float(np.linalg.norm(cone[:3, 2]))
+        assert length <= CONE_LENGTH * size + 1e-9 < float(np.linalg.norm(to_target))
+    finally:
+        close_explorer(config)

@@ -18,6 +18,7 @@ from app.scene.model import NO_CONE_DEG, Scene
 RIM_SEGMENTS, SPOKES = 64, 8
 MARKER_SIZE = 0.035   # × eye-space depth: about the same size on screen at any distance
 ARROW_LENGTH = 0.6    # × camera distance: a directional light's line, ending at the target
+CONE_LENGTH = 0.75    # × the mesh's radius at most: a cone reaching the target can cross the whole view
 SELECTED_COLOUR, OTHER_COLOUR = (1.0, 0.85, 0.2), (0.75, 0.75, 0.75)
 
 
@@ -60,9 +61,11 @@ def placement(origin, axis, scale: float) -> np.ndarray:
     return matrix
 
 
-def light_shapes(scene: Scene, view: np.ndarray) -> list[tuple[int, str, np.ndarray, tuple | None]]:
+def light_shapes(scene: Scene, view: np.ndarray,
+                 scene_size: float | None = None) -> list[tuple[int, str, np.ndarray, tuple | None]]:
     """(light index, shape, placement, cone (sin δ, cos δ) or None) for every
-    line shape to draw, in eye space."""
+    line shape to draw, in eye space. A spot's cone reaches towards the
+    target, at most CONE_LENGTH × `scene_size` (the mesh's radius) when given."""
     target = view[:3, :3] @ np.asarray(scene.camera.target) + view[:3, 3]
     distance = float(np.linalg.norm(target))
     shapes = []
@@ -77,6 +80,8 @@ def light_shapes(scene: Scene, view: np.ndarray) -> list[tuple[int, str, np.ndar
         shapes.append((index, "marker", placement(position, (0.0, 0.0, -1.0), MARKER_SIZE * depth), None))
         if light.type == "spot" and light.cutoff_deg != NO_CONE_DEG:
             reach = float(np.linalg.norm(target - position)) or 1.0
+            if scene_size:
+                reach = min(reach, CONE_LENGTH * scene_size)
             delta = math.radians(light.cutoff_deg)
             shapes.append((index, "cone", placement(position, eye_light.direction, reach),
                            (math.sin(delta), math.cos(delta))))
@@ -99,11 +104,12 @@ class LightOverlay:
         self.vao = ctx.vertex_array(self.program, [(self.buffer, "3f", "in_shape")])
 
     def draw(self, scene: Scene, matrices: FrameMatrices, target: moderngl.Framebuffer,
-             viewport: tuple[int, int, int, int], selected: int | None = None) -> None:
+             viewport: tuple[int, int, int, int], selected: int | None = None,
+             scene_size: float | None = None) -> None:
         target.use()
         target.viewport = viewport
         self.ctx.enable_only(moderngl.NOTHING)
-        for index, shape, place, cone in light_shapes(scene, matrices.view):
+        for index, shape, place, cone in light_shapes(scene, matrices.view, scene_size):
             set_uniforms(self.program, {
                 "u_placement": column_major(place), "u_projection": column_major(matrices.projection),
                 "u_cone": cone or (0.0, 1.0),

@@ -29,7 +29,9 @@ def light_list(state: UiState, ui: Widgets) -> UiState:
     for i, light in enumerate(lights):
         if ui.selectable(light_label(i, light), i == selected):
             selected = i
-    if len(lights) < MAX_LIGHTS and ui.button("Add light"):
+    if len(lights) >= MAX_LIGHTS:
+        ui.line(f"{MAX_LIGHTS} lights, the most a scene has", dim=True)
+    elif ui.button("Add light"):
         source = lights[selected]
         x, y, z = source.position
         lights = (*lights, replace(source, position=(-x, y, z)))
@@ -57,7 +59,10 @@ def placement(light: Light, scene: Scene, ui: Widgets, key: str) -> Light:
     kind = ui.combo(f"Type##{key}", LIGHT_TYPES, light.type)
     labels = [SPACE_LABELS[s] for s in LIGHT_SPACES]
     space = LIGHT_SPACES[labels.index(ui.combo(f"Space##{key}", labels, SPACE_LABELS[light.space]))]
+    turned_spot = kind == "spot" and light.type != "spot"
     light = replace(light, type=kind, space=space)
+    if turned_spot:  # a new spot points at the target, not along whatever direction it had
+        light = replace(light, direction=aimed_at_target(light, scene))
     if kind != "directional":
         light = replace(light, position=ui.drag3(f"Position##{key}", light.position, 0.02))
     if kind != "point":

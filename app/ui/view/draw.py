@@ -4,6 +4,7 @@ chosen, each pass timed by GL timer queries."""
 from __future__ import annotations
 
 import moderngl
+import numpy as np
 
 from app.render.frame import FrameMatrices
 from app.render.overlay import LightOverlay
@@ -11,6 +12,12 @@ from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.ui.view.gpu_timer import GpuTimer
 from app.ui.state.ui_state import UiState
+
+
+def mesh_radius(mesh, matrices: FrameMatrices) -> float:
+    """Half the mesh's box diagonal in eye space (the view is rigid: world size)."""
+    half_diagonal = 0.5 * float(np.linalg.norm(np.subtract(mesh.bounds_max, mesh.bounds_min)))
+    return half_diagonal * float(np.linalg.norm(matrices.model_view[:3, :3], 2))
 
 
 class View3D:
@@ -58,7 +65,8 @@ class View3D:
         if state.settings.show_light:
             mesh = self.renderer.prepared_mesh(scene.mesh)
             matrices = FrameMatrices.of(scene, mesh, viewport[2], viewport[3])
-            self.overlay.draw(scene, matrices, framebuffer, viewport, state.selected_light)
+            self.overlay.draw(scene, matrices, framebuffer, viewport, state.selected_light,
+                              mesh_radius(mesh, matrices))
         self.ctx.enable_only(moderngl.NOTHING)
 
     def release(self) -> None:
