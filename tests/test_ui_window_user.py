@@ -321,6 +321,13 @@ def test_the_file_chooser_takes_enter_and_goes_into_a_typed_folder(tmp):
         close_explorer(config)
 
 
+def label_in_view(config, label: str) -> str:
+    """`label`, once the panel column is scrolled to show it (for User.click)."""
+    from test_ui_window import bring_into_view
+    bring_into_view(config, label)
+    return label
+
+
 def overlaps(a, b) -> bool:
     return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
 
@@ -367,5 +374,83 @@ def test_eight_lights_a_new_spot_aims_and_its_cone_stays_near_the_mesh(tmp):
                    if shape == "cone"]
         length = float(np.linalg.norm(cone[:3, 2]))
         assert length <= CONE_LENGTH * size + 1e-9 < float(np.linalg.norm(to_target))
+    finally:
+        close_explorer(config)
+
+
+@window_test
+def test_smaller_things_replace_box_tooltip_free_shots_view_marks_ctrl_click_and_no_float32_residue(tmp):
+    import json
+
+    import numpy as np
+    from PIL import Image
+
+    from app.ui.panels.menu import menu_panel
+    from app.ui.state.ui_state import SAVE_SCENE
+    from test_ui_window import bring_into_view, new_shots
+    from ui_support import ScriptedWidgets, screen_after_frame
+    folder = tmp / "some_folder" / "another_rather_long_folder_name" / "and_one_more_level"
+    folder.mkdir(parents=True)
+    existing = folder / "a_scene_file_with_a_long_name.json"
+    existing.write_text("{}")
+    config = open_explorer()
+    user = user_of(config)
+    lines = []
+    original_line = config.widgets.line
+    config.widgets.line = lambda text, error=False, dim=False: (lines.append(text), original_line(text, error, dim))
+    try:
+        config.state = config.state.ask(SAVE_SCENE, str(existing))
+        frames(config, 4)
+        assert config.state.confirm is not None
+        question = [line for line in lines[-12:] if line and not line.startswith("GPU")]
+        names = [part for part in str(existing).split("/") if part]
+        for part in names:  # every folder and file name whole on one line
+            assert any(part in line for line in question), f"{part!r} was broken across lines: {question}"
+        assert inside(window_rect("Replace file?###confirm"), (0, 0, 1280, 720))
+        user.run("key", "Escape", frames_after=3)
+        assert config.state.confirm is None and existing.read_text() == "{}"
+
+        user.click(label_in_view(config, "Screenshot"))  # its header opens the panel
+        x0, y0, x1, y1 = bring_into_view(config, "Whole window")
+        user.move((x0 + x1) / 2, (y0 + y1) / 2)
+        frames(config, 30)  # long enough for the button's tooltip to show
+        from imgui_bundle import imgui
+        assert imgui.internal.find_window_by_name("##Tooltip_00").was_active, "no tooltip to leave out"
+        user.run("click", "1", frames_after=6)
+        (shot,) = new_shots(tmp)
+        with Image.open(shot) as png:
+            taken = np.asarray(png.convert("RGB")).astype(int)
+        user.move(x1 + 600, (y0 + y1) / 2)  # away: the tooltip goes
+        frames(config, 3)
+        later = screen_after_frame(config).astype(int)
+        changed = np.abs(taken - later).max(axis=2) > 8
+        changed[round(y0) - 2:round(y1) + 2, round(x0) - 2:round(x1) + 2] = False  # the button's hover colour
+        changed[round(config.layout.status_rect[1]):] = False  # the status line's numbers and message
+        assert changed.sum() < 200, f"the whole-window shot has the button's tooltip ({changed.sum()} pixels)"
+
+        widgets = ScriptedWidgets()
+        state = config.state.with_(analysis=config.state.analysis.with_(view_mode="compare"))
+        menu_panel(state, widgets)
+        assert "Compare view" in widgets.selected_items and "Single view" not in widgets.selected_items
+        assert "Phong shading" in widgets.selected_items
+
+        x0, y0, x1, y1 = bring_into_view(config, "Shininess α")
+        user.move(x0 + 20, (y0 + y1) / 2)
+        user.run("keydown", "ctrl")
+        user.run("click", "1", frames_after=4)
+        user.run("keyup", "ctrl")
+        user.run("key", "ctrl+a")
+        user.run("type", "--delay", "20", "300.25", frames_after=3 * 6 + 5)
+        user.run("key", "Return", frames_after=4)
+        assert config.state.scene.material.shininess == 300.2, \
+            f"Ctrl+click did not start text entry: α is {config.state.scene.material.shininess}"
+
+        user.slide("Shininess α", 0.63)
+        alpha = config.state.scene.material.shininess
+        assert alpha != 300.2 and alpha == round(alpha, 1), f"α {alpha!r} carries float32 residue"
+        config.state = config.state.ask(SAVE_SCENE, str(tmp / "saved.json"))
+        frames(config, 2)
+        saved = json.loads((tmp / "saved.json").read_text())
+        assert saved["material"]["shininess"] == round(saved["material"]["shininess"], 1), saved["material"]
     finally:
         close_explorer(config)

@@ -162,6 +162,7 @@ class ScriptedWidgets:
         self.edits, self.clicks, self.seen = dict(edits or {}), set(clicks), []
         self.shortcuts = {}  # menu item label -> the shortcut shown beside it
         self.width = 1000.0  # what avail_width reports
+        self.selected_items = []  # menu items drawn checked
         self._last_edited = False
 
     def _value(self, label, value):
@@ -209,8 +210,10 @@ class ScriptedWidgets:
     def end_window(self): pass
     def begin_menu(self, label): self.seen.append(label); return True
     def end_menu(self): pass
-    def menu_item(self, label, shortcut="", enabled=True):
+    def menu_item(self, label, shortcut="", enabled=True, selected=False):
         self.seen.append(label)
+        if selected:
+            self.selected_items.append(label)
         self.shortcuts[label] = shortcut
         return label in self.clicks
 

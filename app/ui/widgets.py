@@ -9,6 +9,7 @@ mark the scene as changed while nobody touched it.
 """
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from typing import Protocol
 
@@ -59,8 +60,21 @@ class Widgets(Protocol):
     def begin_list(self, label: str, rows: int) -> bool: ...
     def end_list(self) -> None: ...
     def end_menu(self) -> None: ...
-    def menu_item(self, label: str, shortcut: str = "", enabled: bool = True) -> bool: ...
+    def menu_item(self, label: str, shortcut: str = "", enabled: bool = True, selected: bool = False) -> bool: ...
     def end_modal(self) -> None: ...
+
+
+COLOUR_FORMAT = "%.3f"  # what color_edit3 shows with ColorEditFlags_.float
+_DECIMALS = re.compile(r"%[-+ #0]*\d*(?:\.(\d+))?[fF]")
+
+
+def shown_value(value: float, fmt: str) -> float:
+    """A widget's float32 result as the number it shows, in float64: 48.6, not
+    48.599998474121094 (imgui rounds to the format likewise, unless told not to)."""
+    match = _DECIMALS.search(fmt)
+    if match is None:  # %g, %e: no fixed decimals to round to
+        return float(value)
+    return round(float(value), int(match.group(1)) if match.group(1) is not None else 6)
 
 
 def _window_rect() -> tuple[float, float, float, float]:
@@ -95,7 +109,9 @@ class ImguiWidgets:
 
     def header(self, label, default_open=True):
         flags = imgui.TreeNodeFlags_.default_open if default_open else 0
-        return imgui.collapsing_header(label, flags)
+        opened = imgui.collapsing_header(label, flags)
+        self._note(label)
+        return opened
 
     def text(self, text, error=False, dim=False):
         """Wrapped at the window's edge (an error's reason is at its end)."""
@@ -161,7 +177,7 @@ class ImguiWidgets:
         flags = imgui.SliderFlags_.logarithmic if log else 0
         changed, new = imgui.slider_float(label, float(value), lo, hi, fmt, flags)
         self._note(label)
-        return new if changed else value
+        return shown_value(new, fmt) if changed else value
 
     def slider_int(self, label, value, lo, hi):
         changed, new = imgui.slider_int(label, int(value), lo, hi)
@@ -171,18 +187,18 @@ class ImguiWidgets:
     def drag(self, label, value, speed, lo=0.0, hi=0.0, fmt="%.3f"):
         changed, new = imgui.drag_float(label, float(value), speed, lo, hi, fmt)
         self._note(label)
-        return new if changed else value
+        return shown_value(new, fmt) if changed else value
 
     def drag3(self, label, value, speed, fmt="%.3f"):
         changed, new = imgui.drag_float3(label, [float(c) for c in value], speed, 0.0, 0.0, fmt)
         self._note(label)
-        return tuple(new) if changed else tuple(value)
+        return tuple(shown_value(c, fmt) for c in new) if changed else tuple(value)
 
     def colour(self, label, rgb, hdr=False):
         flags = imgui.ColorEditFlags_.float | (imgui.ColorEditFlags_.hdr if hdr else 0)
         changed, new = imgui.color_edit3(label, [float(c) for c in rgb], flags)
         self._note(label)
-        return tuple(new) if changed else tuple(rgb)
+        return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if changed else tuple(rgb)
 
     def checkbox(self, label, value):
         changed, new = imgui.checkbox(label, value)
@@ -300,8 +316,9 @@ class ImguiWidgets:
     def end_menu(self):
         imgui.end_menu()
 
-    def menu_item(self, label, shortcut="", enabled=True):
-        clicked, _ = imgui.menu_item(label, shortcut, False, enabled)
+    def menu_item(self, label, shortcut="", enabled=True, selected=False):
+        """`selected` draws a check mark (the current mode)."""
+        clicked, _ = imgui.menu_item(label, shortcut, selected, enabled)
         self._note(label)
         return clicked
 

@@ -22,10 +22,10 @@ def run_analysis_command(state: UiState, name: str) -> UiState:
 def analysis_menu_items(state: UiState, ui: Widgets) -> UiState:
     """View menu: the three views and the probe tool."""
     for mode in VIEW_MODES:
-        if ui.menu_item(f"{VIEW_LABELS[mode]} view", key_of("view_mode")):
+        if ui.menu_item(f"{VIEW_LABELS[mode]} view", key_of("view_mode"), selected=mode == state.analysis.view_mode):
             state = state.with_(analysis=state.analysis.with_(view_mode=mode))
-    if ui.menu_item("Probe tool", key_of("probe_tool")):
+    if ui.menu_item("Probe tool", key_of("probe_tool"), selected=state.analysis.probe_tool):
         state = run_analysis_command(state, "probe_tool")
-    if ui.menu_item("Analysis window"):
+    if ui.menu_item("Analysis window", selected=state.analysis.show_window):
         state = state.with_(analysis=state.analysis.with_(show_window=not state.analysis.show_window))
     return state

@@ -5,11 +5,13 @@ from __future__ import annotations
 import os
 from dataclasses import replace
 
+from app.ui.panels.messages import wrap_lines
 from app.ui.state.ui_state import PathDialog, UiState
 from app.ui.widgets import Widgets
 
 DIALOG_ID = "###path_dialog"  # one imgui id whatever the title says
 LIST_ROWS = 12
+QUESTION_WIDTH = 460.0  # a confirmation's lines, window units (fits a 500 px window)
 OK_LABELS = {"open": "Open", "save": "Save", "folder": "Choose this folder"}
 
 
@@ -75,7 +77,8 @@ def confirm_panel(state: UiState, ui: Widgets) -> UiState:
     escape = ui.escape_pressed()
     if not ui.begin_modal(confirm.title + "###confirm"):
         return state
-    ui.text(confirm.question)
+    for line in wrap_lines(confirm.question, QUESTION_WIDTH, ui.text_width):
+        ui.line(line)  # paths break after a separator, never inside a name
     if ui.button(confirm.yes):
         state = state.with_(confirm=None, requests=(*state.requests, confirm.request))
         ui.close_modal()

@@ -12,9 +12,9 @@ from app.ui.state.ui_state import CHOOSE, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHO
 from app.ui.widgets import Widgets
 
 
-def command_item(state: UiState, ui: Widgets, label: str, command: str) -> UiState:
+def command_item(state: UiState, ui: Widgets, label: str, command: str, selected: bool = False) -> UiState:
     """A menu item that runs a key's command, its key shown beside it."""
-    return run_command(state, command) if ui.menu_item(label, key_of(command)) else state
+    return run_command(state, command) if ui.menu_item(label, key_of(command), selected=selected) else state
 
 
 def recent_menu(state: UiState, ui: Widgets) -> UiState:
@@ -55,7 +55,7 @@ def view_menu(state: UiState, ui: Widgets) -> UiState:
     if not ui.begin_menu("View"):
         return state
     for mode in SHADING_MODES:
-        state = command_item(state, ui, f"{SHADING_LABELS[mode]} shading", mode)
+        state = command_item(state, ui, f"{SHADING_LABELS[mode]} shading", mode, mode == state.scene.shading)
     ui.separator()
     state = command_item(state, ui, "Reset camera", "reset_camera")
     state = command_item(state, ui, "Frame mesh", "frame_mesh")

@@ -4,6 +4,7 @@ hovering shows all of it and a click opens the Messages window, which lists
 every message of the session."""
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 
 from app.ui.state.ui_state import UiState
@@ -11,6 +12,7 @@ from app.ui.widgets import Widgets
 from app.ui.window.layout import Layout
 
 ELLIPSIS = "…"
+SEPARATORS = ("/", "\\")
 TITLE = "Messages"
 WINDOW_SIZE = (520.0, 220.0)
 MARGIN = 8.0
@@ -30,6 +32,30 @@ def fit_text(text: str, width: float, measure: Callable[[str], float]) -> str:
         else:
             hi = keep - 1
     return _cut(text, lo)
+
+
+def wrap_lines(text: str, width: float, measure: Callable[[str], float]) -> list[str]:
+    """`text` in lines no wider than `width`, broken at spaces, and a path too
+    long for a line after one of its separators: never inside a name."""
+    pieces = []
+    for word in text.split(" "):
+        pieces.extend(_path_pieces(word) if measure(word) > width else [word])
+    lines, current = [], ""
+    for piece in pieces:
+        joined = piece if not current else current + ("" if current.endswith(SEPARATORS) else " ") + piece
+        if current and measure(joined) > width:
+            lines.append(current)
+            current = piece
+        else:
+            current = joined
+    return lines + [current] if current else lines
+
+
+def _path_pieces(word: str) -> list[str]:
+    """A long word cut after each separator (the lines join them again as
+    they fit; a name longer than a line stays whole)."""
+    parts = re.findall(r"[^/\\]*[/\\]?", word)
+    return [p for p in parts if p]
 
 
 def _cut(text: str, keep: int) -> str:

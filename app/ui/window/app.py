@@ -111,6 +111,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.gui.new_frame(frame_time)
         self.layout = self._layout(self.state.settings.side_width)
         self.widgets.area = self.layout.float_area
+        self.widgets.hide_tooltips = self.host.pending_capture is not None  # not in a whole-window shot
         before = self.state
         state = draw_ui(before, self.layout, self.widgets)
         state = apply_mesh_change(before, state, self.host)

@@ -86,6 +86,15 @@ def build_key_map(keys) -> dict:
     return key_map
 
 
+def modifier_codes(keys) -> dict[str, set]:
+    """The key codes of each modifier's keys, those the backend has."""
+    codes = {}
+    for name in ("ctrl", "shift", "alt"):
+        found = (getattr(keys, f"{side}_{name.upper()}", "undefined") for side in ("LEFT", "RIGHT"))
+        codes[name] = {code for code in found if code not in (None, "undefined")}
+    return codes
+
+
 class ImguiWindow:
     """An ImGui context fed by one moderngl-window window and drawn into it."""
 
@@ -102,6 +111,7 @@ class ImguiWindow:
         self.io.set_ini_filename(ini_filename)
         self.renderer = ImguiRenderer(wnd.ctx)
         self._key_map = build_key_map(wnd.keys)
+        self._modifier_keys = modifier_codes(wnd.keys)
         self.on_resize(*wnd.buffer_size)
 
     @property
@@ -142,11 +152,21 @@ class ImguiWindow:
     def on_key_event(self, key, action, modifiers) -> None:
         """Forward a key press/release and the current modifier state."""
         down = action == self.wnd.keys.ACTION_PRESS
-        self.io.add_key_event(imgui.Key.mod_ctrl, bool(modifiers.ctrl))
-        self.io.add_key_event(imgui.Key.mod_shift, bool(modifiers.shift))
-        self.io.add_key_event(imgui.Key.mod_alt, bool(modifiers.alt))
+        # X reports the modifiers as they were before the event: pressing Ctrl
+        # says "no Ctrl", releasing it says "Ctrl". For a modifier key itself,
+        # the press or release is the truth.
+        held = {"ctrl": bool(modifiers.ctrl), "shift": bool(modifiers.shift), "alt": bool(modifiers.alt)}
+        for name, codes in self._modifier_keys.items():
+            if key in codes:
+                held[name] = down
+        self._forward_modifiers(held)
         if key in self._key_map:
             self.io.add_key_event(self._key_map[key], down)
+
+    def _forward_modifiers(self, held: dict) -> None:
+        self.io.add_key_event(imgui.Key.mod_ctrl, held["ctrl"])
+        self.io.add_key_event(imgui.Key.mod_shift, held["shift"])
+        self.io.add_key_event(imgui.Key.mod_alt, held["alt"])
 
     def on_unicode_char_entered(self, char: str) -> None:
         """Forward typed text."""
@@ -174,6 +194,9 @@ class ImguiWindow:
         self.io.add_mouse_wheel_event(x_offset, y_offset)
 
     def _mouse_button(self, x: int, y: int, button: int, down: bool) -> None:
+        if down:  # the press carries the modifiers held now: Ctrl+click on a slider types a value
+            mods = self.wnd.modifiers
+            self._forward_modifiers({"ctrl": bool(mods.ctrl), "shift": bool(mods.shift), "alt": bool(mods.alt)})
         self.io.add_mouse_pos_event(x, y)
         if button in _MOUSE_BUTTONS:
             self.io.add_mouse_button_event(_MOUSE_BUTTONS[button], down)
