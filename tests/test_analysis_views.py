@@ -13,7 +13,7 @@ import pytest
 from app.render.targets import OffscreenTarget
 from app.scene.model import Light, Material, MeshSpec, Scene
 from app.ui.analysis.state import COMPARE, ERROR, WIPE, ProbeTarget
-from app.ui.analysis.draw import AnalysisView
+from app.ui.analysis.draw import AnalysisView, pane_scene
 from app.ui.window.layout import Layout
 from app.ui.view.panes import view_panes
 from app.ui.state.settings import Settings
@@ -59,7 +59,8 @@ def test_compare_panes_are_each_modes_render(views, pool):
     state, image = draw(views, state_for(view_mode=COMPARE))
     panes = view_panes(LAYOUT, state.analysis)
     for pane in panes:
-        expected = pool.render(SCENE.with_(shading=pane.shading), *pane.size, float_target=False)
+        # Each pane is its mode, the camera stepped back to frame the pane's own aspect.
+        expected = pool.render(pane_scene(SCENE, pane, LAYOUT.viewport()[2:]), *pane.size, float_target=False)
         shown = region(image, pane.viewport)
         assert np.abs(shown.astype(int) - expected).max() <= 2, pane.shading
     gap = region(image, (panes[0].viewport[0] + panes[0].viewport[2], 22, 1, 318))

@@ -454,3 +454,55 @@ def test_smaller_things_replace_box_tooltip_free_shots_view_marks_ctrl_click_and
         assert saved["material"]["shininess"] == round(saved["material"]["shininess"], 1), saved["material"]
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_compare_panes_frame_the_mesh_f12_saves_the_screen_and_phong_error_has_a_reference(tmp):
+    import numpy as np
+    from PIL import Image
+
+    from app.scene.model import MeshSpec
+    from app.ui.analysis.view_rows import reference_text
+    from app.ui.view.panes import view_panes
+    from test_ui_window import new_shots, view_region
+    from ui_support import screen_after_frame
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        config.state = config.state.with_(settings=replace(config.state.settings, show_light=False))
+        x, y, w, h = config.layout.view_rect
+        user.move(x + w / 2, y + h / 2)
+        user.run("key", "v", frames_after=3)
+        assert config.state.analysis.view_mode == "compare"
+        screen = screen_after_frame(config)
+        background = np.round(np.asarray(config.state.scene.background) * 255)
+        for pane in view_panes(config.layout, config.state.analysis):
+            left, bottom, width, height = pane.viewport
+            top = screen.shape[0] - bottom - height
+            picture = screen[top:top + height, left:left + width].astype(int)
+            mesh = np.abs(picture - background).max(axis=2) > 3
+            columns = np.flatnonzero(mesh.any(axis=0))
+            assert mesh.mean() > 0.05, f"{pane.shading}: the pane shows no mesh"
+            assert columns[0] > 2 and columns[-1] < width - 3, \
+                f"{pane.shading}: the mesh is cut at the pane's edge (columns {columns[0]}..{columns[-1]} of {width})"
+
+        user.run("key", "F12", frames_after=2)
+        (shot,) = new_shots(tmp)
+        with Image.open(shot) as png:
+            saved = np.asarray(png.convert("RGB")).astype(int)
+        shown = view_region(config, screen_after_frame(config, before_ui=True)).astype(int)
+        assert saved.shape == shown.shape, f"the compare shot is {saved.shape}, the view {shown.shape}"
+        assert (np.abs(saved - shown).max(axis=2) <= 2).mean() > 0.99, "F12 in compare mode did not save the screen"
+
+        user.run("key", "v", frames_after=3)
+        assert config.state.analysis.view_mode == "error" and config.state.scene.shading == "phong"
+        assert "reference itself" in reference_text(config.state.scene)
+        config.state = config.state.with_(scene=config.state.scene.with_(
+            mesh=MeshSpec(source="builtin:icosphere:2")))
+        frames(config, 4)
+        stats = config.state.analysis.error
+        assert "sphere itself" in reference_text(config.state.scene)
+        assert stats is not None and stats.covered > 1000 and stats.max_level > 5, \
+            f"Phong on a level-2 icosphere against the sphere should differ: {stats}"
+    finally:
+        close_explorer(config)

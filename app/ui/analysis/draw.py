@@ -18,6 +18,7 @@ from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
 from app.render.wipe import Wipe
 from app.ui.analysis.state import COMPARE, COMPARE_MODES, ERROR, WIPE, AnalysisState, ProbeTarget
+from app.ui.view.camera import refit
 from app.ui.window.layout import Layout
 from app.ui.view.panes import Pane, view_panes
 from app.ui.state.ui_state import UiState
@@ -46,6 +47,15 @@ class PaneClock:
         return tuple((name, sum(h) / len(h)) for name, h in self.history.items() if h)
 
 
+def pane_scene(scene, pane: Pane, view_size: tuple[int, int]):
+    """What one pane shows: its shading mode, the camera stepped back so the
+    view's framing fits the pane's own aspect (a third of the view is narrow)."""
+    if pane.shading is None:
+        return scene
+    (view_w, view_h), (w, h) = view_size, pane.size
+    return scene.with_(shading=pane.shading, camera=refit(scene.camera, view_w / view_h, w / h))
+
+
 def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
     """The probed pixel kept at the same place in a pane that changed size."""
     if target.size == pane.size:
@@ -64,12 +74,14 @@ class AnalysisView:
         self.probe_overlay = ProbeOverlay(view.ctx, view.renderer.programs)
         self.pane_clock = PaneClock(view.ctx, COMPARE_MODES)
         self._probe_key, self._probe = None, None
+        self._view_size = (1, 1)  # the whole 3D view's, set each draw
         self.probe_count = 0        # for tests: probes only when something changed
 
     def draw(self, state: UiState, screen: moderngl.Framebuffer, layout: Layout) -> UiState:
         """Draw the current view mode into `screen`; the state with fresh probe and error numbers."""
         analysis = state.analysis
         panes = view_panes(layout, analysis)
+        self._view_size = tuple(layout.viewport()[2:])
         if analysis.view_mode in (COMPARE, ERROR):
             with self.view.timer.span("scene"):
                 state = (self._draw_compare(state, screen, panes, layout.viewport()) if analysis.view_mode == COMPARE
@@ -90,7 +102,7 @@ class AnalysisView:
             return state
         self._clear_view(screen, layout_viewport)
         for pane in panes:
-            scene = state.scene.with_(shading=pane.shading)
+            scene = pane_scene(state.scene, pane, self._view_size)
             self.pane_clock.time(pane.shading, lambda: self._draw_scene(state, scene, screen, pane.viewport))
         timings = self.pane_clock.timings()
         return state if timings == analysis.pane_ms else state.with_(analysis=analysis.with_(pane_ms=timings))
@@ -122,10 +134,12 @@ class AnalysisView:
         if target is None or target.pane >= len(panes):
             return state if target is None and analysis.probe is None else state.with_(analysis=analysis.cleared_probe())
         target = resized_target(target, panes[target.pane])
-        key = (state.scene, target)
+        # The pane's camera (its pixel is in that picture), the scene's own shading.
+        scene = state.scene.with_(camera=pane_scene(state.scene, panes[target.pane], self._view_size).camera)
+        key = (scene, target)
         if key != self._probe_key:
-            mesh = self.view.renderer.prepared_mesh(state.scene.mesh)
-            self._probe = probe_pixel(state.scene, mesh, *target.size, *target.pixel)
+            mesh = self.view.renderer.prepared_mesh(scene.mesh)
+            self._probe = probe_pixel(scene, mesh, *target.size, *target.pixel)
             self._probe_key, self.probe_count = key, self.probe_count + 1
         if target == analysis.probe_at and self._probe is analysis.probe:
             return state
@@ -136,7 +150,7 @@ class AnalysisView:
         if analysis.probe is None or analysis.probe_at is None:
             return
         pane = panes[analysis.probe_at.pane]
-        projection = projection_matrix(state.scene.camera, *pane.size)
+        projection = projection_matrix(pane_scene(state.scene, pane, self._view_size).camera, *pane.size)
         self.probe_overlay.draw(analysis.probe, projection, screen, pane.viewport)
 
     def release(self) -> None:

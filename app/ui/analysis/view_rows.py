@@ -4,6 +4,7 @@ numbers and colour-map scale."""
 from __future__ import annotations
 
 from app.analysis.error_stats import SCALES, ErrorStats
+from app.render.error_map import SPHERE_REFERENCE_LEVEL, reference_scene
 from app.scene.model import SHADING_MODES
 from app.ui.analysis.state import (COMPARE, ERROR, SIDE_BY_SIDE, VIEW_LABELS, VIEW_MODES, WIPE,
                                    AnalysisState)
@@ -41,9 +42,20 @@ def compare_rows(analysis: AnalysisState, ui: Widgets) -> AnalysisState:
     return analysis.with_(wipe_modes=(left, right))
 
 
+def reference_text(scene) -> str:
+    """What the error map measures against (app.render.error_map.reference_scene)."""
+    mode = SHADING_LABELS[scene.shading]
+    reference = reference_scene(scene)
+    if reference == scene:
+        return ("Phong is the reference itself, so the map is zero: pick Flat or Gouraud (keys 1, 2), "
+                "or an icosphere, which Phong is measured against the true sphere for.")
+    if reference.mesh != scene.mesh:
+        return f"|{mode} on this icosphere - the sphere itself (level {SPHERE_REFERENCE_LEVEL})|, largest channel"
+    return f"|{mode} - Phong (per fragment)|, largest channel"
+
+
 def error_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
-    mode = SHADING_LABELS[state.scene.shading]
-    ui.text(f"|{mode} - Phong (per fragment)|, largest channel", dim=True)
+    ui.text(reference_text(state.scene), dim=True)
     ui.text(error_text(analysis.error))
     scale = _choice(ui, "Colour scale", SCALE_LABELS, analysis.error_scale)
     return analysis.with_(error_scale=scale)

@@ -113,6 +113,25 @@ def too_fine_for_float32(centre, radius: float) -> bool:
     return radius < MIN_SIZE_PER_OFFSET * offset
 
 
+def _framing_distance(fov_y_deg: float, aspect: float) -> float:
+    """Distance per unit radius at which `frame` fits a sphere (without the margin)."""
+    half_fov = math.radians(fov_y_deg) / 2.0
+    if aspect < 1.0:
+        half_fov = math.atan(math.tan(half_fov) * aspect)
+    return 1.0 / math.sin(half_fov)
+
+
+def refit(camera: Camera, from_aspect: float, to_aspect: float) -> Camera:
+    """The camera moved along its line of sight so that what fitted a view
+    of `from_aspect` fits one of `to_aspect` (a narrow compare pane steps
+    back), zoom and pan otherwise kept."""
+    ratio = _framing_distance(camera.fov_y_deg, to_aspect) / _framing_distance(camera.fov_y_deg, from_aspect)
+    if ratio == 1.0:
+        return camera
+    offset = np.subtract(camera.eye, camera.target) * ratio
+    return replace(camera, eye=_tuple(np.add(camera.target, offset)), far=camera.far * max(1.0, ratio))
+
+
 def reset(centre, radius: float, aspect: float = 1.0) -> Camera:
     """The default view direction, framed on the mesh (the default camera for a
     normalised mesh)."""

@@ -126,6 +126,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.wnd.is_closing = True
         self.state = state
         self._draw_scene()
+        self._capture(before_ui=True)
         with self.view.timer.span("ui"):
             self.gui.render()
         self._finish_frame()
@@ -137,13 +138,17 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.state = self._with_mesh(self.state.with_(scene=replace(self.state.scene, mesh=MeshSpec())))
             self.state = self.state.report(describe(exc), True)
 
-    def _finish_frame(self) -> None:
+    def _capture(self, before_ui: bool) -> None:
+        """Write a pending screenshot read from the window, when due."""
         try:
-            path = self.host.finish_capture(self.wnd.buffer_size)
+            path = self.host.finish_capture(self.wnd.buffer_size, before_ui)
             if path:
                 self.state = self.state.report(f"Screenshot: {path}")
         except OSError as exc:
             self.state = self.state.report(describe(exc), True)
+
+    def _finish_frame(self) -> None:
+        self._capture(before_ui=False)
         self.view.timer.end_frame()
         timer = self.view.timer
         self.state = self.state.with_(stats=FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software))

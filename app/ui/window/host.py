@@ -13,6 +13,7 @@ from app.scene.model import MeshSpec
 from app.scene.png import write_png
 from app.ui.view.screenshot import read_window, render_view, sized
 from app.ui.window.dialogs import PURPOSES, NativeDialog, in_window_dialog, native_available, relisted
+from app.ui.analysis.state import SINGLE
 from app.ui.state.ui_state import MeshInfo, UiState
 from app.ui.view.draw import View3D
 
@@ -26,7 +27,8 @@ class WindowHost:
         self.view = view
         self.viewport_of = viewport_of        # () -> the 3D view's GL viewport
         self.native: NativeDialog | None = None
-        self.pending_capture: tuple[Path, object, int] | None = None  # (path, scene, frames to wait)
+        # (path, scene, frames to wait, the view's viewport to read before the UI pass or None: the window)
+        self.pending_capture: tuple[Path, object, int, tuple | None] | None = None
         self._resident: set[MeshSpec] = set()
         self._spheres: dict[MeshSpec, tuple[np.ndarray, np.ndarray, float]] = {}
 
@@ -61,9 +63,13 @@ class WindowHost:
     # -- screenshots ----------------------------------------------------------
 
     def screenshot(self, state: UiState, path: Path, include_ui: bool) -> None:
-        _, _, width, height = self.viewport_of()
+        viewport = self.viewport_of()
+        _, _, width, height = viewport
         if include_ui:  # read after next frame's UI pass, when menus have closed
-            self.pending_capture = (path, sized(state.scene, width, height), 1)
+            self.pending_capture = (path, sized(state.scene, width, height), 1, None)
+            return
+        if state.analysis.view_mode != SINGLE:  # compare panes or the error map: what is on screen
+            self.pending_capture = (path, sized(state.scene, width, height), 0, viewport)
             return
         width, height = state.settings.screenshot_size or (width, height)
         check_image_size(width, height, max_framebuffer_size(self.view.ctx))
@@ -71,16 +77,22 @@ class WindowHost:
         image = render_view(self.view.renderer, scene, width, height, state.settings.msaa_samples)
         write_png(path, image, scene)
 
-    def finish_capture(self, framebuffer_size) -> Path | None:
-        """At the end of a frame: write a pending whole-window shot when due."""
-        if self.pending_capture is None:
+    def finish_capture(self, framebuffer_size, before_ui: bool = False) -> Path | None:
+        """After the 3D pass (`before_ui`) or at the end of a frame: write a
+        pending shot of the view or of the whole window when due."""
+        if self.pending_capture is None or (self.pending_capture[3] is not None) != before_ui:
             return None
-        path, scene, wait = self.pending_capture
+        path, scene, wait, viewport = self.pending_capture
         if wait > 0:
-            self.pending_capture = (path, scene, wait - 1)
+            self.pending_capture = (path, scene, wait - 1, viewport)
             return None
         self.pending_capture = None
-        write_png(path, read_window(self.view.ctx, *framebuffer_size), scene)
+        image = read_window(self.view.ctx, *framebuffer_size)
+        if viewport is not None:  # row 0 of the image is the window's top
+            left, bottom, width, height = viewport
+            top = image.shape[0] - bottom - height
+            image = np.ascontiguousarray(image[top:top + height, left:left + width])
+        write_png(path, image, scene)
         return path
 
     # -- dialogs --------------------------------------------------------------
