@@ -12,7 +12,7 @@ import pytest
 
 from app.analysis.error_stats import (UNCOVERED, error_levels, error_stats, full_scale, heat_colours,
                                       heat_lut, legend_ticks, lut_index)
-from app.render.error_map import ErrorMap
+from app.render.error_map import SPHERE_REFERENCE_LEVEL, ErrorMap, reference_scene
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.scene.model import Light, Material, MeshSpec, Scene
@@ -42,13 +42,22 @@ def heat_on_gpu(em: ErrorMap, scale: int) -> np.ndarray:
 
 
 def test_phong_against_itself_is_zero_everywhere(error_map):
-    stats = error_map.update(SPHERE.with_(shading="phong"), SIZE)
+    # A Phong icosphere is measured against the sphere (a level-7 icosphere): that one is its own reference.
+    finest = SPHERE.with_(shading="phong", mesh=MeshSpec(f"builtin:icosphere:{SPHERE_REFERENCE_LEVEL}"))
+    assert reference_scene(finest) == finest
+    stats = error_map.update(finest, SIZE)
     assert stats.rmse == 0.0 and stats.max_level == 0
     assert 0.2 * stats.pixels < stats.covered < stats.pixels
     _, _, covered = error_map.pictures()
     heat = heat_on_gpu(error_map, full_scale("auto", stats))
     assert np.all(heat[covered] == heat_lut()[0])
     assert np.all(heat[~covered] == UNCOVERED)
+
+
+def test_phong_on_a_coarse_icosphere_is_measured_against_the_sphere(error_map):
+    stats = error_map.update(SPHERE.with_(shading="phong"), SIZE)
+    assert reference_scene(SPHERE.with_(shading="phong")).mesh.source == f"builtin:icosphere:{SPHERE_REFERENCE_LEVEL}"
+    assert stats.max_level > 5, "level 2's facets differ from the sphere at its silhouette and highlight"
 
 
 def test_gouraud_on_a_shiny_sphere_misses_the_highlight(error_map):

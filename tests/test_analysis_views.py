@@ -90,7 +90,7 @@ def test_wipe_shows_two_modes_split_at_the_divider(views, pool):
 def test_error_view_measures_once_per_scene(views):
     analysis, _ = views
     state, image = draw(views, state_for(view_mode=ERROR))
-    assert state.analysis.error.max_level == 0                   # Phong against itself
+    assert state.analysis.error.max_level > 0                    # Phong on icosphere:2 against the sphere
     count = analysis.error_map.update_count
     state, _ = draw(views, state)
     assert analysis.error_map.update_count == count
