@@ -80,7 +80,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def _close_requested(self) -> bool:
         """The window's close button: quit as File > Quit does (asking first if needed)."""
         self._active()
-        self.state = run_command(self.state, "quit")
+        self.state = run_command(self.state.with_(dialog=None), "quit")  # one question at a time
         return True  # handled: pyglet's own handler would close at once
     def idle(self, now: float) -> bool:
         """Nothing to show that the last frame did not (app.ui.window.main paces by it)."""
