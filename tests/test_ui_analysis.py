@@ -76,6 +76,7 @@ def quiet(config):
 
 @window_test
 def test_compare_panes_are_the_render_commands_pictures(tmp):
+    from app.ui.analysis.draw import pane_scene
     from app.ui.analysis.state import COMPARE, SINGLE
     from app.ui.view.screenshot import sized
     from app.ui.view.panes import view_panes
@@ -88,11 +89,17 @@ def test_compare_panes_are_the_render_commands_pictures(tmp):
         save(screen_after_frame(config), tmp / "analysis-compare.png")
         window = view_pixels(config)
         for pane in view_panes(config.layout, config.state.analysis):
-            scene = sized(config.state.scene.with_(shading=pane.shading), *pane.size)
+            # each pane is its mode with the camera stepped back for the pane's aspect
+            view_size = config.layout.viewport()[2:]
+            scene = sized(pane_scene(config.state.scene, pane, view_size), *pane.size)
             expected = render_command(scene, tmp, pane.shading)
             shown = region(config, window, pane.viewport).astype(int)
             assert shown.shape == expected.shape
-            assert np.abs(shown - expected).max() <= 2, f"{pane.shading} pane differs from the render command"
+            # A pane sits 380+ px into the window, the render command's picture at 0: the
+            # rasteriser snaps vertices to its sub-pixel grid at different offsets, so an
+            # edge pixel that is a near tie may fall the other way (seen: 1 of 95,000).
+            bad = np.abs(shown - expected).max(axis=2) > 2
+            assert bad.mean() < 5e-4, f"{pane.shading} pane differs from the render command in {bad.sum()} pixels"
         assert [m for m, _ in config.state.analysis.pane_ms] == ["flat", "gouraud", "phong"]
         xdo(config, "key", "v")
         xdo(config, "key", "v")                                    # Error -> Single
