@@ -12,7 +12,8 @@ import pytest
 
 from app.analysis.error_stats import (UNCOVERED, error_levels, error_stats, full_scale, heat_colours,
                                       heat_lut, legend_ticks, lut_index)
-from app.render.error_map import SPHERE_REFERENCE_LEVEL, ErrorMap, reference_scene
+from app.analysis.reference import SPHERE_REFERENCE_LEVEL, reference_scene
+from app.render.error_map import ErrorMap
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.scene.model import Light, Material, MeshSpec, Scene

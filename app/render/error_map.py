@@ -1,5 +1,6 @@
 """The error view on the GPU: the scene drawn in its own shading mode and
-again per fragment (Phong, the reference) into texture targets, the heat map
+as its reference (app.analysis.reference: per fragment, or for a Phong
+icosphere the sphere itself) into texture targets, the heat map
 of their difference drawn by app/shaders/error_map.glsl, and the numbers
 (RMSE, max) from the same two pictures read back once.
 
@@ -8,41 +9,15 @@ only draws the cached heat map. Programs come from the renderer's cache, so
 a slider never recompiles."""
 from __future__ import annotations
 
-from dataclasses import replace
-
 import moderngl
 import numpy as np
 
 from app.analysis.error_stats import UNCOVERED, ErrorStats, error_stats, heat_lut
+from app.analysis.reference import reference_scene
 from app.render.renderer import Renderer
 from app.render.texture_target import TextureTarget
 from app.render.uniforms import set_uniforms
 from app.scene.model import Scene
-
-REFERENCE_MODE = "phong"
-ICOSPHERE = "builtin:icosphere:"
-# 327,680 triangles: facets far below a pixel at any window size, so as far
-# as the picture can tell, the analytic sphere an icosphere approximates.
-SPHERE_REFERENCE_LEVEL = 7
-
-
-def reference_scene(scene: Scene) -> Scene:
-    """What `scene` is measured against: the same scene shaded per fragment
-    (Phong); a scene already in Phong mode showing an icosphere is measured
-    against the sphere itself (a far finer icosphere). Otherwise a Phong
-    scene is its own reference (the map is zero)."""
-    if scene.shading != REFERENCE_MODE:
-        return scene.with_(shading=REFERENCE_MODE)
-    level = icosphere_level(scene)
-    if level is not None and level < SPHERE_REFERENCE_LEVEL:
-        return scene.with_(mesh=replace(scene.mesh, source=f"{ICOSPHERE}{SPHERE_REFERENCE_LEVEL}"))
-    return scene
-
-
-def icosphere_level(scene: Scene) -> int | None:
-    source = scene.mesh.source
-    tail = source[len(ICOSPHERE):] if source.startswith(ICOSPHERE) else ""
-    return int(tail) if tail.isdigit() else None
 
 
 class ErrorMap:

@@ -4,7 +4,7 @@ numbers and colour-map scale."""
 from __future__ import annotations
 
 from app.analysis.error_stats import SCALES, ErrorStats
-from app.render.error_map import SPHERE_REFERENCE_LEVEL, reference_scene
+from app.analysis.reference import SPHERE_REFERENCE_LEVEL, reference_scene
 from app.scene.model import SHADING_MODES
 from app.ui.analysis.state import (COMPARE, ERROR, SIDE_BY_SIDE, VIEW_LABELS, VIEW_MODES, WIPE,
                                    AnalysisState)
