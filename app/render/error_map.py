@@ -1,5 +1,6 @@
 """The error view on the GPU: the scene drawn in its own shading mode and
-again per fragment (Phong, the reference) into texture targets, the heat map
+as its reference (app.analysis.reference: per fragment, or for a Phong
+icosphere the sphere itself) into texture targets, the heat map
 of their difference drawn by app/shaders/error_map.glsl, and the numbers
 (RMSE, max) from the same two pictures read back once.
 
@@ -12,17 +13,11 @@ import moderngl
 import numpy as np
 
 from app.analysis.error_stats import UNCOVERED, ErrorStats, error_stats, heat_lut
+from app.analysis.reference import reference_scene
 from app.render.renderer import Renderer
 from app.render.texture_target import TextureTarget
 from app.render.uniforms import set_uniforms
 from app.scene.model import Scene
-
-REFERENCE_MODE = "phong"
-
-
-def reference_scene(scene: Scene) -> Scene:
-    """The per-fragment reference of `scene`: the same scene shaded in Phong mode."""
-    return scene.with_(shading=REFERENCE_MODE)
 
 
 class ErrorMap:

@@ -9,6 +9,7 @@ mark the scene as changed while nobody touched it.
 """
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from typing import Protocol
 
@@ -17,12 +18,17 @@ from imgui_bundle import imgui
 ERROR_COLOUR = (1.0, 0.45, 0.4, 1.0)
 DIM_COLOUR = (0.65, 0.65, 0.65, 1.0)
 KEY_COLUMN = 170.0  # where Help's descriptions start
+TOOLTIP_WIDTH = 480.0
 
 
 class Widgets(Protocol):
     """What panels may draw. Labels follow imgui ("Text##id" hides "##id")."""
     def header(self, label: str, default_open: bool = True) -> bool: ...
     def text(self, text: str, error: bool = False, dim: bool = False) -> None: ...
+    def line(self, text: str, error: bool = False, dim: bool = False) -> None: ...  # one line, never wrapped
+    def text_width(self, text: str) -> float: ...
+    def avail_width(self) -> float: ...
+    def item_clicked(self) -> bool: ...
     def separator(self) -> None: ...
     def key_row(self, key: str, text: str) -> None: ...
     def same_line(self) -> None: ...
@@ -40,20 +46,45 @@ class Widgets(Protocol):
     def button(self, label: str) -> bool: ...
     def selectable(self, label: str, selected: bool) -> bool: ...
     def input_text(self, label: str, text: str) -> str: ...
+    def submitted(self) -> bool: ...                 # Enter in the last input_text
     def input_int2(self, label: str, value: tuple[int, int]) -> tuple[int, int]: ...
     def committed(self) -> bool: ...
     def active(self) -> bool: ...
     def begin_modal(self, title: str) -> bool: ...
     def close_modal(self) -> None: ...
+    def escape_pressed(self) -> bool: ...
     def begin_window(self, title: str) -> tuple[bool, bool]: ...
+    def begin_float(self, title: str, rect) -> tuple[bool, bool]: ...
     def end_window(self) -> None: ...
     def begin_menu(self, label: str) -> bool: ...
     def begin_list(self, label: str, rows: int) -> bool: ...
     def end_list(self) -> None: ...
     def end_menu(self) -> None: ...
-    def menu_item(self, label: str, shortcut: str = "", enabled: bool = True) -> bool: ...
+    def menu_item(self, label: str, shortcut: str = "", enabled: bool = True, selected: bool = False) -> bool: ...
     def end_modal(self) -> None: ...
     def progress(self, fraction: float, text: str) -> None: ...
+
+
+COLOUR_FORMAT = "%.3f"  # what color_edit3 shows with ColorEditFlags_.float
+_DECIMALS = re.compile(r"%[-+ #0]*\d*(?:\.(\d+))?[fF]")
+
+
+def shown_value(value: float, fmt: str) -> float:
+    """A widget's float32 result as the number it shows, in float64: 48.6, not
+    48.599998474121094 (imgui rounds to the format likewise, unless told not to)."""
+    match = _DECIMALS.search(fmt)
+    if match is None:  # %g, %e: no fixed decimals to round to
+        return float(value)
+    return round(float(value), int(match.group(1)) if match.group(1) is not None else 6)
+
+
+def _window_rect() -> tuple[float, float, float, float]:
+    pos, size = imgui.get_window_pos(), imgui.get_window_size()
+    return pos.x, pos.y, size.x, size.y
+
+
+def _near(a, b, tolerance: float = 0.5) -> bool:
+    return all(abs(p - q) <= tolerance for p, q in zip(a, b))
 
 
 class ImguiWidgets:
@@ -66,6 +97,11 @@ class ImguiWidgets:
 
     def __init__(self):
         self.rects: dict[str, tuple[float, float, float, float]] | None = None
+        # Floating windows stay inside this (x, y, w, h); the window sets it each frame.
+        self.area: tuple[float, float, float, float] | None = None
+        self._submitted = False
+        self.hide_tooltips = False  # the window sets it while a whole-window shot is pending
+        self._docked: dict[str, tuple[float, float, float, float] | None] = {}  # title -> where placed
 
     def _note(self, label: str) -> None:
         if self.rects is not None:
@@ -74,13 +110,31 @@ class ImguiWidgets:
 
     def header(self, label, default_open=True):
         flags = imgui.TreeNodeFlags_.default_open if default_open else 0
-        return imgui.collapsing_header(label, flags)
+        opened = imgui.collapsing_header(label, flags)
+        self._note(label)
+        return opened
 
     def text(self, text, error=False, dim=False):
-        if error or dim:
-            imgui.text_colored(ERROR_COLOUR if error else DIM_COLOUR, text)
-        else:
-            imgui.text_wrapped(text)
+        """Wrapped at the window's edge (an error's reason is at its end)."""
+        colour = ERROR_COLOUR if error else DIM_COLOUR if dim else None
+        if colour:
+            imgui.push_style_color(imgui.Col_.text, colour)
+        imgui.text_wrapped(text)
+        if colour:
+            imgui.pop_style_color()
+
+    def line(self, text, error=False, dim=False):
+        colour = ERROR_COLOUR if error else DIM_COLOUR if dim else None
+        imgui.text_colored(colour, text) if colour else imgui.text(text)
+
+    def text_width(self, text):
+        return imgui.calc_text_size(text).x
+
+    def avail_width(self):
+        return imgui.get_content_region_avail().x
+
+    def item_clicked(self):
+        return imgui.is_item_clicked()
 
     def separator(self):
         imgui.separator()
@@ -95,8 +149,12 @@ class ImguiWidgets:
         imgui.same_line()
 
     def tooltip(self, text):
-        if imgui.is_item_hovered():
-            imgui.set_tooltip(text)
+        if imgui.is_item_hovered() and not self.hide_tooltips:
+            imgui.begin_tooltip()
+            imgui.push_text_wrap_pos(TOOLTIP_WIDTH)  # a long message wraps instead of leaving the screen
+            imgui.text_unformatted(text)
+            imgui.pop_text_wrap_pos()
+            imgui.end_tooltip()
 
     def radio(self, label, options, current):
         chosen = current
@@ -120,7 +178,7 @@ class ImguiWidgets:
         flags = imgui.SliderFlags_.logarithmic if log else 0
         changed, new = imgui.slider_float(label, float(value), lo, hi, fmt, flags)
         self._note(label)
-        return new if changed else value
+        return shown_value(new, fmt) if changed else value
 
     def slider_int(self, label, value, lo, hi):
         changed, new = imgui.slider_int(label, int(value), lo, hi)
@@ -130,18 +188,18 @@ class ImguiWidgets:
     def drag(self, label, value, speed, lo=0.0, hi=0.0, fmt="%.3f"):
         changed, new = imgui.drag_float(label, float(value), speed, lo, hi, fmt)
         self._note(label)
-        return new if changed else value
+        return shown_value(new, fmt) if changed else value
 
     def drag3(self, label, value, speed, fmt="%.3f"):
         changed, new = imgui.drag_float3(label, [float(c) for c in value], speed, 0.0, 0.0, fmt)
         self._note(label)
-        return tuple(new) if changed else tuple(value)
+        return tuple(shown_value(c, fmt) for c in new) if changed else tuple(value)
 
     def colour(self, label, rgb, hdr=False):
         flags = imgui.ColorEditFlags_.float | (imgui.ColorEditFlags_.hdr if hdr else 0)
         changed, new = imgui.color_edit3(label, [float(c) for c in rgb], flags)
         self._note(label)
-        return tuple(new) if changed else tuple(rgb)
+        return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if changed else tuple(rgb)
 
     def checkbox(self, label, value):
         changed, new = imgui.checkbox(label, value)
@@ -159,9 +217,13 @@ class ImguiWidgets:
         return clicked
 
     def input_text(self, label, text):
-        changed, new = imgui.input_text(label, text)
+        # The flag makes imgui answer True for Enter; the text follows every key anyway.
+        self._submitted, new = imgui.input_text(label, text, imgui.InputTextFlags_.enter_returns_true)
         self._note(label)
-        return new if changed else text
+        return new if new != text else text
+
+    def submitted(self):
+        return self._submitted
 
     def input_int2(self, label, value):
         changed, new = imgui.input_int2(label, list(value))
@@ -183,6 +245,10 @@ class ImguiWidgets:
     def close_modal(self):
         imgui.close_current_popup()
 
+    def escape_pressed(self):
+        """Escape this frame, not taken by a field being edited (there it cancels the edit)."""
+        return imgui.is_key_pressed(imgui.Key.escape, False) and not imgui.is_any_item_active()
+
     def end_modal(self):
         imgui.end_popup()
 
@@ -190,8 +256,55 @@ class ImguiWidgets:
         """A closable floating window, first shown centred; (visible, still open)."""
         centre = imgui.get_main_viewport().get_center()
         imgui.set_next_window_pos(centre, imgui.Cond_.appearing, (0.5, 0.5))
+        self._limit_size()
         visible, still_open = imgui.begin(title, True, imgui.WindowFlags_.always_auto_resize)
+        self._keep_inside()
         return visible, bool(still_open)
+
+    def begin_float(self, title, rect):
+        """A movable, resizable, closable window docked at `rect` (x, y, w, h):
+        it follows `rect` as the layout changes until the user moves or
+        resizes it, then floats, kept inside `area`; (visible, still open)."""
+        rect = self._fitted(rect)
+        placed = self._docked.get(title, ())
+        if placed == ():
+            imgui.set_next_window_pos(rect[:2], imgui.Cond_.always)
+            imgui.set_next_window_size(rect[2:], imgui.Cond_.always)
+            placed = rect
+        if placed is None:  # a docked one is sized by `rect`: a constraint would look like the user's resize
+            self._limit_size()
+        visible, still_open = imgui.begin(title, True)
+        if placed is not None and not _near(_window_rect(), placed) and imgui.is_mouse_down(0):
+            placed = None  # the user moved or resized it: it floats from now on
+        if placed is not None and rect != placed:
+            imgui.set_window_pos(rect[:2])
+            imgui.set_window_size(rect[2:])
+            placed = rect
+        shown = self._keep_inside()
+        self._docked[title] = None if placed is None else shown
+        return visible, bool(still_open)
+
+    def _fitted(self, rect) -> tuple[float, float, float, float]:
+        """`rect` made no larger than the area and moved inside it."""
+        x, y, w, h = (float(v) for v in rect)
+        if self.area is None:
+            return x, y, w, h
+        ax, ay, aw, ah = self.area
+        w, h = min(w, aw), min(h, ah)
+        return min(max(x, ax), ax + aw - w), min(max(y, ay), ay + ah - h), w, h
+
+    def _limit_size(self) -> None:
+        """No floating window larger than the area (it scrolls instead)."""
+        if self.area is not None:
+            imgui.set_next_window_size_constraints((0.0, 0.0), self.area[2:])
+
+    def _keep_inside(self) -> tuple[float, float, float, float]:
+        """Move the current window back inside `area` where it sticks out; its rect."""
+        x, y, w, h = _window_rect()
+        inside = self._fitted((x, y, w, h))
+        if inside[:2] != (x, y):
+            imgui.set_window_pos(inside[:2])
+        return (*inside[:2], w, h)
 
     def end_window(self):
         imgui.end()
@@ -204,8 +317,9 @@ class ImguiWidgets:
     def end_menu(self):
         imgui.end_menu()
 
-    def menu_item(self, label, shortcut="", enabled=True):
-        clicked, _ = imgui.menu_item(label, shortcut, False, enabled)
+    def menu_item(self, label, shortcut="", enabled=True, selected=False):
+        """`selected` draws a check mark (the current mode)."""
+        clicked, _ = imgui.menu_item(label, shortcut, selected, enabled)
         self._note(label)
         return clicked
 

@@ -3,6 +3,7 @@ the last message (errors in red)."""
 from __future__ import annotations
 
 from app.ui.panels.mesh import loading_text
+from app.ui.panels.messages import status_message
 from app.ui.state.shading import SHADING_LABELS
 from app.ui.state.ui_state import FrameStats, UiState
 from app.ui.widgets import Widgets
@@ -32,12 +33,12 @@ def frame_summary(state: UiState) -> str:
 
 
 def status_panel(state: UiState, ui: Widgets) -> UiState:
-    ui.text(frame_summary(state), dim=True)
+    ui.line(frame_summary(state), dim=True)
     ui.tooltip(WALL_HINT if state.stats.partial else GPU_HINT)
     if state.loading is not None:  # until it is done, the load is the news
         ui.same_line()
         ui.text(f"  {loading_text(state.loading)} (Esc stops)")
     elif state.status.text:
         ui.same_line()
-        ui.text("  " + state.status.text, error=state.status.error)
+        state = status_message(state, ui)  # whole, or cut with the rest a hover and a click away
     return state

@@ -17,9 +17,9 @@ from app.ui.view import camera as orbit
 from app.ui.state.files import USER_ERRORS, open_file
 from app.ui.state.paths import user_presets_dir
 from app.ui.state.settings import add_recent
-from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, RESET_CAMERA,
-                                   SAVE_PRESET, SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo,
-                                   Request, UiState)
+from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, QUIT,
+                                   RESET_CAMERA, SAVE_PRESET, SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm,
+                                   MeshInfo, Request, UiState)
 
 
 Finish = Callable[[UiState, MeshInfo], UiState]
@@ -89,6 +89,14 @@ def cancel_load(state: UiState, request: Request, host: Host) -> UiState:
     return state.with_(loading=None).report(f"Stopped loading {os.path.basename(spec.source)}; the mesh shown stays")
 
 
+def losing_changes(state: UiState, request: Request, question: str, yes: str) -> UiState | None:
+    """The state asking first, if `request` would drop unsaved changes unasked."""
+    if request.confirmed or not state.unsaved:
+        return None
+    return state.with_(confirm=Confirm(question, replace(request, confirmed=True), "Unsaved changes", yes,
+                                       "Nothing was lost: the scene is as it was."))
+
+
 def open_any(state: UiState, request: Request, host: Host) -> UiState:
     """A mesh, scene, preset or PNG; a file is listed as recent once it is shown."""
     opened = open_file(request.path)
@@ -98,14 +106,24 @@ def open_any(state: UiState, request: Request, host: Host) -> UiState:
         return state.with_(scene=replace(state.scene, material=opened.material),
                            settings=add_recent(state.settings, opened.path)).report(
             f"Material: {opened.material.name}")
+    pending = losing_changes(state, request, f"The scene has unsaved changes. Open {opened.path} instead?",
+                             "Open without saving")
+    if pending:
+        return pending
     is_scene_file = opened.path.lower().endswith(".json")
 
     def finish(state: UiState, info: MeshInfo) -> UiState:  # the whole scene, once its mesh is ready
-        return state.with_(scene=opened.scene, mesh=info, selected_light=0,
+        return state.with_(scene=opened.scene, saved_scene=opened.scene, mesh=info, selected_light=0,
                            settings=add_recent(state.settings, opened.path),
                            scene_path=opened.path if is_scene_file else None,
                            scene_path_confirmed=False).report(f"Opened {opened.path}")
     return host.show_mesh(state, opened.scene.mesh, finish)
+
+
+def quit_window(state: UiState, request: Request, host: Host) -> UiState:
+    pending = losing_changes(state, request, "The scene has unsaved changes (Ctrl+S saves them). Quit anyway?",
+                             "Quit without saving")
+    return pending or state.with_(quit=True)
 
 
 def open_mesh(state: UiState, request: Request, host: Host) -> UiState:
@@ -121,7 +139,7 @@ def save_scene_to(state: UiState, request: Request, host: Host) -> UiState:
     if pending:
         return pending
     save_scene(state.scene, request.path)
-    return state.with_(scene_path=request.path, scene_path_confirmed=True,
+    return state.with_(scene_path=request.path, scene_path_confirmed=True, saved_scene=state.scene,
                        settings=add_recent(state.settings, request.path)).report(f"Saved {request.path}")
 
 
@@ -165,14 +183,19 @@ def recamera(state: UiState, request: Request, host: Host) -> UiState:
     aspect = host.view_aspect()
     camera = (orbit.reset(centre, radius, aspect) if request.kind == RESET_CAMERA
               else orbit.frame(state.scene.camera, centre, radius, aspect))
-    return state.with_(scene=replace(state.scene, camera=camera))
+    state = state.with_(scene=replace(state.scene, camera=camera))
+    if orbit.too_fine_for_float32(centre, radius):
+        where = ", ".join(f"{c:.3g}" for c in centre)
+        return state.report(f"The mesh (radius {radius:.3g}) is too small for its distance from the origin "
+                            f"({where}) to show at the GPU's float32 precision: tick Normalise in Mesh", True)
+    return state
 
 
 HANDLERS = {
     OPEN: open_any, OPEN_MESH: open_mesh, SAVE_SCENE: save_scene_to, SAVE_PRESET: save_preset_to,
     LOAD_PRESET: load_preset, SCREENSHOT: screenshot, SET_SCREENSHOT_DIR: set_screenshot_dir,
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
-    RESET_CAMERA: recamera, FRAME_MESH: recamera, CANCEL_LOAD: cancel_load,
+    RESET_CAMERA: recamera, FRAME_MESH: recamera, CANCEL_LOAD: cancel_load, QUIT: quit_window,
 }
 
 

@@ -32,8 +32,10 @@ CLEAR_COLOUR = (0.16, 0.16, 0.17)
 IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw less often
 
 
-def window_title(scene_path: str | None) -> str:
-    return f"{os.path.basename(scene_path)} - Lighting Explorer" if scene_path else "Lighting Explorer"
+def window_title(scene_path: str | None, unsaved: bool = False) -> str:
+    """The scene file's name, marked with * while the scene has unsaved changes."""
+    mark = "*" if unsaved else ""
+    return f"{mark}{os.path.basename(scene_path)} - Lighting Explorer" if scene_path else f"{mark}Lighting Explorer"
 
 
 @dataclass
@@ -58,7 +60,6 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         super().__init__(**kwargs)
         self.gui = ImguiWindow(self.wnd)
         self.frame_clock = FrameClock()  # fed by app.ui.window.main.run_frames, around render and swap
-        self.wnd.exit_key = None  # Esc cancels a mesh being loaded; closing is the window's own button
         self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
@@ -69,10 +70,20 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.widgets = ImguiAnalysisWidgets()
         self.pointer = (0.0, 0.0)
         self.session, self.settings_saver = self.startup.session, self.startup.settings
-        self.layout = self._layout()
+        self.layout = self._layout(self.startup.state.settings.side_width)
         self.state = self._with_mesh(self.startup.state)
         self.last_activity = time.perf_counter()
-        self.wnd.title = window_title(self.state.scene_path)
+        self.wnd.title = window_title(self.state.scene_path, self.state.unsaved)
+        self.wnd.exit_key = None  # moderngl-window quits on Escape; here Escape cancels (a dialog, an edit, a load)
+        native = getattr(self.wnd, "_window", None)  # pyglet's: its close button asks first
+        if native is not None:
+            native.push_handlers(on_close=self._close_requested)
+
+    def _close_requested(self) -> bool:
+        """The window's close button: quit as File > Quit does (asking first if needed)."""
+        self._active()
+        self.state = run_command(self.state.with_(dialog=None), "quit")  # one question at a time
+        return True  # handled: pyglet's own handler would close at once
 
     def idle(self, now: float) -> bool:
         """Nothing to show that the last frame did not (app.ui.window.main paces by it)."""
@@ -93,17 +104,19 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             state = state.with_(scene=scene).report(f"{describe(exc)}; showing the teapot instead", True)
             return state.with_(mesh=self.host.mesh_info(scene.mesh))
 
-    def _layout(self) -> Layout:
+    def _layout(self, side_width: float) -> Layout:
         width, height = self.wnd.size
         buffer_width, buffer_height = self.wnd.buffer_size
         menu, status = bar_heights()
-        return Layout(width, height, menu, status, (buffer_width / width, buffer_height / height))
+        return Layout(width, height, menu, status, (buffer_width / width, buffer_height / height), side_width)
 
     # -- one frame ------------------------------------------------------------
 
     def on_render(self, time_s: float, frame_time: float) -> None:
         self.gui.new_frame(frame_time)
-        self.layout = self._layout()
+        self.layout = self._layout(self.state.settings.side_width)
+        self.widgets.area = self.layout.float_area
+        self.widgets.hide_tooltips = self.host.pending_capture is not None  # not in a whole-window shot
         before = self.state = self.host.poll_loading(self.state)
         state = draw_ui(before, self.layout, self.widgets)
         state = apply_mesh_change(before, state, self.host)
@@ -111,10 +124,14 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         if (state.scene, state.settings, state.dialog, state.confirm) != \
                 (before.scene, before.settings, before.dialog, before.confirm):
             self._active()
-        if state.scene_path != before.scene_path:
-            self.wnd.title = window_title(state.scene_path)
+        title = window_title(state.scene_path, state.unsaved)  # keys change the state between frames too
+        if title != self.wnd.title:
+            self.wnd.title = title
+        if state.quit:
+            self.wnd.is_closing = True
         self.state = state
         self._draw_scene()
+        self._capture(before_ui=True)
         with self.view.timer.span("ui"):
             self.gui.render()
         self._finish_frame()
@@ -126,13 +143,17 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.state = self._with_mesh(self.state.with_(scene=replace(self.state.scene, mesh=MeshSpec())))
             self.state = self.state.report(describe(exc), True)
 
-    def _finish_frame(self) -> None:
+    def _capture(self, before_ui: bool) -> None:
+        """Write a pending screenshot read from the window, when due."""
         try:
-            path = self.host.finish_capture(self.wnd.buffer_size)
+            path = self.host.finish_capture(self.wnd.buffer_size, before_ui)
             if path:
                 self.state = self.state.report(f"Screenshot: {path}")
         except OSError as exc:
             self.state = self.state.report(describe(exc), True)
+
+    def _finish_frame(self) -> None:
+        self._capture(before_ui=False)
         self.view.timer.end_frame()
         timer = self.view.timer
         stats = FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software, self.frame_clock.ms())
@@ -146,8 +167,15 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             if error:
                 self.state = self.state.report(error, True)
 
+    def _remember_window(self) -> None:
+        """The window's size and place, for the next start."""
+        placed = replace(self.state.settings, window_size=tuple(self.wnd.size),
+                         window_position=tuple(self.wnd.position))
+        self.state = self.state.with_(settings=placed)
+
     def shutdown(self) -> None:
-        """Save the session and settings, release GL objects."""
+        """Save the session and settings (with the window's size and place), release GL objects."""
+        self._remember_window()
         self._persist(None)
         self.host.cancel_loading()
         self.analysis.release()

@@ -1,0 +1,508 @@
+"""The window as a user meets it (issue 11), each behaviour in the real
+window under Xvfb with real X input from xdotool where the input is the
+point: Escape cancels and never quits, quitting asks while there are unsaved
+changes, windows stay inside the main window, the mesh never silently
+vanishes, status messages stay whole, the file chooser takes Enter and
+folders, compare panes frame the mesh, controls have contrast, the light
+list at its limit, and the smaller things."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+from test_ui_session import User
+from ui_support import close_explorer, frames, open_explorer, window_test, xvfb_display  # noqa: F401
+
+
+def user_of(config) -> User:
+    config.widgets.rects = {}
+    frames(config, 2)
+    return User(config)
+
+
+@window_test
+def test_escape_cancels_and_quitting_asks_while_changes_are_unsaved(tmp):
+    from app.scene.io import save_scene
+
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        x, y, w, h = config.layout.view_rect
+        centre = (x + w / 2, y + h / 2)
+        user.move(*centre)
+        user.run("key", "Escape")
+        assert not config.wnd.is_closing, "Escape over the 3D view quit the window"
+        user.run("key", "ctrl+o", frames_after=4)
+        assert config.state.dialog is not None
+        user.click("File name or path")
+        user.run("type", "--delay", "20", "abc", frames_after=12)
+        user.run("key", "Escape", frames_after=3)  # cancels the edit, not the window
+        assert not config.wnd.is_closing and config.state.dialog is not None
+        user.run("key", "Escape", frames_after=3)  # and then the dialog
+        assert config.state.dialog is None and not config.wnd.is_closing
+
+        assert config.wnd.title == "Lighting Explorer" and not config.state.unsaved
+        user.move(*centre)
+        user.run("key", "1")
+        assert config.state.scene.shading == "flat" and config.wnd.title == "*Lighting Explorer"
+
+        save_scene(config.state.scene.with_(shading="gouraud"), tmp / "other.json")
+        config.state = config.state.ask("open", str(tmp / "other.json"))
+        frames(config, 4)
+        assert config.state.confirm is not None and config.state.scene.shading == "flat"
+        user.run("key", "Escape", frames_after=3)
+        assert config.state.confirm is None and config.state.scene.shading == "flat"
+
+        user.run("key", "ctrl+q", frames_after=4)
+        assert config.state.confirm is not None and config.state.confirm.title == "Unsaved changes"
+        assert not config.wnd.is_closing
+        user.run("key", "Escape", frames_after=3)
+        assert config.state.confirm is None and not config.wnd.is_closing
+
+        config.wnd._window.dispatch_event("on_close")  # what pyglet does for the close button
+        frames(config, 4)
+        assert config.state.confirm is not None and not config.wnd.is_closing
+        user.click("Quit without saving")
+        assert config.wnd.is_closing
+    finally:
+        close_explorer(config)
+
+    config = open_explorer()  # unchanged since it opened: Ctrl+Q quits at once
+    user = user_of(config)
+    try:
+        user.move(*centre)
+        user.run("key", "ctrl+q", frames_after=3)
+        assert config.wnd.is_closing and config.state.confirm is None
+    finally:
+        close_explorer(config)
+
+
+def window_rect(title: str) -> tuple[float, float, float, float]:
+    """Where ImGui drew the window `title` in the last frame (window units)."""
+    from imgui_bundle import imgui
+    found = imgui.internal.find_window_by_name(title)
+    assert found is not None and found.was_active, f"no window {title!r} drawn"
+    return found.pos.x, found.pos.y, found.size.x, found.size.y
+
+
+def inside(rect, area) -> bool:
+    (x, y, w, h), (ax, ay, aw, ah) = rect, area
+    return ax - 0.5 <= x and ay - 0.5 <= y and x + w <= ax + aw + 0.5 and y + h <= ay + ah + 0.5
+
+
+def resize(config, size) -> None:
+    config.wnd.size = size
+    frames(config, 4)
+    assert config.wnd.size == size
+
+
+@window_test
+def test_windows_stay_inside_and_the_column_is_resizable_and_remembered(tmp):
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        config.state = config.state.with_(analysis=config.state.analysis.with_(show_window=True))
+        frames(config, 3)
+        for size in ((800, 600), (1600, 1000), (1280, 720)):  # docked: it follows the view's right edge
+            resize(config, size)
+            x, y, w, h = window_rect("Analysis")
+            vx, vy, vw, vh = config.layout.view_rect
+            assert inside((x, y, w, h), config.layout.view_rect), (size, (x, y, w, h))
+            assert abs((x + w) - (vx + vw)) < 12, f"at {size} the Analysis window left the view's right edge"
+
+        x, y, w, h = window_rect("Analysis")
+        user.drag((x + 60, y + 8), (x - 300, y + 80))  # by its title bar: now it floats
+        moved = window_rect("Analysis")
+        assert moved[0] < x - 200
+        resize(config, (800, 600))
+        assert inside(window_rect("Analysis"), config.layout.float_area), "a floating window left the screen"
+        config.state = config.state.with_(show_help=True)
+        resize(config, (500, 400))
+        assert inside(window_rect("Help"), config.layout.float_area), "the Help window is bigger than the screen"
+        assert inside(window_rect("Analysis"), config.layout.float_area)
+        _, _, view_width, _ = config.layout.view_rect
+        assert view_width >= 0.4 * 500, f"at 500x400 the 3D view is only {view_width} px wide"
+
+        config.state = config.state.with_(show_help=False, analysis=config.state.analysis.with_(show_window=False))
+        resize(config, (1100, 750))
+        edge_x, edge_y, _, edge_h = config.layout.splitter_rect
+        user.drag((edge_x + 3, edge_y + edge_h / 2), (edge_x + 103, edge_y + edge_h / 2))
+        assert abs(config.layout.view_rect[0] - (edge_x + 106)) <= 2, "dragging the column's edge did not widen it"
+        wide = config.state.settings.side_width
+        config.wnd.position = (150, 90)
+        frames(config, 2)
+    finally:
+        close_explorer(config)
+    config = open_explorer(size=None)
+    try:
+        assert config.wnd.size == (1100, 750) and config.wnd.position == (150, 90)
+        assert config.state.settings.side_width == wide and config.layout.column_width == wide
+    finally:
+        close_explorer(config)
+
+
+def cube_obj(path, size: float, offset=(0.0, 0.0, 0.0)):
+    corners = [(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+    quads = [(1, 3, 4, 2), (5, 6, 8, 7), (1, 2, 6, 5), (3, 7, 8, 4), (1, 5, 7, 3), (2, 4, 8, 6)]
+    lines = [f"v {x * size + offset[0]!r} {y * size + offset[1]!r} {z * size + offset[2]!r}" for x, y, z in corners]
+    path.write_text("\n".join(lines + ["f " + " ".join(map(str, q)) for q in quads]) + "\n")
+    return str(path)
+
+
+def mesh_cover(config) -> float:
+    """The share of the 3D view's pixels that are not background (markers off)."""
+    import numpy as np
+    from test_ui_window import view_region
+    from ui_support import screen_after_frame
+    view = view_region(config, screen_after_frame(config)).astype(int)
+    background = np.round(np.asarray(config.state.scene.background) * 255)
+    return float((np.abs(view - background).max(axis=2) > 3).mean())
+
+
+@window_test
+def test_frame_and_normalise_always_bring_a_finite_mesh_into_view(tmp):
+    from app.scene.io import save_scene
+    from app.scene.model import MeshSpec, Scene
+    from app.ui.panels.mesh import mesh_panel
+    from ui_support import ScriptedWidgets
+
+    meshes = {"huge": cube_obj(tmp / "huge.obj", 1e20), "utm": cube_obj(tmp / "utm.obj", 50.0, (5e5, 4.65e6, 200.0)),
+              "far_off": cube_obj(tmp / "far_off.obj", 3e19, (1e20, 0.0, 0.0))}
+    for name, source in meshes.items():
+        save_scene(Scene(mesh=MeshSpec(source=source, normalize=False)), tmp / f"{name}.json")
+        config = open_explorer(str(tmp / f"{name}.json"))
+        user = user_of(config)
+        try:
+            config.state = config.state.with_(settings=replace(config.state.settings, show_light=False))
+            assert mesh_cover(config) == 0.0, f"{name}: the default camera sees it: the test proves nothing"
+            x, y, w, h = config.layout.view_rect
+            user.move(x + w / 2, y + h / 2)
+            user.run("key", "f", frames_after=3)
+            assert mesh_cover(config) > 0.05, f"{name}: F did not bring the mesh into view"
+            assert not config.state.status.error, config.state.status
+            config.state = config.state.with_(scene=config.state.scene.with_(camera=Scene().camera))
+            frames(config, 2)
+            assert mesh_cover(config) == 0.0
+            config.state = mesh_panel(config.state, ScriptedWidgets({"Normalise (centre, radius 1)": True}))
+            frames(config, 3)
+            assert config.state.scene.mesh.normalize and mesh_cover(config) > 0.05, \
+                f"{name}: ticking Normalise left the view empty"
+            config.state = mesh_panel(config.state, ScriptedWidgets({"Normalise (centre, radius 1)": False}))
+            frames(config, 3)
+            assert not config.state.scene.mesh.normalize and mesh_cover(config) > 0.05, \
+                f"{name}: unticking Normalise left the view empty"
+        finally:
+            close_explorer(config)
+
+    save_scene(Scene(mesh=MeshSpec(source=cube_obj(tmp / "speck.obj", 1.0, (1e20, 0.0, 0.0)), normalize=False)),
+               tmp / "speck.json")
+    config = open_explorer(str(tmp / "speck.json"))
+    try:  # a 1-unit cube 1e20 from the origin: float32 cannot place it; the window says so
+        config.state = config.state.ask("frame_mesh")
+        frames(config, 2)
+        status = config.state.status
+        assert status.error and "float32" in status.text and "Normalise" in status.text, status
+    finally:
+        close_explorer(config)
+
+
+def test_fit_text_keeps_both_ends_and_cuts_only_when_needed():
+    from app.ui.panels.messages import fit_text
+    measure = lambda text: 7.0 * len(text)  # noqa: E731
+    path = "Saved /home/someone/projects/lighting/scenes/myscene.json"
+    assert fit_text(path, 7.0 * len(path), measure) == path
+    cut = fit_text(path, 7.0 * 30, measure)
+    assert len(cut) == 30 and cut.endswith("myscene.json") and cut.startswith("Saved") and "…" in cut
+
+
+@window_test
+def test_status_messages_stay_whole_on_hover_and_in_the_messages_window(tmp):
+    folder = tmp / "config" / "lighting-explorer"
+    folder.mkdir(parents=True)
+    (folder / "session.json").write_text("{\n  \"shading\": \"phong\",,\n}")
+    config = open_explorer(size=(800, 600))
+    user = user_of(config)
+    drawn = []
+    original = config.widgets.line
+    config.widgets.line = lambda text, error=False, dim=False: (drawn.append(text), original(text, error, dim))
+    try:
+        notice = config.state.status.text
+        assert config.state.status.error and "line 2" in notice and notice.endswith(notice.rstrip()), notice
+        long = "Saved " + str(tmp / "a folder with a long name" / "another one, longer still" / "myscene.json")
+        config.state = config.state.report(long)
+        frames(config, 2)
+        shown = drawn[-1]
+        assert shown != long and shown.endswith("myscene.json") and "…" in shown, shown
+        x, y, w, h = config.layout.status_rect
+        user.move(w - 40, y + h / 2)
+        frames(config, 3)
+        from imgui_bundle import imgui
+        tooltip = imgui.internal.find_window_by_name("##Tooltip_00")
+        assert tooltip is not None and tooltip.was_active, "no tooltip with the whole message"
+        assert inside(window_rect("##Tooltip_00"), (0, 0, 800, 600))
+        user.run("click", "1", frames_after=4)
+        assert config.state.show_messages
+        assert [m.text for m in config.state.messages] == [notice, long]
+        assert inside(window_rect("Messages"), config.layout.float_area)
+    finally:
+        close_explorer(config)
+
+
+def test_every_control_colour_stands_out_from_what_is_behind_it():
+    from imgui_bundle import imgui
+
+    from app.ui.window.style import CONTRASTS, apply_style, contrast_ratio
+    context = imgui.create_context()
+    try:
+        apply_style()
+        style = imgui.get_style()
+        colour = lambda name: style.color_(getattr(imgui.Col_, name))  # noqa: E731
+        for name, behind, least in CONTRASTS:
+            fg, bg = colour(name), colour(behind)
+            assert fg.w == 1.0 and bg.w == 1.0, f"{name} or {behind} is translucent: its contrast would vary"
+            ratio = contrast_ratio((fg.x, fg.y, fg.z), (bg.x, bg.y, bg.z))
+            assert ratio >= least, f"{name} on {behind}: {ratio:.2f}:1, below {least}:1"
+        assert style.frame_border_size >= 1.0, "controls have no outline"
+    finally:
+        imgui.destroy_context(context)
+
+
+@window_test
+def test_an_unchecked_checkbox_and_a_slider_track_show_their_edges_on_screen(tmp):
+    import numpy as np
+
+    from app.ui.window.style import contrast_ratio
+    from ui_support import screen_after_frame
+    config = open_explorer()
+    user_of(config)
+    try:
+        config.state = config.state.with_(scene=config.state.scene.with_(two_sided=False))
+        frames(config, 2)
+        screen = screen_after_frame(config).astype(float) / 255.0
+        for label in ("Two-sided lighting", "Shininess α"):
+            x0, y0, x1, y1 = (round(v) for v in config.widgets.rects[label])
+            middle = (y0 + y1) // 2
+            edge = screen[middle - 3:middle + 3, x0].mean(axis=0)
+            outside = screen[middle, x0 - 3]
+            ratio = contrast_ratio(edge, outside)
+            assert ratio >= 3.0, f"{label}: its edge is {ratio:.2f}:1 against the panel"
+            assert np.abs(outside - np.array([0.11, 0.11, 0.12])).max() < 2 / 255, "not sampling the panel"
+    finally:
+        close_explorer(config)
+
+
+@window_test
+def test_the_file_chooser_takes_enter_and_goes_into_a_typed_folder(tmp):
+    folder = tmp / "meshes"
+    folder.mkdir()
+    cube_obj(folder / "cube.obj", 1.0)
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        recent = (str(tmp / "earlier.json"),)  # the chooser opens in the last file's folder: tmp
+        config.state = config.state.with_(settings=replace(config.state.settings, recent=recent))
+        x, y, w, h = config.layout.view_rect
+        user.move(x + w / 2, y + h / 2)
+        user.run("key", "ctrl+o", frames_after=4)
+        assert config.state.dialog.folder == str(tmp)
+        user.click("File name or path")
+        user.run("type", "--delay", "20", "meshes", frames_after=3 * len("meshes") + 5)
+        user.click("Open")
+        dialog = config.state.dialog
+        assert dialog is not None and dialog.folder == str(folder) and dialog.name == "", \
+            f"Open on a typed folder should enter it: {config.state.status}"
+        assert [e.name for e in dialog.entries] == ["cube.obj"]
+        user.click("File name or path")
+        user.run("type", "--delay", "20", "cube.obj", frames_after=3 * len("cube.obj") + 5)
+        user.run("key", "Return", frames_after=4)
+        assert config.state.dialog is None and config.state.scene.mesh.source == str(folder / "cube.obj"), \
+            config.state.status
+        assert config.state.mesh.triangles == 12
+    finally:
+        close_explorer(config)
+
+
+def label_in_view(config, label: str) -> str:
+    """`label`, once the panel column is scrolled to show it (for User.click)."""
+    from test_ui_window import bring_into_view
+    bring_into_view(config, label)
+    return label
+
+
+def overlaps(a, b) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+@window_test
+def test_eight_lights_a_new_spot_aims_and_its_cone_stays_near_the_mesh(tmp):
+    import numpy as np
+
+    from app.model.transforms import view_matrix
+    from app.render.overlay import CONE_LENGTH, light_shapes
+    from app.scene.model import MAX_LIGHTS
+    from app.ui.panels.lights import light_panel
+    from app.ui.view.draw import mesh_radius
+    from app.render.frame import FrameMatrices
+    from ui_support import ScriptedWidgets
+    config = open_explorer()
+    user_of(config)
+    try:
+        while len(config.state.scene.lights) < MAX_LIGHTS:
+            config.state = light_panel(config.state, ScriptedWidgets(clicks={"Add light"}))
+        widgets = ScriptedWidgets()
+        light_panel(config.state, widgets)
+        assert "Add light" not in widgets.seen and ("text", "8 lights, the most a scene has", False) in widgets.seen
+        config.state = config.state.with_(selected_light=7)
+        frames(config, 3)
+        rects = config.widgets.rects
+        from test_ui_window import bring_into_view
+        remove = bring_into_view(config, "Remove light")
+        last_row = config.widgets.rects["8: point##light7"]
+        assert not overlaps(remove, last_row), f"Remove light {remove} is drawn over the last light {last_row}"
+        assert rects["Remove light"][1] >= last_row[3] - 0.5
+
+        config.state = light_panel(config.state, ScriptedWidgets({"Type##light7": "spot"}))
+        spot, scene = config.state.scene.lights[7], config.state.scene
+        to_target = np.subtract(scene.camera.target, spot.position)
+        assert np.allclose(np.asarray(spot.direction), to_target / np.linalg.norm(to_target)), \
+            "a light switched to spot does not point at the target"
+        frames(config, 2)
+        mesh = config.view.renderer.prepared_mesh(scene.mesh)
+        matrices = FrameMatrices.of(scene, mesh, 900, 676)
+        size = mesh_radius(mesh, matrices)
+        assert 0.5 < size < 2.0  # the normalised teapot
+        (cone,) = [place for index, shape, place, _ in light_shapes(scene, view_matrix(scene.camera), size)
+                   if shape == "cone"]
+        length = float(np.linalg.norm(cone[:3, 2]))
+        assert length <= CONE_LENGTH * size + 1e-9 < float(np.linalg.norm(to_target))
+    finally:
+        close_explorer(config)
+
+
+@window_test
+def test_smaller_things_replace_box_tooltip_free_shots_view_marks_ctrl_click_and_no_float32_residue(tmp):
+    import json
+
+    import numpy as np
+    from PIL import Image
+
+    from app.ui.panels.menu import menu_panel
+    from app.ui.state.ui_state import SAVE_SCENE
+    from test_ui_window import bring_into_view, new_shots
+    from ui_support import ScriptedWidgets, screen_after_frame
+    folder = tmp / "some_folder" / "another_rather_long_folder_name" / "and_one_more_level"
+    folder.mkdir(parents=True)
+    existing = folder / "a_scene_file_with_a_long_name.json"
+    existing.write_text("{}")
+    config = open_explorer()
+    user = user_of(config)
+    lines = []
+    original_line = config.widgets.line
+    config.widgets.line = lambda text, error=False, dim=False: (lines.append(text), original_line(text, error, dim))
+    try:
+        config.state = config.state.ask(SAVE_SCENE, str(existing))
+        frames(config, 4)
+        assert config.state.confirm is not None
+        question = [line for line in lines[-12:] if line and not line.startswith("GPU")]
+        names = [part for part in str(existing).split("/") if part]
+        for part in names:  # every folder and file name whole on one line
+            assert any(part in line for line in question), f"{part!r} was broken across lines: {question}"
+        assert inside(window_rect("Replace file?###confirm"), (0, 0, 1280, 720))
+        user.run("key", "Escape", frames_after=3)
+        assert config.state.confirm is None and existing.read_text() == "{}"
+
+        user.click(label_in_view(config, "Screenshot"))  # its header opens the panel
+        x0, y0, x1, y1 = bring_into_view(config, "Whole window")
+        user.move((x0 + x1) / 2, (y0 + y1) / 2)
+        frames(config, 30)  # long enough for the button's tooltip to show
+        from imgui_bundle import imgui
+        assert imgui.internal.find_window_by_name("##Tooltip_00").was_active, "no tooltip to leave out"
+        user.run("click", "1", frames_after=6)
+        (shot,) = new_shots(tmp)
+        with Image.open(shot) as png:
+            taken = np.asarray(png.convert("RGB")).astype(int)
+        user.move(x1 + 600, (y0 + y1) / 2)  # away: the tooltip goes
+        frames(config, 3)
+        later = screen_after_frame(config).astype(int)
+        changed = np.abs(taken - later).max(axis=2) > 8
+        changed[round(y0) - 2:round(y1) + 2, round(x0) - 2:round(x1) + 2] = False  # the button's hover colour
+        changed[round(config.layout.status_rect[1]):] = False  # the status line's numbers and message
+        assert changed.sum() < 200, f"the whole-window shot has the button's tooltip ({changed.sum()} pixels)"
+
+        widgets = ScriptedWidgets()
+        state = config.state.with_(analysis=config.state.analysis.with_(view_mode="compare"))
+        menu_panel(state, widgets)
+        assert "Compare view" in widgets.selected_items and "Single view" not in widgets.selected_items
+        assert "Phong shading" in widgets.selected_items
+
+        x0, y0, x1, y1 = bring_into_view(config, "Shininess α")
+        user.move(x0 + 20, (y0 + y1) / 2)
+        user.run("keydown", "ctrl")
+        user.run("click", "1", frames_after=4)
+        user.run("keyup", "ctrl")
+        user.run("key", "ctrl+a")
+        user.run("type", "--delay", "20", "300.25", frames_after=3 * 6 + 5)
+        user.run("key", "Return", frames_after=4)
+        assert config.state.scene.material.shininess == 300.2, \
+            f"Ctrl+click did not start text entry: α is {config.state.scene.material.shininess}"
+
+        user.slide("Shininess α", 0.63)
+        alpha = config.state.scene.material.shininess
+        assert alpha != 300.2 and alpha == round(alpha, 1), f"α {alpha!r} carries float32 residue"
+        config.state = config.state.ask(SAVE_SCENE, str(tmp / "saved.json"))
+        frames(config, 2)
+        saved = json.loads((tmp / "saved.json").read_text())
+        assert saved["material"]["shininess"] == round(saved["material"]["shininess"], 1), saved["material"]
+    finally:
+        close_explorer(config)
+
+
+@window_test
+def test_compare_panes_frame_the_mesh_f12_saves_the_screen_and_phong_error_has_a_reference(tmp):
+    import numpy as np
+    from PIL import Image
+
+    from app.scene.model import MeshSpec
+    from app.ui.analysis.view_rows import reference_text
+    from app.ui.view.panes import view_panes
+    from test_ui_window import new_shots, view_region
+    from ui_support import screen_after_frame
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        config.state = config.state.with_(settings=replace(config.state.settings, show_light=False))
+        x, y, w, h = config.layout.view_rect
+        user.move(x + w / 2, y + h / 2)
+        user.run("key", "v", frames_after=3)
+        assert config.state.analysis.view_mode == "compare"
+        screen = screen_after_frame(config)
+        background = np.round(np.asarray(config.state.scene.background) * 255)
+        for pane in view_panes(config.layout, config.state.analysis):
+            left, bottom, width, height = pane.viewport
+            top = screen.shape[0] - bottom - height
+            picture = screen[top:top + height, left:left + width].astype(int)
+            mesh = np.abs(picture - background).max(axis=2) > 3
+            columns = np.flatnonzero(mesh.any(axis=0))
+            assert mesh.mean() > 0.05, f"{pane.shading}: the pane shows no mesh"
+            assert columns[0] > 2 and columns[-1] < width - 3, \
+                f"{pane.shading}: the mesh is cut at the pane's edge (columns {columns[0]}..{columns[-1]} of {width})"
+
+        user.run("key", "F12", frames_after=2)
+        (shot,) = new_shots(tmp)
+        with Image.open(shot) as png:
+            saved = np.asarray(png.convert("RGB")).astype(int)
+        shown = view_region(config, screen_after_frame(config, before_ui=True)).astype(int)
+        assert saved.shape == shown.shape, f"the compare shot is {saved.shape}, the view {shown.shape}"
+        assert (np.abs(saved - shown).max(axis=2) <= 2).mean() > 0.99, "F12 in compare mode did not save the screen"
+
+        user.run("key", "v", frames_after=3)
+        assert config.state.analysis.view_mode == "error" and config.state.scene.shading == "phong"
+        assert "reference itself" in reference_text(config.state.scene)
+        config.state = config.state.with_(scene=config.state.scene.with_(
+            mesh=MeshSpec(source="builtin:icosphere:2")))
+        frames(config, 4)
+        stats = config.state.analysis.error
+        assert "sphere itself" in reference_text(config.state.scene)
+        assert stats is not None and stats.covered > 1000 and stats.max_level > 5, \
+            f"Phong on a level-2 icosphere against the sphere should differ: {stats}"
+    finally:
+        close_explorer(config)
