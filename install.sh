@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Sets up Lighting Explorer on a fresh Debian/Ubuntu machine: the system
 # libraries it needs (Mesa's EGL and software GL for headless rendering, Xvfb
-# and xdotool for the window tests), then a virtual environment in .venv with
-# the package installed (editable) and its test tools.
+# and xdotool for the window tests, a C++ compiler for meshoptimizer), then a
+# virtual environment in .venv with the package installed (editable) and its
+# test tools.
 set -euo pipefail
 cd "$(dirname "$0")"
 
-SYSTEM_PACKAGES=(libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri xvfb xdotool)
+# g++ and python3-dev build meshoptimizer, which PyPI has as source only.
+SYSTEM_PACKAGES=(libegl1 libegl-mesa0 libgl1 libgl1-mesa-dri xvfb xdotool g++ python3-dev)
 missing=()
 for pkg in "${SYSTEM_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")

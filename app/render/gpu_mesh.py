@@ -1,36 +1,65 @@
-"""A prepared mesh on the GPU: positions, normals and indices, uploaded once."""
+"""A prepared mesh on the GPU: positions, normals and indices."""
 from __future__ import annotations
 
 import moderngl
-import numpy as np
 
 from app.mesh.model import PreparedMesh
+from app.render.draw_order import DrawOrder, cache_order, file_order
+
+# Reordering for the vertex cache costs about 0.4 s for 1.3M triangles and
+# saves about 70 ms a frame: a mesh drawn once (`render` of one image) keeps
+# the file's order, one drawn again is reordered before that second draw.
+REORDER_AT_DRAW = 2
 
 
 class GpuMesh:
     """Separate position and normal buffers, so a variant that reads no normals
-    (flat) binds only positions."""
+    (flat) binds only positions. The CPU-side mesh is never reordered: only
+    the GPU copy's vertex and triangle order change (see draw_order)."""
 
     def __init__(self, ctx: moderngl.Context, mesh: PreparedMesh):
-        self.mesh = mesh
-        self.positions = ctx.buffer(np.ascontiguousarray(mesh.positions, dtype=np.float32))
-        self.normals = ctx.buffer(np.ascontiguousarray(mesh.normals, dtype=np.float32))
-        self.indices = ctx.buffer(np.ascontiguousarray(mesh.faces, dtype=np.uint32))
+        self.ctx, self.mesh = ctx, mesh
+        self.auto_reorder = True  # benchmarks turn it off to time one layout
+        self.draw_count = 0
         self._arrays: dict[int, moderngl.VertexArray] = {}
+        self._buffers: tuple[moderngl.Buffer, ...] = ()
+        self.relayout(file_order(mesh.faces, mesh.positions.shape[0]))
 
-    def vertex_array(self, ctx: moderngl.Context, program: moderngl.Program) -> moderngl.VertexArray:
-        """The VAO binding this mesh to `program` (made once per program)."""
+    def relayout(self, order: DrawOrder) -> None:
+        """Upload the mesh anew in `order` (the VAOs are remade as needed)."""
+        self._release_buffers()
+        self.order = order
+        self.positions = self.ctx.buffer(order.gpu_attribute(self.mesh.positions))
+        self.normals = self.ctx.buffer(order.gpu_attribute(self.mesh.normals))
+        self.indices = self.ctx.buffer(order.indices)
+        self._buffers = (self.positions, self.normals, self.indices)
+
+    def draw(self, program: moderngl.Program) -> None:
+        """Draw every triangle with `program` (its uniforms already set)."""
+        self.draw_count += 1
+        if self.auto_reorder and self.draw_count == REORDER_AT_DRAW:
+            self.relayout(cache_order(self.mesh.faces, self.mesh.positions.shape[0]))
+        self.vertex_array(program).render(moderngl.TRIANGLES)
+
+    def vertex_array(self, program: moderngl.Program) -> moderngl.VertexArray:
+        """The VAO binding this mesh to `program` (made once per program and layout)."""
         vao = self._arrays.get(program.glo)
         if vao is None:
             content = [(self.positions, "3f", "in_position")]
             if "in_normal" in program:
                 content.append((self.normals, "3f", "in_normal"))
-            vao = ctx.vertex_array(program, content, self.indices, index_element_size=4)
+            vao = self.ctx.vertex_array(program, content, self.indices,
+                                        index_element_size=self.order.element_size)
             self._arrays[program.glo] = vao
         return vao
 
-    def release(self) -> None:
+    def _release_buffers(self) -> None:
         for vao in self._arrays.values():
             vao.release()
-        for buffer in (self.positions, self.normals, self.indices):
+        self._arrays.clear()
+        for buffer in self._buffers:
             buffer.release()
+        self._buffers = ()
+
+    def release(self) -> None:
+        self._release_buffers()

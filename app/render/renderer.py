@@ -94,7 +94,7 @@ class Renderer:
         target.clear(*scene.background, 1.0, depth=1.0)
         self.ctx.scissor = None
         self._set_state(cull)
-        mesh.vertex_array(self.ctx, program).render(moderngl.TRIANGLES)
+        mesh.draw(program)
 
     def _write_frame(self, program, write_uniforms, scene: Scene, mesh: GpuMesh, viewport: tuple) -> str | None:
         """Write the frame's uniforms unless they already hold exactly these; the cull mode."""
