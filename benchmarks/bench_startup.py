@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -44,9 +45,20 @@ os._exit(0)
 
 
 def timed(command: list[str], env=None) -> tuple[float, str]:
-    start = time.time()
+    start, cpu = time.time(), _children_cpu()
     done = subprocess.run(command, check=True, capture_output=True, text=True, env=env)
+    CPU_SECONDS.append(_children_cpu() - cpu)
     return time.time() - start, done.stdout
+
+
+# CPU seconds (user + system) of each timed process, in order: steadier than
+# wall time on a shared machine, and what a quiet machine's wall time nears.
+CPU_SECONDS: list[float] = []
+
+
+def _children_cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def bench_obj_load(runs: int, folder: Path) -> tuple[float, float]:
@@ -54,19 +66,22 @@ def bench_obj_load(runs: int, folder: Path) -> tuple[float, float]:
     write_obj(obj, with_normals=True)
     scene = folder / "big.json"
     scene.write_text('{"mesh": {"source": "%s"}}' % obj)
-    ours, theirs = [], []
+    ours, theirs, ours_cpu, theirs_cpu = [], [], [], []
     for _ in range(runs):
         ours.append(timed([str(EXE), "render", str(scene), "--out", str(folder / "big.png")])[0])
+        ours_cpu.append(CPU_SECONDS[-1])
         theirs.append(timed([sys.executable, "-c",
                              f"import trimesh; trimesh.load({str(obj)!r}, process=False)"])[0])
-        print(f"render {ours[-1]:.2f} s, trimesh.load {theirs[-1]:.2f} s", file=sys.stderr, flush=True)
-    return min(ours), min(theirs)
+        theirs_cpu.append(CPU_SECONDS[-1])
+        print(f"render {ours[-1]:.2f} s ({ours_cpu[-1]:.2f} CPU), trimesh.load {theirs[-1]:.2f} s "
+              f"({theirs_cpu[-1]:.2f} CPU)", file=sys.stderr, flush=True)
+    return min(ours), min(theirs), min(ours_cpu), min(theirs_cpu)
 
 
 def bench_window(runs: int, folder: Path) -> tuple[float, float]:
     server = private_display()
     try:
-        firsts, opens = [], []
+        firsts, opens, cpus = [], [], []
         for run in range(runs):
             env = dict(os.environ, XDG_CONFIG_HOME=str(folder / f"config-{run}"))
             start = time.time()
@@ -75,8 +90,10 @@ def bench_window(runs: int, folder: Path) -> tuple[float, float]:
             assert source == "builtin:teapot", source
             opens.append(float(opened) - start)
             firsts.append(float(drawn) - start)
-            print(f"window open {opens[-1]:.2f} s, first frame {firsts[-1]:.2f} s", file=sys.stderr, flush=True)
-        return min(firsts), min(opens)
+            cpus.append(CPU_SECONDS[-1])
+            print(f"window open {opens[-1]:.2f} s, first frame {firsts[-1]:.2f} s ({cpus[-1]:.2f} CPU)",
+                  file=sys.stderr, flush=True)
+        return min(firsts), min(opens), min(cpus)
     finally:
         if server is not None:
             server.terminate()
@@ -96,19 +113,19 @@ def main() -> None:
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        ours, theirs = bench_obj_load(args.runs, folder)
-        first, opened = bench_window(args.runs, folder)
+        ours, theirs, ours_cpu, theirs_cpu = bench_obj_load(args.runs, folder)
+        first, opened, first_cpu = bench_window(args.runs, folder)
         small, imports = bench_small(args.runs, folder)
     load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
     print("\n".join([
-        "| what (whole process, best of %d) | seconds |" % args.runs, "|---|---:|",
-        f"| `lighting-explorer render` of the 1.3M-triangle OBJ, start to PNG | {ours:.2f} |",
-        f"| `trimesh.load(path, process=False)` of the same file | {theirs:.2f} |",
-        f"| ratio render / trimesh.load | {ours / theirs:.2f} |",
-        f"| window: start to the window open | {opened:.2f} |",
-        f"| window: start to the first frame of the default scene drawn | {first:.2f} |",
-        f"| `lighting-explorer render` of the default scene (800x600 teapot) | {small:.2f} |",
-        f"| `python -c \"import app.cli\"` | {imports:.2f} |",
+        "| what (whole process, best of %d) | seconds | CPU seconds |" % args.runs, "|---|---:|---:|",
+        f"| `lighting-explorer render` of the 1.3M-triangle OBJ, start to PNG | {ours:.2f} | {ours_cpu:.2f} |",
+        f"| `trimesh.load(path, process=False)` of the same file | {theirs:.2f} | {theirs_cpu:.2f} |",
+        f"| ratio render / trimesh.load | {ours / theirs:.2f} | {ours_cpu / theirs_cpu:.2f} |",
+        f"| window: start to the window open | {opened:.2f} | |",
+        f"| window: start to the first frame of the default scene drawn | {first:.2f} | {first_cpu:.2f} |",
+        f"| `lighting-explorer render` of the default scene (800x600 teapot) | {small:.2f} | |",
+        f"| `python -c \"import app.cli\"` | {imports:.2f} | |",
         "", f"Load average at the end: {load}.",
     ]))
 
