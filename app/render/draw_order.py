@@ -3,9 +3,10 @@
 Mesa's llvmpipe shades vertices on one CPU thread, caching the shaded ones for
 a short stretch of the index buffer; a file's (or the icosphere's) triangle
 order can defeat that cache completely: every corner shaded anew, three times
-per triangle. `cache_order` reorders the triangles for the vertex cache
-(meshoptimizer) and the vertices in the order the triangles first use them,
-which halves the frame of a 328k-triangle mesh. Every triangle keeps its own
+per triangle. `cache_order` reorders the triangles for a 16-entry FIFO vertex
+cache (meshoptimizer's fast variant: the same frame as its LRU-model
+optimiser, in half the time) and the vertices in the order the triangles
+first use them, which halves the frame of a 328k-triangle mesh. Every triangle keeps its own
 corners in their order (winding, the flat shader's face normal, interpolation
 all unchanged): the picture is the same, since the depth test keeps the
 nearest fragment whichever triangle comes first. Only fragments of two
@@ -21,6 +22,7 @@ import numpy as np
 # 16-bit indices up to this vertex count: 0xFFFF stays free, the fixed
 # primitive-restart index of a 16-bit index buffer.
 MAX_SHORT_INDEX_VERTICES = 0xFFFF
+CACHE_SIZE = 16  # vertices the FIFO model holds
 _UNUSED = np.uint32(0xFFFFFFFF)  # meshoptimizer's remap entry for a vertex no triangle uses
 
 
@@ -60,7 +62,7 @@ def cache_order(faces: np.ndarray, vertex_count: int) -> DrawOrder:
 
     flat = np.ascontiguousarray(faces, dtype=np.uint32).reshape(-1)
     optimised = np.empty_like(flat)
-    meshoptimizer.optimize_vertex_cache(optimised, flat, flat.shape[0], vertex_count)
+    meshoptimizer.optimize_vertex_cache_fifo(optimised, flat, flat.shape[0], vertex_count, CACHE_SIZE)
     new_index = np.empty(vertex_count, np.uint32)
     used = meshoptimizer.optimize_vertex_fetch_remap(new_index, optimised, flat.shape[0], vertex_count)
     kept = np.flatnonzero(new_index != _UNUSED)  # prepare() leaves none unused; others may

@@ -6,7 +6,7 @@ import moderngl
 from app.mesh.model import PreparedMesh
 from app.render.draw_order import DrawOrder, cache_order, file_order
 
-# Reordering for the vertex cache costs about 0.4 s for 1.3M triangles and
+# Reordering for the vertex cache costs about 0.2 s for 1.3M triangles and
 # saves about 70 ms a frame: a mesh drawn once (`render` of one image) keeps
 # the file's order, one drawn again is reordered before that second draw.
 REORDER_AT_DRAW = 2
