@@ -9,8 +9,8 @@ A frame ends with the image in a numpy array:
 
 - core: `HeadlessRenderer.render(scene)` (top row first, a copy);
 - vtk: an offscreen vtkRenderWindow as a user gets it (the defaults: no
-  culling, two-sided lighting), `Render()` then vtkWindowToImageFilter and
-  `vtk_to_numpy` (a view, bottom row first: less work than ours). One
+  culling, two-sided lighting), `Render()` then vtkWindowToImageFilter (told
+  not to render a second time) and `vtk_to_numpy` (a view, bottom row first: less work than ours). One
   default is set: VTK asks for 8x MSAA, which the core does not do (its
   samples=0 default), so the window gets `SetMultiSamples(0)` to draw the
   same pixels per frame;
@@ -105,6 +105,9 @@ class VtkScene:
         self.grab.SetInput(self.window)
         self.grab.SetInputBufferTypeToRGB()
         self.grab.ReadFrontBufferOff()
+        # By default the filter renders the window again before reading it:
+        # with the Render() below that would be two frames per frame.
+        self.grab.ShouldRerenderOff()
 
     def _actor(self, vtk, scene: Scene, cull: bool):
         from vtk.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
