@@ -108,7 +108,7 @@ class Renderer:
         if scene.lighting.dither:
             self._draw_dithered_background(scene, viewport)
         self._set_state(cull)
-        mesh.vertex_array(self.ctx, program).render(moderngl.TRIANGLES)
+        mesh.draw(program)
 
     def _write_frame(self, program, write_uniforms, scene: Scene, mesh: GpuMesh, viewport: tuple) -> str | None:
         """Write the frame's uniforms unless they already hold exactly these; the cull mode."""
