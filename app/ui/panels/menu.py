@@ -8,6 +8,7 @@ from app.ui.analysis.commands import analysis_menu_items
 from app.ui.state.commands import run_command
 from app.ui.state.keys import key_of
 from app.ui.state.shading import SHADING_LABELS
+from app.ui.state.ui_state import EXPORT_GLSL
 from app.ui.state.ui_state import CHOOSE, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, UiState
 from app.ui.widgets import Widgets
 
@@ -45,6 +46,9 @@ def file_menu(state: UiState, ui: Widgets) -> UiState:
     state = command_item(state, ui, "Screenshot", "screenshot")
     if ui.menu_item("Screenshot with panels"):
         state = state.ask(SCREENSHOT, include_ui=True)
+    ui.separator()
+    if ui.menu_item("Export GLSL..."):
+        state = state.ask(CHOOSE, EXPORT_GLSL)
     ui.end_menu()
     return state
 

@@ -16,6 +16,8 @@ from app.ui.view import camera as orbit
 from app.ui.state.files import USER_ERRORS, open_file
 from app.ui.state.paths import user_presets_dir
 from app.ui.state.settings import add_recent
+from app.ui.export.actions import export_glsl_to
+from app.ui.state.ui_state import EXPORT_GLSL
 from app.ui.state.ui_state import (CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, RESET_CAMERA, SAVE_PRESET,
                           SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo, Request, UiState)
 
@@ -147,7 +149,7 @@ HANDLERS = {
     OPEN: open_any, OPEN_MESH: open_mesh, SAVE_SCENE: save_scene_to, SAVE_PRESET: save_preset_to,
     LOAD_PRESET: load_preset, SCREENSHOT: screenshot, SET_SCREENSHOT_DIR: set_screenshot_dir,
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
-    RESET_CAMERA: recamera, FRAME_MESH: recamera,
+    RESET_CAMERA: recamera, FRAME_MESH: recamera, EXPORT_GLSL: export_glsl_to,
 }
 
 

@@ -21,6 +21,7 @@ SET_SCREENSHOT_DIR = "set_screenshot_dir"
 CHOOSE = "choose"                # open a file dialog; path = the dialog purpose
 RESET_CAMERA = "reset_camera"
 FRAME_MESH = "frame_mesh"
+EXPORT_GLSL = "export_glsl"       # a folder for mesh.vert, mesh.frag (mesh.geom), README.txt
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ from pathlib import Path
 from app.scene.materials import presets_dir
 from app.ui.state.files import MESH_SUFFIXES, SCENE_SUFFIXES
 from app.ui.state.paths import user_presets_dir
+from app.ui.state.ui_state import EXPORT_GLSL
 from app.ui.state.ui_state import (LOAD_PRESET, OPEN, OPEN_MESH, SAVE_PRESET, SAVE_SCENE, SET_SCREENSHOT_DIR,
                           DialogEntry, PathDialog, UiState)
 
@@ -32,6 +33,7 @@ PURPOSES = {
     SAVE_SCENE: Purpose("Save the scene", "save", (".json",)),
     SAVE_PRESET: Purpose("Save the material as a preset", "save", (".json",)),
     SET_SCREENSHOT_DIR: Purpose("Folder for screenshots", "folder", ()),
+    EXPORT_GLSL: Purpose("Folder for the exported GLSL", "folder", ()),
 }
 
 
@@ -60,6 +62,8 @@ def starting_point(state: UiState, purpose: str) -> tuple[str, str]:
     if purpose == SET_SCREENSHOT_DIR:
         current = Path(state.settings.screenshot_dir)
         return str(current.parent), current.name
+    if purpose == EXPORT_GLSL:  # a new folder named for the variant, inside the usual one
+        return _recent_folder(state), f"glsl-{state.scene.shading}"
     return _recent_folder(state), ""
 
 

@@ -1,0 +1,1 @@
+"""File → Export GLSL…: the current variant written as standalone GLSL."""
