@@ -21,7 +21,8 @@ SET_SCREENSHOT_DIR = "set_screenshot_dir"
 CHOOSE = "choose"                # open a file dialog; path = the dialog purpose
 RESET_CAMERA = "reset_camera"
 FRAME_MESH = "frame_mesh"
-EXPORT_GLSL = "export_glsl"       # a folder for mesh.vert, mesh.frag (mesh.geom), README.txt
+CANCEL_LOAD = "cancel_load"      # drop the mesh being loaded; the shown one stays
+EXPORT_GLSL = "export_glsl"      # a folder for mesh.vert, mesh.frag (mesh.geom), README.txt
 
 
 @dataclass(frozen=True)
@@ -50,12 +51,27 @@ class MeshInfo:
 
 @dataclass(frozen=True)
 class FrameStats:
-    """GPU times of the last measured frames (GL timer queries), milliseconds.
-    `partial` marks a GL whose timer queries miss work (Mesa's llvmpipe
-    rasterises on worker threads outside the query)."""
+    """Times of the last frames, milliseconds: GPU times of the 3D and UI
+    passes (GL timer queries), and each frame's wall time from its start to
+    its swap. `partial` marks a GL whose timer queries miss work (Mesa's
+    llvmpipe rasterises on worker threads outside the query): the wall time
+    is the honest number there."""
     scene_ms: float | None = None
     ui_ms: float | None = None
     partial: bool = False
+    wall_ms: float | None = None
+
+
+@dataclass(frozen=True)
+class LoadProgress:
+    """A mesh being read off the UI thread, for the status line and the Mesh
+    panel: which file, how big, which of the `steps` it is on, for how long."""
+    name: str
+    size_bytes: int | None
+    step: int          # 1-based
+    steps: int
+    stage: str         # "reading", "preparing", "uploading"
+    elapsed_s: float
 
 
 @dataclass(frozen=True)
@@ -107,6 +123,7 @@ class UiState:
     status: Status = field(default_factory=Status)
     stats: FrameStats = field(default_factory=FrameStats)
     show_help: bool = False
+    loading: LoadProgress | None = None  # a mesh being loaded; scene.mesh is still the shown one
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
 
     def with_(self, **changes) -> "UiState":
