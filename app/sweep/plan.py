@@ -82,10 +82,21 @@ def _label(key: str, text: str) -> str:
     return text
 
 
+def _without_stray_edges(data: dict) -> dict:
+    """A light varied away from spot keeps no soft edge: edge_deg belongs to
+    spot lights only (as scene_to_dict writes them), and would be refused."""
+    lights = data.get("lights")
+    if not isinstance(lights, list) or all(not isinstance(l, dict) or l.get("type") == "spot" or
+                                           "edge_deg" not in l for l in lights):
+        return data
+    return {**data, "lights": [{k: v for k, v in l.items() if k != "edge_deg"}
+                               if isinstance(l, dict) and l.get("type") != "spot" else l for l in lights]}
+
+
 def _validate(data: dict, origin: str) -> Scene:
     """The one scene validation; its error re-labelled with what the user typed."""
     try:
-        return scene_from_dict(data, max_size=DEFAULT_MAX_SIZE)
+        return scene_from_dict(_without_stray_edges(data), max_size=DEFAULT_MAX_SIZE)
     except SceneError as exc:
         raise SceneError(origin, exc.path, exc.message) from None
 

@@ -63,6 +63,9 @@ def view_menu(state: UiState, ui: Widgets) -> UiState:
     state = command_item(state, ui, "Frame mesh", "frame_mesh")
     ui.separator()
     state = analysis_menu_items(state, ui)
+    ui.separator()
+    if ui.menu_item("Sweep...", enabled=not state.sweep.show):
+        state = state.with_(sweep=state.sweep.with_(show=True))
     ui.end_menu()
     return state
 

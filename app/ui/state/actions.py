@@ -19,6 +19,7 @@ from app.ui.state.paths import user_presets_dir
 from app.ui.state.settings import add_recent
 from app.ui.export.actions import export_glsl_to
 from app.ui.state.ui_state import EXPORT_GLSL
+from app.ui.sweep.state import SAVE_SHEET
 from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, RESET_CAMERA,
                                    SAVE_PRESET, SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo,
                                    Request, UiState)
@@ -176,6 +177,8 @@ HANDLERS = {
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
     RESET_CAMERA: recamera, FRAME_MESH: recamera, CANCEL_LOAD: cancel_load,
     EXPORT_GLSL: export_glsl_to,
+    # The sheet's pictures are the Sweep window's (app.ui.sweep.controller): its next frame writes it.
+    SAVE_SHEET: lambda state, request, host: state.with_(requests=(*state.requests, request)),
 }
 
 

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field, replace
 
 from app.scene.model import Scene
 from app.ui.analysis.state import AnalysisState
+from app.ui.sweep.state import SweepState
 from app.ui.state.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
@@ -125,6 +126,7 @@ class UiState:
     show_help: bool = False
     loading: LoadProgress | None = None  # a mesh being loaded; scene.mesh is still the shown one
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
+    sweep: SweepState = field(default_factory=SweepState)  # the Sweep window (app.ui.sweep)
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)

@@ -14,6 +14,7 @@ from app.ui.state.actions import apply_mesh_change, describe, run_requests
 from app.ui.analysis.input import AnalysisGesture
 from app.ui.analysis.draw import AnalysisView
 from app.ui.state.commands import run_command
+from app.ui.sweep.controller import SweepController
 from app.ui.window.compose import bar_heights, draw_ui
 from app.ui.window.frame_clock import FrameClock
 from app.ui.state.files import USER_ERRORS
@@ -67,6 +68,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.host = WindowHost(self.view, lambda: self.layout.viewport())
         self.drag = MouseDrag()
         self.widgets = ImguiAnalysisWidgets()
+        self.sweeps = SweepController(self.ctx, self.gui.renderer)
         self.pointer = (0.0, 0.0)
         self.session, self.settings_saver = self.startup.session, self.startup.settings
         self.layout = self._layout()
@@ -106,6 +108,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.layout = self._layout()
         before = self.state = self.host.poll_loading(self.state)
         state = draw_ui(before, self.layout, self.widgets)
+        state = self.sweeps.frame(state, self.layout)
         state = apply_mesh_change(before, state, self.host)
         state = run_requests(self.host.poll_dialogs(state), self.host)
         if (state.scene, state.settings, state.dialog, state.confirm) != \
@@ -150,6 +153,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         """Save the session and settings, release GL objects."""
         self._persist(None)
         self.host.cancel_loading()
+        self.sweeps.release()
         self.analysis.release()
         self.view.release()
         self.plot_context.release()

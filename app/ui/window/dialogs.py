@@ -12,6 +12,7 @@ from app.scene.materials import presets_dir
 from app.ui.state.files import MESH_SUFFIXES, SCENE_SUFFIXES
 from app.ui.state.paths import user_presets_dir
 from app.ui.state.ui_state import EXPORT_GLSL
+from app.ui.sweep.state import SAVE_SHEET
 from app.ui.state.ui_state import (LOAD_PRESET, OPEN, OPEN_MESH, SAVE_PRESET, SAVE_SCENE, SET_SCREENSHOT_DIR,
                           DialogEntry, PathDialog, UiState)
 
@@ -34,6 +35,7 @@ PURPOSES = {
     SAVE_PRESET: Purpose("Save the material as a preset", "save", (".json",)),
     SET_SCREENSHOT_DIR: Purpose("Folder for screenshots", "folder", ()),
     EXPORT_GLSL: Purpose("Folder for the exported GLSL", "folder", ()),
+    SAVE_SHEET: Purpose("Save the sweep sheet", "save", (".png",)),
 }
 
 
@@ -64,6 +66,8 @@ def starting_point(state: UiState, purpose: str) -> tuple[str, str]:
         return str(current.parent), current.name
     if purpose == EXPORT_GLSL:  # a new folder named for the variant, inside the usual one
         return _recent_folder(state), f"glsl-{state.scene.shading}"
+    if purpose == SAVE_SHEET:
+        return _recent_folder(state), "sweep.png"
     return _recent_folder(state), ""
 
 
