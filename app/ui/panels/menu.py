@@ -64,6 +64,8 @@ def view_menu(state: UiState, ui: Widgets) -> UiState:
     ui.separator()
     state = analysis_menu_items(state, ui)
     ui.separator()
+    if ui.menu_item("World view", enabled=not state.world.show):
+        state = state.with_(world=state.world.with_(show=True))
     if ui.menu_item("Sweep...", enabled=not state.sweep.show):
         state = state.with_(sweep=state.sweep.with_(show=True))
     ui.end_menu()

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field, replace
 from app.scene.model import Scene
 from app.ui.analysis.state import AnalysisState
 from app.ui.sweep.state import SweepState
+from app.ui.world.state import WorldState
 from app.ui.state.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
@@ -127,6 +128,7 @@ class UiState:
     loading: LoadProgress | None = None  # a mesh being loaded; scene.mesh is still the shown one
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
     sweep: SweepState = field(default_factory=SweepState)  # the Sweep window (app.ui.sweep)
+    world: WorldState = field(default_factory=WorldState)  # the World view and light gizmo (app.ui.world)
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)

@@ -15,6 +15,7 @@ from app.ui.analysis.input import AnalysisGesture
 from app.ui.analysis.draw import AnalysisView
 from app.ui.state.commands import run_command
 from app.ui.sweep.controller import SweepController
+from app.ui.world.controller import WorldController
 from app.ui.window.compose import bar_heights, draw_ui
 from app.ui.window.frame_clock import FrameClock
 from app.ui.state.files import USER_ERRORS
@@ -69,6 +70,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.drag = MouseDrag()
         self.widgets = ImguiAnalysisWidgets()
         self.sweeps = SweepController(self.ctx, self.gui.renderer)
+        self.world = WorldController(self.view, self.gui.renderer)
         self.pointer = (0.0, 0.0)
         self.session, self.settings_saver = self.startup.session, self.startup.settings
         self.layout = self._layout()
@@ -109,6 +111,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         before = self.state = self.host.poll_loading(self.state)
         state = draw_ui(before, self.layout, self.widgets)
         state = self.sweeps.frame(state, self.layout)
+        state = self.world.frame(state, self.layout)
         state = apply_mesh_change(before, state, self.host)
         state = run_requests(self.host.poll_dialogs(state), self.host)
         if (state.scene, state.settings, state.dialog, state.confirm) != \
@@ -154,6 +157,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self._persist(None)
         self.host.cancel_loading()
         self.sweeps.release()
+        self.world.release()
         self.analysis.release()
         self.view.release()
         self.plot_context.release()

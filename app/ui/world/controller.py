@@ -1,0 +1,40 @@
+"""The World view in the window: its widgets and its GL renderer (made the
+first time the window opens). A press on the 3D view's gizmo never orbits
+the camera: ImGuizmo sets imgui's WantCaptureMouse while the pointer is on
+it, which the window already honours."""
+from __future__ import annotations
+
+from app.ui.state.ui_state import UiState
+from app.ui.view.draw import View3D
+from app.ui.window.layout import Layout
+from app.ui.world.draw import WorldRenderer
+from app.ui.world.panel import view_gizmo, world_window
+from app.ui.world.widgets import ImguiWorldWidgets, gizmo
+
+
+class WorldController:
+    """One per window; `frame(state, layout)` once per frame inside the imgui frame."""
+
+    def __init__(self, view: View3D, imgui_renderer):
+        self.view, self.imgui_renderer = view, imgui_renderer
+        self.widgets = ImguiWorldWidgets()
+        self.renderer: WorldRenderer | None = None
+        self.main_aspect = 4.0 / 3.0
+
+    def _render(self, state: UiState, size: tuple[int, int]) -> int:
+        if self.renderer is None:
+            self.renderer = WorldRenderer(self.view, self.imgui_renderer)
+        probe = state.analysis.probe
+        return self.renderer.render(state.scene, state.world, size, self.main_aspect, state.selected_light, probe)
+
+    def frame(self, state: UiState, layout: Layout) -> UiState:
+        gizmo.begin_frame()
+        _, _, width, height = layout.viewport()
+        self.main_aspect = width / height
+        state = world_window(state, self.widgets, layout, self._render)
+        return view_gizmo(state, self.widgets, layout)
+
+    def release(self) -> None:
+        if self.renderer is not None:
+            self.renderer.release()
+            self.renderer = None

@@ -1,0 +1,58 @@
+"""A light as the matrix a gizmo moves, and back: the handle sits at the
+light's position (a directional light's a little way up its direction from
+the target) with its -z axis along the light's direction. Pure numpy; a
+camera-space light is handled in world space and stored back in camera
+space."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from app.model.transforms import view_matrix
+from app.scene.model import Light, Scene
+from app.ui.world.geometry import _basis, scene_unit, world_light
+from app.ui.world.state import MOVE
+
+DIRECTIONAL_HANDLE = 8.0  # units from the target, against the light's travel
+
+
+def handle_matrix(scene: Scene, index: int) -> np.ndarray:
+    """World-space 4×4 of light `index`'s handle."""
+    view = view_matrix(scene.camera)
+    light = world_light(scene.lights[index], view)
+    a, u, v = _basis(light.direction)
+    matrix = np.identity(4)
+    matrix[:3, 0], matrix[:3, 1], matrix[:3, 2] = v, u, -a  # right-handed: v × u = -a
+    if light.type == "directional":
+        matrix[:3, 3] = np.asarray(scene.camera.target) - a * DIRECTIONAL_HANDLE * scene_unit(scene)
+    else:
+        matrix[:3, 3] = light.position
+    return matrix
+
+
+def moves_position(light: Light, operation: str) -> bool:
+    return operation == MOVE and light.type != "directional"
+
+
+def light_from_handle(scene: Scene, index: int, matrix: np.ndarray, operation: str) -> Light:
+    """Light `index` placed by a moved handle: its position (Move) or its
+    direction (Turn; a directional light only ever turns), the rest as it was."""
+    light = scene.lights[index]
+    view = view_matrix(scene.camera)
+    to_light_space = view if light.space == "camera" else np.identity(4)
+    matrix = np.asarray(matrix, dtype=np.float64)
+    if moves_position(light, operation):
+        position = to_light_space[:3, :3] @ matrix[:3, 3] + to_light_space[:3, 3]
+        return replace(light, position=tuple(float(x) for x in position))
+    direction = -matrix[:3, 2]
+    if not np.all(np.isfinite(direction)) or np.linalg.norm(direction) == 0.0:
+        return light
+    direction = to_light_space[:3, :3] @ (direction / np.linalg.norm(direction))
+    return replace(light, direction=tuple(float(x) for x in direction))
+
+
+def with_light(scene: Scene, index: int, light: Light) -> Scene:
+    lights = list(scene.lights)
+    lights[index] = light
+    return scene.with_(lights=tuple(lights))
