@@ -238,6 +238,15 @@ def test_world_view_shows_the_scene_and_its_gizmo_drags_the_light(tmp):
         assert (np.abs(picture - frustum).max(axis=2) <= 3).sum() > 50, "no frustum lines"
 
         rect = (x0, y0, x1 - x0, y1 - y0)
+        # A drag on the picture away from the gizmo orbits the World camera, nothing else.
+        scene, yaw, pitch = config.state.scene, config.state.world.yaw_deg, config.state.world.pitch_deg
+        point_at(config, x0 + 20, y1 - 20)
+        xdo(config, "mousedown", "1")
+        for step in range(1, 4):
+            point_at(config, x0 + 20 + 15 * step, y1 - 20)
+        xdo(config, "mouseup", "1")
+        turned = (yaw - config.state.world.yaw_deg) % 360.0   # a drag to the right turns the view left
+        assert 5.0 < turned < 40.0 and config.state.world.pitch_deg == pitch and config.state.scene == scene
         camera = world_camera(config.state.scene, config.state.world)
         before = config.state.scene.lights[0]
         drag_gizmo_x_arrow(config, view_matrix(camera), projection_matrix(camera, rect[2], rect[3]), rect,
