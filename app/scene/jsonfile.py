@@ -11,13 +11,18 @@ import json
 import os
 import re
 import secrets
+import stat
 from pathlib import Path
 from typing import Any
 
 from .errors import SceneError
+from .limits import MAX_JSON_BYTES, MAX_NUMBER_CHARS, check_json_depth, check_json_size
 
 # A JSON string, or one of the non-finite literals Python's json accepts.
 _STRING_OR_CONSTANT = re.compile(r'"(?:[^"\\]|\\.)*"|(-?Infinity|NaN)', re.DOTALL)
+# A JSON string, or a number at least MAX_NUMBER_CHARS + 1 characters long.
+_STRING_OR_LONG_NUMBER = re.compile(
+    r'"(?:[^"\\]|\\.)*"|(-?[0-9][0-9.eE+-]{%d,})' % MAX_NUMBER_CHARS, re.DOTALL)
 
 
 class JsonObject(dict):
@@ -38,32 +43,58 @@ def _line_column(text: str, pos: int) -> tuple[int, int]:
     return line, pos - (text.rfind("\n", 0, pos) + 1) + 1
 
 
+def _position(text: str, pattern: re.Pattern) -> str:
+    """'line L column C' of the first match of `pattern`'s group 1 outside strings.
+
+    json gives no position to its hooks; the first such token outside a
+    string is the one it is parsing, as parsing goes left to right.
+    """
+    match = next((m for m in pattern.finditer(text) if m.group(1)), None)
+    if match is None:  # cannot happen for text json has parsed this far
+        return "somewhere"
+    line, column = _line_column(text, match.start(1))
+    return f"line {line} column {column}"
+
+
 def _constant_refuser(text: str, source: str):
     def refuse(name: str) -> None:
-        # json gives no position to parse_constant; the first literal outside
-        # a string is the one it is parsing, as parsing goes left to right.
-        match = next(m for m in _STRING_OR_CONSTANT.finditer(text) if m.group(1))
-        line, column = _line_column(text, match.start(1))
-        raise SceneError(source, "", f"line {line} column {column}: {name} is not allowed "
-                                     "(every number must be finite)")
+        raise SceneError(source, "", f"{_position(text, _STRING_OR_CONSTANT)}: {name} is not "
+                                     "allowed (every number must be finite)")
     return refuse
 
 
+def _number_reader(text: str, source: str, convert):
+    def read(token: str):
+        # Also keeps int() from refusing (past 4300 digits) with a traceback.
+        if len(token) > MAX_NUMBER_CHARS:
+            raise SceneError(source, "", f"{_position(text, _STRING_OR_LONG_NUMBER)}: a number "
+                                         f"of {len(token)} characters (at most {MAX_NUMBER_CHARS})")
+        return convert(token)
+    return read
+
+
 def parse_json(text: str, source: str) -> Any:
-    """Parse JSON text; any problem is a SceneError naming line and column."""
+    """Parse JSON text; any problem is a SceneError naming line and column.
+
+    Texts over the limits of app.scene.limits are refused before parsing.
+    """
+    check_json_size(len(text), source, "the text")
+    check_json_depth(text, source)
     try:
         return json.loads(text, object_pairs_hook=_object_from_pairs,
-                          parse_constant=_constant_refuser(text, source))
+                          parse_constant=_constant_refuser(text, source),
+                          parse_int=_number_reader(text, source, int),
+                          parse_float=_number_reader(text, source, float))
     except json.JSONDecodeError as e:
         raise SceneError(source, "", f"invalid JSON at line {e.lineno} column {e.colno}: {e.msg}") from None
     except RecursionError:
         raise SceneError(source, "", "invalid JSON: nested too deeply") from None
 
 
-def read_text(path: Path, source: str) -> str:
+def read_text(path: Path, source: str, regular_only: bool = False) -> str:
     """A file's text as UTF-8 (a leading byte-order mark is dropped)."""
     try:
-        data = path.read_bytes()
+        data = _read_bounded(path, source, regular_only)
     except OSError as e:
         raise SceneError(source, "", f"cannot read the file: {e.strerror or e}") from None
     try:
@@ -75,10 +106,41 @@ def read_text(path: Path, source: str) -> str:
     return text.removeprefix("\ufeff")
 
 
-def read_json(path: str | os.PathLike, source: str | None = None) -> Any:
-    """Read and parse a JSON file; errors name `source` (default: the path)."""
+def _read_bounded(path: Path, source: str, regular_only: bool) -> bytes:
+    """The file's bytes, refused unread when over MAX_JSON_BYTES.
+
+    regular_only: refuse a FIFO or device (a preset a scene names could be
+    /dev/tty, which would wait for ever); a scene given by the user may be
+    a pipe, as in `render <(make-scene)`.
+    """
+    try:
+        # Non-blocking, so that opening a FIFO returns at once to be looked at.
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except ValueError:  # the system was never asked: a NUL in the name
+        raise SceneError(source, "", "cannot read the file: the name holds a NUL character") from None
+    with os.fdopen(fd, "rb") as f:
+        info = os.fstat(f.fileno())
+        if stat.S_ISREG(info.st_mode):
+            check_json_size(info.st_size, source)
+            # One byte more than the size shows a file growing while read;
+            # never ask for the limit itself, which read() would allocate.
+            data = f.read(info.st_size + 1)
+    if not stat.S_ISREG(info.st_mode):
+        if regular_only:
+            raise SceneError(source, "", "cannot read the file: not a regular file")
+        with open(path, "rb") as pipe:  # opened again to wait for its writer
+            data = pipe.read(MAX_JSON_BYTES + 1)
+    check_json_size(len(data), source)
+    return data
+
+
+def read_json(path: str | os.PathLike, source: str | None = None, regular_only: bool = False) -> Any:
+    """Read and parse a JSON file; errors name `source` (default: the path).
+
+    regular_only: refuse anything but a plain file (see _read_bounded).
+    """
     source = str(path) if source is None else source
-    return parse_json(read_text(Path(path), source), source)
+    return parse_json(read_text(Path(path), source, regular_only), source)
 
 
 def _compact(value: Any) -> str:
