@@ -83,10 +83,11 @@ def test_render_builds_the_plan_and_asks_the_controller_to_start():
     ({"Values##columns": "3,-1"}, "shininess"),
     ({"Rows##rows": "α (shininess)"}, "both the columns and the rows"),
     ({"Cell size": (4, 4)}, "cell size"),
+    ({"Columns##columns": "soft edge"}, "only a spot light has a soft edge (light 1 is point)"),
 ])
 def test_bad_values_are_one_red_line_and_nothing_starts(edits, message):
     ui = ScriptedSweepWidgets(edits=edits, clicks={"Render"})
-    state = sweep_window(shown(), ui, LAYOUT)
+    state = sweep_window(shown().with_(scene=Scene()), ui, LAYOUT)
     assert state.sweep.command is None and state.sweep.plan is None
     assert message in state.sweep.error and ("text", state.sweep.error, True) in ui.seen
 
