@@ -66,7 +66,7 @@ def world_scene(scene: Scene) -> Scene:
     return scene.with_(lights=tuple(world_light(l, view) for l in scene.lights))
 
 
-def _basis(axis) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def axis_frame(axis) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(unit axis, two unit vectors perpendicular to it and to each other)."""
     a = np.asarray(axis, dtype=np.float64)
     a = a / np.linalg.norm(a)
@@ -111,7 +111,7 @@ def frustum_lines(camera: Camera, aspect: float) -> Lines:
 def cone_rim(apex, axis, half_angle_deg: float, slant: float) -> np.ndarray:
     """RIM_SEGMENTS + 1 points of the circle at `half_angle_deg` from `axis`,
     `slant` from the apex (the first point repeated last)."""
-    a, u, v = _basis(axis)
+    a, u, v = axis_frame(axis)
     angle = math.radians(half_angle_deg)
     phi = np.linspace(0.0, 2.0 * math.pi, RIM_SEGMENTS + 1)
     ring = np.cos(phi)[:, None] * u + np.sin(phi)[:, None] * v
@@ -128,7 +128,7 @@ def _marker(centre, size: float) -> list:
 
 
 def _arrow(start, direction, length: float, head: float) -> list:
-    a, u, v = _basis(direction)
+    a, u, v = axis_frame(direction)
     tip = np.asarray(start) + a * length
     return [(np.asarray(start), tip)] + [(tip, tip - head * a + head * 0.4 * s) for s in (u, -u, v, -v)]
 
@@ -136,7 +136,7 @@ def _arrow(start, direction, length: float, head: float) -> list:
 def light_lines(light: Light, target, unit: float, colour) -> Lines:
     """One world-space light: see the module's docstring."""
     if light.type == "directional":
-        a, u, v = _basis(light.direction)
+        a, u, v = axis_frame(light.direction)
         segments = []
         for offset in (np.zeros(3), 2 * unit * u, -2 * unit * u, 2 * unit * v, -2 * unit * v):
             start = np.asarray(target) + offset - a * 8 * unit

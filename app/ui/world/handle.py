@@ -11,7 +11,7 @@ import numpy as np
 
 from app.model.transforms import view_matrix
 from app.scene.model import Light, Scene
-from app.ui.world.geometry import _basis, scene_unit, world_light
+from app.ui.world.geometry import axis_frame, scene_unit, world_light
 from app.ui.world.state import MOVE
 
 DIRECTIONAL_HANDLE = 8.0  # units from the target, against the light's travel
@@ -21,7 +21,7 @@ def handle_matrix(scene: Scene, index: int) -> np.ndarray:
     """World-space 4×4 of light `index`'s handle."""
     view = view_matrix(scene.camera)
     light = world_light(scene.lights[index], view)
-    a, u, v = _basis(light.direction)
+    a, u, v = axis_frame(light.direction)
     matrix = np.identity(4)
     matrix[:3, 0], matrix[:3, 1], matrix[:3, 2] = v, u, -a  # right-handed: v × u = -a
     if light.type == "directional":
