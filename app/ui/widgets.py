@@ -102,6 +102,7 @@ class ImguiWidgets:
         self._submitted = False
         self.hide_tooltips = False  # the window sets it while a whole-window shot is pending
         self._docked: dict[str, tuple[float, float, float, float] | None] = {}  # title -> where placed
+        self._menus: set[str] = set()  # labels of the menu bar's menus
 
     def _note(self, label: str) -> None:
         if self.rects is not None:
@@ -111,7 +112,8 @@ class ImguiWidgets:
     def header(self, label, default_open=True):
         flags = imgui.TreeNodeFlags_.default_open if default_open else 0
         opened = imgui.collapsing_header(label, flags)
-        self._note(label)
+        # A panel header may share its label with a menu ("View"): the menu keeps the label.
+        self._note(f"header:{label}" if label in self._menus else label)
         return opened
 
     def text(self, text, error=False, dim=False):
@@ -312,6 +314,7 @@ class ImguiWidgets:
     def begin_menu(self, label):
         opened = imgui.begin_menu(label)
         self._note(label)
+        self._menus.add(label)
         return opened
 
     def end_menu(self):

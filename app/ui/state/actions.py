@@ -17,9 +17,11 @@ from app.ui.view import camera as orbit
 from app.ui.state.files import USER_ERRORS, open_file
 from app.ui.state.paths import user_presets_dir
 from app.ui.state.settings import add_recent
-from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, QUIT,
-                                   RESET_CAMERA, SAVE_PRESET, SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm,
-                                   MeshInfo, Request, UiState)
+from app.ui.export.actions import export_glsl_to
+from app.ui.sweep.state import SAVE_SHEET
+from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, EXPORT_GLSL, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH,
+                                   QUIT, RESET_CAMERA, SAVE_PRESET, SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR,
+                                   Confirm, MeshInfo, Request, UiState)
 
 
 Finish = Callable[[UiState, MeshInfo], UiState]
@@ -196,6 +198,9 @@ HANDLERS = {
     LOAD_PRESET: load_preset, SCREENSHOT: screenshot, SET_SCREENSHOT_DIR: set_screenshot_dir,
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
     RESET_CAMERA: recamera, FRAME_MESH: recamera, CANCEL_LOAD: cancel_load, QUIT: quit_window,
+    EXPORT_GLSL: export_glsl_to,
+    # The sheet's pictures are the Sweep window's (app.ui.sweep.controller): its next frame writes it.
+    SAVE_SHEET: lambda state, request, host: state.with_(requests=(*state.requests, request)),
 }
 
 

@@ -7,6 +7,8 @@ from dataclasses import dataclass, field, replace
 
 from app.scene.model import Scene
 from app.ui.analysis.state import AnalysisState
+from app.ui.sweep.state import SweepState
+from app.ui.world.state import WorldState
 from app.ui.state.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
@@ -23,6 +25,7 @@ RESET_CAMERA = "reset_camera"
 FRAME_MESH = "frame_mesh"
 CANCEL_LOAD = "cancel_load"      # drop the mesh being loaded; the shown one stays
 QUIT = "quit"                    # confirmed: the user agreed to lose unsaved changes
+EXPORT_GLSL = "export_glsl"      # a folder for mesh.vert, mesh.frag (mesh.geom), README.txt
 
 
 MAX_MESSAGES = 100  # kept for the Messages window
@@ -135,6 +138,8 @@ class UiState:
     messages: tuple[Status, ...] = ()  # every message shown, oldest first (the Messages window)
     show_messages: bool = False
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
+    sweep: SweepState = field(default_factory=SweepState)  # the Sweep window (app.ui.sweep)
+    world: WorldState = field(default_factory=WorldState)  # the World view and light gizmo (app.ui.world)
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)

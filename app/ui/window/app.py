@@ -14,6 +14,8 @@ from app.ui.state.actions import apply_mesh_change, describe, run_requests
 from app.ui.analysis.input import AnalysisGesture
 from app.ui.analysis.draw import AnalysisView
 from app.ui.state.commands import run_command
+from app.ui.sweep.controller import SweepController
+from app.ui.world.controller import WorldController
 from app.ui.window.compose import bar_heights, draw_ui
 from app.ui.window.frame_clock import FrameClock
 from app.ui.state.files import USER_ERRORS
@@ -68,6 +70,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.host = WindowHost(self.view, lambda: self.layout.viewport())
         self.drag = MouseDrag()
         self.widgets = ImguiAnalysisWidgets()
+        self.sweeps = SweepController(self.ctx, self.gui.renderer)
+        self.world = WorldController(self.view, self.gui.renderer)
         self.pointer = (0.0, 0.0)
         self.session, self.settings_saver = self.startup.session, self.startup.settings
         self.layout = self._layout(self.startup.state.settings.side_width)
@@ -119,6 +123,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.widgets.hide_tooltips = self.host.pending_capture is not None  # not in a whole-window shot
         before = self.state = self.host.poll_loading(self.state)
         state = draw_ui(before, self.layout, self.widgets)
+        state = self.sweeps.frame(state, self.layout)
+        state = self.world.frame(state, self.layout)
         state = apply_mesh_change(before, state, self.host)
         state = run_requests(self.host.poll_dialogs(state), self.host)
         if (state.scene, state.settings, state.dialog, state.confirm) != \
@@ -178,6 +184,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self._remember_window()
         self._persist(None)
         self.host.cancel_loading()
+        self.sweeps.release()
+        self.world.release()
         self.analysis.release()
         self.view.release()
         self.plot_context.release()
