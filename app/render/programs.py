@@ -11,7 +11,8 @@ from importlib import resources
 import moderngl
 
 GLSL_VERSION = "#version 330 core"
-_STAGES = {"vertex_shader": "VERTEX_SHADER", "geometry_shader": "GEOMETRY_SHADER",
+# moderngl's stage argument -> the macro that selects that stage's code in a program file
+STAGES = {"vertex_shader": "VERTEX_SHADER", "geometry_shader": "GEOMETRY_SHADER",
            "fragment_shader": "FRAGMENT_SHADER"}
 
 
@@ -20,10 +21,24 @@ def shader_source(name: str) -> str:
     return resources.files("app.shaders").joinpath(f"{name}.glsl").read_text(encoding="utf-8")
 
 
-def stage_source(body: str, stage: str, defines: dict[str, str]) -> str:
+LIGHTING_INCLUDE = "phong"  # the lighting function every mesh program includes (app/shaders/phong.glsl)
+STAGE_OF_SHADING = {"flat": "GEOMETRY_SHADER", "gouraud": "VERTEX_SHADER", "phong": "FRAGMENT_SHADER"}
+
+
+def prelude(stage: str, defines: dict[str, str]) -> list[str]:
+    """The lines a stage's source starts with, up to and including `#line 1`."""
     lines = [GLSL_VERSION, f"#define {stage} 1"]
     lines += [f"#define {key} {value}" for key, value in sorted(defines.items())]
-    return "\n".join(lines + ["#line 1", body])
+    return lines + ["#line 1"]
+
+
+def stage_source(body: str, stage: str, defines: dict[str, str]) -> str:
+    return "\n".join(prelude(stage, defines) + [body])
+
+
+def stage_defines(stage: str, defines: dict[str, str]) -> list[tuple[str, str]]:
+    """(key, value) of each #define of `prelude(stage, defines)`, in its order."""
+    return [(stage, "1"), *sorted(defines.items())]
 
 
 class ProgramCache:
@@ -46,7 +61,7 @@ class ProgramCache:
 
     def _compile(self, name: str, defines: dict[str, str], geometry: bool) -> moderngl.Program:
         body = shader_source(name)
-        stages = {arg: stage_source(body, macro, defines) for arg, macro in _STAGES.items()
+        stages = {arg: stage_source(body, macro, defines) for arg, macro in STAGES.items()
                   if geometry or arg != "geometry_shader"}
         self.compile_count += 1
         return self.ctx.program(**stages)

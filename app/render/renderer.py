@@ -12,8 +12,8 @@ from app.mesh.load import load_mesh
 from app.mesh.model import PreparedMesh
 from app.render.frame import FrameMatrices, cull_mode, frame_uniforms
 from app.render.gpu_mesh import GpuMesh
-from app.render.programs import ProgramCache
-from app.render.uniforms import set_uniforms
+from app.render.programs import LIGHTING_INCLUDE, ProgramCache, shader_source
+from app.render.uniforms import set_uniforms, written_values
 from app.render.variant import Variant
 from app.scene.model import MeshSpec, Scene
 
@@ -44,6 +44,9 @@ class Renderer:
         # GUI frame, a benchmark) then costs no Python work beyond the draw.
         self._written: dict[int, tuple[tuple, str | None]] = {}
         self.upload_count = 0  # meshes uploaded so far: tests check sliders never re-upload
+        # The shader lab's programs (app.render.lab.LightingLab) while it draws
+        # the frame in place of the exact lighting function; None: the exact one.
+        self.lighting_override = None
 
     def gpu_mesh(self, spec: MeshSpec) -> GpuMesh:
         """The mesh on the GPU, uploaded once; reloaded when its file is edited.
@@ -78,9 +81,31 @@ class Renderer:
                 "mesh", variant.defines(), geometry=variant.has_geometry_stage)
         return program
 
+    def frame_program(self, variant: Variant) -> moderngl.Program:
+        """The program `draw` uses: the shader lab's when it has one for this
+        variant, else the exact one."""
+        if self.lighting_override is not None:
+            program = self.lighting_override.program(variant)
+            if program is not None:
+                return program
+        return self.program(variant)
+
+    def lighting_source(self, variant: Variant) -> str:
+        """The text of the lighting function in `frame_program(variant)`."""
+        if self.lighting_override is not None and self.lighting_override.program(variant) is not None:
+            return self.lighting_override.source
+        return shader_source(LIGHTING_INCLUDE)
+
+    def frame_uniforms(self, scene: Scene, viewport: tuple[int, int, int, int]) -> dict:
+        """Every uniform `draw(scene, …, viewport)` writes, by name, with the
+        float64 value it uploads (the very values and program of the draw)."""
+        mesh = self.gpu_mesh(scene.mesh)
+        matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
+        return written_values(self.frame_program(Variant.of(scene)), frame_uniforms(scene, matrices))
+
     def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> None:
         """Clear `viewport` of `target` to the background and draw the scene in it."""
-        self.draw_with(self.program(Variant.of(scene)), set_uniforms, scene, target, viewport)
+        self.draw_with(self.frame_program(Variant.of(scene)), set_uniforms, scene, target, viewport)
 
     def draw_with(self, program: moderngl.Program, write_uniforms: Callable[[moderngl.Program, dict], None],
                   scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> None:

@@ -9,19 +9,27 @@ import moderngl
 FLOAT32_MAX = float(np.finfo(np.float32).max)
 
 
-def set_uniforms(program: moderngl.Program, values: dict) -> None:
-    """Write each value to the uniform of that name, skipping names the
-    compiler optimised away (moderngl raises KeyError for those). Per-light
-    arrays are lists, one entry a light. int, bool and sampler uniforms (a
-    texture unit) get int32, unsigned ones uint32, the rest float32."""
+def written_values(program: moderngl.Program, values: dict) -> dict:
+    """What `set_uniforms(program, values)` writes: the values of the uniforms
+    the program has (the compiler optimises unused ones away; moderngl raises
+    KeyError for those), per-light arrays trimmed to the program's length."""
+    written = {}
     for name, value in values.items():
         if name not in program:
             continue
-        uniform = program[name]
         if isinstance(value, list):
             # A per-light array the compiler trimmed past its last used index.
-            value = value[:uniform.array_length]
-        uniform.write(_packed(value, uniform.fmt[-1]))
+            value = value[:program[name].array_length]
+        written[name] = value
+    return written
+
+
+def set_uniforms(program: moderngl.Program, values: dict) -> None:
+    """Write each value to the uniform of that name (see `written_values`).
+    Per-light arrays are lists, one entry a light. int, bool and sampler
+    uniforms (a texture unit) get int32, unsigned ones uint32, the rest float32."""
+    for name, value in written_values(program, values).items():
+        program[name].write(_packed(value, program[name].fmt[-1]))
 
 
 def _packed(value, kind: str) -> bytes:

@@ -1,0 +1,173 @@
+"""The shader lab's programs: the mesh program with a user's lighting function
+in place of app/shaders/phong.glsl, compiled per variant like the exact one.
+
+The user's text goes where `#include "phong"` stands, numbered as GLSL
+source string 1 (`#line 1 1`), so the compiler's messages name its own lines.
+A guard wraps it: the user's `phong` is renamed and the program's `phong`
+returns its clamped colour, or NAN_COLOUR where that colour is NaN or
+infinite, so no NaN ever reaches a pixel whatever the user writes. A bad
+edit is a `LabBuild` with errors and no program; the caller keeps drawing
+the last good one.
+"""
+from __future__ import annotations
+
+import re
+from collections import OrderedDict
+from dataclasses import dataclass
+
+import moderngl
+
+from app.render.programs import STAGES, LIGHTING_INCLUDE, shader_source, stage_source
+from app.render.variant import Variant
+
+USER_SOURCE = 1        # the GLSL source-string number of the user's function
+GUARD_SOURCE = 2       # and of the guard written around it
+NAN_COLOUR = (1.0, 0.0, 1.0)   # magenta: where the user's function gave NaN or Inf
+USER_NAME = "lab_user_phong"   # the user's `phong`, renamed so the guard can call it
+KEPT_BUILDS = 16       # programs kept (variants × recent texts) before the oldest is released
+
+_INCLUDE_LINE = re.compile(rf'^\s*#\s*include\s+"{LIGHTING_INCLUDE}"\s*$')
+# Mesa "1:12(5): error: …", NVIDIA "1(12) : error …", and "ERROR: 1:12: …" (others).
+_MESSAGE_AT = (re.compile(r"^\s*(\d+):(\d+)\(\d+\):\s*(.*)$"), re.compile(r"^\s*(\d+)\((\d+)\)\s*:\s*(.*)$"),
+               re.compile(r"^\s*(?:ERROR|WARNING):\s*(\d+):(\d+):\s*(.*)$"))
+
+
+@dataclass(frozen=True)
+class CompileMessage:
+    """One compiler or linker message. `line` is 1-based in the user's
+    function, None where the message is not at one of its lines (a link
+    error, or a line of the program around it)."""
+    line: int | None
+    text: str
+    error: bool = True
+
+
+@dataclass(frozen=True)
+class LabBuild:
+    """The outcome of compiling a lighting function for one variant."""
+    program: moderngl.Program | None
+    messages: tuple[CompileMessage, ...] = ()
+
+    @property
+    def ok(self) -> bool:
+        return self.program is not None
+
+
+def guard(resume_line: int) -> str:
+    """The text after the user's function: its `phong` made safe."""
+    r, g, b = NAN_COLOUR
+    return "\n".join([
+        f"#line 1 {GUARD_SOURCE}",
+        "#undef phong",
+        "vec3 phong(vec3 P, vec3 n) {",
+        f"    vec3 c = {USER_NAME}(P, n);",
+        f"    if (any(isnan(c)) || any(isinf(c))) return vec3({r:.1f}, {g:.1f}, {b:.1f});",
+        "    return clamp(c, 0.0, 1.0);",
+        "}",
+        f"#line {resume_line} 0",
+    ])
+
+
+def with_lighting(body: str, lighting: str) -> str:
+    """`body` (a program file) with the user's lighting function and its guard
+    in place of each `#include "phong"`; the file's own lines keep their numbers."""
+    lines = body.split("\n")
+    out = []
+    for number, line in enumerate(lines, start=1):
+        if not _INCLUDE_LINE.match(line):
+            out.append(line)
+            continue
+        out += [f"#define phong {USER_NAME}", f"#line 1 {USER_SOURCE}", lighting.rstrip("\n"),
+                guard(number + 1)]
+    return "\n".join(out)
+
+
+def lab_stage_sources(lighting: str, variant: Variant, program: str = "mesh") -> dict[str, str]:
+    """{moderngl stage argument: source} of `program` with the user's lighting."""
+    body = with_lighting(shader_source(program), lighting)
+    defines = variant.defines()
+    return {arg: stage_source(body, macro, defines) for arg, macro in STAGES.items()
+            if variant.has_geometry_stage or arg != "geometry_shader"}
+
+
+def parse_messages(log: str) -> tuple[CompileMessage, ...]:
+    """The compiler's or linker's messages, each at its line of the user's
+    function where it names one."""
+    messages = []
+    for raw in log.splitlines():
+        line = raw.strip()
+        if not line or set(line) == {"="} or line in ("GLSL Compiler failed", "GLSL Linker failed") \
+                or line in ("vertex_shader", "geometry_shader", "fragment_shader", "Program"):
+            continue
+        messages.append(_message(line.replace(USER_NAME, "phong")))
+    return tuple(dict.fromkeys(messages))  # each stage repeats the same message
+
+
+def _message(line: str) -> CompileMessage:
+    for pattern in _MESSAGE_AT:
+        match = pattern.match(line)
+        if match:
+            source, number, text = int(match.group(1)), int(match.group(2)), match.group(3)
+            error = not text.lower().startswith("warning")
+            if source == USER_SOURCE:
+                return CompileMessage(number, text, error)
+            where = "the guard around your function" if source == GUARD_SOURCE else f"mesh.glsl line {number}"
+            return CompileMessage(None, f"{text} (in {where})", error)
+    return CompileMessage(None, line, not line.lower().startswith("warning"))
+
+
+class LightingLab:
+    """Compiles user lighting functions for the renderer's variants and, once
+    `use(source)` made one current, hands the renderer its programs
+    (`Renderer.lighting_override`). Builds are cached by (text, variant)."""
+
+    def __init__(self, ctx: moderngl.Context):
+        self.ctx = ctx
+        self.source: str | None = None          # the current (last good) lighting function
+        self._builds: OrderedDict[tuple[str, Variant], LabBuild] = OrderedDict()
+        self.compile_count = 0
+
+    def build(self, lighting: str, variant: Variant) -> LabBuild:
+        """Compile `lighting` for `variant` (once per text and variant)."""
+        key = (lighting, variant)
+        build = self._builds.get(key)
+        if build is None:
+            build = self._builds[key] = self._compile(lighting, variant)
+            self._trim()
+        self._builds.move_to_end(key)
+        return build
+
+    def _compile(self, lighting: str, variant: Variant) -> LabBuild:
+        self.compile_count += 1
+        try:
+            program = self.ctx.program(**lab_stage_sources(lighting, variant))
+        except moderngl.Error as exc:
+            return LabBuild(None, parse_messages(str(exc)) or (CompileMessage(None, str(exc)),))
+        return LabBuild(program)
+
+    def _trim(self) -> None:
+        """Release the oldest builds past KEPT_BUILDS, never the current text's."""
+        for key in list(self._builds):
+            if len(self._builds) <= KEPT_BUILDS:
+                return
+            if key[0] != self.source:
+                released = self._builds.pop(key)
+                if released.program is not None:
+                    released.program.release()
+
+    def use(self, lighting: str | None) -> None:
+        """Draw with `lighting` from now on (None: the exact function again)."""
+        self.source = lighting
+
+    def program(self, variant: Variant) -> moderngl.Program | None:
+        """The current function's program for `variant`; None when there is no
+        current function or it does not compile for this variant."""
+        if self.source is None:
+            return None
+        return self.build(self.source, variant).program
+
+    def release(self) -> None:
+        for build in self._builds.values():
+            if build.program is not None:
+                build.program.release()
+        self._builds.clear()
