@@ -15,6 +15,7 @@ from app.analysis.error_stats import UNCOVERED, ErrorStats, error_stats, heat_lu
 from app.render.renderer import Renderer
 from app.render.texture_target import TextureTarget
 from app.render.uniforms import set_uniforms
+from app.render.variant import Variant
 from app.scene.model import Scene
 
 REFERENCE_MODE = "phong"
@@ -49,13 +50,22 @@ class ErrorMap:
             self.reference = TextureTarget(self.ctx, *size)
 
     def update(self, scene: Scene, size: tuple[int, int]) -> ErrorStats:
-        """Render both pictures and measure them, unless already done for this scene and size."""
-        key = (scene, tuple(size))
+        """Render both pictures and measure them, unless already done for this
+        scene, size and program (the shader lab may change what draws it)."""
+        reference = reference_scene(scene)
+        programs = tuple(self.renderer.frame_program(Variant.of(s)).glo for s in (scene, reference))
+        return self.measure((scene, tuple(size), programs), size,
+                            lambda fbo, viewport: self.renderer.draw(scene, fbo, viewport),
+                            lambda fbo, viewport: self.renderer.draw(reference, fbo, viewport))
+
+    def measure(self, key, size: tuple[int, int], draw_current, draw_reference) -> ErrorStats:
+        """Draw the two pictures with `draw_*(framebuffer, viewport)` and
+        measure them, unless already done for `key` (what the pictures depend on)."""
         if key == self._key:
             return self.stats
         self._targets(tuple(size))
-        for target, shown in ((self.current, scene), (self.reference, reference_scene(scene))):
-            self.renderer.draw(shown, target.framebuffer, target.viewport)
+        draw_current(self.current.framebuffer, self.current.viewport)
+        draw_reference(self.reference.framebuffer, self.reference.viewport)
         self.ctx.enable_only(moderngl.NOTHING)
         covered = self.current.covered() & self.reference.covered()
         self.stats = error_stats(self.current.read_colour(), self.reference.read_colour(), covered)

@@ -5,6 +5,7 @@ import os
 
 from app.scene.model import SHADING_MODES
 from app.ui.analysis.commands import analysis_menu_items
+from app.ui.code.commands import code_menu_items
 from app.ui.state.commands import run_command
 from app.ui.state.keys import key_of
 from app.ui.state.shading import SHADING_LABELS
@@ -59,6 +60,8 @@ def view_menu(state: UiState, ui: Widgets) -> UiState:
     state = command_item(state, ui, "Frame mesh", "frame_mesh")
     ui.separator()
     state = analysis_menu_items(state, ui)
+    ui.separator()
+    state = code_menu_items(state, ui)
     ui.end_menu()
     return state
 

@@ -16,6 +16,7 @@ from app.ui.view import camera as orbit
 from app.ui.state.files import USER_ERRORS, open_file
 from app.ui.state.paths import user_presets_dir
 from app.ui.state.settings import add_recent
+from app.ui.lab.files import LAB_HANDLERS
 from app.ui.state.ui_state import (CHOOSE, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH, RESET_CAMERA, SAVE_PRESET,
                           SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo, Request, UiState)
 
@@ -148,6 +149,7 @@ HANDLERS = {
     LOAD_PRESET: load_preset, SCREENSHOT: screenshot, SET_SCREENSHOT_DIR: set_screenshot_dir,
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
     RESET_CAMERA: recamera, FRAME_MESH: recamera,
+    **LAB_HANDLERS,
 }
 
 

@@ -7,6 +7,8 @@ from dataclasses import dataclass, field, replace
 
 from app.scene.model import Scene
 from app.ui.analysis.state import AnalysisState
+from app.ui.code.state import CodeState
+from app.ui.lab.state import LabState
 from app.ui.state.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
@@ -107,6 +109,8 @@ class UiState:
     stats: FrameStats = field(default_factory=FrameStats)
     show_help: bool = False
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
+    code: CodeState = field(default_factory=CodeState)  # the code view
+    lab: LabState = field(default_factory=LabState)     # the shader lab
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)

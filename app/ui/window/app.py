@@ -13,6 +13,7 @@ from app.scene.model import MeshSpec
 from app.ui.state.actions import apply_mesh_change, describe, run_requests
 from app.ui.analysis.input import AnalysisGesture
 from app.ui.analysis.draw import AnalysisView
+from app.ui.code.tools import CodeTools
 from app.ui.state.commands import run_command
 from app.ui.window.compose import bar_heights, draw_ui
 from app.ui.state.files import USER_ERRORS
@@ -60,6 +61,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
         self.analysis = AnalysisView(self.view)
+        self.code_tools = CodeTools(self.view, self.gui.renderer)  # code view and shader lab
         self.gesture = AnalysisGesture()
         self.host = WindowHost(self.view, lambda: self.layout.viewport())
         self.drag = MouseDrag()
@@ -101,6 +103,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.layout = self._layout()
         before = self.state
         state = draw_ui(before, self.layout, self.widgets)
+        state = self.code_tools.draw(state, self.layout)
         state = apply_mesh_change(before, state, self.host)
         state = run_requests(self.host.poll_dialogs(state), self.host)
         if (state.scene, state.settings, state.dialog, state.confirm) != \
@@ -144,6 +147,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         """Save the session and settings, release GL objects."""
         self._persist(None)
         self.analysis.release()
+        self.code_tools.release()
         self.view.release()
         self.plot_context.release()
         self.gui.release()

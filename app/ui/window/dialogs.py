@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from app.scene.materials import presets_dir
+from app.ui.lab.files import LOAD_LIGHTING, SAVE_LIGHTING, SUFFIX as LIGHTING_SUFFIX
 from app.ui.state.files import MESH_SUFFIXES, SCENE_SUFFIXES
 from app.ui.state.paths import user_presets_dir
 from app.ui.state.ui_state import (LOAD_PRESET, OPEN, OPEN_MESH, SAVE_PRESET, SAVE_SCENE, SET_SCREENSHOT_DIR,
@@ -32,6 +33,8 @@ PURPOSES = {
     SAVE_SCENE: Purpose("Save the scene", "save", (".json",)),
     SAVE_PRESET: Purpose("Save the material as a preset", "save", (".json",)),
     SET_SCREENSHOT_DIR: Purpose("Folder for screenshots", "folder", ()),
+    SAVE_LIGHTING: Purpose("Save the lighting function", "save", (LIGHTING_SUFFIX,)),
+    LOAD_LIGHTING: Purpose("Load a lighting function", "open", (LIGHTING_SUFFIX,)),
 }
 
 
@@ -57,6 +60,9 @@ def starting_point(state: UiState, purpose: str) -> tuple[str, str]:
     if purpose == LOAD_PRESET:
         folder = user_presets_dir() if user_presets_dir().is_dir() else presets_dir()
         return str(folder), ""
+    if purpose == SAVE_LIGHTING:
+        path = state.lab.file or os.path.join(_recent_folder(state), "my_lighting.glsl")
+        return os.path.dirname(path), os.path.basename(path)
     if purpose == SET_SCREENSHOT_DIR:
         current = Path(state.settings.screenshot_dir)
         return str(current.parent), current.name

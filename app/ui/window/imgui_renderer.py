@@ -104,6 +104,10 @@ class ImguiRenderer:
         self._textures[texture.glo] = texture
         return texture.glo
 
+    def forget_texture(self, texture: moderngl.Texture) -> None:
+        """Stop drawing `texture` (registered before); the caller releases it."""
+        self._textures.pop(texture.glo, None)
+
     def update_textures(self) -> None:
         """Apply every pending create/update/destroy request ImGui has queued."""
         for tex in imgui.get_platform_io().textures:

@@ -1,0 +1,2 @@
+"""The shader lab: the user's own lighting function, compiled as they type,
+measured against the exact one."""
