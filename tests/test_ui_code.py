@@ -1,0 +1,221 @@
+"""The code view's and the shader lab's logic as functions (no window): the
+listing is the render core's own prelude and lighting function, each uniform
+row is the value the frame writes and a drag on a scene value edits the
+scene, formula (6) with the probe's numbers adds up to the probe's colour,
+the lab's debounce and last-good rule, its buttons and its .glsl files."""
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from app.model.probe import probe_pixel
+from app.render.frame import FrameMatrices, frame_uniforms
+from app.render.lab import CompileMessage
+from app.render.programs import LIGHTING_INCLUDE, STAGE_OF_SHADING, prelude, shader_source, stage_source
+from app.render.uniforms import written_values
+from app.render.variant import UNKNOWN_REASON, Variant, define_reason
+from app.scene.model import Light, Scene
+from app.ui.code.formula import formula_terms, term_latex, term_text
+from app.ui.code.listing import program_listing
+from app.ui.code.panels import uniform_table
+from app.ui.code.uniform_rows import CONE, POSITION, edited_scene, uniform_rows
+from app.ui.lab.files import LOAD_LIGHTING, SAVE_LIGHTING
+from app.ui.lab.panels import LOAD, RESET, SAVE, drawing_line, lab_toolbar
+from app.ui.lab.state import DEBOUNCE_S, LabState, compiled, drawing_text, due, edited, exact_lighting
+from app.ui.state.actions import run_requests
+from app.ui.state.ui_state import CHOOSE, UiState
+from ui_support import ScriptedWidgets
+
+SPOT = Light(type="spot", position=(0.5, 2.0, 2.0), direction=(-0.2, -0.7, -0.7), cutoff_deg=25.0, exponent=4.0)
+
+
+def two_light_scene() -> Scene:
+    scene = Scene()
+    return scene.with_(lights=(scene.lights[0], SPOT))
+
+
+class TableWidgets(ScriptedWidgets):
+    """ScriptedWidgets with the code view's table and formula."""
+
+    def begin_table(self, label, columns): self.seen.append(label); return True
+    def next_cell(self): pass
+    def end_table(self): pass
+    def formula(self, latex, text): self.seen.append(("formula", text))
+
+
+# -- the listing ---------------------------------------------------------------
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+def test_the_listing_is_the_compiled_prelude_then_the_lighting_function(shading):
+    variant = Variant.of(two_light_scene().with_(shading=shading))
+    listing = program_listing(variant, shader_source(LIGHTING_INCLUDE))
+    lines = listing.text.split("\n")
+    head = prelude(STAGE_OF_SHADING[shading], variant.defines())
+    assert lines[:len(head)] == head
+    # ...and that prelude is how the stage the renderer compiles begins.
+    compiled_source = stage_source(shader_source("mesh"), listing.stage, variant.defines())
+    assert compiled_source.startswith("\n".join(head) + "\n")
+    assert "\n".join(lines[listing.lighting_line:]) == shader_source(LIGHTING_INCLUDE).rstrip("\n")
+    for define in listing.defines:
+        assert lines[define.line] == f"#define {define.key} {define.value}"
+        assert define.reason == define_reason(define.key, define.value) != UNKNOWN_REASON
+    keys = [d.key for d in listing.defines]
+    assert keys[0] == listing.stage and "HAS_SPOT" in keys and "HAS_POINT" in keys
+    assert "2 light" in next(d.reason for d in listing.defines if d.key == "NUM_LIGHTS")
+
+
+def test_the_listing_shows_the_labs_function_when_it_draws():
+    text = exact_lighting().replace("return clamp(sum, 0.0, 1.0);", "return clamp(0.5 * sum, 0.0, 1.0);")
+    listing = program_listing(Variant.of(Scene()), text)
+    assert "0.5 * sum" in listing.text and listing.text.endswith(text.rstrip("\n"))
+
+
+# -- the uniform table -------------------------------------------------------------
+
+def frame_values(scene, size=(320, 240)):
+    from app.mesh.load import load_mesh
+    mesh = load_mesh(scene.mesh.source, scene.mesh.normalize, scene.mesh.crease_angle_deg)
+    return frame_uniforms(scene, FrameMatrices.of(scene, mesh, *size))
+
+
+def test_rows_list_every_array_entry_and_only_scene_values_are_editable():
+    scene = two_light_scene()
+    rows = {row.label: row for row in uniform_rows(frame_values(scene), scene)}
+    assert rows["u_shininess"].value == (scene.material.shininess,) and rows["u_shininess"].param
+    assert rows["u_light_attenuation[1]"].value == SPOT.attenuation
+    assert rows["u_spot_cos_cutoff[1]"].param == CONE
+    assert rows["u_spot_cos_cutoff[1]"].value[0] == pytest.approx(math.cos(math.radians(25.0)))
+    assert rows["u_light_position[0]"].param == POSITION
+    assert rows["u_light_diffuse[0]"].param is None and rows["u_ambient"].param is None
+    assert rows["u_model_view"].shape == (4, 4) and rows["u_model_view"].param is None
+    # shown as the matrix (rows), though uploaded column-major
+    matrix = np.array(rows["u_model_view"].value).reshape(4, 4)
+    assert matrix[3].tolist() == [0.0, 0.0, 0.0, 1.0] and matrix[2, 3] != 0.0
+
+
+def test_a_drag_on_a_scene_value_edits_the_scene_and_the_uniform_follows():
+    scene = two_light_scene()
+    state = UiState(scene=scene)
+    rows = uniform_rows(frame_values(scene), scene)
+    ui = TableWidgets({"##u_shininess": 12.5, "##u_spot_cos_cutoff[1]": 0.5,
+                       "##u_light_attenuation[1]": (1.0, 0.25, 0.0)})
+    after = uniform_table(state, rows, ui)
+    assert after.scene.material.shininess == 12.5 and after.scene.material.name is None
+    assert after.scene.lights[1].cutoff_deg == pytest.approx(60.0)
+    assert after.scene.lights[1].attenuation == (1.0, 0.25, 0.0)
+    values = frame_values(after.scene)
+    assert values["u_shininess"] == 12.5
+    assert values["u_spot_cos_cutoff"][1] == pytest.approx(0.5)
+    assert "u_light_diffuse[0]" in ui.seen or ("text", "(0.0757, 0.6142, 0.0757)", False) in ui.seen
+    assert uniform_table(state, rows, TableWidgets()) == state   # nothing dragged: nothing changes
+
+
+def test_dragging_an_eye_space_position_moves_the_light_there():
+    scene = two_light_scene()
+    rows = {row.label: row for row in uniform_rows(frame_values(scene), scene)}
+    target = (0.3, -0.2, -1.5)
+    moved = edited_scene(scene, rows["u_light_position[0]"], target)
+    assert np.allclose(frame_values(moved)["u_light_position"][0], target)
+    headlight = scene.with_(lights=(replace(scene.lights[0], space="camera"),))
+    row = next(r for r in uniform_rows(frame_values(headlight), headlight) if r.label == "u_light_position[0]")
+    assert edited_scene(headlight, row, target).lights[0].position == target
+
+
+def test_edits_the_scene_cannot_hold_change_nothing():
+    scene = two_light_scene()
+    rows = {row.label: row for row in uniform_rows(frame_values(scene), scene)}
+    assert edited_scene(scene, rows["u_light_attenuation[0]"], (0.0, 0.0, 0.0)) == scene
+    assert edited_scene(scene, rows["u_light_diffuse[0]"], (1.0, 1.0, 1.0)) == scene
+    assert edited_scene(scene, rows["u_shininess"], -4.0).material.shininess == 0.0
+
+
+def test_the_rows_are_what_the_program_is_written(gl_context):
+    from app.render.renderer import Renderer
+    renderer = Renderer(gl_context)
+    try:
+        scene = two_light_scene()
+        values = renderer.frame_uniforms(scene, (0, 0, 320, 240))
+        program = renderer.frame_program(Variant.of(scene))
+        assert values.keys() == written_values(program, frame_values(scene)).keys()
+        assert len(uniform_rows(values, scene)) == sum(len(v) if isinstance(v, list) else 1 for v in values.values())
+    finally:
+        renderer.release()
+
+
+# -- formula (6) ------------------------------------------------------------------
+
+def test_formula_six_with_the_probes_numbers_adds_up_to_the_probe():
+    from app.mesh.load import load_mesh
+    scene = two_light_scene().with_(material=replace(Scene().material, shininess=20.0))
+    mesh = load_mesh(scene.mesh.source, scene.mesh.normalize, scene.mesh.crease_angle_deg)
+    probes = [probe_pixel(scene, mesh, 160, 120, x, y) for x, y in ((80, 60), (70, 50), (95, 70))]
+    probes = [p for p in probes if p is not None]
+    assert probes
+    for probe in probes:
+        terms = formula_terms(scene, probe)
+        assert len(terms) == 2
+        for term, light in zip(terms, probe.lights):
+            assert np.allclose(term.value, light.terms["total"], rtol=0, atol=1e-12)
+        assert np.allclose(sum(t.value for t in terms), probe.unclamped, rtol=0, atol=1e-12)
+        latex, text = term_latex(0, terms[0]), term_text(0, terms[0])
+        assert f"{terms[0].attenuation:.3f}" in latex and f"{terms[0].attenuation:.3f}" in text
+        assert "^{20}" in latex or "0 \\big)" in latex
+
+
+# -- the shader lab ---------------------------------------------------------------
+
+def test_an_edit_compiles_only_after_a_quiet_spell_and_a_failure_keeps_the_last_good():
+    lab = LabState(show=True)
+    good_text = exact_lighting().replace("clamp(sum", "clamp(0.5 * sum")
+    lab = edited(lab, good_text, now=10.0)
+    assert not due(lab, 10.0 + DEBOUNCE_S / 2) and due(lab, 10.0 + DEBOUNCE_S * 1.01)
+    lab = edited(lab, good_text + "\n", now=10.2)        # still typing: the wait starts again
+    assert not due(lab, 10.0 + DEBOUNCE_S * 1.01)
+    lab = compiled(lab, True, ())
+    assert lab.good == good_text + "\n" and drawing_text(lab) == lab.good and not due(lab, 99.0)
+    lab = compiled(edited(lab, "garbage", now=20.0), False, (CompileMessage(1, "error: syntax error"),))
+    assert lab.good == good_text + "\n" and lab.failed
+    assert drawing_line(UiState(scene=Scene(), lab=lab))[1] is True
+    assert drawing_text(lab.with_(show=False)) is None            # a closed lab draws nothing
+    assert drawing_text(compiled(edited(lab, exact_lighting(), 30.0), True, ())) is None  # exact: the exact program
+
+
+def test_the_toolbar_asks_for_the_files_and_reset_puts_the_exact_function_back():
+    state = UiState(scene=Scene(), lab=LabState(show=True, text="float f;", good=None))
+    after = lab_toolbar(state, ScriptedWidgets(clicks={SAVE}))
+    assert [(r.kind, r.path) for r in after.requests] == [(CHOOSE, SAVE_LIGHTING)]
+    after = lab_toolbar(state, ScriptedWidgets(clicks={LOAD}))
+    assert [(r.kind, r.path) for r in after.requests] == [(CHOOSE, LOAD_LIGHTING)]
+    after = lab_toolbar(state, ScriptedWidgets(clicks={RESET}))
+    assert after.lab.text == exact_lighting() and after.lab.revision == 1 and due(after.lab, 0.0 + DEBOUNCE_S)
+
+
+class NoHost:
+    def choose(self, state, purpose):
+        return state.with_(dialog=purpose)
+
+
+def test_save_and_load_a_lighting_function(tmp_path):
+    text = exact_lighting().replace("clamp(sum", "clamp(0.25 * sum")
+    state = UiState(scene=Scene(), lab=LabState(show=True, text=text))
+    path = tmp_path / "mine"
+    saved = run_requests(state.ask(SAVE_LIGHTING, str(path)), NoHost())
+    assert (tmp_path / "mine.glsl").read_text() == text and not saved.status.error
+    again = run_requests(saved.ask(SAVE_LIGHTING, str(path)), NoHost())
+    assert again.confirm is not None and (tmp_path / "mine.glsl").read_text() == text   # asks before replacing
+    loaded = run_requests(UiState(scene=Scene()).ask(LOAD_LIGHTING, str(tmp_path / "mine.glsl")), NoHost())
+    assert loaded.lab.text == text and loaded.lab.show and loaded.lab.file == str(tmp_path / "mine.glsl")
+
+
+@pytest.mark.parametrize("content", [b"\xff\xfe not utf-8", None], ids=["not-utf8", "missing"])
+def test_a_bad_file_is_one_red_line_and_the_editor_keeps_its_text(tmp_path, content):
+    path = tmp_path / "bad.glsl"
+    if content is not None:
+        path.write_bytes(content)
+    state = UiState(scene=Scene(), lab=LabState(show=True, text="float keep;"))
+    after = run_requests(state.ask(LOAD_LIGHTING, str(path)), NoHost())
+    assert after.status.error and str(path) in after.status.text and "\n" not in after.status.text
+    assert after.lab == state.lab
