@@ -12,7 +12,7 @@ import pytest
 from app.render.lab import NAN_COLOUR, LightingLab, parse_messages
 from app.render.programs import LIGHTING_INCLUDE, shader_source
 from app.render.variant import UNKNOWN_REASON, Variant, define_reason
-from app.scene.model import Light, Scene
+from app.scene.model import OPENGL1, Light, Lighting, Scene
 
 EXACT = shader_source(LIGHTING_INCLUDE)
 SIZE = (96, 72)
@@ -24,6 +24,10 @@ def scenes():
     yield base
     yield base.with_(shading="gouraud", lights=(base.lights[0], Light(type="directional")))
     yield base.with_(shading="flat", two_sided=False, lights=(spot,))
+    soft = replace(spot, edge_deg=5.0)
+    yield base.with_(lighting=OPENGL1, lights=(base.lights[0], soft))
+    yield base.with_(lighting=Lighting(mistakes=("lecture_interpolation", "specular_everywhere")),
+                     lights=(base.lights[0], spot))
 
 
 def draw(renderer, scene, target):
@@ -45,7 +49,7 @@ def lab_renderer(gl_context):
     renderer.release()
 
 
-@pytest.mark.parametrize("scene", list(scenes()), ids=["phong", "gouraud-two-lights", "flat-spot"])
+@pytest.mark.parametrize("scene", list(scenes()), ids=["phong", "gouraud-two-lights", "flat-spot", "opengl1-soft-spot", "lecture-mistakes"])
 def test_the_exact_text_in_the_lab_draws_the_exact_pixels(lab_renderer, scene):
     renderer, lab, target = lab_renderer
     renderer.lighting_override = None
@@ -64,7 +68,7 @@ def test_the_exact_text_in_the_lab_draws_the_exact_pixels(lab_renderer, scene):
 def test_a_syntax_error_is_a_message_at_its_line_and_no_program(gl_context):
     lab = LightingLab(gl_context)
     lines = EXACT.split("\n")
-    broken_at = next(i for i, line in enumerate(lines) if "vec3 N = n / n_length;" in line)
+    broken_at = next(i for i, line in enumerate(lines) if "vec3 sum = u_ambient + LIGHT_SUM(P, N, V);" in line)
     lines[broken_at] = lines[broken_at].replace(";", "")
     build = lab.build("\n".join(lines), Variant.of(Scene()))
     assert not build.ok

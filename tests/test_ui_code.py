@@ -165,6 +165,15 @@ def test_formula_six_with_the_probes_numbers_adds_up_to_the_probe():
         assert "^{20}" in latex or "0 \\big)" in latex
 
 
+def test_formula_six_is_shown_only_for_the_lectures_model():
+    from app.scene.model import OPENGL1, Lighting
+    from app.ui.code.formula import not_formula_six
+    assert not_formula_six(Scene()) is None
+    assert not_formula_six(Scene().with_(lighting=Lighting(output="srgb", dither=True))) is None
+    assert "blinn" in not_formula_six(Scene().with_(lighting=OPENGL1))
+    assert "no_renormalize" in not_formula_six(Scene().with_(lighting=Lighting(mistakes=("no_renormalize",))))
+
+
 # -- the shader lab ---------------------------------------------------------------
 
 def test_an_edit_compiles_only_after_a_quiet_spell_and_a_failure_keeps_the_last_good():

@@ -24,6 +24,7 @@ USER_SOURCE = 1        # the GLSL source-string number of the user's function
 GUARD_SOURCE = 2       # and of the guard written around it
 NAN_COLOUR = (1.0, 0.0, 1.0)   # magenta: where the user's function gave NaN or Inf
 USER_NAME = "lab_user_phong"   # the user's `phong`, renamed so the guard can call it
+USER_LECTURE_NAME = "lab_user_lecture_phong"   # and its `lecture_phong` (the lecture_interpolation mistake)
 KEPT_BUILDS = 16       # programs kept (variants × recent texts) before the oldest is released
 
 _INCLUDE_LINE = re.compile(rf'^\s*#\s*include\s+"{LIGHTING_INCLUDE}"\s*$')
@@ -54,16 +55,23 @@ class LabBuild:
 
 
 def guard(resume_line: int) -> str:
-    """The text after the user's function: its `phong` made safe."""
+    """The text after the user's function: its `phong` (and, for the
+    lecture_interpolation mistake, `lecture_phong`) made safe."""
     r, g, b = NAN_COLOUR
     return "\n".join([
         f"#line 1 {GUARD_SOURCE}",
         "#undef phong",
-        "vec3 phong(vec3 P, vec3 n) {",
-        f"    vec3 c = {USER_NAME}(P, n);",
+        "#undef lecture_phong",
+        "vec3 lab_finite(vec3 c) {",
         f"    if (any(isnan(c)) || any(isinf(c))) return vec3({r:.1f}, {g:.1f}, {b:.1f});",
         "    return clamp(c, 0.0, 1.0);",
         "}",
+        f"vec3 phong(vec3 P, vec3 n) {{ return lab_finite({USER_NAME}(P, n)); }}",
+        "#ifdef MISTAKE_LECTURE_INTERPOLATION",
+        "vec3 lecture_phong(vec3 N, vec3 V, vec3 L[NUM_LIGHTS], float att_spot[NUM_LIGHTS]) {",
+        f"    return lab_finite({USER_LECTURE_NAME}(N, V, L, att_spot));",
+        "}",
+        "#endif",
         f"#line {resume_line} 0",
     ])
 
@@ -77,7 +85,8 @@ def with_lighting(body: str, lighting: str) -> str:
         if not _INCLUDE_LINE.match(line):
             out.append(line)
             continue
-        out += [f"#define phong {USER_NAME}", f"#line 1 {USER_SOURCE}", lighting.rstrip("\n"),
+        out += [f"#define phong {USER_NAME}", f"#define lecture_phong {USER_LECTURE_NAME}",
+                f"#line 1 {USER_SOURCE}", lighting.rstrip("\n"),
                 guard(number + 1)]
     return "\n".join(out)
 
@@ -99,7 +108,7 @@ def parse_messages(log: str) -> tuple[CompileMessage, ...]:
         if not line or set(line) == {"="} or line in ("GLSL Compiler failed", "GLSL Linker failed") \
                 or line in ("vertex_shader", "geometry_shader", "fragment_shader", "Program"):
             continue
-        messages.append(_message(line.replace(USER_NAME, "phong")))
+        messages.append(_message(line.replace(USER_LECTURE_NAME, "lecture_phong").replace(USER_NAME, "phong")))
     return tuple(dict.fromkeys(messages))  # each stage repeats the same message
 
 

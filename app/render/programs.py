@@ -44,7 +44,7 @@ def stage_defines(stage: str, defines: dict[str, str]) -> list[tuple[str, str]]:
 class ProgramCache:
     """Programs compiled once per (file, defines) and kept for the context's life."""
 
-    def __init__(self, ctx: moderngl.Context, includes: tuple[str, ...] = ("phong", "face", "fullscreen")):
+    def __init__(self, ctx: moderngl.Context, includes: tuple[str, ...] = ("phong", "face", "fullscreen", "output")):
         self.ctx = ctx
         self._programs: dict[tuple, moderngl.Program] = {}
         for name in includes:

@@ -10,7 +10,7 @@ import moderngl
 from app.mesh.errors import MeshError
 from app.mesh.load import load_mesh
 from app.mesh.model import PreparedMesh
-from app.render.frame import FrameMatrices, cull_mode, frame_uniforms
+from app.render.frame import FrameMatrices, clear_colour, cull_mode, frame_uniforms, output_uniforms
 from app.render.gpu_mesh import GpuMesh
 from app.render.programs import LIGHTING_INCLUDE, ProgramCache, shader_source
 from app.render.uniforms import set_uniforms, written_values
@@ -47,6 +47,7 @@ class Renderer:
         # The shader lab's programs (app.render.lab.LightingLab) while it draws
         # the frame in place of the exact lighting function; None: the exact one.
         self.lighting_override = None
+        self._background_vaos: dict[int, moderngl.VertexArray] = {}
 
     def gpu_mesh(self, spec: MeshSpec) -> GpuMesh:
         """The mesh on the GPU, uploaded once; reloaded when its file is edited.
@@ -63,6 +64,17 @@ class Renderer:
                 raise
             self._meshes[spec] = (identity, held[1])
             return held[1]
+        return self.adopt_mesh(spec, prepared, identity)
+
+    def holds_mesh(self, spec: MeshSpec) -> bool:
+        """Whether drawing `spec` needs no loading: uploaded, its file unchanged since."""
+        held = self._meshes.get(spec)
+        return held is not None and held[0] == file_identity(spec)
+
+    def adopt_mesh(self, spec: MeshSpec, prepared: PreparedMesh, identity: tuple | None) -> GpuMesh:
+        """Upload a mesh prepared elsewhere (the window reads files on a worker
+        thread) as `spec`'s; `identity`: file_identity(spec) from before it was read."""
+        held = self._meshes.get(spec)
         if held is not None:
             held[1].release()
             self._written.clear()  # uniforms were written for the old mesh's placement
@@ -101,7 +113,7 @@ class Renderer:
         float64 value it uploads (the very values and program of the draw)."""
         mesh = self.gpu_mesh(scene.mesh)
         matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
-        return written_values(self.frame_program(Variant.of(scene)), frame_uniforms(scene, matrices))
+        return written_values(self.frame_program(Variant.of(scene)), frame_uniforms(scene, matrices, viewport))
 
     def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> None:
         """Clear `viewport` of `target` to the background and draw the scene in it."""
@@ -116,8 +128,10 @@ class Renderer:
         target.use()
         target.viewport = viewport
         self.ctx.scissor = viewport
-        target.clear(*scene.background, 1.0, depth=1.0)
+        target.clear(*clear_colour(scene), 1.0, depth=1.0)
         self.ctx.scissor = None
+        if scene.lighting.dither:
+            self._draw_dithered_background(scene, viewport)
         self._set_state(cull)
         mesh.vertex_array(self.ctx, program).render(moderngl.TRIANGLES)
 
@@ -128,10 +142,21 @@ class Renderer:
         if written is not None and written[0] == key:
             return written[1]
         matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
-        write_uniforms(program, frame_uniforms(scene, matrices))
+        write_uniforms(program, frame_uniforms(scene, matrices, viewport))
         cull = cull_mode(scene, mesh.mesh, matrices)
         self._written[program.glo] = (key, cull)
         return cull
+
+    def _draw_dithered_background(self, scene: Scene, viewport: tuple[int, int, int, int]) -> None:
+        """Each background pixel dithered where it sits (a clear writes one value)."""
+        defines = {"DITHER": "1", **({"OUTPUT_SRGB": "1"} if scene.lighting.output == "srgb" else {})}
+        program = self.programs.get("background", defines)
+        set_uniforms(program, output_uniforms(scene, tuple(viewport)))
+        self.ctx.enable_only(moderngl.NOTHING)
+        vao = self._background_vaos.get(program.glo)
+        if vao is None:
+            vao = self._background_vaos[program.glo] = self.ctx.vertex_array(program, [])
+        vao.render(moderngl.TRIANGLES, vertices=3)
 
     def _set_state(self, cull: str | None) -> None:
         flags = moderngl.DEPTH_TEST
@@ -151,5 +176,8 @@ class Renderer:
 
     def release(self) -> None:
         self.forget_meshes()
+        for vao in self._background_vaos.values():
+            vao.release()
+        self._background_vaos.clear()
         self.programs.release()
         self._variants.clear()

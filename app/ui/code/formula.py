@@ -49,6 +49,28 @@ class FormulaTerm:
         return self.ambient + self.attenuation * self.spot * lit
 
 
+def not_formula_six(scene: Scene) -> str | None:
+    """Why the scene's model is not the lecture's formula (6) (None when it is):
+    the lighting options and mistakes change it; output and dither only
+    change how the clamped colour is written."""
+    lighting, reasons = scene.lighting, []
+    if lighting.specular != "phong":
+        reasons.append(f"{lighting.specular} specular")
+    if lighting.viewer != "local":
+        reasons.append(f"{lighting.viewer} viewer")
+    if lighting.ambient_attenuated:
+        reasons.append("attenuated ambient")
+    if any(lighting.global_ambient):
+        reasons.append("a global ambient")
+    if any(scene.material.emission):
+        reasons.append("an emission")
+    if lighting.mistakes:
+        reasons.append("mistakes " + ", ".join(lighting.mistakes))
+    if any(light.type == "spot" and light.edge_deg > 0.0 for light in scene.lights):
+        reasons.append("a soft spot edge")
+    return "; ".join(reasons) or None
+
+
 def formula_terms(scene: Scene, probe: Probe) -> list[FormulaTerm]:
     m = scene.material
     terms = []

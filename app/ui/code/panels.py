@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from typing import Protocol
 
-from app.ui.code.formula import (GENERAL_LATEX, GENERAL_TEXT, formula_terms, term_latex, term_text, total_latex,
-                                 total_text)
+from app.ui.code.formula import (GENERAL_LATEX, GENERAL_TEXT, formula_terms, not_formula_six, term_latex,
+                                 term_text, total_latex, total_text)
 from app.ui.code.uniform_rows import ATTENUATION, CONE, EXPONENT, POSITION, SHININESS, UniformRow, edited_scene
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
@@ -71,6 +71,11 @@ def formula_panel(state: UiState, ui: CodeWidgets) -> None:
     probe = state.analysis.probe
     if probe is None:
         ui.text(PROBE_HINT, dim=True)
+        return
+    unlike = not_formula_six(state.scene)
+    if unlike is not None:
+        ui.text(f"This scene's model is not formula (6) ({unlike}): the Analysis window's probe "
+                "shows its terms.", dim=True)
         return
     ui.text(f"At pixel {probe.pixel} (evaluated per fragment, float64):")
     if not probe.has_normal:
