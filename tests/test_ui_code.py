@@ -160,7 +160,7 @@ def test_formula_six_with_the_probes_numbers_adds_up_to_the_probe():
         for term, light in zip(terms, probe.lights):
             assert np.allclose(term.value, light.terms["total"], rtol=0, atol=1e-12)
         assert np.allclose(sum(t.value for t in terms), probe.unclamped, rtol=0, atol=1e-12)
-        latex, text = term_latex(0, terms[0]), term_text(0, terms[0])
+        latex, text = "\n".join(term_latex(0, terms[0])), term_text(0, terms[0])
         assert f"{terms[0].attenuation:.3f}" in latex and f"{terms[0].attenuation:.3f}" in text
         assert "^{20}" in latex or "0 \\big)" in latex
 

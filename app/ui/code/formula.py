@@ -17,8 +17,9 @@ from app.model.probe import Probe
 from app.scene.model import Scene
 
 DIGITS = 3
-GENERAL_LATEX = (r"I = \sum_i \Big[ k_a \odot L_{a,i} + f_{att,i}\, f_{spot,i} \big( k_d \odot L_{d,i}\,"
-                 r"\max(N\cdot L_i, 0) + k_s \odot L_{s,i}\, \max(R_i\cdot V, 0)^{\alpha} \big) \Big]")
+GENERAL_LATEX = (r"I = \sum_i \Big[ k_a \odot L_{a,i} + f_{att,i}\, f_{spot,i} \big(",
+                 r"\qquad k_d \odot L_{d,i}\, \max(N\cdot L_i, 0) + k_s \odot L_{s,i}\, \max(R_i\cdot V, 0)^{\alpha}"
+                 r" \big) \Big]")
 GENERAL_TEXT = "I = sum_i [ ka*La + att*spot*( kd*Ld*max(N.L, 0) + ks*Ls*max(R.V, 0)^alpha ) ]   (6)"
 
 
@@ -90,11 +91,15 @@ def _rgb(value) -> str:
     return "(" + ", ".join(_number(float(v)) for v in value) + ")"
 
 
-def term_latex(i: int, term: FormulaTerm) -> str:
+def term_latex(i: int, term: FormulaTerm) -> tuple[str, ...]:
+    """Light i's line of formula (6) with its numbers, as three lines of LaTeX
+    (one line is too wide to read beside the source)."""
     lobe = rf"{_number(max(term.r_dot_v, 0.0))}^{{{term.shininess:g}}}" if term.n_dot_l > 0.0 else "0"
     return (rf"I_{{{i + 1}}} = {_rgb(term.ambient)} + {_number(term.attenuation)} \cdot {_number(term.spot)}"
-            rf" \cdot \big( {_rgb(term.diffuse_colour)} \cdot {_number(max(term.n_dot_l, 0.0))}"
-            rf" + {_rgb(term.specular_colour)} \cdot {lobe} \big) = {_rgb(term.value)}")
+            r" \cdot \big(",
+            rf"\qquad {_rgb(term.diffuse_colour)} \cdot {_number(max(term.n_dot_l, 0.0))}"
+            rf" + {_rgb(term.specular_colour)} \cdot {lobe} \big)",
+            rf"\qquad = {_rgb(term.value)}")
 
 
 def term_text(i: int, term: FormulaTerm) -> str:

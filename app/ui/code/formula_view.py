@@ -10,7 +10,7 @@ from collections import OrderedDict
 import moderngl
 from imgui_bundle import imgui
 
-FONT_SIZE = 17.0
+FONT_SIZE = 16.0
 KEPT = 32              # formulas kept on the GPU (a probe shows a few; dragging makes new ones)
 WHITE = 0xFFFFFFFF
 PROBE_LATEX = r"I_{1} = (0.125, 1.000) \cdot 0.5^{76.8} \big( k_d \odot L_{d} \big) \quad \mathrm{clamp}"
@@ -69,13 +69,15 @@ class FormulaView:
     def draw(self, latex: str, text: str) -> None:
         """One formula: as mathematics, or as `text`."""
         if not self.available:
-            imgui.text_wrapped(text)
+            if text:   # a formula's later lines have no text of their own: its first line said it all
+                imgui.text_wrapped(text)
             return
         try:
             texture, size = self._texture(latex)
         except RuntimeError as exc:   # MicroTeX failed on this formula: text from now on
             self.reason = why_text(exc)
-            imgui.text_wrapped(text)
+            if text:
+                imgui.text_wrapped(text)
             return
         # The pixels' row 0 is the top, as imgui's uv (0, 0) is: drawn as stored.
         imgui.image(imgui.ImTextureRef(texture.glo), size)

@@ -64,10 +64,16 @@ def uniform_table(state: UiState, rows: list[UniformRow], ui: CodeWidgets) -> Ui
     return state
 
 
+def formula_lines(ui: CodeWidgets, latex_lines: tuple[str, ...], text: str) -> None:
+    """One formula as its lines of LaTeX, or as `text` where LaTeX cannot render."""
+    for k, latex in enumerate(latex_lines):
+        ui.formula(latex, text if k == 0 else "")
+
+
 def formula_panel(state: UiState, ui: CodeWidgets) -> None:
     """Formula (6), then with the probed pixel's numbers, light by light."""
     ui.text("The lecture's formula (6):")
-    ui.formula(GENERAL_LATEX, GENERAL_TEXT)
+    formula_lines(ui, GENERAL_LATEX, GENERAL_TEXT)
     probe = state.analysis.probe
     if probe is None:
         ui.text(PROBE_HINT, dim=True)
@@ -82,5 +88,5 @@ def formula_panel(state: UiState, ui: CodeWidgets) -> None:
         ui.text("No usable normal here: ambient only.", error=True)
     else:
         for i, term in enumerate(formula_terms(state.scene, probe)):
-            ui.formula(term_latex(i, term), term_text(i, term))
+            formula_lines(ui, term_latex(i, term), term_text(i, term))
     ui.formula(total_latex(probe), total_text(probe))

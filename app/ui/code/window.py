@@ -23,7 +23,7 @@ MARGIN = 8.0
 DEFINE_NUMBER_COLOUR = imgui.IM_COL32(120, 200, 255, 255)   # the line number of a #define
 DEFINE_LINE_COLOUR = imgui.IM_COL32(120, 200, 255, 40)      # behind its text
 SOURCE_SHARE = 0.55        # of the left column's height: the source; the rest is the uniform table
-LEFT_SHARE = 0.6           # of the window's width: source and uniforms; the rest: reasons and formula
+LEFT_SHARE = 0.56          # of the window's width: source and uniforms; the rest: reasons and formula
 
 
 def window_rect(layout: Layout) -> tuple[float, float, float, float]:
