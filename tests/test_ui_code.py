@@ -228,3 +228,13 @@ def test_a_bad_file_is_one_red_line_and_the_editor_keeps_its_text(tmp_path, cont
     after = run_requests(state.ask(LOAD_LIGHTING, str(path)), NoHost())
     assert after.status.error and str(path) in after.status.text and "\n" not in after.status.text
     assert after.lab == state.lab
+
+
+def test_a_message_at_a_line_is_clicked_to_show_that_line():
+    from app.ui.lab.panels import lab_messages
+    messages = (CompileMessage(12, "error: syntax error"), CompileMessage(None, "error: unresolved reference"))
+    state = UiState(scene=Scene(), lab=LabState(show=True, text="x", messages=messages))
+    ui = ScriptedWidgets(clicks={"line 12: error: syntax error##message0"})
+    assert lab_messages(state, ui) == 12
+    assert ("text", "error: unresolved reference", True) in ui.seen
+    assert lab_messages(state, ScriptedWidgets()) is None

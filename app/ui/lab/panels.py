@@ -44,16 +44,27 @@ def message_text(message: CompileMessage) -> str:
     return f"line {message.line}: {message.text}" if message.line is not None else message.text
 
 
-def lab_messages(state: UiState, ui: Widgets, variant_messages: tuple[CompileMessage, ...] = ()) -> None:
+def message_rows(ui: Widgets, messages: tuple[CompileMessage, ...]) -> int | None:
+    """The messages; one at a line is a selectable: the line clicked, if any."""
+    jump = None
+    for k, message in enumerate(messages):
+        if message.line is None:
+            ui.text(message_text(message), error=message.error, dim=not message.error)
+        elif ui.selectable(f"{message_text(message)}##message{k}", False):
+            jump = message.line
+    return jump
+
+
+def lab_messages(state: UiState, ui: Widgets, variant_messages: tuple[CompileMessage, ...] = ()) -> int | None:
+    """What draws and the compiler's messages; the line the user asked to see (clicked), if any."""
     text, bad = drawing_line(state)
     ui.text(text, error=bad)
-    for message in state.lab.messages:
-        ui.text(message_text(message), error=message.error, dim=not message.error)
+    jump = message_rows(ui, state.lab.messages)
     if variant_messages and not state.lab.messages:
         ui.text(f"Your function does not compile for {state.scene.shading} shading with these lights: "
                 "the exact function draws.", error=True)
-        for message in variant_messages:
-            ui.text(message_text(message), error=message.error)
+        jump = message_rows(ui, variant_messages) or jump
+    return jump
 
 
 def lab_error(state: UiState, ui: Widgets) -> None:

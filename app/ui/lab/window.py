@@ -26,7 +26,7 @@ ERROR_COLOUR = imgui.IM_COL32(255, 90, 90, 255)       # line number of a line wi
 ERROR_LINE = imgui.IM_COL32(255, 90, 90, 60)          # behind its text
 WARNING_COLOUR = imgui.IM_COL32(240, 200, 90, 255)
 WARNING_LINE = imgui.IM_COL32(240, 200, 90, 50)
-EDITOR_SHARE = 0.62   # of the window's height below the toolbar
+EDITOR_SHARE = 0.5    # of the window's height below the toolbar
 
 
 def window_rect(layout: Layout) -> tuple[float, float, float, float]:
@@ -102,7 +102,10 @@ class LabWindow:
         bottom = imgui.get_item_rect_max()
         self.editor_rect = (top.x, top.y, bottom.x, bottom.y)
         state = self._read_back(state)
-        lab_messages(state, ui, self.host.variant_messages)
+        jump = lab_messages(state, ui, self.host.variant_messages)
+        if jump is not None:   # a message clicked: show its line
+            self.editor.scroll_to_line(jump - 1)
+            self.editor.set_cursor(TextEditor.DocPos(jump - 1, 0))
         lab_error(state, ui)
         self._heat_map(state)
         return state
