@@ -125,7 +125,7 @@ def test_compiler_messages_are_mapped_to_the_users_lines():
            "1:12(5): error: `lab_user_phong' undeclared\n0:40(3): error: x\n2:3(1): error: y\n")
     messages = parse_messages(log)
     assert messages[0].line == 12 and messages[0].text == "error: `phong' undeclared"
-    assert messages[1].line is None and "mesh.glsl line 40" in messages[1].text
+    assert messages[1].line is None and "line 40 outside your function" in messages[1].text
     assert messages[2].line is None and "guard" in messages[2].text
 
 
@@ -151,3 +151,14 @@ def test_frame_uniforms_are_the_values_the_draw_writes(lab_renderer):
     draw(renderer, scene, target)
     assert np.isclose(program["u_shininess"].value, scene.material.shininess)
     assert "u_spot_exponent" not in values   # no spot light: compiled out, so not written
+
+
+@pytest.mark.parametrize("text, expected", [
+    ('#include "nothere"\n' + EXACT, "cannot include"), ("", "must define vec3 phong"),
+    ("#version 450\n" + EXACT, "#version"), ("#if 1\n" + EXACT, "Unterminated #if"),
+], ids=["unknown-include", "empty", "version", "unterminated-if"])
+def test_any_text_is_messages_never_an_exception(gl_context, text, expected):
+    lab = LightingLab(gl_context)
+    build = lab.build(text, Variant.of(Scene()))
+    assert not build.ok and any(expected in m.text for m in build.messages), build.messages
+    lab.release()

@@ -6,8 +6,9 @@ them out at, keys and text typed into the editors, a value dragged.
 imgui_test_engine does not fit here: it runs its scripts on a second thread
 that needs the GIL while the main thread sits in imgui.new_frame (it only
 works inside Hello ImGui / ImmApp, which hand the GIL over; this window is
-moderngl-window with its own ImGui bridge). A test that tried it hung in
-new_frame. So the scripts drive the callbacks, as test_ui_window does.
+moderngl-window with its own ImGui bridge). A trial script (a bare ImGui
+context, one test clicking one button) hung in new_frame. So these scripts
+drive the window's callbacks, as test_ui_window does.
 
 Screenshots are left in the test's tmp folder (code-view.png, lab-*.png)."""
 from __future__ import annotations

@@ -27,6 +27,8 @@ USER_NAME = "lab_user_phong"   # the user's `phong`, renamed so the guard can ca
 USER_LECTURE_NAME = "lab_user_lecture_phong"   # and its `lecture_phong` (the lecture_interpolation mistake)
 KEPT_BUILDS = 16       # programs kept (variants × recent texts) before the oldest is released
 
+_DEFINES_PHONG = re.compile(r"\bvec3\s+phong\s*\(")
+MISSING_PHONG = "the text must define vec3 phong(vec3 P, vec3 n): the mesh program calls it"
 _INCLUDE_LINE = re.compile(rf'^\s*#\s*include\s+"{LIGHTING_INCLUDE}"\s*$')
 # Mesa "1:12(5): error: …", NVIDIA "1(12) : error …", and "ERROR: 1:12: …" (others).
 _MESSAGE_AT = (re.compile(r"^\s*(\d+):(\d+)\(\d+\):\s*(.*)$"), re.compile(r"^\s*(\d+)\((\d+)\)\s*:\s*(.*)$"),
@@ -120,7 +122,8 @@ def _message(line: str) -> CompileMessage:
             error = not text.lower().startswith("warning")
             if source == USER_SOURCE:
                 return CompileMessage(number, text, error)
-            where = "the guard around your function" if source == GUARD_SOURCE else f"mesh.glsl line {number}"
+            where = ("the guard around your function" if source == GUARD_SOURCE
+                     else f"line {number} outside your function (mesh.glsl or the lab's guard)")
             return CompileMessage(None, f"{text} (in {where})", error)
     return CompileMessage(None, line, not line.lower().startswith("warning"))
 
@@ -147,11 +150,16 @@ class LightingLab:
         return build
 
     def _compile(self, lighting: str, variant: Variant) -> LabBuild:
+        if not _DEFINES_PHONG.search(lighting):
+            return LabBuild(None, (CompileMessage(None, MISSING_PHONG),))
         self.compile_count += 1
         try:
             program = self.ctx.program(**lab_stage_sources(lighting, variant))
         except moderngl.Error as exc:
             return LabBuild(None, parse_messages(str(exc)) or (CompileMessage(None, str(exc)),))
+        except KeyError as exc:  # moderngl's preprocessor: an #include of a name it does not know
+            return LabBuild(None, (CompileMessage(None, f"{exc.args[0]} (the lab's text can include "
+                                                        f"only {', '.join(sorted(self.ctx.includes))})"),))
         return LabBuild(program)
 
     def _trim(self) -> None:
