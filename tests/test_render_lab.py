@@ -130,10 +130,18 @@ def test_compiler_messages_are_mapped_to_the_users_lines():
 
 
 def test_every_define_of_every_variant_has_a_reason():
+    """Every option and mistake on, in every mode: a define added without a reason fails here."""
     from app.render.programs import STAGES, stage_defines
+    from app.render.variant import option_defines
+    from app.scene.model import MISTAKES
+    everything = Lighting(specular="blinn", viewer="infinite", ambient_attenuated=True, output="srgb",
+                          dither=True, mistakes=MISTAKES)
+    lights = (Light(), Light(type="directional"), replace(Light(type="spot"), edge_deg=4.0))
     for shading in ("flat", "gouraud", "phong"):
+        options = option_defines(Scene(shading=shading, lighting=everything, lights=lights))
+        assert "SPECULAR_BLINN" in options and "SOFT_EDGE" in options
         for two_sided in (False, True):
-            variant = Variant(shading, two_sided, ("point", "directional", "spot"))
+            variant = Variant(shading, two_sided, ("point", "directional", "spot"), options)
             for stage in STAGES.values():
                 for key, value in stage_defines(stage, variant.defines()):
                     assert define_reason(key, value) != UNKNOWN_REASON, key
@@ -162,3 +170,21 @@ def test_any_text_is_messages_never_an_exception(gl_context, text, expected):
     build = lab.build(text, Variant.of(Scene()))
     assert not build.ok and any(expected in m.text for m in build.messages), build.messages
     lab.release()
+
+
+def test_the_lighting_source_is_the_one_the_frame_draws_with(lab_renderer):
+    renderer, lab, _ = lab_renderer
+    variant = Variant.of(Scene())
+    half = EXACT.replace("    return clamp(sum, 0.0, 1.0);", "    return clamp(0.5 * sum, 0.0, 1.0);")
+    assert renderer.lighting_source(variant) == EXACT
+    renderer.lighting_override = lab
+    try:
+        lab.use(half)
+        assert renderer.lighting_source(variant) == half
+        assert renderer.frame_program(variant) is lab.program(variant) is not renderer.program(variant)
+        lab.use("vec3 phong(vec3 P, vec3 n) { return oops; }")   # no program: the exact one draws
+        assert renderer.lighting_source(variant) == EXACT
+        assert renderer.frame_program(variant) is renderer.program(variant)
+    finally:
+        renderer.lighting_override = None
+        lab.use(None)

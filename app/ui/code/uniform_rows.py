@@ -24,10 +24,14 @@ _PER_LIGHT = {"u_light_attenuation": ATTENUATION, "u_spot_exponent": EXPONENT,
               "u_spot_cos_cutoff": CONE, "u_light_position": POSITION}
 MEANINGS = {
     "u_model_view": "mesh-local to eye", "u_projection": "eye to clip", "u_normal_matrix": "inverse transpose of model-view",
-    "u_front_sign": "-1 when the model transform mirrors", "u_ambient": "sum of ka*La over the lights",
+    "u_front_sign": "-1 when the model transform mirrors",
+    "u_ambient": "emission + ka*global ambient + sum of ka*La (unless attenuated)",
     "u_shininess": "alpha", "u_light_diffuse": "kd*Ld", "u_light_specular": "ks*Ls",
     "u_light_position": "eye space", "u_light_direction": "eye space, unit", "u_light_attenuation": "(a, b, c)",
     "u_spot_cos_cutoff": "cos delta (below -1: no cone)", "u_spot_exponent": "spot exponent e",
+    "u_light_ambient": "ka*La (attenuated ambient)", "u_spot_cos_inner": "cos of the soft edge's inner angle",
+    "u_pixel_origin": "the viewport's corner (dither)", "u_image_height": "the viewport's height (dither)",
+    "u_background": "the background colour",
 }
 
 
