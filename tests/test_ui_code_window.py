@@ -259,6 +259,11 @@ def test_shader_lab_saves_and_loads_glsl_files(tmp):
         darker = view_pixels(config)
         assert darker.astype(int).sum() < exact.astype(int).sum()
         assert config.state.lab.error.max_level > 10
+        # The code view lists the program that draws: now the lab's.
+        config.state = config.state.with_(code=config.state.code.with_(show=True))
+        frames(config, 2)
+        listed = config.code_tools.code_view.editor.get_text().rstrip("\n")
+        assert listed.endswith(half.rstrip("\n")) and "0.5 * sum" in listed
 
         config.state = config.state.ask(SAVE_LIGHTING, str(tmp / "mine"))
         frames(config, 2)
