@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from app import userdirs
+from app.messages import quoted
 
 from .checks import Where, describe, read_number, read_object, read_string, read_vector, read_whole
 from .jsonfile import dumps, read_json, write_atomic
@@ -102,7 +103,8 @@ def list_presets(extra_dirs: Iterable[str | os.PathLike] = ()) -> list[tuple[str
 def load_preset_file(path: Path | Traversable, source: str | None = None) -> Material:
     """A Material from a preset file; a file without `name` is named by its file name."""
     source = str(path) if source is None else source
-    return material_from_dict(read_json(path, source), Where(source), default_name=Path(path.name).stem)
+    data = read_json(path, source, regular_only=True)
+    return material_from_dict(data, Where(source), default_name=Path(path.name).stem)
 
 
 def _named_preset(name: str, where: Where) -> Material:
@@ -110,7 +112,8 @@ def _named_preset(name: str, where: Where) -> Material:
         path = _preset_names(folder).get(name)
         if path is not None:
             return load_preset_file(path)
-    where.fail(f'no preset named "{name}" in {userdirs.user_presets_dir()} or among the shipped presets')
+    where.fail(f"no preset named {quoted(name, json_spelling=True)} in {userdirs.user_presets_dir()} "
+               "or among the shipped presets")
 
 
 def material_from_value(value: Any, where: Where, base_dir: Path) -> Material:
