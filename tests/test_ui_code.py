@@ -238,3 +238,47 @@ def test_a_message_at_a_line_is_clicked_to_show_that_line():
     assert lab_messages(state, ui) == 12
     assert ("text", "error: unresolved reference", True) in ui.seen
     assert lab_messages(state, ScriptedWidgets()) is None
+
+
+class TextureBook:
+    """The imgui renderer's texture registry, as LabHost uses it."""
+
+    def __init__(self):
+        self.textures = {}
+
+    def register_texture(self, texture):
+        self.textures[texture.glo] = texture
+        return texture.glo
+
+    def forget_texture(self, texture):
+        self.textures.pop(texture.glo, None)
+
+
+def test_the_lab_host_compiles_when_due_and_a_function_that_fails_in_another_mode_leaves_it_exact(gl_context):
+    from app.render.renderer import Renderer
+    from app.ui.lab.host import LabHost
+    renderer, book = Renderer(gl_context), TextureBook()
+    host = LabHost(renderer, book)
+    try:
+        # gl_FragCoord exists in the fragment stage only: fine for Phong, not for Gouraud (vertex stage).
+        fragment_only = exact_lighting().replace("    return clamp(sum, 0.0, 1.0);",
+                                                 "    return clamp(sum * step(0.0, gl_FragCoord.x), 0.0, 1.0);", 1)
+        state = UiState(scene=Scene(), lab=edited(LabState(show=True), fragment_only, now=5.0))
+        state = host.update(state, (160, 120), now=5.0 + DEBOUNCE_S / 2)
+        assert renderer.lighting_override is None and state.lab.edited_at == 5.0   # not yet
+        state = host.update(state, (160, 120), now=5.0 + 2 * DEBOUNCE_S)
+        assert state.lab.good == fragment_only and not state.lab.messages
+        variant = Variant.of(state.scene)
+        assert renderer.frame_program(variant) is host.lab.program(variant) is not None
+        assert state.lab.error is not None and state.lab.error.max_level == 0   # same pixels as exact
+        assert host.heat_texture().glo in book.textures
+        gouraud = state.with_(scene=state.scene.with_(shading="gouraud"))
+        after = host.update(gouraud, (160, 120), now=20.0)
+        assert host.variant_messages and any(m.error for m in host.variant_messages)
+        assert renderer.frame_program(Variant.of(after.scene)) is renderer.program(Variant.of(after.scene))
+        closed = host.update(after.with_(lab=after.lab.with_(show=False)), (160, 120), now=21.0)
+        assert renderer.lighting_override is None and closed.lab.good == fragment_only
+    finally:
+        host.release()
+        renderer.release()
+    assert not book.textures
