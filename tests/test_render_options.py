@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from app.render.programs import _STAGES, shader_source, stage_source
+from app.render.programs import STAGES, shader_source, stage_source
 from app.render.variant import Variant
 from app.scene.lighting import active_mistakes
 from app.scene.model import MISTAKE_MODES, OPENGL1, Camera, Light, Lighting, Material, MeshSpec, Scene, Transform
@@ -70,7 +70,7 @@ def test_lecture_scene_compiles_to_todays_program(name, variant):
                   lights=tuple(Light(type=t, edge_deg=0.0) for t in variant.light_types))
     assert Variant.of(scene) == variant
     includes = {n: shader_source(n) for n in INCLUDES}
-    for stage, macro in _STAGES.items():
+    for stage, macro in STAGES.items():
         saved = SAVED / f"{name}.{macro.split('_')[0].lower()}.glsl"
         if stage == "geometry_shader" and not variant.has_geometry_stage:
             continue

@@ -3,7 +3,7 @@ compiled text: run from the repository root, `python tests/data/lecture_programs
 import subprocess, sys
 sys.path.insert(0, "tests")
 from glsl_text import program_text
-from app.render.programs import stage_source, _STAGES
+from app.render.programs import stage_source, STAGES
 BASE = "6ac2b00"
 def old(name):
     return subprocess.run(["git", "show", f"{BASE}:app/shaders/{name}.glsl"], capture_output=True, text=True, check=True).stdout
@@ -16,7 +16,7 @@ VARIANTS = [("flat", True, ("point",)), ("flat", False, ("directional", "spot"))
 includes = {n: old(n) for n in ("phong", "face", "fullscreen")}
 for shading, two, lights in VARIANTS:
     v = Variant(shading, two, lights)
-    for arg, macro in _STAGES.items():
+    for arg, macro in STAGES.items():
         if arg == "geometry_shader" and shading != "flat":
             continue
         text = program_text(stage_source(old("mesh"), macro, v.defines()), includes)
