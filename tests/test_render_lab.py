@@ -188,3 +188,24 @@ def test_the_lighting_source_is_the_one_the_frame_draws_with(lab_renderer):
     finally:
         renderer.lighting_override = None
         lab.use(None)
+
+
+def test_many_edits_in_a_row_each_draw_with_their_own_uniforms(lab_renderer):
+    """The lab releases old programs and a GL may reuse their names (Mesa
+    did not, here): every new program must still get the frame's uniforms,
+    which the renderer skips writing only for the very program it wrote."""
+    from app.render.lab import KEPT_BUILDS
+    renderer, lab, target = lab_renderer
+    scene = Scene()
+    exact = draw(renderer, scene, target)
+    names = set()
+    renderer.lighting_override = lab
+    try:
+        for k in range(KEPT_BUILDS + 2):
+            lab.use(EXACT + f"\n// edit {k}\n")
+            names.add(lab.program(Variant.of(scene)).glo)
+            assert np.array_equal(draw(renderer, scene, target), exact), f"edit {k}"
+    finally:
+        renderer.lighting_override = None
+        lab.use(None)
+    assert lab.kept <= KEPT_BUILDS

@@ -53,7 +53,8 @@ class ErrorMap:
         """Render both pictures and measure them, unless already done for this
         scene, size and program (the shader lab may change what draws it)."""
         reference = reference_scene(scene)
-        programs = tuple(self.renderer.frame_program(Variant.of(s)).glo for s in (scene, reference))
+        # The programs themselves, not their GL names: a released lab program's name may be reused.
+        programs = tuple(self.renderer.frame_program(Variant.of(s)) for s in (scene, reference))
         return self.measure((scene, tuple(size), programs), size,
                             lambda fbo, viewport: self.renderer.draw(scene, fbo, viewport),
                             lambda fbo, viewport: self.renderer.draw(reference, fbo, viewport))

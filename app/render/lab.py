@@ -172,6 +172,11 @@ class LightingLab:
                 if released.program is not None:
                     released.program.release()
 
+    @property
+    def kept(self) -> int:
+        """Builds held (each a program on the GPU, or a failure)."""
+        return len(self._builds)
+
     def use(self, lighting: str | None) -> None:
         """Draw with `lighting` from now on (None: the exact function again)."""
         self.source = lighting

@@ -137,7 +137,9 @@ class Renderer:
 
     def _write_frame(self, program, write_uniforms, scene: Scene, mesh: GpuMesh, viewport: tuple) -> str | None:
         """Write the frame's uniforms unless they already hold exactly these; the cull mode."""
-        key = (scene, viewport, id(mesh), write_uniforms)
+        # The program object itself is in the key: the shader lab releases
+        # programs, and GL may give a later one the same name (glo).
+        key = (scene, viewport, id(mesh), write_uniforms, program)
         written = self._written.get(program.glo)
         if written is not None and written[0] == key:
             return written[1]

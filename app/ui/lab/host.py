@@ -52,7 +52,7 @@ class LabHost:
         edited = edited or exact
         scene = state.scene
         stats = self.error_map.measure(
-            (scene, tuple(size), text, edited.glo), size,
+            (scene, tuple(size), text, edited), size,
             lambda fbo, viewport: self.renderer.draw_with(edited, set_uniforms, scene, fbo, viewport),
             lambda fbo, viewport: self.renderer.draw_with(exact, set_uniforms, scene, fbo, viewport))
         self._draw_heat(state, size)
