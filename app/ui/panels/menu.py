@@ -5,6 +5,7 @@ import os
 
 from app.scene.model import SHADING_MODES
 from app.ui.analysis.commands import analysis_menu_items
+from app.ui.code.commands import code_menu_items
 from app.ui.state.commands import run_command
 from app.ui.state.keys import key_of
 from app.ui.state.shading import SHADING_LABELS
@@ -70,6 +71,7 @@ def view_menu(state: UiState, ui: Widgets) -> UiState:
         state = state.with_(world=state.world.with_(show=True))
     if ui.menu_item("Sweep...", enabled=not state.sweep.show):
         state = state.with_(sweep=state.sweep.with_(show=True))
+    state = code_menu_items(state, ui)
     ui.end_menu()
     return state
 

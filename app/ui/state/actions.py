@@ -17,6 +17,7 @@ from app.ui.view import camera as orbit
 from app.ui.state.files import USER_ERRORS, open_file
 from app.ui.state.paths import user_presets_dir
 from app.ui.state.settings import add_recent
+from app.ui.lab.files import LAB_HANDLERS
 from app.ui.export.actions import export_glsl_to
 from app.ui.sweep.state import SAVE_SHEET
 from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, EXPORT_GLSL, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH,
@@ -201,6 +202,7 @@ HANDLERS = {
     EXPORT_GLSL: export_glsl_to,
     # The sheet's pictures are the Sweep window's (app.ui.sweep.controller): its next frame writes it.
     SAVE_SHEET: lambda state, request, host: state.with_(requests=(*state.requests, request)),
+    **LAB_HANDLERS,
 }
 
 

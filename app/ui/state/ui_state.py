@@ -9,6 +9,8 @@ from app.scene.model import Scene
 from app.ui.analysis.state import AnalysisState
 from app.ui.sweep.state import SweepState
 from app.ui.world.state import WorldState
+from app.ui.code.state import CodeState
+from app.ui.lab.state import LabState
 from app.ui.state.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
@@ -140,6 +142,8 @@ class UiState:
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
     sweep: SweepState = field(default_factory=SweepState)  # the Sweep window (app.ui.sweep)
     world: WorldState = field(default_factory=WorldState)  # the World view and light gizmo (app.ui.world)
+    code: CodeState = field(default_factory=CodeState)  # the code view
+    lab: LabState = field(default_factory=LabState)     # the shader lab
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)
