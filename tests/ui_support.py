@@ -185,7 +185,7 @@ class ScriptedWidgets:
         return self.edits.get(label, value)
 
     def header(self, label, default_open=True): self.seen.append(label); return True
-    def text(self, text, error=False, dim=False): self.seen.append(("text", text, error))
+    def text(self, text, error=False, dim=False, wrap=False): self.seen.append(("text", text, error))
     def separator(self): pass
     def key_row(self, key, text): self.seen.append(("key", key, text))
     def same_line(self): pass
@@ -203,7 +203,11 @@ class ScriptedWidgets:
     def drag(self, label, value, speed, lo=0.0, hi=0.0, fmt="%.3f"): return self._value(label, value)
     def drag3(self, label, value, speed, fmt="%.3f"): return tuple(self._value(label, value))
     def colour(self, label, rgb, hdr=False): return tuple(self._value(label, rgb))
-    def checkbox(self, label, value): return self._value(label, value)
+    def checkbox(self, label, value, enabled=True):
+        if not enabled:  # drawn greyed: an edit cannot reach it
+            self.seen.append(("disabled", label))
+            return value
+        return self._value(label, value)
     def input_text(self, label, text): return self._value(label, text)
     def input_int2(self, label, value): return tuple(self._value(label, value))
     def committed(self): return self._last_edited  # a scripted edit is a whole drag and release

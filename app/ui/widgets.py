@@ -22,7 +22,7 @@ KEY_COLUMN = 170.0  # where Help's descriptions start
 class Widgets(Protocol):
     """What panels may draw. Labels follow imgui ("Text##id" hides "##id")."""
     def header(self, label: str, default_open: bool = True) -> bool: ...
-    def text(self, text: str, error: bool = False, dim: bool = False) -> None: ...
+    def text(self, text: str, error: bool = False, dim: bool = False, wrap: bool = False) -> None: ...
     def separator(self) -> None: ...
     def key_row(self, key: str, text: str) -> None: ...
     def same_line(self) -> None: ...
@@ -36,7 +36,7 @@ class Widgets(Protocol):
              fmt: str = "%.3f") -> float: ...
     def drag3(self, label: str, value, speed: float, fmt: str = "%.3f") -> tuple: ...
     def colour(self, label: str, rgb, hdr: bool = False) -> tuple: ...
-    def checkbox(self, label: str, value: bool) -> bool: ...
+    def checkbox(self, label: str, value: bool, enabled: bool = True) -> bool: ...
     def button(self, label: str) -> bool: ...
     def selectable(self, label: str, selected: bool) -> bool: ...
     def input_text(self, label: str, text: str) -> str: ...
@@ -76,11 +76,17 @@ class ImguiWidgets:
         flags = imgui.TreeNodeFlags_.default_open if default_open else 0
         return imgui.collapsing_header(label, flags)
 
-    def text(self, text, error=False, dim=False):
-        if error or dim:
-            imgui.text_colored(ERROR_COLOUR if error else DIM_COLOUR, text)
-        else:
+    def text(self, text, error=False, dim=False, wrap=False):
+        """Plain text wraps at the window's edge; coloured text only with `wrap`
+        (one-line rows such as the status line keep to their line)."""
+        if not (error or dim):
             imgui.text_wrapped(text)
+        elif wrap:
+            imgui.push_style_color(imgui.Col_.text, ERROR_COLOUR if error else DIM_COLOUR)
+            imgui.text_wrapped(text)
+            imgui.pop_style_color()
+        else:
+            imgui.text_colored(ERROR_COLOUR if error else DIM_COLOUR, text)
 
     def separator(self):
         imgui.separator()
@@ -143,10 +149,15 @@ class ImguiWidgets:
         self._note(label)
         return tuple(new) if changed else tuple(rgb)
 
-    def checkbox(self, label, value):
+    def checkbox(self, label, value, enabled=True):
+        """A disabled box is drawn greyed and cannot change (it still shows its value)."""
+        if not enabled:
+            imgui.begin_disabled()
         changed, new = imgui.checkbox(label, value)
         self._note(label)
-        return new if changed else value
+        if not enabled:
+            imgui.end_disabled()
+        return new if changed and enabled else value
 
     def button(self, label):
         clicked = imgui.button(label)

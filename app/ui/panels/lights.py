@@ -92,7 +92,19 @@ def falloff(light: Light, ui: Widgets, key: str) -> Light:
         exponent = ui.slider(f"Spot exponent##{key}", light.exponent, 0.0, MAX_SPOT_EXPONENT, "%.1f")
         ui.tooltip("cos(θ)^e falloff inside the cone; ctrl+click to type values above 128")
         light = replace(light, exponent=max(0.0, float(exponent)))
+        light = replace(light, edge_deg=soft_edge(light, ui, key))
     return light
+
+
+def soft_edge(light: Light, ui: Widgets, key: str) -> float:
+    """The soft edge's width, 0 (hard) to δ; kept within a cone made narrower.
+    Without a cone there is no edge to soften: the value waits unchanged."""
+    edge = min(light.edge_deg, light.cutoff_deg)
+    if light.cutoff_deg == NO_CONE_DEG:
+        return edge
+    moved = ui.slider(f"Soft edge##{key}", edge, 0.0, light.cutoff_deg, "%.1f°")
+    ui.tooltip("Smoothstep from δ - edge to δ; 0 is the lecture's hard cutoff")
+    return edge if moved == edge else max(0.0, min(light.cutoff_deg, float(moved)))
 
 
 def cone(light: Light, ui: Widgets, key: str) -> float:

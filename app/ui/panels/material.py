@@ -1,4 +1,4 @@
-"""Material panel: ka, kd, ks, the exponent α, and presets."""
+"""Material panel: ka, kd, ks, the exponent α, the emission, and presets."""
 from __future__ import annotations
 
 from dataclasses import replace
@@ -8,6 +8,7 @@ from app.ui.panels.colour_row import colour_row
 from app.ui.state.ui_state import CHOOSE, LOAD_PRESET, SAVE_PRESET, UiState
 from app.ui.widgets import Widgets
 
+MAX_EMISSION = 1.0         # the strength slider's end; ctrl+click types more (emission may exceed 1)
 MAX_SHININESS = 2048.0  # α beyond 1000 gives a pin-point highlight; the slider is logarithmic
 CUSTOM = "(edited)"
 TERMS = (("ambient", "Ambient ka"), ("diffuse", "Diffuse kd"), ("specular", "Specular ks"))
@@ -36,6 +37,9 @@ def material_editors(state: UiState, ui: Widgets) -> tuple[UiState, Material]:
                                           getattr(material, term), 1.0)
     shininess = ui.slider("Shininess α", material.shininess, 0.0, MAX_SHININESS, "%.1f", log=True)
     ui.tooltip("The Phong exponent (logarithmic; ctrl+click to type any value >= 0)")
+    state, colours["emission"] = colour_row(state, ui, "material.emission", "Emission", material.emission,
+                                            MAX_EMISSION, hdr=True)
+    ui.tooltip("Emission: added once to the sum (a glowing surface), the same at every point")
     edited = replace(material, shininess=max(0.0, float(shininess)), **colours)
     return state, edited
 

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field, replace
 
 from app.scene.model import Scene
 from app.ui.analysis.state import AnalysisState
+from app.ui.state.highlight import HighlightOffer
 from app.ui.state.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
@@ -124,6 +125,7 @@ class UiState:
     show_help: bool = False
     loading: LoadProgress | None = None  # a mesh being loaded; scene.mesh is still the shown one
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
+    highlight_offer: HighlightOffer | None = None  # α to match the highlight after a specular switch
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)

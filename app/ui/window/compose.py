@@ -13,6 +13,7 @@ from app.ui.panels.lights import light_panel
 from app.ui.panels.material import material_panel
 from app.ui.panels.menu import menu_panel
 from app.ui.panels.mesh import mesh_panel
+from app.ui.panels.model import model_panel
 from app.ui.panels.shading import shading_panel
 from app.ui.panels.status import status_panel
 from app.ui.panels.view import view_panel
@@ -21,7 +22,7 @@ from app.ui.analysis.plots import ImguiAnalysisWidgets
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
-SIDE_PANELS = (shading_panel, material_panel, light_panel, mesh_panel, view_panel, capture_panel)
+SIDE_PANELS = (shading_panel, model_panel, material_panel, light_panel, mesh_panel, view_panel, capture_panel)
 LABEL_WIDTH = 110.0
 _FIXED = (imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_resize | imgui.WindowFlags_.no_collapse
           | imgui.WindowFlags_.no_saved_settings | imgui.WindowFlags_.no_bring_to_front_on_focus)
