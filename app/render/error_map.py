@@ -50,11 +50,16 @@ class ErrorMap:
 
     def update(self, scene: Scene, size: tuple[int, int]) -> ErrorStats:
         """Render both pictures and measure them, unless already done for this scene and size."""
-        key = (scene, tuple(size))
+        return self.update_pair(scene, reference_scene(scene), size)
+
+    def update_pair(self, scene: Scene, reference: Scene, size: tuple[int, int]) -> ErrorStats:
+        """|scene - reference| for any two scenes (a mistake against the correct
+        picture, an option against the lecture's), measured once per pair and size."""
+        key = (scene, reference, tuple(size))
         if key == self._key:
             return self.stats
         self._targets(tuple(size))
-        for target, shown in ((self.current, scene), (self.reference, reference_scene(scene))):
+        for target, shown in ((self.current, scene), (self.reference, reference)):
             self.renderer.draw(shown, target.framebuffer, target.viewport)
         self.ctx.enable_only(moderngl.NOTHING)
         covered = self.current.covered() & self.reference.covered()

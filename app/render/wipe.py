@@ -20,7 +20,8 @@ def split_column(split: float, width: int) -> int:
 
 
 class Wipe:
-    """`draw(scene, modes, split, target, viewport)`: left mode | right mode."""
+    """`draw(scene, modes, split, target, viewport)`: left mode | right mode;
+    `draw_scenes` for two scenes."""
 
     def __init__(self, renderer: Renderer):
         self.renderer, self.ctx = renderer, renderer.ctx
@@ -30,21 +31,27 @@ class Wipe:
         self._key = None
         self.render_count = 0      # for tests: moving only the divider renders nothing
 
-    def _render(self, scene: Scene, modes: tuple[str, str], size: tuple[int, int]) -> None:
-        key = (scene, tuple(modes), tuple(size))
+    def _render(self, scenes: tuple[Scene, Scene], size: tuple[int, int]) -> None:
+        key = (tuple(scenes), tuple(size))
         if key == self._key:
             return
         if not self.sides or self.sides[0].size != tuple(size):
             self.release_targets()
-            self.sides = [TextureTarget(self.ctx, *size) for _ in modes]
-        for side, mode in zip(self.sides, modes):
-            self.renderer.draw(scene.with_(shading=mode), side.framebuffer, side.viewport)
+            self.sides = [TextureTarget(self.ctx, *size) for _ in scenes]
+        for side, scene in zip(self.sides, scenes):
+            self.renderer.draw(scene, side.framebuffer, side.viewport)
         self._key, self.render_count = key, self.render_count + 1
 
     def draw(self, scene: Scene, modes: tuple[str, str], split: float, target: moderngl.Framebuffer,
              viewport: tuple[int, int, int, int]) -> None:
+        """The scene in two shading modes."""
+        self.draw_scenes(tuple(scene.with_(shading=mode) for mode in modes), split, target, viewport)
+
+    def draw_scenes(self, scenes: tuple[Scene, Scene], split: float, target: moderngl.Framebuffer,
+                    viewport: tuple[int, int, int, int]) -> None:
+        """Any two scenes (a contrast pair: correct | mistake, lecture | option)."""
         size = (viewport[2], viewport[3])
-        self._render(scene, modes, size)
+        self._render(scenes, size)
         for unit, side in enumerate(self.sides):
             side.colour.use(unit)
         set_uniforms(self.program, {"u_left": 0, "u_right": 1, "u_split": split_column(split, size[0]),

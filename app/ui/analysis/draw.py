@@ -17,6 +17,7 @@ from app.model.transforms import projection_matrix
 from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
 from app.render.wipe import Wipe
+from app.ui.analysis.contrast import pair_of
 from app.ui.analysis.state import COMPARE, COMPARE_MODES, ERROR, WIPE, AnalysisState, ProbeTarget
 from app.ui.window.layout import Layout
 from app.ui.view.panes import Pane, view_panes
@@ -40,10 +41,13 @@ class PaneClock:
         start = time.perf_counter()
         draw()
         self.ctx.finish()
-        self.history[name].append((time.perf_counter() - start) * 1e3)
+        self.history.setdefault(name, deque(maxlen=AVERAGE_FRAMES)).append((time.perf_counter() - start) * 1e3)
 
-    def timings(self) -> tuple[tuple[str, float], ...]:
-        return tuple((name, sum(h) / len(h)) for name, h in self.history.items() if h)
+    def timings(self, names=None) -> tuple[tuple[str, float], ...]:
+        """(name, mean ms) of the panes timed, in order; only `names` if given (the panes shown)."""
+        names = [n for n in self.history if names is None or n in names]
+        return tuple((name, sum(self.history[name]) / len(self.history[name])) for name in names
+                     if self.history[name])
 
 
 def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
@@ -52,6 +56,16 @@ def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
         return target
     (x, y), (w, h), (nw, nh) = target.pixel, target.size, pane.size
     return ProbeTarget(target.pane, (min(nw - 1, x * nw // w), min(nh - 1, y * nh // h)), pane.size)
+
+
+def pane_scene(state: UiState, pane: Pane, pair) -> tuple[str, object]:
+    """(name, scene) a pane shows: one side of the contrast pair, a shading
+    mode, or the scene itself. The probe reads the same scene."""
+    if pane.side is not None and pair is not None:
+        return pair[pane.side]
+    if pane.shading is not None:
+        return pane.shading, state.scene.with_(shading=pane.shading)
+    return state.scene.shading, state.scene
 
 
 class AnalysisView:
@@ -85,14 +99,21 @@ class AnalysisView:
 
     def _draw_compare(self, state: UiState, screen, panes: list[Pane], layout_viewport) -> UiState:
         analysis = state.analysis
+        pair = pair_of(state.scene, analysis)
         if analysis.compare_layout == WIPE:
-            self.wipe.draw(state.scene, analysis.wipe_modes, analysis.wipe_split, screen, panes[0].viewport)
+            if pair is not None:
+                scenes = (pair[0][1], pair[1][1])
+                self.wipe.draw_scenes(scenes, analysis.wipe_split, screen, panes[0].viewport)
+            else:
+                self.wipe.draw(state.scene, analysis.wipe_modes, analysis.wipe_split, screen, panes[0].viewport)
             return state
         self._clear_view(screen, layout_viewport)
+        names = []
         for pane in panes:
-            scene = state.scene.with_(shading=pane.shading)
-            self.pane_clock.time(pane.shading, lambda: self._draw_scene(state, scene, screen, pane.viewport))
-        timings = self.pane_clock.timings()
+            name, scene = pane_scene(state, pane, pair)
+            self.pane_clock.time(name, lambda: self._draw_scene(state, scene, screen, pane.viewport))
+            names.append(name)
+        timings = self.pane_clock.timings(names)
         return state if timings == analysis.pane_ms else state.with_(analysis=analysis.with_(pane_ms=timings))
 
     def _clear_view(self, screen, viewport) -> None:
@@ -108,7 +129,11 @@ class AnalysisView:
         self.view.draw_scene(state, scene, screen, viewport)
 
     def _draw_error(self, state: UiState, screen, pane: Pane) -> UiState:
-        stats = self.error_map.update(state.scene, pane.size)
+        pair = pair_of(state.scene, state.analysis)
+        if pair is None:
+            stats = self.error_map.update(state.scene, pane.size)
+        else:   # |this mistake - correct| or |this option - lecture|
+            stats = self.error_map.update_pair(pair[1][1], pair[0][1], pane.size)
         self.error_map.draw(screen, pane.viewport, full_scale(state.analysis.error_scale, stats))
         if stats == state.analysis.error:
             return state
@@ -122,14 +147,15 @@ class AnalysisView:
         if target is None or target.pane >= len(panes):
             return state if target is None and analysis.probe is None else state.with_(analysis=analysis.cleared_probe())
         target = resized_target(target, panes[target.pane])
-        key = (state.scene, target)
+        _, scene = pane_scene(state, panes[target.pane], pair_of(state.scene, analysis))
+        key = (scene, target)
         if key != self._probe_key:
-            mesh = self.view.renderer.prepared_mesh(state.scene.mesh)
-            self._probe = probe_pixel(state.scene, mesh, *target.size, *target.pixel)
+            mesh = self.view.renderer.prepared_mesh(scene.mesh)
+            self._probe = probe_pixel(scene, mesh, *target.size, *target.pixel)
             self._probe_key, self.probe_count = key, self.probe_count + 1
         if target == analysis.probe_at and self._probe is analysis.probe:
             return state
-        return state.with_(analysis=analysis.with_(probe_at=target, probe=self._probe))
+        return state.with_(analysis=analysis.with_(probe_at=target, probe=self._probe, probed=scene))
 
     def _draw_probe(self, state: UiState, screen, panes: list[Pane]) -> None:
         analysis = state.analysis

@@ -8,6 +8,7 @@ import numpy as np
 from app.analysis.error_stats import full_scale, heat_lut, legend_ticks
 from app.model.transforms import projection_matrix
 from app.model.probe_arrows import arrow_length, eye_to_pixel, probe_arrows
+from app.ui.analysis.contrast_rows import difference_title, side_labels
 from app.ui.analysis.state import COMPARE, ERROR, WIPE
 from app.ui.window.layout import Layout
 from app.ui.analysis.view_rows import error_text
@@ -28,23 +29,28 @@ def pane_label(mode: str, pane_ms: dict) -> str:
 def compare_labels(state: UiState, ui, layout: Layout) -> None:
     analysis = state.analysis
     panes = view_panes(layout, analysis)
+    sides = side_labels(state.scene, analysis)
     if analysis.compare_layout == WIPE:
         x, y, w, _ = panes[0].rect
-        left, right = analysis.wipe_modes
+        left, right = sides or tuple(SHADING_LABELS[m] for m in analysis.wipe_modes)
         split = x + analysis.wipe_split * w
-        ui.label(x + MARGIN, y + MARGIN, SHADING_LABELS[left])
-        ui.label(split + MARGIN, y + MARGIN, SHADING_LABELS[right])
+        ui.label(x + MARGIN, y + MARGIN, left)
+        ui.label(split + MARGIN, y + MARGIN, right)
         return
     timings = dict(analysis.pane_ms)
     for pane in panes:
         x, y, _, _ = pane.rect
-        ui.label(x + MARGIN, y + MARGIN, pane_label(pane.shading, timings))
+        if pane.side is not None and sides is not None:
+            ms = timings.get(sides[pane.side])
+            ui.label(x + MARGIN, y + MARGIN, sides[pane.side] + (f"  {ms:.2f} ms" if ms is not None else ""))
+        else:
+            ui.label(x + MARGIN, y + MARGIN, pane_label(pane.shading, timings))
 
 
 def error_legend(state: UiState, ui, layout: Layout) -> None:
     x, y, w, h = layout.view_rect
     analysis = state.analysis
-    ui.label(x + MARGIN, y + MARGIN, f"Error: |{SHADING_LABELS[state.scene.shading]} - Phong (per fragment)|")
+    ui.label(x + MARGIN, y + MARGIN, f"Error: {difference_title(state.scene, analysis)}")
     scale = full_scale(analysis.error_scale, analysis.error)
     colours = heat_lut()[np.linspace(0, len(heat_lut()) - 1, LEGEND_STEPS).round().astype(int)]
     ticks = [(level / scale, str(level)) for level in legend_ticks(scale)]

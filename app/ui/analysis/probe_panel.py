@@ -7,15 +7,21 @@ import math
 
 import numpy as np
 
+from app.model.output import written_8bit
 from app.model.probe import LightProbe, Probe
+from app.scene.model import NO_CONE_DEG, Light, Scene
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
 DIGITS = 4
-# (row label, key in LightProbe.terms), in the order the equation reads.
+# (row label, key in LightProbe.terms), in the order the equation reads;
+# with the Blinn specular the lobe's row R·V becomes N·H.
+BLINN_LOBE_ROW = ("N·H", "n_dot_h")
 TERM_ROWS = (("N·L", "n_dot_l"), ("R·V", "r_dot_v"), ("attenuation", "attenuation"), ("spot factor", "spot"),
              ("ambient", "ambient"), ("diffuse", "diffuse"), ("specular", "specular"),
              ("I_light", "total"))
+# Mistakes the probe, evaluating one point per fragment, cannot show.
+NOT_PROBED = {"lecture_interpolation": "the lecture's interpolation", "affine_interpolation": "affine interpolation"}
 HINT = "Alt+click the mesh to probe a point."
 
 
@@ -33,12 +39,22 @@ def value_text(value) -> str:
     return "(" + ", ".join(number_text(float(v)) for v in array) + ")"
 
 
-def light_rows(ui: Widgets, index: int, kind: str, light: LightProbe) -> None:
-    ui.text(f"Light {index + 1} ({kind})")
+def has_soft_edge(light: Light) -> bool:
+    return light.type == "spot" and light.cutoff_deg != NO_CONE_DEG and light.edge_deg > 0.0
+
+
+def light_rows(ui: Widgets, index: int, scene_light: Light | None, light: LightProbe, specular: str) -> None:
+    """One light's vectors and terms: R and R·V for Phong's lobe, H and N·H for
+    Blinn's, the edge factor for a spot with a soft edge."""
+    ui.text(f"Light {index + 1} ({scene_light.type if scene_light else '?'})")
     ui.key_row("L", value_text(light.L))
-    ui.key_row("R", value_text(light.R))
+    ui.key_row(*(("H", value_text(light.H)) if specular == "blinn" else ("R", value_text(light.R))))
     ui.key_row("distance d", number_text(light.distance))
     for label, key in TERM_ROWS:
+        if key == "r_dot_v" and specular == "blinn":
+            label, key = BLINN_LOBE_ROW
+        if key == "spot" and scene_light is not None and has_soft_edge(scene_light):
+            ui.key_row("edge factor", value_text(light.terms["edge"]))
         ui.key_row(label, value_text(light.terms[key]))
 
 
@@ -55,10 +71,31 @@ def point_rows(ui: Widgets, probe: Probe, size) -> None:
         ui.text("No usable normal here: ambient only.", error=True)
 
 
-def total_rows(ui: Widgets, probe: Probe) -> None:
+def constant_rows(ui: Widgets, probe: Probe) -> None:
+    """The terms added once to the sum, where the scene has them."""
+    if np.any(probe.emission):
+        ui.key_row("emission", value_text(probe.emission))
+    if np.any(probe.global_ambient):
+        ui.key_row("ka ⊙ global amb.", value_text(probe.global_ambient))
+
+
+def total_rows(ui: Widgets, probe: Probe, scene: Scene) -> None:
+    """The sum, its clamp, the value after sRGB (for sRGB output) and the 8-bit
+    value written at the probed pixel (with the Bayer offset there if dithered)."""
+    lighting = scene.lighting
     ui.key_row("sum I (unclamped)", value_text(probe.unclamped))
     ui.key_row("clamp(I, 0, 1)", value_text(probe.colour))
-    ui.key_row("8-bit", "(" + ", ".join(str(int(round(255.0 * c))) for c in probe.colour) + ")")
+    if lighting.output == "srgb":
+        ui.key_row("after sRGB", value_text(probe.written))
+    x, y = probe.pixel
+    placed = np.zeros((y + 1, x + 1, 3))   # the dither pattern is indexed by the pixel
+    placed[y, x] = probe.written
+    levels = written_8bit(placed, lighting.dither)[y, x]
+    ui.key_row("8-bit (dithered)" if lighting.dither else "8-bit", "(" + ", ".join(str(int(c)) for c in levels) + ")")
+    missed = [NOT_PROBED[m] for m in lighting.mistakes if m in NOT_PROBED and scene.shading != "flat"]
+    if missed:
+        ui.text("The probe evaluates one point: " + " and ".join(missed) + " are not in these numbers.",
+                dim=True, wrap=True)
 
 
 def probe_tool_rows(state: UiState, ui: Widgets) -> UiState:
@@ -85,11 +122,13 @@ def probe_panel(state: UiState, ui: Widgets) -> UiState:
     if probe is None:
         ui.text(f"Pixel {at.pixel}: background, nothing to probe.", dim=True)
         return state
+    scene = state.analysis.probed or state.scene   # a contrast pane probes its own scene
     point_rows(ui, probe, at.size)
+    constant_rows(ui, probe)
+    lights, specular = scene.lights, scene.lighting.specular
     for index, light in enumerate(probe.lights):
         ui.separator()
-        kind = state.scene.lights[index].type if index < len(state.scene.lights) else "?"
-        light_rows(ui, index, kind, light)
+        light_rows(ui, index, lights[index] if index < len(lights) else None, light, specular)
     ui.separator()
-    total_rows(ui, probe)
+    total_rows(ui, probe, scene)
     return state

@@ -9,7 +9,7 @@ from dataclasses import dataclass, field, replace
 
 from app.analysis.error_stats import ErrorStats
 from app.model.probe import Probe
-from app.scene.model import SHADING_MODES
+from app.scene.model import MISTAKES, SHADING_MODES, Scene
 
 SINGLE, COMPARE, ERROR = "single", "compare", "error"
 VIEW_MODES = (SINGLE, COMPARE, ERROR)
@@ -38,11 +38,15 @@ class AnalysisState:
     show_window: bool = False                            # the Analysis window (probe numbers, plots)
     probe_at: ProbeTarget | None = None
     probe: Probe | None = field(default=None, compare=False)   # found at probe_at (None: background)
+    probed: Scene | None = field(default=None, compare=False)  # the scene probed (a contrast pane's own)
     error: ErrorStats | None = None                      # of the error view's last picture
     pane_ms: tuple[tuple[str, float], ...] = ()          # GPU time per compare pane (mode, ms)
+    contrast: str = "shading"                            # app.ui.analysis.contrast.CONTRASTS
+    contrast_mistake: str = MISTAKES[0]                  # "correct | this mistake"
+    contrast_option: str = "specular"                    # "lecture | this option"
 
     def with_(self, **changes) -> "AnalysisState":
         return replace(self, **changes)
 
     def cleared_probe(self) -> "AnalysisState":
-        return replace(self, probe_at=None, probe=None)
+        return replace(self, probe_at=None, probe=None, probed=None)

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from app.analysis.error_stats import SCALES, ErrorStats
 from app.scene.model import SHADING_MODES
+from app.ui.analysis.contrast import SHADING
+from app.ui.analysis.contrast_rows import contrast_rows, difference_title
 from app.ui.analysis.state import (COMPARE, ERROR, SIDE_BY_SIDE, VIEW_LABELS, VIEW_MODES, WIPE,
                                    AnalysisState)
 from app.ui.state.shading import SHADING_LABELS
@@ -30,10 +32,15 @@ def _choice(ui: Widgets, label: str, labels: dict, current: str) -> str:
     return names[[labels[n] for n in names].index(shown)]
 
 
-def compare_rows(analysis: AnalysisState, ui: Widgets) -> AnalysisState:
+def compare_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
+    """What to compare, side by side or as a wipe; a contrast pair's wipe has its two sides fixed."""
+    analysis = contrast_rows(state.scene, analysis, ui, "Compare")
     layout = _choice(ui, "Compare as", LAYOUT_LABELS, analysis.compare_layout)
     analysis = analysis.with_(compare_layout=layout)
     if layout != WIPE:
+        return analysis
+    if analysis.contrast != SHADING:
+        ui.text("Drag the divider in the view.", dim=True)
         return analysis
     left = _choice(ui, "Left of divider", {m: SHADING_LABELS[m] for m in SHADING_MODES}, analysis.wipe_modes[0])
     right = _choice(ui, "Right of divider", {m: SHADING_LABELS[m] for m in SHADING_MODES}, analysis.wipe_modes[1])
@@ -42,8 +49,8 @@ def compare_rows(analysis: AnalysisState, ui: Widgets) -> AnalysisState:
 
 
 def error_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
-    mode = SHADING_LABELS[state.scene.shading]
-    ui.text(f"|{mode} - Phong (per fragment)|, largest channel", dim=True)
+    analysis = contrast_rows(state.scene, analysis, ui, "Measure")
+    ui.text(f"{difference_title(state.scene, analysis)}, largest channel", dim=True)
     ui.text(error_text(analysis.error))
     scale = _choice(ui, "Colour scale", SCALE_LABELS, analysis.error_scale)
     return analysis.with_(error_scale=scale)
@@ -56,7 +63,7 @@ def view_mode_rows(state: UiState, ui: Widgets) -> UiState:
     chosen = ui.radio("view mode", labels, VIEW_LABELS[analysis.view_mode])
     edited = analysis.with_(view_mode=VIEW_MODES[labels.index(chosen)])
     if edited.view_mode == COMPARE:
-        edited = compare_rows(edited, ui)
+        edited = compare_rows(state, edited, ui)
     elif edited.view_mode == ERROR:
         edited = error_rows(state, edited, ui)
     return state if edited == analysis else state.with_(analysis=edited)

@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from app.ui.analysis.contrast import SHADING
 from app.ui.analysis.state import COMPARE, COMPARE_MODES, SIDE_BY_SIDE, AnalysisState
 from app.ui.window.layout import Layout
 
@@ -19,10 +20,12 @@ POINTER_ROW_OFFSET = 1.0
 class Pane:
     """One picture in the 3D view: `rect` (x, y, w, h) in window units, y
     down; `viewport` (left, bottom, w, h) in framebuffer pixels, as GL wants;
-    the shading mode it shows (None: the scene's own)."""
+    the shading mode it shows (None: the scene's own); `side` 0 or 1 of a
+    contrast pair (app.ui.analysis.contrast), None otherwise."""
     rect: tuple[float, float, float, float]
     viewport: tuple[int, int, int, int]
     shading: str | None = None
+    side: int | None = None
 
     @property
     def size(self) -> tuple[int, int]:
@@ -47,6 +50,8 @@ def split_rect(rect, count: int, gap: float = PANE_GAP) -> list[tuple[float, flo
 
 def view_panes(layout: Layout, analysis: AnalysisState) -> list[Pane]:
     """The panes of the current view mode."""
+    if analysis.view_mode == COMPARE and analysis.compare_layout == SIDE_BY_SIDE and analysis.contrast != SHADING:
+        return [Pane(r, gl_viewport(layout, r), side=i) for i, r in enumerate(split_rect(layout.view_rect, 2))]
     if analysis.view_mode == COMPARE and analysis.compare_layout == SIDE_BY_SIDE:
         rects = split_rect(layout.view_rect, len(COMPARE_MODES))
         return [Pane(r, gl_viewport(layout, r), m) for r, m in zip(rects, COMPARE_MODES)]
