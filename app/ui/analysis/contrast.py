@@ -75,8 +75,7 @@ def contrast_pair(scene: Scene, contrast: str, mistake: str, option: str):
 
 def contrast_note(scene: Scene, contrast: str, mistake: str, option: str) -> str | None:
     """Why the two sides are the same picture, where they must be."""
-    if contrast == MISTAKE and mistake not in active_mistakes(_lighting(scene, mistakes=(mistake,)),
-                                                              scene.shading):
+    if contrast == MISTAKE and not active_mistakes(replace(scene.lighting, mistakes=(mistake,)), scene.shading):
         return ignored_text(mistake, scene.shading)
     if contrast == OPTION and option == "emission" and not any(scene.material.emission):
         return "This material has no emission: set one in the Material panel."
