@@ -235,11 +235,22 @@ def test_probe_panel_shows_the_options_terms():
     assert "R·V" not in light and "R" not in light
     rows = dict(ui.key_rows())
     assert np.allclose(numbers(rows["emission"]), (0.05, 0.02, 0.0), atol=5e-5)
-    assert np.allclose(numbers(rows["ka ⊙ global amb."]), (0.06, 0.06, 0.06), atol=5e-5)
+    assert np.allclose(numbers(rows["ka×global ambient"]), (0.06, 0.06, 0.06), atol=5e-5)
     assert np.allclose(numbers(rows["after sRGB"]), srgb_encode(probe.colour), atol=5e-5)
     offset = (bayer_matrix(8)[pixel[1] % 8, pixel[0] % 8] + 0.5) / 64.0
     expected = np.minimum(255, np.floor(255.0 * srgb_encode(probe.colour) + offset)).astype(int)
     assert rows["8-bit (dithered)"] == "(" + ", ".join(str(v) for v in expected) + ")"
+
+
+@pytest.mark.parametrize("shading, said", [("phong", True), ("gouraud", True), ("flat", False)])
+def test_probe_panel_says_which_mistakes_its_numbers_leave_out(shading, said):
+    mesh = load_mesh(PROBE_SCENE.mesh.source, PROBE_SCENE.mesh.normalize, PROBE_SCENE.mesh.crease_angle_deg)
+    scene = PROBE_SCENE.with_(shading=shading, lighting=Lighting(mistakes=("affine_interpolation",)))
+    probe = probe_pixel(scene, mesh, 80, 60, 37, 29)
+    ui = ScriptedAnalysisWidgets()
+    probe_panel(analysis_state(scene, probe_at=ProbeTarget(0, (37, 29), (80, 60)), probe=probe), ui)
+    note = "The probe evaluates one point, so these numbers leave out affine interpolation."
+    assert (note in [e[1] for e in ui.seen if isinstance(e, tuple) and e[0] == "text"]) == said
 
 
 def test_probe_panel_without_options_shows_the_lectures_rows_only():
@@ -251,5 +262,5 @@ def test_probe_panel_without_options_shows_the_lectures_rows_only():
     probe_panel(analysis_state(plain, probe_at=ProbeTarget(0, (37, 29), (80, 60)), probe=probe), ui)
     light, rows = rows_per_light(ui)[0], dict(ui.key_rows())
     assert "R·V" in light and "N·H" not in light and "edge factor" not in light
-    assert not {"emission", "ka ⊙ global amb.", "after sRGB", "8-bit (dithered)"} & set(rows)
+    assert not {"emission", "ka×global ambient", "after sRGB", "8-bit (dithered)"} & set(rows)
     assert rows["8-bit"] == "(" + ", ".join(str(int(round(255 * c))) for c in probe.colour) + ")"

@@ -57,10 +57,10 @@ def test_blinn_switch_offers_four_alpha_and_never_applies_it_silently():
     assert blinn.scene.lighting.specular == "blinn"
     assert blinn.scene.material.shininess == 50.0                  # not changed by the switch
     assert blinn.highlight_offer == HighlightOffer("blinn", 50.0, 200.0)
-    assert "Match the highlight: α 50 → 200" in ui.seen           # offered in the same frame
+    assert "Match the highlight: α 50 to 200" in ui.seen           # offered in the same frame
     shown, ui = edit(model_panel, blinn)
-    assert shown == blinn and "Match the highlight: α 50 → 200" in ui.seen   # it stays until answered
-    matched, _ = edit(model_panel, blinn, clicks={"Match the highlight: α 50 → 200"})
+    assert shown == blinn and "Match the highlight: α 50 to 200" in ui.seen   # it stays until answered
+    matched, _ = edit(model_panel, blinn, clicks={"Match the highlight: α 50 to 200"})
     assert matched.scene.material.shininess == 200.0 and matched.scene.material.name is None
     assert matched.highlight_offer is None
     assert "200" in matched.status.text and "50" in matched.status.text

@@ -9,6 +9,7 @@ import numpy as np
 
 from app.model.output import written_8bit
 from app.model.probe import LightProbe, Probe
+from app.scene.lighting import active_mistakes
 from app.scene.model import NO_CONE_DEG, Light, Scene
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
@@ -63,7 +64,7 @@ def point_rows(ui: Widgets, probe: Probe, size) -> None:
     ui.text(f"Pixel {probe.pixel} of {size[0]}x{size[1]}, triangle {probe.triangle} ({face} face)")
     # The probe reports the model itself at this point (interpolated normal,
     # per fragment); flat and Gouraud pixels show their approximation of it.
-    ui.text("Evaluated per fragment at this point (flat and Gouraud approximate it).", dim=True)
+    ui.text("Evaluated per fragment at this point (flat and Gouraud approximate it).", dim=True, wrap=True)
     ui.key_row("P (eye)", value_text(probe.position))
     ui.key_row("N", value_text(probe.normal))
     ui.key_row("V", value_text(probe.view))
@@ -76,7 +77,7 @@ def constant_rows(ui: Widgets, probe: Probe) -> None:
     if np.any(probe.emission):
         ui.key_row("emission", value_text(probe.emission))
     if np.any(probe.global_ambient):
-        ui.key_row("ka ⊙ global amb.", value_text(probe.global_ambient))
+        ui.key_row("ka×global ambient", value_text(probe.global_ambient))
 
 
 def total_rows(ui: Widgets, probe: Probe, scene: Scene) -> None:
@@ -92,9 +93,9 @@ def total_rows(ui: Widgets, probe: Probe, scene: Scene) -> None:
     placed[y, x] = probe.written
     levels = written_8bit(placed, lighting.dither)[y, x]
     ui.key_row("8-bit (dithered)" if lighting.dither else "8-bit", "(" + ", ".join(str(int(c)) for c in levels) + ")")
-    missed = [NOT_PROBED[m] for m in lighting.mistakes if m in NOT_PROBED and scene.shading != "flat"]
+    missed = [NOT_PROBED[m] for m in active_mistakes(lighting, scene.shading) if m in NOT_PROBED]
     if missed:
-        ui.text("The probe evaluates one point: " + " and ".join(missed) + " are not in these numbers.",
+        ui.text("The probe evaluates one point, so these numbers leave out " + " and ".join(missed) + ".",
                 dim=True, wrap=True)
 
 

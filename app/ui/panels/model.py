@@ -28,6 +28,9 @@ def model_name(lighting: Lighting) -> str:
 
 
 def _pick(ui: Widgets, label: str, labels: dict, current: str) -> str:
+    """A labelled row of radio buttons."""
+    ui.text(f"{label}:")
+    ui.same_line()
     names = list(labels)
     shown = ui.radio(label, [labels[n] for n in names], labels[current])
     return names[[labels[n] for n in names].index(shown)]
@@ -55,7 +58,7 @@ def highlight_rows(state: UiState, ui: Widgets) -> UiState:
         return state if offer is None else state.with_(highlight_offer=None)
     wider = "wider" if offer.specular == "blinn" else "narrower"
     ui.text(f"At the same α the highlight is {wider} now.", dim=True, wrap=True)
-    if ui.button(f"Match the highlight: α {offer.alpha:g} → {offer.suggested:g}"):
+    if ui.button(f"Match the highlight: α {offer.alpha:g} to {offer.suggested:g}"):
         material = replace(scene.material, shininess=offer.suggested, name=None)
         return state.with_(scene=scene.with_(material=material), highlight_offer=None).report(
             f"Shininess α set to {offer.suggested:g} (was {offer.alpha:g}) to match the highlight.")
