@@ -15,17 +15,22 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+import pytest
 
+from render_checks import colour_range_3x3
 from test_ui_window import bring_into_view, render_command, view_region
 from ui_support import ScriptedWidgets, close_explorer, frames, open_explorer, screen_after_frame, window_test, \
     xvfb_display  # noqa: F401
 
 
-def keep_shot(image: np.ndarray, tmp: Path, name: str) -> None:
+NO_MODS = type("Mods", (), {"ctrl": False, "shift": False, "alt": False})()
+
+
+def keep_shot(image: np.ndarray, tmp: Path, name: str, for_docs: bool = True) -> None:
     from PIL import Image
     Image.fromarray(image).save(tmp / name)
     folder = os.environ.get("LIGHTING_EXPLORER_SHOTS")
-    if folder:
+    if folder and for_docs:
         shutil.copy(tmp / name, Path(folder) / name)
 
 
@@ -47,8 +52,16 @@ def assert_view_is_render(config, tmp: Path, name: str) -> np.ndarray:
     _, _, width, height = config.layout.viewport()
     expected = render_command(sized(config.state.scene, width, height), tmp, name)
     assert shown.shape == expected.shape
-    difference = np.abs(shown.astype(int) - expected).max()
-    assert difference <= 2, f"{name}: the window differs from render by {difference}/255"
+    difference = np.abs(shown.astype(int) - expected).max(axis=2)
+    if config.state.scene.shading == "flat":
+        # A pixel centre on an edge between two flat triangles may go to either
+        # (the rasteriser decides, and the window's view sits at an offset):
+        # there only, a few pixels may take the neighbouring triangle's colour.
+        edge = colour_range_3x3(expected.astype(np.float64) / 255.0) > 3.0 / 255.0
+        assert not (difference > 2)[~edge].any(), f"{name}: the window differs from render inside a face"
+        assert (difference > 2).sum() <= 8, f"{name}: {(difference > 2).sum()} edge pixels differ"
+        difference = np.where(edge, 0, difference)
+    assert difference.max() <= 2, f"{name}: the window differs from render by {difference.max()}/255"
     return expected
 
 
@@ -56,6 +69,9 @@ def assert_view_is_render(config, tmp: Path, name: str) -> np.ndarray:
 def test_blinn_opengl1_and_a_mistake_show_what_render_gives(tmp):
     from app.scene.lighting import switch_to_opengl1
     from app.scene.model import Light
+    from app.model.output import srgb_encode
+    from app.ui.analysis.state import ProbeTarget
+    from app.ui.panels.lights import light_panel
     from app.ui.panels.material import material_panel
     from app.ui.panels.model import model_panel
     from app.ui.view.screenshot import sized
@@ -76,7 +92,7 @@ def test_blinn_opengl1_and_a_mistake_show_what_render_gives(tmp):
         assert config.state.scene.lighting.specular == "blinn" and config.state.scene.material.shininess == 4.0
         blinn = assert_view_is_render(config, tmp, "blinn")
         assert np.abs(blinn.astype(int) - lecture).max() > 10, "Blinn should change the highlight"
-        keep_shot(screen_after_frame(config), tmp, "window_model_blinn.png")
+        keep_shot(screen_after_frame(config), tmp, "window_model_blinn.png", for_docs=False)
         click(config, "Match the highlight: α 4 to 16")
         assert config.state.scene.material.shininess == 16.0 and config.state.highlight_offer is None
         assert_view_is_render(config, tmp, "blinn_matched")
@@ -97,7 +113,32 @@ def test_blinn_opengl1_and_a_mistake_show_what_render_gives(tmp):
         correct_scene = config.state.scene.with_(lighting=replace(config.state.scene.lighting, mistakes=()))
         correct = render_command(sized(correct_scene, width, height), tmp, "correct")
         assert np.abs(mistaken.astype(int) - correct).max() > 10, "the mistake should show on the unlit side"
-        keep_shot(screen_after_frame(config), tmp, "window_model_mistake.png")
+        keep_shot(screen_after_frame(config), tmp, "window_model_mistake.png", for_docs=False)
+
+        # Flat shading greys the mistakes that cannot act there; a soft spot, sRGB
+        # and dither through the panels (the pattern is indexed from the view's
+        # corner, wherever the view sits in the window); the probe's new rows.
+        click(config, "Normal not renormalised##mistake.no_renormalize")
+        config.wnd.key_event_func(config.wnd.keys.NUMBER_1, config.wnd.keys.ACTION_PRESS, NO_MODS)
+        config.wnd.key_event_func(config.wnd.keys.NUMBER_1, config.wnd.keys.ACTION_RELEASE, NO_MODS)
+        frames(config, 2)
+        assert config.state.scene.shading == "flat"
+        spot = Light(type="spot", position=(0.4, 2.0, 2.0), direction=(-0.2, -0.8, -0.8), cutoff_deg=25.0)
+        config.state = config.state.with_(scene=config.state.scene.with_(lights=(spot,)))
+        config.state = light_panel(config.state, ScriptedWidgets({"Soft edge##light0": 10.0}))
+        config.state = model_panel(config.state, ScriptedWidgets({"Output": "sRGB", "Dither (8x8 Bayer)": True}))
+        lighting = config.state.scene.lighting
+        assert (lighting.output, lighting.dither, config.state.scene.lights[0].edge_deg) == ("srgb", True, 10.0)
+        assert set(lighting.mistakes) == {"specular_everywhere", "no_renormalize"}   # kept while greyed
+        frames(config, 3)
+        assert_view_is_render(config, tmp, "flat_srgb_dither")
+        x, y, w, h = config.layout.viewport()
+        config.state = config.state.with_(analysis=config.state.analysis.with_(
+            show_window=True, probe_at=ProbeTarget(0, (w // 2, h // 2 - 40), (w, h))))
+        frames(config, 6)
+        probe = config.state.analysis.probe
+        assert probe is not None and probe.written == pytest.approx(srgb_encode(probe.colour))
+        keep_shot(screen_after_frame(config), tmp, "window_model.png")
     finally:
         close_explorer(config)
 
