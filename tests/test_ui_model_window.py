@@ -161,7 +161,9 @@ def test_compare_view_correct_against_a_mistake(tmp):
                                   lighting=Lighting(mistakes=("model_view_normals",)))
         analysis = state.analysis.with_(view_mode=COMPARE, contrast=MISTAKE, contrast_mistake="model_view_normals")
         config.state = state.with_(scene=scene, analysis=analysis)
+        config.widgets.rects = {}
         frames(config, 3)
+        bring_into_view(config, "Mistake")          # the View panel's rows, for the screenshot
         window = screen_after_frame(config, before_ui=True)
         panes = view_panes(config.layout, config.state.analysis)
         assert len(panes) == 2
@@ -178,6 +180,7 @@ def test_compare_view_correct_against_a_mistake(tmp):
 
         config.state = config.state.with_(analysis=config.state.analysis.with_(view_mode=ERROR, error_scale="16"))
         frames(config, 4)
+        bring_into_view(config, "Measure")
         stats = config.state.analysis.error
         assert stats is not None and stats.max_level > 10
         keep_shot(screen_after_frame(config), tmp, "window_error_mistake.png")
