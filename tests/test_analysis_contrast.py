@@ -84,6 +84,15 @@ def test_emission_and_soft_edge_pairs_use_the_scenes_values_or_say_there_are_non
     assert "soft edge" in contrast_note(SCENE, OPTION, "", "soft_edge")
 
 
+@pytest.mark.parametrize("name", OPTIONS)
+def test_every_option_pair_differs_where_the_scene_has_a_value_for_it(name):
+    scene = SCENE.with_(material=replace(SCENE.material, emission=(0.1, 0.0, 0.0)),
+                        lights=(Light(type="spot", cutoff_deg=30.0, edge_deg=5.0),))
+    lecture, on = option_pair(scene, name)
+    assert lecture != on and contrast_note(scene, OPTION, "", name) is None
+    assert lecture.mesh == on.mesh and lecture.camera == on.camera and lecture.shading == on.shading
+
+
 def test_a_mistake_outside_its_modes_says_both_sides_are_equal():
     assert contrast_note(SCENE.with_(shading="gouraud"), MISTAKE, "no_renormalize", "").startswith(
         "Ignored in Gouraud shading")

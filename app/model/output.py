@@ -37,6 +37,16 @@ def dithered_8bit(image: np.ndarray) -> np.ndarray:
     return np.minimum(255.0, np.floor(255.0 * image + offset[..., None])).astype(np.uint8)
 
 
+def written_levels_at(value: np.ndarray, column: int, row: int, dither: bool) -> np.ndarray:
+    """The 8-bit values written for `value` (as would be written) at pixel
+    (column, row) of the saved picture: dithered_8bit / round(255·x) of one pixel."""
+    value = np.asarray(value, dtype=np.float64)
+    if not dither:
+        return np.round(255.0 * np.clip(value, 0.0, 1.0)).astype(np.uint8)
+    offset = (bayer_matrix(8)[row % 8, column % 8] + 0.5) / 64.0
+    return np.minimum(255.0, np.floor(255.0 * value + offset)).astype(np.uint8)
+
+
 def written_8bit(image: np.ndarray, dither: bool) -> np.ndarray:
     """The saved picture's 8-bit values from the values that would be written."""
     if dither:

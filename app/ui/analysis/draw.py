@@ -17,6 +17,7 @@ from app.model.transforms import projection_matrix
 from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
 from app.render.wipe import Wipe
+from app.scene.model import Scene
 from app.ui.analysis.contrast import pair_of
 from app.ui.analysis.state import COMPARE, COMPARE_MODES, ERROR, WIPE, AnalysisState, ProbeTarget
 from app.ui.window.layout import Layout
@@ -58,7 +59,7 @@ def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
     return ProbeTarget(target.pane, (min(nw - 1, x * nw // w), min(nh - 1, y * nh // h)), pane.size)
 
 
-def pane_scene(state: UiState, pane: Pane, pair) -> tuple[str, object]:
+def pane_scene(state: UiState, pane: Pane, pair) -> tuple[str, Scene]:
     """(name, scene) a pane shows: one side of the contrast pair, a shading
     mode, or the scene itself. The probe reads the same scene."""
     if pane.side is not None and pair is not None:

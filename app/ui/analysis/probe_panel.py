@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from app.model.output import written_8bit
+from app.model.output import written_levels_at
 from app.model.probe import LightProbe, Probe
 from app.scene.lighting import active_mistakes
 from app.scene.model import NO_CONE_DEG, Light, Scene
@@ -88,10 +88,7 @@ def total_rows(ui: Widgets, probe: Probe, scene: Scene) -> None:
     ui.key_row("clamp(I, 0, 1)", value_text(probe.colour))
     if lighting.output == "srgb":
         ui.key_row("after sRGB", value_text(probe.written))
-    x, y = probe.pixel
-    placed = np.zeros((y + 1, x + 1, 3))   # the dither pattern is indexed by the pixel
-    placed[y, x] = probe.written
-    levels = written_8bit(placed, lighting.dither)[y, x]
+    levels = written_levels_at(probe.written, *probe.pixel, lighting.dither)   # dither: indexed by the pixel
     ui.key_row("8-bit (dithered)" if lighting.dither else "8-bit", "(" + ", ".join(str(int(c)) for c in levels) + ")")
     missed = [NOT_PROBED[m] for m in active_mistakes(lighting, scene.shading) if m in NOT_PROBED]
     if missed:
