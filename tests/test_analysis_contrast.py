@@ -218,6 +218,18 @@ def test_probe_in_a_contrast_pane_probes_that_panes_scene(views):
     assert "N·H" in rows_per_light(ui)[0] and "R·V" not in rows_per_light(ui)[0]
 
 
+def test_probe_in_a_contrast_wipe_probes_the_side_of_the_divider(views):
+    size = LAYOUT.viewport()[2:]
+    for x, specular in ((size[0] // 2 - 30, "phong"), (size[0] // 2 + 30, "blinn")):
+        at = ProbeTarget(0, (x, size[1] // 2), size)
+        state, _ = draw(views, analysis_state(SCENE, view_mode=COMPARE, compare_layout=WIPE, contrast=OPTION,
+                                              contrast_option="specular", wipe_split=0.5, probe_at=at))
+        assert state.analysis.probe is not None and state.analysis.probed.lighting.specular == specular
+        assert state.scene == SCENE                                  # the scene itself is left as it was
+    single, _ = draw(views, state.with_(analysis=state.analysis.with_(view_mode="single")))
+    assert single.analysis.probed is None and single.analysis.probe is not None
+
+
 # -- the probe panel's new terms ------------------------------------------------
 
 PROBE_SCENE = Scene(mesh=MeshSpec("builtin:plane"), camera=Camera(eye=(0.0, 1.5, 2.0)),

@@ -185,7 +185,7 @@ class ScriptedWidgets:
         return self.edits.get(label, value)
 
     def header(self, label, default_open=True): self.seen.append(label); return True
-    def text(self, text, error=False, dim=False, wrap=False): self.seen.append(("text", text, error))
+    def text(self, text, error=False, dim=False): self.seen.append(("text", text, error))
     def separator(self): pass
     def key_row(self, key, text): self.seen.append(("key", key, text))
     def same_line(self): pass

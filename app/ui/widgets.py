@@ -22,7 +22,7 @@ KEY_COLUMN = 170.0  # where Help's descriptions start
 class Widgets(Protocol):
     """What panels may draw. Labels follow imgui ("Text##id" hides "##id")."""
     def header(self, label: str, default_open: bool = True) -> bool: ...
-    def text(self, text: str, error: bool = False, dim: bool = False, wrap: bool = False) -> None: ...
+    def text(self, text: str, error: bool = False, dim: bool = False) -> None: ...
     def separator(self) -> None: ...
     def key_row(self, key: str, text: str) -> None: ...
     def same_line(self) -> None: ...
@@ -76,17 +76,11 @@ class ImguiWidgets:
         flags = imgui.TreeNodeFlags_.default_open if default_open else 0
         return imgui.collapsing_header(label, flags)
 
-    def text(self, text, error=False, dim=False, wrap=False):
-        """Plain text wraps at the window's edge; coloured text only with `wrap`
-        (one-line rows such as the status line keep to their line)."""
-        if not (error or dim):
-            imgui.text_wrapped(text)
-        elif wrap:
-            imgui.push_style_color(imgui.Col_.text, ERROR_COLOUR if error else DIM_COLOUR)
-            imgui.text_wrapped(text)
-            imgui.pop_style_color()
-        else:
+    def text(self, text, error=False, dim=False):
+        if error or dim:
             imgui.text_colored(ERROR_COLOUR if error else DIM_COLOUR, text)
+        else:
+            imgui.text_wrapped(text)
 
     def separator(self):
         imgui.separator()

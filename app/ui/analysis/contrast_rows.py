@@ -26,7 +26,7 @@ def contrast_rows(scene, analysis: AnalysisState, ui: Widgets, label: str) -> An
         analysis = analysis.with_(contrast_option=_choice(ui, "Option", OPTION_LABELS, analysis.contrast_option))
     note = note_of(scene, analysis)
     if note:
-        ui.text(note, dim=True, wrap=True)
+        ui.text(note, dim=True)
     return analysis
 
 

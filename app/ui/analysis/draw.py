@@ -16,8 +16,7 @@ from app.model.probe import probe_pixel
 from app.model.transforms import projection_matrix
 from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
-from app.render.wipe import Wipe
-from app.scene.model import Scene
+from app.render.wipe import Wipe, split_column
 from app.ui.analysis.contrast import pair_of
 from app.ui.analysis.state import COMPARE, COMPARE_MODES, ERROR, WIPE, AnalysisState, ProbeTarget
 from app.ui.window.layout import Layout
@@ -44,11 +43,8 @@ class PaneClock:
         self.ctx.finish()
         self.history.setdefault(name, deque(maxlen=AVERAGE_FRAMES)).append((time.perf_counter() - start) * 1e3)
 
-    def timings(self, names=None) -> tuple[tuple[str, float], ...]:
-        """(name, mean ms) of the panes timed, in order; only `names` if given (the panes shown)."""
-        names = [n for n in self.history if names is None or n in names]
-        return tuple((name, sum(self.history[name]) / len(self.history[name])) for name in names
-                     if self.history[name])
+    def timings(self) -> tuple[tuple[str, float], ...]:
+        return tuple((name, sum(h) / len(h)) for name, h in self.history.items() if h)
 
 
 def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
@@ -57,16 +53,6 @@ def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
         return target
     (x, y), (w, h), (nw, nh) = target.pixel, target.size, pane.size
     return ProbeTarget(target.pane, (min(nw - 1, x * nw // w), min(nh - 1, y * nh // h)), pane.size)
-
-
-def pane_scene(state: UiState, pane: Pane, pair) -> tuple[str, Scene]:
-    """(name, scene) a pane shows: one side of the contrast pair, a shading
-    mode, or the scene itself. The probe reads the same scene."""
-    if pane.side is not None and pair is not None:
-        return pair[pane.side]
-    if pane.shading is not None:
-        return pane.shading, state.scene.with_(shading=pane.shading)
-    return state.scene.shading, state.scene
 
 
 class AnalysisView:
@@ -78,6 +64,7 @@ class AnalysisView:
         self.wipe = Wipe(view.renderer)
         self.probe_overlay = ProbeOverlay(view.ctx, view.renderer.programs)
         self.pane_clock = PaneClock(view.ctx, COMPARE_MODES)
+        self.pair_clock = PaneClock(view.ctx, ())   # a contrast pair's two panes, by their labels
         self._probe_key, self._probe = None, None
         self.probe_count = 0        # for tests: probes only when something changed
 
@@ -91,7 +78,7 @@ class AnalysisView:
                          else self._draw_error(state, screen, panes[0]))
         else:
             self.view.draw(state, screen, panes[0].viewport)
-        state = self._update_probe(state, panes)
+        state = self._probe_panes(state, panes)
         self._draw_probe(state, screen, panes)
         self.ctx.enable_only(moderngl.NOTHING)
         return state
@@ -101,20 +88,29 @@ class AnalysisView:
     def _draw_compare(self, state: UiState, screen, panes: list[Pane], layout_viewport) -> UiState:
         analysis = state.analysis
         pair = pair_of(state.scene, analysis)
+        if pair is not None:   # correct | this mistake, lecture | this option
+            return self._draw_pair(state, screen, panes, layout_viewport, pair)
         if analysis.compare_layout == WIPE:
-            if pair is not None:
-                scenes = (pair[0][1], pair[1][1])
-                self.wipe.draw_scenes(scenes, analysis.wipe_split, screen, panes[0].viewport)
-            else:
-                self.wipe.draw(state.scene, analysis.wipe_modes, analysis.wipe_split, screen, panes[0].viewport)
+            self.wipe.draw(state.scene, analysis.wipe_modes, analysis.wipe_split, screen, panes[0].viewport)
             return state
         self._clear_view(screen, layout_viewport)
-        names = []
         for pane in panes:
-            name, scene = pane_scene(state, pane, pair)
-            self.pane_clock.time(name, lambda: self._draw_scene(state, scene, screen, pane.viewport))
-            names.append(name)
-        timings = self.pane_clock.timings(names)
+            scene = state.scene.with_(shading=pane.shading)
+            self.pane_clock.time(pane.shading, lambda: self._draw_scene(state, scene, screen, pane.viewport))
+        timings = self.pane_clock.timings()
+        return state if timings == analysis.pane_ms else state.with_(analysis=analysis.with_(pane_ms=timings))
+
+    def _draw_pair(self, state: UiState, screen, panes: list[Pane], layout_viewport, pair) -> UiState:
+        """The two scenes of a contrast pair: a wipe, or two panes each timed."""
+        analysis, scenes = state.analysis, (pair[0][1], pair[1][1])
+        if analysis.compare_layout == WIPE:
+            self.wipe.draw_scenes(scenes, analysis.wipe_split, screen, panes[0].viewport)
+            return state
+        self._clear_view(screen, layout_viewport)
+        for pane in panes:
+            name, scene = pair[pane.side]
+            self.pair_clock.time(name, lambda: self._draw_scene(state, scene, screen, pane.viewport))
+        timings = tuple(t for t in self.pair_clock.timings() if t[0] in (pair[0][0], pair[1][0]))
         return state if timings == analysis.pane_ms else state.with_(analysis=analysis.with_(pane_ms=timings))
 
     def _clear_view(self, screen, viewport) -> None:
@@ -142,21 +138,36 @@ class AnalysisView:
 
     # -- the probe ------------------------------------------------------------
 
+    def _probe_panes(self, state: UiState, panes: list[Pane]) -> UiState:
+        """A contrast pane probes its own scene (analysis.probed says which), a
+        contrast wipe the side of the divider the pixel is on; any other pane
+        the scene itself."""
+        at, pair = state.analysis.probe_at, pair_of(state.scene, state.analysis)
+        side = panes[at.pane].side if at is not None and at.pane < len(panes) else None
+        if pair is not None and at is not None and side is None and state.analysis.view_mode == COMPARE:
+            side = int(at.pixel[0] >= split_column(state.analysis.wipe_split, at.size[0]))   # the wipe
+        if pair is None or side is None:
+            probed = self._update_probe(state, panes)
+            analysis = probed.analysis
+            return probed if analysis.probed is None else probed.with_(analysis=analysis.with_(probed=None))
+        scene = pair[side][1]
+        analysis = self._update_probe(state.with_(scene=scene), panes).analysis
+        return state.with_(analysis=analysis if analysis.probed is scene else analysis.with_(probed=scene))
+
     def _update_probe(self, state: UiState, panes: list[Pane]) -> UiState:
         analysis: AnalysisState = state.analysis
         target = analysis.probe_at
         if target is None or target.pane >= len(panes):
             return state if target is None and analysis.probe is None else state.with_(analysis=analysis.cleared_probe())
         target = resized_target(target, panes[target.pane])
-        _, scene = pane_scene(state, panes[target.pane], pair_of(state.scene, analysis))
-        key = (scene, target)
+        key = (state.scene, target)
         if key != self._probe_key:
-            mesh = self.view.renderer.prepared_mesh(scene.mesh)
-            self._probe = probe_pixel(scene, mesh, *target.size, *target.pixel)
+            mesh = self.view.renderer.prepared_mesh(state.scene.mesh)
+            self._probe = probe_pixel(state.scene, mesh, *target.size, *target.pixel)
             self._probe_key, self.probe_count = key, self.probe_count + 1
         if target == analysis.probe_at and self._probe is analysis.probe:
             return state
-        return state.with_(analysis=analysis.with_(probe_at=target, probe=self._probe, probed=scene))
+        return state.with_(analysis=analysis.with_(probe_at=target, probe=self._probe))
 
     def _draw_probe(self, state: UiState, screen, panes: list[Pane]) -> None:
         analysis = state.analysis

@@ -64,7 +64,7 @@ def point_rows(ui: Widgets, probe: Probe, size) -> None:
     ui.text(f"Pixel {probe.pixel} of {size[0]}x{size[1]}, triangle {probe.triangle} ({face} face)")
     # The probe reports the model itself at this point (interpolated normal,
     # per fragment); flat and Gouraud pixels show their approximation of it.
-    ui.text("Evaluated per fragment at this point (flat and Gouraud approximate it).", dim=True, wrap=True)
+    ui.text("Evaluated per fragment at this point (flat and Gouraud approximate it).", dim=True)
     ui.key_row("P (eye)", value_text(probe.position))
     ui.key_row("N", value_text(probe.normal))
     ui.key_row("V", value_text(probe.view))
@@ -93,7 +93,7 @@ def total_rows(ui: Widgets, probe: Probe, scene: Scene) -> None:
     missed = [NOT_PROBED[m] for m in active_mistakes(lighting, scene.shading) if m in NOT_PROBED]
     if missed:
         ui.text("The probe evaluates one point, so these numbers leave out " + " and ".join(missed) + ".",
-                dim=True, wrap=True)
+                dim=True)
 
 
 def probe_tool_rows(state: UiState, ui: Widgets) -> UiState:

@@ -49,7 +49,19 @@ def compare_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> Analys
 
 
 def error_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
+    mode = SHADING_LABELS[state.scene.shading]
+    ui.text(f"|{mode} - Phong (per fragment)|, largest channel", dim=True)
+    ui.text(error_text(analysis.error))
+    scale = _choice(ui, "Colour scale", SCALE_LABELS, analysis.error_scale)
+    return analysis.with_(error_scale=scale)
+
+
+def measure_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
+    """What the error view measures: the shading mode against its reference
+    (error_rows), or a contrast pair's |mistake - correct| / |option - lecture|."""
     analysis = contrast_rows(state.scene, analysis, ui, "Measure")
+    if analysis.contrast == SHADING:
+        return error_rows(state, analysis, ui)
     ui.text(f"{difference_title(state.scene, analysis)}, largest channel", dim=True)
     ui.text(error_text(analysis.error))
     scale = _choice(ui, "Colour scale", SCALE_LABELS, analysis.error_scale)
@@ -65,5 +77,5 @@ def view_mode_rows(state: UiState, ui: Widgets) -> UiState:
     if edited.view_mode == COMPARE:
         edited = compare_rows(state, edited, ui)
     elif edited.view_mode == ERROR:
-        edited = error_rows(state, edited, ui)
+        edited = measure_rows(state, edited, ui)
     return state if edited == analysis else state.with_(analysis=edited)

@@ -57,7 +57,7 @@ def highlight_rows(state: UiState, ui: Widgets) -> UiState:
     if not still_open(offer, scene):
         return state if offer is None else state.with_(highlight_offer=None)
     wider = "wider" if offer.specular == "blinn" else "narrower"
-    ui.text(f"At the same α the highlight is {wider} now.", dim=True, wrap=True)
+    ui.text(f"At the same α the highlight is {wider} now.", dim=True)
     if ui.button(f"Match the highlight: α {offer.alpha:g} to {offer.suggested:g}"):
         material = replace(scene.material, shininess=offer.suggested, name=None)
         return state.with_(scene=scene.with_(material=material), highlight_offer=None).report(
@@ -104,9 +104,9 @@ def mistake_rows(scene: Scene, ui: Widgets) -> tuple[str, ...]:
         if ui.checkbox(f"{MISTAKE_TITLES[name]}##mistake.{name}", name in scene.lighting.mistakes, enabled=acts):
             chosen.append(name)
         ui.tooltip(f'"{name}" in the scene file')
-        ui.text(MISTAKE_WRONGS[name], dim=True, wrap=True)
+        ui.text(MISTAKE_WRONGS[name], dim=True)
         if not acts:
-            ui.text(ignored_text(name, scene.shading), dim=True, wrap=True)
+            ui.text(ignored_text(name, scene.shading), dim=True)
     kept = scene.lighting.mistakes
     return kept if set(kept) == set(chosen) else tuple(chosen)   # the file's order, if unchanged
 
