@@ -26,9 +26,13 @@ from ui_support import ScriptedWidgets, close_explorer, frames, open_explorer, s
 NO_MODS = type("Mods", (), {"ctrl": False, "shift": False, "alt": False})()
 
 
-def keep_shot(image: np.ndarray, tmp: Path, name: str, for_docs: bool = True) -> None:
+def keep_shot(config, tmp: Path, name: str, for_docs: bool = True) -> None:
+    """A whole-window screenshot, the pointer moved off the panels first (no tooltip in it)."""
     from PIL import Image
-    Image.fromarray(image).save(tmp / name)
+    x, y, _, _ = config.layout.view_rect
+    config.wnd.mouse_position_event_func(x + 5, y + 5, 0, 0)
+    frames(config, 2)
+    Image.fromarray(screen_after_frame(config)).save(tmp / name)
     folder = os.environ.get("LIGHTING_EXPLORER_SHOTS")
     if folder and for_docs:
         shutil.copy(tmp / name, Path(folder) / name)
@@ -92,7 +96,7 @@ def test_blinn_opengl1_and_a_mistake_show_what_render_gives(tmp):
         assert config.state.scene.lighting.specular == "blinn" and config.state.scene.material.shininess == 4.0
         blinn = assert_view_is_render(config, tmp, "blinn")
         assert np.abs(blinn.astype(int) - lecture).max() > 10, "Blinn should change the highlight"
-        keep_shot(screen_after_frame(config), tmp, "window_model_blinn.png", for_docs=False)
+        keep_shot(config, tmp, "window_model_blinn.png", for_docs=False)
         click(config, "Match the highlight: α 4 to 16")
         assert config.state.scene.material.shininess == 16.0 and config.state.highlight_offer is None
         assert_view_is_render(config, tmp, "blinn_matched")
@@ -113,7 +117,7 @@ def test_blinn_opengl1_and_a_mistake_show_what_render_gives(tmp):
         correct_scene = config.state.scene.with_(lighting=replace(config.state.scene.lighting, mistakes=()))
         correct = render_command(sized(correct_scene, width, height), tmp, "correct")
         assert np.abs(mistaken.astype(int) - correct).max() > 10, "the mistake should show on the unlit side"
-        keep_shot(screen_after_frame(config), tmp, "window_model_mistake.png", for_docs=False)
+        keep_shot(config, tmp, "window_model_mistake.png", for_docs=False)
 
         # Flat shading greys the mistakes that cannot act there; a soft spot, sRGB
         # and dither through the panels (the pattern is indexed from the view's
@@ -138,7 +142,8 @@ def test_blinn_opengl1_and_a_mistake_show_what_render_gives(tmp):
         frames(config, 6)
         probe = config.state.analysis.probe
         assert probe is not None and probe.written == pytest.approx(srgb_encode(probe.colour))
-        keep_shot(screen_after_frame(config), tmp, "window_model.png")
+        bring_into_view(config, "Affine (screen-space) interpolation##mistake.affine_interpolation")
+        keep_shot(config, tmp, "window_model.png")
     finally:
         close_explorer(config)
 
@@ -176,13 +181,13 @@ def test_compare_view_correct_against_a_mistake(tmp):
             assert np.abs(shown - expected).max() <= 2, f"side {pane.side} differs from the render command"
             pictures.append(shown)
         assert np.abs(pictures[0] - pictures[1]).max() > 20, "model_view_normals should move the light"
-        keep_shot(screen_after_frame(config), tmp, "window_compare_mistake.png")
+        keep_shot(config, tmp, "window_compare_mistake.png")
 
         config.state = config.state.with_(analysis=config.state.analysis.with_(view_mode=ERROR, error_scale="16"))
         frames(config, 4)
         bring_into_view(config, "Measure")
         stats = config.state.analysis.error
         assert stats is not None and stats.max_level > 10
-        keep_shot(screen_after_frame(config), tmp, "window_error_mistake.png")
+        keep_shot(config, tmp, "window_error_mistake.png")
     finally:
         close_explorer(config)
