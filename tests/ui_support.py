@@ -209,7 +209,11 @@ class ScriptedWidgets:
     def drag(self, label, value, speed, lo=0.0, hi=0.0, fmt="%.3f"): return self._value(label, value)
     def drag3(self, label, value, speed, fmt="%.3f"): return tuple(self._value(label, value))
     def colour(self, label, rgb, hdr=False): return tuple(self._value(label, rgb))
-    def checkbox(self, label, value): return self._value(label, value)
+    def checkbox(self, label, value, enabled=True):
+        if not enabled:  # drawn greyed: an edit cannot reach it
+            self.seen.append(("disabled", label))
+            return value
+        return self._value(label, value)
     def input_text(self, label, text): return self._value(label, text)
     def submitted(self): return "enter" in self.clicks  # Enter in the text field just drawn
     def input_int2(self, label, value): return tuple(self._value(label, value))

@@ -45,12 +45,16 @@ class ErrorMap:
             self.reference = TextureTarget(self.ctx, *size)
 
     def update(self, scene: Scene, size: tuple[int, int]) -> ErrorStats:
-        """Render both pictures and measure them, unless already done for this
-        scene, size and program (the shader lab may change what draws it)."""
-        reference = reference_scene(scene)
+        """Render the scene and its reference and measure them, unless already done."""
+        return self.update_pair(scene, reference_scene(scene), size)
+
+    def update_pair(self, scene: Scene, reference: Scene, size: tuple[int, int]) -> ErrorStats:
+        """|scene - reference| for any two scenes (a mistake against the correct
+        picture, an option against the lecture's), measured once per pair, size
+        and program (the shader lab may change what draws them)."""
         # The programs themselves, not their GL names: a released lab program's name may be reused.
         programs = tuple(self.renderer.frame_program(Variant.of(s)) for s in (scene, reference))
-        return self.measure((scene, tuple(size), programs), size,
+        return self.measure((scene, reference, tuple(size), programs), size,
                             lambda fbo, viewport: self.renderer.draw(scene, fbo, viewport),
                             lambda fbo, viewport: self.renderer.draw(reference, fbo, viewport))
 
@@ -67,6 +71,12 @@ class ErrorMap:
         self.stats = error_stats(self.current.read_colour(), self.reference.read_colour(), covered)
         self._key, self.update_count = key, self.update_count + 1
         return self.stats
+
+    @property
+    def measured(self):
+        """What the last measurement depends on: for update/update_pair,
+        (scene, reference, size, programs); None before any."""
+        return self._key
 
     def pictures(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(current, reference, covered) as last rendered, for tests and the probe."""

@@ -42,7 +42,7 @@ class Widgets(Protocol):
              fmt: str = "%.3f") -> float: ...
     def drag3(self, label: str, value, speed: float, fmt: str = "%.3f") -> tuple: ...
     def colour(self, label: str, rgb, hdr: bool = False) -> tuple: ...
-    def checkbox(self, label: str, value: bool) -> bool: ...
+    def checkbox(self, label: str, value: bool, enabled: bool = True) -> bool: ...
     def button(self, label: str) -> bool: ...
     def selectable(self, label: str, selected: bool) -> bool: ...
     def input_text(self, label: str, text: str) -> str: ...
@@ -203,10 +203,15 @@ class ImguiWidgets:
         self._note(label)
         return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if changed else tuple(rgb)
 
-    def checkbox(self, label, value):
+    def checkbox(self, label, value, enabled=True):
+        """A disabled box is drawn greyed and cannot change (it still shows its value)."""
+        if not enabled:
+            imgui.begin_disabled()
         changed, new = imgui.checkbox(label, value)
         self._note(label)
-        return new if changed else value
+        if not enabled:
+            imgui.end_disabled()
+        return new if changed and enabled else value
 
     def button(self, label):
         clicked = imgui.button(label)

@@ -16,7 +16,8 @@ from app.model.probe import probe_pixel
 from app.model.transforms import projection_matrix
 from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
-from app.render.wipe import Wipe
+from app.render.wipe import Wipe, split_column
+from app.ui.analysis.contrast import pair_of
 from app.ui.analysis.state import COMPARE, COMPARE_MODES, ERROR, WIPE, AnalysisState, ProbeTarget
 from app.ui.view.camera import refit
 from app.ui.window.layout import Layout
@@ -41,7 +42,7 @@ class PaneClock:
         start = time.perf_counter()
         draw()
         self.ctx.finish()
-        self.history[name].append((time.perf_counter() - start) * 1e3)
+        self.history.setdefault(name, deque(maxlen=AVERAGE_FRAMES)).append((time.perf_counter() - start) * 1e3)
 
     def timings(self) -> tuple[tuple[str, float], ...]:
         return tuple((name, sum(h) / len(h)) for name, h in self.history.items() if h)
@@ -73,6 +74,7 @@ class AnalysisView:
         self.wipe = Wipe(view.renderer)
         self.probe_overlay = ProbeOverlay(view.ctx, view.renderer.programs)
         self.pane_clock = PaneClock(view.ctx, COMPARE_MODES)
+        self.pair_clock = PaneClock(view.ctx, ())   # a contrast pair's two panes, by their labels
         self._probe_key, self._probe = None, None
         self._view_size = (1, 1)  # the whole 3D view's, set each draw
         self.probe_count = 0        # for tests: probes only when something changed
@@ -88,7 +90,7 @@ class AnalysisView:
                          else self._draw_error(state, screen, panes[0]))
         else:
             self.view.draw(state, screen, panes[0].viewport)
-        state = self._update_probe(state, panes)
+        state = self._probe_panes(state, panes)
         self._draw_probe(state, screen, panes)
         self.ctx.enable_only(moderngl.NOTHING)
         return state
@@ -97,6 +99,9 @@ class AnalysisView:
 
     def _draw_compare(self, state: UiState, screen, panes: list[Pane], layout_viewport) -> UiState:
         analysis = state.analysis
+        pair = pair_of(state.scene, analysis)
+        if pair is not None:   # correct | this mistake, lecture | this option
+            return self._draw_pair(state, screen, panes, layout_viewport, pair)
         if analysis.compare_layout == WIPE:
             self.wipe.draw(state.scene, analysis.wipe_modes, analysis.wipe_split, screen, panes[0].viewport)
             return state
@@ -105,6 +110,19 @@ class AnalysisView:
             scene = pane_scene(state.scene, pane, self._view_size)
             self.pane_clock.time(pane.shading, lambda: self._draw_scene(state, scene, screen, pane.viewport))
         timings = self.pane_clock.timings()
+        return state if timings == analysis.pane_ms else state.with_(analysis=analysis.with_(pane_ms=timings))
+
+    def _draw_pair(self, state: UiState, screen, panes: list[Pane], layout_viewport, pair) -> UiState:
+        """The two scenes of a contrast pair: a wipe, or two panes each timed."""
+        analysis, scenes = state.analysis, (pair[0][1], pair[1][1])
+        if analysis.compare_layout == WIPE:
+            self.wipe.draw_scenes(scenes, analysis.wipe_split, screen, panes[0].viewport)
+            return state
+        self._clear_view(screen, layout_viewport)
+        for pane in panes:
+            name, scene = pair[pane.side]
+            self.pair_clock.time(name, lambda: self._draw_scene(state, scene, screen, pane.viewport))
+        timings = tuple(t for t in self.pair_clock.timings() if t[0] in (pair[0][0], pair[1][0]))
         return state if timings == analysis.pane_ms else state.with_(analysis=analysis.with_(pane_ms=timings))
 
     def _clear_view(self, screen, viewport) -> None:
@@ -120,13 +138,33 @@ class AnalysisView:
         self.view.draw_scene(state, scene, screen, viewport)
 
     def _draw_error(self, state: UiState, screen, pane: Pane) -> UiState:
-        stats = self.error_map.update(state.scene, pane.size)
+        pair = pair_of(state.scene, state.analysis)
+        if pair is None:
+            stats = self.error_map.update(state.scene, pane.size)
+        else:   # |this mistake - correct| or |this option - lecture|
+            stats = self.error_map.update_pair(pair[1][1], pair[0][1], pane.size)
         self.error_map.draw(screen, pane.viewport, full_scale(state.analysis.error_scale, stats))
         if stats == state.analysis.error:
             return state
         return state.with_(analysis=state.analysis.with_(error=stats))
 
     # -- the probe ------------------------------------------------------------
+
+    def _probe_panes(self, state: UiState, panes: list[Pane]) -> UiState:
+        """A contrast pane probes its own scene (analysis.probed says which), a
+        contrast wipe the side of the divider the pixel is on; any other pane
+        the scene itself."""
+        at, pair = state.analysis.probe_at, pair_of(state.scene, state.analysis)
+        side = panes[at.pane].side if at is not None and at.pane < len(panes) else None
+        if pair is not None and at is not None and side is None and state.analysis.view_mode == COMPARE:
+            side = int(at.pixel[0] >= split_column(state.analysis.wipe_split, at.size[0]))   # the wipe
+        if pair is None or side is None:
+            probed = self._update_probe(state, panes)
+            analysis = probed.analysis
+            return probed if analysis.probed is None else probed.with_(analysis=analysis.with_(probed=None))
+        scene = pair[side][1]
+        analysis = self._update_probe(state.with_(scene=scene), panes).analysis
+        return state.with_(analysis=analysis if analysis.probed is scene else analysis.with_(probed=scene))
 
     def _update_probe(self, state: UiState, panes: list[Pane]) -> UiState:
         analysis: AnalysisState = state.analysis

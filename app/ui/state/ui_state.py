@@ -11,6 +11,7 @@ from app.ui.sweep.state import SweepState
 from app.ui.world.state import WorldState
 from app.ui.code.state import CodeState
 from app.ui.lab.state import LabState
+from app.ui.state.highlight import HighlightOffer
 from app.ui.state.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
@@ -144,6 +145,7 @@ class UiState:
     world: WorldState = field(default_factory=WorldState)  # the World view and light gizmo (app.ui.world)
     code: CodeState = field(default_factory=CodeState)  # the code view
     lab: LabState = field(default_factory=LabState)     # the shader lab
+    highlight_offer: HighlightOffer | None = None  # α to match the highlight after a specular switch
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)
