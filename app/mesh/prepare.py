@@ -10,7 +10,7 @@ from .model import MeshData, PreparedMesh
 from .weld import weld_exact
 
 
-def prepare(data: MeshData, normalize: bool) -> PreparedMesh:
+def prepare(data: MeshData, normalize: bool, frame_of: MeshData | None = None) -> PreparedMesh:
     """Re-centre (and with ``normalize`` scale to unit radius) a mesh.
 
     The bounding box of the vertices used by faces is centred at the origin.
@@ -18,18 +18,22 @@ def prepare(data: MeshData, normalize: bool) -> PreparedMesh:
     and the result is the object itself (``to_object`` = identity).
     normalize=False keeps the file's units: ``to_object`` translates back by
     the centre, so float32 positions stay precise far from the origin.
+    ``frame_of``: a prepared mesh's data, to place `data` exactly as that
+    one was placed (a finer version of a mesh over the coarse one).
     """
     data = drop_unused_vertices(data)
     low, high = column_bounds(data.positions)
+    frame_low, frame_high = (low, high) if frame_of is None else column_bounds(frame_of.positions)
     # Halving before adding cannot overflow, even near the float64 maximum.
-    centre = low / 2 + high / 2
+    centre = frame_low / 2 + frame_high / 2
     local = data.positions - centre
     # Rounding is monotonic, so the box of the moved (and scaled) points is
     # the moved (and scaled) box: no second pass over the vertices.
     low, high = low - centre, high - centre
     to_object = np.eye(4)
     if normalize:
-        radius = _radius(local, low, high, data.name)
+        radius = (_radius(local, low, high, data.name) if frame_of is None else
+                  _radius(frame_of.positions - centre, frame_low - centre, frame_high - centre, data.name))
         local /= radius
         low, high = low / radius, high / radius
     else:

@@ -1,6 +1,6 @@
 """The error view on the GPU: the scene drawn in its own shading mode and
-as its reference (app.analysis.reference: per fragment, or for a Phong
-icosphere the sphere itself) into texture targets, the heat map
+as its reference (app.analysis.reference: per fragment on the mesh's finer
+surface, built once by app.render.reference_meshes) into texture targets, the heat map
 of their difference drawn by app/shaders/error_map.glsl, and the numbers
 (RMSE, max) from the same two pictures read back once.
 
@@ -13,7 +13,8 @@ import moderngl
 import numpy as np
 
 from app.analysis.error_stats import UNCOVERED, ErrorStats, error_stats, heat_lut
-from app.analysis.reference import reference_scene
+from app.analysis.reference import is_reference, reference_scene
+from app.render.reference_meshes import ReferenceMeshes
 from app.render.renderer import Renderer
 from app.render.texture_target import TextureTarget
 from app.render.uniforms import set_uniforms
@@ -22,10 +23,12 @@ from app.scene.model import Scene
 
 class ErrorMap:
     """`update(scene, size)` renders and measures when something changed;
-    `draw(target, viewport, scale)` shows the heat map."""
+    `draw(target, viewport, scale)` shows the heat map. `background`: build
+    reference meshes on a worker thread (the window), not in `update`."""
 
-    def __init__(self, renderer: Renderer):
+    def __init__(self, renderer: Renderer, background: bool = False):
         self.renderer, self.ctx = renderer, renderer.ctx
+        self.references = ReferenceMeshes(renderer, background)
         self.program = renderer.programs.get("error_map", {})
         self.vao = self.ctx.vertex_array(self.program, [])
         lut = heat_lut()
@@ -43,13 +46,26 @@ class ErrorMap:
             self.current = TextureTarget(self.ctx, *size)
             self.reference = TextureTarget(self.ctx, *size)
 
-    def update(self, scene: Scene, size: tuple[int, int]) -> ErrorStats:
-        """Render both pictures and measure them, unless already done for this scene and size."""
-        key = (scene, tuple(size))
+    def reference_of(self, scene: Scene) -> Scene | None:
+        """The reference scene as drawn: on the finer mesh once built, on the
+        mesh itself where it has none; None while the finer mesh is built."""
+        reference = reference_scene(scene)
+        if not is_reference(reference.mesh):
+            return reference
+        spec = self.references.ready(reference.mesh)
+        return None if spec is None else reference.with_(mesh=spec)
+
+    def update(self, scene: Scene, size: tuple[int, int]) -> ErrorStats | None:
+        """Render both pictures and measure them, unless already done for this
+        scene and size; None (nothing drawn) while the reference mesh is built."""
+        reference = self.reference_of(scene)
+        if reference is None:
+            return None
+        key = (scene, reference.mesh, tuple(size))
         if key == self._key:
             return self.stats
         self._targets(tuple(size))
-        for target, shown in ((self.current, scene), (self.reference, reference_scene(scene))):
+        for target, shown in ((self.current, scene), (self.reference, reference)):
             self.renderer.draw(shown, target.framebuffer, target.viewport)
         self.ctx.enable_only(moderngl.NOTHING)
         covered = self.current.covered() & self.reference.covered()
@@ -85,5 +101,6 @@ class ErrorMap:
 
     def release(self) -> None:
         self.drop_targets()
+        self.references.release()
         self.vao.release()
         self.lut.release()

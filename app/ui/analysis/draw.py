@@ -67,9 +67,9 @@ def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
 class AnalysisView:
     """Draws through the window's View3D (its renderer, programs and meshes)."""
 
-    def __init__(self, view: View3D):
+    def __init__(self, view: View3D, background: bool = False):
         self.view, self.ctx = view, view.ctx
-        self.error_map = ErrorMap(view.renderer)
+        self.error_map = ErrorMap(view.renderer, background)   # background: references built off this thread
         self.wipe = Wipe(view.renderer)
         self.probe_overlay = ProbeOverlay(view.ctx, view.renderer.programs)
         self.pane_clock = PaneClock(view.ctx, COMPARE_MODES)
@@ -121,7 +121,10 @@ class AnalysisView:
 
     def _draw_error(self, state: UiState, screen, pane: Pane) -> UiState:
         stats = self.error_map.update(state.scene, pane.size)
-        self.error_map.draw(screen, pane.viewport, full_scale(state.analysis.error_scale, stats))
+        if stats is None:   # the reference mesh is being built: the scene meanwhile
+            self.view.draw_scene(state, state.scene, screen, pane.viewport)
+        else:
+            self.error_map.draw(screen, pane.viewport, full_scale(state.analysis.error_scale, stats))
         if stats == state.analysis.error:
             return state
         return state.with_(analysis=state.analysis.with_(error=stats))

@@ -4,7 +4,7 @@ numbers and colour-map scale."""
 from __future__ import annotations
 
 from app.analysis.error_stats import SCALES, ErrorStats
-from app.analysis.reference import SPHERE_REFERENCE_LEVEL, reference_scene
+from app.analysis.reference import reference_words
 from app.scene.model import SHADING_MODES
 from app.ui.analysis.state import (COMPARE, ERROR, SIDE_BY_SIDE, VIEW_LABELS, VIEW_MODES, WIPE,
                                    AnalysisState)
@@ -19,7 +19,7 @@ LAYOUT_LABELS = {SIDE_BY_SIDE: "Side by side", WIPE: "Wipe"}
 def error_text(stats: ErrorStats | None) -> str:
     """The numbers under the heat map, in 8-bit levels."""
     if stats is None:
-        return "Measuring..."
+        return "Building the reference mesh (once per mesh), then measuring..."
     if stats.covered == 0:
         return "No pixel shows the mesh."
     return f"RMSE {stats.rmse:.3f}, max {stats.max_level} levels over {stats.covered} pixels"
@@ -42,20 +42,15 @@ def compare_rows(analysis: AnalysisState, ui: Widgets) -> AnalysisState:
     return analysis.with_(wipe_modes=(left, right))
 
 
-def reference_text(scene) -> str:
-    """What the error map measures against (app.render.error_map.reference_scene)."""
+def reference_text(scene, triangles: int | None = None) -> str:
+    """What the error map measures against (app.analysis.reference), in words."""
     mode = SHADING_LABELS[scene.shading]
-    reference = reference_scene(scene)
-    if reference == scene:
-        return ("Phong is the reference itself, so the map is zero: pick Flat or Gouraud (keys 1, 2), "
-                "or an icosphere, which Phong is measured against the true sphere for.")
-    if reference.mesh != scene.mesh:
-        return f"|{mode} on this icosphere - the sphere itself (level {SPHERE_REFERENCE_LEVEL})|, largest channel"
-    return f"|{mode} - Phong (per fragment)|, largest channel"
+    return (f"|{mode} - Phong (per fragment) on the finer surface|, largest channel. "
+            f"Reference: {reference_words(scene.mesh, triangles)}.")
 
 
 def error_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
-    ui.text(reference_text(state.scene), dim=True)
+    ui.text(reference_text(state.scene, state.mesh.triangles if state.mesh else None), dim=True)
     ui.text(error_text(analysis.error))
     scale = _choice(ui, "Colour scale", SCALE_LABELS, analysis.error_scale)
     return analysis.with_(error_scale=scale)

@@ -63,7 +63,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
-        self.analysis = AnalysisView(self.view)
+        self.analysis = AnalysisView(self.view, background=True)
         self.gesture = AnalysisGesture()
         self.host = WindowHost(self.view, lambda: self.layout.viewport())
         self.drag = MouseDrag()
