@@ -1,5 +1,7 @@
-"""The error view: |mode − per-fragment reference| is zero for Phong against
-itself and not for Gouraud on a shiny sphere; the GPU heat map equals the
+"""The error view: |mode − per-fragment reference on the finer surface| is
+zero for Phong on flat meshes and fine spheres, not for Phong on the teapot,
+a coarse sphere or a file mesh (its PN surface), nor for Gouraud on a shiny
+sphere; the reference mesh is built once per mesh spec; the GPU heat map equals the
 numpy colour map of the same levels; RMSE and max are over pixels covered in
 both pictures; nothing is re-rendered, recompiled or re-uploaded unless the
 scene changes."""
@@ -12,6 +14,9 @@ import pytest
 
 from app.analysis.error_stats import (UNCOVERED, error_levels, error_stats, full_scale, heat_colours,
                                       heat_lut, legend_ticks, lut_index)
+import time
+from pathlib import Path
+
 from app.analysis.reference import SPHERE_REFERENCE_LEVEL, reference_scene
 from app.render.error_map import ErrorMap
 from app.render.renderer import Renderer
@@ -22,6 +27,7 @@ SIZE = (96, 72)
 SHINY = Material((0.05, 0.05, 0.05), (0.5, 0.4, 0.3), (1.0, 1.0, 1.0), 80.0, None)
 SPHERE = Scene(mesh=MeshSpec("builtin:icosphere:2"), material=SHINY,
                lights=(Light(position=(1.0, 1.5, 3.0)),))
+BLUB = str((Path(__file__).parent / "data" / "meshes" / "blub_lowres.obj").resolve())
 
 
 @pytest.fixture(scope="module")
@@ -57,8 +63,61 @@ def test_phong_against_itself_is_zero_everywhere(error_map):
 
 def test_phong_on_a_coarse_icosphere_is_measured_against_the_sphere(error_map):
     stats = error_map.update(SPHERE.with_(shading="phong"), SIZE)
-    assert reference_scene(SPHERE.with_(shading="phong")).mesh.source == f"builtin:icosphere:{SPHERE_REFERENCE_LEVEL}"
+    assert reference_scene(SPHERE.with_(shading="phong")).mesh.source == "reference:builtin:icosphere:2"
+    reference = error_map.renderer.prepared_mesh(reference_scene(SPHERE).mesh)
+    assert reference.data.triangle_count == 20 * 4 ** SPHERE_REFERENCE_LEVEL
     assert stats.max_level > 5, "level 2's facets differ from the sphere at its silhouette and highlight"
+
+
+@pytest.mark.parametrize("source, least_max, least_rmse", [("builtin:teapot", 20, 0.3), (BLUB, 40, 2.0),
+                                                           ("builtin:torus", 5, 0.1)])
+def test_phong_on_a_curved_mesh_differs_from_its_finer_surface(error_map, source, least_max, least_rmse):
+    scene = SPHERE.with_(mesh=MeshSpec(source), shading="phong")
+    stats = error_map.update(scene, SIZE)
+    assert stats.covered > 0.05 * stats.pixels
+    assert stats.max_level > least_max and stats.rmse > least_rmse, stats
+    gouraud = error_map.update(scene.with_(shading="gouraud"), SIZE)
+    assert gouraud.rmse > stats.rmse                            # the mode's error comes on top
+
+
+@pytest.mark.parametrize("source", ["builtin:plane", "builtin:cube"])
+def test_phong_on_a_flat_mesh_is_exact(error_map, source):
+    scene = SPHERE.with_(mesh=MeshSpec(source), shading="phong")
+    stats = error_map.update(scene, SIZE)
+    assert stats.covered > 0.1 * stats.pixels and stats.max_level == 0 and stats.rmse == 0.0
+    assert error_map.update(scene.with_(shading="gouraud"), SIZE).max_level > 0
+
+
+def test_the_reference_mesh_is_built_once_per_mesh_spec(error_map):
+    scene = SPHERE.with_(mesh=MeshSpec(BLUB), shading="gouraud")
+    error_map.update(scene, SIZE)
+    builds, uploads = error_map.references.build_count, error_map.renderer.upload_count
+    for shading, shininess in (("phong", 20.0), ("flat", 30.0), ("gouraud", 40.0)):
+        error_map.update(scene.with_(shading=shading, material=replace(SHINY, shininess=shininess)), SIZE)
+    assert error_map.references.build_count == builds and error_map.renderer.upload_count == uploads
+    error_map.renderer.forget_meshes()                          # the window makes room on the GPU
+    error_map.update(scene.with_(shading="phong"), SIZE)
+    assert error_map.references.build_count == builds           # uploaded again from memory, not rebuilt
+    assert error_map.renderer.upload_count == uploads + 2       # the mesh and its reference
+    error_map.update(scene.with_(mesh=MeshSpec(BLUB, crease_angle_deg=30.0)), SIZE)
+    assert error_map.references.build_count == builds + 1       # another spec: its own reference
+
+
+def test_a_background_build_shows_nothing_until_ready(gl_context):
+    renderer = Renderer(gl_context)
+    em = ErrorMap(renderer, background=True)
+    try:
+        scene = SPHERE.with_(mesh=MeshSpec("builtin:torus"), shading="phong")
+        assert em.update(scene, SIZE) is None and em.update_count == 0
+        deadline = time.monotonic() + 120.0                     # a bound on a hung build, not a timing
+        stats = None
+        while stats is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+            stats = em.update(scene, SIZE)
+        assert stats is not None and stats.max_level > 5 and em.references.build_count == 1
+    finally:
+        em.release()
+        renderer.release()
 
 
 def test_gouraud_on_a_shiny_sphere_misses_the_highlight(error_map):
@@ -82,7 +141,7 @@ def test_gpu_heat_map_equals_the_numpy_colour_map(error_map, scale):
 
 
 def test_pictures_are_the_renderers_and_stats_are_over_covered_pixels(error_map, pool):
-    scene = SPHERE.with_(shading="gouraud")
+    scene = SPHERE.with_(shading="gouraud", mesh=MeshSpec("builtin:cube"))   # its own reference
     stats = error_map.update(scene, SIZE)
     current, reference, covered = error_map.pictures()
     assert np.array_equal(current, pool.render(scene, *SIZE, float_target=False))

@@ -55,7 +55,20 @@ def test_error_numbers_are_shown():
     texts = [e[1] for e in ui.seen if isinstance(e, tuple) and e[0] == "text"]
     assert "RMSE 3.142, max 87 levels over 1234 pixels" in texts
     assert any("Gouraud" in t and "Phong" in t for t in texts)
-    assert error_text(None) == "Measuring..." and "No pixel" in error_text(ErrorStats(0.0, 0, 0, 10))
+    assert error_text(None) == "Building the reference mesh (once per mesh), then measuring..."
+    assert "No pixel" in error_text(ErrorStats(0.0, 0, 0, 10))
+
+
+@pytest.mark.parametrize("source, words", [
+    ("builtin:teapot", "Reference: Newell's Bezier patches tessellated 64 x 64 per patch"),
+    ("builtin:plane", "Reference: the mesh itself: its faces are flat, so Phong is exact on them."),
+    ("builtin:icosphere:3", "Reference: the sphere itself (a level-7 icosphere, 327,680 triangles)."),
+])
+def test_the_error_rows_say_which_reference(source, words):
+    scene = SCENE.with_(shading="phong", mesh=MeshSpec(source))
+    _, ui = run(view_mode_rows, analysis_state(scene, view_mode=ERROR))
+    texts = [e[1] for e in ui.seen if isinstance(e, tuple) and e[0] == "text"]
+    assert any(t.startswith("|Phong - Phong (per fragment) on the finer surface|") and words in t for t in texts), texts
 
 
 def test_plots_are_the_curves_of_the_selected_light():

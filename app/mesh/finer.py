@@ -97,6 +97,8 @@ def smooth_seams(data: MeshData, sharp_deg: float) -> MeshData:
     at_seam = seam[ids[data.faces]]
     source = np.where(at_seam, computed.group + data.vertex_count, data.faces)
     table = np.concatenate([data.normals, computed.normals])
-    faces, vertex_position, vertex_normal = split_vertices(data.faces, source)
-    return MeshData(data.positions[vertex_position], table[vertex_normal], faces, False, data.name,
-                    ids[vertex_position])
+    # One vertex per (position, normal): faces in position ids, so copies of a
+    # point that now share a normal become one vertex again.
+    faces, vertex_place, vertex_normal = split_vertices(ids[data.faces], source)
+    return MeshData(data.positions[first_of[vertex_place]], table[vertex_normal], faces, False, data.name,
+                    vertex_place)
