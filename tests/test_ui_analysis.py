@@ -1,7 +1,8 @@
 """The analysis tools in the real window (pyglet under Xvfb, each test in
 its own process, see ui_support.window_test), driven by real X events where
 the mapping matters: the compare panes are the render command's pictures,
-the error view measures Gouraud against Phong and nothing for Phong, an
+the error view measures Gouraud and Phong against Phong on the finer surface
+(built off the UI thread; nothing for Phong on the flat plane), an
 Alt+click probes exactly the pixel under the pointer and the Analysis
 window shows the float64 model there, the wipe's divider drags. Screenshots
 of each view are left in the test's tmp folder (analysis-*.png)."""
@@ -17,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ui_support import close_explorer, frames, open_explorer, screen_after_frame, window_test, xvfb_display  # noqa: F401
+from ui_support import close_explorer, frames, frames_until, open_explorer, screen_after_frame, window_test, xvfb_display  # noqa: F401
 
 if shutil.which("xdotool") is None:
     pytest.fail("xdotool is not installed: ./install.sh installs it", pytrace=False)
@@ -118,7 +119,8 @@ def test_error_view_measures_and_recomputes_only_on_change(tmp):
         quiet(config)
         config.state = config.state.with_(scene=config.state.scene.with_(shading="gouraud"))
         set_analysis(config, view_mode=ERROR, error_scale="16")
-        frames(config, 3)
+        frames_until(config, lambda: config.state.analysis.error is not None)   # the teapot's patches, finer
+        frames(config, 2)
         stats = config.state.analysis.error
         assert stats is not None and stats.max_level > 20 and stats.rmse > 0.5
         window = screen_after_frame(config)
@@ -135,8 +137,14 @@ def test_error_view_measures_and_recomputes_only_on_change(tmp):
             config.state = config.state.with_(scene=config.state.scene.with_(material=replace(material, shininess=alpha)))
             frames(config, 1)
         assert em.update_count == count + 3 and programs.compile_count == compiles
-        xdo(config, "key", "3")                                    # Phong against itself
-        assert config.state.analysis.error.max_level == 0 and config.state.analysis.error.rmse == 0.0
+        xdo(config, "key", "3")                                    # Phong against the finer patches
+        phong = config.state.analysis.error
+        assert phong.max_level > 5 and 0.0 < phong.rmse < stats.rmse
+        assert em.references.build_count == 1                      # one reference for every mode
+        config.state = config.state.with_(scene=config.state.scene.with_(mesh=replace(
+            config.state.scene.mesh, source="builtin:plane")))
+        frames_until(config, lambda: config.state.analysis.error not in (None, phong))
+        assert config.state.analysis.error.max_level == 0          # flat: Phong is exact
     finally:
         close_explorer(config)
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from test_ui_session import User
-from ui_support import close_explorer, frames, open_explorer, window_test, xvfb_display  # noqa: F401
+from ui_support import close_explorer, frames, frames_until, open_explorer, window_test, xvfb_display  # noqa: F401
 
 
 def user_of(config) -> User:
@@ -496,10 +496,11 @@ def test_compare_panes_frame_the_mesh_f12_saves_the_screen_and_phong_error_has_a
 
         user.run("key", "v", frames_after=3)
         assert config.state.analysis.view_mode == "error" and config.state.scene.shading == "phong"
-        assert "reference itself" in reference_text(config.state.scene)
+        assert "Newell's Bezier patches" in reference_text(config.state.scene)
         config.state = config.state.with_(scene=config.state.scene.with_(
             mesh=MeshSpec(source="builtin:icosphere:2")))
-        frames(config, 4)
+        frames(config, 1)                                          # the sphere is built off the UI thread
+        frames_until(config, lambda: config.state.analysis.error is not None)
         stats = config.state.analysis.error
         assert "sphere itself" in reference_text(config.state.scene)
         assert stats is not None and stats.covered > 1000 and stats.max_level > 5, \
