@@ -136,7 +136,9 @@ def test_error_legend_runs_from_zero_to_the_scale():
     (rect, colours, ticks, caption), = ui.bars
     assert ticks[0] == (0.0, "0") and ticks[-1] == (1.0, "37")
     assert "max 37" in caption and colours.shape[1] == 3
-    assert any("Flat" in t for _, _, t in ui.labels)
+    assert [t for _, _, t in ui.labels] == [
+        "Error: |Flat - Phong on the finer surface|",
+        "Reference: the sphere itself (a level-7 icosphere, 327,680 triangles)"]
     fixed = state.with_(analysis=state.analysis.with_(error_scale="16"))
     _, ui = run(view_overlay, fixed, None, (), LAYOUT)
     assert ui.bars[0][2][-1] == (1.0, "16+")                    # errors above the scale saturate

@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.analysis.error_stats import full_scale, heat_lut, legend_ticks
+from app.analysis.reference import reference_words
 from app.model.transforms import projection_matrix
 from app.model.probe_arrows import arrow_length, eye_to_pixel, probe_arrows
 from app.ui.analysis.state import COMPARE, ERROR, WIPE
@@ -16,6 +17,7 @@ from app.ui.view.panes import pixel_to_window, view_panes
 from app.ui.state.ui_state import UiState
 
 MARGIN = 8.0
+LINE = 22.0   # a label's height and a little
 LEGEND_SIZE = (260.0, 14.0)
 LEGEND_STEPS = 64
 
@@ -44,7 +46,9 @@ def compare_labels(state: UiState, ui, layout: Layout) -> None:
 def error_legend(state: UiState, ui, layout: Layout) -> None:
     x, y, w, h = layout.view_rect
     analysis = state.analysis
-    ui.label(x + MARGIN, y + MARGIN, f"Error: |{SHADING_LABELS[state.scene.shading]} - Phong (per fragment)|")
+    ui.label(x + MARGIN, y + MARGIN, f"Error: |{SHADING_LABELS[state.scene.shading]} - Phong on the finer surface|")
+    triangles = state.mesh.triangles if state.mesh else None
+    ui.label(x + MARGIN, y + MARGIN + LINE, f"Reference: {reference_words(state.scene.mesh, triangles)}")
     scale = full_scale(analysis.error_scale, analysis.error)
     colours = heat_lut()[np.linspace(0, len(heat_lut()) - 1, LEGEND_STEPS).round().astype(int)]
     ticks = [(level / scale, str(level)) for level in legend_ticks(scale)]
