@@ -193,3 +193,21 @@ def test_colour_map_and_legend():
     assert lut_index(np.arange(256), 255).tolist() == list(range(256))
     assert legend_ticks(4) == [0, 1, 2, 3, 4] and legend_ticks(1) == [0, 1]
     assert full_scale("auto", None) == 1 and full_scale("16", None) == 16
+
+
+def test_a_mesh_too_large_for_a_finer_surface_is_its_own_reference(gl_context, monkeypatch):
+    import app.mesh.finer as finer
+    monkeypatch.setattr(finer, "PN_BUDGET", 4 * 1886 - 1)     # blub split even 4 ways passes it
+    renderer = Renderer(gl_context)
+    em = ErrorMap(renderer)
+    try:
+        scene = SPHERE.with_(mesh=MeshSpec(BLUB), shading="phong")
+        stats = em.update(scene, SIZE)
+        assert stats.covered > 0 and stats.max_level == 0      # measured against itself
+        problem = em.references.problem(reference_scene(scene).mesh)
+        assert problem.endswith("1886 triangles split into 4 each would be 7544, more than the 7543 "
+                                "a reference may have")
+        assert em.update(scene.with_(shading="gouraud"), SIZE).max_level > 0
+    finally:
+        em.release()
+        renderer.release()

@@ -43,11 +43,13 @@ class ReferenceTooLarge(MeshError):
 
 def pn_segments(triangles: int) -> int:
     """Segments per edge for a file mesh of `triangles`; ReferenceTooLarge past the budget."""
-    segments = max(2, min(PN_MAX_SEGMENTS, math.isqrt(PN_TARGET // max(triangles, 1))))
-    if triangles * segments * segments > PN_BUDGET:
+    triangles = max(triangles, 1)
+    near_target = max(2, min(PN_MAX_SEGMENTS, math.isqrt(PN_TARGET // triangles)))
+    segments = min(near_target, math.isqrt(PN_BUDGET // triangles))
+    if segments < 2:
         raise ReferenceTooLarge(
-            "reference", f"{triangles} triangles split into {segments * segments} each would be "
-                         f"{triangles * segments * segments}, more than the {PN_BUDGET} a reference may have")
+            "reference", f"{triangles} triangles split into 4 each would be {4 * triangles}, "
+                         f"more than the {PN_BUDGET} a reference may have")
     return segments
 
 
