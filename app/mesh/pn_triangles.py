@@ -93,7 +93,6 @@ class _Edges:
         w0 = np.where(smooth, dot(d, n0), 0.0)[:, None]
         w1 = np.where(smooth, -dot(d, n1), 0.0)[:, None]
         self.curve = np.stack([p0, (2 * p0 + p1 - w0 * n0) / 3, (2 * p1 + p0 - w1 * n1) / 3, p1], axis=1)
-        self.smooth = smooth
 
     def samples(self, t: np.ndarray):
         """Positions and unit normals at parameters t (0 < t < 1) of every vertex edge, low to high."""
@@ -105,7 +104,7 @@ class _Edges:
         normals = np.einsum("sk,ekc->esc", basis, ends)
         return points.reshape(-1, 3), unit_normals(normals.reshape(-1, 3))
 
-    def face_control_points(self, face_edge: int, faces: np.ndarray):
+    def face_control_points(self, face_edge: int):
         """(near the edge's start, near its end) control points of every face's edge `face_edge`."""
         edge = self.of_face_edge[:, face_edge]
         place_along = self.face_runs_low_to_high[:, face_edge] != self.flipped[edge]
@@ -195,7 +194,7 @@ def _face_interiors(positions, normals, faces, edges: _Edges, lattice: _Lattice)
     if len(lattice.inner) == 0:
         return np.zeros((0, 3)), np.zeros((0, 3))
     corners = positions[faces]                                    # (F, 3, 3)
-    near = [edges.face_control_points(e, faces) for e in range(3)]
+    near = [edges.face_control_points(e) for e in range(3)]
     # Ten control points: A, B, C, then AB near A, AB near B, BC near B, BC near C, CA near C, CA near A.
     edge_points = [p for pair in near for p in pair]
     mean_edge = sum(edge_points) / 6.0
