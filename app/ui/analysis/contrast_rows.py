@@ -34,7 +34,7 @@ def difference_title(scene, analysis: AnalysisState) -> str:
     """What the error view measures, as |shown - reference|."""
     pair = pair_of(scene, analysis)
     if pair is None:
-        return f"|{SHADING_LABELS[scene.shading]} - Phong (per fragment)|"
+        return f"|{SHADING_LABELS[scene.shading]} - Phong on the finer surface|"
     (reference, _), (shown, _) = pair
     return f"|{shown} - {reference}|"
 

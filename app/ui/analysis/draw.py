@@ -68,9 +68,9 @@ def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
 class AnalysisView:
     """Draws through the window's View3D (its renderer, programs and meshes)."""
 
-    def __init__(self, view: View3D):
+    def __init__(self, view: View3D, background: bool = False):
         self.view, self.ctx = view, view.ctx
-        self.error_map = ErrorMap(view.renderer)
+        self.error_map = ErrorMap(view.renderer, background)   # background: references built off this thread
         self.wipe = Wipe(view.renderer)
         self.probe_overlay = ProbeOverlay(view.ctx, view.renderer.programs)
         self.pane_clock = PaneClock(view.ctx, COMPARE_MODES)
@@ -143,7 +143,10 @@ class AnalysisView:
             stats = self.error_map.update(state.scene, pane.size)
         else:   # |this mistake - correct| or |this option - lecture|
             stats = self.error_map.update_pair(pair[1][1], pair[0][1], pane.size)
-        self.error_map.draw(screen, pane.viewport, full_scale(state.analysis.error_scale, stats))
+        if stats is None:   # the reference mesh is being built: the scene meanwhile
+            self.view.draw_scene(state, state.scene, screen, pane.viewport)
+        else:
+            self.error_map.draw(screen, pane.viewport, full_scale(state.analysis.error_scale, stats))
         if stats == state.analysis.error:
             return state
         return state.with_(analysis=state.analysis.with_(error=stats))

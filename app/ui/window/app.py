@@ -66,7 +66,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
-        self.analysis = AnalysisView(self.view)
+        self.analysis = AnalysisView(self.view, background=True)
         self.code_tools = CodeTools(self.view, self.gui.renderer)  # code view and shader lab
         self.gesture = AnalysisGesture()
         self.host = WindowHost(self.view, lambda: self.layout.viewport())
