@@ -11,17 +11,16 @@ import os
 import shutil
 import subprocess
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from app.scene.model import MISTAKES, SPECULAR_MODELS, Light, Scene
 from app.sweep.plan import cells, make_sweep
-from app.ui.state.ui_state import CHOOSE, Request, UiState
+from app.ui.state.ui_state import Request, UiState
 from app.ui.sweep.params import LECTURE_PARAMETERS, make_vary, sweep_parameters
 from app.ui.sweep.panel import sweep_window
-from app.ui.sweep.state import CANCEL, NO_ROWS, SAVE_SHEET, START, SweepState
+from app.ui.sweep.state import CANCEL, SAVE_SHEET, START, SweepState
 from app.ui.window.layout import Layout
 from sweep_support import ScriptedSweepWidgets
 from ui_support import close_explorer, frames, open_explorer, screen_after_frame, window_test, xvfb_display  # noqa: F401

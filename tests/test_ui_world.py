@@ -27,7 +27,7 @@ from app.ui.state.ui_state import UiState
 from app.ui.window.layout import Layout
 from app.ui.world.camera import orbited, world_camera, zoomed
 from app.ui.world.geometry import (EDGE_COLOUR, FRUSTUM_COLOUR, RIM_SEGMENTS, cone_rim, frustum_corners,
-                                   light_lines, world_light, world_lines, world_scene)
+                                   light_lines, world_lines, world_scene)
 from app.ui.world.handle import handle_matrix, light_from_handle
 from app.ui.world.panel import view_gizmo, world_window
 from app.ui.world.state import MOVE, TURN, WorldState

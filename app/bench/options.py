@@ -9,7 +9,7 @@ from dataclasses import dataclass, replace
 
 from app.bench.metrics import max_level_difference
 from app.bench.timing import FrameTimes
-from app.scene.model import MISTAKE_MODES, NO_CONE_DEG, OPENGL1, SHADING_MODES, Lighting, Scene
+from app.scene.model import MISTAKE_MODES, NO_CONE_DEG, OPENGL1, SHADING_MODES, Scene
 
 SOFT_EDGE_DEG = 6.0  # of the bench spot's 16° cone
 

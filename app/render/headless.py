@@ -44,7 +44,6 @@ class HeadlessRenderer:
             self.renderer = Renderer(self.ctx)
             self.target = OffscreenTarget(self.ctx, self.width, self.height, samples=samples,
                                           dtype="f4" if float_target else "f1")
-        self._float = float_target
 
     def prepare(self, scene: Scene) -> None:
         """Load and upload the scene's mesh now (draw does it on first use):
