@@ -190,3 +190,23 @@ def test_panels_keep_float32_noise_out_of_the_scene():
     assert math.isclose(state.scene.material.shininess, 76.8)
     new, _ = edit(material_panel, state, {"Shininess α": 76.8})
     assert new.scene == state.scene and replace(new, requests=()) == state
+
+
+def test_messages_window_lists_every_message_and_its_close_button_hides_it():
+    from app.ui.panels.messages import TITLE, messages_window
+    from app.ui.window.layout import Layout
+
+    layout = Layout(1280.0, 720.0, 20.0, 22.0)
+    state = UiState(scene=Scene(), show_messages=True).report("Opened a.json").report("b.json: not JSON", True)
+    ui = ScriptedWidgets()
+    assert messages_window(state, ui, layout) == state
+    assert [entry for entry in ui.seen if entry[0] == "text"] == [
+        ("text", "Opened a.json", False), ("text", "b.json: not JSON", True)]
+    empty = ScriptedWidgets()
+    messages_window(UiState(scene=Scene(), show_messages=True), empty, layout)
+    assert ("text", "(no messages yet)", False) in empty.seen
+    closed = messages_window(state, ScriptedWidgets(clicks={"close:" + TITLE}), layout)
+    assert not closed.show_messages and closed.messages == state.messages
+    hidden = ScriptedWidgets()
+    assert messages_window(state.with_(show_messages=False), hidden, layout).show_messages is False
+    assert hidden.seen == []

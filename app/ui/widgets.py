@@ -10,8 +10,8 @@ mark the scene as changed while nobody touched it.
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
-from typing import Protocol
+from collections.abc import Callable, Sequence
+from typing import Protocol, TypeVar
 
 from imgui_bundle import imgui
 
@@ -63,6 +63,20 @@ class Widgets(Protocol):
     def menu_item(self, label: str, shortcut: str = "", enabled: bool = True, selected: bool = False) -> bool: ...
     def end_modal(self) -> None: ...
     def progress(self, fraction: float, text: str) -> None: ...
+
+
+S = TypeVar("S")
+
+
+def float_window(state: S, ui: Widgets, title: str, rect, contents: Callable[[S], S],
+                 close: Callable[[S], S]) -> S:
+    """A floating window (first placed at `rect`): `contents(state)` drawn
+    while it is visible; `close(state)` once its close button is pressed."""
+    visible, still_open = ui.begin_float(title, rect)
+    if visible:
+        state = contents(state)
+    ui.end_window()
+    return state if still_open else close(state)
 
 
 COLOUR_FORMAT = "%.3f"  # what color_edit3 shows with ColorEditFlags_.float

@@ -5,17 +5,18 @@ reasons and formula (6) at the probed pixel."""
 from __future__ import annotations
 
 from imgui_bundle import imgui
-from imgui_bundle.imgui_color_text_edit import TextEditor
 
 from app.render.renderer import Renderer
 from app.render.variant import Variant
 from app.ui.analysis.plots import ImguiAnalysisWidgets
+from app.ui.code.editor import glsl_editor
 from app.ui.code.fonts import CODE_FONT_SIZE, code_font
 from app.ui.code.formula_view import FormulaView
 from app.ui.code.listing import Listing, program_listing
 from app.ui.code.panels import formula_panel, uniform_table
 from app.ui.code.uniform_rows import uniform_rows
 from app.ui.state.ui_state import UiState
+from app.ui.widgets import float_window
 from app.ui.window.layout import Layout
 
 TITLE = "Code view"
@@ -64,11 +65,8 @@ class CodeView:
 
     def __init__(self, renderer: Renderer, imgui_renderer):
         self.renderer = renderer
-        self.editor = TextEditor()
-        self.editor.set_language(TextEditor.Language.glsl())
+        self.editor = glsl_editor()
         self.editor.set_read_only_enabled(True)
-        self.editor.set_palette(TextEditor.get_dark_palette())
-        self.editor.set_show_whitespaces_enabled(False)
         self.formulas = FormulaView(renderer.ctx, imgui_renderer)
         self.widgets = ImguiCodeWidgets(self.formulas)
         self.listing: Listing | None = None
@@ -87,12 +85,8 @@ class CodeView:
     def draw(self, state: UiState, layout: Layout) -> UiState:
         if not state.code.show:
             return state
-        ui = self.widgets
-        visible, still_open = ui.begin_float(TITLE, window_rect(layout))
-        if visible:
-            state = self._contents(state, layout)
-        ui.end_window()
-        return state if still_open else state.with_(code=state.code.with_(show=False))
+        return float_window(state, self.widgets, TITLE, window_rect(layout), lambda s: self._contents(s, layout),
+                            lambda s: s.with_(code=s.code.with_(show=False)))
 
     def _contents(self, state: UiState, layout: Layout) -> UiState:
         variant = Variant.of(state.scene)

@@ -12,11 +12,13 @@ from imgui_bundle.imgui_color_text_edit import TextEditor
 from app.analysis.error_stats import full_scale, legend_ticks
 from app.render.lab import CompileMessage
 from app.ui.analysis.plots import ImguiAnalysisWidgets
+from app.ui.code.editor import glsl_editor
 from app.ui.code.fonts import CODE_FONT_SIZE, code_font
 from app.ui.lab.host import LabHost
 from app.ui.lab.panels import lab_error, lab_messages, lab_toolbar
 from app.ui.lab.state import edited
 from app.ui.state.ui_state import UiState
+from app.ui.widgets import float_window
 from app.ui.window.layout import Layout
 
 TITLE = "Shader lab"
@@ -41,10 +43,7 @@ class LabWindow:
 
     def __init__(self, host: LabHost):
         self.host = host
-        self.editor = TextEditor()
-        self.editor.set_language(TextEditor.Language.glsl())
-        self.editor.set_palette(TextEditor.get_dark_palette())
-        self.editor.set_show_whitespaces_enabled(False)
+        self.editor = glsl_editor()
         self.editor.set_tab_size(4)
         self.editor.set_insert_spaces_on_tabs(True)
         self.widgets = ImguiAnalysisWidgets()
@@ -82,12 +81,8 @@ class LabWindow:
     def draw(self, state: UiState, layout: Layout) -> UiState:
         if not state.lab.show:
             return state
-        ui = self.widgets
-        visible, still_open = ui.begin_float(TITLE, window_rect(layout))
-        if visible:
-            state = self._contents(state)
-        ui.end_window()
-        return state if still_open else state.with_(lab=state.lab.with_(show=False))
+        return float_window(state, self.widgets, TITLE, window_rect(layout), self._contents,
+                            lambda s: s.with_(lab=s.lab.with_(show=False)))
 
     def _contents(self, state: UiState) -> UiState:
         ui = self.widgets

@@ -8,7 +8,7 @@ import re
 from collections.abc import Callable
 
 from app.ui.state.ui_state import UiState
-from app.ui.widgets import Widgets
+from app.ui.widgets import Widgets, float_window
 from app.ui.window.layout import Layout
 
 ELLIPSIS = "…"
@@ -88,11 +88,13 @@ def messages_window(state: UiState, ui: Widgets, layout: Layout) -> UiState:
     """Every message of the session, whole (wrapped), newest last."""
     if not state.show_messages:
         return state
-    visible, still_open = ui.begin_float(TITLE, window_rect(layout))
-    if visible:
-        if not state.messages:
-            ui.text("(no messages yet)", dim=True)
-        for message in state.messages:
-            ui.text(message.text, error=message.error)
-    ui.end_window()
-    return state if still_open else state.with_(show_messages=False)
+    return float_window(state, ui, TITLE, window_rect(layout), lambda s: message_lines(s, ui),
+                        lambda s: s.with_(show_messages=False))
+
+
+def message_lines(state: UiState, ui: Widgets) -> UiState:
+    if not state.messages:
+        ui.text("(no messages yet)", dim=True)
+    for message in state.messages:
+        ui.text(message.text, error=message.error)
+    return state

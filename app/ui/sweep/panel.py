@@ -12,6 +12,7 @@ from app.ui.state.ui_state import CHOOSE, UiState
 from app.ui.sweep.params import parameter, sweep_parameters
 from app.ui.sweep.plan_of import cell_at, cell_caption, planned_sweep
 from app.ui.sweep.state import CANCEL, NO_ROWS, SAVE_SHEET, START, SweepState
+from app.ui.widgets import float_window
 from app.ui.window.layout import Layout
 
 TITLE = "Sweep"
@@ -112,11 +113,14 @@ def sweep_window(state: UiState, ui, layout: Layout) -> UiState:
     """ui: SweepWidgets."""
     if not state.sweep.show:
         return state
-    visible, still_open = ui.begin_float(TITLE, window_rect(layout))
-    if visible:
-        state = controls(state, ui)
-        if state.sweep.plan is not None:
-            progress(state.sweep, ui)
-            state = grid(state, ui)
-    ui.end_window()
-    return state if still_open else state.with_(sweep=state.sweep.with_(show=False))
+    return float_window(state, ui, TITLE, window_rect(layout), lambda s: window_contents(s, ui),
+                        lambda s: s.with_(sweep=s.sweep.with_(show=False)))
+
+
+def window_contents(state: UiState, ui) -> UiState:
+    """The controls, then (once planned) the progress and the grid."""
+    state = controls(state, ui)
+    if state.sweep.plan is not None:
+        progress(state.sweep, ui)
+        state = grid(state, ui)
+    return state
