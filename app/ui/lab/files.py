@@ -18,10 +18,6 @@ SUFFIX = ".glsl"
 MAX_BYTES = 1 << 20   # a lighting function is a few kilobytes; anything this big is the wrong file
 
 
-def with_glsl_suffix(path: str) -> str:
-    return path if Path(path).suffix else path + SUFFIX
-
-
 def read_lighting(path: str) -> str:
     """The text of a .glsl file; OSError naming the file and what is wrong."""
     size = os.path.getsize(path)
@@ -41,11 +37,9 @@ def load_lighting(state: UiState, request: Request, host) -> UiState:
 
 
 def save_lighting(state: UiState, request: Request, host) -> UiState:
-    from app.ui.state.actions import asks_first
-    request = replace(request, path=with_glsl_suffix(request.path))
-    if os.path.isdir(request.path):
-        return host.choose(state, SAVE_LIGHTING)
-    pending = asks_first(state, request, "lighting function")
+    from app.ui.state.actions import save_waits, with_suffix
+    request = replace(request, path=with_suffix(request.path, SUFFIX))
+    pending = save_waits(state, request, host, SAVE_LIGHTING, "lighting function")
     if pending:
         return pending
     write_atomic(request.path, state.lab.current_text)

@@ -52,8 +52,9 @@ def preset_choices() -> tuple[tuple[str, str], ...]:
     return tuple((name, str(path)) for name, path in list_presets([user_presets_dir()]))
 
 
-def with_json_suffix(path: str) -> str:
-    return path if Path(path).suffix else path + ".json"
+def with_suffix(path: str, suffix: str) -> str:
+    """`path`, with `suffix` added where it names none."""
+    return path if Path(path).suffix else path + suffix
 
 
 def asks_first(state: UiState, request: Request, what: str) -> UiState | None:
@@ -62,6 +63,15 @@ def asks_first(state: UiState, request: Request, what: str) -> UiState | None:
         return None
     question = f"{request.path} exists. Replace it with the current {what}?"
     return state.with_(confirm=Confirm(question, replace(request, confirmed=True)))
+
+
+def save_waits(state: UiState, request: Request, host: Host, again: str, what: str) -> UiState | None:
+    """The state to return instead of saving `what` to `request.path`: a
+    folder was chosen, so the chooser (purpose `again`) once more, or a file
+    is there, so the question first. None: write it."""
+    if os.path.isdir(request.path):
+        return host.choose(state, again)
+    return asks_first(state, request, what)
 
 
 def use_mesh(state: UiState, spec: MeshSpec, host: Host, message: str, recent: str | None = None) -> UiState:
@@ -135,10 +145,8 @@ def open_mesh(state: UiState, request: Request, host: Host) -> UiState:
 
 
 def save_scene_to(state: UiState, request: Request, host: Host) -> UiState:
-    request = replace(request, path=with_json_suffix(request.path))
-    if os.path.isdir(request.path):
-        return host.choose(state, SAVE_SCENE)
-    pending = asks_first(state, request, "scene")
+    request = replace(request, path=with_suffix(request.path, ".json"))
+    pending = save_waits(state, request, host, SAVE_SCENE, "scene")
     if pending:
         return pending
     save_scene(state.scene, request.path)
@@ -147,7 +155,7 @@ def save_scene_to(state: UiState, request: Request, host: Host) -> UiState:
 
 
 def save_preset_to(state: UiState, request: Request, host: Host) -> UiState:
-    request = replace(request, path=with_json_suffix(request.path))
+    request = replace(request, path=with_suffix(request.path, ".json"))
     pending = asks_first(state, request, "material")
     if pending:
         return pending
