@@ -2,14 +2,34 @@
 scripted widgets that also record plots, labels and colour bars."""
 from __future__ import annotations
 
+from contextlib import contextmanager
+
+from app.render.targets import OffscreenTarget
 from app.scene.model import Scene
+from app.ui.analysis.draw import AnalysisView
 from app.ui.analysis.state import AnalysisState
 from app.ui.state.ui_state import UiState
+from app.ui.view.draw import View3D
 from ui_support import ScriptedWidgets
 
 
 def analysis_state(scene: Scene | None = None, **analysis) -> UiState:
     return UiState(scene=scene or Scene(), analysis=AnalysisState(**analysis))
+
+
+@contextmanager
+def analysis_views(ctx, clear, width: int, height: int):
+    """(AnalysisView over a View3D clearing to `clear`, a width x height
+    OffscreenTarget to draw into), released afterwards."""
+    view = View3D(ctx, clear)
+    analysis = AnalysisView(view)
+    screen = OffscreenTarget(ctx, width, height)
+    try:
+        yield analysis, screen
+    finally:
+        screen.release()
+        analysis.release()
+        view.release()
 
 
 class ScriptedAnalysisWidgets(ScriptedWidgets):

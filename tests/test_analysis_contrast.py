@@ -15,22 +15,19 @@ from app.analysis.error_stats import error_stats
 from app.mesh.load import load_mesh
 from app.model.output import bayer_matrix, srgb_encode
 from app.model.probe import probe_pixel
-from app.render.targets import OffscreenTarget
 from app.scene.lighting import switch_to_lecture, switch_to_opengl1
 from app.scene.mistakes_text import MISTAKE_TITLES
 from app.scene.model import LECTURE, OPENGL1, Camera, Light, Lighting, Material, MeshSpec, Scene, Transform
 from app.ui.analysis.contrast import (MISTAKE, OPTION, OPTIONS, SHADING, contrast_note, mistake_pair,
                                       option_pair)
-from app.ui.analysis.draw import AnalysisView
 from app.ui.analysis.labels import view_overlay
 from app.ui.analysis.probe_panel import probe_panel
 from app.ui.analysis.state import COMPARE, ERROR, WIPE, ProbeTarget
 from app.ui.analysis.view_rows import view_mode_rows
 from app.ui.state.settings import Settings
-from app.ui.view.draw import View3D
 from app.ui.view.panes import view_panes
 from app.ui.window.layout import Layout
-from analysis_support import ScriptedAnalysisWidgets, analysis_state
+from analysis_support import ScriptedAnalysisWidgets, analysis_state, analysis_views
 from test_analysis_probe import numbers, rows_per_light
 
 LAYOUT = Layout(640.0, 360.0, 20.0, 22.0, side_width=190.0)
@@ -143,13 +140,8 @@ def test_compare_labels_name_each_side():
 
 @pytest.fixture(scope="module")
 def views(gl_context):
-    view = View3D(gl_context, CLEAR)
-    analysis = AnalysisView(view)
-    screen = OffscreenTarget(gl_context, 640, 360)
-    yield analysis, screen
-    screen.release()
-    analysis.release()
-    view.release()
+    with analysis_views(gl_context, CLEAR, 640, 360) as made:
+        yield made
 
 
 def draw(views, state):

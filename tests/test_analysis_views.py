@@ -10,15 +10,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from app.render.targets import OffscreenTarget
 from app.scene.model import Light, Material, MeshSpec, Scene
 from app.ui.analysis.state import COMPARE, ERROR, WIPE, ProbeTarget
-from app.ui.analysis.draw import AnalysisView, pane_scene
+from app.ui.analysis.draw import pane_scene
 from app.ui.window.layout import Layout
 from app.ui.view.panes import view_panes
 from app.ui.state.settings import Settings
-from app.ui.view.draw import View3D
-from analysis_support import analysis_state
+from analysis_support import analysis_state, analysis_views
 
 LAYOUT = Layout(640.0, 360.0, 20.0, 22.0, side_width=190.0)
 SCENE = Scene(mesh=MeshSpec("builtin:icosphere:2"), lights=(Light(position=(1.5, 1.0, 2.5)),),
@@ -28,13 +26,8 @@ CLEAR = (0.16, 0.16, 0.17)
 
 @pytest.fixture(scope="module")
 def views(gl_context):
-    view = View3D(gl_context, CLEAR)
-    analysis = AnalysisView(view)
-    screen = OffscreenTarget(gl_context, 640, 360)
-    yield analysis, screen
-    screen.release()
-    analysis.release()
-    view.release()
+    with analysis_views(gl_context, CLEAR, 640, 360) as made:
+        yield made
 
 
 def state_for(**analysis):

@@ -27,7 +27,7 @@ from app.ui.lab.panels import LOAD, RESET, SAVE, drawing_line, lab_toolbar
 from app.ui.lab.state import DEBOUNCE_S, LabState, compiled, drawing_text, due, edited, exact_lighting
 from app.ui.state.actions import run_requests
 from app.ui.state.ui_state import CHOOSE, UiState
-from ui_support import ScriptedWidgets
+from ui_support import ScriptedWidgets, TextureBook
 
 SPOT = Light(type="spot", position=(0.5, 2.0, 2.0), direction=(-0.2, -0.7, -0.7), cutoff_deg=25.0, exponent=4.0)
 
@@ -238,20 +238,6 @@ def test_a_message_at_a_line_is_clicked_to_show_that_line():
     assert lab_messages(state, ui) == 12
     assert ("text", "error: unresolved reference", True) in ui.seen
     assert lab_messages(state, ScriptedWidgets()) is None
-
-
-class TextureBook:
-    """The imgui renderer's texture registry, as LabHost uses it."""
-
-    def __init__(self):
-        self.textures = {}
-
-    def register_texture(self, texture):
-        self.textures[texture.glo] = texture
-        return texture.glo
-
-    def forget_texture(self, texture):
-        self.textures.pop(texture.glo, None)
 
 
 def test_the_lab_host_compiles_when_due_and_a_function_that_fails_in_another_mode_leaves_it_exact(gl_context):

@@ -17,7 +17,8 @@ import time
 
 import numpy as np
 
-from ui_support import close_explorer, frames, open_explorer, screen_after_frame, window_test, xvfb_display  # noqa: F401
+from ui_support import (close_explorer, frames, left_click, open_explorer, screen_after_frame,  # noqa: F401
+                        window_test, xvfb_display)
 
 
 class Mods:
@@ -27,13 +28,7 @@ class Mods:
 
 def click(config, rect, settle: int = 3) -> None:
     """A left click at the middle of rect (x0, y0, x1, y1), window units."""
-    x, y, wnd = (rect[0] + rect[2]) / 2, (rect[1] + rect[3]) / 2, config.wnd
-    wnd.mouse_position_event_func(x, y, 0, 0)
-    frames(config, 2)
-    wnd.mouse_press_event_func(x, y, wnd.mouse.left)
-    frames(config, 1)
-    wnd.mouse_release_event_func(x, y, wnd.mouse.left)
-    frames(config, settle)
+    left_click(config, (rect[0] + rect[2]) / 2, (rect[1] + rect[3]) / 2, settle=settle)
 
 
 def press(config, key_name: str, **mods) -> None:
@@ -81,6 +76,13 @@ def save(image: np.ndarray, path) -> None:
 def no_markers(config):
     from dataclasses import replace
     config.state = config.state.with_(settings=replace(config.state.settings, show_light=False))
+
+
+def open_lab(config):
+    """View > Shader lab, the light's marker hidden; the lab's window."""
+    no_markers(config)
+    menu(config, "View", "Shader lab")
+    return config.code_tools.lab_window
 
 
 @window_test
@@ -156,10 +158,8 @@ def test_shader_lab_survives_bad_edits_and_the_last_good_program_draws(tmp):
 
     config = open_explorer()
     try:
-        no_markers(config)
-        menu(config, "View", "Shader lab")
+        lab_window = open_lab(config)
         assert config.state.lab.show
-        lab_window = config.code_tools.lab_window
         assert lab_window.editor.get_text().rstrip("\n") == exact_lighting().rstrip("\n")
         exact = view_pixels(config)
         background = exact[0, 0]
@@ -233,9 +233,7 @@ def test_shader_lab_saves_and_loads_glsl_files(tmp):
 
     config = open_explorer()
     try:
-        no_markers(config)
-        menu(config, "View", "Shader lab")
-        lab_window = config.code_tools.lab_window
+        lab_window = open_lab(config)
         exact = view_pixels(config)
         lab_window.widgets.rects = {}
         frames(config, 1)

@@ -5,9 +5,6 @@ and in the real window (pyglet under Xvfb, real X clicks from xdotool) the
 menu item opens the folder chooser whose OK writes the files."""
 from __future__ import annotations
 
-import os
-import shutil
-import subprocess
 from dataclasses import replace
 from pathlib import Path
 
@@ -20,7 +17,8 @@ from app.ui.panels.menu import menu_panel
 from app.ui.state.actions import run_requests
 from app.ui.state.settings import Settings
 from app.ui.state.ui_state import CHOOSE, EXPORT_GLSL, UiState
-from ui_support import ScriptedWidgets, close_explorer, frames, open_explorer, window_test, xvfb_display  # noqa: F401
+from ui_support import (ScriptedWidgets, close_explorer, frames, need_xdotool, open_explorer, window_test,  # noqa: F401
+                        x_click, xvfb_display)
 
 PROGRAM_FILES = ["README.txt", "mesh.frag", "mesh.vert"]
 
@@ -103,30 +101,20 @@ def test_a_file_in_the_way_is_one_red_line(state, tmp_path):
     assert failed.status.error and "not a folder" in failed.status.text and blocker.read_text() == "x"
 
 
-def click(config, rect, frames_after: int = 4) -> None:
-    """A real X click at the middle of a widget's recorded rectangle."""
-    ox, oy = config.wnd.position
-    x0, y0, x1, y1 = rect
-    subprocess.run(["xdotool", "mousemove", str(ox + int((x0 + x1) / 2)), str(oy + int((y0 + y1) / 2)),
-                    "click", "1"], check=True, env=os.environ)
-    frames(config, frames_after)
-
-
 @window_test
 def test_file_menu_exports_through_the_folder_chooser(tmp):
-    if shutil.which("xdotool") is None:
-        raise AssertionError("xdotool is not installed: ./install.sh installs it")
+    need_xdotool()
     config = open_explorer()
     try:
         config.widgets.rects = {}
         frames(config, 2)
-        click(config, config.widgets.rects["File"])
-        click(config, config.widgets.rects["Export GLSL..."])
+        x_click(config, config.widgets.rects["File"])
+        x_click(config, config.widgets.rects["Export GLSL..."])
         dialog = config.state.dialog
         assert dialog is not None and dialog.purpose == EXPORT_GLSL and dialog.mode == "folder"
         config.state = config.state.with_(dialog=replace(dialog, folder=str(tmp)))  # typing a path is tested elsewhere
         frames(config, 3)
-        click(config, config.widgets.rects["Choose this folder"])
+        x_click(config, config.widgets.rects["Choose this folder"])
         assert config.state.dialog is None
         assert listing(tmp / "glsl-phong") == PROGRAM_FILES
         assert "Exported GLSL" in config.state.status.text and not config.state.status.error

@@ -264,19 +264,13 @@ def test_mouse_drag_through_window_callbacks_moves_slider(app):
 
 def test_scripted_track_positions_match_imgui_logarithmic_slider(app):
     """tests/ui_support.Track models ImGui's slider mapping; check it against ImGui's own."""
-    from ui_support import Track
+    from ui_support import Track, left_click
 
-    wnd = app.wnd
     sx0, sy0, sx1, sy1 = app.slider_rect
     x, y = (sx0 + sx1) // 2, (sy0 + sy1) // 2  # the track's centre: ratio 0.5 whatever the grab size
     app.log_range, app.value = 2048.0, 1.0
     try:
-        wnd.mouse_position_event_func(x, y, 0, 0)
-        run_frames(app, 2)
-        wnd.mouse_press_event_func(x, y, wnd.mouse.left)
-        run_frames(app, 2)
-        wnd.mouse_release_event_func(x, y, wnd.mouse.left)
-        run_frames(app, 2)
+        left_click(app, x, y, hold=2, settle=2, run=run_frames)
         expected = Track(0.5).value(0.0, 2048.0, "%.1f", log=True)
         assert abs(app.value - expected) < 0.05 * expected, (app.value, expected)
     finally:

@@ -19,8 +19,8 @@ import pytest
 
 from render_checks import colour_range_3x3
 from test_ui_window import bring_into_view, render_command, view_region
-from ui_support import ScriptedWidgets, close_explorer, frames, open_explorer, screen_after_frame, window_test, \
-    xvfb_display  # noqa: F401
+from ui_support import ScriptedWidgets, close_explorer, frames, left_click, open_explorer, screen_after_frame, \
+    window_test, xvfb_display  # noqa: F401
 
 
 NO_MODS = type("Mods", (), {"ctrl": False, "shift": False, "alt": False})()
@@ -41,13 +41,7 @@ def keep_shot(config, tmp: Path, name: str, for_docs: bool = True) -> None:
 def click(config, label: str) -> None:
     """Press and release the left button on a panel widget, through the WindowConfig callbacks."""
     x0, y0, x1, y1 = bring_into_view(config, label)
-    x, y, wnd = (x0 + min(x1, x0 + 40)) / 2, (y0 + y1) / 2, config.wnd
-    wnd.mouse_position_event_func(x, y, 0, 0)
-    frames(config, 2)
-    wnd.mouse_press_event_func(x, y, wnd.mouse.left)
-    frames(config, 1)
-    wnd.mouse_release_event_func(x, y, wnd.mouse.left)
-    frames(config, 3)
+    left_click(config, (x0 + min(x1, x0 + 40)) / 2, (y0 + y1) / 2)
 
 
 def assert_view_is_render(config, tmp: Path, name: str) -> np.ndarray:

@@ -7,9 +7,6 @@ click on a cell adopts its scene. In the real window (pyglet under Xvfb, real
 X clicks from xdotool) the View menu opens it and the grid fills in."""
 from __future__ import annotations
 
-import os
-import shutil
-import subprocess
 import time
 
 import numpy as np
@@ -23,7 +20,8 @@ from app.ui.sweep.panel import sweep_window
 from app.ui.sweep.state import CANCEL, SAVE_SHEET, START, SweepState
 from app.ui.window.layout import Layout
 from sweep_support import ScriptedSweepWidgets
-from ui_support import close_explorer, frames, open_explorer, screen_after_frame, window_test, xvfb_display  # noqa: F401
+from ui_support import (TextureBook, close_explorer, frames, need_xdotool, open_explorer, screen_after_frame,  # noqa: F401
+                        window_test, x_click, xvfb_display)
 
 LAYOUT = Layout(1280, 720, 20, 22)
 SPOT = Scene(lights=(Light(type="spot", position=(0.0, 0.0, 3.0), cutoff_deg=25.0, edge_deg=5.0),))
@@ -114,20 +112,6 @@ def test_closing_the_window_hides_it():
     assert not state.sweep.show
 
 
-class Textures:
-    """The ImguiRenderer's side of the controller: registered textures by GL name."""
-
-    def __init__(self):
-        self.live = {}
-
-    def register_texture(self, texture):
-        self.live[texture.glo] = texture
-        return texture.glo
-
-    def forget_texture(self, texture):
-        del self.live[texture.glo]
-
-
 def run_until_done(controller, state: UiState, timeout: float = 120.0) -> UiState:
     deadline = time.monotonic() + timeout
     state = controller.frame(state, LAYOUT)
@@ -141,13 +125,13 @@ def run_until_done(controller, state: UiState, timeout: float = 120.0) -> UiStat
 @pytest.fixture
 def controller(gl_context):
     from app.ui.sweep.controller import SweepController
-    textures = Textures()
+    textures = TextureBook()
     made = SweepController(gl_context, textures, jobs=2)
     made.widgets = ScriptedSweepWidgets()
     made.textures_seen = textures
     yield made
     made.release()
-    assert not textures.live, "textures left registered"
+    assert not textures.textures, "textures left registered"
 
 
 def test_controller_renders_each_cell_as_render_does_and_saves_the_sheet(controller, pool, tmp_path):
@@ -160,7 +144,7 @@ def test_controller_renders_each_cell_as_render_does_and_saves_the_sheet(control
     assert done.sweep.finished == 4 and done.sweep.complete and not done.sweep.error
     assert "Sweep done" in done.status.text
     for cell in cells(plan):
-        texture = controller.textures_seen.live[done.sweep.thumbnail(cell.index)]
+        texture = controller.textures_seen.textures[done.sweep.thumbnail(cell.index)]
         shown_pixels = np.frombuffer(texture.read(), np.uint8).reshape(36, 48, 3)
         assert np.array_equal(shown_pixels, pool.render(cell.scene, float_target=False)), cell.index
     sheet = tmp_path / "sheet"
@@ -181,7 +165,7 @@ def test_controller_cancels_and_a_new_render_forgets_the_old_cells(controller):
     assert not cancelled.sweep.complete
     small = make_sweep(SPOT, ["shading=flat,phong"], "32x24")
     done = run_until_done(controller, cancelled.with_(sweep=cancelled.sweep.with_(plan=small, command=START)))
-    assert done.sweep.finished == 2 and len(controller.textures_seen.live) == 2
+    assert done.sweep.finished == 2 and len(controller.textures_seen.textures) == 2
 
 
 def test_save_before_the_sweep_is_finished_is_refused(controller, tmp_path):
@@ -190,14 +174,6 @@ def test_save_before_the_sweep_is_finished_is_refused(controller, tmp_path):
 
 
 # -- the real window -----------------------------------------------------------
-
-def click(config, rect, frames_after: int = 4) -> None:
-    ox, oy = config.wnd.position
-    x0, y0, x1, y1 = rect
-    subprocess.run(["xdotool", "mousemove", str(ox + int((x0 + x1) / 2)), str(oy + int((y0 + y1) / 2)),
-                    "click", "1"], check=True, env=os.environ)
-    frames(config, frames_after)
-
 
 def wait_for_sweep(config, timeout: float = 120.0) -> None:
     deadline = time.monotonic() + timeout
@@ -213,33 +189,32 @@ def test_sweep_window_renders_adopts_and_saves_in_the_real_window(tmp):
     from PIL import Image
     from app.sweep.sheet import read_sheet_json
 
-    if shutil.which("xdotool") is None:
-        raise AssertionError("xdotool is not installed: ./install.sh installs it")
+    need_xdotool()
     config = open_explorer()
     try:
         config.widgets.rects, config.sweeps.widgets.rects = {}, {}
         frames(config, 2)
-        click(config, config.widgets.rects["View"])
-        click(config, config.widgets.rects["Sweep..."])
+        x_click(config, config.widgets.rects["View"])
+        x_click(config, config.widgets.rects["Sweep..."])
         assert config.state.sweep.show
         sweep = config.state.sweep.with_(rows="shading mode", row_values="gouraud,phong")
         config.state = config.state.with_(sweep=sweep)
         frames(config, 2)
-        click(config, config.sweeps.widgets.rects["Render"], frames_after=3)
+        x_click(config, config.sweeps.widgets.rects["Render"], frames_after=3)
         assert config.state.sweep.plan.shape == (2, 3)
         wait_for_sweep(config)
         Image.fromarray(screen_after_frame(config)).save(tmp / "sweep-window.png")
         plan = config.state.sweep.plan
-        click(config, config.sweeps.widgets.rects["##cell1,2"])   # α = 100, Phong
+        x_click(config, config.sweeps.widgets.rects["##cell1,2"])   # α = 100, Phong
         assert config.state.scene.material.shininess == 100 and config.state.scene.shading == "phong"
         assert config.state.scene == cells(plan)[5].scene.with_(image=config.state.scene.image)
-        click(config, config.sweeps.widgets.rects["Save sheet..."])
+        x_click(config, config.sweeps.widgets.rects["Save sheet..."])
         dialog = config.state.dialog
         assert dialog is not None and dialog.purpose == SAVE_SHEET and dialog.name == "sweep.png"
         from dataclasses import replace
         config.state = config.state.with_(dialog=replace(dialog, folder=str(tmp)))
         frames(config, 3)
-        click(config, config.widgets.rects["Save"], frames_after=3)
+        x_click(config, config.widgets.rects["Save"], frames_after=3)
         data = read_sheet_json(tmp / "sweep.png")
         assert [v["key"] for v in data["sweep"]["vary"]] == ["material.shininess", "shading"]
         assert "Saved sheet" in config.state.status.text

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 import os
-import shutil
 import subprocess
 from dataclasses import replace
 
@@ -31,7 +30,8 @@ from app.ui.world.geometry import (EDGE_COLOUR, FRUSTUM_COLOUR, RIM_SEGMENTS, co
 from app.ui.world.handle import handle_matrix, light_from_handle
 from app.ui.world.panel import view_gizmo, world_window
 from app.ui.world.state import MOVE, TURN, WorldState
-from ui_support import close_explorer, frames, open_explorer, screen_after_frame, window_test, xvfb_display  # noqa: F401
+from ui_support import (close_explorer, frames, need_xdotool, open_explorer, screen_after_frame,  # noqa: F401
+                        window_test, xvfb_display)
 from world_support import ScriptedWorldWidgets
 
 LAYOUT = Layout(1280, 720, 20, 22)
@@ -216,8 +216,7 @@ def drag_gizmo_x_arrow(config, view, projection, rect, light_position) -> None:
 @window_test
 def test_world_view_shows_the_scene_and_its_gizmo_drags_the_light(tmp):
     from PIL import Image
-    if shutil.which("xdotool") is None:
-        raise AssertionError("xdotool is not installed: ./install.sh installs it")
+    need_xdotool()
     config = open_explorer()
     try:
         lights = (Light(type="spot", position=(0.8, 0.9, 1.6), direction=(-0.4, -0.4, -0.8), edge_deg=5.0),)

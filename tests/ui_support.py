@@ -121,6 +121,50 @@ def loaded(config) -> int:
     return 1 + frames_until(config, lambda: config.state.loading is None and not config.host.loading)
 
 
+def need_xdotool() -> None:
+    """Fail (in a window test's child process) where real X input cannot be sent."""
+    if shutil.which("xdotool") is None:
+        raise AssertionError("xdotool is not installed: ./install.sh installs it")
+
+
+def x_click(config, rect, frames_after: int = 4) -> None:
+    """A real X click (xdotool) at the middle of a widget's recorded rectangle
+    (x0, y0, x1, y1, window units), then `frames_after` frames."""
+    ox, oy = config.wnd.position
+    x0, y0, x1, y1 = rect
+    subprocess.run(["xdotool", "mousemove", str(ox + int((x0 + x1) / 2)), str(oy + int((y0 + y1) / 2)),
+                    "click", "1"], check=True, env=os.environ)
+    frames(config, frames_after)
+
+
+def left_click(config, x: float, y: float, hold: int = 1, settle: int = 3, run=frames) -> None:
+    """Press and release the left button at (x, y), window units, through the
+    WindowConfig's callbacks: `run(config, n)` runs the frames between (two to
+    see the pointer, `hold` with the button down, `settle` after)."""
+    wnd = config.wnd
+    wnd.mouse_position_event_func(x, y, 0, 0)
+    run(config, 2)
+    wnd.mouse_press_event_func(x, y, wnd.mouse.left)
+    run(config, hold)
+    wnd.mouse_release_event_func(x, y, wnd.mouse.left)
+    run(config, settle)
+
+
+class TextureBook:
+    """The imgui renderer's texture registry, as the window's tools use it:
+    `textures` holds the registered ones by GL name; forgetting one twice fails."""
+
+    def __init__(self):
+        self.textures = {}
+
+    def register_texture(self, texture):
+        self.textures[texture.glo] = texture
+        return texture.glo
+
+    def forget_texture(self, texture):
+        del self.textures[texture.glo]
+
+
 def screen_after_frame(config, before_ui: bool = False) -> np.ndarray:
     """Run one frame and return the window's pixels (read before the swap):
     after the UI pass, or with `before_ui` after the 3D pass only, before the
