@@ -14,7 +14,7 @@ from app.bench.timing import FrameClock, FrameTimes
 from app.bench.uber import draw_uber
 from app.model.sphere import render_sphere_truth
 from app.render.context import max_framebuffer_size
-from app.render.current import made_current, new_headless_context, release_headless_current
+from app.render.current import made_current, new_headless_context, release_all
 from app.render.headless import check_image_size
 from app.render.renderer import Renderer
 
@@ -121,12 +121,7 @@ class Bench:
                            self.target.width, self.target.height, times, error)
 
     def close(self) -> None:
-        with made_current(self.ctx):
-            self.target.release()
-            self.renderer.release()
-            if self._owns_ctx:
-                self.ctx.release()
-                release_headless_current()  # a destroyed context stays current until unbound
+        release_all(self.ctx, (self.target, self.renderer), self._owns_ctx)
 
     def __enter__(self) -> "Bench":
         return self

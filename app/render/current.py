@@ -112,6 +112,17 @@ def made_current(ctx: moderngl.Context):
         yield ctx
 
 
+def release_all(ctx: moderngl.Context, resources, owns_ctx: bool) -> None:
+    """Release `resources` (in order) with `ctx` current, then `ctx` itself
+    where its holder made it."""
+    with made_current(ctx):
+        for resource in resources:
+            resource.release()
+        if owns_ctx:
+            ctx.release()
+            release_headless_current()  # a destroyed context stays current until unbound
+
+
 def new_headless_context() -> moderngl.Context:
     """A standalone EGL context, made with a window's context set aside (EGL
     cannot become current over GLX); it is current when this returns unless a

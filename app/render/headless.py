@@ -5,7 +5,7 @@ import moderngl
 import numpy as np
 
 from app.render.context import max_framebuffer_size
-from app.render.current import made_current, new_headless_context, release_headless_current
+from app.render.current import made_current, new_headless_context, release_all
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.scene.errors import SceneError
@@ -69,12 +69,7 @@ class HeadlessRenderer:
     def close(self) -> None:
         if self.ctx is None:
             return
-        with made_current(self.ctx):
-            self.renderer.release()
-            self.target.release()
-            if self._owns_ctx:
-                self.ctx.release()
-                release_headless_current()  # a destroyed context stays current until unbound
+        release_all(self.ctx, (self.renderer, self.target), self._owns_ctx)
         self.ctx = None
 
     def __enter__(self) -> "HeadlessRenderer":
