@@ -47,9 +47,15 @@ class ProgramCache:
     def __init__(self, ctx: moderngl.Context, includes: tuple[str, ...] = ("phong", "face", "fullscreen", "output")):
         self.ctx = ctx
         self._programs: dict[tuple, moderngl.Program] = {}
-        for name in includes:
-            ctx.includes[name] = shader_source(name)
+        self._includes = {name: shader_source(name) for name in includes}
+        for name, text in self._includes.items():
+            ctx.includes[name] = text
         self.compile_count = 0  # for tests: sliders must never recompile
+
+    def include(self, name: str) -> str:
+        """The text the programs get for `#include "name"` (read once, here: the
+        Code view asks every frame)."""
+        return self._includes[name]
 
     def get(self, name: str, defines: dict[str, str], geometry: bool = False) -> moderngl.Program:
         key = (name, tuple(sorted(defines.items())), geometry)

@@ -12,7 +12,7 @@ from app.mesh.load import load_mesh
 from app.mesh.model import PreparedMesh
 from app.render.frame import FrameMatrices, clear_colour, cull_mode, frame_uniforms, output_uniforms
 from app.render.gpu_mesh import GpuMesh
-from app.render.programs import LIGHTING_INCLUDE, ProgramCache, shader_source
+from app.render.programs import LIGHTING_INCLUDE, ProgramCache
 from app.render.uniforms import set_uniforms, written_values
 from app.render.variant import Variant
 from app.scene.model import MeshSpec, Scene
@@ -106,7 +106,7 @@ class Renderer:
         """The text of the lighting function in `frame_program(variant)`."""
         if self.lighting_override is not None and self.lighting_override.program(variant) is not None:
             return self.lighting_override.source
-        return shader_source(LIGHTING_INCLUDE)
+        return self.programs.include(LIGHTING_INCLUDE)
 
     def frame_uniforms(self, scene: Scene, viewport: tuple[int, int, int, int]) -> dict:
         """Every uniform `draw(scene, …, viewport)` writes, by name, with the
