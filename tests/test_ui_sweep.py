@@ -170,7 +170,8 @@ def test_controller_cancels_and_a_new_render_forgets_the_old_cells(controller):
 
 def test_save_before_the_sweep_is_finished_is_refused(controller, tmp_path):
     state = controller.frame(UiState(scene=SPOT).ask(SAVE_SHEET, str(tmp_path / "x.png")), LAYOUT)
-    assert state.status.error and not (tmp_path / "x.png").exists()
+    assert state.status.error and state.status.text == "The sweep is not finished: nothing to save"
+    assert not (tmp_path / "x.png").exists() and not any(r.kind == SAVE_SHEET for r in state.requests)
 
 
 # -- the real window -----------------------------------------------------------
