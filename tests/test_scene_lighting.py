@@ -19,6 +19,8 @@ REFUSED = [
     ({"lighting": {"gamma": 2.2}}, "lighting.gamma"),
     ({"lighting": "opengl2"}, "lighting"),
     ({"lighting": 1}, "lighting"),
+    ({"lighting": []}, "lighting"),   # unhashable: once a TypeError (found by test_fuzz_scene)
+    ({"lighting": ["lecture"]}, "lighting"),
     ({"lighting": {"mistakes": ["no_normalize"]}}, "lighting.mistakes[0]"),
     ({"lighting": {"mistakes": ["no_renormalize", "no_renormalize"]}}, "lighting.mistakes[1]"),
     ({"lighting": {"mistakes": "no_renormalize"}}, "lighting.mistakes"),

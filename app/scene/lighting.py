@@ -33,7 +33,7 @@ def read_mistakes(value: Any, where: Where) -> tuple[str, ...]:
 def read_lighting(value: Any, where: Where) -> Lighting:
     """An object of options, or the shorthand "lecture" / "opengl1"."""
     if isinstance(value, str) or not isinstance(value, Mapping):
-        if value in LIGHTING_SHORTHANDS:
+        if isinstance(value, str) and value in LIGHTING_SHORTHANDS:   # a list is not a key: no TypeError
             return LIGHTING_SHORTHANDS[value]
         names = " or ".join(f'"{name}"' for name in LIGHTING_SHORTHANDS)
         where.fail(f"expected an object or {names}, got {describe(value)}")
