@@ -17,6 +17,7 @@ from app.ui.analysis.view_rows import error_text, view_mode_rows
 from app.ui.analysis.window import analysis_window
 from app.ui.analysis.curves_panel import curves_panel
 from app.ui.analysis.labels import view_overlay
+from app.ui.state.ui_state import FrameStats
 from app.ui.view.panes import view_panes
 from analysis_support import ScriptedAnalysisWidgets, analysis_state
 
@@ -107,10 +108,10 @@ def test_analysis_window_holds_probe_and_plots_and_closes():
 
 
 def test_compare_labels_name_each_pane():
-    state = analysis_state(SCENE, view_mode=COMPARE, pane_ms=(("flat", 1.5), ("phong", 2.25)))
+    state = analysis_state(SCENE, view_mode=COMPARE).with_(stats=FrameStats(None, None, True, 24.56))
     _, ui = run(view_overlay, state, None, (), LAYOUT)
     panes = view_panes(LAYOUT, state.analysis)
-    assert [t for _, _, t in ui.labels] == ["Flat  1.50 ms", "Gouraud", "Phong  2.25 ms"]
+    assert [t for _, _, t in ui.labels] == ["Flat", "Gouraud", "Phong", "all 3 panes, one frame: frame 24.6 ms (wall)"]
     for (x, y, _), pane in zip(ui.labels, panes):
         px, py, pw, _ = pane.rect
         assert px <= x < px + pw / 2 and py <= y < py + 20

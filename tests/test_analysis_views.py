@@ -55,8 +55,11 @@ def draw(views, state):
     return state, screen.read()
 
 
-def test_compare_panes_are_each_modes_render(views, pool):
+def test_compare_panes_are_each_modes_render(views, pool, monkeypatch):
+    finishes = []
+    monkeypatch.setattr(views[0].ctx, "finish", lambda: finishes.append(1), raising=False)
     state, image = draw(views, state_for(view_mode=COMPARE))
+    monkeypatch.undo()
     panes = view_panes(LAYOUT, state.analysis)
     for pane in panes:
         expected = pool.render(SCENE.with_(shading=pane.shading), *pane.size, float_target=False)
@@ -64,7 +67,7 @@ def test_compare_panes_are_each_modes_render(views, pool):
         assert np.abs(shown.astype(int) - expected).max() <= 2, pane.shading
     gap = region(image, (panes[0].viewport[0] + panes[0].viewport[2], 22, 1, 318))
     assert np.all(np.abs(gap.astype(int) - np.round(np.array(CLEAR) * 255)) <= 1)
-    assert [m for m, _ in state.analysis.pane_ms] == ["flat", "gouraud", "phong"]
+    assert finishes == []     # the panes are not timed one by one (a finish each stalls the frame)
     flat, gouraud = (region(image, p.viewport) for p in panes[:2])
     assert len(np.unique(flat.reshape(-1, 3), axis=0)) < len(np.unique(gouraud.reshape(-1, 3), axis=0))
 

@@ -93,7 +93,6 @@ def test_compare_panes_are_the_render_commands_pictures(tmp):
             shown = region(config, window, pane.viewport).astype(int)
             assert shown.shape == expected.shape
             assert np.abs(shown - expected).max() <= 2, f"{pane.shading} pane differs from the render command"
-        assert [m for m, _ in config.state.analysis.pane_ms] == ["flat", "gouraud", "phong"]
         xdo(config, "key", "v")
         xdo(config, "key", "v")                                    # Error -> Single
         assert config.state.analysis.view_mode == SINGLE

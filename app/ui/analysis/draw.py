@@ -6,8 +6,7 @@ float64 model, the error numbers from the GPU pictures, both only when the
 scene, the probed pixel or the size changed."""
 from __future__ import annotations
 
-import time
-from collections import deque
+from dataclasses import replace
 
 import moderngl
 
@@ -17,33 +16,18 @@ from app.model.transforms import projection_matrix
 from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
 from app.render.wipe import Wipe
-from app.ui.analysis.state import COMPARE, COMPARE_MODES, ERROR, WIPE, AnalysisState, ProbeTarget
+from app.ui.analysis.state import COMPARE, ERROR, WIPE, AnalysisState, ProbeTarget
 from app.ui.window.layout import Layout
 from app.ui.view.panes import Pane, view_panes
 from app.ui.state.ui_state import UiState
 from app.ui.view.draw import View3D
 
 
-AVERAGE_FRAMES = 20
-
-
-class PaneClock:
-    """Wall-clock milliseconds per compare pane, the GL finished before and
-    after each (timer queries miss llvmpipe's worker threads), averaged."""
-
-    def __init__(self, ctx: moderngl.Context, names):
-        self.ctx = ctx
-        self.history = {name: deque(maxlen=AVERAGE_FRAMES) for name in names}
-
-    def time(self, name: str, draw) -> None:
-        self.ctx.finish()
-        start = time.perf_counter()
-        draw()
-        self.ctx.finish()
-        self.history[name].append((time.perf_counter() - start) * 1e3)
-
-    def timings(self) -> tuple[tuple[str, float], ...]:
-        return tuple((name, sum(h) / len(h)) for name, h in self.history.items() if h)
+def shifted(viewport, origin) -> tuple[int, int, int, int]:
+    """A window viewport in a framebuffer whose (0, 0) is the window's
+    `origin` (the 3D view's own target starts at the view's corner)."""
+    left, bottom, width, height = viewport
+    return left - origin[0], bottom - origin[1], width, height
 
 
 def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
@@ -62,24 +46,35 @@ class AnalysisView:
         self.error_map = ErrorMap(view.renderer)
         self.wipe = Wipe(view.renderer)
         self.probe_overlay = ProbeOverlay(view.ctx, view.renderer.programs)
-        self.pane_clock = PaneClock(view.ctx, COMPARE_MODES)
         self._probe_key, self._probe = None, None
         self.probe_count = 0        # for tests: probes only when something changed
 
-    def draw(self, state: UiState, screen: moderngl.Framebuffer, layout: Layout) -> UiState:
-        """Draw the current view mode into `screen`; the state with fresh probe and error numbers."""
+    def draw(self, state: UiState, screen: moderngl.Framebuffer, layout: Layout, origin=(0, 0),
+             view_target: bool = False) -> UiState:
+        """Draw the current view mode into `screen`; the state with fresh probe and error numbers.
+        `view_target`: `screen` is the 3D view's own target (its (0, 0) at the
+        window's `origin`, multisampled as the settings ask), timed by the caller."""
         analysis = state.analysis
-        panes = view_panes(layout, analysis)
+        panes = [replace(pane, viewport=shifted(pane.viewport, origin)) for pane in view_panes(layout, analysis)]
         if analysis.view_mode in (COMPARE, ERROR):
-            with self.view.timer.span("scene"):
-                state = (self._draw_compare(state, screen, panes, layout.viewport()) if analysis.view_mode == COMPARE
-                         else self._draw_error(state, screen, panes[0]))
+            if view_target:
+                state = self._draw_analysis(state, screen, panes, shifted(layout.viewport(), origin))
+            else:
+                with self.view.timer.span("scene"):
+                    state = self._draw_analysis(state, screen, panes, layout.viewport())
+        elif view_target:
+            self.view.draw_scene(state, state.scene, screen, panes[0].viewport)
         else:
             self.view.draw(state, screen, panes[0].viewport)
         state = self._update_probe(state, panes)
         self._draw_probe(state, screen, panes)
         self.ctx.enable_only(moderngl.NOTHING)
         return state
+
+    def _draw_analysis(self, state: UiState, screen, panes: list[Pane], view_viewport) -> UiState:
+        if state.analysis.view_mode == COMPARE:
+            return self._draw_compare(state, screen, panes, view_viewport)
+        return self._draw_error(state, screen, panes[0])
 
     # -- view modes -----------------------------------------------------------
 
@@ -88,12 +83,12 @@ class AnalysisView:
         if analysis.compare_layout == WIPE:
             self.wipe.draw(state.scene, analysis.wipe_modes, analysis.wipe_split, screen, panes[0].viewport)
             return state
+        # No finish per pane: the panes are timed together, as the whole
+        # frame's wall time (or the 3D pass's timer query) in the status line.
         self._clear_view(screen, layout_viewport)
         for pane in panes:
-            scene = state.scene.with_(shading=pane.shading)
-            self.pane_clock.time(pane.shading, lambda: self._draw_scene(state, scene, screen, pane.viewport))
-        timings = self.pane_clock.timings()
-        return state if timings == analysis.pane_ms else state.with_(analysis=analysis.with_(pane_ms=timings))
+            self._draw_scene(state, state.scene.with_(shading=pane.shading), screen, pane.viewport)
+        return state
 
     def _clear_view(self, screen, viewport) -> None:
         """The gaps between panes: the window is not cleared as a whole."""

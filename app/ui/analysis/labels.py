@@ -1,4 +1,4 @@
-"""Labels over the 3D view: each compare pane's mode (and GPU time), the
+"""Labels over the 3D view: each compare pane's mode (and the frame time of all three), the
 wipe's two modes, the error view's colour legend and numbers, and N, L, V, R
 at the tips of the probe's arrows. ui: AnalysisWidgets (window units)."""
 from __future__ import annotations
@@ -8,21 +8,23 @@ import numpy as np
 from app.analysis.error_stats import full_scale, heat_lut, legend_ticks
 from app.model.transforms import projection_matrix
 from app.model.probe_arrows import arrow_length, eye_to_pixel, probe_arrows
-from app.ui.analysis.state import COMPARE, ERROR, WIPE
+from app.ui.analysis.state import COMPARE, COMPARE_MODES, ERROR, WIPE
 from app.ui.window.layout import Layout
 from app.ui.analysis.view_rows import error_text
 from app.ui.state.shading import SHADING_LABELS
 from app.ui.view.panes import pixel_to_window, view_panes
-from app.ui.state.ui_state import UiState
+from app.ui.panels.status import frame_time
+from app.ui.state.ui_state import FrameStats, UiState
 
 MARGIN = 8.0
 LEGEND_SIZE = (260.0, 14.0)
 LEGEND_STEPS = 64
 
 
-def pane_label(mode: str, pane_ms: dict) -> str:
-    ms = pane_ms.get(mode)
-    return SHADING_LABELS[mode] + (f"  {ms:.2f} ms" if ms is not None else "")
+def panes_time(stats: FrameStats) -> str:
+    """The three panes are drawn in one frame and timed together: a finish per
+    pane would stall the pipeline and make the frame slower than it is."""
+    return f"all {len(COMPARE_MODES)} panes, one frame: {frame_time(stats)}"
 
 
 def compare_labels(state: UiState, ui, layout: Layout) -> None:
@@ -35,10 +37,11 @@ def compare_labels(state: UiState, ui, layout: Layout) -> None:
         ui.label(x + MARGIN, y + MARGIN, SHADING_LABELS[left])
         ui.label(split + MARGIN, y + MARGIN, SHADING_LABELS[right])
         return
-    timings = dict(analysis.pane_ms)
     for pane in panes:
         x, y, _, _ = pane.rect
-        ui.label(x + MARGIN, y + MARGIN, pane_label(pane.shading, timings))
+        ui.label(x + MARGIN, y + MARGIN, SHADING_LABELS[pane.shading])
+    x, y, _, h = layout.view_rect
+    ui.label(x + MARGIN, y + h - 3 * MARGIN, panes_time(state.stats))
 
 
 def error_legend(state: UiState, ui, layout: Layout) -> None:

@@ -39,7 +39,6 @@ class AnalysisState:
     probe_at: ProbeTarget | None = None
     probe: Probe | None = field(default=None, compare=False)   # found at probe_at (None: background)
     error: ErrorStats | None = None                      # of the error view's last picture
-    pane_ms: tuple[tuple[str, float], ...] = ()          # GPU time per compare pane (mode, ms)
 
     def with_(self, **changes) -> "AnalysisState":
         return replace(self, **changes)

@@ -1,6 +1,11 @@
 """Drawing the 3D view into the window: the shared Renderer in the layout's
 viewport, the light markers over it, MSAA through an offscreen target when
-chosen, each pass timed by GL timer queries."""
+chosen, each pass timed by GL timer queries.
+
+The view is drawn into an offscreen target of exactly its size (as the
+`render` command's core draws) and only when what it shows changed: `present`
+copies that picture into the window every frame, so an idle window or one
+whose panels change draws no scene at all."""
 from __future__ import annotations
 
 import moderngl
@@ -9,8 +14,17 @@ from app.render.frame import FrameMatrices
 from app.render.overlay import LightOverlay
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
+from app.ui.view.blit import Blitter
 from app.ui.view.gpu_timer import GpuTimer
 from app.ui.state.ui_state import UiState
+
+
+def view_key(state: UiState, renderer: Renderer, viewport) -> tuple:
+    """Everything the 3D view's picture depends on: equal keys, equal pictures.
+    The error numbers are an output of drawing, not an input; the upload
+    count catches a mesh read again under the same spec."""
+    return (state.scene, state.settings, state.selected_light, state.analysis.with_(error=None),
+            tuple(viewport), renderer.upload_count)
 
 
 class View3D:
@@ -23,7 +37,12 @@ class View3D:
         self.overlay = LightOverlay(ctx, self.renderer.programs)
         self.timer = GpuTimer(ctx)
         self.clear_colour = clear_colour
+        self.blitter = Blitter(ctx)
+        self.cached = self.blitter.available  # False: draw into the window every frame (as before)
         self._msaa: OffscreenTarget | None = None
+        self._picture: OffscreenTarget | None = None  # the view as last drawn, of its exact size
+        self._picture_key = None
+        self.redraw_count = 0  # for tests and the benchmark: scenes actually drawn
         self.software = "llvmpipe" in ctx.info.get("GL_RENDERER", "").lower()
 
     def _msaa_target(self, size: tuple[int, int], samples: int) -> OffscreenTarget:
@@ -38,8 +57,36 @@ class View3D:
             self._msaa.release()
             self._msaa = None
 
+    def _picture_target(self, size: tuple[int, int], samples: int) -> OffscreenTarget:
+        if self._picture is None or (self._picture.size, self._picture.samples) != (size, samples):
+            self.drop_picture()
+            self._picture = OffscreenTarget(self.ctx, *size, samples=samples)
+        return self._picture
+
+    def drop_picture(self) -> None:
+        if self._picture is not None:
+            self._picture.release()
+            self._picture, self._picture_key = None, None
+
+    def present(self, key, screen: moderngl.Framebuffer, viewport, samples: int, draw) -> bool:
+        """Show the view in `viewport` of `screen`: `draw(framebuffer)` (the
+        view's own target, `samples` deep, the view at its origin) only when
+        `key` changed since the last draw, then one copy into the window.
+        True when the scene was drawn."""
+        left, bottom, width, height = viewport
+        target = self._picture_target((width, height), samples)
+        drawn = key != self._picture_key
+        if drawn:
+            with self.timer.span("scene"):
+                draw(target.framebuffer)
+                target.resolve()
+            self._picture_key, self.redraw_count = key, self.redraw_count + 1
+        self.blitter.copy(target.resolved, target.viewport, screen, (left, bottom))
+        return drawn
+
     def draw(self, state: UiState, screen: moderngl.Framebuffer, viewport) -> None:
-        """Draw the scene (and markers) so that `screen` shows it in `viewport`."""
+        """Draw the scene (and markers) so that `screen` shows it in `viewport`
+        (the uncached path: straight into the window, every frame)."""
         samples = state.settings.msaa_samples
         with self.timer.span("scene"):
             if samples:
@@ -63,6 +110,7 @@ class View3D:
 
     def release(self) -> None:
         self.drop_msaa()
+        self.drop_picture()
         self.overlay.release()
         self.renderer.release()
         self.timer.release()

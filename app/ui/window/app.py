@@ -26,10 +26,16 @@ from app.ui.state.session import Autosaver
 from app.ui.state.keys import key_command
 from app.ui.state.ui_state import OPEN, FrameStats, UiState
 from app.ui.window.style import apply_style
-from app.ui.view.draw import View3D
+from app.ui.window.ui_layer import UiLayer
+from app.ui.analysis.state import SINGLE
+from app.ui.view.draw import View3D, view_key
 
 CLEAR_COLOUR = (0.16, 0.16, 0.17)
 IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw less often
+# The frame time shown changes at most this often: readable, and between
+# changes the panels stay byte for byte the same, so their cached picture is
+# shown instead of rasterising them again every frame.
+STATS_EVERY_S = 0.5
 
 
 def window_title(scene_path: str | None) -> str:
@@ -62,6 +68,9 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
+        if self.view.cached:
+            self.gui.layer = UiLayer(self.gui.renderer, self.view.blitter, CLEAR_COLOUR)
+        self._stats_at = None
         self.analysis = AnalysisView(self.view)
         self.gesture = AnalysisGesture()
         self.host = WindowHost(self.view, lambda: self.layout.viewport())
@@ -121,10 +130,27 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def _draw_scene(self) -> None:
         try:
-            self.state = self.analysis.draw(self.state, self.wnd.fbo, self.layout)
+            if self.view.cached:
+                self._present_scene()
+            else:
+                self.state = self.analysis.draw(self.state, self.wnd.fbo, self.layout)
         except USER_ERRORS as exc:  # e.g. the mesh file vanished while dropped from the GPU
             self.state = self._with_mesh(self.state.with_(scene=replace(self.state.scene, mesh=MeshSpec())))
             self.state = self.state.report(describe(exc), True)
+
+    def _present_scene(self) -> None:
+        """The view's picture, drawn again only when what it shows changed."""
+        viewport = self.layout.viewport()
+        state = self.state
+        # Compare and error panes share one target: MSAA is the single view's.
+        samples = state.settings.msaa_samples if state.analysis.view_mode == SINGLE else 0
+
+        def draw(framebuffer) -> None:
+            nonlocal state
+            state = self.analysis.draw(state, framebuffer, self.layout, viewport[:2], view_target=True)
+        self.view.present(view_key(state, self.view.renderer, viewport), self.wnd.fbo, viewport, samples, draw)
+        self.state = state
+        self.gui.view_viewport = viewport
 
     def _finish_frame(self) -> None:
         try:
@@ -134,10 +160,17 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         except OSError as exc:
             self.state = self.state.report(describe(exc), True)
         self.view.timer.end_frame()
+        self._update_stats(time.monotonic())
+        self._persist(time.monotonic())
+
+    def _update_stats(self, now: float) -> None:
         timer = self.view.timer
         stats = FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software, self.frame_clock.ms())
-        self.state = self.state.with_(stats=stats)
-        self._persist(time.monotonic())
+        shown = self.state.stats
+        news = [value is None for value in (shown.scene_ms, shown.ui_ms, shown.wall_ms)] != \
+            [value is None for value in (stats.scene_ms, stats.ui_ms, stats.wall_ms)]
+        if news or self._stats_at is None or now - self._stats_at >= STATS_EVERY_S:
+            self.state, self._stats_at = self.state.with_(stats=stats), now
 
     def _persist(self, now: float | None = None) -> None:
         """Autosave the scene and settings when changed (every few seconds; now=None: at once)."""

@@ -59,6 +59,15 @@ def orthographic_projection(display_pos, display_size) -> tuple[float, ...]:
     )
 
 
+def intersect(box, clip):
+    """The overlap of two GL boxes (x, y, w, h), None when empty; `clip` None: `box`."""
+    if box is None or clip is None:
+        return box
+    x0, y0 = max(box[0], clip[0]), max(box[1], clip[1])
+    x1, y1 = min(box[0] + box[2], clip[0] + clip[2]), min(box[1] + box[3], clip[1] + clip[3])
+    return (x0, y0, x1 - x0, y1 - y0) if x1 > x0 and y1 > y0 else None
+
+
 def _native_bytes(address: int, size: int) -> ctypes.Array:
     """View ``size`` bytes of ImGui-owned memory without copying."""
     return (ctypes.c_byte * size).from_address(address)
@@ -146,8 +155,10 @@ class ImguiRenderer:
 
     # -- drawing --------------------------------------------------------------
 
-    def render(self, draw_data: imgui.ImDrawData, framebuffer: moderngl.Framebuffer | None = None) -> None:
-        """Draw ``draw_data`` over ``framebuffer`` (default: the bound one).
+    def render(self, draw_data: imgui.ImDrawData, framebuffer: moderngl.Framebuffer | None = None,
+               clip_to: tuple[int, int, int, int] | None = None) -> None:
+        """Draw ``draw_data`` over ``framebuffer`` (default: the bound one);
+        with ``clip_to`` (x, y, w, h; GL pixels) only what falls inside it.
 
         Blending on, depth test and face culling off, fill mode, a scissor per
         command. Afterwards the enable flags, the bound framebuffer, its
@@ -168,7 +179,7 @@ class ImguiRenderer:
             try:
                 self._set_draw_state(target, draw_data, fb_width, fb_height)
                 for draw_list in draw_data.cmd_lists:
-                    self._draw_list(draw_list, draw_data, fb_height)
+                    self._draw_list(draw_list, draw_data, fb_height, clip_to)
             finally:
                 target.viewport, target.scissor, self.ctx.wireframe = saved
 
@@ -196,18 +207,26 @@ class ImguiRenderer:
             buffer.orphan(2 * ctypes.sizeof(data))
         buffer.write(data)
 
-    def _draw_list(self, draw_list: imgui.ImDrawList, draw_data: imgui.ImDrawData, fb_height: int) -> None:
+    def _draw_list(self, draw_list: imgui.ImDrawList, draw_data: imgui.ImDrawData, fb_height: int,
+                   clip_to=None) -> None:
+        commands = []
+        for cmd in draw_list.cmd_buffer:
+            scissor = intersect(self._scissor_box(cmd.clip_rect, draw_data, fb_height), clip_to)
+            if scissor is not None:
+                commands.append((scissor, cmd.get_tex_id(), cmd.elem_count, cmd.idx_offset))
+        if not commands:  # nothing of this list shows: not even uploaded
+            return
         vtx, idx = draw_list.vtx_buffer, draw_list.idx_buffer
         self._upload(self._vertices, _native_bytes(vtx.data_address(), vtx.size() * imgui.VERTEX_SIZE))
         self._upload(self._indices, _native_bytes(idx.data_address(), idx.size() * imgui.INDEX_SIZE))
-        for cmd in draw_list.cmd_buffer:
-            scissor = self._scissor_box(cmd.clip_rect, draw_data, fb_height)
-            if scissor is None:
-                continue
+        bound = None
+        for scissor, texture, count, first in commands:
             self.ctx.scissor = scissor
-            self._textures[cmd.get_tex_id()].use(0)
+            if texture != bound:  # almost every command samples the font atlas
+                self._textures[texture].use(0)
+                bound = texture
             # vtx_offset stays 0: this renderer does not set RendererHasVtxOffset.
-            self._vao.render(moderngl.TRIANGLES, vertices=cmd.elem_count, first=cmd.idx_offset)
+            self._vao.render(moderngl.TRIANGLES, vertices=count, first=first)
 
     @staticmethod
     def _scissor_box(clip_rect, draw_data, fb_height: int):

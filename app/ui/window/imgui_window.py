@@ -101,6 +101,8 @@ class ImguiWindow:
         self.io = imgui.get_io()
         self.io.set_ini_filename(ini_filename)
         self.renderer = ImguiRenderer(wnd.ctx)
+        self.layer = None          # a ui_layer.UiLayer: the panels cached as a picture
+        self.view_viewport = None  # with a layer: the 3D view's GL box, which the layer leaves alone
         self._key_map = build_key_map(wnd.keys)
         self.on_resize(*wnd.buffer_size)
 
@@ -121,13 +123,19 @@ class ImguiWindow:
         imgui.new_frame()
 
     def render(self) -> None:
-        """End the ImGui frame and draw it over the window's framebuffer."""
+        """End the ImGui frame and draw it over the window's framebuffer
+        (through the cached layer when there is one and the view is known)."""
         imgui.render()
-        self.renderer.render(imgui.get_draw_data(), self.wnd.fbo)
+        if self.layer is not None and self.view_viewport is not None:
+            self.layer.present(imgui.get_draw_data(), self.wnd.fbo, self.view_viewport)
+        else:
+            self.renderer.render(imgui.get_draw_data(), self.wnd.fbo)
 
     def release(self) -> None:
         """Release GL objects and the ImGui context."""
         imgui.set_current_context(self.context)
+        if self.layer is not None:
+            self.layer.release()
         self.renderer.release()
         imgui.destroy_context(self.context)
 
