@@ -38,6 +38,17 @@ IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw 
 STATS_EVERY_S = 0.5
 
 
+def moved(shown: FrameStats, measured: FrameStats, by: float = 0.25) -> bool:
+    """A number the status line shows appeared, or changed by more than `by`
+    (shown at once; smaller changes wait for STATS_EVERY_S)."""
+    pairs = [(shown.wall_ms, measured.wall_ms)] if measured.partial else \
+        [(shown.scene_ms, measured.scene_ms), (shown.ui_ms, measured.ui_ms)]
+    for old, new in pairs:
+        if (old is None) != (new is None) or (old is not None and abs(new - old) > by * max(old, 1.0)):
+            return True
+    return False
+
+
 def window_title(scene_path: str | None) -> str:
     return f"{os.path.basename(scene_path)} - Lighting Explorer" if scene_path else "Lighting Explorer"
 
@@ -166,10 +177,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def _update_stats(self, now: float) -> None:
         timer = self.view.timer
         stats = FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software, self.frame_clock.ms())
-        shown = self.state.stats
-        news = [value is None for value in (shown.scene_ms, shown.ui_ms, shown.wall_ms)] != \
-            [value is None for value in (stats.scene_ms, stats.ui_ms, stats.wall_ms)]
-        if news or self._stats_at is None or now - self._stats_at >= STATS_EVERY_S:
+        if self._stats_at is None or now - self._stats_at >= STATS_EVERY_S or moved(self.state.stats, stats):
             self.state, self._stats_at = self.state.with_(stats=stats), now
 
     def _persist(self, now: float | None = None) -> None:
