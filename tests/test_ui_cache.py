@@ -1,5 +1,5 @@
-"""The window's cached pictures (app/ui/view/draw.py View3D.present and
-app/ui/window/ui_layer.py): what it shows from them is what it shows when
+"""The window's cached pictures (app/ui/view/draw.py View3D.update/show,
+app/ui/window/ui_layer.py, app/ui/window/present.py): what it shows from them is what it shows when
 everything is drawn again, a change of the panels rasterises them again, an
 orbit draws the scene again and leaves the panels' picture alone. Plus the
 pure helpers (the signature of ImGui's draw data, the window less the view)."""
@@ -100,5 +100,10 @@ def test_an_orbit_draws_the_view_again_and_not_the_panels(tmp):
         assert config.gui.layer.raster_count == rasters
         assert not np.array_equal(before[view], after[view])
         assert np.array_equal(before[:, :x], after[:, :x])  # the panels as they were
+        # Under llvmpipe only the view was written into the kept buffer: the
+        # same as composing the whole window again.
+        assert config.presenter is not None
+        config.gui.screen_kept = False
+        assert np.array_equal(screen_after_frame(config), after)
     finally:
         close_explorer(config)

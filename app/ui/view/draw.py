@@ -3,9 +3,9 @@ viewport, the light markers over it, MSAA through an offscreen target when
 chosen, each pass timed by GL timer queries.
 
 The view is drawn into an offscreen target of exactly its size (as the
-`render` command's core draws) and only when what it shows changed: `present`
-copies that picture into the window every frame, so an idle window or one
-whose panels change draws no scene at all."""
+`render` command's core draws) and only when what it shows changed; that
+picture is copied into the window when it is needed, so an idle window or one
+whose panels change draws no scene at all. `update` draws, `show` copies."""
 from __future__ import annotations
 
 import moderngl
@@ -68,21 +68,22 @@ class View3D:
             self._picture.release()
             self._picture, self._picture_key = None, None
 
-    def present(self, key, screen: moderngl.Framebuffer, viewport, samples: int, draw) -> bool:
-        """Show the view in `viewport` of `screen`: `draw(framebuffer)` (the
-        view's own target, `samples` deep, the view at its origin) only when
-        `key` changed since the last draw, then one copy into the window.
-        True when the scene was drawn."""
-        left, bottom, width, height = viewport
-        target = self._picture_target((width, height), samples)
-        drawn = key != self._picture_key
-        if drawn:
-            with self.timer.span("scene"):
-                draw(target.framebuffer)
-                target.resolve()
-            self._picture_key, self.redraw_count = key, self.redraw_count + 1
-        self.blitter.copy(target.resolved, target.viewport, screen, (left, bottom))
-        return drawn
+    def update(self, key, size: tuple[int, int], samples: int, draw) -> bool:
+        """Draw the view into its own target (`size`, `samples` deep, the view
+        at its origin) with `draw(framebuffer)`, only when `key` changed since
+        the last draw; True when it drew."""
+        target = self._picture_target(tuple(size), samples)
+        if key == self._picture_key:
+            return False
+        with self.timer.span("scene"):
+            draw(target.framebuffer)
+            target.resolve()
+        self._picture_key, self.redraw_count = key, self.redraw_count + 1
+        return True
+
+    def show(self, screen: moderngl.Framebuffer, viewport) -> None:
+        """Copy the view's picture into `viewport` of `screen` (one pass)."""
+        self.blitter.copy(self._picture.resolved, self._picture.viewport, screen, tuple(viewport[:2]))
 
     def draw(self, state: UiState, screen: moderngl.Framebuffer, viewport) -> None:
         """Draw the scene (and markers) so that `screen` shows it in `viewport`

@@ -27,6 +27,7 @@ from app.ui.state.keys import key_command
 from app.ui.state.ui_state import OPEN, FrameStats, UiState
 from app.ui.window.style import apply_style
 from app.ui.window.ui_layer import UiLayer
+from app.ui.window.present import CopyPresenter
 from app.ui.analysis.state import SINGLE
 from app.ui.view.draw import View3D, view_key
 
@@ -79,8 +80,10 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
+        self.presenter = None
         if self.view.cached:
             self.gui.layer = UiLayer(self.gui.renderer, self.view.blitter, CLEAR_COLOUR)
+            self.presenter = CopyPresenter.for_window(self.wnd) if self.view.software else None
         self._stats_at = None
         self.analysis = AnalysisView(self.view)
         self.gesture = AnalysisGesture()
@@ -159,9 +162,19 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         def draw(framebuffer) -> None:
             nonlocal state
             state = self.analysis.draw(state, framebuffer, self.layout, viewport[:2], view_target=True)
-        self.view.present(view_key(state, self.view.renderer, viewport), self.wnd.fbo, viewport, samples, draw)
+        key = view_key(state, self.view.renderer, viewport)
+        self.gui.view_changed = self.view.update(key, viewport[2:], samples, draw)
         self.state = state
         self.gui.view_viewport = viewport
+        self.gui.show_view = lambda: self.view.show(self.wnd.fbo, viewport)
+
+    def present(self) -> None:
+        """Put the frame on screen (run_frames calls this instead of a swap)."""
+        if self.presenter is None:
+            self.wnd.swap_buffers()
+            return
+        self.presenter.present(self.wnd.buffer_size)
+        self.gui.screen_kept = True
 
     def _finish_frame(self) -> None:
         try:
@@ -204,6 +217,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def on_resize(self, width: int, height: int) -> None:
         self._active()
         self.gui.on_resize(width, height)
+        self.gui.screen_kept = False  # a resized buffer holds nothing of the last frame
         self.view.drop_msaa()
 
     def on_close(self) -> None:

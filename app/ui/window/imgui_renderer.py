@@ -68,6 +68,27 @@ def intersect(box, clip):
     return (x0, y0, x1 - x0, y1 - y0) if x1 > x0 and y1 > y0 else None
 
 
+_VERTEX = np.dtype([("pos", "<f4", 2), ("uv", "<f4", 2), ("col", "<u4")])
+
+
+def drawn_box(draw_list, cmd, draw_data, fb_height: int):
+    """GL box (x, y, w, h) of the pixels whose centres the command's triangles
+    can cover: [floor(min), ceil(max)) of its vertices, in framebuffer pixels."""
+    if cmd.elem_count == 0:
+        return None
+    vtx, idx = draw_list.vtx_buffer, draw_list.idx_buffer
+    vertices = np.frombuffer(_native_bytes(vtx.data_address(), vtx.size() * imgui.VERTEX_SIZE), _VERTEX)
+    index_type = np.uint16 if imgui.INDEX_SIZE == 2 else np.uint32
+    indices = np.frombuffer(_native_bytes(idx.data_address(), idx.size() * imgui.INDEX_SIZE), index_type)
+    points = vertices["pos"][indices[cmd.idx_offset:cmd.idx_offset + cmd.elem_count]]
+    offset, scale = draw_data.display_pos, draw_data.framebuffer_scale
+    x0, y0 = np.floor((points.min(axis=0) - (offset.x, offset.y)) * (scale.x, scale.y)).astype(int)
+    x1, y1 = np.ceil((points.max(axis=0) - (offset.x, offset.y)) * (scale.x, scale.y)).astype(int)
+    if x1 <= x0 or y1 <= y0:
+        return None
+    return int(x0), int(fb_height - y1), int(x1 - x0), int(y1 - y0)
+
+
 def _native_bytes(address: int, size: int) -> ctypes.Array:
     """View ``size`` bytes of ImGui-owned memory without copying."""
     return (ctypes.c_byte * size).from_address(address)
@@ -183,6 +204,17 @@ class ImguiRenderer:
             finally:
                 target.viewport, target.scissor, self.ctx.wireframe = saved
 
+    def touches(self, draw_data: imgui.ImDrawData, box) -> bool:
+        """Whether any command of `draw_data` draws a pixel inside `box` (x, y, w, h; GL pixels)."""
+        fb_height = int(draw_data.display_size.y * draw_data.framebuffer_scale.y)
+        for draw_list in draw_data.cmd_lists:
+            for cmd in draw_list.cmd_buffer:
+                scissor = intersect(self._scissor_box(cmd.clip_rect, draw_data, fb_height), box)
+                # A window's first command is clipped to the whole display: its triangles tell.
+                if scissor is not None and intersect(drawn_box(draw_list, cmd, draw_data, fb_height), scissor):
+                    return True
+        return False
+
     @staticmethod
     def _scissor_of(framebuffer: moderngl.Framebuffer):
         """The framebuffer's scissor box, or None when the scissor test is off.
@@ -212,6 +244,8 @@ class ImguiRenderer:
         commands = []
         for cmd in draw_list.cmd_buffer:
             scissor = intersect(self._scissor_box(cmd.clip_rect, draw_data, fb_height), clip_to)
+            if clip_to is not None and scissor is not None:
+                scissor = intersect(drawn_box(draw_list, cmd, draw_data, fb_height), scissor)
             if scissor is not None:
                 commands.append((scissor, cmd.get_tex_id(), cmd.elem_count, cmd.idx_offset))
         if not commands:  # nothing of this list shows: not even uploaded

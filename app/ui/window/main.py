@@ -98,7 +98,7 @@ def run_frames(config, frames: int | None = None, pace: bool = True) -> None:
         # 1280x720 clear costs 2.5 ms under llvmpipe, a quarter of a frame).
         wnd.use()
         wnd.render(now, now - last)
-        wnd.swap_buffers()
+        config.present()  # a swap, or under software GL a copy that keeps the buffer
         config.frame_clock.add(time.perf_counter() - now)
         count, last = count + 1, now
         spare = FRAME_BUDGET_S - (time.perf_counter() - now)

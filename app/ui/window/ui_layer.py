@@ -1,6 +1,6 @@
 """The panels as a cached picture: ImGui's draw data is rasterised into a
 window-sized texture only when it differs from the last frame's, and that
-picture is copied into the window every frame.
+picture is copied into the window when the window's buffer lost it.
 
 Under llvmpipe rasterising the panels costs more than the teapot's frame
 (big blended quads and text, all in software); while the camera orbits or
@@ -11,6 +11,8 @@ column, the status line: opaque, so the same over any background). What
 ImGui draws over the view (labels, popups, the Analysis window) is drawn
 again each frame straight over the view's picture, clipped to the view, so
 its blending sees the scene it covers exactly as without the cache.
+Where the window keeps its buffer between frames (app.ui.window.present),
+only what changed is written into it.
 """
 from __future__ import annotations
 
@@ -71,6 +73,7 @@ class UiLayer:
         self._texture: moderngl.Texture | None = None
         self._framebuffer: moderngl.Framebuffer | None = None
         self._signature: bytes | None = None
+        self._over_view = False  # ImGui drew over the 3D view last frame
         self.raster_count = 0  # for tests and the benchmark: times the panels were rasterised
 
     def _target(self, size) -> moderngl.Framebuffer:
@@ -80,8 +83,12 @@ class UiLayer:
             self._framebuffer = self.ctx.framebuffer([self._texture])
         return self._framebuffer
 
-    def present(self, draw_data: imgui.ImDrawData, screen: moderngl.Framebuffer, view_viewport) -> bool:
-        """Show the panels in `screen` around (and over) `view_viewport`; True when rasterised anew."""
+    def present(self, draw_data: imgui.ImDrawData, screen: moderngl.Framebuffer, view_viewport,
+                show_view, view_changed: bool, kept: bool) -> bool:
+        """Compose the frame in `screen`: the view's picture (`show_view()`)
+        and the panels around it, then what ImGui draws over the view. With
+        `kept` (the screen still holds the last frame: app.ui.window.present)
+        only what changed is written. True when the panels were rasterised anew."""
         target = self._target(screen.size)
         pending = textures_pending()
         self.renderer.update_textures()  # before reading texture ids: a new one has none yet
@@ -91,9 +98,16 @@ class UiLayer:
             target.clear(*self.background, 1.0)
             self.renderer.render(draw_data, target)
             self._signature, self.raster_count = signature, self.raster_count + 1
-        for box in outside(view_viewport, screen.size):
-            self.blitter.copy(target, box, screen, box[:2])
-        self.renderer.render(draw_data, screen, clip_to=tuple(view_viewport))
+        view = tuple(view_viewport)
+        over_view = self.renderer.touches(draw_data, view)
+        if not kept or view_changed or over_view or self._over_view:
+            show_view()  # what was drawn over the view last frame goes too
+        if not kept or fresh:
+            for box in outside(view, screen.size):
+                self.blitter.copy(target, box, screen, box[:2])
+        if over_view:
+            self.renderer.render(draw_data, screen, clip_to=view)
+        self._over_view = over_view
         return fresh
 
     def forget(self) -> None:

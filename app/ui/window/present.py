@@ -1,0 +1,47 @@
+"""Putting the frame on screen without losing it: under software GL the
+window shows its back buffer with glXCopySubBufferMESA (GLX_MESA_copy_sub_buffer)
+instead of a swap. The extension leaves the back buffer as it is, so the
+next frame writes only what changed into it (the 3D view while the camera
+orbits, nothing when idle), where after a swap its contents are undefined
+and every pixel must be written again. Under llvmpipe that matters: writing
+the window's buffer costs about 4 ns a pixel (a copy between offscreen
+framebuffers, 0.7), while showing the whole buffer is one memcpy to the X
+server either way.
+
+Only for llvmpipe on GLX (pyglet's X11 context): with a GPU the swap is
+cheap, can wait for the vertical blank, and the frame is composed whole."""
+from __future__ import annotations
+
+import logging
+
+log = logging.getLogger(__name__)
+
+
+class CopyPresenter:
+    """Shows the whole back buffer of a pyglet GLX window, keeping it."""
+
+    def __init__(self, native, copy_sub_buffer):
+        self.native, self._copy = native, copy_sub_buffer
+        self._display, self._drawable = native.context.x_display, native.context.glx_window
+
+    @classmethod
+    def for_window(cls, wnd) -> "CopyPresenter | None":
+        """The presenter for moderngl-window's pyglet window, or None where
+        GLX_MESA_copy_sub_buffer (or a GLX window) is missing."""
+        native = getattr(wnd, "_window", None)  # moderngl-window keeps the pyglet window here
+        context = getattr(native, "context", None)
+        if getattr(context, "glx_window", None) is None:
+            return None
+        try:
+            if not context.config.glx_info.have_extension("GLX_MESA_copy_sub_buffer"):
+                return None
+            from pyglet.gl import glxext_arb
+            return cls(native, glxext_arb.glXCopySubBufferMESA)
+        except (AttributeError, ImportError) as exc:
+            log.info("no GLX_MESA_copy_sub_buffer: %s", exc)
+            return None
+
+    def present(self, size: tuple[int, int]) -> None:
+        """Show the back buffer (`size`: its pixels) and take pending events."""
+        self._copy(self._display, self._drawable, 0, 0, int(size[0]), int(size[1]))
+        self.native.dispatch_events()
