@@ -77,6 +77,15 @@ def test_a_panel_change_rasterises_the_panels_again_and_then_not(tmp):
         assert not np.array_equal(before[column], after[column])
         frames(config, 2)
         assert config.gui.layer.raster_count == rasters + 1 and config.view.redraw_count == redraws + 1
+        # Only the damaged box was rasterised again and written: the same as everything anew.
+        for shininess in (77.5, 3.25):   # the α slider's knob and number move
+            material = config.state.scene.material
+            config.state = config.state.with_(scene=config.state.scene.with_(
+                material=type(material)(**{**material.__dict__, "shininess": shininess})))
+            partial = screen_after_frame(config)
+            config.gui.layer.forget()
+            config.gui.screen_kept = False
+            assert np.array_equal(partial, screen_after_frame(config)), shininess
     finally:
         close_explorer(config)
 

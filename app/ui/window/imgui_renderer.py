@@ -71,22 +71,32 @@ def intersect(box, clip):
 _VERTEX = np.dtype([("pos", "<f4", 2), ("uv", "<f4", 2), ("col", "<u4")])
 
 
-def drawn_box(draw_list, cmd, draw_data, fb_height: int):
-    """GL box (x, y, w, h) of the pixels whose centres the command's triangles
-    can cover: [floor(min), ceil(max)) of its vertices, in framebuffer pixels."""
-    if cmd.elem_count == 0:
-        return None
+def list_arrays(draw_list) -> tuple[np.ndarray, np.ndarray]:
+    """A draw list's vertices (pos, uv, col) and indices as numpy views of ImGui's memory."""
     vtx, idx = draw_list.vtx_buffer, draw_list.idx_buffer
     vertices = np.frombuffer(_native_bytes(vtx.data_address(), vtx.size() * imgui.VERTEX_SIZE), _VERTEX)
     index_type = np.uint16 if imgui.INDEX_SIZE == 2 else np.uint32
-    indices = np.frombuffer(_native_bytes(idx.data_address(), idx.size() * imgui.INDEX_SIZE), index_type)
-    points = vertices["pos"][indices[cmd.idx_offset:cmd.idx_offset + cmd.elem_count]]
+    return vertices, np.frombuffer(_native_bytes(idx.data_address(), idx.size() * imgui.INDEX_SIZE), index_type)
+
+
+def points_box(low, high, draw_data, fb_height: int):
+    """GL box (x, y, w, h) of the pixels whose centres can lie between the
+    display points `low` and `high`: [floor, ceil) in framebuffer pixels."""
     offset, scale = draw_data.display_pos, draw_data.framebuffer_scale
-    x0, y0 = np.floor((points.min(axis=0) - (offset.x, offset.y)) * (scale.x, scale.y)).astype(int)
-    x1, y1 = np.ceil((points.max(axis=0) - (offset.x, offset.y)) * (scale.x, scale.y)).astype(int)
+    x0, y0 = np.floor((np.asarray(low) - (offset.x, offset.y)) * (scale.x, scale.y)).astype(int)
+    x1, y1 = np.ceil((np.asarray(high) - (offset.x, offset.y)) * (scale.x, scale.y)).astype(int)
     if x1 <= x0 or y1 <= y0:
         return None
     return int(x0), int(fb_height - y1), int(x1 - x0), int(y1 - y0)
+
+
+def drawn_box(draw_list, cmd, draw_data, fb_height: int):
+    """GL box of the pixels the command's triangles can cover."""
+    if cmd.elem_count == 0:
+        return None
+    vertices, indices = list_arrays(draw_list)
+    points = vertices["pos"][indices[cmd.idx_offset:cmd.idx_offset + cmd.elem_count]]
+    return points_box(points.min(axis=0), points.max(axis=0), draw_data, fb_height)
 
 
 def _native_bytes(address: int, size: int) -> ctypes.Array:

@@ -16,14 +16,14 @@ only what changed is written into it.
 """
 from __future__ import annotations
 
-import ctypes
-import struct
+from dataclasses import dataclass
 
 import moderngl
+import numpy as np
 from imgui_bundle import imgui
 
 from app.ui.view.blit import Blitter
-from app.ui.window.imgui_renderer import ImguiRenderer
+from app.ui.window.imgui_renderer import ImguiRenderer, intersect, list_arrays, points_box
 
 _PENDING = (imgui.ImTextureStatus.want_create, imgui.ImTextureStatus.want_updates,
             imgui.ImTextureStatus.want_destroy)
@@ -34,24 +34,73 @@ def textures_pending() -> bool:
     return any(tex.status in _PENDING for tex in imgui.get_platform_io().textures)
 
 
-def draw_signature(draw_data: imgui.ImDrawData) -> bytes:
-    """Everything a rasterisation of `draw_data` depends on: the display
-    rectangle and scale, each list's vertex and index bytes and each
-    command's clip rectangle, texture and index range. Equal signatures
-    (with no texture pending) give equal pictures. Kept whole rather than
-    hashed: comparing ~100 kB is as fast as hashing it and cannot collide."""
+@dataclass(frozen=True, eq=False)
+class ListCopy:
+    """One draw list as a stream of triangles, in drawing order: each row the
+    bytes of its three vertices (position, uv, colour) and of its command's
+    clip rectangle and texture; `positions` are the corners, (triangles, 3, 2)."""
+    rows: np.ndarray
+    positions: np.ndarray
+
+
+def _list_copy(draw_list) -> ListCopy:
+    vertices, indices = list_arrays(draw_list)
+    parts, corners = [], []
+    for cmd in draw_list.cmd_buffer:
+        triangles = indices[cmd.idx_offset:cmd.idx_offset + cmd.elem_count // 3 * 3].reshape(-1, 3)
+        clip = cmd.clip_rect
+        state = np.frombuffer(np.array([clip.x, clip.y, clip.z, clip.w], "<f4").tobytes()
+                              + np.array([cmd.get_tex_id()], "<u8").tobytes(), np.uint8)
+        corner_bytes = vertices[triangles].view(np.uint8).reshape(len(triangles), -1)
+        parts.append(np.hstack([corner_bytes, np.broadcast_to(state, (len(triangles), len(state)))]))
+        corners.append(vertices["pos"][triangles])
+    width = 3 * imgui.VERTEX_SIZE + 24
+    rows = np.vstack(parts) if parts else np.zeros((0, width), np.uint8)
+    positions = np.concatenate(corners) if corners else np.zeros((0, 3, 2), np.float32)
+    return ListCopy(rows, positions)
+
+
+def copy_draw_data(draw_data: imgui.ImDrawData) -> tuple[tuple, list[ListCopy]]:
+    """What a rasterisation of `draw_data` depends on, kept to compare with
+    the next frame's: the display rectangle and scale, and each list's triangles."""
     pos, size, scale = draw_data.display_pos, draw_data.display_size, draw_data.framebuffer_scale
-    parts = [struct.pack("6f", pos.x, pos.y, size.x, size.y, scale.x, scale.y)]
-    for draw_list in draw_data.cmd_lists:
-        vtx, idx = draw_list.vtx_buffer, draw_list.idx_buffer
-        parts.append(struct.pack("2q", vtx.size(), idx.size()))
-        parts.append(ctypes.string_at(vtx.data_address(), vtx.size() * imgui.VERTEX_SIZE))
-        parts.append(ctypes.string_at(idx.data_address(), idx.size() * imgui.INDEX_SIZE))
-        for cmd in draw_list.cmd_buffer:
-            clip = cmd.clip_rect
-            parts.append(struct.pack("4f3Q", clip.x, clip.y, clip.z, clip.w, cmd.get_tex_id(),
-                                     cmd.elem_count, cmd.idx_offset))
-    return b"".join(parts)
+    header = (pos.x, pos.y, size.x, size.y, scale.x, scale.y, len(draw_data.cmd_lists))
+    return header, [_list_copy(draw_list) for draw_list in draw_data.cmd_lists]
+
+
+def _same_rows(a: np.ndarray, b: np.ndarray) -> int:
+    """How many leading rows of a and b are equal."""
+    count = min(len(a), len(b))
+    differ = np.flatnonzero((a[:count] != b[:count]).any(axis=1))
+    return int(differ[0]) if len(differ) else count
+
+
+def _changed_points(old: ListCopy, new: ListCopy) -> np.ndarray | None:
+    """Corners of the triangles that differ between two versions of a list
+    (old and new), or None. The streams share a head and a tail: a pixel
+    that only those cover sees the same triangles in the same order."""
+    head = _same_rows(old.rows, new.rows)
+    if head == len(old.rows) == len(new.rows):
+        return None
+    tail = _same_rows(old.rows[head:][::-1], new.rows[head:][::-1])
+    changed = [old.positions[head:len(old.rows) - tail], new.positions[head:len(new.rows) - tail]]
+    return np.concatenate(changed).reshape(-1, 2)
+
+
+def damage(old, new, draw_data: imgui.ImDrawData):
+    """GL boxes (x, y, w, h), one per changed draw list, holding every pixel
+    that can differ between the pictures of two copies of draw data; [] when
+    none can; "all" when the display itself changed."""
+    (old_header, old_lists), (new_header, new_lists) = old, new
+    if old_header != new_header:
+        return "all"
+    fb_height = int(draw_data.display_size.y * draw_data.framebuffer_scale.y)
+    boxes = []
+    for points in map(_changed_points, old_lists, new_lists):
+        if points is not None and len(points):
+            box = points_box(points.min(axis=0), points.max(axis=0), draw_data, fb_height)
+            boxes += [box] if box is not None else []
+    return boxes
 
 
 def outside(viewport, size) -> list[tuple[int, int, int, int]]:
@@ -72,7 +121,7 @@ class UiLayer:
         self.background = background
         self._texture: moderngl.Texture | None = None
         self._framebuffer: moderngl.Framebuffer | None = None
-        self._signature: bytes | None = None
+        self._copy = None  # the draw data last rasterised (copy_draw_data)
         self._over_view = False  # ImGui drew over the 3D view last frame
         self.raster_count = 0  # for tests and the benchmark: times the panels were rasterised
 
@@ -92,31 +141,39 @@ class UiLayer:
         target = self._target(screen.size)
         pending = textures_pending()
         self.renderer.update_textures()  # before reading texture ids: a new one has none yet
-        signature = draw_signature(draw_data)
-        fresh = pending or signature != self._signature
-        if fresh:
+        copy = copy_draw_data(draw_data)
+        boxes = "all" if pending or self._copy is None else damage(self._copy, copy, draw_data)
+        if boxes == "all":
             target.clear(*self.background, 1.0)
             self.renderer.render(draw_data, target)
-            self._signature, self.raster_count = signature, self.raster_count + 1
+        else:
+            for box in boxes:  # only where something changed: clear it, draw every command clipped to it
+                self.ctx.scissor = box
+                target.clear(*self.background, 1.0)
+                self.ctx.scissor = None
+                self.renderer.render(draw_data, target, clip_to=box)
+        if boxes:
+            self._copy, self.raster_count = copy, self.raster_count + 1
         view = tuple(view_viewport)
         over_view = self.renderer.touches(draw_data, view)
         if not kept or view_changed or over_view or self._over_view:
             show_view()  # what was drawn over the view last frame goes too
-        if not kept or fresh:
-            for box in outside(view, screen.size):
-                self.blitter.copy(target, box, screen, box[:2])
+        for part in outside(view, screen.size):
+            for box in ([part] if not kept or boxes == "all" else [intersect(part, b) for b in boxes]):
+                if box is not None:
+                    self.blitter.copy(target, box, screen, box[:2])
         if over_view:
             self.renderer.render(draw_data, screen, clip_to=view)
         self._over_view = over_view
-        return fresh
+        return bool(boxes)
 
     def forget(self) -> None:
         """Rasterise at the next frame whatever the draw data (tests: the uncached picture)."""
-        self._signature = None
+        self._copy = None
 
     def release(self) -> None:
         for obj in (self._framebuffer, self._texture):
             if obj is not None:
                 obj.release()
         self._framebuffer = self._texture = None
-        self._signature = None
+        self._copy = None
