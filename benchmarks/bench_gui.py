@@ -1,26 +1,42 @@
-"""Cost of a GUI frame against the core's frame (measured, never asserted).
+"""The window's frame against the render core's, and the window's start-up
+(measured, never asserted).
 
-    .venv/bin/python benchmarks/bench_gui.py [--frames 40] [--out FILE.md]
+    .venv/bin/python benchmarks/bench_gui.py [--frames 20] [--repeats 3] [--startups 5]
+                                             [--out FILE.md] [--docs docs/benchmarks.md]
 
 Opens the real window at 1280x720 (on $DISPLAY, or on a private Xvfb when
-there is none) and, on the window's own GL context, times:
+there is none) and, on the window's own GL context, times for the default
+scene (teapot, 16k triangles) and builtin:icosphere:7 (328k), MSAA off:
 
-- core: Renderer.draw of the scene into an offscreen target the size of the
-  window's 3D view, then ctx.finish(): what the render command pays per frame;
-- GUI idle: one whole window frame (panels, 3D view, light markers, ImGui
-  draw, buffer swap) with no input, then ctx.finish();
-- the GL timer queries the window shows (GPU 3D and UI spans).
+- core: Renderer.draw into an offscreen target of the 3D view's size, then
+  ctx.finish(); "core + read" adds reading the picture into a numpy array
+  (a frame of the render command, as the issue defines one);
+- window idle: one whole window frame (panels, 3D view, ImGui, swap) with no
+  input, then ctx.finish();
+- window orbit: the same while the camera orbits (the drag the mouse makes,
+  one step a frame; the panels unchanged);
+- slider: the same while the material's shininess changes every frame (what
+  dragging its slider does: the panels and the scene change), and that
+  frame's parts, each between two ctx.finish(): the scene drawn (core), ImGui
+  rasterised into its picture (UI raster), the copies and what ImGui draws
+  over the view (composite), the rest (Python, swap);
+- the window as before the caches (everything drawn every frame), idle.
 
-for the default scene (teapot, 16k triangles) and builtin:icosphere:7 (327k),
-MSAA off and 4x. Wall times are medians of --frames frames after warm-up.
-Under llvmpipe the timer queries see only part of the work (rasterisation
-runs on worker threads after the query ends): read the wall times.
+Each case runs --frames frames; its number is the median of those frames,
+and the minimum of that over --repeats rounds, the cases taking turns (the
+machine is shared: a load that comes and goes weighs on all alike).
+
+Start-up: a fresh process opens the window with the default scene and draws
+and swaps its first frame; the time from before the process is spawned to
+that swap (CLOCK_MONOTONIC, shared by both processes), minimum and median of
+--startups runs; and the largest imports of one start (python -X importtime).
 """
 from __future__ import annotations
 
 import argparse
 import os
 import platform
+import re
 import shutil
 import statistics
 import subprocess
@@ -30,9 +46,11 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
 
 SCENES = {"default (teapot)": "builtin:teapot", "icosphere:7": "builtin:icosphere:7"}
+BEGIN, END = "<!-- bench_gui: begin -->", "<!-- bench_gui: end -->"
 
 
 def private_display():
@@ -52,64 +70,266 @@ def private_display():
     return server
 
 
-def median_ms(action, ctx, frames: int) -> float:
-    times = []
-    for _ in range(frames):
-        start = time.perf_counter()
-        action()
+# -- frames -------------------------------------------------------------------
+
+def frame_ms(ctx, action, before=None) -> float:
+    """One `action` (after the untimed `before`) to ctx.finish(), in ms."""
+    if before is not None:
+        before()
+    ctx.finish()
+    start = time.perf_counter()
+    action()
+    ctx.finish()
+    return (time.perf_counter() - start) * 1e3
+
+
+class Cases:
+    """The timed cases of one scene, on one open window."""
+
+    def __init__(self, config, source: str):
+        from app.render.targets import OffscreenTarget
+        from app.ui.view.input import MouseDrag
+
+        state = config.state
+        scene = replace(state.scene, mesh=replace(state.scene.mesh, source=source))
+        config.state = state.with_(scene=scene, mesh=config.host.mesh_info(scene.mesh),
+                                   settings=replace(state.settings, msaa_samples=0))
+        self.config, self.ctx = config, config.ctx
+        self.window_frames(10)  # compile, upload, settle the status line
+        _, _, width, height = config.layout.viewport()
+        self.size, self.triangles = (width, height), config.state.mesh.triangles
+        self.target = OffscreenTarget(config.ctx, width, height)
+        self.drag, self.step = MouseDrag(), 0
+        self.caches = (config.view.cached, config.gui.layer)
+
+    def window_frames(self, count: int) -> None:
+        from app.ui.window.main import run_frames
+        run_frames(self.config, count, pace=False)
+
+    def core(self) -> float:
+        scene = self.config.state.scene
+        return frame_ms(self.ctx, lambda: self.config.view.renderer.draw(scene, self.target.framebuffer,
+                                                                         self.target.viewport))
+
+    def core_read(self) -> float:
+        scene = self.config.state.scene
+        return frame_ms(self.ctx, lambda: (self.config.view.renderer.draw(scene, self.target.framebuffer,
+                                                                          self.target.viewport),
+                                           self.target.read()))
+
+    def idle(self) -> float:
+        return frame_ms(self.ctx, lambda: self.window_frames(1))
+
+    def _orbit_step(self) -> None:
+        self.drag.press(1, False, False)
+        self.config.state = self.drag.move(self.config.state, 6.0, 0.0, self.size[1])
+        self.drag.release(1)
+
+    def orbit(self) -> float:
+        return frame_ms(self.ctx, lambda: self.window_frames(1), self._orbit_step)
+
+    def _slider_step(self) -> None:
+        self.step += 1
+        state = self.config.state
+        material = replace(state.scene.material, shininess=20.0 + (self.step % 40))
+        self.config.state = state.with_(scene=replace(state.scene, material=material))
+
+    def slider(self) -> float:
+        return frame_ms(self.ctx, lambda: self.window_frames(1), self._slider_step)
+
+    def uncached_idle(self) -> float:
+        config = self.config
+        config.view.cached, config.gui.layer = False, None
+        try:
+            return frame_ms(self.ctx, lambda: self.window_frames(1))
+        finally:
+            config.view.cached, config.gui.layer = self.caches
+            config.view.drop_picture()
+
+    def slider_parts(self) -> dict:
+        """One slider frame with a finish around each part; the parts in ms."""
+        parts = {"core": 0.0, "UI raster": 0.0, "composite": 0.0}
+        config = self.config
+        undo = [_timed(self.ctx, parts, "core", config.analysis, "draw"),
+                _timed(self.ctx, parts, "composite", config.view.blitter, "copy"),
+                _timed(self.ctx, parts, None, config.gui.renderer, "render")]
+        try:
+            parts["frame"] = frame_ms(self.ctx, lambda: self.window_frames(1), self._slider_step)
+        finally:
+            for restore in undo:
+                restore()
+        parts["rest"] = parts["frame"] - parts["core"] - parts["UI raster"] - parts["composite"]
+        return parts
+
+    def release(self) -> None:
+        self.target.release()
+
+
+def _timed(ctx, parts: dict, name: str | None, owner, method: str):
+    """Time every call of owner.method into parts[name] (ImGui's render: a
+    call with clip_to draws over the view (composite), one without rasterises
+    the panels' picture). Returns the undo."""
+    original = getattr(owner, method)
+
+    def timed(*args, **kwargs):
+        part = name or ("composite" if kwargs.get("clip_to") else "UI raster")
         ctx.finish()
-        times.append((time.perf_counter() - start) * 1e3)
-    return statistics.median(times)
+        start = time.perf_counter()
+        result = original(*args, **kwargs)
+        ctx.finish()
+        parts[part] += (time.perf_counter() - start) * 1e3
+        return result
+    setattr(owner, method, timed)
+    return lambda: delattr(owner, method)
 
 
-def measure(config, source: str, msaa: int, frames: int) -> dict:
-    from app.render.targets import OffscreenTarget
-    from app.ui.window.main import run_frames
-
-    state = config.state
-    scene = replace(state.scene, mesh=replace(state.scene.mesh, source=source))
-    config.state = state.with_(scene=scene, mesh=config.host.mesh_info(scene.mesh),
-                               settings=replace(state.settings, msaa_samples=msaa))
-    run_frames(config, 10, pace=False)  # compile, upload, fill the timer queries
-    _, _, width, height = config.layout.viewport()
-    target = OffscreenTarget(config.ctx, width, height, samples=msaa)
-    renderer = config.view.renderer
-    core = median_ms(lambda: (renderer.draw(scene, target.framebuffer, target.viewport), target.resolve()),
-                     config.ctx, frames)
-    target.release()
-    gui = median_ms(lambda: run_frames(config, 1, pace=False), config.ctx, frames)
-    timer = config.view.timer
-    return {"core": core, "gui": gui, "gpu_scene": timer.ms("scene"), "gpu_ui": timer.ms("ui"),
-            "size": (width, height), "triangles": config.state.mesh.triangles}
+CASES = ("core", "core_read", "idle", "orbit", "slider", "uncached_idle")
 
 
-def report(rows, renderer_name: str) -> str:
-    lines = [f"GUI frame vs core frame, window 1280x720, {renderer_name}, {platform.processor() or platform.machine()}",
-             "", "| scene | triangles | MSAA | 3D view | core frame (ms) | GUI idle frame (ms) | GUI - core (ms) "
-             "| timer query 3D / UI (ms) |", "|---|---|---|---|---|---|---|---|"]
-    for name, msaa, r in rows:
+def measure(config, source: str, frames: int, repeats: int) -> dict:
+    cases = Cases(config, source)
+    best = {name: float("inf") for name in CASES}
+    parts = []
+    try:
+        for _ in range(repeats):
+            for name in CASES:
+                times = [getattr(cases, name)() for _ in range(frames)]
+                best[name] = min(best[name], statistics.median(times))
+            parts.append([cases.slider_parts() for _ in range(frames)])
+        counts = (config.view.redraw_count, config.gui.layer.raster_count)
+        # Counts over idle frames only: nothing is drawn or rasterised again.
+        cases.window_frames(5)
+        idle_counts = (config.view.redraw_count - counts[0], config.gui.layer.raster_count - counts[1])
+    finally:
+        cases.release()
+    # The slider frame's parts: the round with the smallest median frame.
+    medians = [{k: statistics.median(p[k] for p in round_) for k in round_[0]} for round_ in parts]
+    return {**best, "parts": min(medians, key=lambda m: m["frame"]), "size": cases.size,
+            "triangles": cases.triangles, "idle_counts": idle_counts}
+
+
+# -- start-up -----------------------------------------------------------------
+
+def startup_child() -> None:
+    """What `lighting-explorer` does up to its first frame on screen, then stop."""
+    from app.ui.window.main import initial_state, open_window, run_frames
+    state, saved = initial_state(None, None, None)
+    config = open_window(state, saved)
+    run_frames(config, 1, pace=False)
+    config.ctx.finish()
+    print(f"FIRST_FRAME {time.monotonic():.6f}", flush=True)
+    os._exit(0)  # the measurement is over; skip saving a session
+
+
+def startup_once(env: dict, importtime: bool = False) -> tuple[float, str]:
+    command = [sys.executable, *(["-X", "importtime"] if importtime else []), __file__, "--startup-child"]
+    start = time.monotonic()
+    proc = subprocess.run(command, env=env, capture_output=True, text=True, timeout=120)
+    match = re.search(r"FIRST_FRAME ([0-9.]+)", proc.stdout)
+    if not match:
+        sys.exit(f"bench_gui: the start-up child failed:\n{proc.stderr[-3000:]}")
+    return float(match.group(1)) - start, proc.stderr
+
+
+def top_imports(log: str, count: int = 8) -> list[tuple[str, float]]:
+    """The top-level imports that took longest (cumulative ms) in an -X importtime log."""
+    rows = []
+    for line in log.splitlines():
+        match = re.match(r"import time:\s+\d+ \|\s+(\d+) \| ( *)(\S+)", line)
+        if match and not match.group(2):
+            rows.append((match.group(3), int(match.group(1)) / 1e3))
+    return sorted(rows, key=lambda r: -r[1])[:count]
+
+
+def measure_startup(runs: int) -> dict:
+    env = {**os.environ, "XDG_CONFIG_HOME": tempfile.mkdtemp(prefix="bench_gui_start_")}
+    startup_once(env)  # warm the file cache and write the .pyc files
+    times = [startup_once(env)[0] for _ in range(runs)]
+    _, log = startup_once(env, importtime=True)
+    shutil.rmtree(env["XDG_CONFIG_HOME"], ignore_errors=True)
+    return {"min": min(times), "median": statistics.median(times), "runs": runs, "imports": top_imports(log)}
+
+
+# -- report -------------------------------------------------------------------
+
+def load() -> str:
+    try:
+        return subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip()
+    except OSError:
+        return "unknown"
+
+
+def report(rows, startup, renderer_name: str, args, loads) -> str:
+    cpu = platform.processor() or platform.machine()
+    lines = [f"Machine: {os.cpu_count()} cores, {cpu}; GL: {renderer_name}; window 1280x720 on Xvfb, MSAA off.",
+             f"Command: `.venv/bin/python benchmarks/bench_gui.py --frames {args.frames} --repeats {args.repeats} "
+             f"--startups {args.startups}` ({time.strftime('%Y-%m-%d')}). Load (`uptime`) before and after: "
+             f"{loads[0]}; {loads[1]}.",
+             f"Each number: median of {args.frames} frames, minimum over {args.repeats} rounds (cases in turn); "
+             "every frame ends in `ctx.finish()`.", "",
+             "| scene | triangles | 3D view | core (ms) | core + read (ms) | window idle (ms) | window orbit (ms) "
+             "| orbit / core | orbit / (core + read) | slider (ms) | before the caches, idle (ms) |",
+             "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for name, r in rows:
         w, h = r["size"]
-        lines.append(f"| {name} | {r['triangles']:,} | {msaa or 'off'} | {w}x{h} | {r['core']:.1f} | "
-                     f"{r['gui']:.1f} | {r['gui'] - r['core']:.1f} | {r['gpu_scene']:.1f} / {r['gpu_ui']:.1f} |")
+        lines.append(f"| {name} | {r['triangles']:,} | {w}x{h} | {r['core']:.1f} | {r['core_read']:.1f} | "
+                     f"{r['idle']:.1f} | {r['orbit']:.1f} | {r['orbit'] / r['core']:.2f} | "
+                     f"{r['orbit'] / r['core_read']:.2f} | {r['slider']:.1f} | {r['uncached_idle']:.1f} |")
+    lines += ["", "While a slider is dragged (the shininess changes every frame), the frame's parts, each between "
+              "two `ctx.finish()` (so their sum is a little over the plain frame):", "",
+              "| scene | core (ms) | UI raster (ms) | composite (ms) | rest: Python, swap (ms) | frame (ms) | UI share |",
+              "|---|---:|---:|---:|---:|---:|---:|"]
+    for name, r in rows:
+        p = r["parts"]
+        share = (p["UI raster"] + p["composite"]) / p["frame"]
+        lines.append(f"| {name} | {p['core']:.1f} | {p['UI raster']:.1f} | {p['composite']:.1f} | {p['rest']:.1f} "
+                     f"| {p['frame']:.1f} | {share:.0%} |")
+    redraws = ", ".join(f"{name}: {r['idle_counts'][0]} scene draws, {r['idle_counts'][1]} UI rasters"
+                        for name, r in rows)
+    lines += ["", f"Over 5 idle frames after the runs: {redraws}.", "",
+              f"Start-up, process spawned to the first frame swapped (default scene, 1280x720): "
+              f"**{startup['min']:.2f} s** best, {startup['median']:.2f} s median of {startup['runs']} runs.", "",
+              "Largest top-level imports of one start (`python -X importtime`, cumulative):", "",
+              "| module | ms |", "|---|---:|"]
+    lines += [f"| {module} | {ms:.0f} |" for module, ms in startup["imports"]]
     return "\n".join(lines) + "\n"
+
+
+def write_docs(path: Path, text: str) -> None:
+    """Replace the text between this script's markers in `path`."""
+    doc = path.read_text()
+    if BEGIN not in doc or END not in doc:
+        sys.exit(f"bench_gui: {path} has no {BEGIN} ... {END} section")
+    head, rest = doc.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(f"{head}{BEGIN}\n{text}{END}{tail}")
+    tmp.replace(path)
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--frames", type=int, default=40)
+    parser.add_argument("--frames", type=int, default=20)
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--startups", type=int, default=5)
     parser.add_argument("--out", type=Path)
+    parser.add_argument("--docs", type=Path, help="replace the bench_gui section of this Markdown file")
+    parser.add_argument("--startup-child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.startup_child:
+        startup_child()
     server = private_display()
     home = tempfile.mkdtemp(prefix="bench_gui_")
     os.environ["XDG_CONFIG_HOME"] = home  # never touch the user's session
+    loads = [load()]
     try:
+        startup = measure_startup(args.startups)
         from app.ui.window.main import initial_state, open_window
         state, saved = initial_state(None, None, None)
         config = open_window(state.with_(show_help=False), saved)
         try:
-            rows = [(name, msaa, measure(config, source, msaa, args.frames))
-                    for name, source in SCENES.items() for msaa in (0, 4)]
-            text = report(rows, config.ctx.info["GL_RENDERER"])
+            rows = [(name, measure(config, source, args.frames, args.repeats)) for name, source in SCENES.items()]
+            renderer_name = f"{config.ctx.info['GL_RENDERER']}, {config.ctx.info['GL_VERSION']}"
         finally:
             config.shutdown()
             config.wnd.close()
@@ -118,9 +338,13 @@ def main() -> int:
         if server:
             server.terminate()
         shutil.rmtree(home, ignore_errors=True)
+    loads.append(load())
+    text = report(rows, startup, renderer_name, args, loads)
     print(text)
     if args.out:
         args.out.write_text(text)
+    if args.docs:
+        write_docs(args.docs, text)
     return 0
 
 

@@ -13,7 +13,8 @@ def _ms(value: float | None) -> str:
 
 
 WALL_HINT = ("Software GL: timer queries miss the rasterisation (done on worker threads), so this is "
-             "the wall time from a frame's start to its swap, averaged over 20 frames")
+             "the wall time from a frame's start to its swap, averaged over the last 20 frames that drew "
+             "the 3D view (an unchanged view is not drawn again)")
 GPU_HINT = "GPU time of the 3D and UI passes from GL timer queries, averaged over 20 frames"
 
 

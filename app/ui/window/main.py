@@ -97,9 +97,10 @@ def run_frames(config, frames: int | None = None, pace: bool = True) -> None:
         # opaque menu bar, panel column and status line cover the rest (a
         # 1280x720 clear costs 2.5 ms under llvmpipe, a quarter of a frame).
         wnd.use()
+        drawn = config.view.redraw_count
         wnd.render(now, now - last)
         config.present()  # a swap, or under software GL a copy that keeps the buffer
-        config.frame_clock.add(time.perf_counter() - now)
+        config.frame_clock.add(time.perf_counter() - now, config.view.redraw_count != drawn or not config.view.cached)
         count, last = count + 1, now
         spare = FRAME_BUDGET_S - (time.perf_counter() - now)
         if pace and spare > 0:
