@@ -22,9 +22,10 @@ scene (teapot, 16k triangles) and builtin:icosphere:7 (328k), MSAA off:
   over the view (composite), the rest (Python, swap);
 - the window as before the caches (everything drawn every frame), idle.
 
-Each case runs --frames frames; its number is the median of those frames,
-and the minimum of that over --repeats rounds, the cases taking turns (the
-machine is shared: a load that comes and goes weighs on all alike).
+Each case runs --frames frames, the cases taking turns frame by frame (the
+machine is shared: a load that comes and goes weighs on all alike); its
+number is the median of its frames, and the minimum of that over --repeats
+rounds.
 
 Start-up: a fresh process opens the window with the default scene and draws
 and swaps its first frame; the time from before the process is spawned to
@@ -152,7 +153,7 @@ class Cases:
         config = self.config
         undo = [_timed(self.ctx, parts, "core", config.analysis, "draw"),
                 _timed(self.ctx, parts, "composite", config.view.blitter, "copy"),
-                _timed(self.ctx, parts, None, config.gui.renderer, "render")]
+                _timed(self.ctx, parts, None, config.gui.renderer, "render", config.wnd.fbo)]
         try:
             parts["frame"] = frame_ms(self.ctx, lambda: self.window_frames(1), self._slider_step)
         finally:
@@ -165,14 +166,14 @@ class Cases:
         self.target.release()
 
 
-def _timed(ctx, parts: dict, name: str | None, owner, method: str):
+def _timed(ctx, parts: dict, name: str | None, owner, method: str, screen=None):
     """Time every call of owner.method into parts[name] (ImGui's render: a
-    call with clip_to draws over the view (composite), one without rasterises
-    the panels' picture). Returns the undo."""
+    call drawing into `screen` draws over the view (composite), one into the
+    panels' picture rasterises them). Returns the undo."""
     original = getattr(owner, method)
 
     def timed(*args, **kwargs):
-        part = name or ("composite" if kwargs.get("clip_to") else "UI raster")
+        part = name or ("composite" if args[1] is screen else "UI raster")
         ctx.finish()
         start = time.perf_counter()
         result = original(*args, **kwargs)
@@ -183,7 +184,7 @@ def _timed(ctx, parts: dict, name: str | None, owner, method: str):
     return lambda: delattr(owner, method)
 
 
-CASES = ("core", "core_read", "idle", "orbit", "slider", "uncached_idle")
+CASES = ("uncached_idle", "core", "orbit", "idle", "core_read", "slider")
 
 
 def measure(config, source: str, frames: int, repeats: int) -> dict:
@@ -192,9 +193,14 @@ def measure(config, source: str, frames: int, repeats: int) -> dict:
     parts = []
     try:
         for _ in range(repeats):
+            # Frame by frame in turn, so that a load that comes and goes weighs on every case.
+            times = {name: [] for name in CASES}
+            for _ in range(frames):
+                for name in CASES:
+                    times[name].append(getattr(cases, name)())
+                cases.window_frames(2)  # settle after the uncached frame (the caches start over)
             for name in CASES:
-                times = [getattr(cases, name)() for _ in range(frames)]
-                best[name] = min(best[name], statistics.median(times))
+                best[name] = min(best[name], statistics.median(times[name]))
             parts.append([cases.slider_parts() for _ in range(frames)])
         counts = (config.view.redraw_count, config.gui.layer.raster_count)
         # Counts over idle frames only: nothing is drawn or rasterised again.
@@ -265,8 +271,8 @@ def report(rows, startup, renderer_name: str, args, loads) -> str:
              f"Command: `.venv/bin/python benchmarks/bench_gui.py --frames {args.frames} --repeats {args.repeats} "
              f"--startups {args.startups}` ({time.strftime('%Y-%m-%d')}). Load (`uptime`) before and after: "
              f"{loads[0]}; {loads[1]}.",
-             f"Each number: median of {args.frames} frames, minimum over {args.repeats} rounds (cases in turn); "
-             "every frame ends in `ctx.finish()`.", "",
+             f"Each number: median of {args.frames} frames (the cases in turn, frame by frame), minimum over "
+             f"{args.repeats} rounds; every frame ends in `ctx.finish()`.", "",
              "| scene | triangles | 3D view | core (ms) | core + read (ms) | window idle (ms) | window orbit (ms) "
              "| orbit / core | orbit / (core + read) | slider (ms) | before the caches, idle (ms) |",
              "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
@@ -314,6 +320,7 @@ def main() -> int:
     parser.add_argument("--startups", type=int, default=5)
     parser.add_argument("--out", type=Path)
     parser.add_argument("--docs", type=Path, help="replace the bench_gui section of this Markdown file")
+    parser.add_argument("--startup-only", action="store_true", help="time the start-up alone")
     parser.add_argument("--startup-child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.startup_child:
@@ -324,6 +331,9 @@ def main() -> int:
     loads = [load()]
     try:
         startup = measure_startup(args.startups)
+        if args.startup_only:
+            print(startup)
+            return 0
         from app.ui.window.main import initial_state, open_window
         state, saved = initial_state(None, None, None)
         config = open_window(state.with_(show_help=False), saved)

@@ -43,11 +43,27 @@ class AnalysisView:
 
     def __init__(self, view: View3D):
         self.view, self.ctx = view, view.ctx
-        self.error_map = ErrorMap(view.renderer)
-        self.wipe = Wipe(view.renderer)
-        self.probe_overlay = ProbeOverlay(view.ctx, view.renderer.programs)
+        # Made when first needed: their programs are not compiled before the first frame.
+        self._error_map: ErrorMap | None = None
+        self._wipe: Wipe | None = None
+        self._probe_overlay: ProbeOverlay | None = None
         self._probe_key, self._probe = None, None
         self.probe_count = 0        # for tests: probes only when something changed
+
+    @property
+    def error_map(self) -> ErrorMap:
+        self._error_map = self._error_map or ErrorMap(self.view.renderer)
+        return self._error_map
+
+    @property
+    def wipe(self) -> Wipe:
+        self._wipe = self._wipe or Wipe(self.view.renderer)
+        return self._wipe
+
+    @property
+    def probe_overlay(self) -> ProbeOverlay:
+        self._probe_overlay = self._probe_overlay or ProbeOverlay(self.ctx, self.view.renderer.programs)
+        return self._probe_overlay
 
     def draw(self, state: UiState, screen: moderngl.Framebuffer, layout: Layout, origin=(0, 0),
              view_target: bool = False) -> UiState:
@@ -135,6 +151,6 @@ class AnalysisView:
         self.probe_overlay.draw(analysis.probe, projection, screen, pane.viewport)
 
     def release(self) -> None:
-        self.error_map.release()
-        self.wipe.release()
-        self.probe_overlay.release()
+        for part in (self._error_map, self._wipe, self._probe_overlay):
+            if part is not None:
+                part.release()

@@ -80,11 +80,12 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
-        self.presenter = None
+        self.presenter = None  # app.ui.window.present.CopyPresenter, under software GL
         if self.view.cached:
             self.gui.layer = UiLayer(self.gui.renderer, self.view.blitter, CLEAR_COLOUR)
             self.presenter = CopyPresenter.for_window(self.wnd) if self.view.software else None
         self._stats_at = None
+        self._frames_finished = 0
         self.analysis = AnalysisView(self.view)
         self.gesture = AnalysisGesture()
         self.host = WindowHost(self.view, lambda: self.layout.viewport())
@@ -144,7 +145,9 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def _draw_scene(self) -> None:
         try:
-            if self.view.cached:
+            # The first frame is drawn straight into the window: on screen
+            # sooner, without first compiling the copies the caches need.
+            if self.view.cached and self._frames_finished:
                 self._present_scene()
             else:
                 self.state = self.analysis.draw(self.state, self.wnd.fbo, self.layout)
@@ -162,11 +165,12 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         def draw(framebuffer) -> None:
             nonlocal state
             state = self.analysis.draw(state, framebuffer, self.layout, viewport[:2], view_target=True)
-        key = view_key(state, self.view.renderer, viewport)
-        self.gui.view_changed = self.view.update(key, viewport[2:], samples, draw)
+        drawn = self.view.update(view_key(state, self.view.renderer, viewport), viewport[2:], samples, draw)
+        # Into a kept buffer only when the picture changed, or when ImGui drew over it last frame.
+        if drawn or not self.gui.screen_kept or self.gui.layer.over_view:
+            self.view.show(self.wnd.fbo, viewport)
         self.state = state
         self.gui.view_viewport = viewport
-        self.gui.show_view = lambda: self.view.show(self.wnd.fbo, viewport)
 
     def present(self) -> None:
         """Put the frame on screen (run_frames calls this instead of a swap)."""
@@ -185,7 +189,9 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.state = self.state.report(describe(exc), True)
         self.view.timer.end_frame()
         self._update_stats(time.monotonic())
-        self._persist(time.monotonic())
+        if self._frames_finished:  # the first frame saves nothing: it goes on screen first
+            self._persist(time.monotonic())
+        self._frames_finished += 1
 
     def _update_stats(self, now: float) -> None:
         timer = self.view.timer

@@ -102,13 +102,10 @@ class ImguiWindow:
         self.io.set_ini_filename(ini_filename)
         self.renderer = ImguiRenderer(wnd.ctx)
         # With a layer (ui_layer.UiLayer, the panels cached as a picture) the
-        # owner sets, each frame: the 3D view's GL box, how to copy its
-        # picture in, whether it changed, and whether the window's buffer
-        # still holds the last frame (then only changes are written).
+        # owner sets, each frame, the 3D view's GL box and whether the
+        # window's buffer still holds the last frame (then only changes are written).
         self.layer = None
         self.view_viewport = None
-        self.show_view = lambda: None
-        self.view_changed = True
         self.screen_kept = False
         self._key_map = build_key_map(wnd.keys)
         self.on_resize(*wnd.buffer_size)
@@ -134,8 +131,7 @@ class ImguiWindow:
         (through the cached layer when there is one and the view is known)."""
         imgui.render()
         if self.layer is not None and self.view_viewport is not None:
-            self.layer.present(imgui.get_draw_data(), self.wnd.fbo, self.view_viewport, self.show_view,
-                               self.view_changed, self.screen_kept)
+            self.layer.present(imgui.get_draw_data(), self.wnd.fbo, self.view_viewport, self.screen_kept)
         else:
             self.renderer.render(imgui.get_draw_data(), self.wnd.fbo)
 

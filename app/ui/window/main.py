@@ -57,6 +57,10 @@ def open_window(state: UiState, saved: Scene | None, size=(1280, 720), visible: 
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         raise ContextError("no display to open a window on (DISPLAY is not set); "
                            "use `lighting-explorer render` without one")
+    import pyglet
+    # pyglet would make a hidden 1x1 window with a GL context of its own to
+    # share objects with: never used here, and about a tenth of the start-up.
+    pyglet.options["shadow_window"] = False
     import moderngl_window
 
     from app.ui.window.app import Startup

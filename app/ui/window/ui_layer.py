@@ -122,7 +122,7 @@ class UiLayer:
         self._texture: moderngl.Texture | None = None
         self._framebuffer: moderngl.Framebuffer | None = None
         self._copy = None  # the draw data last rasterised (copy_draw_data)
-        self._over_view = False  # ImGui drew over the 3D view last frame
+        self.over_view = False  # ImGui drew over the 3D view last frame: the view needs its picture again
         self.raster_count = 0  # for tests and the benchmark: times the panels were rasterised
 
     def _target(self, size) -> moderngl.Framebuffer:
@@ -133,11 +133,11 @@ class UiLayer:
         return self._framebuffer
 
     def present(self, draw_data: imgui.ImDrawData, screen: moderngl.Framebuffer, view_viewport,
-                show_view, view_changed: bool, kept: bool) -> bool:
-        """Compose the frame in `screen`: the view's picture (`show_view()`)
-        and the panels around it, then what ImGui draws over the view. With
-        `kept` (the screen still holds the last frame: app.ui.window.present)
-        only what changed is written. True when the panels were rasterised anew."""
+                kept: bool) -> bool:
+        """Show the panels in `screen` around the view (whose picture is
+        there already), then what ImGui draws over the view. With `kept` (the
+        screen still holds the last frame: app.ui.window.present) only what
+        changed is written. True when the panels were rasterised anew."""
         target = self._target(screen.size)
         pending = textures_pending()
         self.renderer.update_textures()  # before reading texture ids: a new one has none yet
@@ -156,15 +156,13 @@ class UiLayer:
             self._copy, self.raster_count = copy, self.raster_count + 1
         view = tuple(view_viewport)
         over_view = self.renderer.touches(draw_data, view)
-        if not kept or view_changed or over_view or self._over_view:
-            show_view()  # what was drawn over the view last frame goes too
         for part in outside(view, screen.size):
             for box in ([part] if not kept or boxes == "all" else [intersect(part, b) for b in boxes]):
                 if box is not None:
                     self.blitter.copy(target, box, screen, box[:2])
         if over_view:
             self.renderer.render(draw_data, screen, clip_to=view)
-        self._over_view = over_view
+        self.over_view = over_view
         return bool(boxes)
 
     def forget(self) -> None:
