@@ -17,9 +17,11 @@ scene (teapot, 16k triangles) and builtin:icosphere:7 (328k), MSAA off:
   one step a frame; the panels unchanged);
 - slider: the same while the material's shininess changes every frame (what
   dragging its slider does: the panels and the scene change), and that
-  frame's parts, each between two ctx.finish(): the scene drawn (core), ImGui
-  rasterised into its picture (UI raster), the copies and what ImGui draws
-  over the view (composite), the rest (Python, swap);
+  frame's parts, each between two ctx.finish(): the scene drawn (core), its
+  picture copied into the window (view copy), ImGui rasterised into the
+  panels' picture (UI raster), that picture's changed boxes copied into the
+  window and what ImGui draws over the view (UI composite), the rest
+  (Python, showing the frame);
 - the window as before the caches (everything drawn every frame), idle.
 
 Each case runs --frames frames, the cases taking turns frame by frame (the
@@ -149,31 +151,32 @@ class Cases:
 
     def slider_parts(self) -> dict:
         """One slider frame with a finish around each part; the parts in ms."""
-        parts = {"core": 0.0, "UI raster": 0.0, "composite": 0.0}
+        parts = {"core": 0.0, "view copy": 0.0, "UI raster": 0.0, "UI composite": 0.0}
         config = self.config
         undo = [_timed(self.ctx, parts, "core", config.analysis, "draw"),
-                _timed(self.ctx, parts, "composite", config.view.blitter, "copy"),
-                _timed(self.ctx, parts, None, config.gui.renderer, "render", config.wnd.fbo)]
+                _timed(self.ctx, parts, lambda args: "view copy" if args[0] is config.view._picture.resolved
+                       else "UI composite", config.view.blitter, "copy"),
+                _timed(self.ctx, parts, lambda args: "UI composite" if args[1] is config.wnd.fbo else "UI raster",
+                       config.gui.renderer, "render")]
         try:
             parts["frame"] = frame_ms(self.ctx, lambda: self.window_frames(1), self._slider_step)
         finally:
             for restore in undo:
                 restore()
-        parts["rest"] = parts["frame"] - parts["core"] - parts["UI raster"] - parts["composite"]
+        parts["rest"] = parts["frame"] - sum(parts[k] for k in ("core", "view copy", "UI raster", "UI composite"))
         return parts
 
     def release(self) -> None:
         self.target.release()
 
 
-def _timed(ctx, parts: dict, name: str | None, owner, method: str, screen=None):
-    """Time every call of owner.method into parts[name] (ImGui's render: a
-    call drawing into `screen` draws over the view (composite), one into the
-    panels' picture rasterises them). Returns the undo."""
+def _timed(ctx, parts: dict, name, owner, method: str):
+    """Time every call of owner.method into parts[name] (`name`: a part, or
+    a function of the call's arguments naming it). Returns the undo."""
     original = getattr(owner, method)
 
     def timed(*args, **kwargs):
-        part = name or ("composite" if args[1] is screen else "UI raster")
+        part = name(args) if callable(name) else name
         ctx.finish()
         start = time.perf_counter()
         result = original(*args, **kwargs)
@@ -265,8 +268,18 @@ def load() -> str:
         return "unknown"
 
 
+def cpu_name() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
 def report(rows, startup, renderer_name: str, args, loads) -> str:
-    cpu = platform.processor() or platform.machine()
+    cpu = cpu_name()
     lines = [f"Machine: {os.cpu_count()} cores, {cpu}; GL: {renderer_name}; window 1280x720 on Xvfb, MSAA off.",
              f"Command: `.venv/bin/python benchmarks/bench_gui.py --frames {args.frames} --repeats {args.repeats} "
              f"--startups {args.startups}` ({time.strftime('%Y-%m-%d')}). Load (`uptime`) before and after: "
@@ -283,13 +296,13 @@ def report(rows, startup, renderer_name: str, args, loads) -> str:
                      f"{r['orbit'] / r['core_read']:.2f} | {r['slider']:.1f} | {r['uncached_idle']:.1f} |")
     lines += ["", "While a slider is dragged (the shininess changes every frame), the frame's parts, each between "
               "two `ctx.finish()` (so their sum is a little over the plain frame):", "",
-              "| scene | core (ms) | UI raster (ms) | composite (ms) | rest: Python, swap (ms) | frame (ms) | UI share |",
-              "|---|---:|---:|---:|---:|---:|---:|"]
+              "| scene | core (ms) | view copy (ms) | UI raster (ms) | UI composite (ms) | rest: Python, showing (ms) "
+              "| frame (ms) | UI share |", "|---|---:|---:|---:|---:|---:|---:|---:|"]
     for name, r in rows:
         p = r["parts"]
-        share = (p["UI raster"] + p["composite"]) / p["frame"]
-        lines.append(f"| {name} | {p['core']:.1f} | {p['UI raster']:.1f} | {p['composite']:.1f} | {p['rest']:.1f} "
-                     f"| {p['frame']:.1f} | {share:.0%} |")
+        share = (p["UI raster"] + p["UI composite"]) / p["frame"]
+        lines.append(f"| {name} | {p['core']:.1f} | {p['view copy']:.1f} | {p['UI raster']:.1f} | "
+                     f"{p['UI composite']:.1f} | {p['rest']:.1f} | {p['frame']:.1f} | {share:.0%} |")
     redraws = ", ".join(f"{name}: {r['idle_counts'][0]} scene draws, {r['idle_counts'][1]} UI rasters"
                         for name, r in rows)
     lines += ["", f"Over 5 idle frames after the runs: {redraws}.", "",

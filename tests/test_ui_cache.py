@@ -127,3 +127,11 @@ def test_the_frame_clock_counts_only_frames_that_drew_the_view():
     assert clock.ms() == 12.0
     clock.add(0.010)
     assert clock.ms() == 11.0
+
+
+def test_without_a_glx_window_the_frame_is_swapped():
+    from types import SimpleNamespace
+    from app.ui.window.present import CopyPresenter
+    assert CopyPresenter.for_window(SimpleNamespace()) is None           # not pyglet's window
+    no_glx = SimpleNamespace(_window=SimpleNamespace(context=SimpleNamespace(glx_window=None)))
+    assert CopyPresenter.for_window(no_glx) is None                       # e.g. EGL, or closed

@@ -139,6 +139,20 @@ class UiLayer:
         screen still holds the last frame: app.ui.window.present) only what
         changed is written. True when the panels were rasterised anew."""
         target = self._target(screen.size)
+        boxes = self._rasterise(draw_data, target)
+        view = tuple(view_viewport)
+        over_view = self.renderer.touches(draw_data, view)
+        for part in outside(view, screen.size):
+            for box in ([part] if not kept or boxes == "all" else [intersect(part, b) for b in boxes]):
+                if box is not None:
+                    self.blitter.copy(target, box, screen, box[:2])
+        if over_view:
+            self.renderer.render(draw_data, screen, clip_to=view)
+        self.over_view = over_view
+        return bool(boxes)
+
+    def _rasterise(self, draw_data: imgui.ImDrawData, target: moderngl.Framebuffer):
+        """Bring the picture up to `draw_data`; the boxes rasterised again ("all", or a list)."""
         pending = textures_pending()
         self.renderer.update_textures()  # before reading texture ids: a new one has none yet
         copy = copy_draw_data(draw_data)
@@ -154,16 +168,7 @@ class UiLayer:
                 self.renderer.render(draw_data, target, clip_to=box)
         if boxes:
             self._copy, self.raster_count = copy, self.raster_count + 1
-        view = tuple(view_viewport)
-        over_view = self.renderer.touches(draw_data, view)
-        for part in outside(view, screen.size):
-            for box in ([part] if not kept or boxes == "all" else [intersect(part, b) for b in boxes]):
-                if box is not None:
-                    self.blitter.copy(target, box, screen, box[:2])
-        if over_view:
-            self.renderer.render(draw_data, screen, clip_to=view)
-        self.over_view = over_view
-        return bool(boxes)
+        return boxes
 
     def forget(self) -> None:
         """Rasterise at the next frame whatever the draw data (tests: the uncached picture)."""
