@@ -16,7 +16,7 @@ only what changed is written into it.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+import functools
 
 import moderngl
 import numpy as np
@@ -34,30 +34,41 @@ def textures_pending() -> bool:
     return any(tex.status in _PENDING for tex in imgui.get_platform_io().textures)
 
 
-@dataclass(frozen=True, eq=False)
 class ListCopy:
-    """One draw list as a stream of triangles, in drawing order: each row the
-    bytes of its three vertices (position, uv, colour) and of its command's
-    clip rectangle and texture; `positions` are the corners, (triangles, 3, 2)."""
-    rows: np.ndarray
-    positions: np.ndarray
+    """One draw list as it was: copies of its vertices and indices, its
+    commands, and (made only when compared with a list that differs) the
+    stream of its triangles in drawing order: each row the bytes of three
+    vertices (position, uv, colour) and of its command's clip rectangle and
+    texture; `positions` the corners, (triangles, 3, 2)."""
 
+    def __init__(self, draw_list):
+        vertices, indices = list_arrays(draw_list)
+        self.vertices, self.indices = vertices.copy(), indices.copy()
+        self.commands = tuple((c.clip_rect.x, c.clip_rect.y, c.clip_rect.z, c.clip_rect.w, c.get_tex_id(),
+                               c.elem_count, c.idx_offset) for c in draw_list.cmd_buffer)
 
-def _list_copy(draw_list) -> ListCopy:
-    vertices, indices = list_arrays(draw_list)
-    parts, corners = [], []
-    for cmd in draw_list.cmd_buffer:
-        triangles = indices[cmd.idx_offset:cmd.idx_offset + cmd.elem_count // 3 * 3].reshape(-1, 3)
-        clip = cmd.clip_rect
-        state = np.frombuffer(np.array([clip.x, clip.y, clip.z, clip.w], "<f4").tobytes()
-                              + np.array([cmd.get_tex_id()], "<u8").tobytes(), np.uint8)
-        corner_bytes = vertices[triangles].view(np.uint8).reshape(len(triangles), -1)
-        parts.append(np.hstack([corner_bytes, np.broadcast_to(state, (len(triangles), len(state)))]))
-        corners.append(vertices["pos"][triangles])
-    width = 3 * imgui.VERTEX_SIZE + 24
-    rows = np.vstack(parts) if parts else np.zeros((0, width), np.uint8)
-    positions = np.concatenate(corners) if corners else np.zeros((0, 3, 2), np.float32)
-    return ListCopy(rows, positions)
+    def same_as(self, other: "ListCopy") -> bool:
+        return (self.commands == other.commands and self.vertices.tobytes() == other.vertices.tobytes()
+                and self.indices.tobytes() == other.indices.tobytes())
+
+    @functools.cached_property
+    def rows(self) -> np.ndarray:
+        parts = []
+        for x0, y0, x1, y1, texture, count, first in self.commands:
+            triangles = self.indices[first:first + count // 3 * 3].reshape(-1, 3)
+            state = np.frombuffer(np.array([x0, y0, x1, y1], "<f4").tobytes()
+                                  + np.array([texture], "<u8").tobytes(), np.uint8)
+            corners = self.vertices[triangles].view(np.uint8).reshape(len(triangles), -1)
+            parts.append(np.hstack([corners, np.broadcast_to(state, (len(triangles), len(state)))]))
+        return np.vstack(parts) if parts else np.zeros((0, 3 * imgui.VERTEX_SIZE + 24), np.uint8)
+
+    @functools.cached_property
+    def positions(self) -> np.ndarray:
+        triangles = [self.indices[first:first + count // 3 * 3].reshape(-1, 3)
+                     for _, _, _, _, _, count, first in self.commands]
+        if not triangles:
+            return np.zeros((0, 3, 2), np.float32)
+        return self.vertices["pos"][np.concatenate(triangles)]
 
 
 def copy_draw_data(draw_data: imgui.ImDrawData) -> tuple[tuple, list[ListCopy]]:
@@ -65,7 +76,7 @@ def copy_draw_data(draw_data: imgui.ImDrawData) -> tuple[tuple, list[ListCopy]]:
     the next frame's: the display rectangle and scale, and each list's triangles."""
     pos, size, scale = draw_data.display_pos, draw_data.display_size, draw_data.framebuffer_scale
     header = (pos.x, pos.y, size.x, size.y, scale.x, scale.y, len(draw_data.cmd_lists))
-    return header, [_list_copy(draw_list) for draw_list in draw_data.cmd_lists]
+    return header, [ListCopy(draw_list) for draw_list in draw_data.cmd_lists]
 
 
 def _same_rows(a: np.ndarray, b: np.ndarray) -> int:
@@ -79,6 +90,8 @@ def _changed_points(old: ListCopy, new: ListCopy) -> np.ndarray | None:
     """Corners of the triangles that differ between two versions of a list
     (old and new), or None. The streams share a head and a tail: a pixel
     that only those cover sees the same triangles in the same order."""
+    if old.same_as(new):  # the usual case: a byte comparison, no triangle stream made
+        return None
     head = _same_rows(old.rows, new.rows)
     if head == len(old.rows) == len(new.rows):
         return None
