@@ -56,7 +56,20 @@ def test_error_numbers_are_shown():
     texts = [e[1] for e in ui.seen if isinstance(e, tuple) and e[0] == "text"]
     assert "RMSE 3.142, max 87 levels over 1234 pixels" in texts
     assert any("Gouraud" in t and "Phong" in t for t in texts)
-    assert error_text(None) == "Measuring..." and "No pixel" in error_text(ErrorStats(0.0, 0, 0, 10))
+    assert error_text(None) == "Building the reference mesh (once per mesh), then measuring..."
+    assert "No pixel" in error_text(ErrorStats(0.0, 0, 0, 10))
+
+
+@pytest.mark.parametrize("source, words", [
+    ("builtin:teapot", "Reference: Newell's Bezier patches tessellated 64 x 64 per patch"),
+    ("builtin:plane", "Reference: the mesh itself: its faces are flat, so Phong is exact on them."),
+    ("builtin:icosphere:3", "Reference: the sphere itself (a level-7 icosphere, 327,680 triangles)."),
+])
+def test_the_error_rows_say_which_reference(source, words):
+    scene = SCENE.with_(shading="phong", mesh=MeshSpec(source))
+    _, ui = run(view_mode_rows, analysis_state(scene, view_mode=ERROR))
+    texts = [e[1] for e in ui.seen if isinstance(e, tuple) and e[0] == "text"]
+    assert any(t.startswith("|Phong - Phong (per fragment) on the finer surface|") and words in t for t in texts), texts
 
 
 def test_plots_are_the_curves_of_the_selected_light():
@@ -124,7 +137,9 @@ def test_error_legend_runs_from_zero_to_the_scale():
     (rect, colours, ticks, caption), = ui.bars
     assert ticks[0] == (0.0, "0") and ticks[-1] == (1.0, "37")
     assert "max 37" in caption and colours.shape[1] == 3
-    assert any("Flat" in t for _, _, t in ui.labels)
+    assert [t for _, _, t in ui.labels] == [
+        "Error: |Flat - Phong on the finer surface|",
+        "Reference: the sphere itself (a level-7 icosphere, 327,680 triangles)"]
     fixed = state.with_(analysis=state.analysis.with_(error_scale="16"))
     _, ui = run(view_overlay, fixed, None, (), LAYOUT)
     assert ui.bars[0][2][-1] == (1.0, "16+")                    # errors above the scale saturate

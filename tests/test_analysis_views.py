@@ -13,7 +13,7 @@ import pytest
 from app.render.targets import OffscreenTarget
 from app.scene.model import Light, Material, MeshSpec, Scene
 from app.ui.analysis.state import COMPARE, ERROR, WIPE, ProbeTarget
-from app.ui.analysis.draw import AnalysisView
+from app.ui.analysis.draw import AnalysisView, pane_scene
 from app.ui.window.layout import Layout
 from app.ui.view.panes import view_panes
 from app.ui.state.settings import Settings
@@ -62,7 +62,8 @@ def test_compare_panes_are_each_modes_render(views, pool, monkeypatch):
     monkeypatch.undo()
     panes = view_panes(LAYOUT, state.analysis)
     for pane in panes:
-        expected = pool.render(SCENE.with_(shading=pane.shading), *pane.size, float_target=False)
+        # Each pane is its mode, the camera stepped back to frame the pane's own aspect.
+        expected = pool.render(pane_scene(SCENE, pane, LAYOUT.viewport()[2:]), *pane.size, float_target=False)
         shown = region(image, pane.viewport)
         assert np.abs(shown.astype(int) - expected).max() <= 2, pane.shading
     gap = region(image, (panes[0].viewport[0] + panes[0].viewport[2], 22, 1, 318))
@@ -92,7 +93,7 @@ def test_wipe_shows_two_modes_split_at_the_divider(views, pool):
 def test_error_view_measures_once_per_scene(views):
     analysis, _ = views
     state, image = draw(views, state_for(view_mode=ERROR))
-    assert state.analysis.error.max_level == 0                   # Phong against itself
+    assert state.analysis.error.max_level > 0                    # Phong on icosphere:2 against the sphere
     count = analysis.error_map.update_count
     state, _ = draw(views, state)
     assert analysis.error_map.update_count == count

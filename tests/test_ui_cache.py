@@ -75,8 +75,13 @@ def test_a_panel_change_rasterises_the_panels_again_and_then_not(tmp):
         x, y, w, h = config.layout.viewport()
         column = (slice(None), slice(0, x))
         assert not np.array_equal(before[column], after[column])
+        # ImGui lays a panel whose height changed out a frame late (the Model
+        # panel's greyed mistakes move the column's scrollbar): once more at most.
         frames(config, 2)
-        assert config.gui.layer.raster_count == rasters + 1 and config.view.redraw_count == redraws + 1
+        settled = config.gui.layer.raster_count
+        assert settled <= rasters + 2
+        frames(config, 2)
+        assert config.gui.layer.raster_count == settled and config.view.redraw_count == redraws + 1
         # Only the damaged box was rasterised again and written: the same as everything anew.
         for shininess in (77.5, 3.25):   # the α slider's knob and number move
             material = config.state.scene.material

@@ -177,6 +177,8 @@ class ScriptedWidgets:
     def __init__(self, edits=None, clicks=()):
         self.edits, self.clicks, self.seen = dict(edits or {}), set(clicks), []
         self.shortcuts = {}  # menu item label -> the shortcut shown beside it
+        self.width = 1000.0  # what avail_width reports
+        self.selected_items = []  # menu items drawn checked
         self._last_edited = False
 
     def _value(self, label, value):
@@ -186,6 +188,10 @@ class ScriptedWidgets:
 
     def header(self, label, default_open=True): self.seen.append(label); return True
     def text(self, text, error=False, dim=False): self.seen.append(("text", text, error))
+    def line(self, text, error=False, dim=False): self.seen.append(("text", text, error))
+    def text_width(self, text): return 7.0 * len(text)  # a monospaced font, 7 units a character
+    def avail_width(self): return self.width
+    def item_clicked(self): return "clicked" in self.clicks  # plain items (a text) clicked
     def separator(self): pass
     def key_row(self, key, text): self.seen.append(("key", key, text))
     def same_line(self): pass
@@ -203,8 +209,13 @@ class ScriptedWidgets:
     def drag(self, label, value, speed, lo=0.0, hi=0.0, fmt="%.3f"): return self._value(label, value)
     def drag3(self, label, value, speed, fmt="%.3f"): return tuple(self._value(label, value))
     def colour(self, label, rgb, hdr=False): return tuple(self._value(label, rgb))
-    def checkbox(self, label, value): return self._value(label, value)
+    def checkbox(self, label, value, enabled=True):
+        if not enabled:  # drawn greyed: an edit cannot reach it
+            self.seen.append(("disabled", label))
+            return value
+        return self._value(label, value)
     def input_text(self, label, text): return self._value(label, text)
+    def submitted(self): return "enter" in self.clicks  # Enter in the text field just drawn
     def input_int2(self, label, value): return tuple(self._value(label, value))
     def committed(self): return self._last_edited  # a scripted edit is a whole drag and release
     def active(self): return False
@@ -212,13 +223,17 @@ class ScriptedWidgets:
     def selectable(self, label, selected): self.seen.append(label); return label in self.clicks
     def begin_modal(self, title): self.seen.append(title); return True
     def close_modal(self): pass
+    def escape_pressed(self): return "escape" in self.clicks
     def end_modal(self): pass
     def begin_window(self, title): self.seen.append(title); return True, "close:" + title not in self.clicks
+    def begin_float(self, title, rect): return self.begin_window(title)
     def end_window(self): pass
     def begin_menu(self, label): self.seen.append(label); return True
     def end_menu(self): pass
-    def menu_item(self, label, shortcut="", enabled=True):
+    def menu_item(self, label, shortcut="", enabled=True, selected=False):
         self.seen.append(label)
+        if selected:
+            self.selected_items.append(label)
         self.shortcuts[label] = shortcut
         return label in self.clicks
 

@@ -1,5 +1,6 @@
 """The error view on the GPU: the scene drawn in its own shading mode and
-again per fragment (Phong, the reference) into texture targets, the heat map
+as its reference (app.analysis.reference: per fragment on the mesh's finer
+surface, built once by app.render.reference_meshes) into texture targets, the heat map
 of their difference drawn by app/shaders/error_map.glsl, and the numbers
 (RMSE, max) from the same two pictures read back once.
 
@@ -12,25 +13,23 @@ import moderngl
 import numpy as np
 
 from app.analysis.error_stats import UNCOVERED, ErrorStats, error_stats, heat_lut
+from app.analysis.reference import is_reference, reference_scene
+from app.render.reference_meshes import ReferenceMeshes
 from app.render.renderer import Renderer
 from app.render.texture_target import TextureTarget
 from app.render.uniforms import set_uniforms
+from app.render.variant import Variant
 from app.scene.model import Scene
-
-REFERENCE_MODE = "phong"
-
-
-def reference_scene(scene: Scene) -> Scene:
-    """The per-fragment reference of `scene`: the same scene shaded in Phong mode."""
-    return scene.with_(shading=REFERENCE_MODE)
 
 
 class ErrorMap:
     """`update(scene, size)` renders and measures when something changed;
-    `draw(target, viewport, scale)` shows the heat map."""
+    `draw(target, viewport, scale)` shows the heat map. `background`: build
+    reference meshes on a worker thread (the window), not in `update`."""
 
-    def __init__(self, renderer: Renderer):
+    def __init__(self, renderer: Renderer, background: bool = False):
         self.renderer, self.ctx = renderer, renderer.ctx
+        self.references = ReferenceMeshes(renderer, background)
         self.program = renderer.programs.get("error_map", {})
         self.vao = self.ctx.vertex_array(self.program, [])
         lut = heat_lut()
@@ -48,19 +47,50 @@ class ErrorMap:
             self.current = TextureTarget(self.ctx, *size)
             self.reference = TextureTarget(self.ctx, *size)
 
-    def update(self, scene: Scene, size: tuple[int, int]) -> ErrorStats:
-        """Render both pictures and measure them, unless already done for this scene and size."""
-        key = (scene, tuple(size))
+    def reference_of(self, scene: Scene) -> Scene | None:
+        """The reference scene as drawn: on the finer mesh once built, on the
+        mesh itself where it has none; None while the finer mesh is built."""
+        reference = reference_scene(scene)
+        if not is_reference(reference.mesh):
+            return reference
+        spec = self.references.ready(reference.mesh)
+        return None if spec is None else reference.with_(mesh=spec)
+
+    def update(self, scene: Scene, size: tuple[int, int]) -> ErrorStats | None:
+        """Render the scene and its reference and measure them, unless already
+        done; None (nothing drawn) while the reference mesh is built."""
+        reference = self.reference_of(scene)
+        return None if reference is None else self.update_pair(scene, reference, size)
+
+    def update_pair(self, scene: Scene, reference: Scene, size: tuple[int, int]) -> ErrorStats:
+        """|scene - reference| for any two scenes (a mistake against the correct
+        picture, an option against the lecture's), measured once per pair, size
+        and program (the shader lab may change what draws them)."""
+        # The programs themselves, not their GL names: a released lab program's name may be reused.
+        programs = tuple(self.renderer.frame_program(Variant.of(s)) for s in (scene, reference))
+        return self.measure((scene, reference, tuple(size), programs), size,
+                            lambda fbo, viewport: self.renderer.draw(scene, fbo, viewport),
+                            lambda fbo, viewport: self.renderer.draw(reference, fbo, viewport))
+
+    def measure(self, key, size: tuple[int, int], draw_current, draw_reference) -> ErrorStats:
+        """Draw the two pictures with `draw_*(framebuffer, viewport)` and
+        measure them, unless already done for `key` (what the pictures depend on)."""
         if key == self._key:
             return self.stats
         self._targets(tuple(size))
-        for target, shown in ((self.current, scene), (self.reference, reference_scene(scene))):
-            self.renderer.draw(shown, target.framebuffer, target.viewport)
+        draw_current(self.current.framebuffer, self.current.viewport)
+        draw_reference(self.reference.framebuffer, self.reference.viewport)
         self.ctx.enable_only(moderngl.NOTHING)
         covered = self.current.covered() & self.reference.covered()
         self.stats = error_stats(self.current.read_colour(), self.reference.read_colour(), covered)
         self._key, self.update_count = key, self.update_count + 1
         return self.stats
+
+    @property
+    def measured(self):
+        """What the last measurement depends on: for update/update_pair,
+        (scene, reference, size, programs); None before any."""
+        return self._key
 
     def pictures(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(current, reference, covered) as last rendered, for tests and the probe."""
@@ -90,5 +120,6 @@ class ErrorMap:
 
     def release(self) -> None:
         self.drop_targets()
+        self.references.release()
         self.vao.release()
         self.lut.release()

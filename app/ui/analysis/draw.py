@@ -15,8 +15,10 @@ from app.model.probe import probe_pixel
 from app.model.transforms import projection_matrix
 from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
-from app.render.wipe import Wipe
+from app.render.wipe import Wipe, split_column
+from app.ui.analysis.contrast import pair_of
 from app.ui.analysis.state import COMPARE, ERROR, WIPE, AnalysisState, ProbeTarget
+from app.ui.view.camera import refit
 from app.ui.window.layout import Layout
 from app.ui.view.panes import Pane, view_panes
 from app.ui.state.ui_state import UiState
@@ -30,6 +32,15 @@ def shifted(viewport, origin) -> tuple[int, int, int, int]:
     return left - origin[0], bottom - origin[1], width, height
 
 
+def pane_scene(scene, pane: Pane, view_size: tuple[int, int]):
+    """What one pane shows: its shading mode, the camera stepped back so the
+    view's framing fits the pane's own aspect (a third of the view is narrow)."""
+    if pane.shading is None:
+        return scene
+    (view_w, view_h), (w, h) = view_size, pane.size
+    return scene.with_(shading=pane.shading, camera=refit(scene.camera, view_w / view_h, w / h))
+
+
 def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
     """The probed pixel kept at the same place in a pane that changed size."""
     if target.size == pane.size:
@@ -41,18 +52,21 @@ def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
 class AnalysisView:
     """Draws through the window's View3D (its renderer, programs and meshes)."""
 
-    def __init__(self, view: View3D):
+    def __init__(self, view: View3D, background: bool = False):
         self.view, self.ctx = view, view.ctx
         # Made when first needed: their programs are not compiled before the first frame.
+        self._background = background   # the error map's references built off this thread
         self._error_map: ErrorMap | None = None
         self._wipe: Wipe | None = None
         self._probe_overlay: ProbeOverlay | None = None
         self._probe_key, self._probe = None, None
+        self._view_size = (1, 1)  # the whole 3D view's, set each draw
+        self._stand_in = False      # the last draw showed the scene for a reference still being built
         self.probe_count = 0        # for tests: probes only when something changed
 
     @property
     def error_map(self) -> ErrorMap:
-        self._error_map = self._error_map or ErrorMap(self.view.renderer)
+        self._error_map = self._error_map or ErrorMap(self.view.renderer, self._background)
         return self._error_map
 
     @property
@@ -70,8 +84,9 @@ class AnalysisView:
         """Draw the current view mode into `screen`; the state with fresh probe and error numbers.
         `view_target`: `screen` is the 3D view's own target (its (0, 0) at the
         window's `origin`, multisampled as the settings ask), timed by the caller."""
-        analysis = state.analysis
+        analysis, self._stand_in = state.analysis, False
         panes = [replace(pane, viewport=shifted(pane.viewport, origin)) for pane in view_panes(layout, analysis)]
+        self._view_size = tuple(layout.viewport()[2:])
         if analysis.view_mode in (COMPARE, ERROR):
             if view_target:
                 state = self._draw_analysis(state, screen, panes, shifted(layout.viewport(), origin))
@@ -82,10 +97,16 @@ class AnalysisView:
             self.view.draw_scene(state, state.scene, screen, panes[0].viewport)
         else:
             self.view.draw(state, screen, panes[0].viewport)
-        state = self._update_probe(state, panes)
+        state = self._probe_panes(state, panes)
         self._draw_probe(state, screen, panes)
         self.ctx.enable_only(moderngl.NOTHING)
         return state
+
+    def awaiting_reference(self) -> bool:
+        """The last draw showed the scene in place of an error map whose
+        reference mesh is still being built (False once it is done: a cached
+        picture keyed on this is drawn again then)."""
+        return self._stand_in and self._error_map is not None and self._error_map.references.building()
 
     def _draw_analysis(self, state: UiState, screen, panes: list[Pane], view_viewport) -> UiState:
         if state.analysis.view_mode == COMPARE:
@@ -96,6 +117,9 @@ class AnalysisView:
 
     def _draw_compare(self, state: UiState, screen, panes: list[Pane], layout_viewport) -> UiState:
         analysis = state.analysis
+        pair = pair_of(state.scene, analysis)
+        if pair is not None:   # correct | this mistake, lecture | this option
+            return self._draw_pair(state, screen, panes, layout_viewport, pair)
         if analysis.compare_layout == WIPE:
             self.wipe.draw(state.scene, analysis.wipe_modes, analysis.wipe_split, screen, panes[0].viewport)
             return state
@@ -103,7 +127,19 @@ class AnalysisView:
         # frame's wall time (or the 3D pass's timer query) in the status line.
         self._clear_view(screen, layout_viewport)
         for pane in panes:
-            self._draw_scene(state, state.scene.with_(shading=pane.shading), screen, pane.viewport)
+            self._draw_scene(state, pane_scene(state.scene, pane, self._view_size), screen, pane.viewport)
+        return state
+
+    def _draw_pair(self, state: UiState, screen, panes: list[Pane], layout_viewport, pair) -> UiState:
+        """The two scenes of a contrast pair: a wipe, or two panes (timed
+        together with the frame, as the compare panes are)."""
+        analysis, scenes = state.analysis, (pair[0][1], pair[1][1])
+        if analysis.compare_layout == WIPE:
+            self.wipe.draw_scenes(scenes, analysis.wipe_split, screen, panes[0].viewport)
+            return state
+        self._clear_view(screen, layout_viewport)
+        for pane in panes:
+            self._draw_scene(state, pair[pane.side][1], screen, pane.viewport)
         return state
 
     def _clear_view(self, screen, viewport) -> None:
@@ -119,13 +155,37 @@ class AnalysisView:
         self.view.draw_scene(state, scene, screen, viewport)
 
     def _draw_error(self, state: UiState, screen, pane: Pane) -> UiState:
-        stats = self.error_map.update(state.scene, pane.size)
-        self.error_map.draw(screen, pane.viewport, full_scale(state.analysis.error_scale, stats))
+        pair = pair_of(state.scene, state.analysis)
+        if pair is None:
+            stats = self.error_map.update(state.scene, pane.size)
+        else:   # |this mistake - correct| or |this option - lecture|
+            stats = self.error_map.update_pair(pair[1][1], pair[0][1], pane.size)
+        if stats is None:   # the reference mesh is being built: the scene meanwhile
+            self.view.draw_scene(state, state.scene, screen, pane.viewport)
+            self._stand_in = True
+        else:
+            self.error_map.draw(screen, pane.viewport, full_scale(state.analysis.error_scale, stats))
         if stats == state.analysis.error:
             return state
         return state.with_(analysis=state.analysis.with_(error=stats))
 
     # -- the probe ------------------------------------------------------------
+
+    def _probe_panes(self, state: UiState, panes: list[Pane]) -> UiState:
+        """A contrast pane probes its own scene (analysis.probed says which), a
+        contrast wipe the side of the divider the pixel is on; any other pane
+        the scene itself."""
+        at, pair = state.analysis.probe_at, pair_of(state.scene, state.analysis)
+        side = panes[at.pane].side if at is not None and at.pane < len(panes) else None
+        if pair is not None and at is not None and side is None and state.analysis.view_mode == COMPARE:
+            side = int(at.pixel[0] >= split_column(state.analysis.wipe_split, at.size[0]))   # the wipe
+        if pair is None or side is None:
+            probed = self._update_probe(state, panes)
+            analysis = probed.analysis
+            return probed if analysis.probed is None else probed.with_(analysis=analysis.with_(probed=None))
+        scene = pair[side][1]
+        analysis = self._update_probe(state.with_(scene=scene), panes).analysis
+        return state.with_(analysis=analysis if analysis.probed is scene else analysis.with_(probed=scene))
 
     def _update_probe(self, state: UiState, panes: list[Pane]) -> UiState:
         analysis: AnalysisState = state.analysis
@@ -133,10 +193,12 @@ class AnalysisView:
         if target is None or target.pane >= len(panes):
             return state if target is None and analysis.probe is None else state.with_(analysis=analysis.cleared_probe())
         target = resized_target(target, panes[target.pane])
-        key = (state.scene, target)
+        # The pane's camera (its pixel is in that picture), the scene's own shading.
+        scene = state.scene.with_(camera=pane_scene(state.scene, panes[target.pane], self._view_size).camera)
+        key = (scene, target)
         if key != self._probe_key:
-            mesh = self.view.renderer.prepared_mesh(state.scene.mesh)
-            self._probe = probe_pixel(state.scene, mesh, *target.size, *target.pixel)
+            mesh = self.view.renderer.prepared_mesh(scene.mesh)
+            self._probe = probe_pixel(scene, mesh, *target.size, *target.pixel)
             self._probe_key, self.probe_count = key, self.probe_count + 1
         if target == analysis.probe_at and self._probe is analysis.probe:
             return state
@@ -147,7 +209,7 @@ class AnalysisView:
         if analysis.probe is None or analysis.probe_at is None:
             return
         pane = panes[analysis.probe_at.pane]
-        projection = projection_matrix(state.scene.camera, *pane.size)
+        projection = projection_matrix(pane_scene(state.scene, pane, self._view_size).camera, *pane.size)
         self.probe_overlay.draw(analysis.probe, projection, screen, pane.viewport)
 
     def release(self) -> None:

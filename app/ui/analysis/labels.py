@@ -1,14 +1,17 @@
-"""Labels over the 3D view: each compare pane's mode (and the frame time of all three), the
-wipe's two modes, the error view's colour legend and numbers, and N, L, V, R
-at the tips of the probe's arrows. ui: AnalysisWidgets (window units)."""
+"""Labels over the 3D view: each compare pane's mode or contrast side (and
+the frame time of all the panes), the wipe's two sides, the error view's
+colour legend and numbers, and N, L, V, R at the tips of the probe's arrows.
+ui: AnalysisWidgets (window units)."""
 from __future__ import annotations
 
 import numpy as np
 
 from app.analysis.error_stats import full_scale, heat_lut, legend_ticks
+from app.analysis.reference import reference_words
 from app.model.transforms import projection_matrix
 from app.model.probe_arrows import arrow_length, eye_to_pixel, probe_arrows
-from app.ui.analysis.state import COMPARE, COMPARE_MODES, ERROR, WIPE
+from app.ui.analysis.contrast_rows import difference_title, side_labels
+from app.ui.analysis.state import COMPARE, ERROR, WIPE
 from app.ui.window.layout import Layout
 from app.ui.analysis.view_rows import error_text
 from app.ui.state.shading import SHADING_LABELS
@@ -17,37 +20,46 @@ from app.ui.panels.status import frame_time
 from app.ui.state.ui_state import FrameStats, UiState
 
 MARGIN = 8.0
+LINE = 22.0   # a label's height and a little
 LEGEND_SIZE = (260.0, 14.0)
 LEGEND_STEPS = 64
 
 
-def panes_time(stats: FrameStats) -> str:
-    """The three panes are drawn in one frame and timed together: a finish per
-    pane would stall the pipeline and make the frame slower than it is."""
-    return f"all {len(COMPARE_MODES)} panes, one frame: {frame_time(stats)}"
+def panes_time(stats: FrameStats, count: int) -> str:
+    """The panes (three modes, or a contrast pair's two) are drawn in one frame
+    and timed together: a finish per pane would stall the pipeline and make
+    the frame slower than it is."""
+    return f"all {count} panes, one frame: {frame_time(stats)}"
 
 
 def compare_labels(state: UiState, ui, layout: Layout) -> None:
     analysis = state.analysis
     panes = view_panes(layout, analysis)
+    sides = side_labels(state.scene, analysis)
     if analysis.compare_layout == WIPE:
         x, y, w, _ = panes[0].rect
-        left, right = analysis.wipe_modes
+        left, right = sides or tuple(SHADING_LABELS[m] for m in analysis.wipe_modes)
         split = x + analysis.wipe_split * w
-        ui.label(x + MARGIN, y + MARGIN, SHADING_LABELS[left])
-        ui.label(split + MARGIN, y + MARGIN, SHADING_LABELS[right])
+        ui.label(x + MARGIN, y + MARGIN, left)
+        ui.label(split + MARGIN, y + MARGIN, right)
         return
     for pane in panes:
         x, y, _, _ = pane.rect
-        ui.label(x + MARGIN, y + MARGIN, SHADING_LABELS[pane.shading])
+        if pane.side is not None and sides is not None:
+            ui.label(x + MARGIN, y + MARGIN, sides[pane.side])
+        else:
+            ui.label(x + MARGIN, y + MARGIN, SHADING_LABELS[pane.shading])
     x, y, _, h = layout.view_rect
-    ui.label(x + MARGIN, y + h - 3 * MARGIN, panes_time(state.stats))
+    ui.label(x + MARGIN, y + h - 3 * MARGIN, panes_time(state.stats, len(panes)))
 
 
 def error_legend(state: UiState, ui, layout: Layout) -> None:
     x, y, w, h = layout.view_rect
     analysis = state.analysis
-    ui.label(x + MARGIN, y + MARGIN, f"Error: |{SHADING_LABELS[state.scene.shading]} - Phong (per fragment)|")
+    ui.label(x + MARGIN, y + MARGIN, f"Error: {difference_title(state.scene, analysis)}")
+    if side_labels(state.scene, analysis) is None:  # the shading modes' error: against the finer surface
+        triangles = state.mesh.triangles if state.mesh else None
+        ui.label(x + MARGIN, y + MARGIN + LINE, f"Reference: {reference_words(state.scene.mesh, triangles)}")
     scale = full_scale(analysis.error_scale, analysis.error)
     colours = heat_lut()[np.linspace(0, len(heat_lut()) - 1, LEGEND_STEPS).round().astype(int)]
     ticks = [(level / scale, str(level)) for level in legend_ticks(scale)]

@@ -4,7 +4,10 @@ numbers and colour-map scale."""
 from __future__ import annotations
 
 from app.analysis.error_stats import SCALES, ErrorStats
+from app.analysis.reference import reference_words
 from app.scene.model import SHADING_MODES
+from app.ui.analysis.contrast import SHADING
+from app.ui.analysis.contrast_rows import contrast_rows, difference_title
 from app.ui.analysis.state import (COMPARE, ERROR, SIDE_BY_SIDE, VIEW_LABELS, VIEW_MODES, WIPE,
                                    AnalysisState)
 from app.ui.state.shading import SHADING_LABELS
@@ -18,7 +21,7 @@ LAYOUT_LABELS = {SIDE_BY_SIDE: "Side by side", WIPE: "Wipe"}
 def error_text(stats: ErrorStats | None) -> str:
     """The numbers under the heat map, in 8-bit levels."""
     if stats is None:
-        return "Measuring..."
+        return "Building the reference mesh (once per mesh), then measuring..."
     if stats.covered == 0:
         return "No pixel shows the mesh."
     return f"RMSE {stats.rmse:.3f}, max {stats.max_level} levels over {stats.covered} pixels"
@@ -30,10 +33,15 @@ def _choice(ui: Widgets, label: str, labels: dict, current: str) -> str:
     return names[[labels[n] for n in names].index(shown)]
 
 
-def compare_rows(analysis: AnalysisState, ui: Widgets) -> AnalysisState:
+def compare_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
+    """What to compare, side by side or as a wipe; a contrast pair's wipe has its two sides fixed."""
+    analysis = contrast_rows(state.scene, analysis, ui, "Compare")
     layout = _choice(ui, "Compare as", LAYOUT_LABELS, analysis.compare_layout)
     analysis = analysis.with_(compare_layout=layout)
     if layout != WIPE:
+        return analysis
+    if analysis.contrast != SHADING:
+        ui.text("Drag the divider in the view.", dim=True)
         return analysis
     left = _choice(ui, "Left of divider", {m: SHADING_LABELS[m] for m in SHADING_MODES}, analysis.wipe_modes[0])
     right = _choice(ui, "Right of divider", {m: SHADING_LABELS[m] for m in SHADING_MODES}, analysis.wipe_modes[1])
@@ -41,9 +49,27 @@ def compare_rows(analysis: AnalysisState, ui: Widgets) -> AnalysisState:
     return analysis.with_(wipe_modes=(left, right))
 
 
+def reference_text(scene, triangles: int | None = None) -> str:
+    """What the error map measures against (app.analysis.reference), in words."""
+    mode = SHADING_LABELS[scene.shading]
+    return (f"|{mode} - Phong (per fragment) on the finer surface|, largest channel. "
+            f"Reference: {reference_words(scene.mesh, triangles)}.")
+
+
 def error_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
-    mode = SHADING_LABELS[state.scene.shading]
-    ui.text(f"|{mode} - Phong (per fragment)|, largest channel", dim=True)
+    ui.text(reference_text(state.scene, state.mesh.triangles if state.mesh else None), dim=True)
+    ui.text(error_text(analysis.error))
+    scale = _choice(ui, "Colour scale", SCALE_LABELS, analysis.error_scale)
+    return analysis.with_(error_scale=scale)
+
+
+def measure_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
+    """What the error view measures: the shading mode against its reference
+    (error_rows), or a contrast pair's |mistake - correct| / |option - lecture|."""
+    analysis = contrast_rows(state.scene, analysis, ui, "Measure")
+    if analysis.contrast == SHADING:
+        return error_rows(state, analysis, ui)
+    ui.text(f"{difference_title(state.scene, analysis)}, largest channel", dim=True)
     ui.text(error_text(analysis.error))
     scale = _choice(ui, "Colour scale", SCALE_LABELS, analysis.error_scale)
     return analysis.with_(error_scale=scale)
@@ -56,7 +82,7 @@ def view_mode_rows(state: UiState, ui: Widgets) -> UiState:
     chosen = ui.radio("view mode", labels, VIEW_LABELS[analysis.view_mode])
     edited = analysis.with_(view_mode=VIEW_MODES[labels.index(chosen)])
     if edited.view_mode == COMPARE:
-        edited = compare_rows(edited, ui)
+        edited = compare_rows(state, edited, ui)
     elif edited.view_mode == ERROR:
-        edited = error_rows(state, edited, ui)
+        edited = measure_rows(state, edited, ui)
     return state if edited == analysis else state.with_(analysis=edited)

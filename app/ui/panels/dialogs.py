@@ -5,11 +5,13 @@ from __future__ import annotations
 import os
 from dataclasses import replace
 
+from app.ui.panels.messages import wrap_lines
 from app.ui.state.ui_state import PathDialog, UiState
 from app.ui.widgets import Widgets
 
 DIALOG_ID = "###path_dialog"  # one imgui id whatever the title says
 LIST_ROWS = 12
+QUESTION_WIDTH = 460.0  # a confirmation's lines, window units (fits a 500 px window)
 OK_LABELS = {"open": "Open", "save": "Save", "folder": "Choose this folder"}
 
 
@@ -36,22 +38,29 @@ def folder_list(dialog: PathDialog, ui: Widgets) -> PathDialog:
 def path_dialog_panel(state: UiState, ui: Widgets) -> UiState:
     """On OK the dialog's purpose becomes a request for the chosen path."""
     dialog = state.dialog
-    if dialog is None or not ui.begin_modal(dialog.title + DIALOG_ID):
+    if dialog is None:
         return state
-    ui.text(dialog.folder, dim=True)
+    escape = ui.escape_pressed()  # asked before the name field: Escape there cancels the edit only
+    if not ui.begin_modal(dialog.title + DIALOG_ID):
+        return state
+    ui.line(dialog.folder, dim=True)
     if dialog.extensions:
-        ui.text("Showing " + ", ".join(dialog.extensions), dim=True)
+        ui.line("Showing " + ", ".join(dialog.extensions), dim=True)
     dialog = folder_list(dialog, ui)
     label = "Folder name" if dialog.mode == "folder" else "File name or path"
     dialog = replace(dialog, name=ui.input_text(label, dialog.name))
+    entered = ui.submitted()  # Enter in the name field is the OK button
     if dialog.error:
         ui.text(dialog.error, error=True)
-    if ui.button(OK_LABELS[dialog.mode]):
-        state = state.with_(dialog=None).ask(dialog.purpose, chosen_path(dialog))
-        ui.close_modal()
+    if ui.button(OK_LABELS[dialog.mode]) or entered:
+        if dialog.mode != "folder" and os.path.isdir(chosen_path(dialog)):  # a folder typed: go in
+            state = state.with_(dialog=replace(dialog, folder=chosen_path(dialog), name=""))
+        else:
+            state = state.with_(dialog=None).ask(dialog.purpose, chosen_path(dialog))
+            ui.close_modal()
     else:
         ui.same_line()
-        if ui.button("Cancel"):
+        if ui.button("Cancel") or escape:
             dialog = None
             ui.close_modal()
         state = state.with_(dialog=dialog)
@@ -60,17 +69,22 @@ def path_dialog_panel(state: UiState, ui: Widgets) -> UiState:
 
 
 def confirm_panel(state: UiState, ui: Widgets) -> UiState:
-    """Replace / Cancel; only Replace issues the pending write."""
+    """Yes (Replace, Quit without saving...) / Cancel; only yes issues the
+    pending request. Escape cancels."""
     confirm = state.confirm
-    if confirm is None or not ui.begin_modal("Replace file?###confirm"):
+    if confirm is None:
         return state
-    ui.text(confirm.question)
-    if ui.button("Replace"):
+    escape = ui.escape_pressed()
+    if not ui.begin_modal(confirm.title + "###confirm"):
+        return state
+    for line in wrap_lines(confirm.question, QUESTION_WIDTH, ui.text_width):
+        ui.line(line)  # paths break after a separator, never inside a name
+    if ui.button(confirm.yes):
         state = state.with_(confirm=None, requests=(*state.requests, confirm.request))
         ui.close_modal()
     ui.same_line()
-    if ui.button("Cancel##confirm"):
-        state = state.with_(confirm=None).report("Nothing was written.")
+    if ui.button("Cancel##confirm") or escape:
+        state = state.with_(confirm=None).report(confirm.cancelled)
         ui.close_modal()
     ui.end_modal()
     return state

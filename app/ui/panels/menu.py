@@ -5,16 +5,18 @@ import os
 
 from app.scene.model import SHADING_MODES
 from app.ui.analysis.commands import analysis_menu_items
+from app.ui.code.commands import code_menu_items
 from app.ui.state.commands import run_command
 from app.ui.state.keys import key_of
 from app.ui.state.shading import SHADING_LABELS
+from app.ui.state.ui_state import EXPORT_GLSL
 from app.ui.state.ui_state import CHOOSE, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, UiState
 from app.ui.widgets import Widgets
 
 
-def command_item(state: UiState, ui: Widgets, label: str, command: str) -> UiState:
+def command_item(state: UiState, ui: Widgets, label: str, command: str, selected: bool = False) -> UiState:
     """A menu item that runs a key's command, its key shown beside it."""
-    return run_command(state, command) if ui.menu_item(label, key_of(command)) else state
+    return run_command(state, command) if ui.menu_item(label, key_of(command), selected=selected) else state
 
 
 def recent_menu(state: UiState, ui: Widgets) -> UiState:
@@ -45,6 +47,11 @@ def file_menu(state: UiState, ui: Widgets) -> UiState:
     state = command_item(state, ui, "Screenshot", "screenshot")
     if ui.menu_item("Screenshot with panels"):
         state = state.ask(SCREENSHOT, include_ui=True)
+    ui.separator()
+    if ui.menu_item("Export GLSL..."):
+        state = state.ask(CHOOSE, EXPORT_GLSL)
+    ui.separator()
+    state = command_item(state, ui, "Quit", "quit")
     ui.end_menu()
     return state
 
@@ -53,12 +60,18 @@ def view_menu(state: UiState, ui: Widgets) -> UiState:
     if not ui.begin_menu("View"):
         return state
     for mode in SHADING_MODES:
-        state = command_item(state, ui, f"{SHADING_LABELS[mode]} shading", mode)
+        state = command_item(state, ui, f"{SHADING_LABELS[mode]} shading", mode, mode == state.scene.shading)
     ui.separator()
     state = command_item(state, ui, "Reset camera", "reset_camera")
     state = command_item(state, ui, "Frame mesh", "frame_mesh")
     ui.separator()
     state = analysis_menu_items(state, ui)
+    ui.separator()
+    if ui.menu_item("World view", enabled=not state.world.show):
+        state = state.with_(world=state.world.with_(show=True))
+    if ui.menu_item("Sweep...", enabled=not state.sweep.show):
+        state = state.with_(sweep=state.sweep.with_(show=True))
+    state = code_menu_items(state, ui)
     ui.end_menu()
     return state
 
@@ -67,5 +80,7 @@ def menu_panel(state: UiState, ui: Widgets) -> UiState:
     state = view_menu(file_menu(state, ui), ui)
     if ui.begin_menu("Help"):
         state = command_item(state, ui, "Keys and mouse", "help")
+        if ui.menu_item("Messages"):
+            state = state.with_(show_messages=True)
         ui.end_menu()
     return state

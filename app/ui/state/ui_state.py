@@ -7,6 +7,11 @@ from dataclasses import dataclass, field, replace
 
 from app.scene.model import Scene
 from app.ui.analysis.state import AnalysisState
+from app.ui.sweep.state import SweepState
+from app.ui.world.state import WorldState
+from app.ui.code.state import CodeState
+from app.ui.lab.state import LabState
+from app.ui.state.highlight import HighlightOffer
 from app.ui.state.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
@@ -22,6 +27,11 @@ CHOOSE = "choose"                # open a file dialog; path = the dialog purpose
 RESET_CAMERA = "reset_camera"
 FRAME_MESH = "frame_mesh"
 CANCEL_LOAD = "cancel_load"      # drop the mesh being loaded; the shown one stays
+QUIT = "quit"                    # confirmed: the user agreed to lose unsaved changes
+EXPORT_GLSL = "export_glsl"      # a folder for mesh.vert, mesh.frag (mesh.geom), README.txt
+
+
+MAX_MESSAGES = 100  # kept for the Messages window
 
 
 @dataclass(frozen=True)
@@ -100,9 +110,12 @@ class PathDialog:
 
 @dataclass(frozen=True)
 class Confirm:
-    """A yes/no question; yes issues `request`."""
+    """A yes/no question; yes issues `request`, no says `cancelled`."""
     question: str
     request: Request
+    title: str = "Replace file?"
+    yes: str = "Replace"
+    cancelled: str = "Nothing was written."
 
 
 @dataclass(frozen=True)
@@ -116,6 +129,8 @@ class UiState:
     drafts: tuple[tuple[str, float], ...] = ()  # sliders applied on release, while dragged
     scene_path: str | None = None      # the scene file Ctrl+S writes
     scene_path_confirmed: bool = False  # the user agreed to (over)write scene_path
+    saved_scene: Scene | None = None   # the scene as last opened or saved (None: the start's)
+    quit: bool = False                 # the window closes after this frame
     requests: tuple[Request, ...] = ()
     dialog: PathDialog | None = None
     confirm: Confirm | None = None
@@ -123,7 +138,14 @@ class UiState:
     stats: FrameStats = field(default_factory=FrameStats)
     show_help: bool = False
     loading: LoadProgress | None = None  # a mesh being loaded; scene.mesh is still the shown one
+    messages: tuple[Status, ...] = ()  # every message shown, oldest first (the Messages window)
+    show_messages: bool = False
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
+    sweep: SweepState = field(default_factory=SweepState)  # the Sweep window (app.ui.sweep)
+    world: WorldState = field(default_factory=WorldState)  # the World view and light gizmo (app.ui.world)
+    code: CodeState = field(default_factory=CodeState)  # the code view
+    lab: LabState = field(default_factory=LabState)     # the shader lab
+    highlight_offer: HighlightOffer | None = None  # α to match the highlight after a specular switch
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)
@@ -131,6 +153,11 @@ class UiState:
     def ask(self, kind: str, path: str = "", **options) -> "UiState":
         """This state with one more request queued."""
         return replace(self, requests=(*self.requests, Request(kind, path, **options)))
+
+    @property
+    def unsaved(self) -> bool:
+        """The scene differs from the one last opened, saved or started with."""
+        return self.saved_scene is not None and self.scene != self.saved_scene
 
     def remembered_tint(self, key: str) -> tuple[float, float, float]:
         return dict(self.tints).get(key, (1.0, 1.0, 1.0))
@@ -151,4 +178,6 @@ class UiState:
         return replace(self, drafts=tuple(sorted(drafts.items())))
 
     def report(self, text: str, error: bool = False) -> "UiState":
-        return replace(self, status=Status(text, error))
+        status = Status(text, error)
+        messages = (*self.messages, status)[-MAX_MESSAGES:] if text else self.messages
+        return replace(self, status=status, messages=messages)

@@ -9,22 +9,37 @@ whose panels change draws no scene at all. `update` draws, `show` copies."""
 from __future__ import annotations
 
 import moderngl
+import numpy as np
 
 from app.render.frame import FrameMatrices
 from app.render.overlay import LightOverlay
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
+from app.render.variant import Variant
 from app.ui.view.blit import Blitter
 from app.ui.view.gpu_timer import GpuTimer
 from app.ui.state.ui_state import UiState
 
 
-def view_key(state: UiState, renderer: Renderer, viewport) -> tuple:
+def view_key(state: UiState, renderer: Renderer, viewport, *more) -> tuple:
     """Everything the 3D view's picture depends on: equal keys, equal pictures.
     The error numbers are an output of drawing, not an input; the upload
-    count catches a mesh read again under the same spec."""
+    count catches a mesh read again under the same spec (a load, a reference
+    mesh adopted); the shader lab's text and the frame's program catch the lab
+    drawing another function. `more`: what the caller knows besides (the
+    error view waiting for its reference)."""
+    override = renderer.lighting_override
+    lab_text = override.source if override is not None else None
+    program = renderer.frame_program(Variant.of(state.scene))
     return (state.scene, state.settings, state.selected_light, state.analysis.with_(error=None),
-            tuple(viewport), renderer.upload_count)
+            state.mesh, state.world.gizmo_in_view, tuple(viewport), renderer.upload_count,
+            lab_text, program, *more)
+
+
+def mesh_radius(mesh, matrices: FrameMatrices) -> float:
+    """Half the mesh's box diagonal in eye space (the view is rigid: world size)."""
+    half_diagonal = 0.5 * float(np.linalg.norm(np.subtract(mesh.bounds_max, mesh.bounds_min)))
+    return half_diagonal * float(np.linalg.norm(matrices.model_view[:3, :3], 2))
 
 
 class View3D:
@@ -106,7 +121,8 @@ class View3D:
         if state.settings.show_light:
             mesh = self.renderer.prepared_mesh(scene.mesh)
             matrices = FrameMatrices.of(scene, mesh, viewport[2], viewport[3])
-            self.overlay.draw(scene, matrices, framebuffer, viewport, state.selected_light)
+            self.overlay.draw(scene, matrices, framebuffer, viewport, state.selected_light,
+                              mesh_radius(mesh, matrices))
         self.ctx.enable_only(moderngl.NOTHING)
 
     def release(self) -> None:

@@ -117,6 +117,7 @@ class ImguiRenderer:
             raise RuntimeError("Create the ImGui context (imgui.create_context()) first")
         self.ctx = ctx
         self._textures: dict[int, moderngl.Texture] = {}
+        self._own: set[int] = set()  # the ids of ImGui's own textures (the font atlas); the rest are registered
         self._program = ctx.program(vertex_shader=_VERTEX_SHADER, fragment_shader=_FRAGMENT_SHADER)
         self._program["atlas"].value = 0
         self._vertices = ctx.buffer(reserve=imgui.VERTEX_SIZE * 4096, dynamic=True)
@@ -144,6 +145,10 @@ class ImguiRenderer:
         self._textures[texture.glo] = texture
         return texture.glo
 
+    def forget_texture(self, texture: moderngl.Texture) -> None:
+        """Undo ``register_texture`` (before the caller releases the texture)."""
+        self._textures.pop(texture.glo, None)
+
     def update_textures(self) -> None:
         """Apply every pending create/update/destroy request ImGui has queued."""
         for tex in imgui.get_platform_io().textures:
@@ -167,6 +172,7 @@ class ImguiRenderer:
         texture.filter = moderngl.LINEAR, moderngl.LINEAR
         texture.repeat_x = texture.repeat_y = False
         tex.set_tex_id(self.register_texture(texture))
+        self._own.add(texture.glo)
         tex.set_status(_Status.ok)
 
     def _update_texture(self, tex: imgui.ImTextureData) -> None:
@@ -179,6 +185,7 @@ class ImguiRenderer:
 
     def _destroy_texture(self, tex: imgui.ImTextureData) -> None:
         texture = self._textures.pop(tex.tex_id, None)
+        self._own.discard(tex.tex_id)
         if texture is not None:
             texture.release()
         tex.set_tex_id(0)
@@ -224,6 +231,21 @@ class ImguiRenderer:
                 if scissor is not None and intersect(drawn_box(draw_list, cmd, draw_data, fb_height), scissor):
                     return True
         return False
+
+    def picture_boxes(self, draw_data: imgui.ImDrawData) -> list[tuple[int, int, int, int]]:
+        """GL boxes of the commands that sample a registered texture (the World
+        view's, the Sweep window's, the lab's heat map, the formula): their
+        pixels can change while the draw data stays byte for byte the same."""
+        fb_height = int(draw_data.display_size.y * draw_data.framebuffer_scale.y)
+        boxes = []
+        for draw_list in draw_data.cmd_lists:
+            for cmd in draw_list.cmd_buffer:
+                if cmd.get_tex_id() in self._own or cmd.elem_count == 0:
+                    continue
+                box = intersect(drawn_box(draw_list, cmd, draw_data, fb_height),
+                                self._scissor_box(cmd.clip_rect, draw_data, fb_height))
+                boxes += [box] if box is not None else []
+        return boxes
 
     @staticmethod
     def _scissor_of(framebuffer: moderngl.Framebuffer):

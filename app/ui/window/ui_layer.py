@@ -11,6 +11,9 @@ column, the status line: opaque, so the same over any background). What
 ImGui draws over the view (labels, popups, the Analysis window) is drawn
 again each frame straight over the view's picture, clipped to the view, so
 its blending sees the scene it covers exactly as without the cache.
+Where a panel shows a picture of its own (a registered texture: the World
+view, the Sweep thumbnails, the lab's heat map, the formula), that picture
+may change while the draw data does not: its box is rasterised every frame.
 Where the window keeps its buffer between frames (app.ui.window.present),
 only what changed is written into it.
 """
@@ -170,6 +173,8 @@ class UiLayer:
         self.renderer.update_textures()  # before reading texture ids: a new one has none yet
         copy = copy_draw_data(draw_data)
         boxes = "all" if pending or self._copy is None else damage(self._copy, copy, draw_data)
+        if boxes != "all":  # a texture's picture may have changed under the same draw data
+            boxes = boxes + self.renderer.picture_boxes(draw_data)
         if boxes == "all":
             target.clear(*self.background, 1.0)
             self.renderer.render(draw_data, target)
