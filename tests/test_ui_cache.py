@@ -140,3 +140,114 @@ def test_without_a_glx_window_the_frame_is_swapped():
     assert CopyPresenter.for_window(SimpleNamespace()) is None           # not pyglet's window
     no_glx = SimpleNamespace(_window=SimpleNamespace(context=SimpleNamespace(glx_window=None)))
     assert CopyPresenter.for_window(no_glx) is None                       # e.g. EGL, or closed
+
+
+# -- what the view's key holds (main's tools that change the picture) -----------
+
+class _Lab:
+    """A shader lab as the renderer sees it: a text, no program of its own
+    (the exact one draws), so only the key's text tells the two apart."""
+
+    def __init__(self, source):
+        self.source = source
+
+    def program(self, variant):
+        return None
+
+
+def test_the_view_key_changes_with_the_shader_labs_text_and_the_program(gl_context):
+    from app.render.renderer import Renderer
+    from app.scene.model import Scene
+    from app.ui.state.ui_state import UiState
+    from app.ui.view.draw import view_key
+
+    renderer = Renderer(gl_context)
+    try:
+        state, viewport = UiState(scene=Scene()), (0, 0, 64, 48)
+        exact = view_key(state, renderer, viewport)
+        assert view_key(state, renderer, viewport) == exact
+        renderer.lighting_override = _Lab("vec3 phong() { return vec3(1.0); }")
+        edited = view_key(state, renderer, viewport)
+        assert edited != exact
+        renderer.lighting_override = _Lab("vec3 phong() { return vec3(0.5); }")
+        assert view_key(state, renderer, viewport) not in (exact, edited)
+        renderer.lighting_override = None
+        assert view_key(state, renderer, viewport) == exact
+        flat = state.with_(scene=state.scene.with_(shading="flat"))
+        assert view_key(flat, renderer, viewport)[9] is not exact[9]   # another variant's program
+        gizmo = state.with_(world=state.world.with_(gizmo_in_view=True))
+        assert view_key(gizmo, renderer, viewport) != exact
+        assert view_key(state, renderer, viewport, True) != view_key(state, renderer, viewport, False)
+    finally:
+        renderer.release()
+
+
+def test_the_error_view_waits_for_its_reference_then_draws_the_map(gl_context, monkeypatch):
+    """While the reference mesh is built the scene stands in; once the build is
+    done awaiting_reference turns False (the window's key changes, so the
+    cached picture is drawn again) and the next draw is the error map."""
+    import threading
+
+    from app.render import reference_meshes
+    from app.render.targets import OffscreenTarget
+    from app.scene.model import MeshSpec, Scene
+    from app.ui.analysis.draw import AnalysisView
+    from app.ui.analysis.state import ERROR
+    from app.ui.state.settings import Settings
+    from app.ui.state.ui_state import UiState
+    from app.ui.view.draw import View3D
+    from app.ui.window.layout import Layout
+
+    release = threading.Event()
+    build = reference_meshes._build
+    monkeypatch.setattr(reference_meshes, "_build", lambda *args: (release.wait(60.0), build(*args))[1])
+    view = View3D(gl_context, (0.16, 0.16, 0.17))
+    analysis = AnalysisView(view, background=True)
+    layout = Layout(640.0, 360.0, 20.0, 22.0, side_width=190.0)
+    _, _, width, height = layout.viewport()
+    target = OffscreenTarget(gl_context, width, height)
+    scene = Scene(mesh=MeshSpec("builtin:torus"), shading="gouraud")
+    state = UiState(scene=scene, settings=Settings(show_light=False, screenshot_dir="/tmp"))
+    state = state.with_(analysis=state.analysis.with_(view_mode=ERROR))
+    try:
+        drawn = analysis.draw(state, target.framebuffer, layout, layout.viewport()[:2], view_target=True)
+        assert drawn.analysis.error is None and analysis.awaiting_reference()
+        stand_in = target.read()
+        release.set()
+        for _ in range(600):   # a bound on a hung build, not a timing
+            if not analysis.awaiting_reference():
+                break
+            threading.Event().wait(0.05)
+        assert not analysis.awaiting_reference()
+        drawn = analysis.draw(state, target.framebuffer, layout, layout.viewport()[:2], view_target=True)
+        assert drawn.analysis.error is not None and not analysis.awaiting_reference()
+        assert not np.array_equal(stand_in, target.read())   # the heat map, not the scene
+    finally:
+        release.set()
+        target.release()
+        analysis.release()
+        view.release()
+
+
+@window_test
+def test_a_panels_own_picture_is_shown_as_it_is_now(tmp):
+    """The World view's picture changes (its camera turns) while ImGui's draw
+    data stays the same: the cached panels show the new picture, as a full
+    redraw does. The window is put over the panel column, whose picture is
+    the cached one (over the 3D view ImGui draws anew every frame anyway)."""
+    from app.ui.world import panel
+
+    panel.window_rect = lambda layout: (20.0, layout.menu_height + 40.0, 320.0, 260.0)
+    config = open_explorer()
+    try:
+        config.state = config.state.with_(world=config.state.world.with_(show=True))
+        _steady(config)
+        before = screen_after_frame(config)
+        config.state = config.state.with_(world=config.state.world.with_(yaw_deg=125.0))
+        cached = screen_after_frame(config)
+        assert not np.array_equal(before, cached)
+        config.gui.layer.forget()
+        config.gui.screen_kept = False
+        assert np.array_equal(cached, screen_after_frame(config))
+    finally:
+        close_explorer(config)
