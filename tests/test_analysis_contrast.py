@@ -20,6 +20,8 @@ from app.scene.mistakes_text import MISTAKE_TITLES
 from app.scene.model import LECTURE, OPENGL1, Camera, Light, Lighting, Material, MeshSpec, Scene, Transform
 from app.ui.analysis.contrast import (MISTAKE, OPTION, OPTIONS, SHADING, contrast_note, mistake_pair,
                                       option_pair)
+from app.ui.analysis.contrast_rows import side_labels
+from app.ui.analysis.draw import AnalysisView
 from app.ui.analysis.labels import view_overlay
 from app.ui.analysis.probe_panel import probe_panel
 from app.ui.analysis.state import COMPARE, ERROR, WIPE, ProbeTarget
@@ -132,7 +134,9 @@ def test_compare_labels_name_each_side():
     state = analysis_state(SCENE, view_mode=COMPARE, contrast=OPTION, contrast_option="viewer")
     ui = ScriptedAnalysisWidgets()
     view_overlay(state, ui, LAYOUT)
-    assert [text for _, _, text in ui.labels] == ["Lecture", "Infinite viewer"]
+    texts = [text for _, _, text in ui.labels]
+    assert texts[:2] == ["Lecture", "Infinite viewer"]
+    assert texts[2].startswith("all 2 panes, one frame: ")   # timed together, as the frame
     assert len(view_panes(LAYOUT, state.analysis)) == 2
 
 
@@ -168,7 +172,7 @@ def test_compare_panes_are_correct_and_the_mistake(views, pool, mistake):
         expected = pool.render(expected_scene, *pane.size, float_target=False)
         assert np.abs(picture - expected).max() <= 2, f"side {pane.side}"
     assert np.abs(pictures[0] - pictures[1]).max() > 20, "the mistake should change the picture"
-    assert [name for name, _ in state.analysis.pane_ms] == ["Correct", MISTAKE_TITLES[mistake]]
+    assert side_labels(scene, state.analysis) == ("Correct", MISTAKE_TITLES[mistake])
 
 
 def test_wipe_between_lecture_and_an_option(views, pool):

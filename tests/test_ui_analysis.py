@@ -101,7 +101,6 @@ def test_compare_panes_are_the_render_commands_pictures(tmp):
             # edge pixel that is a near tie may fall the other way (seen: 1 of 95,000).
             bad = np.abs(shown - expected).max(axis=2) > 2
             assert bad.mean() < 5e-4, f"{pane.shading} pane differs from the render command in {bad.sum()} pixels"
-        assert [m for m, _ in config.state.analysis.pane_ms] == ["flat", "gouraud", "phong"]
         xdo(config, "key", "v")
         xdo(config, "key", "v")                                    # Error -> Single
         assert config.state.analysis.view_mode == SINGLE

@@ -48,6 +48,10 @@ class ReferenceMeshes:
             self.renderer.adopt_mesh(spec, mesh, file_identity(spec))
         return spec
 
+    def building(self) -> bool:
+        """A build is still running on the worker (one `ready` has not collected yet)."""
+        return any(not future.done() for _, future in self._pending.values())
+
     def problem(self, spec: MeshSpec) -> str | None:
         """Why `spec` has no finer mesh, when building it failed (one line)."""
         built = self._built.get(spec)

@@ -6,8 +6,7 @@ float64 model, the error numbers from the GPU pictures, both only when the
 scene, the probed pixel or the size changed."""
 from __future__ import annotations
 
-import time
-from collections import deque
+from dataclasses import replace
 
 import moderngl
 
@@ -18,7 +17,7 @@ from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
 from app.render.wipe import Wipe, split_column
 from app.ui.analysis.contrast import pair_of
-from app.ui.analysis.state import COMPARE, COMPARE_MODES, ERROR, WIPE, AnalysisState, ProbeTarget
+from app.ui.analysis.state import COMPARE, ERROR, WIPE, AnalysisState, ProbeTarget
 from app.ui.view.camera import refit
 from app.ui.window.layout import Layout
 from app.ui.view.panes import Pane, view_panes
@@ -26,26 +25,11 @@ from app.ui.state.ui_state import UiState
 from app.ui.view.draw import View3D
 
 
-AVERAGE_FRAMES = 20
-
-
-class PaneClock:
-    """Wall-clock milliseconds per compare pane, the GL finished before and
-    after each (timer queries miss llvmpipe's worker threads), averaged."""
-
-    def __init__(self, ctx: moderngl.Context, names):
-        self.ctx = ctx
-        self.history = {name: deque(maxlen=AVERAGE_FRAMES) for name in names}
-
-    def time(self, name: str, draw) -> None:
-        self.ctx.finish()
-        start = time.perf_counter()
-        draw()
-        self.ctx.finish()
-        self.history.setdefault(name, deque(maxlen=AVERAGE_FRAMES)).append((time.perf_counter() - start) * 1e3)
-
-    def timings(self) -> tuple[tuple[str, float], ...]:
-        return tuple((name, sum(h) / len(h)) for name, h in self.history.items() if h)
+def shifted(viewport, origin) -> tuple[int, int, int, int]:
+    """A window viewport in a framebuffer whose (0, 0) is the window's
+    `origin` (the 3D view's own target starts at the view's corner)."""
+    left, bottom, width, height = viewport
+    return left - origin[0], bottom - origin[1], width, height
 
 
 def pane_scene(scene, pane: Pane, view_size: tuple[int, int]):
@@ -70,30 +54,64 @@ class AnalysisView:
 
     def __init__(self, view: View3D, background: bool = False):
         self.view, self.ctx = view, view.ctx
-        self.error_map = ErrorMap(view.renderer, background)   # background: references built off this thread
-        self.wipe = Wipe(view.renderer)
-        self.probe_overlay = ProbeOverlay(view.ctx, view.renderer.programs)
-        self.pane_clock = PaneClock(view.ctx, COMPARE_MODES)
-        self.pair_clock = PaneClock(view.ctx, ())   # a contrast pair's two panes, by their labels
+        # Made when first needed: their programs are not compiled before the first frame.
+        self._background = background   # the error map's references built off this thread
+        self._error_map: ErrorMap | None = None
+        self._wipe: Wipe | None = None
+        self._probe_overlay: ProbeOverlay | None = None
         self._probe_key, self._probe = None, None
         self._view_size = (1, 1)  # the whole 3D view's, set each draw
+        self._stand_in = False      # the last draw showed the scene for a reference still being built
         self.probe_count = 0        # for tests: probes only when something changed
 
-    def draw(self, state: UiState, screen: moderngl.Framebuffer, layout: Layout) -> UiState:
-        """Draw the current view mode into `screen`; the state with fresh probe and error numbers."""
-        analysis = state.analysis
-        panes = view_panes(layout, analysis)
+    @property
+    def error_map(self) -> ErrorMap:
+        self._error_map = self._error_map or ErrorMap(self.view.renderer, self._background)
+        return self._error_map
+
+    @property
+    def wipe(self) -> Wipe:
+        self._wipe = self._wipe or Wipe(self.view.renderer)
+        return self._wipe
+
+    @property
+    def probe_overlay(self) -> ProbeOverlay:
+        self._probe_overlay = self._probe_overlay or ProbeOverlay(self.ctx, self.view.renderer.programs)
+        return self._probe_overlay
+
+    def draw(self, state: UiState, screen: moderngl.Framebuffer, layout: Layout, origin=(0, 0),
+             view_target: bool = False) -> UiState:
+        """Draw the current view mode into `screen`; the state with fresh probe and error numbers.
+        `view_target`: `screen` is the 3D view's own target (its (0, 0) at the
+        window's `origin`, multisampled as the settings ask), timed by the caller."""
+        analysis, self._stand_in = state.analysis, False
+        panes = [replace(pane, viewport=shifted(pane.viewport, origin)) for pane in view_panes(layout, analysis)]
         self._view_size = tuple(layout.viewport()[2:])
         if analysis.view_mode in (COMPARE, ERROR):
-            with self.view.timer.span("scene"):
-                state = (self._draw_compare(state, screen, panes, layout.viewport()) if analysis.view_mode == COMPARE
-                         else self._draw_error(state, screen, panes[0]))
+            if view_target:
+                state = self._draw_analysis(state, screen, panes, shifted(layout.viewport(), origin))
+            else:
+                with self.view.timer.span("scene"):
+                    state = self._draw_analysis(state, screen, panes, layout.viewport())
+        elif view_target:
+            self.view.draw_scene(state, state.scene, screen, panes[0].viewport)
         else:
             self.view.draw(state, screen, panes[0].viewport)
         state = self._probe_panes(state, panes)
         self._draw_probe(state, screen, panes)
         self.ctx.enable_only(moderngl.NOTHING)
         return state
+
+    def awaiting_reference(self) -> bool:
+        """The last draw showed the scene in place of an error map whose
+        reference mesh is still being built (False once it is done: a cached
+        picture keyed on this is drawn again then)."""
+        return self._stand_in and self._error_map is not None and self._error_map.references.building()
+
+    def _draw_analysis(self, state: UiState, screen, panes: list[Pane], view_viewport) -> UiState:
+        if state.analysis.view_mode == COMPARE:
+            return self._draw_compare(state, screen, panes, view_viewport)
+        return self._draw_error(state, screen, panes[0])
 
     # -- view modes -----------------------------------------------------------
 
@@ -105,25 +123,24 @@ class AnalysisView:
         if analysis.compare_layout == WIPE:
             self.wipe.draw(state.scene, analysis.wipe_modes, analysis.wipe_split, screen, panes[0].viewport)
             return state
+        # No finish per pane: the panes are timed together, as the whole
+        # frame's wall time (or the 3D pass's timer query) in the status line.
         self._clear_view(screen, layout_viewport)
         for pane in panes:
-            scene = pane_scene(state.scene, pane, self._view_size)
-            self.pane_clock.time(pane.shading, lambda: self._draw_scene(state, scene, screen, pane.viewport))
-        timings = self.pane_clock.timings()
-        return state if timings == analysis.pane_ms else state.with_(analysis=analysis.with_(pane_ms=timings))
+            self._draw_scene(state, pane_scene(state.scene, pane, self._view_size), screen, pane.viewport)
+        return state
 
     def _draw_pair(self, state: UiState, screen, panes: list[Pane], layout_viewport, pair) -> UiState:
-        """The two scenes of a contrast pair: a wipe, or two panes each timed."""
+        """The two scenes of a contrast pair: a wipe, or two panes (timed
+        together with the frame, as the compare panes are)."""
         analysis, scenes = state.analysis, (pair[0][1], pair[1][1])
         if analysis.compare_layout == WIPE:
             self.wipe.draw_scenes(scenes, analysis.wipe_split, screen, panes[0].viewport)
             return state
         self._clear_view(screen, layout_viewport)
         for pane in panes:
-            name, scene = pair[pane.side]
-            self.pair_clock.time(name, lambda: self._draw_scene(state, scene, screen, pane.viewport))
-        timings = tuple(t for t in self.pair_clock.timings() if t[0] in (pair[0][0], pair[1][0]))
-        return state if timings == analysis.pane_ms else state.with_(analysis=analysis.with_(pane_ms=timings))
+            self._draw_scene(state, pair[pane.side][1], screen, pane.viewport)
+        return state
 
     def _clear_view(self, screen, viewport) -> None:
         """The gaps between panes: the window is not cleared as a whole."""
@@ -145,6 +162,7 @@ class AnalysisView:
             stats = self.error_map.update_pair(pair[1][1], pair[0][1], pane.size)
         if stats is None:   # the reference mesh is being built: the scene meanwhile
             self.view.draw_scene(state, state.scene, screen, pane.viewport)
+            self._stand_in = True
         else:
             self.error_map.draw(screen, pane.viewport, full_scale(state.analysis.error_scale, stats))
         if stats == state.analysis.error:
@@ -195,6 +213,6 @@ class AnalysisView:
         self.probe_overlay.draw(analysis.probe, projection, screen, pane.viewport)
 
     def release(self) -> None:
-        self.error_map.release()
-        self.wipe.release()
-        self.probe_overlay.release()
+        for part in (self._error_map, self._wipe, self._probe_overlay):
+            if part is not None:
+                part.release()

@@ -1,6 +1,7 @@
-"""Labels over the 3D view: each compare pane's mode (and GPU time), the
-wipe's two modes, the error view's colour legend and numbers, and N, L, V, R
-at the tips of the probe's arrows. ui: AnalysisWidgets (window units)."""
+"""Labels over the 3D view: each compare pane's mode or contrast side (and
+the frame time of all the panes), the wipe's two sides, the error view's
+colour legend and numbers, and N, L, V, R at the tips of the probe's arrows.
+ui: AnalysisWidgets (window units)."""
 from __future__ import annotations
 
 import numpy as np
@@ -15,7 +16,8 @@ from app.ui.window.layout import Layout
 from app.ui.analysis.view_rows import error_text
 from app.ui.state.shading import SHADING_LABELS
 from app.ui.view.panes import pixel_to_window, view_panes
-from app.ui.state.ui_state import UiState
+from app.ui.panels.status import frame_time
+from app.ui.state.ui_state import FrameStats, UiState
 
 MARGIN = 8.0
 LINE = 22.0   # a label's height and a little
@@ -23,9 +25,11 @@ LEGEND_SIZE = (260.0, 14.0)
 LEGEND_STEPS = 64
 
 
-def pane_label(mode: str, pane_ms: dict) -> str:
-    ms = pane_ms.get(mode)
-    return SHADING_LABELS[mode] + (f"  {ms:.2f} ms" if ms is not None else "")
+def panes_time(stats: FrameStats, count: int) -> str:
+    """The panes (three modes, or a contrast pair's two) are drawn in one frame
+    and timed together: a finish per pane would stall the pipeline and make
+    the frame slower than it is."""
+    return f"all {count} panes, one frame: {frame_time(stats)}"
 
 
 def compare_labels(state: UiState, ui, layout: Layout) -> None:
@@ -39,14 +43,14 @@ def compare_labels(state: UiState, ui, layout: Layout) -> None:
         ui.label(x + MARGIN, y + MARGIN, left)
         ui.label(split + MARGIN, y + MARGIN, right)
         return
-    timings = dict(analysis.pane_ms)
     for pane in panes:
         x, y, _, _ = pane.rect
         if pane.side is not None and sides is not None:
-            ms = timings.get(sides[pane.side])
-            ui.label(x + MARGIN, y + MARGIN, sides[pane.side] + (f"  {ms:.2f} ms" if ms is not None else ""))
+            ui.label(x + MARGIN, y + MARGIN, sides[pane.side])
         else:
-            ui.label(x + MARGIN, y + MARGIN, pane_label(pane.shading, timings))
+            ui.label(x + MARGIN, y + MARGIN, SHADING_LABELS[pane.shading])
+    x, y, _, h = layout.view_rect
+    ui.label(x + MARGIN, y + h - 3 * MARGIN, panes_time(state.stats, len(panes)))
 
 
 def error_legend(state: UiState, ui, layout: Layout) -> None:

@@ -40,7 +40,6 @@ class AnalysisState:
     probe: Probe | None = field(default=None, compare=False)   # found at probe_at (None: background)
     probed: Scene | None = field(default=None, compare=False)  # the scene probed (a contrast pane's own)
     error: ErrorStats | None = None                      # of the error view's last picture
-    pane_ms: tuple[tuple[str, float], ...] = ()          # GPU time per compare pane (mode, ms)
     contrast: str = "shading"                            # app.ui.analysis.contrast.CONTRASTS
     contrast_mistake: str = MISTAKES[0]                  # "correct | this mistake"
     contrast_option: str = "specular"                    # "lecture | this option"

@@ -25,9 +25,14 @@ class LabHost:
     def __init__(self, renderer: Renderer, imgui_renderer):
         self.renderer, self.ctx, self.imgui_renderer = renderer, renderer.ctx, imgui_renderer
         self.lab = LightingLab(renderer.ctx)
-        self.error_map = ErrorMap(renderer)
+        self._error_map: ErrorMap | None = None   # made when the lab first measures: not compiled at start-up
         self.heat: TextureTarget | None = None   # the heat map at HEAT_WIDTH, redrawn each frame (one small pass)
         self.variant_messages: tuple[CompileMessage, ...] = ()   # the drawing text's, for this variant
+
+    @property
+    def error_map(self) -> ErrorMap:
+        self._error_map = self._error_map or ErrorMap(self.renderer)
+        return self._error_map
 
     def update(self, state: UiState, size: tuple[int, int], now: float | None = None) -> UiState:
         """Compile a due edit, put the lab's program in (or out of) the frame,
@@ -80,5 +85,6 @@ class LabHost:
     def release(self) -> None:
         self.renderer.lighting_override = None
         self._drop_heat()
-        self.error_map.release()
+        if self._error_map is not None:
+            self._error_map.release()
         self.lab.release()

@@ -29,10 +29,28 @@ from app.ui.state.session import Autosaver
 from app.ui.state.keys import key_command
 from app.ui.state.ui_state import OPEN, FrameStats, UiState
 from app.ui.window.style import apply_style
-from app.ui.view.draw import View3D
+from app.ui.window.ui_layer import UiLayer
+from app.ui.window.present import CopyPresenter
+from app.ui.analysis.state import SINGLE
+from app.ui.view.draw import View3D, view_key
 
 CLEAR_COLOUR = (0.16, 0.16, 0.17)
 IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw less often
+# The frame time shown changes at most this often: readable, and between
+# changes the panels stay byte for byte the same, so their cached picture is
+# shown instead of rasterising them again every frame.
+STATS_EVERY_S = 0.5
+
+
+def moved(shown: FrameStats, measured: FrameStats, by: float = 0.25) -> bool:
+    """A number the status line shows appeared, or changed by more than `by`
+    (shown at once; smaller changes wait for STATS_EVERY_S)."""
+    pairs = [(shown.wall_ms, measured.wall_ms)] if measured.partial else \
+        [(shown.scene_ms, measured.scene_ms), (shown.ui_ms, measured.ui_ms)]
+    for old, new in pairs:
+        if (old is None) != (new is None) or (old is not None and abs(new - old) > by * max(old, 1.0)):
+            return True
+    return False
 
 
 def window_title(scene_path: str | None, unsaved: bool = False) -> str:
@@ -66,6 +84,12 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
+        self.presenter = None  # app.ui.window.present.CopyPresenter, under software GL
+        if self.view.cached:
+            self.gui.layer = UiLayer(self.gui.renderer, self.view.blitter, CLEAR_COLOUR)
+            self.presenter = CopyPresenter.for_window(self.wnd) if self.view.software else None
+        self._stats_at = None
+        self._frames_finished = 0
         self.analysis = AnalysisView(self.view, background=True)
         self.code_tools = CodeTools(self.view, self.gui.renderer)  # code view and shader lab
         self.gesture = AnalysisGesture()
@@ -147,10 +171,43 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def _draw_scene(self) -> None:
         try:
-            self.state = self.analysis.draw(self.state, self.wnd.fbo, self.layout)
+            # The first frame is drawn straight into the window: on screen
+            # sooner, without first compiling the copies the caches need.
+            if self.view.cached and self._frames_finished:
+                self._present_scene()
+            else:
+                self.state = self.analysis.draw(self.state, self.wnd.fbo, self.layout)
         except USER_ERRORS as exc:  # e.g. the mesh file vanished while dropped from the GPU
             self.state = self._with_mesh(self.state.with_(scene=replace(self.state.scene, mesh=MeshSpec())))
             self.state = self.state.report(describe(exc), True)
+
+    def _present_scene(self) -> None:
+        """The view's picture, drawn again only when what it shows changed."""
+        viewport = self.layout.viewport()
+        state = self.state
+        # Compare and error panes share one target: MSAA is the single view's.
+        samples = state.settings.msaa_samples if state.analysis.view_mode == SINGLE else 0
+
+        def draw(framebuffer) -> None:
+            nonlocal state
+            state = self.analysis.draw(state, framebuffer, self.layout, viewport[:2], view_target=True)
+        # While the error view shows the scene in place of a reference still
+        # being built, the picture is drawn again once the build is done.
+        key = view_key(state, self.view.renderer, viewport, self.analysis.awaiting_reference())
+        drawn = self.view.update(key, viewport[2:], samples, draw)
+        # Into a kept buffer only when the picture changed, or when ImGui drew over it last frame.
+        if drawn or not self.gui.screen_kept or self.gui.layer.over_view:
+            self.view.show(self.wnd.fbo, viewport)
+        self.state = state
+        self.gui.view_viewport = viewport
+
+    def present(self) -> None:
+        """Put the frame on screen (run_frames calls this instead of a swap)."""
+        if self.presenter is None:
+            self.wnd.swap_buffers()
+            return
+        self.presenter.present(self.wnd.buffer_size)
+        self.gui.screen_kept = True
 
     def _capture(self, before_ui: bool) -> None:
         """Write a pending screenshot read from the window, when due."""
@@ -164,10 +221,16 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def _finish_frame(self) -> None:
         self._capture(before_ui=False)
         self.view.timer.end_frame()
+        self._update_stats(time.monotonic())
+        if self._frames_finished:  # the first frame saves nothing: it goes on screen first
+            self._persist(time.monotonic())
+        self._frames_finished += 1
+
+    def _update_stats(self, now: float) -> None:
         timer = self.view.timer
         stats = FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software, self.frame_clock.ms())
-        self.state = self.state.with_(stats=stats)
-        self._persist(time.monotonic())
+        if self._stats_at is None or now - self._stats_at >= STATS_EVERY_S or moved(self.state.stats, stats):
+            self.state, self._stats_at = self.state.with_(stats=stats), now
 
     def _persist(self, now: float | None = None) -> None:
         """Autosave the scene and settings when changed (every few seconds; now=None: at once)."""
@@ -203,6 +266,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def on_resize(self, width: int, height: int) -> None:
         self._active()
         self.gui.on_resize(width, height)
+        self.gui.screen_kept = False  # a resized buffer holds nothing of the last frame
         self.view.drop_msaa()
 
     def on_close(self) -> None:

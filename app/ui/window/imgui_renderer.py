@@ -59,6 +59,46 @@ def orthographic_projection(display_pos, display_size) -> tuple[float, ...]:
     )
 
 
+def intersect(box, clip):
+    """The overlap of two GL boxes (x, y, w, h), None when empty; `clip` None: `box`."""
+    if box is None or clip is None:
+        return box
+    x0, y0 = max(box[0], clip[0]), max(box[1], clip[1])
+    x1, y1 = min(box[0] + box[2], clip[0] + clip[2]), min(box[1] + box[3], clip[1] + clip[3])
+    return (x0, y0, x1 - x0, y1 - y0) if x1 > x0 and y1 > y0 else None
+
+
+_VERTEX = np.dtype([("pos", "<f4", 2), ("uv", "<f4", 2), ("col", "<u4")])
+
+
+def list_arrays(draw_list) -> tuple[np.ndarray, np.ndarray]:
+    """A draw list's vertices (pos, uv, col) and indices as numpy views of ImGui's memory."""
+    vtx, idx = draw_list.vtx_buffer, draw_list.idx_buffer
+    vertices = np.frombuffer(_native_bytes(vtx.data_address(), vtx.size() * imgui.VERTEX_SIZE), _VERTEX)
+    index_type = np.uint16 if imgui.INDEX_SIZE == 2 else np.uint32
+    return vertices, np.frombuffer(_native_bytes(idx.data_address(), idx.size() * imgui.INDEX_SIZE), index_type)
+
+
+def points_box(low, high, draw_data, fb_height: int):
+    """GL box (x, y, w, h) of the pixels whose centres can lie between the
+    display points `low` and `high`: [floor, ceil) in framebuffer pixels."""
+    offset, scale = draw_data.display_pos, draw_data.framebuffer_scale
+    x0, y0 = np.floor((np.asarray(low) - (offset.x, offset.y)) * (scale.x, scale.y)).astype(int)
+    x1, y1 = np.ceil((np.asarray(high) - (offset.x, offset.y)) * (scale.x, scale.y)).astype(int)
+    if x1 <= x0 or y1 <= y0:
+        return None
+    return int(x0), int(fb_height - y1), int(x1 - x0), int(y1 - y0)
+
+
+def drawn_box(draw_list, cmd, draw_data, fb_height: int):
+    """GL box of the pixels the command's triangles can cover."""
+    if cmd.elem_count == 0:
+        return None
+    vertices, indices = list_arrays(draw_list)
+    points = vertices["pos"][indices[cmd.idx_offset:cmd.idx_offset + cmd.elem_count]]
+    return points_box(points.min(axis=0), points.max(axis=0), draw_data, fb_height)
+
+
 def _native_bytes(address: int, size: int) -> ctypes.Array:
     """View ``size`` bytes of ImGui-owned memory without copying."""
     return (ctypes.c_byte * size).from_address(address)
@@ -77,6 +117,7 @@ class ImguiRenderer:
             raise RuntimeError("Create the ImGui context (imgui.create_context()) first")
         self.ctx = ctx
         self._textures: dict[int, moderngl.Texture] = {}
+        self._own: set[int] = set()  # the ids of ImGui's own textures (the font atlas); the rest are registered
         self._program = ctx.program(vertex_shader=_VERTEX_SHADER, fragment_shader=_FRAGMENT_SHADER)
         self._program["atlas"].value = 0
         self._vertices = ctx.buffer(reserve=imgui.VERTEX_SIZE * 4096, dynamic=True)
@@ -131,6 +172,7 @@ class ImguiRenderer:
         texture.filter = moderngl.LINEAR, moderngl.LINEAR
         texture.repeat_x = texture.repeat_y = False
         tex.set_tex_id(self.register_texture(texture))
+        self._own.add(texture.glo)
         tex.set_status(_Status.ok)
 
     def _update_texture(self, tex: imgui.ImTextureData) -> None:
@@ -143,6 +185,7 @@ class ImguiRenderer:
 
     def _destroy_texture(self, tex: imgui.ImTextureData) -> None:
         texture = self._textures.pop(tex.tex_id, None)
+        self._own.discard(tex.tex_id)
         if texture is not None:
             texture.release()
         tex.set_tex_id(0)
@@ -150,8 +193,10 @@ class ImguiRenderer:
 
     # -- drawing --------------------------------------------------------------
 
-    def render(self, draw_data: imgui.ImDrawData, framebuffer: moderngl.Framebuffer | None = None) -> None:
-        """Draw ``draw_data`` over ``framebuffer`` (default: the bound one).
+    def render(self, draw_data: imgui.ImDrawData, framebuffer: moderngl.Framebuffer | None = None,
+               clip_to: tuple[int, int, int, int] | None = None) -> None:
+        """Draw ``draw_data`` over ``framebuffer`` (default: the bound one);
+        with ``clip_to`` (x, y, w, h; GL pixels) only what falls inside it.
 
         Blending on, depth test and face culling off, fill mode, a scissor per
         command. Afterwards the enable flags, the bound framebuffer, its
@@ -172,9 +217,35 @@ class ImguiRenderer:
             try:
                 self._set_draw_state(target, draw_data, fb_width, fb_height)
                 for draw_list in draw_data.cmd_lists:
-                    self._draw_list(draw_list, draw_data, fb_height)
+                    self._draw_list(draw_list, draw_data, fb_height, clip_to)
             finally:
                 target.viewport, target.scissor, self.ctx.wireframe = saved
+
+    def touches(self, draw_data: imgui.ImDrawData, box) -> bool:
+        """Whether any command of `draw_data` draws a pixel inside `box` (x, y, w, h; GL pixels)."""
+        fb_height = int(draw_data.display_size.y * draw_data.framebuffer_scale.y)
+        for draw_list in draw_data.cmd_lists:
+            for cmd in draw_list.cmd_buffer:
+                scissor = intersect(self._scissor_box(cmd.clip_rect, draw_data, fb_height), box)
+                # A window's first command is clipped to the whole display: its triangles tell.
+                if scissor is not None and intersect(drawn_box(draw_list, cmd, draw_data, fb_height), scissor):
+                    return True
+        return False
+
+    def picture_boxes(self, draw_data: imgui.ImDrawData) -> list[tuple[int, int, int, int]]:
+        """GL boxes of the commands that sample a registered texture (the World
+        view's, the Sweep window's, the lab's heat map, the formula): their
+        pixels can change while the draw data stays byte for byte the same."""
+        fb_height = int(draw_data.display_size.y * draw_data.framebuffer_scale.y)
+        boxes = []
+        for draw_list in draw_data.cmd_lists:
+            for cmd in draw_list.cmd_buffer:
+                if cmd.get_tex_id() in self._own or cmd.elem_count == 0:
+                    continue
+                box = intersect(drawn_box(draw_list, cmd, draw_data, fb_height),
+                                self._scissor_box(cmd.clip_rect, draw_data, fb_height))
+                boxes += [box] if box is not None else []
+        return boxes
 
     @staticmethod
     def _scissor_of(framebuffer: moderngl.Framebuffer):
@@ -200,18 +271,28 @@ class ImguiRenderer:
             buffer.orphan(2 * ctypes.sizeof(data))
         buffer.write(data)
 
-    def _draw_list(self, draw_list: imgui.ImDrawList, draw_data: imgui.ImDrawData, fb_height: int) -> None:
+    def _draw_list(self, draw_list: imgui.ImDrawList, draw_data: imgui.ImDrawData, fb_height: int,
+                   clip_to=None) -> None:
+        commands = []
+        for cmd in draw_list.cmd_buffer:
+            scissor = intersect(self._scissor_box(cmd.clip_rect, draw_data, fb_height), clip_to)
+            if clip_to is not None and scissor is not None:
+                scissor = intersect(drawn_box(draw_list, cmd, draw_data, fb_height), scissor)
+            if scissor is not None:
+                commands.append((scissor, cmd.get_tex_id(), cmd.elem_count, cmd.idx_offset))
+        if not commands:  # nothing of this list shows: not even uploaded
+            return
         vtx, idx = draw_list.vtx_buffer, draw_list.idx_buffer
         self._upload(self._vertices, _native_bytes(vtx.data_address(), vtx.size() * imgui.VERTEX_SIZE))
         self._upload(self._indices, _native_bytes(idx.data_address(), idx.size() * imgui.INDEX_SIZE))
-        for cmd in draw_list.cmd_buffer:
-            scissor = self._scissor_box(cmd.clip_rect, draw_data, fb_height)
-            if scissor is None:
-                continue
+        bound = None
+        for scissor, texture, count, first in commands:
             self.ctx.scissor = scissor
-            self._textures[cmd.get_tex_id()].use(0)
+            if texture != bound:  # almost every command samples the font atlas
+                self._textures[texture].use(0)
+                bound = texture
             # vtx_offset stays 0: this renderer does not set RendererHasVtxOffset.
-            self._vao.render(moderngl.TRIANGLES, vertices=cmd.elem_count, first=cmd.idx_offset)
+            self._vao.render(moderngl.TRIANGLES, vertices=count, first=first)
 
     @staticmethod
     def _scissor_box(clip_rect, draw_data, fb_height: int):

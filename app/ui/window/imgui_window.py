@@ -110,6 +110,12 @@ class ImguiWindow:
         self.io = imgui.get_io()
         self.io.set_ini_filename(ini_filename)
         self.renderer = ImguiRenderer(wnd.ctx)
+        # With a layer (ui_layer.UiLayer, the panels cached as a picture) the
+        # owner sets, each frame, the 3D view's GL box and whether the
+        # window's buffer still holds the last frame (then only changes are written).
+        self.layer = None
+        self.view_viewport = None
+        self.screen_kept = False
         self._key_map = build_key_map(wnd.keys)
         self._modifier_keys = modifier_codes(wnd.keys)
         self.on_resize(*wnd.buffer_size)
@@ -131,13 +137,19 @@ class ImguiWindow:
         imgui.new_frame()
 
     def render(self) -> None:
-        """End the ImGui frame and draw it over the window's framebuffer."""
+        """End the ImGui frame and draw it over the window's framebuffer
+        (through the cached layer when there is one and the view is known)."""
         imgui.render()
-        self.renderer.render(imgui.get_draw_data(), self.wnd.fbo)
+        if self.layer is not None and self.view_viewport is not None:
+            self.layer.present(imgui.get_draw_data(), self.wnd.fbo, self.view_viewport, self.screen_kept)
+        else:
+            self.renderer.render(imgui.get_draw_data(), self.wnd.fbo)
 
     def release(self) -> None:
         """Release GL objects and the ImGui context."""
         imgui.set_current_context(self.context)
+        if self.layer is not None:
+            self.layer.release()
         self.renderer.release()
         imgui.destroy_context(self.context)
 

@@ -73,6 +73,10 @@ def open_window(state: UiState, saved: Scene | None, size=None, visible: bool = 
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         raise ContextError("no display to open a window on (DISPLAY is not set); "
                            "use `lighting-explorer render` without one")
+    import pyglet
+    # pyglet would make a hidden 1x1 window with a GL context of its own to
+    # share objects with: never used here, and about a tenth of the start-up.
+    pyglet.options["shadow_window"] = False
     import moderngl_window
 
     from app.ui.window.app import Startup
@@ -116,9 +120,10 @@ def run_frames(config, frames: int | None = None, pace: bool = True) -> None:
         # opaque menu bar, panel column and status line cover the rest (a
         # 1280x720 clear costs 2.5 ms under llvmpipe, a quarter of a frame).
         wnd.use()
+        drawn = config.view.redraw_count
         wnd.render(now, now - last)
-        wnd.swap_buffers()
-        config.frame_clock.add(time.perf_counter() - now)
+        config.present()  # a swap, or under software GL a copy that keeps the buffer
+        config.frame_clock.add(time.perf_counter() - now, config.view.redraw_count != drawn or not config.view.cached)
         count, last = count + 1, now
         spare = FRAME_BUDGET_S - (time.perf_counter() - now)
         if pace and spare > 0:
