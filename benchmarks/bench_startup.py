@@ -33,7 +33,7 @@ EXE = Path(sys.executable).with_name("lighting-explorer")
 # first frame has been drawn (ctx.finish) and shown (swap).
 FIRST_FRAME = """
 import os, sys, time
-from app.ui.main import initial_state, open_window, run_frames
+from app.ui.window.main import initial_state, open_window, run_frames
 state, saved = initial_state(None, None, None)
 config = open_window(state, saved)
 opened = time.time()
