@@ -38,7 +38,7 @@ def header(info: MachineInfo, result: BenchResult, clock: str) -> list[str]:
 
 
 def _scene_list(result: BenchResult) -> str:
-    names = dict.fromkeys(m.scene for m in result.measurements)
+    names = dict.fromkeys(m.scene for m in result.rows())  # the main sweep's (Blinn's are listed in its section)
     return ", ".join(f"`{n}`" for n in names)
 
 
