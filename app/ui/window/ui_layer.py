@@ -82,6 +82,13 @@ def copy_draw_data(draw_data: imgui.ImDrawData) -> tuple[tuple, list[ListCopy]]:
     return header, [ListCopy(draw_list) for draw_list in draw_data.cmd_lists]
 
 
+def identical(old, new) -> bool:
+    """Two copies of draw data are byte for byte the same (the same picture,
+    and the same answers about what their commands cover)."""
+    (old_header, old_lists), (new_header, new_lists) = old, new
+    return old_header == new_header and all(map(ListCopy.same_as, old_lists, new_lists))
+
+
 def _same_rows(a: np.ndarray, b: np.ndarray) -> int:
     """How many leading rows of a and b are equal."""
     count = min(len(a), len(b))
@@ -138,6 +145,12 @@ class UiLayer:
         self._texture: moderngl.Texture | None = None
         self._framebuffer: moderngl.Framebuffer | None = None
         self._copy = None  # the draw data last rasterised (copy_draw_data)
+        # What the commands of that draw data show, worked out once for it
+        # (a frame whose draw data is byte for byte the same, as while the
+        # camera orbits, reuses it): the boxes of its pictures, and whether
+        # it draws into a given view box.
+        self._pictures = None
+        self._touches: dict[tuple, bool] = {}
         self.over_view = False  # ImGui drew over the 3D view last frame: the view needs its picture again
         self.raster_count = 0  # for tests and the benchmark: times the panels were rasterised
 
@@ -157,7 +170,9 @@ class UiLayer:
         target = self._target(screen.size)
         boxes = self._rasterise(draw_data, target)
         view = tuple(view_viewport)
-        over_view = self.renderer.touches(draw_data, view)
+        over_view = self._touches.get(view)
+        if over_view is None:
+            over_view = self._touches[view] = self.renderer.touches(draw_data, view)
         for part in outside(view, screen.size):
             for box in ([part] if not kept or boxes == "all" else [intersect(part, b) for b in boxes]):
                 if box is not None:
@@ -172,9 +187,16 @@ class UiLayer:
         pending = textures_pending()
         self.renderer.update_textures()  # before reading texture ids: a new one has none yet
         copy = copy_draw_data(draw_data)
-        boxes = "all" if pending or self._copy is None else damage(self._copy, copy, draw_data)
+        same = not pending and self._copy is not None and identical(self._copy, copy)
+        if same:
+            boxes = []
+        else:  # other draw data: what its commands show is worked out again
+            boxes = "all" if pending or self._copy is None else damage(self._copy, copy, draw_data)
+            self._pictures, self._touches = None, {}
         if boxes != "all":  # a texture's picture may have changed under the same draw data
-            boxes = boxes + self.renderer.picture_boxes(draw_data)
+            if self._pictures is None:
+                self._pictures = self.renderer.picture_boxes(draw_data)
+            boxes = boxes + self._pictures
         if boxes == "all":
             target.clear(*self.background, 1.0)
             self.renderer.render(draw_data, target)
@@ -186,15 +208,17 @@ class UiLayer:
                 self.renderer.render(draw_data, target, clip_to=box)
         if boxes:
             self._copy, self.raster_count = copy, self.raster_count + 1
+        elif not same:  # no pixel can differ: the picture is this draw data's too (and so are the answers above)
+            self._copy = copy
         return boxes
 
     def forget(self) -> None:
         """Rasterise at the next frame whatever the draw data (tests: the uncached picture)."""
-        self._copy = None
+        self._copy, self._pictures, self._touches = None, None, {}
 
     def release(self) -> None:
         for obj in (self._framebuffer, self._texture):
             if obj is not None:
                 obj.release()
         self._framebuffer = self._texture = None
-        self._copy = None
+        self._copy, self._pictures, self._touches = None, None, {}
