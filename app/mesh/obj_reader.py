@@ -137,6 +137,8 @@ def _resolve(raw, corner, elements: Records, faces: _FaceIndex, where, what):
     raw: the indices as written; corner: which corner each belongs to.
     """
     if raw.shape[0] and raw.min() > 0:  # no relative indices: the usual case
+        if raw.max() <= elements.count:  # all in range: no masks to build
+            return raw - 1
         read_so_far = None
         index = raw - 1
     else:

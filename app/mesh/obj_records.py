@@ -48,8 +48,9 @@ def split_records(data: bytes) -> ObjRecords:
     starts = np.concatenate(([0], ends[:-1] + 1))
     # A writable copy (keywords get blanked) padded so that the bytes after
     # a short last line can be read without bounds checks.
-    work = np.full(buf.shape[0] + 2, NEWLINE, np.uint8)
+    work = np.empty(buf.shape[0] + 2, np.uint8)
     work[:buf.shape[0]] = buf
+    work[buf.shape[0]:] = NEWLINE
     first, second, third = work[starts], work[starts + 1], work[starts + 2]
     if np.any(first == SPACE):
         return split_records(strip_leading_spaces(data))

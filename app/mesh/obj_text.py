@@ -27,6 +27,11 @@ _SPACES = bytes.maketrans(b"\t\r\v\f", b"    ")
 # Control bytes never found in a text OBJ: their presence means binary data.
 _BINARY = bytes(c for c in range(32) if c not in b"\t\n\r\v\f")
 _ALL_BUT_BINARY = bytes(c for c in range(256) if c not in _BINARY)
+# The bytes that call for more than reading as is: binary data, other
+# whitespace, a line continuation, a comment. One pass that keeps only these
+# (none, or a header's few '#', in the usual file) answers every "is there
+# one?" below, where a search of the whole text for each would cost a pass each.
+_ALL_BUT_RARE = bytes(c for c in range(256) if c not in _BINARY + b"\t\r\v\f\\#")
 _CONTINUATION = re.compile(rb"\\\r?\n")
 _COMMENT = re.compile(rb"#[^\n]*")
 _LEADING_SPACES = re.compile(rb"(?m)^[ \t]+")
@@ -63,18 +68,20 @@ def clean_obj_text(raw: bytes, name: str, keep_comments: bool = False) -> ObjTex
     if not raw:
         raise MeshError(name, "file is empty")
     data = _decode(raw, name)
-    _refuse_binary(data, name)
+    rare = data.translate(None, _ALL_BUT_RARE)
+    _refuse_binary(rare, data, name)
     physical_line = None
-    # Single-byte membership tests are memchr-fast; the costlier rewrites of
-    # a large file run only when the byte they deal with occurs at all.
-    if b"\\" in data and (b"\\\n" in data or b"\\\r\n" in data):
+    # The costlier rewrites of a large file run only when the byte they deal
+    # with occurs at all (a continuation's own '\r' is gone after it, so the
+    # translate below may then change nothing: the same result).
+    if b"\\" in rare and (b"\\\n" in data or b"\\\r\n" in data):
         physical_line = _logical_line_starts(data)
         data = _CONTINUATION.sub(b" ", data)
-    if any(space in data for space in (b"\t", b"\r", b"\v", b"\f")):
+    if any(space in rare for space in (b"\t", b"\r", b"\v", b"\f")):
         data = data.translate(_SPACES)
-    if b".#" in data:
+    if b"#" in rare and b".#" in data:
         _refuse_msvc_specials(data, name, ObjText(data, physical_line))
-    if b"#" in data and not keep_comments:
+    if b"#" in rare and not keep_comments:
         data = _strip_comments(data)
     if not data.endswith(b"\n"):
         data += b"\n"
@@ -101,8 +108,9 @@ def _decode(raw: bytes, name: str) -> bytes:
     return raw
 
 
-def _refuse_binary(data: bytes, name: str) -> None:
-    if data.translate(None, _ALL_BUT_BINARY):
+def _refuse_binary(rare: bytes, data: bytes, name: str) -> None:
+    """rare: the bytes of `data` that _ALL_BUT_RARE keeps."""
+    if rare.translate(None, _ALL_BUT_BINARY):
         at = re.search(b"[" + re.escape(_BINARY) + b"]", data).start()
         raise MeshError(name, f"binary data at byte {at}: not an OBJ text file")
 
