@@ -96,7 +96,8 @@ def is_closed(positions: np.ndarray, faces: np.ndarray,
     corners = welded[faces]
     proper = (corners[:, 0] != corners[:, 1]) & (corners[:, 1] != corners[:, 2]) & \
              (corners[:, 2] != corners[:, 0])
-    corners = corners[proper]
+    if not proper.all():  # the usual mesh has no collapsed face: no copy
+        corners = corners[proper]
     if corners.shape[0] == 0:
         return False
     start = corners.reshape(-1)
