@@ -50,10 +50,13 @@ def _uniform_layout(buf: np.ndarray, starts: np.ndarray) -> str | None:
     slash = np.flatnonzero(buf == SLASH)
     if slash.shape[0] == 0:
         return "v"
-    if np.any(buf[slash + 1] <= SPACE):
+    # The byte after each slash (a payload ends in a newline, so there is
+    # one): one gather answers both questions below.
+    after = buf[1:][slash]
+    if np.any(after <= SPACE):
         return None  # trailing empty slots ("1//"): the general path
     corners = starts.shape[0]
-    doubles = int(np.count_nonzero(slash[1:] == slash[:-1] + 1))
+    doubles = int(np.count_nonzero(after == SLASH))  # "//": a slash right after a slash
     layout = {(corners, 0): "v/vt", (2 * corners, corners): "v//vn",
               (2 * corners, 0): "v/vt/vn"}.get((slash.shape[0], doubles))
     if layout is None:
