@@ -82,3 +82,17 @@ def test_torus_and_sphere_references():
     assert sphere.data.triangle_count == 327_680
     assert np.abs(np.linalg.norm(sphere.positions, axis=1) - 1.0).max() < 1e-12
     assert finer_mesh("builtin:cube", load_mesh("builtin:cube"), True, 180.0) is None
+
+
+def test_a_reference_changes_with_the_file_it_is_made_from(tmp_path):
+    import os
+
+    from app.render.renderer import file_identity
+    path = tmp_path / "m.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    coarse = MeshSpec(str(path))
+    finer = reference_spec(coarse)
+    assert file_identity(finer) == file_identity(coarse) is not None
+    os.utime(path, ns=(1, 1))
+    assert file_identity(finer) == (1, path.stat().st_size)
+    assert file_identity(reference_spec(MeshSpec("builtin:teapot"))) is None

@@ -7,6 +7,7 @@ from collections.abc import Callable
 
 import moderngl
 
+from app.analysis.reference import coarse_spec
 from app.mesh.errors import MeshError
 from app.mesh.load import load_mesh
 from app.mesh.model import PreparedMesh
@@ -20,7 +21,9 @@ from app.scene.model import MeshSpec, Scene
 
 def file_identity(spec: MeshSpec) -> tuple | None:
     """What changes when a mesh file is edited (one stat); None for built-ins
-    and for a file that cannot be stat'ed (load_mesh then says why)."""
+    and for a file that cannot be stat'ed (load_mesh then says why). A finer
+    reference surface changes with the file it is made from."""
+    spec = coarse_spec(spec)
     if spec.source.startswith("builtin:"):
         return None
     try:
