@@ -235,6 +235,11 @@ def test_world_view_shows_the_scene_and_its_gizmo_drags_the_light(tmp):
         assert (np.abs(picture - background).max(axis=2) > 30).mean() > 0.01, "no mesh in the World view"
         frustum = np.round(np.asarray(FRUSTUM_COLOUR) * 255)
         assert (np.abs(picture - frustum).max(axis=2) <= 3).sum() > 50, "no frustum lines"
+        # An unchanged frame draws the World view's picture again not at all; a change does.
+        draws = config.world.renderer.draw_count
+        frames(config, 3)
+        assert config.world.renderer.draw_count == draws
+        assert np.array_equal(screen_after_frame(config)[y0:y1, x0:x1], window[y0:y1, x0:x1])
 
         rect = (x0, y0, x1 - x0, y1 - y0)
         # A drag on the picture away from the gizmo orbits the World camera, nothing else.
@@ -246,6 +251,7 @@ def test_world_view_shows_the_scene_and_its_gizmo_drags_the_light(tmp):
         xdo(config, "mouseup", "1")
         turned = (yaw - config.state.world.yaw_deg) % 360.0   # a drag to the right turns the view left
         assert 5.0 < turned < 40.0 and config.state.world.pitch_deg == pitch and config.state.scene == scene
+        assert config.world.renderer.draw_count > draws   # the orbit drew it again
         camera = world_camera(config.state.scene, config.state.world)
         before = config.state.scene.lights[0]
         drag_gizmo_x_arrow(config, view_matrix(camera), projection_matrix(camera, rect[2], rect[3]), rect,

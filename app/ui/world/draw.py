@@ -30,6 +30,8 @@ class WorldRenderer:
         self.target: TextureTarget | None = None
         self.buffer = self.ctx.buffer(reserve=4096 * 24, dynamic=True)
         self.vao = self._vao()
+        self._key = None          # what the target's picture was drawn from
+        self.draw_count = 0       # for tests: an unchanged frame draws nothing
 
     def _vao(self) -> moderngl.VertexArray:
         return self.ctx.vertex_array(self.program, [(self.buffer, "3f 3f", "in_position", "in_colour")])
@@ -46,8 +48,17 @@ class WorldRenderer:
 
     def render(self, scene: Scene, world: WorldState, size: tuple[int, int], main_aspect: float,
                selected: int, probe: Probe | None) -> int:
-        """Draw the World view at `size` pixels; its ImTextureID (rows bottom first)."""
+        """Draw the World view at `size` pixels, unless nothing it shows
+        changed since the last draw; its ImTextureID (rows bottom first)."""
         target = self._target(size)
+        renderer = self.view.renderer
+        override = renderer.lighting_override
+        # The probe is compared by identity: a new probe is a new object, and it holds arrays.
+        key = (scene, world, size, main_aspect, selected, id(probe), renderer.upload_count,
+               override.source if override is not None else None)
+        if key == self._key:
+            return target.colour.glo
+        self._key, self._probe, self.draw_count = key, probe, self.draw_count + 1  # _probe: its id stays its own
         camera = world_camera(scene, world)
         self.view.renderer.draw(world_scene(scene).with_(camera=camera), target.framebuffer, target.viewport)
         view_projection = projection_matrix(camera, *size) @ view_matrix(camera)
@@ -74,6 +85,7 @@ class WorldRenderer:
             self.vao.render(moderngl.LINES, vertices=len(lines.points))
 
     def release(self) -> None:
+        self._key = None
         if self.target is not None:
             self.imgui_renderer.forget_texture(self.target.colour)
             self.target.release()
