@@ -125,7 +125,7 @@ def test_an_orbit_draws_the_view_again_and_not_the_panels(tmp):
 
 def test_the_frame_clock_counts_only_frames_that_drew_the_view():
     from app.ui.window.frame_clock import FrameClock
-    clock = FrameClock()
+    clock = FrameClock(warm_up=0)
     clock.add(0.012, drew_view=True)
     for _ in range(30):
         clock.add(0.001, drew_view=False)   # the last picture copied again: not a drawing's cost

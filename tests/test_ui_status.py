@@ -4,6 +4,8 @@ about 0 ms), said to be that, in a few characters. Last, the real window
 under Xvfb (llvmpipe): the number shown is the frames' measured wall time."""
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
 from app.scene.model import Scene
@@ -16,8 +18,18 @@ SOFTWARE = FrameStats(scene_ms=0.0, ui_ms=0.0, partial=True, wall_ms=8.94)
 HARDWARE = FrameStats(scene_ms=4.12, ui_ms=0.61, partial=False, wall_ms=16.7)
 
 
+def test_the_first_frames_that_draw_the_view_are_left_out():
+    clock = FrameClock(warm_up=3)
+    for seconds in (0.400, 0.090, 0.080):   # fonts, the panels' first raster, shader JIT
+        clock.add(seconds)
+    clock.add(0.001, drew_view=False)       # a copied picture neither counts nor warms up
+    assert clock.ms() is None
+    clock.add(0.009)
+    assert clock.ms() == pytest.approx(9.0)
+
+
 def test_the_clock_averages_the_last_frames_only():
-    clock = FrameClock()
+    clock = FrameClock(warm_up=0)
     assert clock.ms() is None
     for _ in range(AVERAGE_FRAMES):
         clock.add(0.100)
@@ -54,7 +66,11 @@ def test_the_window_under_llvmpipe_shows_its_measured_frame_time(tmp):
 
     config = open_explorer()
     try:
-        frames(config, 25)
+        for step in range(25):   # the camera moves: every frame draws the view (the clock counts those)
+            camera = config.state.scene.camera
+            moved = replace(camera, eye=(camera.eye[0] + 0.01, *camera.eye[1:]))
+            config.state = config.state.with_(scene=config.state.scene.with_(camera=moved))
+            frames(config, 1)
         stats = config.state.stats
         assert config.view.software and stats.partial  # Xvfb's GL is llvmpipe
         assert stats.wall_ms is not None and stats.wall_ms > 0.0

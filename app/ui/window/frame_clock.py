@@ -10,17 +10,26 @@ from __future__ import annotations
 from collections import deque
 
 AVERAGE_FRAMES = 20  # as the GPU timer's: a readable number that still follows a change
+# The window's first frames that draw the view also carry one-time work (the
+# font atlas, the panels' first whole raster, llvmpipe compiling each shader
+# on its first draw): counted, they would stand for a frame long after it.
+WARM_UP_FRAMES = 3
 
 
 class FrameClock:
-    def __init__(self, frames: int = AVERAGE_FRAMES):
+    def __init__(self, frames: int = AVERAGE_FRAMES, warm_up: int = WARM_UP_FRAMES):
         self._history: deque[float] = deque(maxlen=frames)
+        self._warm_up = warm_up  # view-drawing frames still to leave out
 
     def add(self, seconds: float, drew_view: bool = True) -> None:
         """One frame took `seconds` from its start to its swap; only frames
         that drew the 3D view are counted."""
-        if drew_view:
-            self._history.append(seconds * 1e3)
+        if not drew_view:
+            return
+        if self._warm_up > 0:
+            self._warm_up -= 1
+            return
+        self._history.append(seconds * 1e3)
 
     def ms(self) -> float | None:
         """The average of the last frames, or None before the first."""

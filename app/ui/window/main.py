@@ -103,6 +103,12 @@ def dispatch_events(wnd) -> bool:
     return True
 
 
+def _work_counts(view) -> tuple[int, int, int]:
+    """(3D view draws, program compiles, mesh uploads) so far."""
+    renderer = view.renderer
+    return view.redraw_count, renderer.programs.compile_count, renderer.upload_count
+
+
 def run_frames(config, frames: int | None = None, pace: bool = True) -> None:
     """Run the frame loop until the window closes (or `frames` frames).
 
@@ -120,10 +126,13 @@ def run_frames(config, frames: int | None = None, pace: bool = True) -> None:
         # opaque menu bar, panel column and status line cover the rest (a
         # 1280x720 clear costs 2.5 ms under llvmpipe, a quarter of a frame).
         wnd.use()
-        drawn = config.view.redraw_count
+        before = _work_counts(config.view)
         wnd.render(now, now - last)
         config.present()  # a swap, or under software GL a copy that keeps the buffer
-        config.frame_clock.add(time.perf_counter() - now, config.view.redraw_count != drawn or not config.view.cached)
+        drawn, compiled, uploaded = (b != a for a, b in zip(before, _work_counts(config.view)))
+        # A frame that compiled a program or uploaded a mesh times that, not drawing.
+        config.frame_clock.add(time.perf_counter() - now,
+                               (drawn or not config.view.cached) and not (compiled or uploaded))
         count, last = count + 1, now
         spare = FRAME_BUDGET_S - (time.perf_counter() - now)
         if pace and spare > 0:
