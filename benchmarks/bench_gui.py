@@ -9,8 +9,10 @@ there is none) and, on the window's own GL context, times for the default
 scene (teapot, 16k triangles) and builtin:icosphere:7 (328k), MSAA off:
 
 - core: Renderer.draw into an offscreen target of the 3D view's size, then
-  ctx.finish(); "core + read" adds reading the picture into a numpy array
-  (a frame of the render command, as the issue defines one);
+  ctx.finish(), of a camera one orbit step on (untimed) from the last one
+  drawn, so that, as in an orbit frame, its uniforms are worked out and
+  written; "core + read" adds reading the picture into a numpy array (a
+  frame of the render command, as the issue defines one);
 - window idle: one whole window frame (panels, 3D view, ImGui, swap) with no
   input, then ctx.finish();
 - window orbit: the same while the camera orbits (the drag the mouse makes,
@@ -109,16 +111,19 @@ class Cases:
         from app.ui.window.main import run_frames
         run_frames(self.config, count, pace=False)
 
+    def _core_frame(self, read: bool) -> None:
+        self.config.view.renderer.draw(self.config.state.scene, self.target.framebuffer, self.target.viewport)
+        if read:
+            self.target.read()
+
     def core(self) -> float:
-        scene = self.config.state.scene
-        return frame_ms(self.ctx, lambda: self.config.view.renderer.draw(scene, self.target.framebuffer,
-                                                                         self.target.viewport))
+        # A camera the renderer has not drawn (one orbit step first, untimed),
+        # as in an orbit frame: the frame's matrices and uniforms are worked
+        # out and written, not found already written.
+        return frame_ms(self.ctx, lambda: self._core_frame(False), self._orbit_step)
 
     def core_read(self) -> float:
-        scene = self.config.state.scene
-        return frame_ms(self.ctx, lambda: (self.config.view.renderer.draw(scene, self.target.framebuffer,
-                                                                          self.target.viewport),
-                                           self.target.read()))
+        return frame_ms(self.ctx, lambda: self._core_frame(True), self._orbit_step)
 
     def idle(self) -> float:
         return frame_ms(self.ctx, lambda: self.window_frames(1))
@@ -188,22 +193,31 @@ def _timed(ctx, parts: dict, name, owner, method: str):
 
 
 CASES = ("uncached_idle", "core", "orbit", "idle", "core_read", "slider")
+CPU_CASES = ("core", "orbit")
 
 
 def measure(config, source: str, frames: int, repeats: int) -> dict:
     cases = Cases(config, source)
     best = {name: float("inf") for name in CASES}
+    cpu = {name: float("inf") for name in CPU_CASES}
     parts = []
     try:
         for _ in range(repeats):
             # Frame by frame in turn, so that a load that comes and goes weighs on every case.
             times = {name: [] for name in CASES}
+            cpu_times = {name: [] for name in CPU_CASES}
             for _ in range(frames):
                 for name in CASES:
+                    # The process's CPU time: this thread's and llvmpipe's rasteriser threads'.
+                    start = time.process_time()
                     times[name].append(getattr(cases, name)())
+                    if name in CPU_CASES:
+                        cpu_times[name].append((time.process_time() - start) * 1e3)
                 cases.window_frames(2)  # settle after the uncached frame (the caches start over)
             for name in CASES:
                 best[name] = min(best[name], statistics.median(times[name]))
+            for name in CPU_CASES:
+                cpu[name] = min(cpu[name], statistics.median(cpu_times[name]))
             parts.append([cases.slider_parts() for _ in range(frames)])
         counts = (config.view.redraw_count, config.gui.layer.raster_count)
         # Counts over idle frames only: nothing is drawn or rasterised again.
@@ -213,7 +227,7 @@ def measure(config, source: str, frames: int, repeats: int) -> dict:
         cases.release()
     # The slider frame's parts: the round with the smallest median frame.
     medians = [{k: statistics.median(p[k] for p in round_) for k in round_[0]} for round_ in parts]
-    return {**best, "parts": min(medians, key=lambda m: m["frame"]), "size": cases.size,
+    return {**best, "cpu": cpu, "parts": min(medians, key=lambda m: m["frame"]), "size": cases.size,
             "triangles": cases.triangles, "idle_counts": idle_counts}
 
 
@@ -294,6 +308,15 @@ def report(rows, startup, renderer_name: str, args, loads) -> str:
         lines.append(f"| {name} | {r['triangles']:,} | {w}x{h} | {r['core']:.1f} | {r['core_read']:.1f} | "
                      f"{r['idle']:.1f} | {r['orbit']:.1f} | {r['orbit'] / r['core']:.2f} | "
                      f"{r['orbit'] / r['core_read']:.2f} | {r['slider']:.1f} | {r['uncached_idle']:.1f} |")
+    lines += ["", "CPU time of the same frames (the process's: Python's thread and llvmpipe's rasteriser threads; "
+              "the X server's copy to the screen is not in it), median, minimum over rounds. On 2 cores the "
+              "window's extra CPU work can hide behind the rasteriser's only where a core is idle:", "",
+              "| scene | core CPU (ms) | orbit CPU (ms) | orbit's extra CPU (ms) | core wall (ms) | orbit wall (ms) |",
+              "|---|---:|---:|---:|---:|---:|"]
+    for name, r in rows:
+        c = r["cpu"]
+        lines.append(f"| {name} | {c['core']:.1f} | {c['orbit']:.1f} | {c['orbit'] - c['core']:.1f} | "
+                     f"{r['core']:.1f} | {r['orbit']:.1f} |")
     lines += ["", "While a slider is dragged (the shininess changes every frame), the frame's parts, each between "
               "two `ctx.finish()` (so their sum is a little over the plain frame):", "",
               "| scene | core (ms) | view copy (ms) | UI raster (ms) | UI composite (ms) | rest: Python, showing (ms) "

@@ -150,6 +150,32 @@ def test_the_uniform_writer_runs_only_when_the_frame_changes(pool):
     assert len(writes) == 4
 
 
+def test_frame_matrices_are_the_last_draws_when_it_drew_exactly_that(pool, monkeypatch):
+    """What the window draws over the scene (the light markers) asks for the
+    frame's matrices every frame: after a draw of the same scene and
+    viewport they are that draw's, not worked out again; otherwise they are."""
+    from app.render import renderer as renderer_module
+    from app.render.frame import FrameMatrices
+    r = pool.get(64, 48)
+    scene = SPHERE.with_(camera=Camera(eye=(0.15, 0.4, 2.5)))
+    r.render(scene)
+    worked_out = []
+    real_of = FrameMatrices.of
+    monkeypatch.setattr(renderer_module.FrameMatrices, "of",
+                        classmethod(lambda cls, *a: worked_out.append(a) or real_of(*a)))
+    kept = r.renderer.frame_matrices(scene, r.target.viewport)
+    assert worked_out == []
+    mesh = r.renderer.prepared_mesh(scene.mesh)
+    fresh = real_of(scene, mesh, 64, 48)
+    for name in ("view", "model_view", "projection", "normal"):
+        np.testing.assert_array_equal(getattr(kept, name), getattr(fresh, name))
+    other = scene.with_(camera=Camera(eye=(0.5, 0.4, 2.5)))
+    moved = r.renderer.frame_matrices(other, r.target.viewport)
+    assert len(worked_out) == 1 and not np.array_equal(moved.view, kept.view)
+    r.renderer.frame_matrices(scene, (0, 0, 32, 24))  # another viewport: another projection
+    assert len(worked_out) == 2
+
+
 def test_an_edited_mesh_file_reloads_and_a_broken_edit_keeps_the_mesh(gl_context, tmp_path):
     """The window shows a file being edited elsewhere: a rewrite reloads it
     (the old upload released), a half-written or removed file keeps what was shown."""

@@ -5,6 +5,8 @@ orbit draws the scene again and leaves the panels' picture alone. Plus the
 pure helpers (the signature of ImGui's draw data, the window less the view)."""
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from app.ui.window.ui_layer import outside
@@ -57,6 +59,26 @@ def test_cached_pictures_show_what_drawing_everything_again_shows(tmp):
         differ = np.abs(direct.astype(int) - cached).max(axis=2)
         assert differ.max() <= 1 and (differ > 0).mean() < 0.001
         config.gui.layer = layer
+    finally:
+        close_explorer(config)
+
+
+@window_test
+def test_under_llvmpipe_both_pictures_are_stored_as_the_window_is(tmp):
+    """The view's picture and the panels' are copied into the window as
+    memcpys only when stored top row first in BGRA (app/ui/view/window_order.py)."""
+    config = open_explorer()
+    try:
+        _steady(config)
+        order = config.view.window_order
+        assert config.view.software and order.available
+        assert order.is_window_ordered(config.view.picture.resolved)
+        assert order.is_window_ordered(config.gui.layer.picture)
+        config.state = config.state.with_(settings=replace(config.state.settings, msaa_samples=4))
+        frames(config, 2)
+        # With MSAA the samples keep GL's order; the resolved picture is the window's.
+        assert config.view.picture.samples == 4 and not order.is_window_ordered(config.view.picture.multisampled)
+        assert order.is_window_ordered(config.view.picture.resolved)
     finally:
         close_explorer(config)
 

@@ -45,7 +45,7 @@ class Renderer:
         # Per program: the (scene, viewport, mesh) its uniforms were last written
         # for, and that frame's cull mode. A frame that changes nothing (an idle
         # GUI frame, a benchmark) then costs no Python work beyond the draw.
-        self._written: dict[int, tuple[tuple, str | None]] = {}
+        self._written: dict[int, tuple[tuple, str | None, FrameMatrices]] = {}
         self.upload_count = 0  # meshes uploaded so far: tests check sliders never re-upload
         # The shader lab's programs (app.render.lab.LightingLab) while it draws
         # the frame in place of the exact lighting function; None: the exact one.
@@ -114,9 +114,18 @@ class Renderer:
     def frame_uniforms(self, scene: Scene, viewport: tuple[int, int, int, int]) -> dict:
         """Every uniform `draw(scene, …, viewport)` writes, by name, with the
         float64 value it uploads (the very values and program of the draw)."""
-        mesh = self.gpu_mesh(scene.mesh)
-        matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
+        matrices = self.frame_matrices(scene, viewport)
         return written_values(self.frame_program(Variant.of(scene)), frame_uniforms(scene, matrices, viewport))
+
+    def frame_matrices(self, scene: Scene, viewport: tuple[int, int, int, int]) -> FrameMatrices:
+        """The matrices `draw(scene, …, viewport)` uses: those of the last
+        draw when it drew exactly this (what the window draws over the scene
+        asks in every frame), else worked out."""
+        mesh = self.gpu_mesh(scene.mesh)
+        written = self._written.get(self.frame_program(Variant.of(scene)).glo)
+        if written is not None and written[0][:3] == (scene, tuple(viewport), id(mesh)):
+            return written[2]
+        return FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
 
     def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> None:
         """Clear `viewport` of `target` to the background and draw the scene in it."""
@@ -149,7 +158,7 @@ class Renderer:
         matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
         write_uniforms(program, frame_uniforms(scene, matrices, viewport))
         cull = cull_mode(scene, mesh.mesh, matrices)
-        self._written[program.glo] = (key, cull)
+        self._written[program.glo] = (key, cull, matrices)
         return cull
 
     def _draw_dithered_background(self, scene: Scene, viewport: tuple[int, int, int, int]) -> None:

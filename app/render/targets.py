@@ -16,11 +16,15 @@ class OffscreenTarget:
     `samples` > 0 draws into a multisampled framebuffer; `resolve()` (which
     `read()` calls) blits it into the single-sample one. `dtype` is "f1"
     (8-bit colour) or "f4" (float32, where an 8-bit target would hide a NaN).
+    `make_framebuffer(size, samples)`, when given, makes each framebuffer in
+    place of the renderbuffers here (the window's targets stored in its order:
+    app.ui.view.window_order).
     """
 
     def __init__(self, ctx: moderngl.Context, width: int, height: int, *, samples: int = 0,
-                 dtype: str = "f1", readable: bool = True):
+                 dtype: str = "f1", readable: bool = True, make_framebuffer=None):
         self.ctx = ctx
+        self._make_framebuffer = make_framebuffer
         self.width, self.height = int(width), int(height)
         self.samples, self.dtype = int(samples), dtype
         self.multisampled = self._framebuffer(self.samples) if self.samples > 0 else None
@@ -33,6 +37,8 @@ class OffscreenTarget:
 
     def _framebuffer(self, samples: int) -> moderngl.Framebuffer:
         size = (self.width, self.height)
+        if self._make_framebuffer is not None:
+            return self._make_framebuffer(size, samples)
         colour = self.ctx.renderbuffer(size, 4, samples=samples, dtype=self.dtype)
         depth = self.ctx.depth_renderbuffer(size, samples=samples)
         return self.ctx.framebuffer(colour, depth)

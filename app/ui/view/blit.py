@@ -6,32 +6,18 @@ The window keeps the 3D view and the ImGui panels in offscreen framebuffers
 and copies them into its own each frame: under llvmpipe a copy is one cheap
 pass, where drawing the panels again or the scene into a sub-rectangle of
 the window (whose scissored clear becomes a full quad) costs several.
-glBlitFramebuffer is reached through libGL's exported entry point (libglvnd
-dispatches it to the current context, GLX or EGL); where it cannot be
-found, `Blitter.available` is False and callers draw directly instead.
+glBlitFramebuffer is reached through libGL (app.ui.view.gl_calls); where it
+cannot be found, `Blitter.available` is False and callers draw directly
+instead.
 """
 from __future__ import annotations
 
-import ctypes
-import ctypes.util
-
 import moderngl
+
+from app.ui.view.gl_calls import gl_calls
 
 _READ_FRAMEBUFFER, _DRAW_FRAMEBUFFER, _FRAMEBUFFER = 0x8CA8, 0x8CA9, 0x8D40
 _COLOR_BUFFER_BIT, _NEAREST = 0x4000, 0x2600
-
-
-def _gl_functions():
-    """(glBindFramebuffer, glBlitFramebuffer) from libGL, or None."""
-    name = ctypes.util.find_library("GL") or "libGL.so.1"
-    try:
-        lib = ctypes.CDLL(name)
-        bind, blit = lib.glBindFramebuffer, lib.glBlitFramebuffer
-    except (OSError, AttributeError):
-        return None
-    bind.argtypes, bind.restype = [ctypes.c_uint, ctypes.c_uint], None
-    blit.argtypes, blit.restype = [ctypes.c_int] * 8 + [ctypes.c_uint, ctypes.c_uint], None
-    return bind, blit
 
 
 class Blitter:
@@ -39,7 +25,7 @@ class Blitter:
 
     def __init__(self, ctx: moderngl.Context):
         self.ctx = ctx
-        self._gl = _gl_functions()
+        self._gl = gl_calls()
 
     @property
     def available(self) -> bool:
@@ -51,7 +37,7 @@ class Blitter:
         The scissor test (which a blit obeys) is off afterwards, as moderngl
         leaves it between passes; moderngl's bound framebuffer is bound again.
         """
-        bind, blit = self._gl
+        bind, blit = self._gl.BindFramebuffer, self._gl.BlitFramebuffer
         x, y, w, h = src_rect
         dx, dy = dst_origin
         self.ctx.scissor = None
@@ -59,3 +45,8 @@ class Blitter:
         bind(_DRAW_FRAMEBUFFER, dst.glo)
         blit(x, y, x + w, y + h, dx, dy, dx + w, dy + h, _COLOR_BUFFER_BIT, _NEAREST)
         bind(_FRAMEBUFFER, self.ctx.fbo.glo)
+
+    def flush(self) -> None:
+        """Hand the GL commands so far to the driver to carry out (glFlush):
+        under llvmpipe its threads rasterise them while Python goes on."""
+        self._gl.Flush()

@@ -18,6 +18,7 @@ from app.render.targets import OffscreenTarget
 from app.render.variant import Variant
 from app.ui.view.blit import Blitter
 from app.ui.view.gpu_timer import GpuTimer
+from app.ui.view.window_order import WindowOrder
 from app.ui.state.ui_state import UiState
 
 
@@ -50,15 +51,17 @@ class View3D:
         self.ctx = ctx
         self.renderer = Renderer(ctx)
         self.overlay = LightOverlay(ctx, self.renderer.programs)
-        self.timer = GpuTimer(ctx)
+        self.software = "llvmpipe" in ctx.info.get("GL_RENDERER", "").lower()
+        self.timer = GpuTimer(ctx, enabled=not self.software)
         self.clear_colour = clear_colour
         self.blitter = Blitter(ctx)
         self.cached = self.blitter.available  # False: draw into the window every frame (as before)
+        # The picture stored as the window stores its pixels: copied in with a memcpy.
+        self.window_order = WindowOrder(ctx)
         self._msaa: OffscreenTarget | None = None
         self._picture: OffscreenTarget | None = None  # the view as last drawn, of its exact size
         self._picture_key = None
         self.redraw_count = 0  # for tests and the benchmark: scenes actually drawn
-        self.software = "llvmpipe" in ctx.info.get("GL_RENDERER", "").lower()
 
     def _msaa_target(self, size: tuple[int, int], samples: int) -> OffscreenTarget:
         """A window-sized multisampled target, remade when the size or count changes."""
@@ -75,7 +78,13 @@ class View3D:
     def _picture_target(self, size: tuple[int, int], samples: int) -> OffscreenTarget:
         if self._picture is None or (self._picture.size, self._picture.samples) != (size, samples):
             self.drop_picture()
-            self._picture = OffscreenTarget(self.ctx, *size, samples=samples)
+            make = self.window_order.framebuffer if self.window_order.available else None
+            self._picture = OffscreenTarget(self.ctx, *size, samples=samples, make_framebuffer=make)
+        return self._picture
+
+    @property
+    def picture(self) -> OffscreenTarget | None:
+        """The view as last drawn (None before the first cached frame)."""
         return self._picture
 
     def drop_picture(self) -> None:
@@ -120,7 +129,7 @@ class View3D:
         self.renderer.draw(scene, framebuffer, viewport)
         if state.settings.show_light:
             mesh = self.renderer.prepared_mesh(scene.mesh)
-            matrices = FrameMatrices.of(scene, mesh, viewport[2], viewport[3])
+            matrices = self.renderer.frame_matrices(scene, viewport)
             self.overlay.draw(scene, matrices, framebuffer, viewport, state.selected_light,
                               mesh_radius(mesh, matrices))
         self.ctx.enable_only(moderngl.NOTHING)

@@ -21,8 +21,10 @@ class GpuTimer:
     """Named GPU spans per frame: `with timer.span("scene"): ...`, then
     `timer.end_frame()` once per frame; `timer.ms("scene")` is the average."""
 
-    def __init__(self, ctx: moderngl.Context, names=("scene", "ui"), depth: int = DEPTH):
-        self._slots = [{name: ctx.query(time=True) for name in names} for _ in range(depth)]
+    def __init__(self, ctx: moderngl.Context, names=("scene", "ui"), depth: int = DEPTH, enabled: bool = True):
+        # Not enabled (under software GL, where the status line shows the wall
+        # clock's frame time instead): no queries, and every span is free.
+        self._slots = [{name: ctx.query(time=True) for name in names} for _ in range(depth)] if enabled else []
         self._used = [set() for _ in range(depth)]
         self._frame = 0
         self._history = {name: deque(maxlen=AVERAGE_FRAMES) for name in names}
@@ -30,6 +32,9 @@ class GpuTimer:
     @contextmanager
     def span(self, name: str):
         """Time the GL commands issued inside the block (spans must not nest)."""
+        if not self._slots:
+            yield
+            return
         slot = self._frame % len(self._slots)
         with self._slots[slot][name]:
             yield
@@ -38,6 +43,8 @@ class GpuTimer:
     def end_frame(self) -> None:
         """Move on; collect the results of the slot the next frame will reuse."""
         self._frame += 1
+        if not self._slots:
+            return
         slot = self._frame % len(self._slots)
         for name in self._used[slot]:
             elapsed_ns = self._slots[slot][name].elapsed

@@ -86,7 +86,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.view = View3D(self.ctx, CLEAR_COLOUR)
         self.presenter = None  # app.ui.window.present.CopyPresenter, under software GL
         if self.view.cached:
-            self.gui.layer = UiLayer(self.gui.renderer, self.view.blitter, CLEAR_COLOUR)
+            self.gui.layer = UiLayer(self.gui.renderer, self.view.blitter, CLEAR_COLOUR, self.view.window_order)
             self.presenter = CopyPresenter.for_window(self.wnd) if self.view.software else None
         self._stats_at = None
         self._frames_finished = 0
@@ -181,24 +181,32 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.state = self._with_mesh(self.state.with_(scene=replace(self.state.scene, mesh=MeshSpec())))
             self.state = self.state.report(describe(exc), True)
 
-    def _present_scene(self) -> None:
-        """The view's picture, drawn again only when what it shows changed."""
+    def _view_key(self, state: UiState, viewport) -> tuple:
+        # While the error view shows the scene in place of a reference still
+        # being built, the picture is drawn again once the build is done.
+        return view_key(state, self.view.renderer, viewport, self.analysis.awaiting_reference())
+
+    def _update_picture(self, state: UiState, key) -> bool:
+        """The view's picture of `state`, drawn again only when `key` changed;
+        self.state takes what drawing adds (the error view's numbers)."""
         viewport = self.layout.viewport()
-        state = self.state
         # Compare and error panes share one target: MSAA is the single view's.
         samples = state.settings.msaa_samples if state.analysis.view_mode == SINGLE else 0
 
         def draw(framebuffer) -> None:
             nonlocal state
             state = self.analysis.draw(state, framebuffer, self.layout, viewport[:2], view_target=True)
-        # While the error view shows the scene in place of a reference still
-        # being built, the picture is drawn again once the build is done.
-        key = view_key(state, self.view.renderer, viewport, self.analysis.awaiting_reference())
         drawn = self.view.update(key, viewport[2:], samples, draw)
+        self.state = state
+        return drawn
+
+    def _present_scene(self) -> None:
+        """The view's picture, drawn again only when what it shows changed."""
+        viewport = self.layout.viewport()
+        drawn = self._update_picture(self.state, self._view_key(self.state, viewport))
         # Into a kept buffer only when the picture changed, or when ImGui drew over it last frame.
         if drawn or not self.gui.screen_kept or self.gui.layer.over_view:
             self.view.show(self.wnd.fbo, viewport)
-        self.state = state
         self.gui.view_viewport = viewport
 
     def present(self) -> None:

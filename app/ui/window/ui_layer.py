@@ -26,6 +26,7 @@ import numpy as np
 from imgui_bundle import imgui
 
 from app.ui.view.blit import Blitter
+from app.ui.view.window_order import WindowOrder
 from app.ui.window.imgui_renderer import ImguiRenderer, intersect, list_arrays, points_box
 
 _PENDING = (imgui.ImTextureStatus.want_create, imgui.ImTextureStatus.want_updates,
@@ -139,8 +140,10 @@ def outside(viewport, size) -> list[tuple[int, int, int, int]]:
 class UiLayer:
     """The panels' picture and when to make it again."""
 
-    def __init__(self, renderer: ImguiRenderer, blitter: Blitter, background=(0.0, 0.0, 0.0)):
+    def __init__(self, renderer: ImguiRenderer, blitter: Blitter, background=(0.0, 0.0, 0.0),
+                 window_order: WindowOrder | None = None):
         self.renderer, self.blitter, self.ctx = renderer, blitter, renderer.ctx
+        self.window_order = window_order if window_order is not None and window_order.available else None
         self.background = background
         self._texture: moderngl.Texture | None = None
         self._framebuffer: moderngl.Framebuffer | None = None
@@ -154,11 +157,20 @@ class UiLayer:
         self.over_view = False  # ImGui drew over the 3D view last frame: the view needs its picture again
         self.raster_count = 0  # for tests and the benchmark: times the panels were rasterised
 
+    @property
+    def picture(self) -> moderngl.Framebuffer | None:
+        """The panels' picture (None before the first frame through the layer)."""
+        return self._framebuffer
+
     def _target(self, size) -> moderngl.Framebuffer:
         if self._framebuffer is None or self._framebuffer.size != tuple(size):
             self.release()
-            self._texture = self.ctx.texture(tuple(size), 4)
-            self._framebuffer = self.ctx.framebuffer([self._texture])
+            if self.window_order is not None:  # stored as the window is: its boxes copy in as memcpys
+                self._framebuffer = self.window_order.framebuffer(size, depth=False)
+                self._texture = self._framebuffer.color_attachments[0]
+            else:
+                self._texture = self.ctx.texture(tuple(size), 4)
+                self._framebuffer = self.ctx.framebuffer([self._texture])
         return self._framebuffer
 
     def present(self, draw_data: imgui.ImDrawData, screen: moderngl.Framebuffer, view_viewport,
