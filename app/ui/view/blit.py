@@ -3,9 +3,10 @@ glBlitFramebuffer does; moderngl 5.13's copy_framebuffer only copies from
 the origin to the origin.
 
 The window keeps the 3D view and the ImGui panels in offscreen framebuffers
-and copies them into its own each frame: under llvmpipe a copy is one cheap
-pass, where drawing the panels again or the scene into a sub-rectangle of
-the window (whose scissored clear becomes a full quad) costs several.
+and copies them into its own each frame: under llvmpipe, from pictures
+stored as the window stores its pixels (app.ui.view.window_order), a copy is
+a memcpy, where drawing the panels again or the scene into a sub-rectangle
+of the window (whose scissored clear becomes a full quad) costs passes.
 glBlitFramebuffer is reached through libGL (app.ui.view.gl_calls); where it
 cannot be found, `Blitter.available` is False and callers draw directly
 instead.
