@@ -154,6 +154,7 @@ def paste(config, text: str) -> None:
 @window_test
 def test_shader_lab_survives_bad_edits_and_the_last_good_program_draws(tmp):
     from app.render.lab import NAN_COLOUR
+    from app.render.lab_loops import LOOP_STOPPED_COLOUR
     from app.ui.lab.state import drawing_text, exact_lighting
 
     config = open_explorer()
@@ -213,6 +214,20 @@ def test_shader_lab_survives_bad_edits_and_the_last_good_program_draws(tmp):
         assert lab.failed and any("missing_helper" in m.text and m.line is None for m in lab.messages), lab.messages
         assert "zero / zero" in drawing_text(lab)
         assert np.array_equal(view_pixels(config), shown)
+
+        # A loop whose exit never comes: stopped after LOOP_LIMIT turns in each
+        # call, shown cyan, and the window goes on (llvmpipe alone: seconds a frame).
+        spin_text = exact_lighting().replace(
+            "    return clamp(sum, 0.0, 1.0);\n}",
+            "    for (float x = 0.0; x >= 0.0; x += 1.0) sum.r += 1e-9;\n    return clamp(sum, 0.0, 1.0);\n}", 1)
+        assert spin_text != exact_lighting()
+        click(config, lab_window.editor_rect)
+        paste(config, spin_text)
+        settle_compile(config)
+        lab = config.state.lab
+        assert not lab.failed, lab.messages
+        cyan = np.array([round(255 * c) for c in LOOP_STOPPED_COLOUR])
+        assert (view_pixels(config)[covered] == cyan).all(axis=1).mean() > 0.99
 
         # Reset puts the exact function back and the exact picture with it.
         lab_window.widgets.rects = {}

@@ -5,7 +5,10 @@ The user's text goes where `#include "phong"` stands, numbered as GLSL
 source string 1 (`#line 1 1`), so the compiler's messages name its own lines.
 A guard wraps it: the user's `phong` is renamed and the program's `phong`
 returns its clamped colour, or NAN_COLOUR where that colour is NaN or
-infinite, so no NaN ever reaches a pixel whatever the user writes. A bad
+infinite, so no NaN ever reaches a pixel whatever the user writes; every
+loop of the user's text stops after LOOP_LIMIT turns in one call
+(app.render.lab_loops), which then shows LOOP_STOPPED_COLOUR, so no edit can
+keep a draw from ending. A bad
 edit is a `LabBuild` with errors and no program; the caller keeps drawing
 the last good one.
 """
@@ -17,6 +20,8 @@ from dataclasses import dataclass
 
 import moderngl
 
+from app.render.lab_loops import (COUNTER, LOOP_LIMIT, LOOP_STOPPED_COLOUR, LoopGuardError, guard_loops,
+                                  loop_counter_source)
 from app.render.programs import STAGES, LIGHTING_INCLUDE, shader_source, stage_source
 from app.render.variant import Variant
 
@@ -58,19 +63,23 @@ class LabBuild:
 
 def guard(resume_line: int) -> str:
     """The text after the user's function: its `phong` (and, for the
-    lecture_interpolation mistake, `lecture_phong`) made safe."""
+    lecture_interpolation mistake, `lecture_phong`) made safe: the loop
+    count reset for the call, the colour checked after it."""
     r, g, b = NAN_COLOUR
+    sr, sg, sb = LOOP_STOPPED_COLOUR
     return "\n".join([
         f"#line 1 {GUARD_SOURCE}",
         "#undef phong",
         "#undef lecture_phong",
         "vec3 lab_finite(vec3 c) {",
+        f"    if ({COUNTER} > {LOOP_LIMIT}) return vec3({sr:.1f}, {sg:.1f}, {sb:.1f});",
         f"    if (any(isnan(c)) || any(isinf(c))) return vec3({r:.1f}, {g:.1f}, {b:.1f});",
         "    return clamp(c, 0.0, 1.0);",
         "}",
-        f"vec3 phong(vec3 P, vec3 n) {{ return lab_finite({USER_NAME}(P, n)); }}",
+        f"vec3 phong(vec3 P, vec3 n) {{ {COUNTER} = 0; return lab_finite({USER_NAME}(P, n)); }}",
         "#ifdef MISTAKE_LECTURE_INTERPOLATION",
         "vec3 lecture_phong(vec3 N, vec3 V, vec3 L[NUM_LIGHTS], float att_spot[NUM_LIGHTS]) {",
+        f"    {COUNTER} = 0;",
         f"    return lab_finite({USER_LECTURE_NAME}(N, V, L, att_spot));",
         "}",
         "#endif",
@@ -79,16 +88,19 @@ def guard(resume_line: int) -> str:
 
 
 def with_lighting(body: str, lighting: str) -> str:
-    """`body` (a program file) with the user's lighting function and its guard
-    in place of each `#include "phong"`; the file's own lines keep their numbers."""
+    """`body` (a program file) with the user's lighting function, its loops
+    guarded, and its guard in place of each `#include "phong"`; the file's
+    own lines keep their numbers. Raises LoopGuardError for a loop the guard
+    cannot reach."""
     lines = body.split("\n")
     out = []
     for number, line in enumerate(lines, start=1):
         if not _INCLUDE_LINE.match(line):
             out.append(line)
             continue
-        out += [f"#define phong {USER_NAME}", f"#define lecture_phong {USER_LECTURE_NAME}",
-                f"#line 1 {USER_SOURCE}", lighting.rstrip("\n"),
+        out += [f"#line 1 {GUARD_SOURCE}", loop_counter_source(),
+                f"#define phong {USER_NAME}", f"#define lecture_phong {USER_LECTURE_NAME}",
+                f"#line 1 {USER_SOURCE}", guard_loops(lighting.rstrip("\n")),
                 guard(number + 1)]
     return "\n".join(out)
 
@@ -157,6 +169,8 @@ class LightingLab:
             program = self.ctx.program(**lab_stage_sources(lighting, variant))
         except moderngl.Error as exc:
             return LabBuild(None, parse_messages(str(exc)) or (CompileMessage(None, str(exc)),))
+        except LoopGuardError as exc:
+            return LabBuild(None, (CompileMessage(exc.line, str(exc)),))
         except KeyError as exc:  # moderngl's preprocessor: an #include of a name it does not know
             return LabBuild(None, (CompileMessage(None, f"{exc.args[0]} (the lab's text can include "
                                                         f"only {', '.join(sorted(self.ctx.includes))})"),))

@@ -4,6 +4,7 @@ edited function measured against the exact one in 8-bit levels."""
 from __future__ import annotations
 
 from app.render.lab import NAN_COLOUR, CompileMessage
+from app.render.lab_loops import LOOP_LIMIT, LOOP_STOPPED_COLOUR
 from app.ui.lab.files import LOAD_LIGHTING, SAVE_LIGHTING
 from app.ui.lab.state import drawing_text, exact_lighting, reset
 from app.ui.state.ui_state import CHOOSE, UiState
@@ -82,3 +83,6 @@ def lab_error(state: UiState, ui: Widgets) -> None:
         ui.text("Pixel for pixel the exact picture.", dim=True)
     r, g, b = (round(255 * c) for c in NAN_COLOUR)
     ui.text(f"Where your function gives NaN or Inf the view shows ({r}, {g}, {b}).", dim=True)
+    r, g, b = (round(255 * c) for c in LOOP_STOPPED_COLOUR)
+    ui.text(f"Where its loops ran past {LOOP_LIMIT:,} turns in one call, they were stopped: ({r}, {g}, {b}).",
+            dim=True)
