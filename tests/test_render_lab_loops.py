@@ -12,6 +12,8 @@ import textwrap
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from app.render.lab import LightingLab
 from app.render.lab_loops import BREAK_HEAD, LOOP_LIMIT, LOOP_STOPPED_COLOUR, LoopGuardError, guard_loops
@@ -50,6 +52,24 @@ def test_a_loop_on_a_preprocessor_line_is_refused_at_its_line():
     assert caught.value.line == 2 and "#define" in str(caught.value)
     with pytest.raises(LoopGuardError):
         guard_loops("#define SPIN \\\n    for (;;) {}\n")
+
+
+def test_statements_nested_too_deep_are_refused_not_compiled_unguarded():
+    with pytest.raises(LoopGuardError):
+        guard_loops("do " * 5000 + "x++;" + " while (a);" * 5000)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(st.sampled_from(["for", "while", "do", "if", "else", "switch", "(", ")", "{", "}", ";", "x", "1.0",
+                                 "+=", "#define A", "\n", "//", "/*", "*/", " "]), max_size=40).map("".join))
+def test_any_text_is_guarded_or_refused_and_keeps_its_lines(text):
+    try:
+        guarded = guard_loops(text)
+    except LoopGuardError as exc:
+        assert exc.line >= 1
+        return
+    assert guarded.count("\n") == text.count("\n")
+    assert guarded.replace(BREAK_HEAD, "") == text
 
 
 def test_unbalanced_brackets_are_left_for_the_compiler():

@@ -66,6 +66,8 @@ def guard_loops(source: str) -> str:
         points = _insertion_points(tokens)
     except _Unbalanced:
         return source  # a syntax error: the compiler says where, and nothing runs
+    except RecursionError:  # statements nested hundreds deep: refused, never compiled unguarded
+        raise LoopGuardError(1, "statements nested too deep for the lab's loop guard") from None
     out, last = [], 0
     for point in sorted(points):
         out += [source[last:point], BREAK_HEAD]
