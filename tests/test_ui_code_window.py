@@ -143,6 +143,14 @@ NAN_EDIT = ("    float zero = sum.r - sum.r;\n"
 LINK_EDIT = "float missing_helper(float x);\n"
 
 
+def edit_to(config, lab_window, text: str):
+    """Replace the editor's text with `text` as a user pastes it; the lab's state once compiled."""
+    click(config, lab_window.editor_rect)
+    paste(config, text)
+    settle_compile(config)
+    return config.state.lab
+
+
 def paste(config, text: str) -> None:
     """Select everything in the focused editor and paste `text` over it (Ctrl+A, Ctrl+V)."""
     from imgui_bundle import imgui
@@ -190,10 +198,7 @@ def test_shader_lab_survives_bad_edits_and_the_last_good_program_draws(tmp):
         # A function that returns NaN: it compiles and draws, and the guard paints it NAN_COLOUR.
         nan_text = exact_lighting().replace("    return clamp(sum, 0.0, 1.0);\n}", NAN_EDIT + "\n}", 1)
         assert nan_text != exact_lighting()
-        click(config, lab_window.editor_rect)
-        paste(config, nan_text)
-        settle_compile(config)
-        lab = config.state.lab
+        lab = edit_to(config, lab_window, nan_text)
         assert not lab.failed, lab.messages
         assert drawing_text(lab) is not None and "zero / zero" in drawing_text(lab)
         shown = view_pixels(config)
@@ -207,10 +212,7 @@ def test_shader_lab_survives_bad_edits_and_the_last_good_program_draws(tmp):
         link_text = nan_text.replace("float pow0(float x, float a) {",
                                      LINK_EDIT + "float pow0(float x, float a) {\n"
                                      "    if (x > 2.0) return missing_helper(x);", 1)
-        click(config, lab_window.editor_rect)
-        paste(config, link_text)
-        settle_compile(config)
-        lab = config.state.lab
+        lab = edit_to(config, lab_window, link_text)
         assert lab.failed and any("missing_helper" in m.text and m.line is None for m in lab.messages), lab.messages
         assert "zero / zero" in drawing_text(lab)
         assert np.array_equal(view_pixels(config), shown)
@@ -221,10 +223,7 @@ def test_shader_lab_survives_bad_edits_and_the_last_good_program_draws(tmp):
             "    return clamp(sum, 0.0, 1.0);\n}",
             "    for (float x = 0.0; x >= 0.0; x += 1.0) sum.r += 1e-9;\n    return clamp(sum, 0.0, 1.0);\n}", 1)
         assert spin_text != exact_lighting()
-        click(config, lab_window.editor_rect)
-        paste(config, spin_text)
-        settle_compile(config)
-        lab = config.state.lab
+        lab = edit_to(config, lab_window, spin_text)
         assert not lab.failed, lab.messages
         cyan = np.array([round(255 * c) for c in LOOP_STOPPED_COLOUR])
         assert (view_pixels(config)[covered] == cyan).all(axis=1).mean() > 0.99

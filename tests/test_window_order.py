@@ -38,8 +38,8 @@ GL_TEXTURE_2D, GL_TEXTURE_INTERNAL_FORMAT, GL_RGBA, GL_RGBA8 = 0x0DE1, 0x1003, 0
 @pytest.fixture(scope="module")
 def order(gl_context):
     order = WindowOrder(gl_context)
-    if not order.available:
-        pytest.skip("no GL_MESA_framebuffer_flip_y: the window keeps moderngl's targets")
+    # Mesa has GL_MESA_framebuffer_flip_y in every driver, llvmpipe (the tests' GL) among them.
+    assert order.available, "no GL_MESA_framebuffer_flip_y here: the window would keep moderngl's targets"
     return order
 
 
