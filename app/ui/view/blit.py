@@ -46,8 +46,3 @@ class Blitter:
         bind(_DRAW_FRAMEBUFFER, dst.glo)
         blit(x, y, x + w, y + h, dx, dy, dx + w, dy + h, _COLOR_BUFFER_BIT, _NEAREST)
         bind(_FRAMEBUFFER, self.ctx.fbo.glo)
-
-    def flush(self) -> None:
-        """Hand the GL commands so far to the driver to carry out (glFlush):
-        under llvmpipe its threads rasterise them while Python goes on."""
-        self._gl.Flush()

@@ -1,7 +1,7 @@
 """The few GL entry points moderngl 5.13 does not reach, from libGL itself
 (libglvnd dispatches each to the current context, GLX or EGL): blits between
-rectangles, a texture's storage in another format, a framebuffer parameter
-set and read, and glFlush. `gl_calls()` is None where libGL or one of them is missing;
+rectangles, a texture's storage in another format, and a framebuffer
+parameter set and read. `gl_calls()` is None where libGL or one of them is missing;
 callers then keep to what moderngl does."""
 from __future__ import annotations
 
@@ -18,7 +18,6 @@ SIGNATURES = {
     "glTexImage2D": [_UINT, _INT, _INT, _INT, _INT, _INT, _UINT, _UINT, _POINTER],
     "glFramebufferParameteri": [_UINT, _UINT, _INT],
     "glGetFramebufferParameteriv": [_UINT, _UINT, ctypes.POINTER(_INT)],
-    "glFlush": [],
 }
 
 

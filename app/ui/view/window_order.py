@@ -5,8 +5,8 @@ target the same copy converts and flips every pixel in a drawing pass.
 
 Under llvmpipe that pass is most of what a window frame adds to the scene's
 own drawing: a 900x676 view copied into a 1280x720 window measured 2.1 ms,
-against 0.3 ms from a target made here (and the orbit frame it is part of,
-7.7 ms of scene). Two Mesa facts make it work:
+against 0.3 ms from a target made here (the teapot's scene itself takes
+8-9 ms). Two Mesa facts make it work:
 
 - glTexImage2D with the unsized internal format GL_RGBA and pixels given as
   GL_BGRA/GL_UNSIGNED_BYTE makes Mesa store the texture as B8G8R8A8, the
