@@ -159,6 +159,50 @@ def test_overlay_shapes_for_each_light_type():
     assert tip[:3] == pytest.approx([0.0, 0.0, -3.0])
 
 
+def test_a_soft_spot_shows_its_inner_rim_where_the_light_is_full_again():
+    """As the World view does: the cone at δ and, for a soft edge, a rim at
+    γ = δ − edge_deg on the same placement (the cone's rim vertices alone)."""
+    from dataclasses import replace
+    from app.render.overlay import RIM_SEGMENTS, RIM_VERTICES, SHAPES, light_shapes
+
+    soft = Light(type="spot", cutoff_deg=30.0, edge_deg=8.0)
+    scene = Scene(lights=(soft, replace(soft, edge_deg=0.0)))
+    shapes = light_shapes(scene, view_matrix(scene.camera))
+    assert [(i, s) for i, s, _, _ in shapes] == [(0, "marker"), (0, "cone"), (0, "rim"), (1, "marker"), (1, "cone")]
+    (_, _, cone_place, cone), (_, _, rim_place, rim) = shapes[1], shapes[2]
+    assert rim == pytest.approx((math.sin(math.radians(22.0)), math.cos(math.radians(22.0))))
+    assert cone == pytest.approx((math.sin(math.radians(30.0)), math.cos(math.radians(30.0))))
+    assert np.array_equal(rim_place, cone_place)
+    assert RIM_VERTICES == 2 * RIM_SEGMENTS and np.all(SHAPES["cone"][:RIM_VERTICES, 2] == 1.0)  # no spoke
+
+
+def test_the_inner_rim_is_drawn_inside_the_cone(gl_context):
+    from dataclasses import replace
+    from app.render.frame import FrameMatrices
+    from app.render.overlay import LightOverlay
+    from app.render.renderer import Renderer
+    from app.render.targets import OffscreenTarget
+
+    hard = Light(type="spot", position=(0.0, 3.0, 0.0), direction=(0.0, -1.0, 0.0), cutoff_deg=30.0)
+    renderer, target = Renderer(gl_context), OffscreenTarget(gl_context, 160, 120)
+    overlay = LightOverlay(gl_context, renderer.programs)
+    try:
+        pictures = []
+        for light in (hard, replace(hard, edge_deg=10.0)):
+            scene = Scene(lights=(light,))
+            renderer.draw(scene, target.framebuffer, target.viewport)
+            matrices = FrameMatrices.of(scene, renderer.prepared_mesh(scene.mesh), 160, 120)
+            overlay.draw(scene, matrices, target.framebuffer, target.viewport, selected=0)
+            pictures.append(target.read())
+    finally:
+        overlay.release(), renderer.release(), target.release()
+    marker = np.round(np.array([1.0, 0.85, 0.2]) * 255)
+    hard_lines, soft_lines = ((p == marker).all(axis=2) for p in pictures)
+    assert (hard_lines & ~soft_lines).sum() == 0           # everything the hard cone drew is still there
+    assert (soft_lines & ~hard_lines).sum() > 40           # and the rim besides
+    gl_context.enable_only(0)
+
+
 def test_overlay_draws_the_cone_edge_and_timer_reports(gl_context):
     from app.render.frame import FrameMatrices
     from app.render.overlay import LightOverlay

@@ -1,6 +1,7 @@
 """The lights drawn in the 3D view: a marker at a point or spot light, the
-spot cone's edge at δ, a line (with an arrow head) along a directional
-light's direction. Lines from fixed template shapes uploaded once; each draw
+spot cone's edge at δ (and, for a soft edge, its inner rim at δ − edge_deg,
+where the light is full again), a line (with an arrow head) along a
+directional light's direction. Lines from fixed template shapes uploaded once; each draw
 sets only uniforms (placement from the scene's own FrameMatrices)."""
 from __future__ import annotations
 
@@ -46,6 +47,7 @@ def _arrow() -> np.ndarray:
 
 
 SHAPES = {"marker": _marker(), "cone": _cone(), "arrow": _arrow()}
+RIM_VERTICES = 2 * RIM_SEGMENTS  # the cone's rim alone: its first vertices, before the spokes
 
 
 def placement(origin, axis, scale: float) -> np.ndarray:
@@ -83,8 +85,11 @@ def light_shapes(scene: Scene, view: np.ndarray,
             if scene_size:
                 reach = min(reach, CONE_LENGTH * scene_size)
             delta = math.radians(light.cutoff_deg)
-            shapes.append((index, "cone", placement(position, eye_light.direction, reach),
-                           (math.sin(delta), math.cos(delta))))
+            place = placement(position, eye_light.direction, reach)
+            shapes.append((index, "cone", place, (math.sin(delta), math.cos(delta))))
+            if light.edge_deg > 0.0:
+                inner = math.radians(light.cutoff_deg - light.edge_deg)
+                shapes.append((index, "rim", place, (math.sin(inner), math.cos(inner))))
     return shapes
 
 
@@ -100,6 +105,7 @@ class LightOverlay:
         for name, shape in SHAPES.items():
             self.ranges[name] = (first, len(shape))
             first += len(shape)
+        self.ranges["rim"] = (self.ranges["cone"][0], RIM_VERTICES)
         self.buffer = ctx.buffer(vertices.tobytes())
         self.vao = ctx.vertex_array(self.program, [(self.buffer, "3f", "in_shape")])
 
