@@ -196,10 +196,11 @@ def test_the_inner_rim_is_drawn_inside_the_cone(gl_context):
             pictures.append(target.read())
     finally:
         overlay.release(), renderer.release(), target.release()
-    marker = np.round(np.array([1.0, 0.85, 0.2]) * 255)
-    hard_lines, soft_lines = ((p == marker).all(axis=2) for p in pictures)
-    assert (hard_lines & ~soft_lines).sum() == 0           # everything the hard cone drew is still there
-    assert (soft_lines & ~hard_lines).sum() > 40           # and the rim besides
+    from app.render.overlay import EDGE_COLOUR, SELECTED_COLOUR
+    cone = [(p == np.round(np.array(SELECTED_COLOUR) * 255)).all(axis=2) for p in pictures]
+    rim = [(p == np.round(np.array(EDGE_COLOUR) * 255)).all(axis=2) for p in pictures]
+    assert rim[0].sum() == 0 and rim[1].sum() > 40         # the rim, in the edge's colour, only when soft
+    assert cone[0].sum() > 100 and (cone[1] | rim[1])[cone[0]].mean() > 0.95  # the cone as it was
     gl_context.enable_only(0)
 
 

@@ -21,6 +21,7 @@ MARKER_SIZE = 0.035   # × eye-space depth: about the same size on screen at any
 ARROW_LENGTH = 0.6    # × camera distance: a directional light's line, ending at the target
 CONE_LENGTH = 0.75    # × the mesh's radius at most: a cone reaching the target can cross the whole view
 SELECTED_COLOUR, OTHER_COLOUR = (1.0, 0.85, 0.2), (0.75, 0.75, 0.75)
+EDGE_COLOUR = (1.0, 0.55, 0.15)   # a soft edge's inner rim, selected or not (the World view's too)
 
 
 def _marker() -> np.ndarray:
@@ -119,7 +120,7 @@ class LightOverlay:
             set_uniforms(self.program, {
                 "u_placement": column_major(place), "u_projection": column_major(matrices.projection),
                 "u_cone": cone or (0.0, 1.0),
-                "u_colour": SELECTED_COLOUR if index == selected else OTHER_COLOUR,
+                "u_colour": EDGE_COLOUR if shape == "rim" else SELECTED_COLOUR if index == selected else OTHER_COLOUR,
                 "u_is_cone": int(cone is not None)})
             first, count = self.ranges[shape]
             self.vao.render(moderngl.LINES, vertices=count, first=first)

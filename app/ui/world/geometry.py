@@ -16,12 +16,11 @@ import numpy as np
 from app.model.probe import Probe
 from app.model.probe_arrows import COLOURS, probe_arrows
 from app.model.transforms import view_matrix
+from app.render.overlay import EDGE_COLOUR, OTHER_COLOUR, SELECTED_COLOUR
 from app.scene.model import NO_CONE_DEG, Camera, Light, Scene
 
 RIM_SEGMENTS, SPOKES = 48, 8
 FRUSTUM_COLOUR = (0.55, 0.8, 1.0)
-SELECTED_COLOUR, OTHER_COLOUR = (1.0, 0.85, 0.2), (0.75, 0.75, 0.75)
-EDGE_COLOUR = (1.0, 0.55, 0.15)      # the soft edge's inner rim
 UNIT = 0.06                          # × the camera's distance to its target
 PROBE_ARROW = 5.0                    # the probe's arrows, in units
 
