@@ -51,9 +51,10 @@ def test_cached_pictures_show_what_drawing_everything_again_shows(tmp):
         fresh = screen_after_frame(config)
         assert (config.gui.layer.raster_count, config.view.redraw_count) == (rasters + 1, redraws + 1)
         assert np.array_equal(cached, fresh)
-        # Drawn straight into the window (no cache): the same, but for
-        # llvmpipe blending anti-aliased edges into an RGBA8 texture and into
-        # the window's BGRX8 a level apart now and then.
+        # Drawn straight into the window (no cache): the same, but for a
+        # few pixels of the mesh a level apart (9 of 921,600 seen): there the
+        # view sits at an offset in the window, so the rasteriser interpolates
+        # from other pixel positions than in the picture of the view's size.
         config.view.cached, layer, config.gui.layer = False, config.gui.layer, None
         direct = screen_after_frame(config)
         differ = np.abs(direct.astype(int) - cached).max(axis=2)
