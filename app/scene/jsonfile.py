@@ -7,6 +7,7 @@ refuse them by key path.
 from __future__ import annotations
 
 import contextlib
+import errno
 import json
 import os
 import re
@@ -159,6 +160,16 @@ def dumps(data: dict) -> str:
     return "{\n" + ",\n".join(members) + "\n}\n"
 
 
+class NotAFileError(OSError):
+    """An output path holding something a write must not replace: a folder,
+    a FIFO, a socket or a block device."""
+
+
+# What each kind of non-regular file is called in a refusal.
+_KINDS = ((stat.S_ISDIR, "a folder"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
+          (stat.S_ISSOCK, "a socket"), (stat.S_ISBLK, "a block device"))
+
+
 def write_atomic(path: str | os.PathLike, content: str | bytes) -> None:
     """Replace `path` by `content` (text as UTF-8, or bytes) so that readers see
     the old file or the new, never a part.
@@ -166,23 +177,64 @@ def write_atomic(path: str | os.PathLike, content: str | bytes) -> None:
     The text goes to a temporary file in the same folder (so os.replace is a
     rename on one file system), is flushed to disk, then renamed over `path`.
     On any failure the temporary file is removed and `path` is untouched.
+
+    What already sits at `path` decides the rest: a symbolic link is followed
+    (its target is replaced, the link kept), an existing file's permission
+    bits are kept, a character device (`/dev/null`) is written straight into,
+    and anything else that is not a regular file (a folder, FIFO, socket or
+    block device) is refused with NotAFileError, never replaced.
     """
-    path = Path(path)
-    temp = path.with_name(f".{path.name}.{secrets.token_hex(4)}.tmp")
+    data = content.encode("utf-8") if isinstance(content, str) else content
+    existing = _existing_output(Path(path))
+    if existing is not None and stat.S_ISCHR(existing.st_mode):
+        _write_device(path, data)
+        return
+    target = Path(os.path.realpath(path))  # a link's target, so the link survives
+    mode = None if existing is None else stat.S_IMODE(existing.st_mode)
+    _replace_file(target, data, mode)
+
+
+def _existing_output(path: Path) -> os.stat_result | None:
+    """What sits at `path`, links followed (None if nothing); NotAFileError for
+    a folder, FIFO, socket or block device."""
+    if not path.name:  # Path("") is ".", the current folder: no file name at all
+        raise NotAFileError(errno.EINVAL, "an empty path names no file", str(path))
+    try:
+        info = os.stat(path)
+    except FileNotFoundError:  # nothing there, or a link to a file not yet made
+        return None
+    for is_kind, kind in _KINDS:
+        if is_kind(info.st_mode):
+            raise NotAFileError(errno.EINVAL, f"it is {kind}, not a regular file; "
+                                              "refusing to replace it", str(path))
+    return info
+
+
+def _write_device(path: str | os.PathLike, data: bytes) -> None:
+    # A device cannot be renamed over (and must never be replaced): write to it.
+    fd = os.open(path, os.O_WRONLY)
+    with os.fdopen(fd, "wb") as f:
+        f.write(data)
+
+
+def _replace_file(target: Path, data: bytes, mode: int | None) -> None:
+    """The temporary file beside `target`, given `mode` (else the umask's), renamed over it."""
+    temp = target.with_name(f".{target.name}.{secrets.token_hex(4)}.tmp")
     # os.open with 0o666 lets the umask decide the mode, as for a plain open().
     fd = os.open(temp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
     try:
-        data = content.encode("utf-8") if isinstance(content, str) else content
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()
             os.fsync(f.fileno())
-        os.replace(temp, path)
+        if mode is not None:  # the file replaced keeps its permissions: a 600 stays 600
+            os.chmod(temp, mode)
+        os.replace(temp, target)
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(temp)
         raise
-    _sync_folder(path.parent)
+    _sync_folder(target.parent)
 
 
 def _sync_folder(folder: Path) -> None:
