@@ -10,7 +10,7 @@ import argparse
 import os
 import sys
 
-from app.command_line import EXIT_BAD_INPUT, PROG, Parser, UsageError, error_line, user_errors
+from app.command_line import EXIT_BAD_INPUT, PROG, Parser, UsageError, error_line, output_path, user_errors
 
 __all__ = ["EXIT_BAD_INPUT", "UsageError", "main"]
 
@@ -23,7 +23,7 @@ def _scene_arguments(parser: argparse.ArgumentParser) -> None:
 def render_parser() -> argparse.ArgumentParser:
     parser = Parser(prog=f"{PROG} render", description="Render a scene to PNG without a window.")
     parser.add_argument("scene", metavar="SCENE.json", help="a scene file (or one of our PNGs)")
-    parser.add_argument("--out", required=True, metavar="OUT.png")
+    parser.add_argument("--out", required=True, type=output_path, metavar="OUT.png")
     parser.add_argument("--size", metavar="WxH")
     parser.add_argument("--shading", metavar="MODE", help="flat, gouraud or phong")
     _scene_arguments(parser)

@@ -21,6 +21,14 @@ class Parser(argparse.ArgumentParser):
         raise UsageError(f"{message} (see {self.prog} --help)")
 
 
+def output_path(text: str) -> str:
+    """argparse `type` of every --out: an empty path is refused at once, before
+    any work (it would otherwise mean the current folder, or no file name)."""
+    if text == "":
+        raise argparse.ArgumentTypeError("expected a path, got an empty one")
+    return text
+
+
 def user_errors() -> tuple[type[BaseException], ...]:
     """The exceptions that are a user's mistake: one line, never a traceback."""
     from app.mesh.errors import MeshError

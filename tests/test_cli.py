@@ -162,3 +162,21 @@ def test_the_command_modules_import_without_a_cycle():
             "assert 'app.cli' not in sys.modules, 'app.bench.cli imports app.cli'")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
+
+
+@pytest.mark.parametrize("argv", [
+    ["render", "s.json", "--size", "80x60"],
+    ["sweep", "s.json", "--vary", "shading=flat,phong"],
+    ["export-glsl", "s.json"],
+    ["bench", "--quick"],
+], ids=lambda argv: argv[0])
+@pytest.mark.parametrize("spelling", [["--out", ""], ["--out="]], ids=["separate", "joined"])
+def test_an_empty_out_is_refused_for_every_command(tmp_path, capsys, monkeypatch, argv, spelling):
+    """An empty --out is no file name (render crashed) and no folder (export-glsl
+    and bench wrote into the current one): one line, before any work."""
+    write(tmp_path / "s.json", SMALL)
+    monkeypatch.chdir(tmp_path)
+    code, err = run(capsys, *argv, *spelling)
+    assert code == 2 and err == (f"lighting-explorer: argument --out: expected a path, got an empty one "
+                                 f"(see lighting-explorer {argv[0]} --help)\n")
+    assert sorted(os.listdir(tmp_path)) == ["s.json"]

@@ -8,7 +8,7 @@ import time
 from app.bench.config import FULL, QUICK
 from app.bench.output import ensure_out_dir, write_report
 from app.bench.run import measurement_count, run_benchmark
-from app.command_line import PROG, Parser, UsageError
+from app.command_line import PROG, Parser, UsageError, output_path
 from app.overrides import parse_size
 from app.progress import Progress
 
@@ -23,7 +23,7 @@ def bench_parser() -> Parser:
                      description="Measure speed against error of flat, Gouraud and Phong shading on the "
                                  "icosphere (levels 0-7) against the exact sphere; write report.md, "
                                  "report.csv and speed_vs_error.png.")
-    parser.add_argument("--out", default=DEFAULT_OUT, metavar="DIR",
+    parser.add_argument("--out", default=DEFAULT_OUT, type=output_path, metavar="DIR",
                         help=f"folder for the report (default {DEFAULT_OUT}/)")
     parser.add_argument("--quick", action="store_true",
                         help="fewer levels and frames at 256x192: under a minute on software GL")

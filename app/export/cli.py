@@ -3,13 +3,14 @@ from __future__ import annotations
 
 import argparse
 
+from app.command_line import output_path
 from app.scene.errors import SceneError
 
 
 def export_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """The export command's arguments, on whatever parser the CLI gives it."""
     parser.add_argument("scene", metavar="SCENE.json", help="a scene file (or one of our PNGs)")
-    parser.add_argument("--out", required=True, metavar="DIR",
+    parser.add_argument("--out", required=True, type=output_path, metavar="DIR",
                         help="folder for mesh.vert, mesh.frag, mesh.geom (flat) and README.txt")
     return parser
 

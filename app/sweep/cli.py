@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 
+from app.command_line import output_path
 from app.scene.errors import SceneError
 
 
@@ -16,7 +17,7 @@ def sweep_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     parser.add_argument("scene", metavar="SCENE.json", help="the base scene (or one of our PNGs, a sheet too)")
     parser.add_argument("--vary", action="append", default=[], metavar="KEY=V1,V2,…",
                         help="a key path and its values (once or twice: columns, then rows)")
-    parser.add_argument("--out", required=True, metavar="SHEET.png")
+    parser.add_argument("--out", required=True, type=output_path, metavar="SHEET.png")
     parser.add_argument("--size", metavar="WxH", help="each cell's size (default: the scene's image)")
     parser.add_argument("--jobs", metavar="N", help="worker processes (default: one per core)")
     return parser
