@@ -2,8 +2,11 @@
 drawn with the scene's matrices, give render's pixels exactly."""
 from __future__ import annotations
 
+import errno
 import json
+import os
 import re
+import stat
 
 import moderngl
 import numpy as np
@@ -133,3 +136,93 @@ def test_exponents_a_compiler_may_simplify_stay_within_one_level(gl_context, poo
     difference = np.abs(draw_exported(gl_context, tmp_path, scene).astype(int)
                         - pool.render(scene, float_target=False))
     assert difference.max() <= 1 and (difference.max(axis=2) > 0).mean() < 0.01
+
+
+# --- the folder: whole or not at all, no stale stage -------------------------------------
+
+def folder_state(folder):
+    """{name: text} of every file in `folder`, and the folders in it by name."""
+    return {p.name: (p.read_text() if p.is_file() else "<folder>") for p in folder.iterdir()}
+
+
+def test_a_folder_where_a_file_goes_is_refused_before_anything_is_written(tmp_path, capsys):
+    scene_file = tmp_path / "plain.json"
+    scene_file.write_text(json.dumps({"mesh": {"source": "builtin:cube"}}))
+    (tmp_path / "g2" / "mesh.frag").mkdir(parents=True)
+    assert main(["export-glsl", str(scene_file), "--out", str(tmp_path / "g2")]) == 2
+    assert capsys.readouterr().err == (f"lighting-explorer: {tmp_path / 'g2' / 'mesh.frag'}: cannot write the "
+                                       "GLSL files: it is a folder, not a regular file; refusing to replace it\n")
+    assert folder_state(tmp_path / "g2") == {"mesh.frag": "<folder>"}  # no mesh.vert left behind
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["g2", "plain.json"]  # no staging folder either
+
+
+def test_out_naming_a_file_is_refused(tmp_path, capsys):
+    scene_file = tmp_path / "plain.json"
+    scene_file.write_text(json.dumps({"mesh": {"source": "builtin:cube"}}))
+    assert main(["export-glsl", str(scene_file), "--out", str(scene_file)]) == 2
+    assert capsys.readouterr().err == (f"lighting-explorer: {scene_file}: cannot write the GLSL files: "
+                                       "it is a file, not a folder\n")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["plain.json"]
+
+
+@pytest.mark.parametrize("existing", [False, True])
+def test_a_full_disk_leaves_the_folder_as_it_was(tmp_path, monkeypatch, existing):
+    """The second file fails (ENOSPC): nothing has been moved in yet."""
+    from app.export import folder as export_folder
+
+    out = tmp_path / "out"
+    if existing:
+        export_glsl(scene_for("flat", "point"), out)
+        (out / "notes.txt").write_text("mine")
+    before = folder_state(out) if existing else None
+    real_write, written = export_folder._write_whole, []
+
+    def disk_full_on_the_second(path, text, mode):
+        if written:
+            raise OSError(errno.ENOSPC, "No space left on device", str(path))
+        written.append(path)
+        real_write(path, text, mode)
+    monkeypatch.setattr(export_folder, "_write_whole", disk_full_on_the_second)
+    with pytest.raises(OSError, match="No space left on device"):
+        export_glsl(scene_for("phong", "spot"), out)
+    # The first file was written, in a staging folder: inside an existing
+    # folder (sure to be writable, on its file system), beside a new one.
+    assert written and written[0].parent.parent == (out if existing else tmp_path)
+    assert (folder_state(out) == before) if existing else not out.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == (["out"] if existing else [])
+
+
+def test_an_earlier_exports_stage_is_removed_and_other_files_kept(tmp_path):
+    out = tmp_path / "out"
+    export_glsl(scene_for("flat", "point"), out)
+    (out / "notes.txt").write_text("mine")
+    (out / "mesh.geom.bak").write_text("also mine")
+    export_glsl(scene_for("phong", "point"), out)
+    assert sorted(folder_state(out)) == ["README.txt", "mesh.frag", "mesh.geom.bak", "mesh.vert", "notes.txt"]
+    assert "mesh.geom" not in (out / "README.txt").read_text()
+    assert (out / "notes.txt").read_text() == "mine" and (out / "mesh.geom.bak").read_text() == "also mine"
+
+
+def test_a_new_folder_gets_the_umasks_mode_and_files_keep_theirs(tmp_path):
+    out = tmp_path / "deeper" / "out"
+    old_umask = os.umask(0o022)
+    try:
+        export_glsl(scene_for("phong", "point"), out)
+    finally:
+        os.umask(old_umask)
+    assert stat.S_IMODE(out.stat().st_mode) == 0o755  # not the 700 of a temporary folder
+    (out / "mesh.frag").chmod(0o600)
+    export_glsl(scene_for("gouraud", "point"), out)
+    assert stat.S_IMODE((out / "mesh.frag").stat().st_mode) == 0o600
+    assert "gouraud" in (out / "mesh.frag").read_text()
+
+
+def test_out_may_be_a_link_to_a_folder(tmp_path):
+    (tmp_path / "real").mkdir()
+    (tmp_path / "link").symlink_to("real")
+    export_glsl(scene_for("phong", "point"), tmp_path / "link")
+    assert (tmp_path / "link").is_symlink() and sorted(folder_state(tmp_path / "real")) == PHONG_FILES
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["link", "real"]
+
+
+PHONG_FILES = ["README.txt", "mesh.frag", "mesh.vert"]

@@ -79,19 +79,32 @@ def test_existing_export_is_replaced_only_after_yes(state, tmp_path):
 
 
 def test_a_failed_export_leaves_the_folder_as_it_was(state, tmp_path, monkeypatch):
-    from app.ui.export import actions
+    from app.export import folder as export_folder
 
     folder = tmp_path / "out"
     folder.mkdir()
     (folder / "notes.txt").write_text("mine")
+    real_write, written = export_folder._write_whole, []
 
-    def half_export(scene, out_dir, mesh=None):
-        (Path(out_dir) / "mesh.vert").write_text("// half")
-        raise OSError(28, "No space left on device", str(Path(out_dir) / "mesh.frag"))
-    monkeypatch.setattr(actions, "export_glsl", half_export)
+    def disk_full_on_the_second(path, text, mode):  # the first file is whole, the second fails
+        if written:
+            raise OSError(28, "No space left on device", str(path))
+        written.append(path)
+        real_write(path, text, mode)
+    monkeypatch.setattr(export_folder, "_write_whole", disk_full_on_the_second)
     failed = export(state, folder)
-    assert failed.status.error and "No space left on device" in failed.status.text
+    assert written and failed.status.error and "No space left on device" in failed.status.text
     assert listing(folder) == ["notes.txt"] and failed.scene == state.scene
+
+
+def test_a_flat_exports_geometry_stage_goes_with_a_phong_export_after_yes(state, tmp_path):
+    folder = tmp_path / "out"
+    export(state.with_(scene=state.scene.with_(shading="flat")), folder)
+    (folder / "notes.txt").write_text("mine")
+    asked = export(state, folder)
+    assert asked.confirm is not None and "mesh.geom" in asked.confirm.question
+    replaced = run_requests(confirm_panel(asked, ScriptedWidgets(clicks={"Replace"})), ChooserHost())
+    assert not replaced.status.error and listing(folder) == sorted([*PROGRAM_FILES, "notes.txt"])
 
 
 def test_a_file_in_the_way_is_one_red_line(state, tmp_path):

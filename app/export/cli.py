@@ -18,6 +18,7 @@ def export_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser
 def run_export(args: argparse.Namespace) -> int:
     """Write the scene's program; SceneError (or MeshError) on bad input."""
     from app.api import load_scene
+    from app.export.folder import InTheWay
     from app.export.glsl import export_glsl, load_scene_mesh
 
     scene = load_scene(args.scene)
@@ -25,5 +26,8 @@ def run_export(args: argparse.Namespace) -> int:
     try:
         export_glsl(scene, args.out, mesh)
     except OSError as exc:
-        raise SceneError(args.out, "", f"cannot write the GLSL files: {exc.strerror or exc}") from None
+        # What is in the way is named itself (DIR/mesh.frag); a failure while
+        # writing names DIR, not the staging folder beside it.
+        where = exc.filename if isinstance(exc, InTheWay) else args.out
+        raise SceneError(where, "", f"cannot write the GLSL files: {exc.strerror or exc}") from None
     return 0

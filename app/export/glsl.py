@@ -15,13 +15,13 @@ import os
 from pathlib import Path
 
 from app.export.constants import bake_uniforms
+from app.export.folder import replace_files
 from app.export.preprocess import inline_includes, resolve_conditionals
 from app.mesh.load import load_mesh
 from app.mesh.model import PreparedMesh
 from app.render.frame import FrameMatrices, frame_uniforms
 from app.render.programs import shader_source, stage_source
 from app.render.variant import Variant
-from app.scene.jsonfile import write_atomic
 from app.scene.model import Scene
 
 PROGRAM = "mesh"  # app/shaders/mesh.glsl, the program Renderer.program compiles
@@ -30,6 +30,9 @@ KEPT_UNIFORMS = frozenset({"u_model_view", "u_projection", "u_normal_matrix"})
 # The stage macros of programs.py, each with the file it is written to.
 STAGE_FILES = {"VERTEX_SHADER": "mesh.vert", "GEOMETRY_SHADER": "mesh.geom", "FRAGMENT_SHADER": "mesh.frag"}
 README = "README.txt"
+# Every name an export may write: one of them an earlier export left and
+# this one does not write is removed (never any other file in the folder).
+EXPORT_FILES = (*STAGE_FILES.values(), README)
 
 
 def _header(scene: Scene) -> str:
@@ -78,15 +81,12 @@ def load_scene_mesh(scene: Scene) -> PreparedMesh:
 
 def export_glsl(scene: Scene, out_dir: str | os.PathLike, mesh: PreparedMesh | None = None) -> list[Path]:
     """Write the scene's program and a README.txt into `out_dir` (made if
-    missing); every text is built before the first file is written."""
+    missing), whole or not at all (app.export.folder): every text is built,
+    then written beside the folder, then moved in; an earlier export's file
+    this one does not write (mesh.geom) is removed."""
     from app.export.readme import readme_text
     mesh = mesh if mesh is not None else load_scene_mesh(scene)
     files = stage_sources(scene, mesh)
     files[README] = readme_text(scene, mesh, sorted(files))
-    folder = Path(out_dir)
-    folder.mkdir(parents=True, exist_ok=True)
-    written = []
-    for name, text in files.items():
-        write_atomic(folder / name, text)
-        written.append(folder / name)
-    return written
+    replace_files(out_dir, files, EXPORT_FILES)
+    return [Path(out_dir) / name for name in files]
