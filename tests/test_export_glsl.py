@@ -16,7 +16,7 @@ from app.api import load_scene
 from app.cli import main
 from app.export.constants import float_literal
 from app.export.glsl import export_glsl, load_scene_mesh
-from app.render.frame import FrameMatrices, cull_mode
+from app.render.frame import FrameMatrices, clear_colour, cull_mode
 from app.render.uniforms import column_major
 
 W, H = 64, 48
@@ -35,7 +35,9 @@ def scene_for(shading, light, **extra):
 
 
 def draw_exported(ctx, folder, scene):
-    """A program of our own: the exported files, the mesh, the three matrices."""
+    """A program of our own, as README.txt tells a host: the exported files, the
+    mesh, the matrix uniforms the program declares, the clear colour it gives
+    and, for a dithered scene, the background pass drawn first."""
     stages = {"vertex_shader": "mesh.vert", "fragment_shader": "mesh.frag", "geometry_shader": "mesh.geom"}
     sources = {arg: (folder / name).read_text() for arg, name in stages.items() if (folder / name).exists()}
     program = ctx.program(**sources)
@@ -51,7 +53,8 @@ def draw_exported(ctx, folder, scene):
     vao = ctx.vertex_array(program, content, ctx.buffer(mesh.faces.astype("u4")), index_element_size=4)
     fbo = ctx.framebuffer(ctx.renderbuffer((W, H), 4), ctx.depth_renderbuffer((W, H)))
     fbo.use()
-    fbo.clear(*scene.background, 1.0, depth=1.0)
+    fbo.clear(*clear_colour(scene), 1.0, depth=1.0)
+    released = _draw_background(ctx, folder)
     cull = cull_mode(scene, mesh, matrices)
     ctx.enable_only(moderngl.DEPTH_TEST | (moderngl.CULL_FACE if cull else 0))
     if cull:
@@ -60,9 +63,23 @@ def draw_exported(ctx, folder, scene):
     vao.render(moderngl.TRIANGLES)
     image = np.frombuffer(fbo.read(components=3), np.uint8).reshape(H, W, 3)[::-1]
     ctx.detect_framebuffer(0).use()  # never leave a released framebuffer bound
-    for thing in (vao, program, fbo, *fbo.color_attachments, fbo.depth_attachment, *[c[0] for c in content]):
+    for thing in (vao, program, fbo, *fbo.color_attachments, fbo.depth_attachment, *[c[0] for c in content],
+                  *released):
         thing.release()
     return image
+
+
+def _draw_background(ctx, folder):
+    """background.vert + background.frag, if exported: 3 vertices, no attributes,
+    no uniforms, depth test off. The GL objects to release."""
+    if not (folder / "background.frag").exists():
+        return []
+    program = ctx.program(vertex_shader=(folder / "background.vert").read_text(),
+                          fragment_shader=(folder / "background.frag").read_text())
+    vao = ctx.vertex_array(program, [])
+    ctx.enable_only(moderngl.NOTHING)
+    vao.render(moderngl.TRIANGLES, vertices=3)
+    return [vao, program]
 
 
 CASES = [(s, l) for s in ("flat", "gouraud", "phong") for l in LIGHTS]
@@ -138,6 +155,46 @@ def test_exponents_a_compiler_may_simplify_stay_within_one_level(gl_context, poo
     assert difference.max() <= 1 and (difference.max(axis=2) > 0).mean() < 0.01
 
 
+# --- dither and sRGB output ---------------------------------------------------------------
+
+@pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
+@pytest.mark.parametrize("output", ["linear", "srgb"])
+def test_a_dithered_scene_exports_and_draws_renders_pixels(gl_context, pool, tmp_path, shading, output):
+    """The dither's pixel origin and image height are baked for the scene's
+    viewport, and the dithered background is exported as a pass of its own."""
+    scene = scene_for(shading, "point", lighting={"dither": True, "output": output})
+    export_glsl(scene, tmp_path)
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert names == sorted(["README.txt", "background.frag", "background.vert", "mesh.frag", "mesh.vert",
+                            *(["mesh.geom"] if shading == "flat" else [])])
+    glsl = "".join((tmp_path / n).read_text() for n in names if n.endswith((".vert", ".frag", ".geom")))
+    assert f"const float u_image_height = {float(H)};" in glsl
+    assert "const vec2 u_pixel_origin = vec2(0.0, 0.0);" in glsl
+    rendered = pool.render(scene, float_target=False)
+    exported = draw_exported(gl_context, tmp_path, scene)
+    assert len(np.unique(rendered[0:8, 0:8].reshape(-1, 3), axis=0)) > 1  # the background is dithered
+    assert np.array_equal(exported, rendered), np.abs(exported.astype(int) - rendered).max()
+    readme = (tmp_path / "README.txt").read_text()
+    assert f"baked for a {W}x{H} viewport" in readme and "background.vert and background.frag" in readme
+
+
+def test_the_cli_exports_a_dithered_scene(tmp_path, capsys):
+    scene_file = tmp_path / "s.json"
+    scene_file.write_text(json.dumps({"mesh": {"source": "builtin:cube"}, "lighting": {"dither": True}}))
+    assert main(["export-glsl", str(scene_file), "--out", str(tmp_path / "out")]) == 0
+    assert capsys.readouterr().err == "" and (tmp_path / "out" / "background.frag").is_file()
+
+
+def test_srgb_output_gives_the_encoded_clear_colour(gl_context, pool, tmp_path):
+    """render clears to the background as written (sRGB-encoded); the README
+    said the linear value, and a host following it drew 26 where render has 89."""
+    scene = scene_for("phong", "point", lighting={"output": "srgb"})
+    export_glsl(scene, tmp_path)
+    readme = (tmp_path / "README.txt").read_text()
+    assert "the background as written, sRGB-encoded: [0.349190" in readme
+    assert np.array_equal(draw_exported(gl_context, tmp_path, scene), pool.render(scene, float_target=False))
+
+
 # --- the folder: whole or not at all, no stale stage -------------------------------------
 
 def folder_state(folder):
@@ -201,6 +258,9 @@ def test_an_earlier_exports_stage_is_removed_and_other_files_kept(tmp_path):
     assert sorted(folder_state(out)) == ["README.txt", "mesh.frag", "mesh.geom.bak", "mesh.vert", "notes.txt"]
     assert "mesh.geom" not in (out / "README.txt").read_text()
     assert (out / "notes.txt").read_text() == "mine" and (out / "mesh.geom.bak").read_text() == "also mine"
+    export_glsl(scene_for("phong", "point", lighting={"dither": True}), out)
+    export_glsl(scene_for("gouraud", "point"), out)  # and the dither's background pass goes too
+    assert sorted(folder_state(out)) == ["README.txt", "mesh.frag", "mesh.geom.bak", "mesh.vert", "notes.txt"]
 
 
 def test_a_new_folder_gets_the_umasks_mode_and_files_keep_theirs(tmp_path):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.mesh.model import PreparedMesh
-from app.render.frame import cull_mode
+from app.render.frame import clear_colour, cull_mode
 from app.scene.model import Scene
 
 _MATRIX_DOCS = (
@@ -19,16 +19,41 @@ def _matrix_rows(matrix: np.ndarray) -> list[str]:
     return ["    [" + ", ".join(f"{x: .9g}" for x in row) + "]" for row in np.asarray(matrix)]
 
 
-def _stages(scene: Scene, files: list[str]) -> list[str]:
-    lines = [f"- {name}" for name in files if name.startswith("mesh.")]
+def _stages(scene: Scene, files: dict[str, str]) -> list[str]:
+    lines = [f"- {name}" for name in sorted(files) if name.startswith("mesh.")]
     if scene.shading == "flat":
         lines.append("  Flat shading: the geometry stage lights each triangle once, at its centroid,")
         lines.append("  with the face's own normal; the vertex stage reads only in_position.")
+    if scene.lighting.dither:
+        lines.append("- background.vert, background.frag: a second program, the dithered background")
+        lines.append("  (see Dither below).")
     return lines
 
 
-def readme_text(scene: Scene, mesh: PreparedMesh, files: list[str]) -> str:
-    """The README for this scene's export (files: the names written beside it)."""
+def _dither(scene: Scene) -> list[str]:
+    if not scene.lighting.dither:
+        return []
+    width, height = scene.image.width, scene.image.height
+    return [
+        f"Dither: each pixel's 8x8 Bayer offset is baked for a {width}x{height} viewport whose",
+        "lower-left corner is the framebuffer's (0, 0) (u_pixel_origin = (0, 0) and",
+        f"u_image_height = {height}.0 are constants). Drawn elsewhere or at another size the",
+        "dither is the same pattern, shifted. A clear cannot dither the background: after",
+        "clearing, draw the program of background.vert and background.frag (no uniforms, no",
+        "attributes) as GL_TRIANGLES with 3 vertices and the depth test off, then the mesh.",
+        "",
+    ]
+
+
+def _clear(scene: Scene) -> str:
+    colour = "[" + ", ".join(f"{c:.9g}" for c in clear_colour(scene)) + "]"
+    if scene.lighting.output == "srgb":
+        return f"the background as written, sRGB-encoded: {colour} (the scene's linear {list(scene.background)})"
+    return f"the background {colour} (linear RGB)"
+
+
+def readme_text(scene: Scene, mesh: PreparedMesh, files: dict[str, str]) -> str:
+    """The README for this scene's export (files: the stages written beside it, by name)."""
     from app.export.glsl import frame_values
     matrices, _ = frame_values(scene, mesh)
     cull = cull_mode(scene, mesh, matrices)
@@ -38,7 +63,7 @@ def readme_text(scene: Scene, mesh: PreparedMesh, files: list[str]) -> str:
         "",
         f"Shading: {scene.shading}. Two-sided: {str(scene.two_sided).lower()}. Lights: {lights}.",
         "",
-        "Files (no #include; compile them as one program):",
+        "Files (no #include; compile the mesh.* files as one program):",
         *_stages(scene, files),
         "",
         "Every scene value (material, lights, the ambient sum, the front-face sign) is baked",
@@ -60,8 +85,9 @@ def readme_text(scene: Scene, mesh: PreparedMesh, files: list[str]) -> str:
         "at the origin and, with mesh.normalize, scaled so the farthest vertex is at distance 1;",
         "for other coordinates fold that step into u_model_view.",
         "",
+        *_dither(scene),
         "GL state: depth test with GL_LESS, counter-clockwise front faces, clear to",
-        f"the background {list(scene.background)} (linear RGB); "
+        f"{_clear(scene)}; "
         + ("no face culling." if cull is None else f"{cull}-face culling is safe for this scene."),
         "",
         f"The scene's own values at its image size {scene.image.width}x{scene.image.height}"

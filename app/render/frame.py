@@ -70,6 +70,12 @@ def output_uniforms(scene: Scene, viewport: tuple[int, int, int, int]) -> dict:
             "u_background": scene.background}
 
 
+def background_defines(scene: Scene) -> dict[str, str]:
+    """The #defines of the dithered background pass (app/shaders/background.glsl);
+    export-glsl writes the same pass for a dithered scene."""
+    return {"DITHER": "1", **({"OUTPUT_SRGB": "1"} if scene.lighting.output == "srgb" else {})}
+
+
 def clear_colour(scene: Scene) -> tuple[float, float, float]:
     """The background as written to the picture (sRGB-encoded for srgb output)."""
     return tuple(float(c) for c in encode_output(np.asarray(scene.background, dtype=np.float64),

@@ -11,7 +11,8 @@ from app.analysis.reference import coarse_spec
 from app.mesh.errors import MeshError
 from app.mesh.load import load_mesh
 from app.mesh.model import PreparedMesh
-from app.render.frame import FrameMatrices, clear_colour, cull_mode, frame_uniforms, output_uniforms
+from app.render.frame import (FrameMatrices, background_defines, clear_colour, cull_mode, frame_uniforms,
+                              output_uniforms)
 from app.render.gpu_mesh import GpuMesh
 from app.render.programs import LIGHTING_INCLUDE, ProgramCache
 from app.render.uniforms import set_uniforms, written_values
@@ -163,8 +164,7 @@ class Renderer:
 
     def _draw_dithered_background(self, scene: Scene, viewport: tuple[int, int, int, int]) -> None:
         """Each background pixel dithered where it sits (a clear writes one value)."""
-        defines = {"DITHER": "1", **({"OUTPUT_SRGB": "1"} if scene.lighting.output == "srgb" else {})}
-        program = self.programs.get("background", defines)
+        program = self.programs.get("background", background_defines(scene))
         set_uniforms(program, output_uniforms(scene, tuple(viewport)))
         self.ctx.enable_only(moderngl.NOTHING)
         vao = self._background_vaos.get(program.glo)
