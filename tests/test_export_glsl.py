@@ -45,7 +45,7 @@ def draw_exported(ctx, folder, scene):
     matrices = FrameMatrices.of(scene, mesh, W, H)
     for name, matrix in (("u_model_view", matrices.model_view), ("u_projection", matrices.projection),
                          ("u_normal_matrix", matrices.normal)):
-        if name in program:  # flat shading never reads the normal matrix
+        if name in program:  # flat shading and model_view_normals have no normal matrix
             program[name].write(column_major(matrix).astype("f4").tobytes())
     content = [(ctx.buffer(mesh.positions.astype("f4")), "3f", "in_position")]
     if "in_normal" in program:
@@ -155,7 +155,7 @@ def test_exponents_a_compiler_may_simplify_stay_within_one_level(gl_context, poo
     assert difference.max() <= 1 and (difference.max(axis=2) > 0).mean() < 0.01
 
 
-# --- dither and sRGB output ---------------------------------------------------------------
+# --- dither, sRGB output and the model_view_normals mistake ------------------------------
 
 @pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
 @pytest.mark.parametrize("output", ["linear", "srgb"])
@@ -193,6 +193,31 @@ def test_srgb_output_gives_the_encoded_clear_colour(gl_context, pool, tmp_path):
     readme = (tmp_path / "README.txt").read_text()
     assert "the background as written, sRGB-encoded: [0.349190" in readme
     assert np.array_equal(draw_exported(gl_context, tmp_path, scene), pool.render(scene, float_target=False))
+
+
+@pytest.mark.parametrize("shading", ["gouraud", "phong"])
+def test_model_view_normals_has_no_normal_matrix_to_set(gl_context, pool, tmp_path, shading):
+    scene = scene_for(shading, "point", lighting={"mistakes": ["model_view_normals"]})
+    export_glsl(scene, tmp_path)
+    glsl = (tmp_path / "mesh.vert").read_text()
+    assert "u_normal_matrix" not in glsl and "in vec3 in_normal;" in glsl
+    readme = (tmp_path / "README.txt").read_text()
+    assert "- u_normal_matrix" not in readme
+    assert "This program has no u_normal_matrix: do not set it" in readme
+    assert "Why: the model_view_normals mistake transforms normals by u_model_view's 3x3." in readme
+    program = gl_context.program(vertex_shader=glsl, fragment_shader=(tmp_path / "mesh.frag").read_text())
+    assert "u_normal_matrix" not in program and "u_model_view" in program
+    program.release()
+    assert np.array_equal(draw_exported(gl_context, tmp_path, scene), pool.render(scene, float_target=False))
+
+
+def test_flat_readme_says_there_is_no_normal_matrix_or_normal(tmp_path):
+    export_glsl(scene_for("flat", "point"), tmp_path)
+    readme = (tmp_path / "README.txt").read_text()
+    assert "- u_normal_matrix" not in readme and "- in_normal" not in readme
+    assert "This program has no u_normal_matrix: do not set it" in readme
+    assert "Why: flat shading lights each triangle with its own face normal." in readme
+    assert "This program has no in_normal (flat shading): bind only in_position." in readme
 
 
 # --- the folder: whole or not at all, no stale stage -------------------------------------

@@ -2,6 +2,8 @@
 must set, and the scene's own matrices, so the export can reproduce its picture."""
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from app.mesh.model import PreparedMesh
@@ -19,6 +21,18 @@ def _matrix_rows(matrix: np.ndarray) -> list[str]:
     return ["    [" + ", ".join(f"{x: .9g}" for x in row) + "]" for row in np.asarray(matrix)]
 
 
+def _declares(files: dict[str, str], kind: str, name: str) -> bool:
+    """Whether a mesh stage declares `uniform … name` or `in … name`."""
+    pattern = re.compile(rf"^\s*{kind}\s+\w+\s+{name}\s*;", re.M)
+    return any(pattern.search(text) for file, text in files.items() if file.startswith("mesh."))
+
+
+def _why_no_normals(scene: Scene) -> str:
+    if scene.shading == "flat":
+        return "flat shading lights each triangle with its own face normal"
+    return "the model_view_normals mistake transforms normals by u_model_view's 3x3"
+
+
 def _stages(scene: Scene, files: dict[str, str]) -> list[str]:
     lines = [f"- {name}" for name in sorted(files) if name.startswith("mesh.")]
     if scene.shading == "flat":
@@ -27,6 +41,25 @@ def _stages(scene: Scene, files: dict[str, str]) -> list[str]:
     if scene.lighting.dither:
         lines.append("- background.vert, background.frag: a second program, the dithered background")
         lines.append("  (see Dither below).")
+    return lines
+
+
+def _uniforms(scene: Scene, files: dict[str, str]) -> list[str]:
+    lines = ["Set only these uniforms (column-major, as GLSL reads them):"]
+    lines += [f"- {name} ({kind}): {what}" for name, _, kind, what in _MATRIX_DOCS
+              if _declares(files, "uniform", name)]
+    if not _declares(files, "uniform", "u_normal_matrix"):
+        lines += ["This program has no u_normal_matrix: do not set it (moderngl raises KeyError).",
+                  f"Why: {_why_no_normals(scene)}."]
+    return lines
+
+
+def _attributes(scene: Scene, files: dict[str, str]) -> list[str]:
+    lines = ["Attributes (vec3, mesh-local coordinates):", "- in_position"]
+    if _declares(files, "in", "in_normal"):
+        lines.append("- in_normal")
+    else:
+        lines.append("This program has no in_normal (flat shading): bind only in_position.")
     return lines
 
 
@@ -75,12 +108,9 @@ def readme_text(scene: Scene, mesh: PreparedMesh, files: dict[str, str]) -> str:
         "that simplifies pow(x, 1.0) or pow(x, 2.0) once the exponent is a constant may put",
         "a few pixels one 8-bit level away.",
         "",
-        "Set only these uniforms (column-major, as GLSL reads them):",
-        *[f"- {name} ({kind}): {what}" for name, _, kind, what in _MATRIX_DOCS],
+        *_uniforms(scene, files),
         "",
-        "Attributes (vec3, mesh-local coordinates):",
-        "- in_position",
-        "- in_normal (not read by flat shading)",
+        *_attributes(scene, files),
         "Mesh-local means the mesh as Lighting Explorer prepares it: its bounding box centred",
         "at the origin and, with mesh.normalize, scaled so the farthest vertex is at distance 1;",
         "for other coordinates fold that step into u_model_view.",
