@@ -2,10 +2,12 @@
 must set, and the scene's own matrices, so the export can reproduce its picture."""
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from app.mesh.model import PreparedMesh
-from app.render.frame import cull_mode
+from app.render.frame import clear_colour, cull_mode
 from app.scene.model import Scene
 
 _MATRIX_DOCS = (
@@ -19,16 +21,72 @@ def _matrix_rows(matrix: np.ndarray) -> list[str]:
     return ["    [" + ", ".join(f"{x: .9g}" for x in row) + "]" for row in np.asarray(matrix)]
 
 
-def _stages(scene: Scene, files: list[str]) -> list[str]:
-    lines = [f"- {name}" for name in files if name.startswith("mesh.")]
+def _declares(files: dict[str, str], kind: str, name: str) -> bool:
+    """Whether a mesh stage declares `uniform … name` or `in … name`."""
+    pattern = re.compile(rf"^\s*{kind}\s+\w+\s+{name}\s*;", re.M)
+    return any(pattern.search(text) for file, text in files.items() if file.startswith("mesh."))
+
+
+def _why_no_normals(scene: Scene) -> str:
+    if scene.shading == "flat":
+        return "flat shading lights each triangle with its own face normal"
+    return "the model_view_normals mistake transforms normals by u_model_view's 3x3"
+
+
+def _stages(scene: Scene, files: dict[str, str]) -> list[str]:
+    lines = [f"- {name}" for name in sorted(files) if name.startswith("mesh.")]
     if scene.shading == "flat":
         lines.append("  Flat shading: the geometry stage lights each triangle once, at its centroid,")
         lines.append("  with the face's own normal; the vertex stage reads only in_position.")
+    if scene.lighting.dither:
+        lines.append("- background.vert, background.frag: a second program, the dithered background")
+        lines.append("  (see Dither below).")
     return lines
 
 
-def readme_text(scene: Scene, mesh: PreparedMesh, files: list[str]) -> str:
-    """The README for this scene's export (files: the names written beside it)."""
+def _uniforms(scene: Scene, files: dict[str, str]) -> list[str]:
+    lines = ["Set only these uniforms (column-major, as GLSL reads them):"]
+    lines += [f"- {name} ({kind}): {what}" for name, _, kind, what in _MATRIX_DOCS
+              if _declares(files, "uniform", name)]
+    if not _declares(files, "uniform", "u_normal_matrix"):
+        lines += ["This program has no u_normal_matrix: do not set it (moderngl raises KeyError).",
+                  f"Why: {_why_no_normals(scene)}."]
+    return lines
+
+
+def _attributes(scene: Scene, files: dict[str, str]) -> list[str]:
+    lines = ["Attributes (vec3, mesh-local coordinates):", "- in_position"]
+    if _declares(files, "in", "in_normal"):
+        lines.append("- in_normal")
+    else:
+        lines.append("This program has no in_normal (flat shading): bind only in_position.")
+    return lines
+
+
+def _dither(scene: Scene) -> list[str]:
+    if not scene.lighting.dither:
+        return []
+    width, height = scene.image.width, scene.image.height
+    return [
+        f"Dither: each pixel's 8x8 Bayer offset is baked for a {width}x{height} viewport whose",
+        "lower-left corner is the framebuffer's (0, 0) (u_pixel_origin = (0, 0) and",
+        f"u_image_height = {height}.0 are constants). Drawn elsewhere or at another size the",
+        "dither is the same pattern, shifted. A clear cannot dither the background: after",
+        "clearing, draw the program of background.vert and background.frag (no uniforms, no",
+        "attributes) as GL_TRIANGLES with 3 vertices and the depth test off, then the mesh.",
+        "",
+    ]
+
+
+def _clear(scene: Scene) -> str:
+    colour = "[" + ", ".join(f"{c:.9g}" for c in clear_colour(scene)) + "]"
+    if scene.lighting.output == "srgb":
+        return f"the background as written, sRGB-encoded: {colour} (the scene's linear {list(scene.background)})"
+    return f"the background {colour} (linear RGB)"
+
+
+def readme_text(scene: Scene, mesh: PreparedMesh, files: dict[str, str]) -> str:
+    """The README for this scene's export (files: the stages written beside it, by name)."""
     from app.export.glsl import frame_values
     matrices, _ = frame_values(scene, mesh)
     cull = cull_mode(scene, mesh, matrices)
@@ -38,7 +96,7 @@ def readme_text(scene: Scene, mesh: PreparedMesh, files: list[str]) -> str:
         "",
         f"Shading: {scene.shading}. Two-sided: {str(scene.two_sided).lower()}. Lights: {lights}.",
         "",
-        "Files (no #include; compile them as one program):",
+        "Files (no #include; compile the mesh.* files as one program):",
         *_stages(scene, files),
         "",
         "Every scene value (material, lights, the ambient sum, the front-face sign) is baked",
@@ -50,18 +108,16 @@ def readme_text(scene: Scene, mesh: PreparedMesh, files: list[str]) -> str:
         "that simplifies pow(x, 1.0) or pow(x, 2.0) once the exponent is a constant may put",
         "a few pixels one 8-bit level away.",
         "",
-        "Set only these uniforms (column-major, as GLSL reads them):",
-        *[f"- {name} ({kind}): {what}" for name, _, kind, what in _MATRIX_DOCS],
+        *_uniforms(scene, files),
         "",
-        "Attributes (vec3, mesh-local coordinates):",
-        "- in_position",
-        "- in_normal (not read by flat shading)",
+        *_attributes(scene, files),
         "Mesh-local means the mesh as Lighting Explorer prepares it: its bounding box centred",
         "at the origin and, with mesh.normalize, scaled so the farthest vertex is at distance 1;",
         "for other coordinates fold that step into u_model_view.",
         "",
+        *_dither(scene),
         "GL state: depth test with GL_LESS, counter-clockwise front faces, clear to",
-        f"the background {list(scene.background)} (linear RGB); "
+        f"{_clear(scene)}; "
         + ("no face culling." if cull is None else f"{cull}-face culling is safe for this scene."),
         "",
         f"The scene's own values at its image size {scene.image.width}x{scene.image.height}"
