@@ -13,7 +13,9 @@ from app.api import load_scene
 from app.cli import main
 from app.sweep.keys import parse_value
 from app.sweep.plan import cells, make_sweep, split_values
-from app.sweep.sheet import read_sheet_json
+from app.sweep.labels import short_labels
+from app.sweep.sheet import Layout, column_texts, compose, font_size, read_sheet_json, row_texts
+from app.sweep.sheet import _font as sheet_font
 from app.sweep.workers import SweepRun
 
 SCENE = {"mesh": {"source": "builtin:icosphere:2"}, "image": {"width": 40, "height": 30}}
@@ -122,3 +124,33 @@ def test_a_key_inside_another_varied_key_is_applied_after_it():
     scenes = {c.index: c.scene for c in cells(sweep)}
     assert scenes[(1, 0)].material.diffuse == load_scene({"material": "ruby"}).material.diffuse
     assert [scenes[(1, c)].material.specular for c in (0, 1)] == [(0.0, 0.0, 0.0), (1.0, 1.0, 1.0)]
+
+
+LEVELS = "mesh.source=builtin:icosphere:1,builtin:icosphere:3,builtin:icosphere:5"
+
+
+def test_a_label_too_wide_keeps_the_part_that_differs_between_the_values():
+    at_most = lambda n: lambda text: len(text) <= n  # noqa: E731 (a width in characters)
+    levels = ["builtin:icosphere:1", "builtin:icosphere:3", "builtin:icosphere:10"]
+    assert short_labels(levels, at_most(30)) == levels  # fits: untouched
+    assert short_labels(levels, at_most(12)) == ["…icosphere:1", "…icosphere:3", "…cosphere:10"]
+    assert short_labels(levels, at_most(3)) == ["…:1", "…:3", "…10"]
+    scans = ["scan_001_highres.obj", "scan_002_highres.obj"]
+    assert short_labels(scans, at_most(12)) == ["scan_001_hi…", "scan_002_hi…"]
+    assert short_labels(scans, at_most(5)) == ["…001…", "…002…"]
+    # Nothing shared (or one value): the middle goes, the start and the end stay.
+    assert short_labels(["aaaaaaaaaaaaaaaa", "bbbbbbbbbbbbbbbbbbbb"], at_most(8)) == ["aaa…aaaa", "bbb…bbbb"]
+
+
+def test_the_sheet_labels_of_mesh_levels_differ_where_their_columns_are_narrow():
+    base = load_scene({"mesh": {"source": "builtin:icosphere:1"}})
+    sweep = make_sweep(base, [LEVELS, "lights[0].exponent=1,2"], "96x96")
+    font = sheet_font(font_size(sweep))
+    layout = Layout.of(sweep, font)
+    texts = column_texts(sweep, layout, font)
+    assert [t[-2:] for t in texts] == [":1", ":3", ":5"] and all(t.startswith("…") for t in texts)
+    assert row_texts(sweep, layout, font) == ["1", "2"]
+    picture = np.asarray(compose(sweep, {})[0])  # the labels alone: no cell rendered
+    strip = slice(layout.line + layout.gap, layout.top - layout.gap)  # below the key, above the cells
+    drawn = [picture[strip, x:x + w].tobytes() for x, _, w, _ in (layout.rect(0, c) for c in range(3))]
+    assert len(set(drawn)) == 3, "two columns read the same"

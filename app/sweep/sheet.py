@@ -27,6 +27,7 @@ from app.scene.errors import SceneError
 from app.scene.io import scene_to_dict
 from app.scene.jsonfile import write_atomic
 from app.scene.png import SCENE_CHUNK_KEY
+from app.sweep.labels import short_labels
 from app.sweep.plan import Cell, Sweep, sweep_to_dict
 
 SWEEP_CHUNK_KEY = "lighting-explorer:sweep"
@@ -51,7 +52,7 @@ def _text_width(font, text: str) -> int:
 
 
 def _fit(font, text: str, width: int) -> str:
-    """The text, cut with an ellipsis if wider than `width`."""
+    """The text, cut at its end with an ellipsis if wider than `width` (a key's name)."""
     if _text_width(font, text) <= width:
         return text
     while len(text) > 1 and _text_width(font, text + "…") > width:
@@ -93,20 +94,34 @@ class Layout:
                 self.cell_w, self.cell_h)
 
 
+def fitted_labels(font, labels, width: int) -> list[str]:
+    """The labels as drawn in `width` pixels: shortened, if need be, keeping
+    the part that tells the values apart (app.sweep.labels)."""
+    return short_labels(labels, lambda text: _text_width(font, text) <= width)
+
+
+def column_texts(sweep: Sweep, layout: Layout, font) -> list[str]:
+    return fitted_labels(font, sweep.columns.labels, layout.cell_w)
+
+
+def row_texts(sweep: Sweep, layout: Layout, font) -> list[str]:
+    return fitted_labels(font, sweep.rows.labels, layout.left - 2 * layout.gap) if sweep.rows else []
+
+
 def _draw_labels(draw, sweep: Sweep, layout: Layout, font) -> None:
     grid_w = layout.columns * (layout.cell_w + layout.gap) - layout.gap
     title = _fit(font, sweep.columns.key, max(grid_w, layout.cell_w))
     draw.text((layout.left + grid_w / 2, layout.gap), title, fill=KEY_COLOUR, font=font, anchor="mt")
-    for c, label in enumerate(sweep.columns.labels):
+    for c, label in enumerate(column_texts(sweep, layout, font)):
         x, y, w, _ = layout.rect(0, c)
-        draw.text((x + w / 2, y - layout.gap), _fit(font, label, w), fill=TEXT_COLOUR, font=font, anchor="md")
+        draw.text((x + w / 2, y - layout.gap), label, fill=TEXT_COLOUR, font=font, anchor="md")
     if sweep.rows:
         band = layout.left - 2 * layout.gap
         draw.text((layout.gap, layout.top - layout.gap), _fit(font, sweep.rows.key, band),
                   fill=KEY_COLOUR, font=font, anchor="ld")
-        for r, label in enumerate(sweep.rows.labels):
+        for r, label in enumerate(row_texts(sweep, layout, font)):
             _, y, _, h = layout.rect(r, 0)
-            draw.text((layout.gap, y + h / 2), _fit(font, label, band), fill=TEXT_COLOUR, font=font, anchor="lm")
+            draw.text((layout.gap, y + h / 2), label, fill=TEXT_COLOUR, font=font, anchor="lm")
 
 
 def compose(sweep: Sweep, images: dict[tuple[int, int], np.ndarray]):
