@@ -13,8 +13,9 @@ from app.api import load_scene
 from app.cli import main
 from app.sweep.keys import parse_value
 from app.sweep.plan import cells, make_sweep, split_values
+from app.sweep import limits, sheet, workers
 from app.sweep.labels import short_labels
-from app.sweep.sheet import Layout, column_texts, compose, font_size, read_sheet_json, row_texts
+from app.sweep.sheet import Layout, check_sheet, column_texts, compose, font_size, read_sheet_json, row_texts
 from app.sweep.sheet import _font as sheet_font
 from app.sweep.workers import SweepRun
 
@@ -154,3 +155,61 @@ def test_the_sheet_labels_of_mesh_levels_differ_where_their_columns_are_narrow()
     strip = slice(layout.line + layout.gap, layout.top - layout.gap)  # below the key, above the cells
     drawn = [picture[strip, x:x + w].tobytes() for x, _, w, _ in (layout.rect(0, c) for c in range(3))]
     assert len(set(drawn)) == 3, "two columns read the same"
+
+
+def numbers(count: int) -> str:
+    return ",".join(str(n) for n in range(1, count + 1))
+
+
+TOO_MUCH = {
+    "a side": (["--vary", "shading=flat,gouraud,phong", "--size", "16000x16000"],
+               "{out}: the sheet would be 48056x16114 pixels (3 by 1 cells of 16000x16000, with labels), "
+               "more than the 16384 a side may have"),
+    "all pixels": (["--vary", "shading=flat,gouraud,phong", "--size", "5000x5000"],
+                   "{out}: the sheet would be 15056x5114 pixels (3 by 1 cells of 5000x5000, with labels), "
+                   "76996384 in all, more than the 67108864 (8192x8192) a sheet may have"),
+    "a million cells": (["--vary", f"material.shininess={numbers(1000)}", "--vary",
+                         f"lights[0].exponent={numbers(1000)}", "--size", "1x1"],
+                        "--vary: material.shininess: 1000 values, more than the 256 cells a sweep may have"),
+    "cells of two keys": (["--vary", f"material.shininess={numbers(30)}", "--vary",
+                           f"lights[0].exponent={numbers(30)}", "--size", "1x1"],
+                          "--vary: 30 columns by 30 rows are 900 cells, more than the 256 a sweep may have"),
+}
+
+
+@pytest.mark.parametrize("case", TOO_MUCH)
+def test_too_big_a_sweep_is_refused_before_any_cell_renders(tmp_path, scene_file, capsys, monkeypatch, case):
+    monkeypatch.setattr(workers, "render_cells", lambda *args: pytest.fail("a cell was rendered"))
+    arguments, message = TOO_MUCH[case]
+    out = tmp_path / "sheet.png"
+    assert main(["sweep", str(scene_file), *arguments, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err == f"lighting-explorer: {message.format(out=out)}\n"
+    assert list(tmp_path.iterdir()) == [scene_file]
+
+
+def test_the_largest_sweep_of_the_largest_scene_can_be_read_back():
+    spots = [{"type": "spot", "position": [0, 0, 3], "edge_deg": 2}] * 8  # every light a scene may have
+    base = load_scene({**SCENE, "lights": spots})
+    sweep = make_sweep(base, [f"material.shininess={numbers(16)}", f"lights[7].exponent={numbers(16)}"], "16x16")
+    assert sweep.shape[0] * sweep.shape[1] == limits.MAX_CELLS
+    check_sheet(sweep, cells(sweep), "sheet.png")  # its JSON fits what read_sheet_json accepts
+
+
+def test_a_sheet_whose_json_would_not_read_back_is_refused(monkeypatch):
+    sweep = make_sweep(load_scene(SCENE), [f"material.shininess={numbers(16)}"], "8x6")
+    monkeypatch.setattr(limits, "MAX_SHEET_TEXT_BYTES", 10_000)  # 16 cells of ~1 KB each
+    with pytest.raises(ValueError, match=r"^sheet\.png: the sheet would carry 1\d{4} bytes of sweep JSON "
+                                         r"\(every cell's full scene\), more than the 10000 a sheet may carry"):
+        check_sheet(sweep, cells(sweep), "sheet.png")
+
+
+def test_out_of_memory_while_composing_is_one_line_and_no_file(tmp_path, scene_file, capsys, monkeypatch):
+    def no_memory(*args):
+        raise MemoryError
+    monkeypatch.setattr(sheet, "compose", no_memory)
+    out = tmp_path / "sheet.png"
+    assert main(["sweep", str(scene_file), "--vary", "shading=flat,phong", "--size", "8x6", "--jobs", "1",
+                 "--out", str(out)]) == 2
+    assert capsys.readouterr().err == f"lighting-explorer: {out}: not enough memory to compose the 34x54 sheet\n"
+    assert list(tmp_path.iterdir()) == [scene_file]

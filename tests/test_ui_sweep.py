@@ -81,6 +81,10 @@ def test_render_builds_the_plan_and_asks_the_controller_to_start():
     ({"Rows##rows": "α (shininess)"}, "both the columns and the rows"),
     ({"Cell size": (4, 4)}, "cell size"),
     ({"Columns##columns": "soft edge"}, "only a spot light has a soft edge (light 1 is point)"),
+    ({"Values##columns": ",".join(map(str, range(1, 301)))}, "300 values, more than the 256 cells a sweep may have"),
+    ({"Values##columns": ",".join(map(str, range(1, 21))), "Cell size": (1024, 1024)},
+     "Sweep: the sheet would be 20774x1138 pixels (20 by 1 cells of 1024x1024, with labels), "
+     "more than the 16384 a side may have"),
 ])
 def test_bad_values_are_one_red_line_and_nothing_starts(edits, message):
     ui = ScriptedSweepWidgets(edits=edits, clicks={"Render"})

@@ -47,14 +47,16 @@ def _sweep_of(args):
 def run_sweep(args: argparse.Namespace) -> int:
     """Render every combination and write the sheet; SceneError on bad input."""
     from app.sweep.plan import cells
-    from app.sweep.sheet import write_sheet
+    from app.sweep.sheet import check_sheet, write_sheet
     from app.sweep.workers import render_cells
 
     jobs = _jobs(args.jobs)
     sweep = _sweep_of(args)
+    grid = cells(sweep)
+    check_sheet(sweep, grid, args.out)  # a sheet too big is refused before any cell renders
     images = render_cells(sweep, jobs)
     try:
-        write_sheet(args.out, sweep, cells(sweep), images)
+        write_sheet(args.out, sweep, grid, images)
     except OSError as exc:
         raise SceneError(args.out, "", f"cannot write the PNG: {exc.strerror or exc}") from None
     return 0

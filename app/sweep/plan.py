@@ -19,6 +19,7 @@ from app.scene.io import scene_to_dict
 from app.scene.model import ImageSize, Scene
 from app.scene.validate import DEFAULT_MAX_SIZE, scene_from_dict
 from app.sweep.keys import get_value, parse_key, parse_value, with_value
+from app.sweep.limits import check_cell_count, check_value_count
 
 MAX_VARIED_KEYS = 2
 SWEEP_FORMAT = 1
@@ -109,8 +110,10 @@ def parse_vary(argument: str, base: Scene) -> Vary:
         raise SceneError("--vary", argument, "expected KEY=V1,V2,… (e.g. material.shininess=3,10,100)")
     data = scene_to_dict(base)
     current = get_value(data, key)
+    texts = split_values(values_text)
+    check_value_count(len(texts), key, "--vary")  # before validating a scene for each
     values, labels = [], []
-    for text in split_values(values_text):
+    for text in texts:
         if not text:
             raise SceneError("--vary", key, f"empty value in {values_text!r}")
         origin = f"--vary {key}={text}"
@@ -129,7 +132,7 @@ def make_sweep(base: Scene, vary_arguments: list[str], size: str | None = None) 
         raise SceneError("--vary", varies[1].key, "is varied twice")
     cell_size = parse_size(size, DEFAULT_MAX_SIZE) if size is not None else base.image
     sweep = Sweep(base, varies, cell_size)
-    cells(sweep)  # every combination must be a valid scene before anything renders
+    checked_cells(sweep, "--vary")
     return sweep
 
 
@@ -159,6 +162,13 @@ def cells(sweep: Sweep) -> list[Cell]:
     return out
 
 
+def checked_cells(sweep: Sweep, source: str) -> list[Cell]:
+    """The cells, refused before anything renders: too many of them (counted
+    before a scene is validated for each), or any combination not a valid scene."""
+    check_cell_count(*sweep.shape, source)
+    return cells(sweep)
+
+
 def sweep_to_dict(sweep: Sweep) -> dict:
     """The sweep as JSON: enough to render it again."""
     return {"format": SWEEP_FORMAT, "scene": scene_to_dict(sweep.base),
@@ -181,5 +191,5 @@ def sweep_from_dict(data: Any, source: str, size: str | None = None) -> Sweep:
         raise SceneError(source, "", "the embedded sweep is malformed")
     cell_size = parse_size(size if size is not None else f"{width}x{height}", DEFAULT_MAX_SIZE)
     sweep = Sweep(_validate(scene, source), varies, cell_size)
-    cells(sweep)  # every key and value checked again, as for a typed sweep
+    checked_cells(sweep, source)  # every key and value checked again, as for a typed sweep
     return sweep

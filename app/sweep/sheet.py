@@ -28,6 +28,7 @@ from app.scene.io import scene_to_dict
 from app.scene.jsonfile import write_atomic
 from app.scene.png import SCENE_CHUNK_KEY
 from app.sweep.labels import short_labels
+from app.sweep.limits import check_sheet_size, check_sheet_text
 from app.sweep.plan import Cell, Sweep, sweep_to_dict
 
 SWEEP_CHUNK_KEY = "lighting-explorer:sweep"
@@ -158,10 +159,25 @@ def sheet_png(sweep: Sweep, cells: list[Cell], images: dict[tuple[int, int], np.
     return out.getvalue()
 
 
+def check_sheet(sweep: Sweep, cells: list[Cell], source: str) -> None:
+    """Refuse, before anything renders, a sheet too big to compose or to read
+    back: its pixels (labels and margins included) and its embedded JSON."""
+    layout = Layout.of(sweep, _font(font_size(sweep)))
+    rows, columns = sweep.shape
+    grid = f"{columns} by {rows} cells of {sweep.size.width}x{sweep.size.height}, with labels"
+    check_sheet_size(*layout.size, grid, source)
+    check_sheet_text(len(json.dumps(sheet_json(sweep, cells, layout))), source)
+
+
 def write_sheet(path: str | os.PathLike, sweep: Sweep, cells: list[Cell],
                 images: dict[tuple[int, int], np.ndarray]) -> None:
     """Write atomically: the sheet is whole or absent, never half written."""
-    write_atomic(path, sheet_png(sweep, cells, images))
+    try:
+        data = sheet_png(sweep, cells, images)
+    except MemoryError:  # the limits leave room on most machines, not under every ulimit
+        width, height = Layout.of(sweep, _font(font_size(sweep))).size
+        raise SceneError(str(path), "", f"not enough memory to compose the {width}x{height} sheet") from None
+    write_atomic(path, data)
 
 
 def read_sheet_json(path: str | os.PathLike) -> dict | None:

@@ -124,7 +124,7 @@ class SweepController:
             return pending
         try:
             write_sheet(request.path, plan, cells(plan), self.images)
-        except OSError as exc:
+        except (OSError, SceneError) as exc:  # SceneError: not enough memory to compose it
             return state.report(describe(exc), True)
         return state.report(f"Saved sheet {request.path}")
 

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from app.scene.errors import SceneError
 from app.scene.model import ImageSize, Scene
-from app.sweep.plan import MAX_VARIED_KEYS, Cell, Sweep, cells
+from app.sweep.plan import MAX_VARIED_KEYS, Cell, Sweep, cells, checked_cells
+from app.sweep.sheet import check_sheet
 from app.ui.sweep.params import make_vary, parameter
 from app.ui.sweep.state import NO_ROWS, SweepState
 
@@ -13,7 +14,7 @@ CELL_SIZES = (16, 1024)  # a thumbnail's width and height, pixels: readable, and
 
 def planned_sweep(setup: SweepState, base: Scene, light: int) -> Sweep:
     """The Sweep of the picked parameters over `base`; SceneError (one line)
-    when a value, a combination or the cell size does not fit."""
+    when a value, a combination, the cell size or the sheet does not fit."""
     axes = [(setup.columns, setup.column_values)]
     if setup.rows != NO_ROWS:
         axes.append((setup.rows, setup.row_values))
@@ -25,7 +26,9 @@ def planned_sweep(setup: SweepState, base: Scene, light: int) -> Sweep:
     if not (lo <= width <= hi and lo <= height <= hi):
         raise SceneError("Sweep", "cell size", f"expected width and height from {lo} to {hi}, got {width}x{height}")
     sweep = Sweep(base, varies, ImageSize(width, height))
-    cells(sweep)  # every combination a valid scene before anything renders
+    # As the command line: not too many cells, each a valid scene, and a sheet
+    # that Save sheet… can compose, all before anything renders.
+    check_sheet(sweep, checked_cells(sweep, "Sweep"), "Sweep")
     return sweep
 
 
