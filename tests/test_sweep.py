@@ -4,6 +4,8 @@ PNG carries the rectangles, scenes and the sweep, and bad keys or values exit
 from __future__ import annotations
 
 import json
+import struct
+import zlib
 
 import numpy as np
 import pytest
@@ -213,3 +215,20 @@ def test_out_of_memory_while_composing_is_one_line_and_no_file(tmp_path, scene_f
                  "--out", str(out)]) == 2
     assert capsys.readouterr().err == f"lighting-explorer: {out}: not enough memory to compose the 34x54 sheet\n"
     assert list(tmp_path.iterdir()) == [scene_file]
+
+
+def png_claiming(width: int, height: int) -> bytes:
+    """A PNG of only a header claiming width x height pixels (and no pixels)."""
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)) + \
+        chunk(b"IEND", b"")
+
+
+def test_a_png_claiming_a_huge_picture_is_read_for_its_sweep_without_decoding(tmp_path, capsys):
+    huge = tmp_path / "huge.png"
+    huge.write_bytes(png_claiming(60000, 60000))  # Pillow would refuse it as a decompression bomb
+    assert read_sheet_json(huge) is None
+    assert main(["sweep", str(huge), "--out", str(tmp_path / "sheet.png")]) == 2
+    assert capsys.readouterr().err == ("lighting-explorer: --vary: expected at least one --vary KEY=V1,V2,… "
+                                       "(or a sheet to render again)\n")

@@ -18,7 +18,6 @@ from __future__ import annotations
 import io
 import json
 import os
-import zlib
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,6 +26,7 @@ from app.scene.errors import SceneError
 from app.scene.io import scene_to_dict
 from app.scene.jsonfile import write_atomic
 from app.scene.png import SCENE_CHUNK_KEY
+from app.scene.png_text import read_png_text
 from app.sweep.labels import short_labels
 from app.sweep.limits import check_sheet_size, check_sheet_text
 from app.sweep.plan import Cell, Sweep, sweep_to_dict
@@ -173,21 +173,17 @@ def write_sheet(path: str | os.PathLike, sweep: Sweep, cells: list[Cell],
                 images: dict[tuple[int, int], np.ndarray]) -> None:
     """Write atomically: the sheet is whole or absent, never half written."""
     try:
-        data = sheet_png(sweep, cells, images)
+        write_atomic(path, sheet_png(sweep, cells, images))
     except MemoryError:  # the limits leave room on most machines, not under every ulimit
         width, height = Layout.of(sweep, _font(font_size(sweep))).size
         raise SceneError(str(path), "", f"not enough memory to compose the {width}x{height} sheet") from None
-    write_atomic(path, data)
 
 
 def read_sheet_json(path: str | os.PathLike) -> dict | None:
-    """The JSON a sheet embeds, or None for a PNG that is no sheet."""
-    from PIL import Image, UnidentifiedImageError
+    """The JSON a sheet embeds, or None for a PNG that is no sheet.
+
+    Only the chunk list is read, as for a PNG's scene: the picture is never
+    decoded, so a PNG that claims a huge image costs nothing."""
     from app.scene.jsonfile import parse_json
-    try:
-        with Image.open(path) as png:
-            png.load()
-            text = getattr(png, "text", {}).get(SWEEP_CHUNK_KEY)
-    except (OSError, UnidentifiedImageError, zlib.error, ValueError) as exc:
-        raise SceneError(str(path), "", f"cannot read the PNG: {exc}") from None
+    text = read_png_text(path, SWEEP_CHUNK_KEY, str(path))
     return None if text is None else parse_json(text, str(path))
