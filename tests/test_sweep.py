@@ -232,3 +232,27 @@ def test_a_png_claiming_a_huge_picture_is_read_for_its_sweep_without_decoding(tm
     assert main(["sweep", str(huge), "--out", str(tmp_path / "sheet.png")]) == 2
     assert capsys.readouterr().err == ("lighting-explorer: --vary: expected at least one --vary KEY=V1,V2,… "
                                        "(or a sheet to render again)\n")
+
+
+@pytest.mark.parametrize("name, problem", [("empty.obj", "file is empty"), ("missing.obj", "no such file"),
+                                           ("folder.obj", "is a directory, not a mesh file")])
+def test_a_bad_mesh_file_in_a_cell_is_refused_before_any_cell_renders(tmp_path, scene_file, capsys, monkeypatch,
+                                                                     name, problem):
+    monkeypatch.setattr(workers, "render_cells", lambda *args: pytest.fail("a cell was rendered"))
+    (tmp_path / "empty.obj").write_bytes(b"")
+    (tmp_path / "folder.obj").mkdir()
+    mesh = tmp_path / name
+    assert main(["sweep", str(scene_file), "--vary", f"mesh.source=builtin:cube,{mesh}", "--vary",
+                 "shading=flat,phong", "--size", "8x6", "--out", str(tmp_path / "sheet.png")]) == 2
+    assert capsys.readouterr().err == (f"lighting-explorer: --vary mesh.source={name} with shading=flat: "
+                                       f"mesh.source: {mesh}: {problem}\n")
+    assert not (tmp_path / "sheet.png").exists()
+
+
+def test_a_mesh_file_is_not_read_to_plan_a_sweep(tmp_path, monkeypatch):
+    import app.mesh.load
+    mesh = tmp_path / "tri.obj"
+    mesh.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    monkeypatch.setattr(app.mesh.load, "read_mesh", lambda *args: pytest.fail("read before rendering"))
+    sweep = make_sweep(load_scene(SCENE), [f"mesh.source=builtin:cube,{mesh}"], "8x6")
+    assert [c.scene.mesh.source for c in cells(sweep)] == ["builtin:cube", str(mesh)]

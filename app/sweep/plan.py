@@ -20,6 +20,7 @@ from app.scene.model import ImageSize, Scene
 from app.scene.validate import DEFAULT_MAX_SIZE, scene_from_dict
 from app.sweep.keys import get_value, parse_key, parse_value, with_value
 from app.sweep.limits import check_cell_count, check_value_count
+from app.sweep.mesh_files import check_mesh_files
 
 MAX_VARIED_KEYS = 2
 SWEEP_FORMAT = 1
@@ -155,18 +156,29 @@ def cells(sweep: Sweep) -> list[Cell]:
         cell = data
         for key, value in _settings(sweep, r, c):
             cell = with_value(cell, key, value)
-        origin = f"--vary {sweep.columns.key}={sweep.columns.labels[c]}"
-        if sweep.rows:
-            origin += f" with {sweep.rows.key}={sweep.rows.labels[r]}"
-        out.append(Cell(r, c, _validate(cell, origin)))
+        out.append(Cell(r, c, _validate(cell, _origin(sweep, r, c))))
     return out
+
+
+def _origin(sweep: Sweep, row: int, column: int) -> str:
+    """How an error names a cell: the --vary values that make it."""
+    origin = f"--vary {sweep.columns.key}={sweep.columns.labels[column]}"
+    if sweep.rows:
+        origin += f" with {sweep.rows.key}={sweep.rows.labels[row]}"
+    return origin
 
 
 def checked_cells(sweep: Sweep, source: str) -> list[Cell]:
     """The cells, refused before anything renders: too many of them (counted
-    before a scene is validated for each), or any combination not a valid scene."""
+    before a scene is validated for each), any combination not a valid scene,
+    or a mesh file that cannot be one (app.sweep.mesh_files)."""
     check_cell_count(*sweep.shape, source)
-    return cells(sweep)
+    grid = cells(sweep)
+    first_cells: dict[str, str] = {}
+    for cell in grid:
+        first_cells.setdefault(cell.scene.mesh.source, _origin(sweep, cell.row, cell.column))
+    check_mesh_files(first_cells)
+    return grid
 
 
 def sweep_to_dict(sweep: Sweep) -> dict:
