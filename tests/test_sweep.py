@@ -256,3 +256,43 @@ def test_a_mesh_file_is_not_read_to_plan_a_sweep(tmp_path, monkeypatch):
     monkeypatch.setattr(app.mesh.load, "read_mesh", lambda *args: pytest.fail("read before rendering"))
     sweep = make_sweep(load_scene(SCENE), [f"mesh.source=builtin:cube,{mesh}"], "8x6")
     assert [c.scene.mesh.source for c in cells(sweep)] == ["builtin:cube", str(mesh)]
+
+
+@pytest.fixture
+def fresh_worker_globals(monkeypatch):
+    """This process standing in for a worker: its renderer globals restored after."""
+    monkeypatch.setattr(workers, "_renderer", None)
+    monkeypatch.setattr(workers, "_startup_error", None)
+    monkeypatch.setenv("LP_NUM_THREADS", "1")  # _start_worker sets it where unset
+
+
+def test_a_worker_out_of_memory_says_so_in_one_line(monkeypatch, fresh_worker_globals):
+    import moderngl
+    import app.render.headless
+
+    def no_framebuffer(width, height):
+        raise moderngl.Error("the framebuffer is not complete (INCOMPLETE_ATTACHMENT)")
+    monkeypatch.setattr(app.render.headless, "HeadlessRenderer", no_framebuffer)
+    workers._start_worker(4600, 4600, 1)  # what ulimit -v 900000 gave, as a traceback and a broken pool
+    scene = load_scene(SCENE)
+    assert workers._render_cell(scene) == ("cannot make a 4600x4600 renderer: "
+                                           "the framebuffer is not complete (INCOMPLETE_ATTACHMENT)")
+
+    class OutOfMemory:
+        def render(self, scene):
+            raise MemoryError
+    monkeypatch.setattr(workers, "_startup_error", None)
+    monkeypatch.setattr(workers, "_renderer", OutOfMemory())
+    assert workers._render_cell(scene) == "not enough memory to render the cell and hand it back"
+
+
+def test_a_picture_too_big_to_hand_back_is_one_line_naming_the_cell():
+    from concurrent.futures import Future
+    sweep = make_sweep(load_scene(SCENE), ["shading=flat,phong"], "8x6")
+    failed = Future()
+    failed.set_exception(MemoryError())  # what ulimit -v 1100000 gave, pickling a 4600x4600 cell
+    with SweepRun(sweep, jobs=1) as run:
+        with pytest.raises(ValueError, match=r"^sweep cell \(row 1, column 2\): not enough memory to render "
+                                             r"the cell and hand it back$"):
+            run._result(cells(sweep)[1], failed)
+        assert run.done  # the run is over: no cell after it

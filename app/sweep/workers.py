@@ -30,6 +30,7 @@ from app.sweep.plan import Cell, Sweep, cells
 
 _renderer = None  # the worker's HeadlessRenderer, made once per process
 _startup_error: str | None = None  # why it could not be made (no EGL, a size above the GL's limit)
+NO_MEMORY = "not enough memory to render the cell and hand it back"
 
 
 def default_jobs() -> int:
@@ -45,11 +46,14 @@ def _start_worker(width: int, height: int, threads_each: int) -> None:
     # llvmpipe starts one raster thread per core in every context: with a worker
     # per core that is cores² threads fighting over the cores.
     os.environ.setdefault("LP_NUM_THREADS", str(threads_each))
+    import moderngl
     from app.render.headless import HeadlessRenderer
     try:
         _renderer = HeadlessRenderer(width, height)
     except (ContextError, SceneError) as exc:  # said once per cell, not as a broken pool
         _startup_error = str(exc)
+    except (moderngl.Error, MemoryError) as exc:  # a framebuffer the memory left cannot hold
+        _startup_error = f"cannot make a {width}x{height} renderer: {exc or 'not enough memory'}"
 
 
 def _render_cell(scene: Scene) -> np.ndarray | str:
@@ -61,6 +65,8 @@ def _render_cell(scene: Scene) -> np.ndarray | str:
         return _renderer.render(scene)
     except (MeshError, SceneError, ContextError) as exc:
         return str(exc)
+    except MemoryError:
+        return NO_MEMORY
 
 
 class SweepRun:
@@ -107,6 +113,8 @@ class SweepRun:
         except BrokenProcessPool as exc:  # a worker died (killed, out of memory)
             self.cancel()
             raise ContextError(f"a sweep worker process ended unexpectedly: {exc}") from None
+        except MemoryError:  # the picture could not be handed back (pickled, or unpickled here)
+            result = NO_MEMORY
         if isinstance(result, str):
             self.cancel()
             raise SceneError(f"sweep cell (row {cell.row + 1}, column {cell.column + 1})", "", result)
