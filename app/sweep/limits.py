@@ -19,8 +19,8 @@ from app.scene.validate import DEFAULT_MAX_SIZE
 MAX_CELLS = 256
 # Each side, as for a single render (the usual GL limit on a framebuffer).
 MAX_SHEET_SIDE = DEFAULT_MAX_SIZE
-# 8192 x 8192: 192 MiB of RGB, held about four times over while the sheet is
-# composed and encoded; and under Pillow's 89,478,485-pixel decompression-bomb
+# 8192 x 8192: 192 MiB of RGB, and the command's peak is about five times
+# the sheet's RGB (931 MB for a 13856 x 4714 sheet); and under Pillow's 89,478,485-pixel decompression-bomb
 # guard, so programs built on Pillow open the sheet without a warning.
 MAX_SHEET_PIXELS = 8192 * 8192
 # The sweep JSON the sheet embeds: what reading a sheet back accepts.
