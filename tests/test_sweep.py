@@ -4,6 +4,8 @@ PNG carries the rectangles, scenes and the sweep, and bad keys or values exit
 from __future__ import annotations
 
 import json
+import struct
+import zlib
 
 import numpy as np
 import pytest
@@ -13,7 +15,10 @@ from app.api import load_scene
 from app.cli import main
 from app.sweep.keys import parse_value
 from app.sweep.plan import cells, make_sweep, split_values
-from app.sweep.sheet import read_sheet_json
+from app.sweep import limits, sheet, workers
+from app.sweep.labels import short_labels
+from app.sweep.sheet import Layout, check_sheet, column_texts, compose, font_size, read_sheet_json, row_texts
+from app.sweep.sheet import _font as sheet_font
 from app.sweep.workers import SweepRun
 
 SCENE = {"mesh": {"source": "builtin:icosphere:2"}, "image": {"width": 40, "height": 30}}
@@ -122,3 +127,172 @@ def test_a_key_inside_another_varied_key_is_applied_after_it():
     scenes = {c.index: c.scene for c in cells(sweep)}
     assert scenes[(1, 0)].material.diffuse == load_scene({"material": "ruby"}).material.diffuse
     assert [scenes[(1, c)].material.specular for c in (0, 1)] == [(0.0, 0.0, 0.0), (1.0, 1.0, 1.0)]
+
+
+LEVELS = "mesh.source=builtin:icosphere:1,builtin:icosphere:3,builtin:icosphere:5"
+
+
+def test_a_label_too_wide_keeps_the_part_that_differs_between_the_values():
+    at_most = lambda n: lambda text: len(text) <= n  # noqa: E731 (a width in characters)
+    levels = ["builtin:icosphere:1", "builtin:icosphere:3", "builtin:icosphere:10"]
+    assert short_labels(levels, at_most(30)) == levels  # fits: untouched
+    assert short_labels(levels, at_most(12)) == ["…icosphere:1", "…icosphere:3", "…cosphere:10"]
+    assert short_labels(levels, at_most(3)) == ["…:1", "…:3", "…10"]
+    scans = ["scan_001_highres.obj", "scan_002_highres.obj"]
+    assert short_labels(scans, at_most(12)) == ["scan_001_hi…", "scan_002_hi…"]
+    assert short_labels(scans, at_most(5)) == ["…001…", "…002…"]
+    # Nothing shared (or one value): the middle goes, the start and the end stay.
+    assert short_labels(["aaaaaaaaaaaaaaaa", "bbbbbbbbbbbbbbbbbbbb"], at_most(8)) == ["aaa…aaaa", "bbb…bbbb"]
+
+
+def test_the_sheet_labels_of_mesh_levels_differ_where_their_columns_are_narrow():
+    base = load_scene({"mesh": {"source": "builtin:icosphere:1"}})
+    sweep = make_sweep(base, [LEVELS, "lights[0].exponent=1,2"], "96x96")
+    font = sheet_font(font_size(sweep))
+    layout = Layout.of(sweep, font)
+    texts = column_texts(sweep, layout, font)
+    assert [t[-2:] for t in texts] == [":1", ":3", ":5"] and all(t.startswith("…") for t in texts)
+    assert row_texts(sweep, layout, font) == ["1", "2"]
+    picture = np.asarray(compose(sweep, {})[0])  # the labels alone: no cell rendered
+    strip = slice(layout.line + layout.gap, layout.top - layout.gap)  # below the key, above the cells
+    drawn = [picture[strip, x:x + w].tobytes() for x, _, w, _ in (layout.rect(0, c) for c in range(3))]
+    assert len(set(drawn)) == 3, "two columns read the same"
+
+
+def numbers(count: int) -> str:
+    return ",".join(str(n) for n in range(1, count + 1))
+
+
+TOO_MUCH = {
+    "a side": (["--vary", "shading=flat,gouraud,phong", "--size", "16000x16000"],
+               "{out}: the sheet would be 48056x16114 pixels (3 by 1 cells of 16000x16000, with labels), "
+               "more than the 16384 a side may have"),
+    "all pixels": (["--vary", "shading=flat,gouraud,phong", "--size", "5000x5000"],
+                   "{out}: the sheet would be 15056x5114 pixels (3 by 1 cells of 5000x5000, with labels), "
+                   "76996384 in all, more than the 67108864 (8192x8192) a sheet may have"),
+    "a million cells": (["--vary", f"material.shininess={numbers(1000)}", "--vary",
+                         f"lights[0].exponent={numbers(1000)}", "--size", "1x1"],
+                        "--vary: material.shininess: 1000 values, more than the 256 cells a sweep may have"),
+    "cells of two keys": (["--vary", f"material.shininess={numbers(30)}", "--vary",
+                           f"lights[0].exponent={numbers(30)}", "--size", "1x1"],
+                          "--vary: 30 columns by 30 rows are 900 cells, more than the 256 a sweep may have"),
+}
+
+
+@pytest.mark.parametrize("case", TOO_MUCH)
+def test_too_big_a_sweep_is_refused_before_any_cell_renders(tmp_path, scene_file, capsys, monkeypatch, case):
+    monkeypatch.setattr(workers, "render_cells", lambda *args: pytest.fail("a cell was rendered"))
+    arguments, message = TOO_MUCH[case]
+    out = tmp_path / "sheet.png"
+    assert main(["sweep", str(scene_file), *arguments, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err == f"lighting-explorer: {message.format(out=out)}\n"
+    assert list(tmp_path.iterdir()) == [scene_file]
+
+
+def test_the_largest_sweep_of_the_largest_scene_can_be_read_back():
+    spots = [{"type": "spot", "position": [0, 0, 3], "edge_deg": 2}] * 8  # every light a scene may have
+    base = load_scene({**SCENE, "lights": spots})
+    sweep = make_sweep(base, [f"material.shininess={numbers(16)}", f"lights[7].exponent={numbers(16)}"], "16x16")
+    assert sweep.shape[0] * sweep.shape[1] == limits.MAX_CELLS
+    check_sheet(sweep, cells(sweep), "sheet.png")  # its JSON fits what read_sheet_json accepts
+
+
+def test_a_sheet_whose_json_would_not_read_back_is_refused(monkeypatch):
+    sweep = make_sweep(load_scene(SCENE), [f"material.shininess={numbers(16)}"], "8x6")
+    monkeypatch.setattr(limits, "MAX_SHEET_TEXT_BYTES", 10_000)  # 16 cells of ~1 KB each
+    with pytest.raises(ValueError, match=r"^sheet\.png: the sheet would carry 1\d{4} bytes of sweep JSON "
+                                         r"\(every cell's full scene\), more than the 10000 a sheet may carry"):
+        check_sheet(sweep, cells(sweep), "sheet.png")
+
+
+def test_out_of_memory_while_composing_is_one_line_and_no_file(tmp_path, scene_file, capsys, monkeypatch):
+    def no_memory(*args):
+        raise MemoryError
+    monkeypatch.setattr(sheet, "compose", no_memory)
+    out = tmp_path / "sheet.png"
+    assert main(["sweep", str(scene_file), "--vary", "shading=flat,phong", "--size", "8x6", "--jobs", "1",
+                 "--out", str(out)]) == 2
+    assert capsys.readouterr().err == f"lighting-explorer: {out}: not enough memory to compose the 34x54 sheet\n"
+    assert list(tmp_path.iterdir()) == [scene_file]
+
+
+def png_claiming(width: int, height: int) -> bytes:
+    """A PNG of only a header claiming width x height pixels (and no pixels)."""
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)) + \
+        chunk(b"IEND", b"")
+
+
+def test_a_png_claiming_a_huge_picture_is_read_for_its_sweep_without_decoding(tmp_path, capsys):
+    huge = tmp_path / "huge.png"
+    huge.write_bytes(png_claiming(60000, 60000))  # Pillow would refuse it as a decompression bomb
+    assert read_sheet_json(huge) is None
+    assert main(["sweep", str(huge), "--out", str(tmp_path / "sheet.png")]) == 2
+    assert capsys.readouterr().err == ("lighting-explorer: --vary: expected at least one --vary KEY=V1,V2,… "
+                                       "(or a sheet to render again)\n")
+
+
+@pytest.mark.parametrize("name, problem", [("empty.obj", "file is empty"), ("missing.obj", "no such file"),
+                                           ("folder.obj", "is a directory, not a mesh file")])
+def test_a_bad_mesh_file_in_a_cell_is_refused_before_any_cell_renders(tmp_path, scene_file, capsys, monkeypatch,
+                                                                     name, problem):
+    monkeypatch.setattr(workers, "render_cells", lambda *args: pytest.fail("a cell was rendered"))
+    (tmp_path / "empty.obj").write_bytes(b"")
+    (tmp_path / "folder.obj").mkdir()
+    mesh = tmp_path / name
+    assert main(["sweep", str(scene_file), "--vary", f"mesh.source=builtin:cube,{mesh}", "--vary",
+                 "shading=flat,phong", "--size", "8x6", "--out", str(tmp_path / "sheet.png")]) == 2
+    assert capsys.readouterr().err == (f"lighting-explorer: --vary mesh.source={name} with shading=flat: "
+                                       f"mesh.source: {mesh}: {problem}\n")
+    assert not (tmp_path / "sheet.png").exists()
+
+
+def test_a_mesh_file_is_not_read_to_plan_a_sweep(tmp_path, monkeypatch):
+    import app.mesh.load
+    mesh = tmp_path / "tri.obj"
+    mesh.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    monkeypatch.setattr(app.mesh.load, "read_mesh", lambda *args: pytest.fail("read before rendering"))
+    sweep = make_sweep(load_scene(SCENE), [f"mesh.source=builtin:cube,{mesh}"], "8x6")
+    assert [c.scene.mesh.source for c in cells(sweep)] == ["builtin:cube", str(mesh)]
+
+
+@pytest.fixture
+def fresh_worker_globals(monkeypatch):
+    """This process standing in for a worker: its renderer globals restored after."""
+    monkeypatch.setattr(workers, "_renderer", None)
+    monkeypatch.setattr(workers, "_startup_error", None)
+    monkeypatch.setenv("LP_NUM_THREADS", "1")  # _start_worker sets it where unset
+
+
+def test_a_worker_out_of_memory_says_so_in_one_line(monkeypatch, fresh_worker_globals):
+    import moderngl
+    import app.render.headless
+
+    def no_framebuffer(width, height):
+        raise moderngl.Error("the framebuffer is not complete (INCOMPLETE_ATTACHMENT)")
+    monkeypatch.setattr(app.render.headless, "HeadlessRenderer", no_framebuffer)
+    workers._start_worker(4600, 4600, 1)  # what ulimit -v 900000 gave, as a traceback and a broken pool
+    scene = load_scene(SCENE)
+    assert workers._render_cell(scene) == ("cannot make a 4600x4600 renderer: "
+                                           "the framebuffer is not complete (INCOMPLETE_ATTACHMENT)")
+
+    class OutOfMemory:
+        def render(self, scene):
+            raise MemoryError
+    monkeypatch.setattr(workers, "_startup_error", None)
+    monkeypatch.setattr(workers, "_renderer", OutOfMemory())
+    assert workers._render_cell(scene) == "not enough memory to render the cell and hand it back"
+
+
+def test_a_picture_too_big_to_hand_back_is_one_line_naming_the_cell():
+    from concurrent.futures import Future
+    sweep = make_sweep(load_scene(SCENE), ["shading=flat,phong"], "8x6")
+    failed = Future()
+    failed.set_exception(MemoryError())  # what ulimit -v 1100000 gave, pickling a 4600x4600 cell
+    with SweepRun(sweep, jobs=1) as run:
+        with pytest.raises(ValueError, match=r"^sweep cell \(row 1, column 2\): not enough memory to render "
+                                             r"the cell and hand it back$"):
+            run._result(cells(sweep)[1], failed)
+        assert run.done  # the run is over: no cell after it

@@ -19,6 +19,8 @@ from app.scene.io import scene_to_dict
 from app.scene.model import ImageSize, Scene
 from app.scene.validate import DEFAULT_MAX_SIZE, scene_from_dict
 from app.sweep.keys import get_value, parse_key, parse_value, with_value
+from app.sweep.limits import check_cell_count, check_value_count
+from app.sweep.mesh_files import check_mesh_files
 
 MAX_VARIED_KEYS = 2
 SWEEP_FORMAT = 1
@@ -109,8 +111,10 @@ def parse_vary(argument: str, base: Scene) -> Vary:
         raise SceneError("--vary", argument, "expected KEY=V1,V2,… (e.g. material.shininess=3,10,100)")
     data = scene_to_dict(base)
     current = get_value(data, key)
+    texts = split_values(values_text)
+    check_value_count(len(texts), key, "--vary")  # before validating a scene for each
     values, labels = [], []
-    for text in split_values(values_text):
+    for text in texts:
         if not text:
             raise SceneError("--vary", key, f"empty value in {values_text!r}")
         origin = f"--vary {key}={text}"
@@ -129,7 +133,7 @@ def make_sweep(base: Scene, vary_arguments: list[str], size: str | None = None) 
         raise SceneError("--vary", varies[1].key, "is varied twice")
     cell_size = parse_size(size, DEFAULT_MAX_SIZE) if size is not None else base.image
     sweep = Sweep(base, varies, cell_size)
-    cells(sweep)  # every combination must be a valid scene before anything renders
+    checked_cells(sweep, "--vary")
     return sweep
 
 
@@ -152,11 +156,29 @@ def cells(sweep: Sweep) -> list[Cell]:
         cell = data
         for key, value in _settings(sweep, r, c):
             cell = with_value(cell, key, value)
-        origin = f"--vary {sweep.columns.key}={sweep.columns.labels[c]}"
-        if sweep.rows:
-            origin += f" with {sweep.rows.key}={sweep.rows.labels[r]}"
-        out.append(Cell(r, c, _validate(cell, origin)))
+        out.append(Cell(r, c, _validate(cell, _origin(sweep, r, c))))
     return out
+
+
+def _origin(sweep: Sweep, row: int, column: int) -> str:
+    """How an error names a cell: the --vary values that make it."""
+    origin = f"--vary {sweep.columns.key}={sweep.columns.labels[column]}"
+    if sweep.rows:
+        origin += f" with {sweep.rows.key}={sweep.rows.labels[row]}"
+    return origin
+
+
+def checked_cells(sweep: Sweep, source: str) -> list[Cell]:
+    """The cells, refused before anything renders: too many of them (counted
+    before a scene is validated for each), any combination not a valid scene,
+    or a mesh file that cannot be one (app.sweep.mesh_files)."""
+    check_cell_count(*sweep.shape, source)
+    grid = cells(sweep)
+    first_cells: dict[str, str] = {}
+    for cell in grid:
+        first_cells.setdefault(cell.scene.mesh.source, _origin(sweep, cell.row, cell.column))
+    check_mesh_files(first_cells)
+    return grid
 
 
 def sweep_to_dict(sweep: Sweep) -> dict:
@@ -181,5 +203,5 @@ def sweep_from_dict(data: Any, source: str, size: str | None = None) -> Sweep:
         raise SceneError(source, "", "the embedded sweep is malformed")
     cell_size = parse_size(size if size is not None else f"{width}x{height}", DEFAULT_MAX_SIZE)
     sweep = Sweep(_validate(scene, source), varies, cell_size)
-    cells(sweep)  # every key and value checked again, as for a typed sweep
+    checked_cells(sweep, source)  # every key and value checked again, as for a typed sweep
     return sweep

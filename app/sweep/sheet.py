@@ -18,7 +18,6 @@ from __future__ import annotations
 import io
 import json
 import os
-import zlib
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,6 +26,9 @@ from app.scene.errors import SceneError
 from app.scene.io import scene_to_dict
 from app.scene.jsonfile import write_atomic
 from app.scene.png import SCENE_CHUNK_KEY
+from app.scene.png_text import read_png_text
+from app.sweep.labels import short_labels
+from app.sweep.limits import check_sheet_size, check_sheet_text
 from app.sweep.plan import Cell, Sweep, sweep_to_dict
 
 SWEEP_CHUNK_KEY = "lighting-explorer:sweep"
@@ -51,7 +53,7 @@ def _text_width(font, text: str) -> int:
 
 
 def _fit(font, text: str, width: int) -> str:
-    """The text, cut with an ellipsis if wider than `width`."""
+    """The text, cut at its end with an ellipsis if wider than `width` (a key's name)."""
     if _text_width(font, text) <= width:
         return text
     while len(text) > 1 and _text_width(font, text + "…") > width:
@@ -93,20 +95,34 @@ class Layout:
                 self.cell_w, self.cell_h)
 
 
+def fitted_labels(font, labels, width: int) -> list[str]:
+    """The labels as drawn in `width` pixels: shortened, if need be, keeping
+    the part that tells the values apart (app.sweep.labels)."""
+    return short_labels(labels, lambda text: _text_width(font, text) <= width)
+
+
+def column_texts(sweep: Sweep, layout: Layout, font) -> list[str]:
+    return fitted_labels(font, sweep.columns.labels, layout.cell_w)
+
+
+def row_texts(sweep: Sweep, layout: Layout, font) -> list[str]:
+    return fitted_labels(font, sweep.rows.labels, layout.left - 2 * layout.gap) if sweep.rows else []
+
+
 def _draw_labels(draw, sweep: Sweep, layout: Layout, font) -> None:
     grid_w = layout.columns * (layout.cell_w + layout.gap) - layout.gap
     title = _fit(font, sweep.columns.key, max(grid_w, layout.cell_w))
     draw.text((layout.left + grid_w / 2, layout.gap), title, fill=KEY_COLOUR, font=font, anchor="mt")
-    for c, label in enumerate(sweep.columns.labels):
+    for c, label in enumerate(column_texts(sweep, layout, font)):
         x, y, w, _ = layout.rect(0, c)
-        draw.text((x + w / 2, y - layout.gap), _fit(font, label, w), fill=TEXT_COLOUR, font=font, anchor="md")
+        draw.text((x + w / 2, y - layout.gap), label, fill=TEXT_COLOUR, font=font, anchor="md")
     if sweep.rows:
         band = layout.left - 2 * layout.gap
         draw.text((layout.gap, layout.top - layout.gap), _fit(font, sweep.rows.key, band),
                   fill=KEY_COLOUR, font=font, anchor="ld")
-        for r, label in enumerate(sweep.rows.labels):
+        for r, label in enumerate(row_texts(sweep, layout, font)):
             _, y, _, h = layout.rect(r, 0)
-            draw.text((layout.gap, y + h / 2), _fit(font, label, band), fill=TEXT_COLOUR, font=font, anchor="lm")
+            draw.text((layout.gap, y + h / 2), label, fill=TEXT_COLOUR, font=font, anchor="lm")
 
 
 def compose(sweep: Sweep, images: dict[tuple[int, int], np.ndarray]):
@@ -143,20 +159,31 @@ def sheet_png(sweep: Sweep, cells: list[Cell], images: dict[tuple[int, int], np.
     return out.getvalue()
 
 
+def check_sheet(sweep: Sweep, cells: list[Cell], source: str) -> None:
+    """Refuse, before anything renders, a sheet too big to compose or to read
+    back: its pixels (labels and margins included) and its embedded JSON."""
+    layout = Layout.of(sweep, _font(font_size(sweep)))
+    rows, columns = sweep.shape
+    grid = f"{columns} by {rows} cells of {sweep.size.width}x{sweep.size.height}, with labels"
+    check_sheet_size(*layout.size, grid, source)
+    check_sheet_text(len(json.dumps(sheet_json(sweep, cells, layout))), source)
+
+
 def write_sheet(path: str | os.PathLike, sweep: Sweep, cells: list[Cell],
                 images: dict[tuple[int, int], np.ndarray]) -> None:
     """Write atomically: the sheet is whole or absent, never half written."""
-    write_atomic(path, sheet_png(sweep, cells, images))
+    try:
+        write_atomic(path, sheet_png(sweep, cells, images))
+    except MemoryError:  # the limits leave room on most machines, not under every ulimit
+        width, height = Layout.of(sweep, _font(font_size(sweep))).size
+        raise SceneError(str(path), "", f"not enough memory to compose the {width}x{height} sheet") from None
 
 
 def read_sheet_json(path: str | os.PathLike) -> dict | None:
-    """The JSON a sheet embeds, or None for a PNG that is no sheet."""
-    from PIL import Image, UnidentifiedImageError
+    """The JSON a sheet embeds, or None for a PNG that is no sheet.
+
+    Only the chunk list is read, as for a PNG's scene: the picture is never
+    decoded, so a PNG that claims a huge image costs nothing."""
     from app.scene.jsonfile import parse_json
-    try:
-        with Image.open(path) as png:
-            png.load()
-            text = getattr(png, "text", {}).get(SWEEP_CHUNK_KEY)
-    except (OSError, UnidentifiedImageError, zlib.error, ValueError) as exc:
-        raise SceneError(str(path), "", f"cannot read the PNG: {exc}") from None
+    text = read_png_text(path, SWEEP_CHUNK_KEY, str(path))
     return None if text is None else parse_json(text, str(path))
