@@ -346,8 +346,64 @@ def test_a_scene_may_be_a_pipe(tmp_path):
 
 @pytest.mark.parametrize("material", ["a\0.json", "x/\0"])
 def test_a_nul_in_a_preset_path_is_a_scene_error(tmp_path, material):
-    with pytest.raises(SceneError, match="the name holds a NUL character"):
+    with pytest.raises(SceneError, match=r"^<scene>: material: .* can name no file: it holds a NUL character"):
         scene_from_dict({"material": material}, base_dir=tmp_path)
+
+
+# --- names no file can have -----------------------------------------------------
+
+NUL_REASON = "it holds a NUL character (U+0000)"
+SURROGATE_REASON = "it holds a lone surrogate (U+D800), which is not a character"
+UNUSABLE_NAMES = [("a\\u0000b.obj", NUL_REASON), ("a\\ud800b.obj", SURROGATE_REASON)]
+
+
+@pytest.mark.parametrize("command", [["render", "--out", "o.png"], ["sweep", "--vary", "shading=flat,phong",
+                                     "--out", "o.png"], ["export-glsl", "--out", "glsl"]])
+@pytest.mark.parametrize("spelled, reason", UNUSABLE_NAMES)
+def test_every_command_refuses_a_mesh_source_no_file_can_have(tmp_path, capsys, monkeypatch, command,
+                                                              spelled, reason):
+    """Once crashed render and sweep (ValueError: embedded null byte from os.stat,
+    UnicodeEncodeError); export-glsl said "NUL" for a surrogate too."""
+    from app.cli import main
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "n.json").write_text('{"mesh": {"source": "%s"}}' % spelled)
+    code = main([command[0], "n.json", *command[1:]])
+    err = capsys.readouterr().err
+    assert code == 2 and err == f'lighting-explorer: n.json: mesh.source: "{spelled}" can name no file: {reason}\n'
+    assert os.listdir(tmp_path) == ["n.json"]
+
+
+@pytest.mark.parametrize("spelled, reason", [("a\\u0000b.json", NUL_REASON), ("a\\ud800b.json", SURROGATE_REASON),
+                                             ("gold\\u0000", NUL_REASON)])
+def test_a_material_no_file_can_have_is_refused_for_what_it_holds(tmp_path, spelled, reason):
+    """A lone surrogate was once reported as a NUL character."""
+    path = tmp_path / "m.json"
+    path.write_text('{"material": "%s"}' % spelled)
+    with pytest.raises(SceneError) as caught:
+        load_scene(path)
+    assert str(caught.value) == f'{path}: material: "{spelled}" can name no file: {reason}'
+
+
+@pytest.mark.parametrize("read", [lambda name: load_mesh(name), lambda name: load_preset(name + ".json"),
+                                  lambda name: load_scene(name + ".png"), lambda name: load_scene(name + ".json")])
+def test_the_readers_name_a_lone_surrogate_as_such(read):
+    with pytest.raises((MeshError, SceneError), match=r"the name holds a lone surrogate \(U\+D800\)"):
+        read("a\ud800b")
+
+
+def test_a_scene_built_in_python_with_such_a_name_fails_in_the_mesh_loader_not_in_os_stat():
+    from app.render.renderer import file_identity
+    from app.scene.model import MeshSpec
+    assert file_identity(MeshSpec(source="a\0b.obj")) is None  # load_mesh then says why
+
+
+def test_a_name_in_bytes_that_are_not_utf8_still_names_its_file(tmp_path):
+    """Python spells such a name's bytes as surrogates U+DC80..U+DCFF (how it reads
+    argv and folders); a scene holding one, as a PNG of ours would, names the file."""
+    name = os.fsdecode(b"caf\xe9.obj")
+    (tmp_path / name).write_text(TRIANGLE)
+    scene = scene_from_dict({"mesh": {"source": name}}, base_dir=tmp_path)
+    assert load_mesh(scene.mesh.source).data.faces.shape == (1, 3)
 
 
 @pytest.mark.parametrize("size", ["9" * 5000 + "x10", "10x" + "9" * 5000, "١٠x١٠"])

@@ -6,6 +6,7 @@ import os
 import stat
 from pathlib import Path
 
+from app.file_names import unusable_name
 from app.messages import quoted
 
 from .builtins import PREFIX, builtin_mesh
@@ -59,8 +60,8 @@ def _is_dir(path: Path, source: str) -> bool:
         return False  # said later, once the type is known to be a mesh's
     except OSError as exc:  # a name too long, a folder without permission
         raise MeshError(source, f"cannot read file: {exc.strerror or exc}") from None
-    except ValueError:  # os.stat refuses a NUL byte before asking the system
-        raise MeshError(source, "cannot read file: the name holds a NUL character") from None
+    except ValueError:  # the system was never asked: see app.file_names
+        raise MeshError(source, f"cannot read file: the name {unusable_name(source)}") from None
 
 
 def _read_bytes(path: Path, source: str) -> bytes:

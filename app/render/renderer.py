@@ -28,7 +28,7 @@ def file_identity(spec: MeshSpec) -> tuple | None:
         return None
     try:
         st = os.stat(spec.source)
-    except OSError:
+    except (OSError, ValueError):  # ValueError: a name no file can have (app.file_names)
         return None
     return (st.st_mtime_ns, st.st_size)
 

@@ -12,6 +12,7 @@ from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, NoReturn
 
+from app.file_names import name_problem
 from app.messages import quoted
 
 from .errors import SceneError
@@ -130,6 +131,14 @@ def read_string(value: Any, where: Where) -> str:
     if not isinstance(value, str):
         where.fail(f"expected a string, got {describe(value)}")
     return value
+
+
+def check_file_name(name: str, where: Where) -> None:
+    """Refuse here, at the edge, a name no file can have: each reader further
+    on would fail on it in its own way (os.stat raises ValueError)."""
+    problem = name_problem(name)
+    if problem:
+        where.fail(f"{describe(name)} can name no file: it {problem}")
 
 
 def read_choice(value: Any, where: Where, choices: Sequence[str]) -> str:

@@ -15,6 +15,8 @@ import stat
 from pathlib import Path
 from typing import Any
 
+from app.file_names import unusable_name
+
 from .errors import SceneError
 from .limits import MAX_JSON_BYTES, MAX_NUMBER_CHARS, check_json_depth, check_json_size
 
@@ -116,8 +118,8 @@ def _read_bounded(path: Path, source: str, regular_only: bool) -> bytes:
     try:
         # Non-blocking, so that opening a FIFO returns at once to be looked at.
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
-    except ValueError:  # the system was never asked: a NUL in the name
-        raise SceneError(source, "", "cannot read the file: the name holds a NUL character") from None
+    except ValueError:  # the system was never asked: see app.file_names
+        raise SceneError(source, "", f"cannot read the file: the name {unusable_name(path)}") from None
     with os.fdopen(fd, "rb") as f:
         info = os.fstat(f.fileno())
         if stat.S_ISREG(info.st_mode):

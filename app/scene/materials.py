@@ -23,7 +23,8 @@ from typing import Any
 from app import userdirs
 from app.messages import quoted
 
-from .checks import Where, describe, read_number, read_object, read_string, read_vector, read_whole
+from .checks import (Where, check_file_name, describe, read_number, read_object, read_string,
+                     read_vector, read_whole)
 from .jsonfile import dumps, read_json, write_atomic
 from .model import Material
 
@@ -108,6 +109,7 @@ def load_preset_file(path: Path | Traversable, source: str | None = None) -> Mat
 
 
 def _named_preset(name: str, where: Where) -> Material:
+    check_file_name(name, where)  # a name is a file name too: NAME.json in the presets folder
     for folder in preset_folders():
         path = _preset_names(folder).get(name)
         if path is not None:
@@ -123,6 +125,7 @@ def material_from_value(value: Any, where: Where, base_dir: Path) -> Material:
     if not isinstance(value, str):
         where.fail(f"expected a preset name, a preset file path or an object, got {describe(value)}")
     if looks_like_path(value):
+        check_file_name(value, where)
         return load_preset_file(base_dir / value)
     return _named_preset(value, where)
 

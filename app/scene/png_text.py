@@ -13,6 +13,8 @@ import struct
 import zlib
 from typing import BinaryIO
 
+from app.file_names import unusable_name
+
 from .errors import SceneError
 from .limits import MAX_PNG_CHUNKS, MAX_PNG_TEXT_BYTES
 
@@ -43,8 +45,8 @@ def _open_file(path: str | os.PathLike, source: str) -> BinaryIO:
     try:
         # Non-blocking, so that opening a FIFO returns at once to be refused.
         f = os.fdopen(os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0)), "rb")
-    except ValueError:  # the system was never asked: a NUL in the name
-        raise SceneError(source, "", "cannot read the PNG: the name holds a NUL character") from None
+    except ValueError:  # the system was never asked: see app.file_names
+        raise SceneError(source, "", f"cannot read the PNG: the name {unusable_name(path)}") from None
     if not stat.S_ISREG(os.fstat(f.fileno()).st_mode):
         f.close()
         raise SceneError(source, "", "cannot read the PNG: not a regular file")

@@ -11,8 +11,8 @@ import os
 from pathlib import Path
 from typing import Any
 
-from .checks import (Where, choice, number, read_bool, read_list, read_record, read_string,
-                     read_whole, vec3)
+from .checks import (Where, check_file_name, choice, number, read_bool, read_list, read_record,
+                     read_string, read_whole, vec3)
 from .geometry import is_zero, parallel, subtract
 from .lighting import read_lighting
 from .materials import material_from_value
@@ -40,6 +40,7 @@ def read_mesh_source(value: Any, where: Where, base_dir: Path) -> str:
         return source  # the mesh loader knows the built-in names
     if not source:
         where.fail("expected a .obj file path or builtin:NAME, got an empty string")
+    check_file_name(source, where)
     # abspath, not resolve(): keep symlinked folders as the user named them.
     return os.path.abspath(base_dir / source)
 
