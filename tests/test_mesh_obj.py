@@ -327,6 +327,19 @@ def test_bad_files_raise_one_line_mesh_errors(tmp_path, text, expected):
     assert message.startswith(str(tmp_path / "mesh.obj") + ": ")
 
 
+@pytest.mark.parametrize("face, expected", [
+    # Parsed as int64 these saturate to 2**63 - 1, the number the message once quoted.
+    ("f 1 2 18446744073709551616", "face vertex index 18446744073709551616 out of range (3 defined)"),
+    ("f 1 -18446744073709551616 3", "face vertex index -18446744073709551616 out of range (3 defined so far)"),
+    ("f 1//1 2//1 3//99999999999999999999999", "face normal index 99999999999999999999999 out of range (1 defined)"),
+    ("f 1 2 3\nf 3 2 0004", "line 6: face vertex index 0004 out of range (3 defined)"),
+])
+def test_an_index_out_of_range_is_quoted_as_written(tmp_path, face, expected):
+    with pytest.raises(MeshError) as caught:
+        read_mesh(write_obj(tmp_path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n" + face + "\n"))
+    assert str(caught.value).endswith(expected)
+
+
 def test_error_line_numbers_count_continued_lines(tmp_path):
     text = "v 0 \\\n0 0\nv 1 0 0\nv 0 \\\n1 nan\nf 1 2 3\n"
     with pytest.raises(MeshError, match=r": line 4: vertex has non-finite coordinate 'nan'"):

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.messages import quoted
+from app.messages import quoted, shown
 
 from .assemble import assemble_mesh
 from .errors import MeshError
@@ -129,6 +129,19 @@ class _FaceIndex:
             self._of_corner = np.repeat(np.arange(self.sizes.shape[0]), self.sizes)
         return self._of_corner[corner]
 
+    def written(self, corner: int, slot: int) -> str:
+        """One index of a corner as the file writes it (slot 0: v, 2: vn).
+
+        The parsed int64 saturates: 18446744073709551616 reads as 2**63 - 1,
+        which the file never said. Only called for a message, so the line is
+        looked up again here rather than kept for every corner.
+        """
+        face = int(self.of_corner(np.array([corner]))[0])
+        first_corner = int(self.sizes[:face].sum())
+        line = self.records.payload.split(b"\n", face + 1)[face]
+        token = line.split()[corner - first_corner].split(b"/")
+        return shown(token[slot].decode("ascii", "replace"))
+
 
 def _resolve(raw, corner, elements: Records, faces: _FaceIndex, where, what):
     """OBJ indices (1-based, or negative counting back from the elements read
@@ -139,7 +152,6 @@ def _resolve(raw, corner, elements: Records, faces: _FaceIndex, where, what):
     if raw.shape[0] and raw.min() > 0:  # no relative indices: the usual case
         if raw.max() <= elements.count:  # all in range: no masks to build
             return raw - 1
-        read_so_far = None
         index = raw - 1
     else:
         face = faces.of_corner(corner)
@@ -147,12 +159,18 @@ def _resolve(raw, corner, elements: Records, faces: _FaceIndex, where, what):
         index = np.where(raw > 0, raw - 1, read_so_far + raw)
     bad = np.flatnonzero((raw == 0) | (index < 0) | (index >= elements.count))
     if bad.size:
-        at = int(bad[0])
-        if raw[at] < 0:
-            defined = f"{read_so_far[at]} defined so far"
-        else:
-            defined = f"{elements.count} defined"
-        problem = f"{what} index {raw[at]} out of range ({defined})"
-        raise where.error(faces.records, int(faces.of_corner(corner[at:at + 1])[0]),
-                          f"face {problem}")
+        raise _out_of_range(int(corner[bad[0]]), elements, faces, where, what)
     return index
+
+
+def _out_of_range(corner: int, elements: Records, faces: _FaceIndex, where, what) -> MeshError:
+    """The error for one corner's index, quoted as written: a huge one was
+    saturated when parsed (negative ones to +2**63 - 1 too)."""
+    written = faces.written(corner, 0 if what == "vertex" else 2)
+    row = int(faces.of_corner(np.array([corner]))[0])
+    if written.startswith("-"):
+        read_so_far = int(np.searchsorted(elements.lines, faces.records.lines[row]))
+        defined = f"{read_so_far} defined so far"
+    else:
+        defined = f"{elements.count} defined"
+    return where.error(faces.records, row, f"face {what} index {written} out of range ({defined})")
