@@ -65,6 +65,18 @@ def test_malformed_json_names_line_and_column(tmp_path):
     assert "line 4 column 3" in caught.value.message
 
 
+@pytest.mark.parametrize("text, expected", [
+    # json's own messages end in "at", for a position it would append: ours comes first.
+    (b'{"shading": "ph\x01ong"}', "line 1 column 16: invalid control character (U+0001) in a string "
+                                   "(write it as \\u0001)"),
+    (b'{"shading": "phong', "line 1 column 13: a string starts here and never ends (no closing quote)"),
+])
+def test_malformed_json_messages_read_to_the_end(tmp_path, text, expected):
+    with pytest.raises(SceneError) as caught:
+        load_scene(write(tmp_path / "bad.json", text))
+    assert caught.value.message == f"invalid JSON at {expected}"
+
+
 @pytest.mark.parametrize("literal", ["NaN", "Infinity", "-Infinity"])
 def test_non_finite_literal_refused_with_its_position(tmp_path, literal):
     text = '{"mesh": {"source": "NaN Infinity.obj"},\n "background": [0, ' + literal + ', 0]}'

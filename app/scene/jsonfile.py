@@ -75,6 +75,17 @@ def _number_reader(text: str, source: str, convert):
     return read
 
 
+def _decode_problem(error: json.JSONDecodeError) -> str:
+    """json's message, finished: two of them end in "at", meant to be
+    followed by the position that we give before them."""
+    if error.msg.startswith("Invalid control character"):
+        code = ord(error.doc[error.pos])
+        return f"invalid control character (U+{code:04X}) in a string (write it as \\u{code:04x})"
+    if error.msg.startswith("Unterminated string"):
+        return "a string starts here and never ends (no closing quote)"
+    return error.msg.removesuffix(" at")
+
+
 def parse_json(text: str, source: str) -> Any:
     """Parse JSON text; any problem is a SceneError naming line and column.
 
@@ -88,7 +99,8 @@ def parse_json(text: str, source: str) -> Any:
                           parse_int=_number_reader(text, source, int),
                           parse_float=_number_reader(text, source, float))
     except json.JSONDecodeError as e:
-        raise SceneError(source, "", f"invalid JSON at line {e.lineno} column {e.colno}: {e.msg}") from None
+        raise SceneError(source, "", f"invalid JSON at line {e.lineno} column {e.colno}: "
+                                     f"{_decode_problem(e)}") from None
     except RecursionError:
         raise SceneError(source, "", "invalid JSON: nested too deeply") from None
 
