@@ -43,14 +43,17 @@ RENDER_STEPS = ("reading the scene", "loading the mesh", "drawing", "writing the
 
 def run_render(argv: list[str]) -> int:
     from app.api import load_scene
-    from app.overrides import apply_overrides
+    from app.overrides import apply_overrides, check_scene_mesh
     from app.progress import Progress
     from app.render.headless import HeadlessRenderer
     from app.scene.png import write_png
 
     args = render_parser().parse_args(argv)
     with Progress("render", steps=RENDER_STEPS) as progress:
-        scene = apply_overrides(load_scene(args.scene), size=args.size, shading=args.shading,
+        scene = load_scene(args.scene)
+        if args.mesh is None:  # --mesh is checked as it is applied
+            check_scene_mesh(scene, args.scene)
+        scene = apply_overrides(scene, size=args.size, shading=args.shading,
                                 mesh=args.mesh, material=args.material)
         with HeadlessRenderer(scene.image.width, scene.image.height) as renderer:
             progress.next()

@@ -1,16 +1,20 @@
 """Command-line overrides (--size, --shading, --mesh, --material) applied to a
-loaded scene, each validated like the file's own fields."""
+loaded scene, each validated like the file's own fields; a mesh they name
+(or the scene names) is checked to be there before any work is done."""
 from __future__ import annotations
 
 import re
 from dataclasses import replace
 from pathlib import Path
 
+from app.mesh.errors import MeshError
+from app.mesh.load import check_source
 from app.messages import quoted
+from app.scene.checks import Where
 from app.scene.errors import SceneError
 from app.scene.io import load_preset
 from app.scene.model import SHADING_MODES, ImageSize, Scene
-from app.scene.validate import DEFAULT_MAX_SIZE
+from app.scene.validate import DEFAULT_MAX_SIZE, read_mesh_source
 
 # ASCII digits, at most 9: int() of thousands of digits fails (and any size
 # that long is out of range anyway).
@@ -28,8 +32,39 @@ def parse_size(text: str, limit: int) -> ImageSize:
 
 
 def mesh_source(text: str) -> str:
-    """A built-in name as it is; a path made absolute against the working folder."""
-    return text if text.startswith("builtin:") else str(Path(text).absolute())
+    """--mesh: read as a scene's mesh.source is (relative to the working
+    folder), and checked to name a mesh that is there."""
+    where = Where("--mesh")
+    source = read_mesh_source(text, where, Path.cwd())
+    _check_mesh(source, where)
+    return source
+
+
+def check_scene_mesh(scene: Scene, source: str) -> None:
+    """The mesh the scene names is there (one stat, or a known built-in), or
+    SceneError naming the scene file and mesh.source: a typo in a scene is
+    told as the scene's, and before any work."""
+    _check_mesh(scene.mesh.source, Where(source, "mesh.source"))
+
+
+def _check_mesh(source: str, where: Where) -> None:
+    try:
+        check_source(source)
+    except MeshError as exc:  # "/abs/m.obj: no such file", said where it was named
+        where.fail(str(exc))
+
+
+def material_preset(text: str):
+    """--material: a preset name or file, as a scene's material string is."""
+    if not text:  # "" would be looked up as the preset named ""
+        raise SceneError("--material", "", "expected a preset name or a preset .json file, "
+                                           "got an empty string")
+    try:
+        return load_preset(text)
+    except SceneError as exc:  # name the flag the user typed, not "<preset>"
+        if exc.source != "<preset>":
+            raise
+        raise SceneError("--material", exc.path, exc.message) from None
 
 
 def apply_overrides(scene: Scene, *, size: str | None = None, shading: str | None = None,
@@ -45,10 +80,5 @@ def apply_overrides(scene: Scene, *, size: str | None = None, shading: str | Non
     if mesh is not None:
         scene = replace(scene, mesh=replace(scene.mesh, source=mesh_source(mesh)))
     if material is not None:
-        try:
-            scene = replace(scene, material=load_preset(material))
-        except SceneError as exc:  # name the flag the user typed, not "<preset>"
-            if exc.source != "<preset>":
-                raise
-            raise SceneError("--material", exc.path, exc.message) from None
+        scene = replace(scene, material=material_preset(material))
     return scene

@@ -162,3 +162,49 @@ def test_the_command_modules_import_without_a_cycle():
             "assert 'app.cli' not in sys.modules, 'app.bench.cli imports app.cli'")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr
+
+
+KNOWN_BUILTINS = "builtin:plane, builtin:cube, builtin:torus, builtin:teapot, builtin:icosphere:N"
+
+
+@pytest.mark.parametrize("named, expected", [
+    ({"mesh": {"source": "missing.obj"}}, "s.json: mesh.source: {tmp}/missing.obj: no such file"),
+    ({"mesh": {"source": "builtin:nope"}}, f"s.json: mesh.source: builtin:nope: unknown built-in mesh "
+                                           f"(known: {KNOWN_BUILTINS})"),
+    ({"material": "missing.json"}, "s.json: material: {tmp}/missing.json: cannot read the file: "
+                                   "No such file or directory"),
+])
+def test_a_missing_file_a_scene_names_is_said_as_the_scene_s(tmp_path, capsys, monkeypatch, named, expected):
+    """Once only "/abs/missing.obj: no such file": which scene, which key?"""
+    write(tmp_path / "s.json", {**SMALL, **named})
+    monkeypatch.chdir(tmp_path)
+    code, err = run(capsys, "render", "s.json", "--out", "o.png")
+    assert (code, err) == (2, "lighting-explorer: " + expected.format(tmp=tmp_path) + "\n")
+    assert sorted(os.listdir(tmp_path)) == ["s.json"]
+
+
+@pytest.mark.parametrize("flags, expected", [
+    (["--mesh", ""], "--mesh: expected a .obj file path or builtin:NAME, got an empty string"),
+    (["--material", ""], "--material: expected a preset name or a preset .json file, got an empty string"),
+    (["--mesh", "missing.obj"], "--mesh: {tmp}/missing.obj: no such file"),
+    (["--mesh", "builtin:nope"], f"--mesh: builtin:nope: unknown built-in mesh (known: {KNOWN_BUILTINS})"),
+])
+@pytest.mark.parametrize("command", [["render", "s.json", "--out", "o.png"], ["s.json"], []])
+def test_mesh_and_material_flags_are_checked_first_in_every_command(tmp_path, capsys, monkeypatch,
+                                                                    command, flags, expected):
+    """--mesh "" once opened the working folder as a mesh; in the window command
+    a missing --mesh was only told after "no display to open a window on"."""
+    write(tmp_path / "s.json", SMALL)
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    code, err = run(capsys, *command, *flags)
+    assert (code, err) == (2, "lighting-explorer: " + expected.format(tmp=tmp_path) + "\n")
+    assert sorted(os.listdir(tmp_path)) == ["s.json"]
+
+
+def test_an_empty_material_in_a_scene_is_refused_as_such(tmp_path, capsys):
+    scene_file = write(tmp_path / "s.json", {**SMALL, "material": ""})
+    code, err = run(capsys, "render", str(scene_file), "--out", str(tmp_path / "o.png"))
+    assert (code, err) == (2, f"lighting-explorer: {scene_file}: material: expected a preset name, "
+                              "a preset file path or an object, got an empty string\n")

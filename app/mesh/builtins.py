@@ -20,14 +20,25 @@ TORUS_SEGMENTS, TORUS_SIDES = 64, 32
 
 def builtin_mesh(source: str) -> MeshData:
     """The mesh named by ``builtin:plane|cube|torus|teapot|icosphere:N``."""
-    name = source[len(PREFIX):] if source.startswith(PREFIX) else source
+    name = check_builtin(source)
     if name.startswith("icosphere:"):
         return icosphere(_icosphere_level(name, source))
-    makers = {"plane": plane, "cube": cube, "torus": torus, "teapot": _teapot}
-    if name not in makers:
-        known = ", ".join(PREFIX + n for n in (*makers, "icosphere:N"))
+    return {"plane": plane, "cube": cube, "torus": torus, "teapot": _teapot}[name]()
+
+
+def check_builtin(source: str) -> str:
+    """The name after ``builtin:``, or MeshError if it names no built-in;
+    nothing is built (the command line checks --mesh before anything else)."""
+    name = source[len(PREFIX):] if source.startswith(PREFIX) else source
+    if name.startswith("icosphere:"):
+        _icosphere_level(name, source)
+    elif name not in BUILTIN_NAMES:
+        known = ", ".join(PREFIX + n for n in (*BUILTIN_NAMES, "icosphere:N"))
         raise MeshError(source, f"unknown built-in mesh (known: {known})")
-    return makers[name]()
+    return name
+
+
+BUILTIN_NAMES = ("plane", "cube", "torus", "teapot")
 
 
 def _teapot() -> MeshData:

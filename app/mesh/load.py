@@ -9,7 +9,7 @@ from pathlib import Path
 from app.file_names import unusable_name
 from app.messages import quoted
 
-from .builtins import PREFIX, builtin_mesh
+from .builtins import PREFIX, builtin_mesh, check_builtin
 from .errors import MeshError
 from .foreign import FOREIGN_SUFFIXES, read_foreign
 from .limits import check_file_size
@@ -36,15 +36,43 @@ def read_mesh(source: str, crease_angle_deg: float = 180.0) -> MeshData:
     path = Path(source)
     if _is_dir(path, source):
         raise MeshError(source, "is a directory, not a mesh file")
-    suffix = path.suffix.lower()
+    suffix = _known_suffix(path, source)
     if suffix == ".obj":
         return parse_obj(_read_bytes(path, source), source, crease_angle_deg)
-    if suffix in FOREIGN_SUFFIXES:
-        _read_bytes(path, source)  # same clear message for a missing file
-        return read_foreign(path, source, crease_angle_deg)
-    known = ", ".join(sorted([".obj", *FOREIGN_SUFFIXES]))
-    kind = quoted(suffix) if suffix else "'(none)'"
-    raise MeshError(source, f"unsupported mesh file type {kind} (known: {known})")
+    _read_bytes(path, source)  # same clear message for a missing file
+    return read_foreign(path, source, crease_angle_deg)
+
+
+def check_source(source: str) -> None:
+    """MeshError for what read_mesh would refuse before reading a byte: an
+    unknown built-in, a name no file can have, a missing file, a folder, a
+    FIFO or device, an unknown file type. One stat, so that a typo is told
+    at once (before a window is opened); what the file holds is read_mesh's."""
+    if source.startswith(PREFIX):
+        check_builtin(source)
+        return
+    path = Path(source)
+    if _is_dir(path, source):
+        raise MeshError(source, "is a directory, not a mesh file")
+    _known_suffix(path, source)
+    try:
+        info = os.stat(path)
+    except FileNotFoundError:
+        raise MeshError(source, "no such file") from None
+    except OSError as exc:  # _is_dir has said why for most; a race for the rest
+        raise MeshError(source, f"cannot read file: {exc.strerror or exc}") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise MeshError(source, "is not a regular file")
+
+
+def _known_suffix(path: Path, source: str) -> str:
+    """The file's suffix, lower case, if a reader knows it; MeshError if not."""
+    suffix = path.suffix.lower()
+    if suffix != ".obj" and suffix not in FOREIGN_SUFFIXES:
+        known = ", ".join(sorted([".obj", *FOREIGN_SUFFIXES]))
+        kind = quoted(suffix) if suffix else "'(none)'"
+        raise MeshError(source, f"unsupported mesh file type {kind} (known: {known})")
+    return suffix
 
 
 def _check_crease(source: str, crease_angle_deg: float) -> None:

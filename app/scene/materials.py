@@ -21,10 +21,11 @@ from pathlib import Path
 from typing import Any
 
 from app import userdirs
-from app.messages import quoted
+from app.messages import quoted, shown
 
 from .checks import (Where, check_file_name, describe, read_number, read_object, read_string,
                      read_vector, read_whole)
+from .errors import SceneError
 from .jsonfile import dumps, read_json, write_atomic
 from .model import Material
 
@@ -124,10 +125,25 @@ def material_from_value(value: Any, where: Where, base_dir: Path) -> Material:
         return material_from_dict(value, where)
     if not isinstance(value, str):
         where.fail(f"expected a preset name, a preset file path or an object, got {describe(value)}")
+    if not value:  # else looked up as the preset named ""
+        where.fail("expected a preset name, a preset file path or an object, got an empty string")
     if looks_like_path(value):
         check_file_name(value, where)
-        return load_preset_file(base_dir / value)
+        return _preset_file_named(base_dir / value, where)
     return _named_preset(value, where)
+
+
+def _preset_file_named(path: Path, where: Where) -> Material:
+    """The preset file at `path`, which a scene names at `where`. A problem
+    with the file as a whole (missing, unreadable, not JSON) is said as the
+    scene's too: the typo may be in the scene. One inside the preset names
+    the preset's file and key, where it is to be fixed."""
+    try:
+        return load_preset_file(path)
+    except SceneError as exc:
+        if exc.path or exc.source != str(path):
+            raise
+        where.fail(f"{shown(exc.source)}: {exc.message}")
 
 
 def load_preset(name_or_path: str | os.PathLike) -> Material:
