@@ -208,3 +208,22 @@ def test_an_empty_material_in_a_scene_is_refused_as_such(tmp_path, capsys):
     code, err = run(capsys, "render", str(scene_file), "--out", str(tmp_path / "o.png"))
     assert (code, err) == (2, f"lighting-explorer: {scene_file}: material: expected a preset name, "
                               "a preset file path or an object, got an empty string\n")
+
+
+@pytest.mark.parametrize("size", [["--size", "-5x10"], ["--size=-5x10"], ["--size", "-.5x2"]])
+def test_a_size_starting_with_a_minus_gets_the_size_message(tmp_path, capsys, monkeypatch, size):
+    """argparse took "-5x10" for a flag: "argument --size: expected one argument"."""
+    write(tmp_path / "s.json", SMALL)
+    monkeypatch.chdir(tmp_path)
+    code, err = run(capsys, "render", "s.json", "--out", "o.png", *size)
+    value = size[-1].removeprefix("--size=")
+    assert (code, err) == (2, "lighting-explorer: --size: expected WIDTHxHEIGHT with whole numbers "
+                              f"from 1 to 16384, got '{value}'\n")
+
+
+def test_a_flag_with_its_value_missing_is_still_said_so(tmp_path, capsys, monkeypatch):
+    write(tmp_path / "s.json", SMALL)
+    monkeypatch.chdir(tmp_path)
+    code, err = run(capsys, "render", "s.json", "--size", "--out", "o.png")
+    assert (code, err) == (2, "lighting-explorer: argument --size: expected one argument "
+                              "(see lighting-explorer render --help)\n")
