@@ -8,6 +8,8 @@ import os
 import re
 import subprocess
 import sys
+import threading
+import time
 import tracemalloc
 import zlib
 
@@ -342,6 +344,55 @@ def test_a_scene_may_be_a_pipe(tmp_path):
         assert load_scene(fifo).image.width == 8
     finally:
         writer.wait(timeout=30)
+
+
+def test_a_fifo_nothing_writes_to_is_refused_not_waited_on_for_ever(tmp_path, monkeypatch):
+    """`render fifo` once blocked for ever in open(), waiting for a writer."""
+    from app.scene import jsonfile
+    monkeypatch.setattr(jsonfile, "PIPE_WRITER_WAIT_S", 0.2)
+    fifo = tmp_path / "scene.json"
+    os.mkfifo(fifo)
+    outcome = []
+
+    def load():
+        try:
+            load_scene(fifo)
+        except SceneError as exc:
+            outcome.append(str(exc))
+
+    reader = threading.Thread(target=load, daemon=True)  # daemon: a hang fails the test, not the run
+    reader.start()
+    reader.join(timeout=30)
+    assert not reader.is_alive(), "still waiting for a writer"
+    assert outcome == [f"{fifo}: cannot read the file: a pipe that no program wrote to within 0.2 s"]
+
+
+def test_a_pipe_whose_writer_is_slow_is_waited_for(tmp_path):
+    """`render <(make-scene)`: the writer holds the pipe from the start, and
+    may take its time; it is waited for, past PIPE_WRITER_WAIT_S too."""
+    from app.scene import jsonfile
+    read_end, write_end = os.pipe()
+
+    def write_late():
+        time.sleep(0.3)
+        os.write(write_end, json.dumps(SMALL).encode())
+        os.close(write_end)
+
+    writer = threading.Thread(target=write_late)
+    writer.start()
+    try:
+        with pytest.MonkeyPatch.context() as patch:
+            patch.setattr(jsonfile, "PIPE_WRITER_WAIT_S", 0.05)
+            assert load_scene(f"/dev/fd/{read_end}").image.width == 8
+    finally:
+        writer.join()
+        os.close(read_end)
+
+
+def test_a_device_is_never_read_as_a_scene():
+    with pytest.raises(SceneError) as caught:
+        load_scene("/dev/null")
+    assert str(caught.value) == "/dev/null: cannot read the file: not a regular file or a pipe"
 
 
 @pytest.mark.parametrize("material", ["a\0.json", "x/\0"])

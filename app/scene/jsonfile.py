@@ -12,6 +12,7 @@ import os
 import re
 import secrets
 import stat
+import time
 from pathlib import Path
 from typing import Any
 
@@ -120,12 +121,20 @@ def read_text(path: Path, source: str, regular_only: bool = False) -> str:
     return text.removeprefix("\ufeff")
 
 
+# How long a FIFO given as the scene may wait for a program to open it and
+# write: `render <(make-scene)` has its writer at once; a FIFO that nothing
+# writes to would otherwise be waited on for ever.
+PIPE_WRITER_WAIT_S = 10.0
+_PIPE_POLL_S = 0.05
+
+
 def _read_bounded(path: Path, source: str, regular_only: bool) -> bytes:
     """The file's bytes, refused unread when over MAX_JSON_BYTES.
 
-    regular_only: refuse a FIFO or device (a preset a scene names could be
-    /dev/tty, which would wait for ever); a scene given by the user may be
-    a pipe, as in `render <(make-scene)`.
+    regular_only: refuse a FIFO too (a preset a scene names could be one,
+    and a scene from a PNG found anywhere could name it); a scene given by
+    the user may be a pipe, as in `render <(make-scene)`. A device (/dev/tty
+    would wait for ever, /dev/zero never end) or a folder is never read.
     """
     try:
         # Non-blocking, so that opening a FIFO returns at once to be looked at.
@@ -139,13 +148,44 @@ def _read_bounded(path: Path, source: str, regular_only: bool) -> bytes:
             # One byte more than the size shows a file growing while read;
             # never ask for the limit itself, which read() would allocate.
             data = f.read(info.st_size + 1)
-    if not stat.S_ISREG(info.st_mode):
-        if regular_only:
-            raise SceneError(source, "", "cannot read the file: not a regular file")
-        with open(path, "rb") as pipe:  # opened again to wait for its writer
-            data = pipe.read(MAX_JSON_BYTES + 1)
+        elif stat.S_ISFIFO(info.st_mode) and not regular_only:
+            data = _read_pipe(f.fileno(), source)
+        else:
+            kind = "a regular file" if regular_only else "a regular file or a pipe"
+            raise SceneError(source, "", f"cannot read the file: not {kind}")
     check_json_size(len(data), source)
     return data
+
+
+def _read_pipe(fd: int, source: str) -> bytes:
+    """A pipe's bytes up to MAX_JSON_BYTES + 1, once a program writes to it.
+
+    Read without blocking, an empty read means that no program has the pipe
+    open for writing (yet): looked at again until PIPE_WRITER_WAIT_S. Once
+    one has (the read would block), it is waited for as any reader would.
+    """
+    deadline = time.monotonic() + PIPE_WRITER_WAIT_S
+    while True:
+        try:
+            first = os.read(fd, MAX_JSON_BYTES + 1)
+        except BlockingIOError:  # a writer holds it open, nothing written yet
+            first = b""
+            break
+        if first:
+            break
+        if time.monotonic() >= deadline:
+            raise SceneError(source, "", "cannot read the file: a pipe that no program wrote to "
+                                         f"within {PIPE_WRITER_WAIT_S:g} s")
+        time.sleep(_PIPE_POLL_S)
+    os.set_blocking(fd, True)
+    chunks, size = [first], len(first)
+    while size <= MAX_JSON_BYTES:
+        chunk = os.read(fd, MAX_JSON_BYTES + 1 - size)
+        if not chunk:
+            break
+        chunks.append(chunk)
+        size += len(chunk)
+    return b"".join(chunks)
 
 
 def read_json(path: str | os.PathLike, source: str | None = None, regular_only: bool = False) -> Any:
