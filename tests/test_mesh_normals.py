@@ -1,6 +1,8 @@
 """Computed vertex normals: angle weighting, welding, crease angle, degenerate faces."""
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -131,6 +133,27 @@ def test_corner_normals_at_huge_and_tiny_scales_match_unit_scale():
         scaled = corner_normals(positions * scale, faces)
         np.testing.assert_allclose(scaled.normals[scaled.group], unit.normals[unit.group],
                                    atol=1e-15)
+
+
+def test_denormal_coordinates_give_the_face_normal_without_warnings(tmp_path):
+    """1e-320 is denormal: rescaling it by 2**1062 in one multiply overflowed
+    (RuntimeWarnings, NaN normals: the triangle rendered ambient only)."""
+    text = "v -1e-320 -1e-320 0\nv 1e-320 -1e-320 0\nv 0 1e-320 0\nf 1 2 3\n"
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        mesh = read_mesh(write_obj(tmp_path, text))
+    np.testing.assert_array_equal(mesh.normals, [[0, 0, 1]] * 3)
+
+
+def test_a_face_tiny_beside_its_mesh_keeps_its_normal():
+    """Edges of 1e-170 beside a unit face: their cross product (1e-340) is zero
+    in float64 unless the face is scaled on its own."""
+    positions = np.array([[2, 0, 0], [3, 0, 0], [2, 1, 0], [0, 0, 0], [0, 1e-170, 0], [0, 0, 1e-170]])
+    faces = np.array([[0, 1, 2], [3, 4, 5]])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        normals = corner_normals(positions, faces)
+    np.testing.assert_array_equal(normals.normals[normals.group], [[[0, 0, 1]] * 3, [[1, 0, 0]] * 3])
 
 
 def test_inconsistently_oriented_neighbour_is_a_crease(tmp_path):

@@ -2,6 +2,7 @@
 in a float32 framebuffer (an 8-bit one would hide them)."""
 from __future__ import annotations
 
+import warnings
 from dataclasses import replace
 
 import numpy as np
@@ -177,6 +178,22 @@ def test_tiny_mesh_renders_as_a_unit_one(pool, tmp_path, normalize):
     a, b = finite_render(pool, big), finite_render(pool, small)
     assert np.abs(a - b).max() <= 1.0 / 255
     assert covered(a).mean() > 0.2
+
+
+def test_a_denormal_triangle_is_lit_as_a_small_one(pool, tmp_path):
+    """Coordinates of 1e-320 (denormal) once gave NaN normals and RuntimeWarnings:
+    the triangle was drawn ambient only, where one at 1e-30 is lit."""
+    triangle = np.array([[-1, -1, 0], [1, -1, 0], [0, 1, 0]], float)
+    pictures = []
+    for size in (1e-30, 1e-320):
+        path = write_obj(tmp_path / f"{size:g}.obj", triangle * size, np.array([[0, 1, 2]]))
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            pictures.append(finite_render(pool, PLANE.with_(mesh=MeshSpec(path), lights=(POINT,))))
+    lit, denormal = pictures
+    assert covered(lit).mean() > 0.1 and lit.max() > 2 * AMBIENT
+    # The same picture, but for the few bits a denormal coordinate has.
+    assert np.abs(denormal - lit).max() <= 1.0 / 255
 
 
 def test_zero_and_unnormalised_normals_in_a_file(pool, tmp_path):

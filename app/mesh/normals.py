@@ -80,20 +80,44 @@ _PLAIN_RANGE = (1e-100, 1e100)
 
 def face_geometry(positions: np.ndarray, faces: np.ndarray):
     """Unit face normals (zero for zero-area faces) and (F, 3) corner angles."""
-    largest = float(np.abs(positions).max()) if positions.size else 0.0
-    if largest and not _PLAIN_RANGE[0] < largest < _PLAIN_RANGE[1]:
-        # A power-of-two rescale is exact: same directions, same angles.
-        positions = positions * np.ldexp(1.0, -int(np.frexp(largest)[1]))
+    positions = _rescaled(positions)
     a, b, c = positions[faces[:, 0]], positions[faces[:, 1]], positions[faces[:, 2]]
     ab, bc, ca = b - a, c - b, a - c
     normal = cross(ab, -ca)
-    twice_area = length(normal)
+    squared = dot(normal, normal)
+    tiny = np.flatnonzero(squared < _SAFE_SQUARED[0])
+    if tiny.size:  # faces tiny beside the mesh (or of no area): their own scale
+        ab[tiny], bc[tiny], ca[tiny] = _face_scaled(ab[tiny], bc[tiny], ca[tiny])
+        normal[tiny] = cross(ab[tiny], -ca[tiny])
+        squared[tiny] = dot(normal[tiny], normal[tiny])
+    twice_area = np.sqrt(squared)
     unit = np.divide(normal, twice_area[:, None], out=np.zeros_like(normal),
                      where=twice_area[:, None] > 0)
     # |u x v| is twice the area at every corner, so atan2(2 area, u . v)
     # gives all three angles without two more cross products.
     dots = -np.stack([dot(ab, ca), dot(bc, ab), dot(ca, bc)], axis=1)
     return unit, np.arctan2(twice_area[:, None], dots)
+
+
+def _rescaled(positions: np.ndarray) -> np.ndarray:
+    """The positions scaled by a power of two to a largest coordinate in
+    [0.5, 1) when they are far from it: exact, same directions and angles.
+    ldexp scales in one step; multiplying by 2**1062 (for coordinates of
+    1e-320, denormal) would overflow to infinity first."""
+    largest = float(np.abs(positions).max()) if positions.size else 0.0
+    if not largest or _PLAIN_RANGE[0] < largest < _PLAIN_RANGE[1]:
+        return positions
+    return np.ldexp(positions, -int(np.frexp(largest)[1]))
+
+
+def _face_scaled(*edges: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Each face's edges scaled by a power of two to a largest component in
+    [0.5, 1), so that their cross product neither underflows nor loses its
+    direction (a face of edges 1e-170 in a mesh of size 1 has a cross
+    product of 1e-340, zero in float64). Zero edges stay zero."""
+    largest = np.max([np.abs(e).max(axis=1) for e in edges], axis=0)
+    exponent = np.where(largest > 0, np.frexp(largest)[1], 0)[:, None]
+    return tuple(np.ldexp(e, -exponent) for e in edges)
 
 
 def _sum_by(group: np.ndarray, angle: np.ndarray, face_normal: np.ndarray,
