@@ -53,12 +53,25 @@ def read_mesh(value: Any, where: Where, base_dir: Path) -> MeshSpec:
     })
 
 
+# The GPU draws in float32, which holds at most 3.4e38: a larger scale makes
+# the model-view matrix infinite there, and the mesh vanishes (or worse).
+MAX_SCALE = 1e38
+# The depth buffer's 24 bits: with far / near beyond 2**24, all but the
+# nearest part of the view rounds to the depth of "nothing drawn" (1.0).
+MAX_DEPTH_RATIO = 2.0 ** 24
+
+
+def _valid_scale(x: float) -> bool:
+    # A zero scale collapses the mesh and makes the normal matrix singular.
+    return x != 0.0 and abs(x) <= MAX_SCALE
+
+
 def read_transform(value: Any, where: Where) -> Transform:
     return read_record(value, where, Transform, {
         "translate": vec3(),
         "rotate_deg": vec3(),
-        # A zero scale collapses the mesh and makes the normal matrix singular.
-        "scale": vec3(lambda x: x != 0.0, "a non-zero number"),
+        "scale": vec3(_valid_scale, f"a non-zero number from -{MAX_SCALE:g} to {MAX_SCALE:g} "
+                                    "(the GPU's float32 holds no more than 3.4e+38)"),
     })
 
 
@@ -75,6 +88,9 @@ def read_camera(value: Any, where: Where) -> Camera:
 def _check_camera(camera: Camera, where: Where) -> None:
     if not camera.far > camera.near:
         where.key("far").fail(f"expected a number > near ({camera.near!r}), got {camera.far!r}")
+    if camera.far > camera.near * MAX_DEPTH_RATIO:
+        where.key("far").fail(f"expected a number at most near × 2^24 ({camera.near * MAX_DEPTH_RATIO!r}: "
+                              f"a 24-bit depth buffer resolves no wider range), got {camera.far!r}")
     if camera.eye == camera.target:
         where.key("target").fail("must differ from camera.eye")
     view = subtract(camera.target, camera.eye)
