@@ -8,6 +8,8 @@ import os
 import re
 import subprocess
 import sys
+import threading
+import time
 import tracemalloc
 import zlib
 
@@ -344,10 +346,115 @@ def test_a_scene_may_be_a_pipe(tmp_path):
         writer.wait(timeout=30)
 
 
+def test_a_fifo_nothing_writes_to_is_refused_not_waited_on_for_ever(tmp_path, monkeypatch):
+    """`render fifo` once blocked for ever in open(), waiting for a writer."""
+    from app.scene import jsonfile
+    monkeypatch.setattr(jsonfile, "PIPE_WRITER_WAIT_S", 0.2)
+    fifo = tmp_path / "scene.json"
+    os.mkfifo(fifo)
+    outcome = []
+
+    def load():
+        try:
+            load_scene(fifo)
+        except SceneError as exc:
+            outcome.append(str(exc))
+
+    reader = threading.Thread(target=load, daemon=True)  # daemon: a hang fails the test, not the run
+    reader.start()
+    reader.join(timeout=30)
+    assert not reader.is_alive(), "still waiting for a writer"
+    assert outcome == [f"{fifo}: cannot read the file: a pipe that no program wrote to within 0.2 s"]
+
+
+def test_a_pipe_whose_writer_is_slow_is_waited_for(tmp_path):
+    """`render <(make-scene)`: the writer holds the pipe from the start, and
+    may take its time; it is waited for, past PIPE_WRITER_WAIT_S too."""
+    from app.scene import jsonfile
+    read_end, write_end = os.pipe()
+
+    def write_late():
+        time.sleep(0.3)
+        os.write(write_end, json.dumps(SMALL).encode())
+        os.close(write_end)
+
+    writer = threading.Thread(target=write_late)
+    writer.start()
+    try:
+        with pytest.MonkeyPatch.context() as patch:
+            patch.setattr(jsonfile, "PIPE_WRITER_WAIT_S", 0.05)
+            assert load_scene(f"/dev/fd/{read_end}").image.width == 8
+    finally:
+        writer.join()
+        os.close(read_end)
+
+
+def test_a_device_is_never_read_as_a_scene():
+    with pytest.raises(SceneError) as caught:
+        load_scene("/dev/null")
+    assert str(caught.value) == "/dev/null: cannot read the file: not a regular file or a pipe"
+
+
 @pytest.mark.parametrize("material", ["a\0.json", "x/\0"])
 def test_a_nul_in_a_preset_path_is_a_scene_error(tmp_path, material):
-    with pytest.raises(SceneError, match="the name holds a NUL character"):
+    with pytest.raises(SceneError, match=r"^<scene>: material: .* can name no file: it holds a NUL character"):
         scene_from_dict({"material": material}, base_dir=tmp_path)
+
+
+# --- names no file can have -----------------------------------------------------
+
+NUL_REASON = "it holds a NUL character (U+0000)"
+SURROGATE_REASON = "it holds a lone surrogate (U+D800), which is not a character"
+UNUSABLE_NAMES = [("a\\u0000b.obj", NUL_REASON), ("a\\ud800b.obj", SURROGATE_REASON)]
+
+
+@pytest.mark.parametrize("command", [["render", "--out", "o.png"], ["sweep", "--vary", "shading=flat,phong",
+                                     "--out", "o.png"], ["export-glsl", "--out", "glsl"]])
+@pytest.mark.parametrize("spelled, reason", UNUSABLE_NAMES)
+def test_every_command_refuses_a_mesh_source_no_file_can_have(tmp_path, capsys, monkeypatch, command,
+                                                              spelled, reason):
+    """Once crashed render and sweep (ValueError: embedded null byte from os.stat,
+    UnicodeEncodeError); export-glsl said "NUL" for a surrogate too."""
+    from app.cli import main
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "n.json").write_text('{"mesh": {"source": "%s"}}' % spelled)
+    code = main([command[0], "n.json", *command[1:]])
+    err = capsys.readouterr().err
+    assert code == 2 and err == f'lighting-explorer: n.json: mesh.source: "{spelled}" can name no file: {reason}\n'
+    assert os.listdir(tmp_path) == ["n.json"]
+
+
+@pytest.mark.parametrize("spelled, reason", [("a\\u0000b.json", NUL_REASON), ("a\\ud800b.json", SURROGATE_REASON),
+                                             ("gold\\u0000", NUL_REASON)])
+def test_a_material_no_file_can_have_is_refused_for_what_it_holds(tmp_path, spelled, reason):
+    """A lone surrogate was once reported as a NUL character."""
+    path = tmp_path / "m.json"
+    path.write_text('{"material": "%s"}' % spelled)
+    with pytest.raises(SceneError) as caught:
+        load_scene(path)
+    assert str(caught.value) == f'{path}: material: "{spelled}" can name no file: {reason}'
+
+
+@pytest.mark.parametrize("read", [lambda name: load_mesh(name), lambda name: load_preset(name + ".json"),
+                                  lambda name: load_scene(name + ".png"), lambda name: load_scene(name + ".json")])
+def test_the_readers_name_a_lone_surrogate_as_such(read):
+    with pytest.raises((MeshError, SceneError), match=r"the name holds a lone surrogate \(U\+D800\)"):
+        read("a\ud800b")
+
+
+def test_a_scene_built_in_python_with_such_a_name_fails_in_the_mesh_loader_not_in_os_stat():
+    from app.render.renderer import file_identity
+    from app.scene.model import MeshSpec
+    assert file_identity(MeshSpec(source="a\0b.obj")) is None  # load_mesh then says why
+
+
+def test_a_name_in_bytes_that_are_not_utf8_still_names_its_file(tmp_path):
+    """Python spells such a name's bytes as surrogates U+DC80..U+DCFF (how it reads
+    argv and folders); a scene holding one, as a PNG of ours would, names the file."""
+    name = os.fsdecode(b"caf\xe9.obj")
+    (tmp_path / name).write_text(TRIANGLE)
+    scene = scene_from_dict({"mesh": {"source": name}}, base_dir=tmp_path)
+    assert load_mesh(scene.mesh.source).data.faces.shape == (1, 3)
 
 
 @pytest.mark.parametrize("size", ["9" * 5000 + "x10", "10x" + "9" * 5000, "١٠x١٠"])

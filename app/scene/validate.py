@@ -11,8 +11,8 @@ import os
 from pathlib import Path
 from typing import Any
 
-from .checks import (Where, choice, number, read_bool, read_list, read_record, read_string,
-                     read_whole, vec3)
+from .checks import (Where, check_file_name, choice, number, read_bool, read_list, read_record,
+                     read_string, read_whole, vec3)
 from .geometry import is_zero, parallel, subtract
 from .lighting import read_lighting
 from .materials import material_from_value
@@ -40,6 +40,7 @@ def read_mesh_source(value: Any, where: Where, base_dir: Path) -> str:
         return source  # the mesh loader knows the built-in names
     if not source:
         where.fail("expected a .obj file path or builtin:NAME, got an empty string")
+    check_file_name(source, where)
     # abspath, not resolve(): keep symlinked folders as the user named them.
     return os.path.abspath(base_dir / source)
 
@@ -52,12 +53,25 @@ def read_mesh(value: Any, where: Where, base_dir: Path) -> MeshSpec:
     })
 
 
+# The GPU draws in float32, which holds at most 3.4e38: a larger scale makes
+# the model-view matrix infinite there, and the mesh vanishes (or worse).
+MAX_SCALE = 1e38
+# The depth buffer's 24 bits: with far / near beyond 2**24, all but the
+# nearest part of the view rounds to the depth of "nothing drawn" (1.0).
+MAX_DEPTH_RATIO = 2.0 ** 24
+
+
+def _valid_scale(x: float) -> bool:
+    # A zero scale collapses the mesh and makes the normal matrix singular.
+    return x != 0.0 and abs(x) <= MAX_SCALE
+
+
 def read_transform(value: Any, where: Where) -> Transform:
     return read_record(value, where, Transform, {
         "translate": vec3(),
         "rotate_deg": vec3(),
-        # A zero scale collapses the mesh and makes the normal matrix singular.
-        "scale": vec3(lambda x: x != 0.0, "a non-zero number"),
+        "scale": vec3(_valid_scale, f"a non-zero number from -{MAX_SCALE:g} to {MAX_SCALE:g} "
+                                    "(the GPU's float32 holds no more than 3.4e+38)"),
     })
 
 
@@ -74,6 +88,9 @@ def read_camera(value: Any, where: Where) -> Camera:
 def _check_camera(camera: Camera, where: Where) -> None:
     if not camera.far > camera.near:
         where.key("far").fail(f"expected a number > near ({camera.near!r}), got {camera.far!r}")
+    if camera.far > camera.near * MAX_DEPTH_RATIO:
+        where.key("far").fail(f"expected a number at most near × 2^24 ({camera.near * MAX_DEPTH_RATIO!r}: "
+                              f"a 24-bit depth buffer resolves no wider range), got {camera.far!r}")
     if camera.eye == camera.target:
         where.key("target").fail("must differ from camera.eye")
     view = subtract(camera.target, camera.eye)
