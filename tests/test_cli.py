@@ -245,3 +245,14 @@ def test_a_flag_with_its_value_missing_is_still_said_so(tmp_path, capsys, monkey
     code, err = run(capsys, "render", "s.json", "--size", "--out", "o.png")
     assert (code, err) == (2, "lighting-explorer: argument --size: expected one argument "
                               "(see lighting-explorer render --help)\n")
+
+
+@pytest.mark.parametrize("argv", [["sweep", "s.json", "--vary", "shading=flat,phong", "--out", "o.png"],
+                                  ["export-glsl", "s.json", "--out", "glsl"]], ids=lambda argv: argv[0])
+def test_sweep_and_export_say_a_scene_s_missing_mesh_as_the_scene_s(tmp_path, capsys, monkeypatch, argv):
+    """The sweep once blamed the first --vary value, export-glsl named no scene."""
+    write(tmp_path / "s.json", {**SMALL, "mesh": {"source": "missing.obj"}})
+    monkeypatch.chdir(tmp_path)
+    code, err = run(capsys, *argv)
+    assert (code, err) == (2, f"lighting-explorer: s.json: mesh.source: {tmp_path}/missing.obj: no such file\n")
+    assert sorted(os.listdir(tmp_path)) == ["s.json"]

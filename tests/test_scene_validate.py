@@ -105,12 +105,12 @@ def test_message_is_the_documented_one_line():
     ({"transform": {"scale": [1, -1e308, 1]}}, "transform.scale[1]",
      "expected a non-zero number from -1e+38 to 1e+38 (the GPU's float32 holds no more than 3.4e+38), "
      "got -1e+308"),
-    ({"camera": {"near": 1e-300, "far": 1e300}}, "camera.far",
-     "expected a number at most near × 2^24 (1.6777216e-293: a 24-bit depth buffer resolves no wider "
-     "range), got 1e+300"),
-    ({"camera": {"near": 0.001, "far": 1e5}}, "camera.far",
-     "expected a number at most near × 2^24 (16777.216: a 24-bit depth buffer resolves no wider "
-     "range), got 100000.0"),
+    ({"camera": {"near": 1e-300, "far": 1e300}}, "camera.near",
+     "expected a number at least |target - eye| / 2^24 (1.7881393432617188e-07: a 24-bit depth buffer "
+     "tells nothing 3.0 away from the background with a nearer near plane), got 1e-300"),
+    ({"camera": {"near": 1e-8}}, "camera.near",
+     "expected a number at least |target - eye| / 2^24 (1.7881393432617188e-07: a 24-bit depth buffer "
+     "tells nothing 3.0 away from the background with a nearer near plane), got 1e-08"),
 ])
 def test_values_beyond_what_the_gpu_draws_are_refused_with_the_range(fragment, path, message):
     with pytest.raises(SceneError) as caught:
@@ -119,8 +119,9 @@ def test_values_beyond_what_the_gpu_draws_are_refused_with_the_range(fragment, p
 
 
 @pytest.mark.parametrize("fragment", [{"transform": {"scale": [1e38, -1e38, 1e-300]}},
-                                      {"camera": {"near": 1e-6, "far": 16.777216}},
-                                      {"camera": {"near": 1e30, "far": 1e37}}])
+                                      {"camera": {"near": 3.0 / 2 ** 24, "far": 1e300}},
+                                      {"camera": {"near": 0.001, "far": 1e5}},
+                                      {"camera": {"near": 1e30, "far": 1e37, "eye": [0, 0, 1e31]}}])
 def test_values_at_the_edge_of_what_the_gpu_draws_are_taken(fragment):
     load_scene(fragment)
 

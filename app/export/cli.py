@@ -18,10 +18,12 @@ def export_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser
 def run_export(args: argparse.Namespace) -> int:
     """Write the scene's program; SceneError (or MeshError) on bad input."""
     from app.api import load_scene
+    from app.overrides import check_scene_mesh
     from app.export.folder import InTheWay
     from app.export.glsl import export_glsl, load_scene_mesh
 
     scene = load_scene(args.scene)
+    check_scene_mesh(scene, args.scene)  # a missing mesh is told as the scene's
     mesh = load_scene_mesh(scene)
     try:
         export_glsl(scene, args.out, mesh)

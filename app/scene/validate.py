@@ -56,9 +56,12 @@ def read_mesh(value: Any, where: Where, base_dir: Path) -> MeshSpec:
 # The GPU draws in float32, which holds at most 3.4e38: a larger scale makes
 # the model-view matrix infinite there, and the mesh vanishes (or worse).
 MAX_SCALE = 1e38
-# The depth buffer's 24 bits: with far / near beyond 2**24, all but the
-# nearest part of the view rounds to the depth of "nothing drawn" (1.0).
-MAX_DEPTH_RATIO = 2.0 ** 24
+# The depth buffer's 24 bits: a point at distance d from the eye gets the
+# depth 1 - near / d (far barely matters), which rounds to the clear value
+# 1.0 of "nothing drawn" once d passes about near * 2**24: there the mesh
+# vanishes. Measured: the teapot 3 away is whole at near 1e-6, half gone at
+# 1e-7, gone at 1e-8, whatever far is (0.01 with far 1e300 draws exactly).
+DEPTH_STEPS = 2.0 ** 24
 
 
 def _valid_scale(x: float) -> bool:
@@ -88,9 +91,11 @@ def read_camera(value: Any, where: Where) -> Camera:
 def _check_camera(camera: Camera, where: Where) -> None:
     if not camera.far > camera.near:
         where.key("far").fail(f"expected a number > near ({camera.near!r}), got {camera.far!r}")
-    if camera.far > camera.near * MAX_DEPTH_RATIO:
-        where.key("far").fail(f"expected a number at most near × 2^24 ({camera.near * MAX_DEPTH_RATIO!r}: "
-                              f"a 24-bit depth buffer resolves no wider range), got {camera.far!r}")
+    reach = math.dist(camera.eye, camera.target)
+    if math.isfinite(reach) and reach > camera.near * DEPTH_STEPS:
+        where.key("near").fail(f"expected a number at least |target - eye| / 2^24 ({reach / DEPTH_STEPS!r}: "
+                               f"a 24-bit depth buffer tells nothing {reach!r} away from the background "
+                               f"with a nearer near plane), got {camera.near!r}")
     if camera.eye == camera.target:
         where.key("target").fail("must differ from camera.eye")
     view = subtract(camera.target, camera.eye)
