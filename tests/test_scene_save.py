@@ -128,3 +128,16 @@ def test_failed_write_leaves_no_file(tmp_path, monkeypatch):
     with pytest.raises(OSError):
         save_scene(Scene(), tmp_path / "s.json")
     assert os.listdir(tmp_path) == []
+
+
+def test_a_mesh_name_that_is_not_utf8_on_disk_saves_and_reads_back(tmp_path):
+    """Python spells such a name with lone surrogates, which UTF-8 cannot
+    hold: the save once raised UnicodeEncodeError; now they are JSON escapes."""
+    mesh = os.fsdecode(bytes(tmp_path) + b"/t\xffx.obj")
+    assert "\udcff" in mesh
+    with open(os.fsencode(mesh), "w") as f:
+        f.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    path = tmp_path / "s.json"
+    save_scene(Scene(mesh=MeshSpec(mesh)), path)
+    assert "\\udcff" in path.read_text(encoding="ascii", errors="strict")  # plain ASCII, the name escaped
+    assert load_scene(path).mesh.source == mesh

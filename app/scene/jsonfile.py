@@ -199,7 +199,15 @@ def read_json(path: str | os.PathLike, source: str | None = None, regular_only: 
 
 
 def _compact(value: Any) -> str:
-    return json.dumps(value, allow_nan=False, ensure_ascii=False, separators=(", ", ": "))
+    text = json.dumps(value, allow_nan=False, ensure_ascii=False, separators=(", ", ": "))
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        # A file name that is not UTF-8 on disk reaches Python as lone
+        # surrogates (\udc80-\udcff), which UTF-8 cannot hold: written as
+        # JSON escapes they read back as the same name.
+        text = json.dumps(value, allow_nan=False, ensure_ascii=True, separators=(", ", ": "))
+    return text
 
 
 def _member(value: Any) -> str:
