@@ -26,7 +26,7 @@ def test_emission_global_ambient_and_soft_edge_never_recompile(gl_context):
         state = UiState(scene=scene, settings=Settings(show_light=False, screenshot_dir="/tmp"))
 
         def draw(state):
-            view.draw(state, target.framebuffer, (0, 0, *SIZE))
+            view.draw(state, target.framebuffer, (0, 0, *SIZE), SIZE)
             return target.read()
 
         first = draw(state)

@@ -256,6 +256,31 @@ def test_msaa_and_resize_keep_the_view_beside_the_panels(tmp):
 
 
 @window_test
+def test_after_a_resize_the_screen_shows_the_whole_new_frame(tmp):
+    """Under llvmpipe the window is shown by a copy that keeps its buffer
+    (app.ui.window.present), and Mesa reads a window's new size only on a
+    swap: every frame after a resize was drawn into a buffer of the old size,
+    shown 320 px low at 500x400 and cut to 1280x720 when grown."""
+    from ui_support import on_x_screen
+
+    config = open_explorer()
+    try:
+        for size in ((500, 400), (1300, 900), (1280, 720)):
+            config.wnd.size = size
+            frames(config, 4)
+            drawn = screen_after_frame(config)  # the frame as GL drew it, top row first
+            shown = on_x_screen(config)
+            assert shown.shape == drawn.shape == (size[1], size[0], 3)
+            differ = np.abs(shown.astype(int) - drawn).max(axis=2) > 2
+            assert differ.mean() < 0.001, f"at {size} {differ.mean():.1%} of the screen is not the frame"
+            view = view_region(config, shown).astype(int)
+            background = np.round(np.asarray(config.state.scene.background) * 255)
+            assert (np.abs(view - background).max(axis=2) > 3).mean() > 0.05, f"no mesh on screen at {size}"
+    finally:
+        close_explorer(config)
+
+
+@window_test
 def test_idle_window_draws_rarely_and_wakes_on_input(tmp):
     import time
 

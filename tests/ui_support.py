@@ -289,3 +289,13 @@ class ScriptedWidgets:
 if __name__ == "__main__":  # the child process of window_test: module, test name, tmp folder
     module_name, test_name, folder = sys.argv[1:4]
     getattr(importlib.import_module(module_name), test_name).body(Path(folder))
+
+
+def on_x_screen(config) -> np.ndarray:
+    """The window as the X server shows it (row 0 at the top): what a user
+    sees, not the GL buffer that screen_after_frame reads."""
+    from PIL import ImageGrab
+    x, y = config.wnd.position
+    width, height = config.wnd.buffer_size
+    with ImageGrab.grab(xdisplay=os.environ["DISPLAY"]) as screen:
+        return np.asarray(screen.convert("RGB").crop((x, y, x + width, y + height)))

@@ -96,7 +96,7 @@ class AnalysisView:
         elif view_target:
             self.view.draw_scene(state, state.scene, screen, panes[0].viewport)
         else:
-            self.view.draw(state, screen, panes[0].viewport)
+            self.view.draw(state, screen, panes[0].viewport, layout.buffer_size)
         state = self._probe_panes(state, panes)
         self._draw_probe(state, screen, panes)
         self.ctx.enable_only(moderngl.NOTHING)

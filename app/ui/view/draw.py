@@ -109,17 +109,22 @@ class View3D:
         """Copy the view's picture into `viewport` of `screen` (one pass)."""
         self.blitter.copy(self._picture.resolved, self._picture.viewport, screen, tuple(viewport[:2]))
 
-    def draw(self, state: UiState, screen: moderngl.Framebuffer, viewport) -> None:
-        """Draw the scene (and markers) so that `screen` shows it in `viewport`
-        (the uncached path: straight into the window, every frame)."""
+    def draw(self, state: UiState, screen: moderngl.Framebuffer, viewport, screen_size) -> None:
+        """Draw the scene (and markers) so that `screen` (`screen_size` pixels)
+        shows it in `viewport` (the uncached path: straight into the window,
+        every frame)."""
         samples = state.settings.msaa_samples
         with self.timer.span("scene"):
             if samples:
-                target = self._msaa_target(screen.size, samples)
+                target = self._msaa_target(tuple(screen_size), samples)
                 target.framebuffer.clear(*self.clear_colour, 1.0)
                 self.draw_scene(state, state.scene, target.framebuffer, viewport)
-                # Resolving blit straight into the window: same size, one pass.
-                self.ctx.copy_framebuffer(screen, target.multisampled)
+                # Resolving blit straight into the window: same size, one pass
+                # (moderngl's copy takes the screen's size from when it was made).
+                if self.blitter.available:
+                    self.blitter.copy(target.multisampled, (0, 0, *screen_size), screen, (0, 0))
+                else:
+                    self.ctx.copy_framebuffer(screen, target.multisampled)
             else:
                 self.drop_msaa()
                 self.draw_scene(state, state.scene, screen, viewport)

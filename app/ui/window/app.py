@@ -276,6 +276,9 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.gui.on_resize(width, height)
         self.gui.screen_kept = False  # a resized buffer holds nothing of the last frame
         self.view.drop_msaa()
+        presenter = getattr(self, "presenter", None)  # a resize may come before __init__ made it
+        if presenter is not None:
+            presenter.refit()
 
     def on_close(self) -> None:
         self._persist(None)

@@ -60,6 +60,13 @@ class Layout:
         height = max(1.0, self.height - self.menu_height - self.status_height)
         return side, self.menu_height, max(1.0, self.width - side), height
 
+    @property
+    def buffer_size(self) -> tuple[int, int]:
+        """The window's framebuffer in pixels. Not the window framebuffer's
+        own `size`: moderngl reads that once, when the context is made."""
+        sx, sy = self.scale
+        return round(self.width * sx), round(self.height * sy)
+
     def viewport(self) -> tuple[int, int, int, int]:
         """The 3D view as a GL viewport: framebuffer pixels, origin bottom left."""
         x, y, w, h = self.view_rect

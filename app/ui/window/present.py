@@ -41,6 +41,16 @@ class CopyPresenter:
             log.info("no GLX_MESA_copy_sub_buffer: %s", exc)
             return None
 
+    def refit(self) -> None:
+        """After the window's size changed: one real swap (of the last frame,
+        already on screen). Mesa's software driver reads the window's size
+        again only when a swap invalidates its buffers, which the copy never
+        does: without this every frame after a resize is drawn into a buffer
+        of the old size and shown shifted by the difference in height (GL's
+        origin is the bottom left), or cut to the old size."""
+        from pyglet.gl import glx
+        glx.glXSwapBuffers(self._display, self._drawable)
+
     def present(self, size: tuple[int, int]) -> None:
         """Show the back buffer (`size`: its pixels) and take pending events."""
         self._copy(self._display, self._drawable, 0, 0, int(size[0]), int(size[1]))

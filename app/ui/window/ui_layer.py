@@ -83,6 +83,12 @@ def copy_draw_data(draw_data: imgui.ImDrawData) -> tuple[tuple, list[ListCopy]]:
     return header, [ListCopy(draw_list) for draw_list in draw_data.cmd_lists]
 
 
+def framebuffer_size(draw_data: imgui.ImDrawData) -> tuple[int, int]:
+    """The window's framebuffer in pixels, as ImGui draws for it this frame."""
+    size, scale = draw_data.display_size, draw_data.framebuffer_scale
+    return round(size.x * scale.x), round(size.y * scale.y)
+
+
 def identical(old, new) -> bool:
     """Two copies of draw data are byte for byte the same (the same picture,
     and the same answers about what their commands cover)."""
@@ -179,13 +185,14 @@ class UiLayer:
         there already), then what ImGui draws over the view. With `kept` (the
         screen still holds the last frame: app.ui.window.present) only what
         changed is written. True when the panels were rasterised anew."""
-        target = self._target(screen.size)
+        size = framebuffer_size(draw_data)  # screen.size is the window's size when the context was made
+        target = self._target(size)
         boxes = self._rasterise(draw_data, target)
         view = tuple(view_viewport)
         over_view = self._touches.get(view)
         if over_view is None:
             over_view = self._touches[view] = self.renderer.touches(draw_data, view)
-        for part in outside(view, screen.size):
+        for part in outside(view, size):
             for box in ([part] if not kept or boxes == "all" else [intersect(part, b) for b in boxes]):
                 if box is not None:
                     self.blitter.copy(target, box, screen, box[:2])
