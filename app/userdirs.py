@@ -52,6 +52,11 @@ def settings_path() -> Path:
     return config_dir() / "settings.json"
 
 
+def lab_text_path() -> Path:
+    """The shader lab's text when it differs from the exact function, kept for the next start."""
+    return config_dir() / "shader-lab.glsl"
+
+
 def user_presets_dir() -> Path:
     """Material presets the user saved (the window's Save preset puts them here)."""
     return config_dir() / "presets"

@@ -39,7 +39,7 @@ class LabHost:
         and measure it while the lab window is open."""
         now = time.monotonic() if now is None else now
         lab, variant = state.lab, Variant.of(state.scene)
-        if due(lab, now):
+        if lab.show and due(lab, now):  # a text kept from the last session waits for the lab to open
             build = self.lab.build(lab.current_text, variant)
             lab = compiled(lab, build.ok, build.messages)
         text = drawing_text(lab)

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from app.userdirs import (APP_FOLDER, config_dir, default_screenshots_dir, session_path,  # noqa: F401
-                          settings_path, user_presets_dir)
+from app.userdirs import (APP_FOLDER, config_dir, default_screenshots_dir, lab_text_path,  # noqa: F401
+                          session_path, settings_path, user_presets_dir)
 
 
 def ensure_parent(path: Path) -> None:

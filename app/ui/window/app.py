@@ -25,6 +25,7 @@ from app.ui.window.imgui_window import ImguiWindow
 from app.ui.view.input import MouseDrag, scroll
 from app.ui.window.layout import Layout
 from app.ui.analysis.plots import ImguiAnalysisWidgets, PlotContext
+from app.ui.lab.kept import kept_text
 from app.ui.state.session import Autosaver
 from app.ui.state.keys import key_command
 from app.ui.state.ui_state import OPEN, FrameStats, UiState
@@ -65,6 +66,7 @@ class Startup:
     state: UiState
     session: Autosaver
     settings: Autosaver
+    lab: Autosaver | None = None   # the shader lab's text (app.ui.lab.kept)
 
 
 class ExplorerWindow(moderngl_window.WindowConfig):
@@ -100,6 +102,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.world = WorldController(self.view, self.gui.renderer)
         self.pointer = (0.0, 0.0)
         self.session, self.settings_saver = self.startup.session, self.startup.settings
+        self.lab_saver = self.startup.lab
         self.layout = self._layout(self.startup.state.settings.side_width)
         self.state = self._with_mesh(self.startup.state)
         self.last_activity = time.perf_counter()
@@ -241,8 +244,12 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.state, self._stats_at = self.state.with_(stats=stats), now
 
     def _persist(self, now: float | None = None) -> None:
-        """Autosave the scene and settings when changed (every few seconds; now=None: at once)."""
-        for saver, value in ((self.session, self.state.scene), (self.settings_saver, self.state.settings)):
+        """Autosave the scene, the settings and the lab's text when changed
+        (every few seconds; now=None: at once)."""
+        kept = [(self.session, self.state.scene), (self.settings_saver, self.state.settings)]
+        if self.lab_saver is not None:
+            kept.append((self.lab_saver, kept_text(self.state.lab)))
+        for saver, value in kept:
             error = saver.maybe_save(value, now) if now is not None else saver.flush(value)
             if error:
                 self.state = self.state.report(error, True)

@@ -17,7 +17,9 @@ from app.render.context import ContextError
 from app.render.current import release_headless_current
 from app.scene.model import Scene
 from app.ui.state.actions import preset_choices
-from app.ui.state.paths import session_path, settings_path
+from app.ui.lab.kept import kept_text, read_kept, restored, write_kept
+from app.ui.lab.state import LabState
+from app.ui.state.paths import lab_text_path, session_path, settings_path
 from app.ui.state.session import Autosaver, load_session
 from app.ui.state.settings import load_settings, save_settings
 from app.ui.state.keys import key_of
@@ -39,11 +41,13 @@ def initial_state(scene_path: str | None, mesh: str | None, material: str | None
     saved, message = load_session(session_path())
     scene = load_scene(scene_path) if scene_path else (saved or Scene())
     scene = apply_overrides(scene, mesh=mesh, material=material)
+    lab_text, lab_message = read_kept(lab_text_path())
+    message = "; ".join(m for m in (message, lab_message) if m) or None
     own_file = scene_path and scene_path.lower().endswith(".json")
     status = Status(message, error=True) if message else Status(FIRST_HINT if saved is None else "")
     state = UiState(scene=scene, saved_scene=scene, settings=load_settings(settings_path()), presets=preset_choices(),
                     scene_path=os.path.abspath(scene_path) if own_file else None, status=status,
-                    messages=(status,) if status.text else ())
+                    messages=(status,) if status.text else (), lab=restored(LabState(), lab_text))
     return state, saved
 
 
@@ -83,7 +87,8 @@ def open_window(state: UiState, saved: Scene | None, size=None, visible: bool = 
 
     settings = state.settings
     startup = Startup(state, Autosaver(session_path(), saved=saved),
-                      Autosaver(settings_path(), write=save_settings, saved=settings))
+                      Autosaver(settings_path(), write=save_settings, saved=settings),
+                      Autosaver(lab_text_path(), write=write_kept, saved=kept_text(state.lab)))
     cls = window_class(startup)
     cls.window_size, cls.visible = tuple(size or settings.window_size or DEFAULT_SIZE), visible
     release_headless_current()  # a window's GLX context cannot become current over an EGL one
