@@ -113,6 +113,9 @@ class ImguiWidgets:
         self.rects: dict[str, tuple[float, float, float, float]] | None = None
         # Floating windows stay inside this (x, y, w, h); the window sets it each frame.
         self.area: tuple[float, float, float, float] | None = None
+        # The 3D view's (x, y, w, h): a window first shown centred is centred on it,
+        # clear of the panel column and its edge.
+        self.view_rect: tuple[float, float, float, float] | None = None
         self._submitted = False
         self.hide_tooltips = False  # the window sets it while a whole-window shot is pending
         self._docked: dict[str, tuple[float, float, float, float] | None] = {}  # title -> where placed
@@ -156,10 +159,21 @@ class ImguiWidgets:
         imgui.separator()
 
     def key_row(self, key, text):
-        """A key (or gesture) and what it does, the descriptions aligned."""
+        """A key (or gesture) and what it does, the descriptions aligned; a
+        description wider than the window can grow (the area) wraps."""
         imgui.text(key)
         imgui.same_line(KEY_COLUMN)
-        imgui.text(text)
+        imgui.push_text_wrap_pos(self._wrap_x())
+        imgui.text_unformatted(text)
+        imgui.pop_text_wrap_pos()
+
+    def _wrap_x(self) -> float:
+        """Where text wraps in the current window (window-local x): at the
+        widest the area lets it be, so a window at its natural size never wraps."""
+        if self.area is None:
+            return 0.0  # the window's own right edge
+        style = imgui.get_style()
+        return max(KEY_COLUMN + 80.0, self.area[2] - 2.0 * style.window_padding.x - style.scrollbar_size)
 
     def same_line(self):
         imgui.same_line()
@@ -275,7 +289,11 @@ class ImguiWidgets:
 
     def begin_window(self, title):
         """A closable floating window, first shown centred; (visible, still open)."""
-        centre = imgui.get_main_viewport().get_center()
+        if self.view_rect is None:
+            centre = imgui.get_main_viewport().get_center()
+        else:
+            x, y, w, h = self.view_rect
+            centre = (x + w / 2, y + h / 2)
         imgui.set_next_window_pos(centre, imgui.Cond_.appearing, (0.5, 0.5))
         self._limit_size()
         visible, still_open = imgui.begin(title, True, imgui.WindowFlags_.always_auto_resize)

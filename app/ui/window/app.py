@@ -148,7 +148,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def on_render(self, time_s: float, frame_time: float) -> None:
         self.gui.new_frame(frame_time)
         self.layout = self._layout(self.state.settings.side_width)
-        self.widgets.area = self.layout.float_area
+        self.widgets.area, self.widgets.view_rect = self.layout.float_area, self.layout.view_rect
         self.widgets.hide_tooltips = self.host.pending_capture is not None  # not in a whole-window shot
         before = self.state = self.host.poll_loading(self.state)
         state = draw_ui(before, self.layout, self.widgets)
