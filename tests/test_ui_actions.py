@@ -14,11 +14,11 @@ from app.scene.io import save_scene
 from app.scene.model import Material, MeshSpec, Scene
 from app.scene.png import write_png
 from app.ui.state.actions import apply_mesh_change, preset_choices, run_requests
-from app.ui.window.dialogs import in_window_dialog
+from app.ui.window.dialogs import in_window_dialog, relisted
 from app.ui.panels.dialogs import confirm_panel, path_dialog_panel
 from app.ui.panels.material import material_panel
 from app.ui.state.settings import Settings
-from app.ui.state.ui_state import CANCEL_LOAD, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, LoadProgress, MeshInfo, UiState
+from app.ui.state.ui_state import CANCEL_LOAD, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, LoadProgress, MeshInfo, Request, UiState
 from ui_support import ScriptedWidgets
 
 CUBE_OBJ = """v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1
@@ -216,6 +216,32 @@ def test_in_window_chooser_lists_folders_and_files(state, home):
     assert picked.dialog.name == "a.obj"
     opened = path_dialog_panel(picked, ScriptedWidgets(clicks={"Open"}))
     assert opened.dialog is None and opened.requests[-1].path == str(home / "a.obj")
+
+
+def chooser_frames(state, *clicks):
+    """One frame of the in-window chooser per click, the folder re-listed after each (as the window does)."""
+    for click in clicks:
+        state = path_dialog_panel(state, ScriptedWidgets(clicks={click}))
+        state = state.with_(dialog=relisted(state.dialog)) if state.dialog else state
+    return state
+
+
+def test_a_double_click_enters_a_folder_once_and_chooses_a_file(state, home):
+    """Its first click acts (a folder entered, a file picked); its second click
+    lands on the listing the first one made: on a folder's it does nothing, on
+    the file the first click picked it opens that file."""
+    (home / "sub" / "inner").mkdir(parents=True)
+    (home / "sub" / "files").mkdir()
+    (home / "sub" / "files" / "a.obj").write_text(CUBE_OBJ)
+    start = state.with_(settings=Settings(recent=(str(home / "sub" / "inner" / "x.obj"),)))
+    chooser = start.with_(dialog=in_window_dialog(start, "open_mesh"))
+    up = chooser_frames(chooser, "../", "double:../")
+    assert up.dialog.folder == str(home / "sub"), "a double click on ../ went up twice"
+    entered = chooser_frames(up, "files/##entry", "double:a.obj##entry")  # a.obj: under the pointer now
+    assert entered.dialog.folder == str(home / "sub" / "files") and entered.dialog.name == ""
+    assert entered.requests == ()
+    opened = chooser_frames(entered, "a.obj##entry", "double:a.obj##entry")
+    assert opened.dialog is None and opened.requests[-1] == Request(OPEN_MESH, str(home / "sub" / "files" / "a.obj"))
 
 
 def test_preset_round_trip_through_the_gui(state, home):

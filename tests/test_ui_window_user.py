@@ -321,6 +321,48 @@ def test_the_file_chooser_takes_enter_and_goes_into_a_typed_folder(tmp):
         close_explorer(config)
 
 
+def double_click(user: User, label: str) -> None:
+    """A real X double click (xdotool) at the middle of a widget, then the
+    frames ImGui needs to see its four button events one by one."""
+    x0, y0, x1, y1 = user.config.widgets.rects[label]
+    user.move((x0 + x1) / 2, (y0 + y1) / 2)
+    user.run("click", "--repeat", "2", "--delay", "60", "1", frames_after=8)
+
+
+@window_test
+def test_a_double_click_enters_a_folder_once_and_opens_a_file(tmp):
+    outer = tmp / "outer"
+    (outer / "inner").mkdir(parents=True)
+    (outer / "files").mkdir()
+    cube_obj(outer / "files" / "a.obj", 1.0)
+    (outer / "files" / "empty.obj").write_text("")
+    config = open_explorer()
+    # A slow software-GL frame must not split the double click into two clicks.
+    config.gui.io.mouse_double_click_time = 1.0
+    config.gui.io.mouse_single_click_delay = 1.5  # ImGui wants it longer than the double click
+    user = user_of(config)
+    try:
+        recent = (str(outer / "inner" / "earlier.json"),)  # the chooser opens in outer/inner
+        config.state = config.state.with_(settings=replace(config.state.settings, recent=recent))
+        x, y, w, h = config.layout.view_rect
+        user.move(x + w / 2, y + h / 2)
+        user.run("key", "ctrl+o", frames_after=4)
+        assert config.state.dialog.folder == str(outer / "inner")
+        double_click(user, "../")
+        assert config.state.dialog.folder == str(outer), "a double click on ../ went up more than once"
+        double_click(user, "files/##entry")  # the second row; in files/ a.obj is there
+        dialog = config.state.dialog
+        assert dialog.folder == str(outer / "files"), "a double click on files/ did not enter it once"
+        assert dialog.name == "", f"the double click's second click picked {dialog.name!r} in the new listing"
+        double_click(user, "a.obj##entry")
+        assert config.state.dialog is None, "a double click on a file did not open it"
+        frames_until(config, lambda: config.state.loading is None and not config.host.loading)
+        assert config.state.scene.mesh.source == str(outer / "files" / "a.obj"), config.state.status
+        assert config.state.mesh.triangles == 12
+    finally:
+        close_explorer(config)
+
+
 def label_in_view(config, label: str) -> str:
     """`label`, once the panel column is scrolled to show it (for User.click)."""
     from test_ui_window import bring_into_view

@@ -215,7 +215,8 @@ class Track:
 class ScriptedWidgets:
     """Widgets that play a user's edit: `edits` maps a label to the value the
     widget returns this frame (for a slider, a Track position or a typed value), `clicks` names the buttons (and selectables,
-    menu items) pressed. Everything else returns its input unchanged.
+    menu items) pressed; "double:" + a selectable's label is the second click of
+    a double click on it (the first is a plain click, a frame before). Everything else returns its input unchanged.
     `seen` lists every label drawn, in order."""
 
     def __init__(self, edits=None, clicks=()):
@@ -224,6 +225,7 @@ class ScriptedWidgets:
         self.width = 1000.0  # what avail_width reports
         self.selected_items = []  # menu items drawn checked
         self._last_edited = False
+        self._double_clicked = False
 
     def _value(self, label, value):
         self.seen.append(label)
@@ -264,7 +266,12 @@ class ScriptedWidgets:
     def committed(self): return self._last_edited  # a scripted edit is a whole drag and release
     def active(self): return False
     def button(self, label): self.seen.append(label); return label in self.clicks
-    def selectable(self, label, selected): self.seen.append(label); return label in self.clicks
+    def selectable(self, label, selected):
+        self.seen.append(label)
+        self._double_clicked = "double:" + label in self.clicks  # the second click of a double click
+        return label in self.clicks or self._double_clicked
+
+    def double_clicked(self): return self._double_clicked
     def begin_modal(self, title): self.seen.append(title); return True
     def close_modal(self): pass
     def escape_pressed(self): return "escape" in self.clicks

@@ -45,6 +45,7 @@ class Widgets(Protocol):
     def checkbox(self, label: str, value: bool, enabled: bool = True) -> bool: ...
     def button(self, label: str) -> bool: ...
     def selectable(self, label: str, selected: bool) -> bool: ...
+    def double_clicked(self) -> bool: ...            # the selectable just drawn took a double click's 2nd click
     def input_text(self, label: str, text: str) -> str: ...
     def submitted(self) -> bool: ...                 # Enter in the last input_text
     def input_int2(self, label: str, value: tuple[int, int]) -> tuple[int, int]: ...
@@ -114,6 +115,7 @@ class ImguiWidgets:
         # Floating windows stay inside this (x, y, w, h); the window sets it each frame.
         self.area: tuple[float, float, float, float] | None = None
         self._submitted = False
+        self._double_clicked = False
         self.hide_tooltips = False  # the window sets it while a whole-window shot is pending
         self._docked: dict[str, tuple[float, float, float, float] | None] = {}  # title -> where placed
         self._menus: set[str] = set()  # labels of the menu bar's menus
@@ -235,7 +237,15 @@ class ImguiWidgets:
     def selectable(self, label, selected):
         clicked, _ = imgui.selectable(label, selected)
         self._note(label)
+        left = int(imgui.MouseButton_.left)
+        # A selectable answers on release; the count of the clicks in a row outlives the release.
+        # Clicks pair up: the 2nd, 4th... of a quick run each end a double click.
+        in_a_row = imgui.get_io().mouse_clicked_last_count[left]
+        self._double_clicked = clicked and imgui.is_mouse_released(left) and in_a_row >= 2 and in_a_row % 2 == 0
         return clicked
+
+    def double_clicked(self):
+        return self._double_clicked
 
     def input_text(self, label, text):
         # The flag makes imgui answer True for Enter; the text follows every key anyway.

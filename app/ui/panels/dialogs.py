@@ -21,18 +21,28 @@ def chosen_path(dialog: PathDialog) -> str:
     return os.path.normpath(os.path.join(dialog.folder, name)) if name else dialog.folder
 
 
-def folder_list(dialog: PathDialog, ui: Widgets) -> PathDialog:
-    """Folders first (a click enters), then the files that fit (a click picks)."""
+def folder_list(dialog: PathDialog, ui: Widgets) -> tuple[PathDialog, bool]:
+    """(the dialog, whether a file was double-clicked: chosen as OK would).
+
+    Folders first (a click enters), then the files that fit (a click picks,
+    a double click chooses). The first click of a double click on a folder
+    has entered it, so the second one lands on the new listing, on whatever
+    row is under the pointer there: it does nothing."""
+    chosen = False
     if ui.begin_list("##entries", LIST_ROWS):
-        if ui.selectable("../", False):
+        if ui.selectable("../", False) and not ui.double_clicked():
             dialog = replace(dialog, folder=os.path.dirname(dialog.folder.rstrip(os.sep)) or os.sep)
         for entry in dialog.entries:
             label = entry.name + (os.sep if entry.is_dir else "")
-            if ui.selectable(f"{label}##entry", entry.name == dialog.name):
+            if not ui.selectable(f"{label}##entry", entry.name == dialog.name):
+                continue
+            if not ui.double_clicked():
                 dialog = (replace(dialog, folder=os.path.join(dialog.folder, entry.name), name="")
                           if entry.is_dir else replace(dialog, name=entry.name))
+            elif not entry.is_dir and entry.name == dialog.name:  # its first click picked this file
+                chosen = True
         ui.end_list()
-    return dialog
+    return dialog, chosen
 
 
 def path_dialog_panel(state: UiState, ui: Widgets) -> UiState:
@@ -46,13 +56,13 @@ def path_dialog_panel(state: UiState, ui: Widgets) -> UiState:
     ui.line(dialog.folder, dim=True)
     if dialog.extensions:
         ui.line("Showing " + ", ".join(dialog.extensions), dim=True)
-    dialog = folder_list(dialog, ui)
+    dialog, double_clicked_file = folder_list(dialog, ui)
     label = "Folder name" if dialog.mode == "folder" else "File name or path"
     dialog = replace(dialog, name=ui.input_text(label, dialog.name))
     entered = ui.submitted()  # Enter in the name field is the OK button
     if dialog.error:
         ui.text(dialog.error, error=True)
-    if ui.button(OK_LABELS[dialog.mode]) or entered:
+    if ui.button(OK_LABELS[dialog.mode]) or entered or double_clicked_file:
         if dialog.mode != "folder" and os.path.isdir(chosen_path(dialog)):  # a folder typed: go in
             state = state.with_(dialog=replace(dialog, folder=chosen_path(dialog), name=""))
         else:
