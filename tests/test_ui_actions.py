@@ -18,7 +18,7 @@ from app.ui.window.dialogs import in_window_dialog, relisted
 from app.ui.panels.dialogs import confirm_panel, path_dialog_panel
 from app.ui.panels.material import material_panel
 from app.ui.state.settings import Settings
-from app.ui.state.ui_state import CANCEL_LOAD, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, LoadProgress, MeshInfo, Request, UiState
+from app.ui.state.ui_state import CANCEL_LOAD, LOAD_PRESET, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, LoadProgress, MeshInfo, Request, UiState
 from ui_support import ScriptedWidgets
 
 CUBE_OBJ = """v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1
@@ -242,6 +242,59 @@ def test_a_double_click_enters_a_folder_once_and_chooses_a_file(state, home):
     assert entered.requests == ()
     opened = chooser_frames(entered, "a.obj##entry", "double:a.obj##entry")
     assert opened.dialog is None and opened.requests[-1] == Request(OPEN_MESH, str(home / "sub" / "files" / "a.obj"))
+
+
+def preset_combo(state) -> tuple[str, list[str]]:
+    """What the Material panel's Preset combo shows, and the names it lists."""
+    ui = ScriptedWidgets()
+    material_panel(state, ui)
+    return ui.combos["Preset"]
+
+
+def write_preset(path, name, ambient, diffuse, specular, shininess):
+    path.write_text(json.dumps({"name": name, "ambient": ambient, "diffuse": diffuse, "specular": specular,
+                                "shininess": shininess}))
+    return path
+
+
+def test_a_preset_loaded_from_a_file_shows_its_name_also_after_a_restart(home):
+    from app.ui.state.paths import session_path
+    from app.ui.window.main import initial_state
+
+    state, _ = initial_state(None, None, None)  # as the window starts
+    redish = write_preset(home / "redish.json", "redish", [0.2, 0, 0], [0.8, 0.1, 0.1], [0.5, 0.5, 0.5], 20)
+    for kind in (LOAD_PRESET, OPEN):  # Material -> Load preset..., and Ctrl+O or a drop
+        loaded = run(state, (kind, redish))
+        assert loaded.status.text == "Material: redish" and loaded.scene.material.name == "redish"
+        shown, listed = preset_combo(loaded)
+        assert shown == "redish", f"{kind}: the combo shows {shown!r} for a preset nobody edited"
+        assert listed[0] == "redish" and "emerald" in listed  # offered while it is the material
+    session_path().parent.mkdir(parents=True, exist_ok=True)
+    save_scene(loaded.scene, session_path())  # what the session keeps on exit
+    restarted, _ = initial_state(None, None, None)
+    assert restarted.scene.material == loaded.scene.material
+    assert preset_combo(restarted)[0] == "redish", "after a restart"
+    edited = material_panel(restarted, ScriptedWidgets({"Shininess α": 3.0}))
+    assert preset_combo(edited)[0] == "(edited)", "an edit drops the preset's name"
+
+
+def test_a_preset_file_named_as_a_listed_preset_shows_the_name_only_with_its_values(home):
+    """A copy of the listed gold is gold; another "gold" differs from the
+    preset the name stands for in the list: "(edited)", and picking gold in
+    the list gives the listed one."""
+    from app.scene.materials import load_preset
+    from app.ui.window.main import initial_state
+
+    state, _ = initial_state(None, None, None)
+    gold = load_preset("gold")
+    same = write_preset(home / "copy.json", "gold", list(gold.ambient), list(gold.diffuse), list(gold.specular),
+                        gold.shininess)
+    assert preset_combo(run(state, (LOAD_PRESET, same)))[0] == "gold"
+    other = run(state, (LOAD_PRESET, write_preset(home / "gold.json", "gold", [0, 0, 0], [1, 1, 0], [0, 0, 0], 5)))
+    shown, listed = preset_combo(other)
+    assert shown == "(edited)" and listed.count("gold") == 1
+    picked = run_requests(material_panel(other, ScriptedWidgets({"Preset": "gold"})), FakeHost())
+    assert picked.scene.material == gold and preset_combo(picked)[0] == "gold"
 
 
 def test_preset_round_trip_through_the_gui(state, home):

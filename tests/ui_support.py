@@ -224,6 +224,7 @@ class ScriptedWidgets:
         self.shortcuts = {}  # menu item label -> the shortcut shown beside it
         self.width = 1000.0  # what avail_width reports
         self.selected_items = []  # menu items drawn checked
+        self.combos = {}  # combo label -> (the option shown, the options listed)
         self._last_edited = False
         self._double_clicked = False
 
@@ -243,7 +244,10 @@ class ScriptedWidgets:
     def same_line(self): pass
     def tooltip(self, text): self.seen.append(("tooltip", text))
     def radio(self, label, options, current): return self._value(label, current)
-    def combo(self, label, options, current): return self._value(label, current)
+    def combo(self, label, options, current):
+        self.combos[label] = (current, list(options))  # what the closed combo shows, and its list
+        return self._value(label, current)
+
     def slider(self, label, value, lo, hi, fmt="%.3f", log=False):
         new = self._value(label, value)
         return new.value(lo, hi, fmt, log) if isinstance(new, Track) else new

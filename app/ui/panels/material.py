@@ -14,11 +14,24 @@ CUSTOM = "(edited)"
 TERMS = (("ambient", "Ambient ka"), ("diffuse", "Diffuse kd"), ("specular", "Specular ks"))
 
 
+def shown_preset(state: UiState) -> str:
+    """The material's preset name, or CUSTOM where the material is not that
+    preset: edited (an edit drops the name), or a listed name with other values
+    (a file of the same name from elsewhere). A preset from a file outside the
+    list (Load preset..., a drop, the session) keeps its name."""
+    material = state.scene.material
+    listed = dict(state.preset_materials).get(material.name)
+    if material.name is None or (listed is not None and replace(listed, name=material.name) != material):
+        return CUSTOM
+    return material.name
+
+
 def preset_picker(state: UiState, ui: Widgets) -> UiState:
-    """A combo over the shipped and the user's presets; picking one loads it."""
+    """A combo over the shipped and the user's presets, and the current
+    material's preset first when the list lacks it; picking one loads it."""
     names = [name for name, _ in state.presets]
-    current = state.scene.material.name if state.scene.material.name in names else CUSTOM
-    chosen = ui.combo("Preset", names if current != CUSTOM else [CUSTOM, *names], current)
+    current = shown_preset(state)
+    chosen = ui.combo("Preset", names if current in names else [current, *names], current)
     if chosen != current and chosen in names:
         state = state.ask(LOAD_PRESET, dict(state.presets)[chosen])
     if ui.button("Load preset..."):

@@ -12,7 +12,8 @@ from typing import Protocol
 
 from app.scene.io import list_presets, save_preset, save_scene
 from app.scene.materials import load_preset_file
-from app.scene.model import MeshSpec
+from app.scene.errors import SceneError
+from app.scene.model import Material, MeshSpec
 from app.ui.view import camera as orbit
 from app.ui.state.files import USER_ERRORS, open_file
 from app.ui.state.paths import user_presets_dir
@@ -50,6 +51,24 @@ def describe(exc: Exception) -> str:
 
 def preset_choices() -> tuple[tuple[str, str], ...]:
     return tuple((name, str(path)) for name, path in list_presets([user_presets_dir()]))
+
+
+def preset_materials(presets: tuple[tuple[str, str], ...]) -> tuple[tuple[str, Material], ...]:
+    """What each listed preset holds. A file that does not read is left out:
+    picking it says why."""
+    held = []
+    for name, path in presets:
+        try:
+            held.append((name, load_preset_file(Path(path))))
+        except SceneError:
+            continue
+    return tuple(held)
+
+
+def with_presets(state: UiState) -> UiState:
+    """`state` listing the presets as they are on disk now, with what they hold."""
+    presets = preset_choices()
+    return state.with_(presets=presets, preset_materials=preset_materials(presets))
 
 
 def with_suffix(path: str, suffix: str) -> str:
@@ -161,8 +180,8 @@ def save_preset_to(state: UiState, request: Request, host: Host) -> UiState:
         return pending
     material = replace(state.scene.material, name=Path(request.path).stem)
     save_preset(material, request.path)
-    return state.with_(scene=replace(state.scene, material=material),
-                       presets=preset_choices()).report(f"Saved preset {request.path}")
+    return with_presets(state.with_(scene=replace(state.scene, material=material))).report(
+        f"Saved preset {request.path}")
 
 
 def load_preset(state: UiState, request: Request, host: Host) -> UiState:

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from app.scene.model import Scene
+from app.scene.model import Material, Scene
 from app.ui.analysis.state import AnalysisState
 from app.ui.sweep.state import SweepState
 from app.ui.world.state import WorldState
@@ -125,6 +125,8 @@ class UiState:
     selected_light: int = 0
     tints: tuple[tuple[str, tuple[float, float, float]], ...] = ()  # last hue per colour, see colour.py
     presets: tuple[tuple[str, str], ...] = ()  # (name, path): shipped then the user's
+    # (name, material) of each listed preset that reads: tells a preset from an edit
+    preset_materials: tuple[tuple[str, Material], ...] = ()
     mesh: MeshInfo | None = None
     drafts: tuple[tuple[str, float], ...] = ()  # sliders applied on release, while dragged
     scene_path: str | None = None      # the scene file Ctrl+S writes

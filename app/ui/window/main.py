@@ -16,7 +16,7 @@ from app.overrides import apply_overrides
 from app.render.context import ContextError
 from app.render.current import release_headless_current
 from app.scene.model import Scene
-from app.ui.state.actions import preset_choices
+from app.ui.state.actions import with_presets
 from app.ui.state.paths import session_path, settings_path
 from app.ui.state.session import Autosaver, load_session
 from app.ui.state.settings import load_settings, save_settings
@@ -41,9 +41,9 @@ def initial_state(scene_path: str | None, mesh: str | None, material: str | None
     scene = apply_overrides(scene, mesh=mesh, material=material)
     own_file = scene_path and scene_path.lower().endswith(".json")
     status = Status(message, error=True) if message else Status(FIRST_HINT if saved is None else "")
-    state = UiState(scene=scene, saved_scene=scene, settings=load_settings(settings_path()), presets=preset_choices(),
-                    scene_path=os.path.abspath(scene_path) if own_file else None, status=status,
-                    messages=(status,) if status.text else ())
+    state = with_presets(UiState(scene=scene, saved_scene=scene, settings=load_settings(settings_path()),
+                                 scene_path=os.path.abspath(scene_path) if own_file else None, status=status,
+                                 messages=(status,) if status.text else ()))
     return state, saved
 
 
