@@ -215,7 +215,8 @@ class Track:
 class ScriptedWidgets:
     """Widgets that play a user's edit: `edits` maps a label to the value the
     widget returns this frame (for a slider, a Track position or a typed value), `clicks` names the buttons (and selectables,
-    menu items) pressed. Everything else returns its input unchanged.
+    menu items) pressed; "double:" + a selectable's label is the second click of
+    a double click on it (the first is a plain click, a frame before). Everything else returns its input unchanged.
     `seen` lists every label drawn, in order."""
 
     def __init__(self, edits=None, clicks=()):
@@ -223,7 +224,9 @@ class ScriptedWidgets:
         self.shortcuts = {}  # menu item label -> the shortcut shown beside it
         self.width = 1000.0  # what avail_width reports
         self.selected_items = []  # menu items drawn checked
+        self.combos = {}  # combo label -> (the option shown, the options listed)
         self._last_edited = False
+        self._double_clicked = False
 
     def _value(self, label, value):
         self.seen.append(label)
@@ -241,7 +244,10 @@ class ScriptedWidgets:
     def same_line(self): pass
     def tooltip(self, text): self.seen.append(("tooltip", text))
     def radio(self, label, options, current): return self._value(label, current)
-    def combo(self, label, options, current): return self._value(label, current)
+    def combo(self, label, options, current):
+        self.combos[label] = (current, list(options))  # what the closed combo shows, and its list
+        return self._value(label, current)
+
     def slider(self, label, value, lo, hi, fmt="%.3f", log=False):
         new = self._value(label, value)
         return new.value(lo, hi, fmt, log) if isinstance(new, Track) else new
@@ -264,7 +270,12 @@ class ScriptedWidgets:
     def committed(self): return self._last_edited  # a scripted edit is a whole drag and release
     def active(self): return False
     def button(self, label): self.seen.append(label); return label in self.clicks
-    def selectable(self, label, selected): self.seen.append(label); return label in self.clicks
+    def selectable(self, label, selected):
+        self.seen.append(label)
+        self._double_clicked = "double:" + label in self.clicks  # the second click of a double click
+        return label in self.clicks or self._double_clicked
+
+    def double_clicked(self): return self._double_clicked
     def begin_modal(self, title): self.seen.append(title); return True
     def close_modal(self): pass
     def escape_pressed(self): return "escape" in self.clicks
