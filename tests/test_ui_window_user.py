@@ -507,3 +507,65 @@ def test_compare_panes_frame_the_mesh_f12_saves_the_screen_and_phong_error_has_a
             f"Phong on a level-2 icosphere against the sphere should differ: {stats}"
     finally:
         close_explorer(config)
+
+
+def press_on_arrival(user: User, x: float, y: float, button: str = "1") -> None:
+    """Move onto (x, y) and press there in one xdotool call, so that both reach
+    the window in the same batch of events (one frame's), before ImGui has
+    seen the pointer there: what a quick user's drag of a window does."""
+    ox, oy = user.origin
+    user.run("mousemove", str(int(ox + x)), str(int(oy + y)), "mousedown", button)
+
+
+def drag_on_arrival(user: User, start, end, steps: int = 3) -> None:
+    press_on_arrival(user, *start)
+    for i in range(1, steps + 1):
+        user.move(start[0] + (end[0] - start[0]) * i / steps, start[1] + (end[1] - start[1]) * i / steps)
+    user.run("mouseup", "1")
+
+
+def assert_camera_kept(config, camera, unsaved: bool, what: str) -> None:
+    assert config.state.scene.camera == camera, f"{what} moved the main camera: eye {config.state.scene.camera.eye}"
+    assert config.state.unsaved == unsaved, f"{what} marked the scene changed"
+
+
+@window_test
+def test_a_press_that_arrives_with_the_pointer_on_a_window_is_the_windows_not_the_cameras(tmp):
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        x, y, w, h = config.layout.view_rect
+        user.move(x + w / 2, y + h / 2)
+        user.run("key", "r")
+        user.run("key", "F1", frames_after=4)
+        camera, unsaved = config.state.scene.camera, config.state.unsaved
+        hx, hy, _, _ = window_rect("Help")
+        away = (x + 20, y + h - 20)  # in the view, clear of every window
+        user.move(*away)
+        drag_on_arrival(user, (hx + 60, hy + 8), (hx + 160, hy + 120))
+        assert window_rect("Help")[:2] != (hx, hy), "the drag did not move the Help window: the test proves nothing"
+        assert_camera_kept(config, camera, unsaved, "dragging the Help window by its title")
+        hx, hy, hw, hh = window_rect("Help")
+        user.move(*away)  # back in the view, then the wheel on the window with the move
+        press_on_arrival(user, hx + hw / 2, hy + hh / 2, button="4")
+        assert_camera_kept(config, camera, unsaved, "the wheel over the Help window")
+
+        config.state = config.state.with_(show_help=False, world=config.state.world.with_(show=True))
+        config.world.widgets.rects = {}
+        frames(config, 3)
+        wx, wy, _, _ = window_rect("World view")
+        user.move(*away)
+        drag_on_arrival(user, (wx + 60, wy + 8), (wx - 100, wy - 60))
+        assert window_rect("World view")[:2] != (wx, wy), "the World view did not move: the test proves nothing"
+        assert_camera_kept(config, camera, unsaved, "dragging the World view by its title")
+        world = config.state.world
+        x0, y0, x1, y1 = config.world.widgets.rects["##world"]
+        user.move(*away)
+        drag_on_arrival(user, (x0 + 20, y1 - 20), (x0 + 80, y1 - 40))
+        assert config.state.world.yaw_deg != world.yaw_deg, "the drag did not orbit the World camera"
+        assert_camera_kept(config, camera, unsaved, "dragging on the World view's picture")
+
+        drag_on_arrival(user, away, (away[0] + 90, away[1] - 30))  # a press in the open view still orbits
+        assert config.state.scene.camera != camera, "a drag in the 3D view no longer orbits"
+    finally:
+        close_explorer(config)

@@ -271,6 +271,14 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def _modal_open(self) -> bool:
         return self.state.dialog is not None or self.state.confirm is not None
 
+    def _view_takes_pointer(self, x: float, y: float) -> bool:
+        """A press or the wheel at (x, y) is the 3D view's: in the view, no
+        modal open and ImGui not taking it there. ImGui is asked at (x, y),
+        not by want_capture_mouse, which is the last frame's: a press in the
+        same batch of events as the pointer's move onto a window would orbit
+        while ImGui drags the window (and one just off a window would be lost)."""
+        return self.layout.in_view(x, y) and not self._modal_open() and not self.gui.wants_press_at(x, y)
+
     def on_resize(self, width: int, height: int) -> None:
         self._active()
         self.gui.on_resize(width, height)
@@ -305,7 +313,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self._active()
         self.gui.on_mouse_press_event(x, y, button)
         self.pointer = (x, y)
-        if not self.gui.want_capture_mouse and self.layout.in_view(x, y) and not self._modal_open():
+        if self._view_takes_pointer(x, y):
             taken = self.gesture.press(self.state, self.layout, x, y, button, bool(self.wnd.modifiers.alt))
             if taken is not None:  # a probe or the wipe's divider, not the camera
                 self.state = taken
@@ -328,7 +336,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def on_mouse_scroll_event(self, x_offset, y_offset) -> None:
         self._active()
         self.gui.on_mouse_scroll_event(x_offset, y_offset)
-        if not self.gui.want_capture_mouse and self.layout.in_view(*self.pointer) and not self._modal_open():
+        if self._view_takes_pointer(*self.pointer):
             self.state = scroll(self.state, y_offset)
 
     def on_files_dropped_event(self, x, y, paths) -> None:

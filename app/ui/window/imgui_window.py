@@ -23,6 +23,9 @@
             if not self.gui.want_capture_mouse:
                 ...                # orbit the camera
 
+    (A press asks ``wants_press_at(x, y)`` instead: ``want_capture_mouse`` is
+    the last frame's, from before ImGui saw the pointer arrive.)
+
 Starting a window without ``run_window_config``'s blocking loop (tests, or
 any caller that wants to run N frames), under Xvfb with the pyglet backend:
 
@@ -86,6 +89,25 @@ def build_key_map(keys) -> dict:
     return key_map
 
 
+def window_at(x: float, y: float) -> bool:
+    """Whether a window ImGui drew in the last frame takes the mouse at (x, y):
+    ImGui's own hit test (FindHoveredWindowEx: the window's clipped outer
+    rect, widened for a resizable one's border grip), run now, between
+    frames, on the windows as the last frame left them."""
+    style = imgui.get_style()
+    touch = style.touch_extra_padding
+    regular = (touch.x, touch.y)
+    grip = (max(touch.x, style.window_border_hover_padding), max(touch.y, style.window_border_hover_padding))
+    fixed_size = imgui.WindowFlags_.no_resize | imgui.WindowFlags_.always_auto_resize
+    for window in imgui.get_current_context().windows:
+        if not window.active or window.hidden or window.flags & imgui.WindowFlags_.no_mouse_inputs:
+            continue  # not drawn last frame, or see-through (tooltips, the 3D view's gizmo layer)
+        pad = regular if window.flags & fixed_size else grip
+        if window.outer_rect_clipped.contains_with_pad(imgui.ImVec2(x, y), imgui.ImVec2(*pad)):
+            return True
+    return False
+
+
 def modifier_codes(keys) -> dict[str, set]:
     """The key codes of each modifier's keys, those the backend has."""
     codes = {}
@@ -122,8 +144,28 @@ class ImguiWindow:
 
     @property
     def want_capture_mouse(self) -> bool:
-        """True when ImGui uses the mouse (hovering or dragging a panel)."""
+        """True when ImGui uses the mouse (hovering or dragging a panel), as of
+        the last new_frame: for a press, ask wants_press_at."""
         return self.io.want_capture_mouse
+
+    def wants_press_at(self, x: float, y: float) -> bool:
+        """Whether ImGui takes a press (or the wheel) at (x, y): what
+        want_capture_mouse will say once ImGui has seen the pointer there.
+        want_capture_mouse itself is the last new_frame's, from where the
+        pointer was then: a press that comes in the same batch of events as
+        the pointer's move onto a window (or off one) reads the old answer."""
+        imgui.set_current_context(self.context)
+        asked = imgui.get_current_context().want_capture_mouse_next_frame
+        if asked != -1:  # a widget asked for the mouse (ImGuizmo over its handle)
+            return asked == 1
+        return self._keeps_mouse() or window_at(x, y)
+
+    def _keeps_mouse(self) -> bool:
+        """A popup is open (a click outside it only closes it), or a button
+        pressed on ImGui is still down (its drag goes on wherever the pointer is)."""
+        if len(imgui.get_current_context().open_popup_stack):
+            return True
+        return any(down and owned for down, owned in zip(self.io.mouse_down, self.io.mouse_down_owned))
 
     @property
     def want_capture_keyboard(self) -> bool:
