@@ -569,3 +569,38 @@ def test_a_press_that_arrives_with_the_pointer_on_a_window_is_the_windows_not_th
         assert config.state.scene.camera != camera, "a drag in the 3D view no longer orbits"
     finally:
         close_explorer(config)
+
+
+FLOATING_WINDOWS = {  # title: the state with it open
+    "World view": lambda s: s.with_(world=s.world.with_(show=True)),
+    "Code view": lambda s: s.with_(code=s.code.with_(show=True)),
+    "Shader lab": lambda s: s.with_(lab=s.lab.with_(show=True)),
+    "Sweep": lambda s: s.with_(sweep=s.sweep.with_(show=True)),
+    "Messages": lambda s: s.with_(show_messages=True),
+}
+
+
+@window_test
+def test_every_floating_window_dragged_past_the_edges_stays_inside_and_closable(tmp):
+    config = open_explorer()
+    user = user_of(config)
+    closed = config.state
+    try:
+        for title, opened in FLOATING_WINDOWS.items():
+            config.state = opened(closed)
+            frames(config, 3)
+            x, y, _, _ = window_rect(title)
+            user.drag((x + 60, y + 8), (x + 60 + 900, y + 8 + 700))  # by its title, down and right, far
+            assert window_rect(title)[:2] != (x, y), f"{title} did not move: the test proves nothing"
+            assert inside(window_rect(title), config.layout.float_area), \
+                f"{title} left the area between the menu bar and the status line: {window_rect(title)}"
+            config.state = closed
+            frames(config, 2)
+        for opened in FLOATING_WINDOWS.values():
+            config.state = opened(config.state)
+        frames(config, 3)
+        resize(config, (500, 400))
+        for title in FLOATING_WINDOWS:
+            assert inside(window_rect(title), config.layout.float_area), f"at 500x400 {title} is off the area"
+    finally:
+        close_explorer(config)

@@ -20,6 +20,8 @@ class CodeTools:
     def draw(self, state: UiState, layout: Layout) -> UiState:
         """Edits out of the lab's editor, compiled when due, then the code view
         of the program that now draws."""
+        for widgets in (self.lab_window.widgets, self.code_view.widgets):
+            widgets.area = layout.float_area  # their windows stay between menu bar and status line
         state = self.lab_window.draw(state, layout)
         state = self.lab_host.update(state, layout.viewport()[2:])
         return self.code_view.draw(state, layout)

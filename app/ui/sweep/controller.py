@@ -42,6 +42,7 @@ class SweepController:
         self.widgets = ImguiSweepWidgets()
 
     def frame(self, state: UiState, layout: Layout) -> UiState:
+        self.widgets.area = layout.float_area  # its window stays between menu bar and status line
         state = sweep_window(state, self.widgets, layout)
         setup = state.sweep
         if setup.command == START:

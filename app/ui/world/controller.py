@@ -29,6 +29,7 @@ class WorldController:
 
     def frame(self, state: UiState, layout: Layout) -> UiState:
         gizmo.begin_frame()
+        self.widgets.area = layout.float_area  # its window stays between menu bar and status line
         _, _, width, height = layout.viewport()
         self.main_aspect = width / height
         state = world_window(state, self.widgets, layout, self._render)

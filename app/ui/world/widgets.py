@@ -51,12 +51,16 @@ class ImguiWorldWidgets(ImguiAnalysisWidgets):
         self._orbiting = False
 
     def begin_world(self, title, rect):
-        """A movable, resizable, closable window; not movable by a drag on its picture."""
+        """A movable, resizable, closable window, kept inside `area` as every
+        floating window (its close button stays on screen); not movable by a
+        drag on its picture."""
         x, y, w, h = rect
         imgui.set_next_window_pos((x, y), imgui.Cond_.first_use_ever)
         imgui.set_next_window_size((w, h), imgui.Cond_.first_use_ever)
+        self._limit_size()
         flags = imgui.WindowFlags_.no_move if self._over_picture else 0
         visible, still_open = imgui.begin(title, True, flags | imgui.WindowFlags_.no_scrollbar)
+        self._keep_inside()
         return visible, bool(still_open)
 
     def picture_size(self):
