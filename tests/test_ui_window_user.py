@@ -571,6 +571,20 @@ def test_a_press_that_arrives_with_the_pointer_on_a_window_is_the_windows_not_th
         close_explorer(config)
 
 
+def close_button(title: str) -> tuple[float, float]:
+    """The middle of the window's close button, as ImGui places it: the
+    title bar's right end, less the frame padding and half a line."""
+    from imgui_bundle import imgui
+    bar = imgui.internal.find_window_by_name(title).title_bar_rect()
+    return bar.max.x - imgui.get_style().frame_padding.x - imgui.get_font_size() / 2, (bar.min.y + bar.max.y) / 2
+
+
+def drawn(title: str) -> bool:
+    from imgui_bundle import imgui
+    found = imgui.internal.find_window_by_name(title)
+    return found is not None and found.active
+
+
 FLOATING_WINDOWS = {  # title: the state with it open
     "World view": lambda s: s.with_(world=s.world.with_(show=True)),
     "Code view": lambda s: s.with_(code=s.code.with_(show=True)),
@@ -594,6 +608,9 @@ def test_every_floating_window_dragged_past_the_edges_stays_inside_and_closable(
             assert window_rect(title)[:2] != (x, y), f"{title} did not move: the test proves nothing"
             assert inside(window_rect(title), config.layout.float_area), \
                 f"{title} left the area between the menu bar and the status line: {window_rect(title)}"
+            user.move(*close_button(title))
+            user.run("click", "1", frames_after=4)
+            assert not drawn(title), f"{title}'s close button did not close it"
             config.state = closed
             frames(config, 2)
         for opened in FLOATING_WINDOWS.values():
