@@ -60,6 +60,27 @@ def test_menu_shows_the_tables_keys_and_runs_their_commands():
     assert menu_panel(state, ScriptedWidgets(clicks={"Keys and mouse"})).show_help
 
 
+WINDOW_ITEMS = {  # the View menu's item for each window: whether the state shows it
+    "Analysis window": lambda s: s.analysis.show_window,
+    "World view": lambda s: s.world.show,
+    "Sweep...": lambda s: s.sweep.show,
+    "Code view": lambda s: s.code.show,
+    "Shader lab": lambda s: s.lab.show,
+}
+
+
+def test_each_windows_menu_item_is_checked_while_it_is_open_and_closes_it():
+    state = UiState(scene=Scene())
+    for label, shown in WINDOW_ITEMS.items():
+        ui = ScriptedWidgets(clicks={label})
+        opened = menu_panel(state, ui)
+        assert shown(opened) and label not in ui.selected_items, label
+        ui = ScriptedWidgets(clicks={label})
+        closed = menu_panel(opened, ui)
+        assert label in ui.selected_items, f"{label} is not checked while its window is open"
+        assert not shown(closed), f"{label} does not close its window ({ui.seen[-12:]})"
+
+
 def test_help_lists_every_binding_and_gesture():
     ui = ScriptedWidgets()
     help_panel(UiState(scene=Scene(), show_help=True), ui)

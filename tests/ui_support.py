@@ -275,6 +275,9 @@ class ScriptedWidgets:
     def begin_menu(self, label): self.seen.append(label); return True
     def end_menu(self): pass
     def menu_item(self, label, shortcut="", enabled=True, selected=False):
+        if not enabled:  # drawn greyed: a click cannot reach it
+            self.seen.append(("disabled", label))
+            return False
         self.seen.append(label)
         if selected:
             self.selected_items.append(label)

@@ -67,10 +67,11 @@ def view_menu(state: UiState, ui: Widgets) -> UiState:
     ui.separator()
     state = analysis_menu_items(state, ui)
     ui.separator()
-    if ui.menu_item("World view", enabled=not state.world.show):
-        state = state.with_(world=state.world.with_(show=True))
-    if ui.menu_item("Sweep...", enabled=not state.sweep.show):
-        state = state.with_(sweep=state.sweep.with_(show=True))
+    # A window's item is checked while it is open and closes it, as the Analysis window's.
+    if ui.menu_item("World view", selected=state.world.show):
+        state = state.with_(world=state.world.with_(show=not state.world.show))
+    if ui.menu_item("Sweep...", selected=state.sweep.show):
+        state = state.with_(sweep=state.sweep.with_(show=not state.sweep.show))
     state = code_menu_items(state, ui)
     ui.end_menu()
     return state
