@@ -73,6 +73,58 @@ def test_the_listing_shows_the_labs_function_when_it_draws():
     assert "0.5 * sum" in listing.text and listing.text.endswith(text.rstrip("\n"))
 
 
+def every_variant():
+    """Each shading mode, one- and two-sided, with every light type, with no option,
+    each option or mistake alone, and all of them: every define a prelude can hold."""
+    from app.render.variant import option_defines
+    from app.scene.model import MISTAKES, Lighting
+    everything = Lighting(specular="blinn", viewer="infinite", ambient_attenuated=True, output="srgb",
+                          dither=True, mistakes=MISTAKES)
+    lights = (Light(), Light(type="directional"), replace(Light(type="spot"), edge_deg=4.0))
+    for shading in ("flat", "gouraud", "phong"):
+        options = option_defines(Scene(shading=shading, lighting=everything, lights=lights))
+        for two_sided in (False, True):
+            for chosen in ((), options, *((o,) for o in options)):
+                yield Variant(shading, two_sided, ("point", "directional", "spot"), chosen)
+
+
+@pytest.fixture
+def imgui_fonts():
+    """A bare ImGui context (no window: the atlas reads font files on the CPU)."""
+    from imgui_bundle import imgui
+
+    from app.ui.code import fonts
+    context = imgui.create_context()
+    yield imgui
+    fonts._fonts.pop(id(context), None)  # the next context may get this one's address
+    imgui.destroy_context(context)
+
+
+def missing_glyphs(font, text: str) -> set[str]:
+    """The characters of `text` that `font` would draw as its fallback (a line break is no glyph)."""
+    return {c for c in set(text) - {"\n"} if not font.is_glyph_in_font(ord(c))}
+
+
+def test_every_character_of_the_shown_glsl_has_a_glyph_in_the_editors_font(imgui_fonts):
+    """The Code view's listing (every variant, every stage) and the Shader lab's text are drawn
+    in code_font(); a character it lacks shows as a replacement box (the ⊙ once did)."""
+    from app.ui.code.fonts import code_font
+    from app.ui.window.style import FONT_SIZE, font_path
+    font = code_font()
+    assert font is not None, "Inconsolata is missing from imgui_bundle's assets"
+    texts = {"shader lab": exact_lighting()}
+    reasons = set()
+    for variant in every_variant():
+        listing = program_listing(variant, shader_source(LIGHTING_INCLUDE))
+        texts[f"code view {variant}"] = listing.text
+        reasons |= {d.reason for d in listing.defines}
+    for name, text in texts.items():
+        assert not missing_glyphs(font, text), (name, missing_glyphs(font, text))
+    # The reasons beside the listing are drawn in the UI font (Roboto).
+    ui_font = imgui_fonts.get_io().fonts.add_font_from_file_ttf(font_path(), FONT_SIZE)
+    assert not missing_glyphs(ui_font, "".join(reasons))
+
+
 # -- the uniform table -------------------------------------------------------------
 
 def frame_values(scene, size=(320, 240)):

@@ -6,8 +6,9 @@
 // function: e.g. point_light(0, P, N, V) + spot_light(1, P, N, V)) and
 // HAS_POINT / HAS_DIRECTIONAL / HAS_SPOT, so a program carries only the code
 // its scene's lights use.
-// Material and light colours arrive premultiplied (kd⊙Ld, ks⊙Ls per light, and
-// the summed ambient Σ ka⊙La), computed in float64 on the CPU.
+// Material and light colours arrive premultiplied (kd*Ld, ks*Ls per light, and
+// the summed ambient Σ ka*La), computed in float64 on the CPU. Here, as in GLSL,
+// vec3 * vec3 is component-wise (the circled dot of docs/lighting-model.md).
 //
 // Options beyond the lecture and classic mistakes (spec: "Options beyond the
 // lecture", "Classic mistakes, on purpose") are defines, each guarding only its
@@ -22,13 +23,13 @@ const float DEGENERATE_LENGTH = 1e-12;
 // Floor of the attenuation denominator: with a = 0 at d = 0 the light saturates.
 const float MIN_ATTENUATION_DENOMINATOR = 1e-30;
 
-uniform vec3 u_ambient;                      // emission + ka⊙global_ambient + Σ ka⊙La (unless attenuated)
+uniform vec3 u_ambient;                      // emission + ka*global_ambient + Σ ka*La (unless attenuated)
 #ifdef AMBIENT_ATTENUATED
-uniform vec3 u_light_ambient[NUM_LIGHTS];    // ka⊙La, inside att·spot·(…)
+uniform vec3 u_light_ambient[NUM_LIGHTS];    // ka*La, inside att·spot·(…)
 #endif
 uniform float u_shininess;                   // α
-uniform vec3 u_light_diffuse[NUM_LIGHTS];    // kd⊙Ld
-uniform vec3 u_light_specular[NUM_LIGHTS];   // ks⊙Ls
+uniform vec3 u_light_diffuse[NUM_LIGHTS];    // kd*Ld
+uniform vec3 u_light_specular[NUM_LIGHTS];   // ks*Ls
 #if defined HAS_POINT || defined HAS_SPOT
 uniform vec3 u_light_position[NUM_LIGHTS];   // eye space
 uniform vec3 u_light_attenuation[NUM_LIGHTS]; // (a, b, c)
@@ -88,7 +89,7 @@ vec3 diffuse_specular(int i, vec3 N, vec3 L, vec3 V) {
 #endif
 }
 #else
-// kd⊙Ld·(N·L) + ks⊙Ls·(R·V)^α, the specular only on the lit side. N, L, V unit.
+// kd*Ld·(N·L) + ks*Ls·(R·V)^α, the specular only on the lit side. N, L, V unit.
 vec3 diffuse_specular(int i, vec3 N, vec3 L, vec3 V) {
     float n_dot_l = dot(N, L);
     if (n_dot_l <= 0.0) return vec3(0.0);
