@@ -41,6 +41,7 @@ class TableWidgets(ScriptedWidgets):
     """ScriptedWidgets with the code view's table and formula."""
 
     def begin_table(self, label, columns): self.seen.append(label); return True
+    def matrix(self, label, lines): self.seen.append(("matrix", label, tuple(lines)))
     def next_cell(self): pass
     def end_table(self): pass
     def formula(self, latex, text): self.seen.append(("formula", text))
@@ -146,6 +147,21 @@ def test_rows_list_every_array_entry_and_only_scene_values_are_editable():
     # shown as the matrix (rows), though uploaded column-major
     matrix = np.array(rows["u_model_view"].value).reshape(4, 4)
     assert matrix[3].tolist() == [0.0, 0.0, 0.0, 1.0] and matrix[2, 3] != 0.0
+
+
+def test_a_matrix_is_drawn_one_line_per_row_its_columns_aligned():
+    scene = two_light_scene()
+    ui = TableWidgets()
+    uniform_table(UiState(scene=scene), uniform_rows(frame_values(scene), scene), ui)
+    matrices = {seen[1]: seen[2] for seen in ui.seen if isinstance(seen, tuple) and seen[0] == "matrix"}
+    assert set(matrices) == {"u_model_view", "u_projection", "u_normal_matrix"}
+    model_view = matrices["u_model_view"]
+    assert len(model_view) == 4 and len(matrices["u_normal_matrix"]) == 3
+    assert len({len(line) for line in model_view}) == 1          # right-aligned columns
+    values = np.array([[float(v) for v in line.split()] for line in model_view])
+    rows = {row.label: row for row in uniform_rows(frame_values(scene), scene)}
+    assert np.allclose(values, np.array(rows["u_model_view"].value).reshape(4, 4), atol=5e-5)
+    assert "-0.0000" not in "".join(model_view)
 
 
 def test_a_drag_on_a_scene_value_edits_the_scene_and_the_uniform_follows():

@@ -138,6 +138,30 @@ def test_code_view_shows_the_frames_program_and_its_values_drag(tmp):
         close_explorer(config)
 
 
+@window_test
+def test_code_view_matrices_show_one_line_per_row_inside_their_column_at_the_default_size(tmp):
+    """At 1280x720 each row of u_model_view and u_projection once wrapped onto two lines."""
+    from app.ui.code.fonts import CODE_FONT_SIZE
+
+    config = open_explorer()   # 1280x720, the first start's size
+    try:
+        assert tuple(config.wnd.size) == (1280, 720)
+        config.state = config.state.with_(code=config.state.code.with_(show=True))
+        frames(config, 3)
+        view = config.code_tools.code_view
+        view.widgets.rects = {}
+        frames(config, 2)
+        rects = view.widgets.rects
+        column_right = rects["##u_shininess"][2] + 1.0   # a drag of width -1 fills the value column but 1 px
+        for name, rows in (("u_model_view", 4), ("u_projection", 4), ("u_normal_matrix", 3)):
+            x0, y0, x1, y1 = rects[name]
+            assert y1 - y0 == rows * CODE_FONT_SIZE, (name, y1 - y0)   # one line per row
+            assert x1 <= column_right, (name, x1, column_right)          # and none cut by the column
+        save(screen_after_frame(config), tmp / "code-view-1280x720.png")
+    finally:
+        close_explorer(config)
+
+
 NAN_EDIT = ("    float zero = sum.r - sum.r;\n"
             "    return vec3(zero / zero);")
 LINK_EDIT = "float missing_helper(float x);\n"

@@ -18,22 +18,41 @@ PROBE_HINT = "Alt+click the mesh (or switch the probe tool on) to see formula (6
 
 
 class CodeWidgets(Widgets, Protocol):
+    # the first columns fit their widest line (never wrapped), the last takes the rest
     def begin_table(self, label: str, columns: tuple[str, ...]) -> bool: ...
+    def matrix(self, label: str, lines: list[str]) -> None: ...   # one line per row, monospaced, never wrapped
     def next_cell(self) -> None: ...
     def end_table(self) -> None: ...
     def formula(self, latex: str, text: str) -> None: ...
 
 
+def number_text(value: float) -> str:
+    """Four decimals; a value that shows as zero without its minus sign (-0.0000 only adds width)."""
+    text = f"{value:.4f}"
+    return text[1:] if text.startswith("-") and float(text) == 0.0 else text
+
+
+def matrix_lines(row: UniformRow) -> list[str]:
+    """A matrix as its rows, one line each, every column right-aligned to its widest number
+    (in a monospaced font the numbers line up as the matrix's columns)."""
+    rows, columns = row.shape
+    numbers = [number_text(v) for v in row.value]
+    widths = [max(len(numbers[r * columns + c]) for r in range(rows)) for c in range(columns)]
+    return [" ".join(numbers[r * columns + c].rjust(widths[c]) for c in range(columns)) for r in range(rows)]
+
+
 def value_text(row: UniformRow) -> str:
-    numbers = [f"{v:.4f}" for v in row.value]
     if len(row.shape) == 2:
-        columns = row.shape[1]
-        return "\n".join("  ".join(numbers[r * columns:(r + 1) * columns]) for r in range(row.shape[0]))
+        return "\n".join(matrix_lines(row))
+    numbers = [number_text(v) for v in row.value]
     return numbers[0] if not row.shape else "(" + ", ".join(numbers) + ")"
 
 
 def value_cell(state: UiState, row: UniformRow, ui: CodeWidgets) -> UiState:
     """The value, a drag where it is a scene parameter (the scene changes with it)."""
+    if len(row.shape) == 2:
+        ui.matrix(row.label, matrix_lines(row))
+        return state
     if row.param is None:
         ui.text(value_text(row))
         return state
@@ -55,7 +74,7 @@ def uniform_table(state: UiState, rows: list[UniformRow], ui: CodeWidgets) -> Ui
         return state
     for row in rows:
         ui.next_cell()
-        ui.text(row.label)
+        ui.line(row.label)   # a name has no space to wrap at: its column fits the longest
         ui.next_cell()
         state = value_cell(state, row, ui)
         ui.next_cell()

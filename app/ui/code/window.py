@@ -41,13 +41,25 @@ class ImguiCodeWidgets(ImguiAnalysisWidgets):
         self.formulas = formulas
 
     def begin_table(self, label, columns):
-        flags = imgui.TableFlags_.row_bg | imgui.TableFlags_.borders_inner_v | imgui.TableFlags_.resizable
+        """The first columns fit their content every frame (a fixed column that cannot be
+        resized is re-fitted by ImGui each frame), so a matrix row is never wrapped or cut;
+        the last column stretches over what is left and wraps its text."""
+        flags = imgui.TableFlags_.row_bg | imgui.TableFlags_.borders_inner_v
         if not imgui.begin_table(label, len(columns), flags):
             return False
-        for name in columns:
-            imgui.table_setup_column(name)
+        fitted = imgui.TableColumnFlags_.width_fixed | imgui.TableColumnFlags_.no_resize
+        for name in columns[:-1]:
+            imgui.table_setup_column(name, fitted)
+        imgui.table_setup_column(columns[-1], imgui.TableColumnFlags_.width_stretch)
         imgui.table_headers_row()
         return True
+
+    def matrix(self, label, lines):
+        """In the editors' monospaced font, so the numbers stand in columns."""
+        imgui.push_font(code_font(), CODE_FONT_SIZE)
+        imgui.text_unformatted("\n".join(lines))
+        imgui.pop_font()
+        self._note(label)
 
     def next_cell(self):
         imgui.table_next_column()
