@@ -92,6 +92,24 @@ def shown_value(value: float, fmt: str) -> float:
     return round(float(value), int(match.group(1)) if match.group(1) is not None else 6)
 
 
+def wrap_at_spaces(text: str, width: float, measure: Callable[[str], float]) -> str:
+    """`text` with its lines broken at spaces only, each as long as fits `width`
+    (`measure` gives a string's width). ImGui's own wrapping also breaks after '.',
+    ',' and the like, which cut "(OpenGL 1.x)" into "1." and "x)". A word wider than
+    `width` is left whole on its line; the line breaks `text` has are kept."""
+    lines = []
+    for paragraph in text.split("\n"):
+        line = None
+        for word in paragraph.split(" "):
+            longer = word if line is None else f"{line} {word}"
+            if line is not None and measure(longer) > width:
+                lines.append(line)
+                longer = word
+            line = longer
+        lines.append(line or "")
+    return "\n".join(lines)
+
+
 def _window_rect() -> tuple[float, float, float, float]:
     pos, size = imgui.get_window_pos(), imgui.get_window_size()
     return pos.x, pos.y, size.x, size.y
@@ -167,8 +185,11 @@ class ImguiWidgets:
     def tooltip(self, text):
         if imgui.is_item_hovered() and not self.hide_tooltips:
             imgui.begin_tooltip()
-            imgui.push_text_wrap_pos(TOOLTIP_WIDTH)  # a long message wraps instead of leaving the screen
-            imgui.text_unformatted(text)
+            # A long message wraps instead of leaving the screen: at spaces, here; ImGui's
+            # wrap (at the same width) is left only for a word wider than the tooltip.
+            imgui.push_text_wrap_pos(TOOLTIP_WIDTH)
+            width = TOOLTIP_WIDTH - imgui.get_cursor_pos_x()
+            imgui.text_unformatted(wrap_at_spaces(text, width, lambda s: imgui.calc_text_size(s).x))
             imgui.pop_text_wrap_pos()
             imgui.end_tooltip()
 
@@ -180,6 +201,7 @@ class ImguiWidgets:
                 imgui.same_line()
             if imgui.radio_button(option, option == current):
                 chosen = option
+            self._note(f"{label}:{option}")
         imgui.pop_id()
         return chosen
 

@@ -1,0 +1,29 @@
+"""The text rules of app/ui/widgets.py as functions (no window): tooltips
+wrap at spaces only."""
+from __future__ import annotations
+
+from app.ui.widgets import wrap_at_spaces
+
+BLINN_TIP = "Phong: pow(R·V, α) (the lecture). Blinn: pow(N·H, α), H = normalize(L + V) (OpenGL 1.x)"
+
+
+def monospaced(text: str) -> float:
+    return 7.0 * len(text)
+
+
+def test_a_tooltip_breaks_only_at_spaces_and_keeps_1_x_whole():
+    # ImGui broke this tooltip after the "1." of "(OpenGL 1.x)": the width where it did
+    width = monospaced(BLINN_TIP[:BLINN_TIP.index("1.x") + 2])
+    wrapped = wrap_at_spaces(BLINN_TIP, width, monospaced)
+    lines = wrapped.split("\n")
+    assert len(lines) == 2 and lines[-1] == "1.x)"
+    assert " ".join(lines) == BLINN_TIP                        # every break was a space
+    assert all(monospaced(line) <= width for line in lines)
+
+
+def test_wrapping_keeps_line_breaks_short_text_and_a_word_too_wide():
+    assert wrap_at_spaces("short", 700.0, monospaced) == "short"
+    assert wrap_at_spaces("one\ntwo three", 35.0, monospaced) == "one\ntwo\nthree"
+    path = "/home/user/meshes/a-very-long-name.obj"
+    assert wrap_at_spaces(f"{path} opened", 70.0, monospaced) == f"{path}\nopened"
+    assert wrap_at_spaces("", 70.0, monospaced) == ""
