@@ -150,6 +150,19 @@ def test_mesh_builtins_and_sliders_applied_on_release():
     assert new.requests[-1].path == "open_mesh"
 
 
+@pytest.mark.parametrize("source, origin", [
+    ("builtin:teapot", "from its Bezier patches"), ("builtin:icosphere:4", "from the sphere"),
+    ("builtin:torus", "from the torus surface"), ("builtin:plane", "of the plane (+z)"),
+    ("builtin:cube", "of each side (sharp edges)"), ("/m/bunny.obj", "from the file")])
+def test_mesh_facts_say_where_the_normals_come_from(source, origin):
+    """A built-in has no file: its normals are its surface's."""
+    from app.ui.state.ui_state import MeshInfo
+    state = base_state().with_(mesh=MeshInfo(source, 100, 60, True))
+    _, ui = edit(mesh_panel, state)
+    facts = [seen[1] for seen in ui.seen if isinstance(seen, tuple) and "triangles" in str(seen[1])]
+    assert facts == [f"100 triangles, 60 vertices; normals {origin}"]
+
+
 def test_slider_drag_is_held_as_a_draft_until_release():
     from app.ui.panels.mesh import released_slider
 

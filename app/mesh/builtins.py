@@ -39,6 +39,16 @@ def check_builtin(source: str) -> str:
 
 
 BUILTIN_NAMES = ("plane", "cube", "torus", "teapot")
+# Where each built-in's normals come from (a built-in has no file to take them
+# from), as the Mesh panel says it after "normals ".
+NORMALS_ORIGIN = {"plane": "of the plane (+z)", "cube": "of each side (sharp edges)",
+                  "torus": "from the torus surface", "teapot": "from its Bezier patches",
+                  "icosphere": "from the sphere"}
+
+
+def normals_origin(source: str) -> str:
+    """Where the normals of the built-in `source` come from: the surface it is made of."""
+    return NORMALS_ORIGIN[check_builtin(source).split(":")[0]]
 
 
 def _teapot() -> MeshData:

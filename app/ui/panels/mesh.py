@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 from dataclasses import replace
 
+from app.mesh.builtins import normals_origin
 from app.ui.state.ui_state import CANCEL_LOAD, CHOOSE, FRAME_MESH, OPEN_MESH, LoadProgress, UiState
 from app.ui.widgets import Widgets
 
@@ -70,7 +71,8 @@ def mesh_facts(state: UiState, ui: Widgets) -> None:
     if info is None:
         ui.text("(not loaded)", dim=True)
         return
-    origin = "from the file" if info.normals_from_file else "computed"
+    origin = normals_origin(info.name) if info.name.startswith(PREFIX) else \
+        "from the file" if info.normals_from_file else "computed"
     ui.text(f"{info.triangles:,} triangles, {info.vertices:,} vertices; normals {origin}", dim=True)
 
 
