@@ -1,8 +1,8 @@
 """The text rules of app/ui/widgets.py as functions (no window): tooltips
-wrap at spaces only."""
+wrap at spaces only, a colour's fields show as many decimals as fit."""
 from __future__ import annotations
 
-from app.ui.widgets import wrap_at_spaces
+from app.ui.widgets import COLOUR_FORMAT, fitting_format, wrap_at_spaces
 
 BLINN_TIP = "Phong: pow(R·V, α) (the lecture). Blinn: pow(N·H, α), H = normalize(L + V) (OpenGL 1.x)"
 
@@ -27,3 +27,13 @@ def test_wrapping_keeps_line_breaks_short_text_and_a_word_too_wide():
     path = "/home/user/meshes/a-very-long-name.obj"
     assert wrap_at_spaces(f"{path} opened", 70.0, monospaced) == f"{path}\nopened"
     assert wrap_at_spaces("", 70.0, monospaced) == ""
+
+
+def test_a_colour_field_shows_the_most_decimals_that_fit_it():
+    emerald_ka = (0.0215, 0.1745, 0.0215)
+    assert fitting_format(emerald_ka, monospaced("0.000"), monospaced) == COLOUR_FORMAT == "%.3f"
+    assert fitting_format(emerald_ka, monospaced("0.000") - 1, monospaced) == "%.2f"
+    assert fitting_format(emerald_ka, monospaced("0.0"), monospaced) == "%.1f"
+    assert fitting_format(emerald_ka, monospaced("0"), monospaced) == "%.0f"   # never cut, even then
+    # The widest of the three decides: an HDR light's 10 needs a place more.
+    assert fitting_format((10.0, 0.2, 0.2), monospaced("0.000"), monospaced) == "%.2f"

@@ -9,6 +9,7 @@ mark the scene as changed while nobody touched it.
 """
 from __future__ import annotations
 
+import ctypes
 import re
 from collections.abc import Callable, Sequence
 from typing import Protocol, TypeVar
@@ -79,7 +80,7 @@ def float_window(state: S, ui: Widgets, title: str, rect, contents: Callable[[S]
     return state if still_open else close(state)
 
 
-COLOUR_FORMAT = "%.3f"  # what color_edit3 shows with ColorEditFlags_.float
+COLOUR_FORMAT = "%.3f"  # a colour channel's decimals: what its field shows where it has room, and what is kept
 _DECIMALS = re.compile(r"%[-+ #0]*\d*(?:\.(\d+))?[fF]")
 
 
@@ -90,6 +91,18 @@ def shown_value(value: float, fmt: str) -> float:
     if match is None:  # %g, %e: no fixed decimals to round to
         return float(value)
     return round(float(value), int(match.group(1)) if match.group(1) is not None else 6)
+
+
+def fitting_format(values, width: float, measure: Callable[[str], float]) -> str:
+    """The "%.Nf" with the most decimals (COLOUR_FORMAT's at most, one at least) in which
+    every one of `values` fits `width` (`measure` gives a string's width); "%.0f" where
+    not even one decimal fits. A field narrower than its number cuts it ("0.10(")."""
+    most = int(_DECIMALS.search(COLOUR_FORMAT).group(1))
+    for decimals in range(most, 0, -1):
+        fmt = f"%.{decimals}f"
+        if all(measure(fmt % v) <= width for v in values):
+            return fmt
+    return "%.0f"
 
 
 def wrap_at_spaces(text: str, width: float, measure: Callable[[str], float]) -> str:
@@ -108,6 +121,12 @@ def wrap_at_spaces(text: str, width: float, measure: Callable[[str], float]) -> 
             line = longer
         lines.append(line or "")
     return "\n".join(lines)
+
+
+def _channel_text_width(fields_width: float, spacing: float) -> float:
+    """The room for the number in each of three fields sharing `fields_width`."""
+    field = (fields_width - 2 * spacing) / 3
+    return field - 2 * imgui.get_style().frame_padding.x
 
 
 def _window_rect() -> tuple[float, float, float, float]:
@@ -234,10 +253,30 @@ class ImguiWidgets:
         return tuple(shown_value(c, fmt) for c in new) if changed else tuple(value)
 
     def colour(self, label, rgb, hdr=False):
-        flags = imgui.ColorEditFlags_.float | (imgui.ColorEditFlags_.hdr if hdr else 0)
-        changed, new = imgui.color_edit3(label, [float(c) for c in rgb], flags)
+        """color_edit3 as ImGui lays it out (three channel fields, the swatch that opens the
+        picker, the label), but with the fields' decimals chosen to fit their width:
+        color_edit3 always shows three, and cut them in a narrow column. Whatever is shown,
+        an edit keeps COLOUR_FORMAT's decimals (and hovering a narrowed field shows them)."""
+        values = [float(c) for c in rgb]
+        spacing = imgui.get_style().item_inner_spacing.x
+        fields_width = max(imgui.calc_item_width() - imgui.get_frame_height() - spacing, 1.0)
+        fmt = fitting_format(values, _channel_text_width(fields_width, spacing),
+                             lambda s: imgui.calc_text_size(s).x)
+        imgui.begin_group()
+        imgui.push_id(label)
+        imgui.set_next_item_width(fields_width)
+        # ColorEdit's own drags: 1/255 a pixel, [0, 1] unless HDR, R/G/B marks; not rounded to fmt
+        dragged, new = imgui.drag_float3("##channels", values, 1.0 / 255.0, 0.0, 0.0 if hdr else 1.0, fmt,
+                                         imgui.SliderFlags_.color_markers | imgui.SliderFlags_.no_round_to_format)
+        if fmt != COLOUR_FORMAT:   # as a wide field shows them: ImGui formats the float32
+            self.tooltip(", ".join(COLOUR_FORMAT % ctypes.c_float(c).value for c in values))
+        imgui.same_line(0.0, spacing)
+        flags = imgui.ColorEditFlags_.float | imgui.ColorEditFlags_.no_inputs | (imgui.ColorEditFlags_.hdr if hdr else 0)
+        picked, new = imgui.color_edit3(label, new, flags)
+        imgui.pop_id()
+        imgui.end_group()
         self._note(label)
-        return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if changed else tuple(rgb)
+        return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if dragged or picked else tuple(rgb)
 
     def checkbox(self, label, value, enabled=True):
         """A disabled box is drawn greyed and cannot change (it still shows its value)."""
