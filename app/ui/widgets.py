@@ -100,7 +100,8 @@ def fitting_format(values, width: float, measure: Callable[[str], float]) -> str
     most = int(_DECIMALS.search(COLOUR_FORMAT).group(1))
     for decimals in range(most, 0, -1):
         fmt = f"%.{decimals}f"
-        if all(measure(fmt % v) <= width for v in values):
+        # The longest text is the widest in practice (digits share one width): one measure a try.
+        if measure(max((fmt % v for v in values), key=len)) <= width:
             return fmt
     return "%.0f"
 
@@ -154,6 +155,7 @@ class ImguiWidgets:
         self.hide_tooltips = False  # the window sets it while a whole-window shot is pending
         self._docked: dict[str, tuple[float, float, float, float] | None] = {}  # title -> where placed
         self._menus: set[str] = set()  # labels of the menu bar's menus
+        self._channel_formats: dict[tuple[float, int], str] = {}  # (editor width, text length) -> format
 
     def _note(self, label: str) -> None:
         if self.rects is not None:
@@ -253,15 +255,21 @@ class ImguiWidgets:
         return tuple(shown_value(c, fmt) for c in new) if changed else tuple(value)
 
     def colour(self, label, rgb, hdr=False):
-        """color_edit3 as ImGui lays it out (three channel fields, the swatch that opens the
-        picker, the label), but with the fields' decimals chosen to fit their width:
-        color_edit3 always shows three, and cut them in a narrow column. Whatever is shown,
-        an edit keeps COLOUR_FORMAT's decimals (and hovering a narrowed field shows them)."""
+        """color_edit3 (three channel fields, the swatch that opens the picker, the label).
+        Where the fields are too narrow for three decimals, which color_edit3 always shows
+        and then cuts ("0.10(" at 500x400), the fields are drawn as ImGui lays them out but
+        with the decimals that fit (without ImGui's right-click options menu). Whatever is
+        shown, an edit keeps COLOUR_FORMAT's decimals (and hovering a narrowed field shows them)."""
         values = [float(c) for c in rgb]
+        item_width = imgui.calc_item_width()
+        fmt = self._channel_format(values, item_width)
+        hdr_flag = imgui.ColorEditFlags_.hdr if hdr else 0
+        if fmt == COLOUR_FORMAT:  # room for all three decimals: ImGui's own editor, its options menu too
+            changed, new = imgui.color_edit3(label, values, imgui.ColorEditFlags_.float | hdr_flag)
+            self._note(label)
+            return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if changed else tuple(rgb)
         spacing = imgui.get_style().item_inner_spacing.x
-        fields_width = max(imgui.calc_item_width() - imgui.get_frame_height() - spacing, 1.0)
-        fmt = fitting_format(values, _channel_text_width(fields_width, spacing),
-                             lambda s: imgui.calc_text_size(s).x)
+        fields_width = max(item_width - imgui.get_frame_height() - spacing, 1.0)
         imgui.begin_group()
         imgui.push_id(label)
         imgui.set_next_item_width(fields_width)
@@ -271,12 +279,25 @@ class ImguiWidgets:
         if fmt != COLOUR_FORMAT:   # as a wide field shows them: ImGui formats the float32
             self.tooltip(", ".join(COLOUR_FORMAT % ctypes.c_float(c).value for c in values))
         imgui.same_line(0.0, spacing)
-        flags = imgui.ColorEditFlags_.float | imgui.ColorEditFlags_.no_inputs | (imgui.ColorEditFlags_.hdr if hdr else 0)
+        flags = imgui.ColorEditFlags_.float | imgui.ColorEditFlags_.no_inputs | hdr_flag
         picked, new = imgui.color_edit3(label, new, flags)
         imgui.pop_id()
         imgui.end_group()
         self._note(label)
         return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if dragged or picked else tuple(rgb)
+
+    def _channel_format(self, values, item_width: float) -> str:
+        """The format a colour editor `item_width` wide shows `values` in. Worked
+        out once per width and text length (the panels draw nine colours a frame,
+        and measuring text each time cost about a tenth of a millisecond)."""
+        key = (item_width, max(len(COLOUR_FORMAT % v) for v in values))
+        fmt = self._channel_formats.get(key)
+        if fmt is None:
+            spacing = imgui.get_style().item_inner_spacing.x
+            fields_width = max(item_width - imgui.get_frame_height() - spacing, 1.0)
+            fmt = self._channel_formats[key] = fitting_format(
+                values, _channel_text_width(fields_width, spacing), lambda s: imgui.calc_text_size(s).x)
+        return fmt
 
     def checkbox(self, label, value, enabled=True):
         """A disabled box is drawn greyed and cannot change (it still shows its value)."""
