@@ -9,6 +9,7 @@ mark the scene as changed while nobody touched it.
 """
 from __future__ import annotations
 
+import ctypes
 import re
 from collections.abc import Callable, Sequence
 from typing import Protocol, TypeVar
@@ -80,7 +81,7 @@ def float_window(state: S, ui: Widgets, title: str, rect, contents: Callable[[S]
     return state if still_open else close(state)
 
 
-COLOUR_FORMAT = "%.3f"  # what color_edit3 shows with ColorEditFlags_.float
+COLOUR_FORMAT = "%.3f"  # a colour channel's decimals: what its field shows where it has room, and what is kept
 _DECIMALS = re.compile(r"%[-+ #0]*\d*(?:\.(\d+))?[fF]")
 
 
@@ -91,6 +92,43 @@ def shown_value(value: float, fmt: str) -> float:
     if match is None:  # %g, %e: no fixed decimals to round to
         return float(value)
     return round(float(value), int(match.group(1)) if match.group(1) is not None else 6)
+
+
+def fitting_format(values, width: float, measure: Callable[[str], float]) -> str:
+    """The "%.Nf" with the most decimals (COLOUR_FORMAT's at most, one at least) in which
+    every one of `values` fits `width` (`measure` gives a string's width); "%.0f" where
+    not even one decimal fits. A field narrower than its number cuts it ("0.10(")."""
+    most = int(_DECIMALS.search(COLOUR_FORMAT).group(1))
+    for decimals in range(most, 0, -1):
+        fmt = f"%.{decimals}f"
+        # The longest text is the widest in practice (digits share one width): one measure a try.
+        if measure(max((fmt % v for v in values), key=len)) <= width:
+            return fmt
+    return "%.0f"
+
+
+def wrap_at_spaces(text: str, width: float, measure: Callable[[str], float]) -> str:
+    """`text` with its lines broken at spaces only, each as long as fits `width`
+    (`measure` gives a string's width). ImGui's own wrapping also breaks after '.',
+    ',' and the like, which cut "(OpenGL 1.x)" into "1." and "x)". A word wider than
+    `width` is left whole on its line; the line breaks `text` has are kept."""
+    lines = []
+    for paragraph in text.split("\n"):
+        line = None
+        for word in paragraph.split(" "):
+            longer = word if line is None else f"{line} {word}"
+            if line is not None and measure(longer) > width:
+                lines.append(line)
+                longer = word
+            line = longer
+        lines.append(line or "")
+    return "\n".join(lines)
+
+
+def _channel_text_width(fields_width: float, spacing: float) -> float:
+    """The room for the number in each of three fields sharing `fields_width`."""
+    field = (fields_width - 2 * spacing) / 3
+    return field - 2 * imgui.get_style().frame_padding.x
 
 
 def _window_rect() -> tuple[float, float, float, float]:
@@ -122,6 +160,7 @@ class ImguiWidgets:
         self.hide_tooltips = False  # the window sets it while a whole-window shot is pending
         self._docked: dict[str, tuple[float, float, float, float] | None] = {}  # title -> where placed
         self._menus: set[str] = set()  # labels of the menu bar's menus
+        self._channel_formats: dict[tuple[float, int], str] = {}  # (editor width, text length) -> format
 
     def _note(self, label: str) -> None:
         if self.rects is not None:
@@ -183,8 +222,11 @@ class ImguiWidgets:
     def tooltip(self, text):
         if imgui.is_item_hovered() and not self.hide_tooltips:
             imgui.begin_tooltip()
-            imgui.push_text_wrap_pos(TOOLTIP_WIDTH)  # a long message wraps instead of leaving the screen
-            imgui.text_unformatted(text)
+            # A long message wraps instead of leaving the screen: at spaces, here; ImGui's
+            # wrap (at the same width) is left only for a word wider than the tooltip.
+            imgui.push_text_wrap_pos(TOOLTIP_WIDTH)
+            width = TOOLTIP_WIDTH - imgui.get_cursor_pos_x()
+            imgui.text_unformatted(wrap_at_spaces(text, width, lambda s: imgui.calc_text_size(s).x))
             imgui.pop_text_wrap_pos()
             imgui.end_tooltip()
 
@@ -196,6 +238,7 @@ class ImguiWidgets:
                 imgui.same_line()
             if imgui.radio_button(option, option == current):
                 chosen = option
+            self._note(f"{label}:{option}")
         imgui.pop_id()
         return chosen
 
@@ -228,10 +271,49 @@ class ImguiWidgets:
         return tuple(shown_value(c, fmt) for c in new) if changed else tuple(value)
 
     def colour(self, label, rgb, hdr=False):
-        flags = imgui.ColorEditFlags_.float | (imgui.ColorEditFlags_.hdr if hdr else 0)
-        changed, new = imgui.color_edit3(label, [float(c) for c in rgb], flags)
+        """color_edit3 (three channel fields, the swatch that opens the picker, the label).
+        Where the fields are too narrow for three decimals, which color_edit3 always shows
+        and then cuts ("0.10(" at 500x400), the fields are drawn as ImGui lays them out but
+        with the decimals that fit (without ImGui's right-click options menu). Whatever is
+        shown, an edit keeps COLOUR_FORMAT's decimals (and hovering a narrowed field shows them)."""
+        values = [float(c) for c in rgb]
+        item_width = imgui.calc_item_width()
+        fmt = self._channel_format(values, item_width)
+        hdr_flag = imgui.ColorEditFlags_.hdr if hdr else 0
+        if fmt == COLOUR_FORMAT:  # room for all three decimals: ImGui's own editor, its options menu too
+            changed, new = imgui.color_edit3(label, values, imgui.ColorEditFlags_.float | hdr_flag)
+            self._note(label)
+            return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if changed else tuple(rgb)
+        spacing = imgui.get_style().item_inner_spacing.x
+        fields_width = max(item_width - imgui.get_frame_height() - spacing, 1.0)
+        imgui.begin_group()
+        imgui.push_id(label)
+        imgui.set_next_item_width(fields_width)
+        # ColorEdit's own drags: 1/255 a pixel, [0, 1] unless HDR, R/G/B marks; not rounded to fmt
+        dragged, new = imgui.drag_float3("##channels", values, 1.0 / 255.0, 0.0, 0.0 if hdr else 1.0, fmt,
+                                         imgui.SliderFlags_.color_markers | imgui.SliderFlags_.no_round_to_format)
+        if fmt != COLOUR_FORMAT:   # as a wide field shows them: ImGui formats the float32
+            self.tooltip(", ".join(COLOUR_FORMAT % ctypes.c_float(c).value for c in values))
+        imgui.same_line(0.0, spacing)
+        flags = imgui.ColorEditFlags_.float | imgui.ColorEditFlags_.no_inputs | hdr_flag
+        picked, new = imgui.color_edit3(label, new, flags)
+        imgui.pop_id()
+        imgui.end_group()
         self._note(label)
-        return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if changed else tuple(rgb)
+        return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if dragged or picked else tuple(rgb)
+
+    def _channel_format(self, values, item_width: float) -> str:
+        """The format a colour editor `item_width` wide shows `values` in. Worked
+        out once per width and text length (the panels draw nine colours a frame,
+        and measuring text each time cost about a tenth of a millisecond)."""
+        key = (item_width, max(len(COLOUR_FORMAT % v) for v in values))
+        fmt = self._channel_formats.get(key)
+        if fmt is None:
+            spacing = imgui.get_style().item_inner_spacing.x
+            fields_width = max(item_width - imgui.get_frame_height() - spacing, 1.0)
+            fmt = self._channel_formats[key] = fitting_format(
+                values, _channel_text_width(fields_width, spacing), lambda s: imgui.calc_text_size(s).x)
+        return fmt
 
     def checkbox(self, label, value, enabled=True):
         """A disabled box is drawn greyed and cannot change (it still shows its value)."""
