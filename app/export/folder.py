@@ -25,6 +25,8 @@ import shutil
 import stat
 from pathlib import Path
 
+from app.scene.jsonfile import sync_folder
+
 # How each kind of thing in the way is called in a refusal.
 _KINDS = ((stat.S_ISDIR, "a folder"), (stat.S_ISLNK, "a symbolic link"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
           (stat.S_ISSOCK, "a socket"), (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"))
@@ -57,8 +59,8 @@ def replace_files(folder: str | os.PathLike, files: dict[str, str], owned: tuple
             _move_in(staging, folder, files, owned)
     finally:
         shutil.rmtree(staging, ignore_errors=True)
-    _sync(folder)
-    _sync(folder.parent)
+    sync_folder(folder)
+    sync_folder(folder.parent)
 
 
 def _check_destination(folder: Path, files: dict[str, str], named: Path) -> None:
@@ -124,11 +126,3 @@ def _is_regular(path: Path) -> bool:
         return False
 
 
-def _sync(folder: Path) -> None:
-    # Makes the renames themselves durable; folders cannot be opened on Windows.
-    with contextlib.suppress(OSError):
-        fd = os.open(folder, os.O_RDONLY)
-        try:
-            os.fsync(fd)
-        finally:
-            os.close(fd)

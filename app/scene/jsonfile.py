@@ -296,11 +296,11 @@ def _replace_file(target: Path, data: bytes, mode: int | None) -> None:
         with contextlib.suppress(OSError):
             os.unlink(temp)
         raise
-    _sync_folder(target.parent)
+    sync_folder(target.parent)
 
 
-def _sync_folder(folder: Path) -> None:
-    # Makes the rename itself durable; folders cannot be opened on Windows.
+def sync_folder(folder: Path) -> None:
+    """Make renames into `folder` durable (a no-op where folders cannot be opened: Windows)."""
     with contextlib.suppress(OSError):
         fd = os.open(folder, os.O_RDONLY)
         try:
