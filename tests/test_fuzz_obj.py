@@ -142,6 +142,19 @@ def test_valid_triangles_always_load(tmp_path_factory, points, data):
     text = "".join(f"v {x!r} {y!r} {z!r}\n" for x, y, z in points)
     text += "".join(f"f {a} {b} {c}\n" for a, b, c in faces)
     mesh = load(tmp_path_factory.mktemp("obj"), text.encode())
-    assert not isinstance(mesh, str), mesh
+    if isinstance(mesh, str):  # refused only when no face has area: nothing would be drawn
+        assert mesh.endswith("lie on one line): nothing to draw"), mesh
+        assert all(_on_one_line(*(points[i - 1] for i in face)) for face in faces), (mesh, faces)
+        return
     check_mesh(mesh)
     assert mesh.data.triangle_count == len(faces)
+
+
+def _on_one_line(a, b, c) -> bool:
+    """The corners' exact cross product is next to nothing beside the edges'
+    lengths (float64 may round a line's cross product a little off zero)."""
+    from fractions import Fraction
+    a, b, c = ([Fraction(x) for x in p] for p in (a, b, c))
+    u, v = [q - p for p, q in zip(a, b)], [q - p for p, q in zip(a, c)]
+    cross = (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
+    return sum(x * x for x in cross) <= Fraction(1, 10 ** 24) * sum(x * x for x in u) * sum(x * x for x in v)

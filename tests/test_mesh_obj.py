@@ -383,3 +383,20 @@ def test_importing_the_mesh_package_does_not_import_trimesh():
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                             cwd=Path(__file__).resolve().parents[1], check=True)
     assert result.stdout.strip() == "False"
+
+
+def test_a_file_whose_every_face_has_no_area_is_refused(tmp_path):
+    """It drew an empty picture with exit 0: every corner of each face on one line."""
+    path = tmp_path / "lines.obj"
+    path.write_text("v 0 0 0\nv 1 1 1\nv 2 2 2\nv 1e-300 1e-300 1e-300\nf 1 2 3\nf 1 2 4\nf 3 3 1\n")
+    with pytest.raises(MeshError) as caught:
+        read_mesh(str(path))
+    assert str(caught.value) == (f"{path}: no face has any area (the corners of each of its 3 triangles "
+                                 "lie on one line): nothing to draw")
+
+
+def test_one_face_with_area_among_degenerate_ones_is_enough(tmp_path):
+    path = tmp_path / "mixed.obj"
+    # The second face is 1e-200 across: tiny, but not on one line (no underflow to zero).
+    path.write_text("v 0 0 0\nv 1 1 1\nv 2 2 2\nv 1e-200 0 0\nv 0 1e-200 0\nf 1 2 3\nf 1 4 5\n")
+    assert read_mesh(str(path)).faces.shape[0] == 2

@@ -10,7 +10,7 @@ import numpy as np
 from .errors import MeshError
 from .grouping import bits_for, group_keys
 from .model import MeshData
-from .normals import corner_normals
+from .normals import any_face_has_area, corner_normals
 from .weld import weld_exact
 
 
@@ -24,6 +24,9 @@ def assemble_mesh(positions: np.ndarray, faces: np.ndarray, corner_normal: np.nd
     """
     if faces.shape[0] == 0:
         raise MeshError(name, "no faces")
+    if not any_face_has_area(positions, faces):  # it would draw nothing and say nothing
+        raise MeshError(name, f"no face has any area (the corners of each of its {faces.shape[0]} "
+                              "triangles lie on one line): nothing to draw")
     if corner_normal is None:
         corner_normal = np.full(faces.shape, -1, np.int64)
     missing = corner_normal < 0

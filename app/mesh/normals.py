@@ -120,6 +120,18 @@ def _face_scaled(*edges: np.ndarray) -> tuple[np.ndarray, ...]:
     return tuple(np.ldexp(e, -exponent) for e in edges)
 
 
+def any_face_has_area(positions: np.ndarray, faces: np.ndarray, chunk: int = 1 << 16) -> bool:
+    """Whether some triangle's corners are not on one line (in float64, after
+    _face_scaled: no underflow). Chunk by chunk, so a usual mesh answers on
+    its first faces, and a mesh of nothing but lines reads each face once."""
+    for start in range(0, len(faces), chunk):
+        corners = positions[faces[start:start + chunk]]
+        u, v = _face_scaled(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+        if np.any(np.cross(u, v)):
+            return True
+    return False
+
+
 def _sum_by(group: np.ndarray, angle: np.ndarray, face_normal: np.ndarray,
             count: int) -> np.ndarray:
     """Per group, the sum of angle-weighted normals of its corners."""
