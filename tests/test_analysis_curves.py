@@ -13,7 +13,7 @@ from app.mesh.load import load_mesh
 from app.model.lighting import lights_in_eye_space
 from app.model.probe import probe_pixel
 from app.model.transforms import view_matrix
-from app.scene.model import Camera, Light, Material, MeshSpec, Scene
+from app.scene.model import Camera, Light, Lighting, Material, MeshSpec, Scene
 
 
 @pytest.mark.parametrize("abc", [(1.0, 0.0, 0.0), (1.0, 0.5, 0.25), (0.0, 0.0, 1.0), (0.2, 1.5, 0.0)])
@@ -86,3 +86,53 @@ def test_probe_marks_lie_on_the_curves():
     terms = probe.lights[0].terms
     ks_ls = np.multiply(scene.material.specular, light.specular)
     assert np.allclose(terms["specular"], ks_ls * lobe)
+
+
+def test_a_soft_edged_spot_s_curve_holds_its_edge_and_the_probe_s_mark():
+    """The plot once left the soft edge out: at θ = 18.09° of a 20° cone with a
+    10° edge the curve read 0.904 where the point's spot factor was 0.132."""
+    light = Light(type="spot", position=(0.0, 0.0, 3.0), direction=(0.0, 0.0, -1.0), cutoff_deg=20.0,
+                  exponent=2.0, edge_deg=10.0)
+    curve = spot_curve(20.0, 2.0, edge_deg=10.0)
+    assert 10.0 in curve.x  # where the edge starts
+    inside = (curve.x <= 10.0)
+    assert np.allclose(curve.y[inside], np.cos(np.radians(curve.x[inside])) ** 2.0, atol=1e-12)
+    assert curve.y[curve.x == 20.0][0] == pytest.approx(0.0, abs=1e-12)
+    scene = Scene(mesh=MeshSpec("builtin:plane"), camera=Camera(eye=(0.0, 0.0, 3.0)), lights=(light,))
+    mesh = load_mesh("builtin:plane", True, 180.0)
+    axis = lights_in_eye_space(scene.lights, view_matrix(scene.camera))[0].direction
+    checked = 0
+    for column in range(32, 64, 2):
+        probe = probe_pixel(scene, mesh, 64, 64, column, 32)
+        if probe is None:
+            continue
+        theta, spot = probe_marks(probe, 0, axis, 20.0).spot
+        if 10.0 < theta < 20.0:  # on the soft edge: between the curve's samples, so interpolated
+            assert np.interp(theta, curve.x, curve.y) == pytest.approx(spot, abs=2e-3), theta
+            checked += 1
+    assert checked >= 2
+
+
+def test_under_blinn_the_lobe_mark_is_n_dot_h_to_the_alpha():
+    light = Light(type="point", position=(0.5, 0.4, 3.0))
+    scene = Scene(mesh=MeshSpec("builtin:icosphere:3"), camera=Camera(eye=(0.0, 0.0, 3.0)), lights=(light,),
+                  material=Material(shininess=20.0), lighting=Lighting(specular="blinn"))
+    mesh = load_mesh("builtin:icosphere:3", True, 180.0)
+    probe = probe_pixel(scene, mesh, 64, 64, 36, 28)
+    axis = lights_in_eye_space(scene.lights, view_matrix(scene.camera))[0].direction
+    terms = probe.lights[0].terms
+    phi, lobe = probe_marks(probe, 0, axis, 20.0, blinn=True).lobe
+    assert phi == pytest.approx(math.degrees(math.acos(float(terms["n_dot_h"]))), rel=1e-12)
+    assert lobe == pytest.approx(float(terms["n_dot_h"]) ** 20.0, rel=1e-12)
+    ks_ls = np.multiply(scene.material.specular, light.specular)
+    assert np.allclose(terms["specular"], ks_ls * lobe)
+    assert probe_marks(probe, 0, axis, 20.0).lobe[1] != pytest.approx(lobe, rel=1e-3)  # (R·V)^α differs
+
+
+def test_with_specular_everywhere_the_lobe_mark_is_not_cut_on_the_dark_side():
+    probe = type("P", (), {})()
+    terms = {"attenuation": 1.0, "spot": 1.0, "n_dot_l": -0.2, "r_dot_v": 0.9, "n_dot_h": 0.8}
+    probe.lights = [type("L", (), {"terms": terms, "distance": 2.0, "L": np.array([0.0, 0.0, 1.0])})()]
+    axis = np.array([0.0, 0.0, -1.0])
+    assert probe_marks(probe, 0, axis, 10.0).lobe[1] == 0.0
+    assert probe_marks(probe, 0, axis, 10.0, specular_everywhere=True).lobe[1] == pytest.approx(0.9 ** 10)

@@ -1,6 +1,7 @@
 """The curves the Plots panel draws, as numpy arrays: attenuation against
-distance, the spot factor against the angle θ off the spot's axis, and the
-specular lobe (R·V)^α = cos(φ)^α against the angle φ between R and V.
+distance, the spot factor (its soft edge included) against the angle θ off
+the spot's axis, and the specular lobe cos(φ)^α against the angle φ between
+R and V ((R·V)^α), or between N and H under Blinn-Phong ((N·H)^α).
 
 Each curve is evaluated by the model's own functions (app.model.lighting),
 so a plot shows exactly what the renderer's reference computes; the marks
@@ -38,20 +39,23 @@ def attenuation_curve(attenuation, d_max: float, samples: int = SAMPLES) -> Curv
     return Curve(d, att)
 
 
-def spot_angles(cutoff_deg: float, samples: int = SAMPLES) -> np.ndarray:
+def spot_angles(cutoff_deg: float, samples: int = SAMPLES, edge_deg: float = 0.0) -> np.ndarray:
     """θ in degrees from 0 past δ (to 180 without a cone), with δ itself and
-    a sample just outside it, so the plot drops straight down at the edge."""
+    a sample just outside it, so the plot drops straight down at the edge,
+    and with a soft edge the angle δ - edge where it starts."""
     if cutoff_deg == NO_CONE_DEG:
         return np.linspace(0.0, 180.0, samples)
     end = min(180.0, max(1.25 * cutoff_deg, cutoff_deg + 5.0))
-    edge = [cutoff_deg, cutoff_deg * (1.0 + EDGE_STEP)]
+    edge = [cutoff_deg, cutoff_deg * (1.0 + EDGE_STEP)] + ([cutoff_deg - edge_deg] if edge_deg > 0.0 else [])
     return np.unique(np.concatenate([np.linspace(0.0, end, samples), edge]))
 
 
-def spot_curve(cutoff_deg: float, exponent: float, samples: int = SAMPLES) -> Curve:
-    """cos(θ)^e inside the cone (θ ≤ δ), 0 outside; 1 everywhere for δ = 180."""
-    theta = spot_angles(cutoff_deg, samples)
-    light = EyeLight(Light(type="spot", cutoff_deg=cutoff_deg, exponent=exponent), np.zeros(3), AXIS)
+def spot_curve(cutoff_deg: float, exponent: float, samples: int = SAMPLES, edge_deg: float = 0.0) -> Curve:
+    """edge · cos(θ)^e inside the cone (θ ≤ δ), 0 outside; 1 everywhere for
+    δ = 180. The edge factor is 1 without a soft edge (edge_deg 0)."""
+    theta = spot_angles(cutoff_deg, samples, edge_deg)
+    light = EyeLight(Light(type="spot", cutoff_deg=cutoff_deg, exponent=exponent, edge_deg=edge_deg),
+                     np.zeros(3), AXIS)
     radians = np.radians(theta)
     # L points from the lit point back to the light: θ off the axis -z.
     towards_light = np.stack([np.sin(radians), np.zeros_like(radians), np.cos(radians)], axis=1)
@@ -59,7 +63,8 @@ def spot_curve(cutoff_deg: float, exponent: float, samples: int = SAMPLES) -> Cu
 
 
 def lobe_curve(shininess: float, samples: int = SAMPLES) -> Curve:
-    """(R·V)^α = cos(φ)^α for φ in [-90°, 90°] (0 beyond: R·V < 0)."""
+    """cos(φ)^α for φ in [-90°, 90°] (0 beyond: the cosine < 0): (R·V)^α, or
+    (N·H)^α under Blinn-Phong with φ between N and H."""
     phi = np.linspace(-90.0, 90.0, samples)
     return Curve(phi, pow0(np.maximum(np.cos(np.radians(phi)), 0.0), shininess))
 
@@ -86,15 +91,18 @@ def angle_deg(cosine: float) -> float:
     return math.degrees(math.acos(max(-1.0, min(1.0, float(cosine)))))
 
 
-def probe_marks(probe: Probe, light_index: int, spot_axis: np.ndarray, shininess: float) -> ProbeMarks:
+def probe_marks(probe: Probe, light_index: int, spot_axis: np.ndarray, shininess: float,
+                blinn: bool = False, specular_everywhere: bool = False) -> ProbeMarks:
     """The probed point's distance/attenuation, θ/spot factor and φ/lobe for a
-    light; `spot_axis` is the light's unit direction in eye space."""
+    light; `spot_axis` is the light's unit direction in eye space. `blinn`:
+    the lobe is (N·H)^α; `specular_everywhere` (that mistake acting): the
+    lobe is not cut where N·L ≤ 0, as in app.model.lighting.surface_terms."""
     light = probe.lights[light_index]
     terms = light.terms
     distance = light.distance
     attenuation = (distance, float(terms["attenuation"])) if math.isfinite(distance) else None
     theta = angle_deg(-np.dot(light.L, spot_axis))
-    r_dot_v = float(terms["r_dot_v"])
-    lit = float(terms["n_dot_l"]) > 0.0
-    lobe = float(pow0(max(r_dot_v, 0.0), shininess)) if lit else 0.0
-    return ProbeMarks(attenuation, (theta, float(terms["spot"])), (angle_deg(r_dot_v), lobe))
+    cosine = float(terms["n_dot_h" if blinn else "r_dot_v"])
+    lit = specular_everywhere or float(terms["n_dot_l"]) > 0.0
+    lobe = float(pow0(max(cosine, 0.0), shininess)) if lit else 0.0
+    return ProbeMarks(attenuation, (theta, float(terms["spot"])), (angle_deg(cosine), lobe))

@@ -10,6 +10,7 @@ from app.analysis.curves import (attenuation_curve, attenuation_range, lobe_curv
                                  spot_curve)
 from app.model.lighting import lights_in_eye_space
 from app.model.transforms import view_matrix
+from app.scene.lighting import active_mistakes
 from app.ui.state.ui_state import UiState
 
 Y_HEADROOM = 1.05
@@ -20,8 +21,11 @@ def marks_for(state: UiState, index: int):
     probe = state.analysis.probe
     if probe is None or index >= len(probe.lights):
         return None
-    axis = lights_in_eye_space(state.scene.lights, view_matrix(state.scene.camera))[index].direction
-    return probe_marks(probe, index, axis, state.scene.material.shininess)
+    scene = state.scene
+    axis = lights_in_eye_space(scene.lights, view_matrix(scene.camera))[index].direction
+    everywhere = "specular_everywhere" in active_mistakes(scene.lighting, scene.shading)
+    return probe_marks(probe, index, axis, scene.material.shininess, scene.lighting.specular == "blinn",
+                       everywhere)
 
 
 def light_to_target(state: UiState, index: int) -> float:
@@ -49,16 +53,22 @@ def spot_plot(state: UiState, ui, index: int, marks) -> None:
     light = state.scene.lights[index]
     cone = "no cone" if light.cutoff_deg == 180.0 else f"δ = {light.cutoff_deg:g}°"
     mark = marks.spot if marks and light.type == "spot" else None
-    ui.plot(f"spot: cos(θ)^{light.exponent:g}, {cone}##spot", spot_curve(light.cutoff_deg, light.exponent),
-            "θ (degrees)", "spot factor", mark, Y_HEADROOM)
+    soft = light.edge_deg > 0.0 and light.cutoff_deg != 180.0
+    title = f"spot: {'edge · ' if soft else ''}cos(θ)^{light.exponent:g}, {cone}"
+    if soft:
+        title += f", soft over {light.edge_deg:g}°"
+    curve = spot_curve(light.cutoff_deg, light.exponent, edge_deg=light.edge_deg)
+    ui.plot(f"{title}##spot", curve, "θ (degrees)", "spot factor", mark, Y_HEADROOM)
     if light.type != "spot":
         ui.text("(Spot lights only: this light's spot factor is 1.)", dim=True)
 
 
 def lobe_plot(state: UiState, ui, marks) -> None:
     alpha = state.scene.material.shininess
-    ui.plot(f"specular lobe: cos(φ)^{alpha:g}##lobe", lobe_curve(alpha), "φ between R and V (degrees)",
-            "(R·V)^α", marks.lobe if marks else None, Y_HEADROOM)
+    vectors, power = (("N and H", "(N·H)^α") if state.scene.lighting.specular == "blinn"
+                      else ("R and V", "(R·V)^α"))
+    ui.plot(f"specular lobe: cos(φ)^{alpha:g}##lobe", lobe_curve(alpha), f"φ between {vectors} (degrees)",
+            power, marks.lobe if marks else None, Y_HEADROOM)
 
 
 def curves_panel(state: UiState, ui) -> UiState:
