@@ -613,6 +613,47 @@ def test_a_press_that_arrives_with_the_pointer_on_a_window_is_the_windows_not_th
         close_explorer(config)
 
 
+@window_test
+def test_a_press_that_arrives_with_the_pointer_on_the_view_s_gizmo_moves_the_light_not_the_camera(tmp):
+    """The light's gizmo over the 3D view is no ImGui window: a press that came
+    with the pointer's move onto it orbited the camera while ImGuizmo moved
+    the light. Now such a press waits a frame for ImGuizmo's answer."""
+    import numpy as np
+    from test_ui_world import screen_point
+    from app.model.transforms import projection_matrix, view_matrix
+
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        camera = config.state.scene.camera
+        halfway = np.add(camera.target, 0.5 * np.subtract(camera.eye, camera.target))  # in sight, before the mesh
+        light = replace(config.state.scene.lights[0], position=tuple(halfway + (0.15, 0.1, 0.0)))
+        config.state = config.state.with_(world=config.state.world.with_(gizmo_in_view=True),
+                                          scene=config.state.scene.with_(lights=(light,)))
+        frames(config, 3)
+        x, y, w, h = config.layout.view_rect
+        away = (x + 20, y + h - 20)  # in the view, far from the light
+        user.move(*away)
+        scene = config.state.scene
+        _, _, vw, vh = config.layout.viewport()
+        view, projection = view_matrix(scene.camera), projection_matrix(scene.camera, vw, vh)
+        camera, light = scene.camera, scene.lights[0]
+        # On the gizmo's +x arrow, as test_ui_world's drag does, but moved onto and pressed at once.
+        origin = screen_point(light.position, view, projection, config.layout.view_rect)
+        ahead = screen_point(np.add(light.position, (0.05, 0.0, 0.0)), view, projection, config.layout.view_rect)
+        along = (ahead - origin) / np.linalg.norm(ahead - origin)
+        start = origin + along * 0.6 * 0.1 * config.layout.view_rect[3]  # ImGuizmo's size: a tenth of the height
+        drag_on_arrival(user, tuple(start), tuple(start + along * 60))
+        assert config.state.scene.lights[0].position != light.position, "the gizmo did not move the light"
+        assert config.state.scene.camera == camera, f"the gizmo's drag orbited the camera: {config.state.scene.camera.eye}"
+
+        drag_on_arrival(user, away, (away[0] + 90, away[1] - 30))  # away from the gizmo the view still orbits
+        assert config.state.scene.camera != camera, "with the gizmo shown, a drag in the view no longer orbits"
+        assert np.isfinite(config.state.scene.camera.eye).all()
+    finally:
+        close_explorer(config)
+
+
 def close_button(title: str) -> tuple[float, float]:
     """The middle of the window's close button, as ImGui places it: the
     title bar's right end, less the frame padding and half a line."""

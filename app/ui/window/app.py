@@ -101,6 +101,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.sweeps = SweepController(self.ctx, self.gui.renderer)
         self.world = WorldController(self.view, self.gui.renderer)
         self.pointer = (0.0, 0.0)
+        self._pending_press = None  # (button, ctrl, shift) of a press the gizmo may take, decided next frame
         self.session, self.settings_saver = self.startup.session, self.startup.settings
         self.lab_saver = self.startup.lab
         self.layout = self._layout(self.startup.state.settings.side_width)
@@ -154,6 +155,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         state = draw_ui(before, self.layout, self.widgets)
         state = self.sweeps.frame(state, self.layout)
         state = self.world.frame(state, self.layout)
+        self._decide_pending_press()
         state = self.code_tools.draw(state, self.layout)
         state = apply_mesh_change(before, state, self.host)
         state = run_requests(self.host.poll_dialogs(state), self.host)
@@ -278,13 +280,30 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def _modal_open(self) -> bool:
         return self.state.dialog is not None or self.state.confirm is not None
 
+    def _decide_pending_press(self) -> None:
+        """A press in the view while the gizmo is drawn there orbits unless the
+        gizmo took it. Decided in the first frame whose ImGui has taken the
+        press in (ImGui spreads queued events over frames), after the gizmo
+        was drawn: ImGuizmo starts its drag in that very frame."""
+        if self._pending_press is None or not self.gui.has_seen_down(self._pending_press[0]):
+            return
+        press, self._pending_press = self._pending_press, None
+        if not self.world.gizmo_took_press():
+            self.drag.press(*press)
+
     def _view_takes_pointer(self, x: float, y: float) -> bool:
         """A press or the wheel at (x, y) is the 3D view's: in the view, no
         modal open and ImGui not taking it there. ImGui is asked at (x, y),
         not by want_capture_mouse, which is the last frame's: a press in the
         same batch of events as the pointer's move onto a window would orbit
         while ImGui drags the window (and one just off a window would be lost)."""
-        return self.layout.in_view(x, y) and not self._modal_open() and not self.gui.wants_press_at(x, y)
+        if not self.layout.in_view(x, y) or self._modal_open():
+            return False
+        if self.world.gizmo_in_view(self.state):
+            # ImGuizmo's request for the mouse is from where the pointer was
+            # last frame; a press here is decided next frame (_pending_press).
+            return not self.gui.holds_press_at(x, y)
+        return not self.gui.wants_press_at(x, y)
 
     def on_resize(self, width: int, height: int) -> None:
         self._active()
@@ -322,10 +341,15 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.pointer = (x, y)
         if self._view_takes_pointer(x, y):
             taken = self.gesture.press(self.state, self.layout, x, y, button, bool(self.wnd.modifiers.alt))
+            press = (button, bool(self.wnd.modifiers.ctrl), bool(self.wnd.modifiers.shift))
             if taken is not None:  # a probe or the wipe's divider, not the camera
                 self.state = taken
+            elif self.world.gizmo_in_view(self.state):
+                # ImGuizmo is no ImGui window: whether the pointer, maybe just
+                # moved onto the gizmo, is on it is known after the next frame.
+                self._pending_press = press
             else:
-                self.drag.press(button, bool(self.wnd.modifiers.ctrl), bool(self.wnd.modifiers.shift))
+                self.drag.press(*press)
 
     def on_mouse_drag_event(self, x, y, dx, dy) -> None:
         self._active()
@@ -337,6 +361,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def on_mouse_release_event(self, x, y, button) -> None:
         self._active()
         self.gui.on_mouse_release_event(x, y, button)
+        if self._pending_press is not None and self._pending_press[0] == button:
+            self._pending_press = None  # released before it was decided: a click, no orbit to start
         self.gesture.release(button)
         self.drag.release(button)
 

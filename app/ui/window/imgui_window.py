@@ -158,6 +158,13 @@ class ImguiWindow:
         asked = imgui.get_current_context().want_capture_mouse_next_frame
         if asked != -1:  # a widget asked for the mouse (ImGuizmo over its handle)
             return asked == 1
+        return self.holds_press_at(x, y)
+
+    def holds_press_at(self, x: float, y: float) -> bool:
+        """wants_press_at without a widget's own request, which is the last
+        frame's (ImGuizmo's, from where the pointer was then): a popup, a drag
+        on ImGui going on, or a window at (x, y)."""
+        imgui.set_current_context(self.context)
         return self._keeps_mouse() or window_at(x, y)
 
     def _keeps_mouse(self) -> bool:
@@ -234,6 +241,12 @@ class ImguiWindow:
     def on_mouse_drag_event(self, x: int, y: int, dx: int, dy: int) -> None:
         """Forward pointer motion with a button held."""
         self.io.add_mouse_pos_event(x, y)
+
+    def has_seen_down(self, button: int) -> bool:
+        """ImGui's frame has taken in a press of `button` (moderngl-window's
+        number): the events queued before it are all processed by now."""
+        index = _MOUSE_BUTTONS.get(button)
+        return index is not None and bool(self.io.mouse_down[index])
 
     def on_mouse_press_event(self, x: int, y: int, button: int) -> None:
         """Forward a button press at (x, y)."""

@@ -1,9 +1,12 @@
 """The World view in the window: its widgets and its GL renderer (made the
 first time the window opens). A press on the 3D view's gizmo never orbits
 the camera: ImGuizmo sets imgui's WantCaptureMouse while the pointer is on
-it, which the window already honours."""
+it, which the window already honours, and a press that comes with the
+pointer's move onto it (before ImGuizmo saw the pointer there) waits for
+the answer of the frame that takes the click in (`gizmo_in_view`, `gizmo_took_press`)."""
 from __future__ import annotations
 
+from app.ui.analysis.state import SINGLE
 from app.ui.state.ui_state import UiState
 from app.ui.view.draw import View3D
 from app.ui.window.layout import Layout
@@ -34,6 +37,18 @@ class WorldController:
         self.main_aspect = width / height
         state = world_window(state, self.widgets, layout, self._render)
         return view_gizmo(state, self.widgets, layout)
+
+    @staticmethod
+    def gizmo_in_view(state: UiState) -> bool:
+        """The light's gizmo is drawn over the 3D view (as view_gizmo decides)."""
+        return state.world.gizmo_in_view and state.analysis.view_mode == SINGLE
+
+    def gizmo_took_press(self) -> bool:
+        """The view's gizmo is being dragged this frame. Asked in the frame of a
+        click (ImGuizmo starts its drag there): whether the click was on it.
+        Its is_over is no answer: right after one of its drags it stays true
+        wherever the pointer is, for a frame."""
+        return bool(self.widgets.gizmo_using.get("view"))
 
     def release(self) -> None:
         if self.renderer is not None:

@@ -47,6 +47,7 @@ class ImguiWorldWidgets(ImguiAnalysisWidgets):
     def __init__(self):
         super().__init__()
         self.gizmo_over: dict[str, bool] = {}
+        self.gizmo_using: dict[str, bool] = {}  # dragging it this frame (it starts in the frame of the click)
         self._over_picture = False
         self._orbiting = False
 
@@ -93,6 +94,7 @@ class ImguiWorldWidgets(ImguiAnalysisWidgets):
         op = gizmo.OPERATION.translate if operation == MOVE else gizmo.OPERATION.rotate
         moved = gizmo.manipulate(_matrix16(view), _matrix16(projection), op, gizmo.MODE.world, handle)
         self.gizmo_over[label] = gizmo.is_over() or gizmo.is_using()
+        self.gizmo_using[label] = gizmo.is_using()
         gizmo.pop_id()
         if not moved:
             return None
