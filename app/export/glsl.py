@@ -14,7 +14,6 @@ matrices baked in as a constant holding the value the renderer would upload
 from __future__ import annotations
 
 import os
-import re
 from pathlib import Path
 
 from app.export.constants import bake_uniforms
@@ -63,19 +62,6 @@ def _tidy(source: str) -> str:
     return "\n".join(out).strip("\n") + "\n"
 
 
-def _without_unread_uniforms(source: str) -> str:
-    """The kept uniforms the stage never reads left out: the model_view_normals
-    mistake declares u_normal_matrix but uses u_model_view's 3x3, and a host
-    (moderngl raises KeyError) must not be asked to set what is not there."""
-    lines = source.split("\n")
-    for name in KEPT_UNIFORMS:
-        declared = [i for i, line in enumerate(lines) if re.match(rf"\s*uniform\s+\w+\s+{name}\s*;", line)]
-        uses = len(re.findall(rf"\b{name}\b", source))
-        if declared and uses == len(declared):
-            lines = [line for i, line in enumerate(lines) if i not in declared]
-    return "\n".join(lines)
-
-
 def export_viewport(scene: Scene) -> tuple[int, int, int, int]:
     """The viewport the dither is baked for: the scene's image at the framebuffer's corner."""
     return (0, 0, scene.image.width, scene.image.height)
@@ -92,7 +78,7 @@ def _standalone(program: str, macro: str, defines: dict[str, str], values: dict)
     body = inline_includes(shader_source(program), shader_source)
     source = stage_source(body, macro, defines)
     standalone = resolve_conditionals(source, {**defines, macro: "1"})
-    return _tidy(_without_unread_uniforms(bake_uniforms(standalone, values, KEPT_UNIFORMS)))
+    return _tidy(bake_uniforms(standalone, values, KEPT_UNIFORMS))
 
 
 def stage_sources(scene: Scene, mesh: PreparedMesh) -> dict[str, str]:

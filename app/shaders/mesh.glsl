@@ -27,7 +27,9 @@ void main() {
 }
 #else
 in vec3 in_normal;             // mesh-local; zero where the file's normal was unusable
-uniform mat3 u_normal_matrix;  // inverse transpose of model-view's 3x3
+#ifndef MISTAKE_MODEL_VIEW_NORMALS
+uniform mat3 u_normal_matrix;  // inverse transpose of model-view's 3x3 (the mistake has none)
+#endif
 
 // The normal in eye space, unit, or zero when it has no direction.
 vec3 eye_normal() {
