@@ -249,6 +249,15 @@ def test_a_bad_mesh_file_in_a_cell_is_refused_before_any_cell_renders(tmp_path, 
     assert not (tmp_path / "sheet.png").exists()
 
 
+def test_a_mistyped_built_in_mesh_is_refused_before_any_cell_renders(tmp_path, scene_file, capsys, monkeypatch):
+    monkeypatch.setattr(workers, "render_cells", lambda *args: pytest.fail("a cell was rendered"))
+    assert main(["sweep", str(scene_file), "--vary", "mesh.source=builtin:cube,builtin:cubee",
+                 "--size", "8x6", "--out", str(tmp_path / "sheet.png")]) == 2
+    assert capsys.readouterr().err.startswith("lighting-explorer: --vary mesh.source=builtin:cubee: "
+                                              "mesh.source: builtin:cubee: unknown built-in mesh (known: ")
+    assert not (tmp_path / "sheet.png").exists()
+
+
 def test_a_mesh_file_is_not_read_to_plan_a_sweep(tmp_path, monkeypatch):
     import app.mesh.load
     mesh = tmp_path / "tri.obj"

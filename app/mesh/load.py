@@ -46,8 +46,9 @@ def read_mesh(source: str, crease_angle_deg: float = 180.0) -> MeshData:
 def check_source(source: str) -> None:
     """MeshError for what read_mesh would refuse before reading a byte: an
     unknown built-in, a name no file can have, a missing file, a folder, a
-    FIFO or device, an unknown file type. One stat, so that a typo is told
-    at once (before a window is opened); what the file holds is read_mesh's."""
+    FIFO or device, an unknown file type, an empty file or one over the size
+    limit. One stat, so that a typo is told at once (before a window is
+    opened, before a sweep renders); what the file holds is read_mesh's."""
     if source.startswith(PREFIX):
         check_builtin(source)
         return
@@ -63,6 +64,9 @@ def check_source(source: str) -> None:
         raise MeshError(source, f"cannot read file: {exc.strerror or exc}") from None
     if not stat.S_ISREG(info.st_mode):
         raise MeshError(source, "is not a regular file")
+    if info.st_size == 0:
+        raise MeshError(source, "file is empty")
+    check_file_size(info.st_size, source)
 
 
 def _known_suffix(path: Path, source: str) -> str:
