@@ -160,7 +160,7 @@ class ImguiWidgets:
         self.hide_tooltips = False  # the window sets it while a whole-window shot is pending
         self._docked: dict[str, tuple[float, float, float, float] | None] = {}  # title -> where placed
         self._menus: set[str] = set()  # labels of the menu bar's menus
-        self._channel_formats: dict[tuple[float, int], str] = {}  # (editor width, text length) -> format
+        self._channel_formats: dict[tuple[float, int], str] = {}  # (fields' width, text length) -> format
 
     def _note(self, label: str) -> None:
         if self.rects is not None:
@@ -277,23 +277,22 @@ class ImguiWidgets:
         with the decimals that fit (without ImGui's right-click options menu). Whatever is
         shown, an edit keeps COLOUR_FORMAT's decimals (and hovering a narrowed field shows them)."""
         values = [float(c) for c in rgb]
-        item_width = imgui.calc_item_width()
-        fmt = self._channel_format(values, item_width)
+        spacing = imgui.get_style().item_inner_spacing.x
+        fields_width = max(imgui.calc_item_width() - imgui.get_frame_height() - spacing, 1.0)
+        fmt = self._channel_format(values, fields_width, spacing)
         hdr_flag = imgui.ColorEditFlags_.hdr if hdr else 0
         if fmt == COLOUR_FORMAT:  # room for all three decimals: ImGui's own editor, its options menu too
             changed, new = imgui.color_edit3(label, values, imgui.ColorEditFlags_.float | hdr_flag)
             self._note(label)
             return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if changed else tuple(rgb)
-        spacing = imgui.get_style().item_inner_spacing.x
-        fields_width = max(item_width - imgui.get_frame_height() - spacing, 1.0)
         imgui.begin_group()
         imgui.push_id(label)
         imgui.set_next_item_width(fields_width)
         # ColorEdit's own drags: 1/255 a pixel, [0, 1] unless HDR, R/G/B marks; not rounded to fmt
         dragged, new = imgui.drag_float3("##channels", values, 1.0 / 255.0, 0.0, 0.0 if hdr else 1.0, fmt,
                                          imgui.SliderFlags_.color_markers | imgui.SliderFlags_.no_round_to_format)
-        if fmt != COLOUR_FORMAT:   # as a wide field shows them: ImGui formats the float32
-            self.tooltip(", ".join(COLOUR_FORMAT % ctypes.c_float(c).value for c in values))
+        # Hovered: the values as a wide field shows them (ImGui formats the float32).
+        self.tooltip(", ".join(COLOUR_FORMAT % ctypes.c_float(c).value for c in values))
         imgui.same_line(0.0, spacing)
         flags = imgui.ColorEditFlags_.float | imgui.ColorEditFlags_.no_inputs | hdr_flag
         picked, new = imgui.color_edit3(label, new, flags)
@@ -302,15 +301,13 @@ class ImguiWidgets:
         self._note(label)
         return tuple(shown_value(c, COLOUR_FORMAT) for c in new) if dragged or picked else tuple(rgb)
 
-    def _channel_format(self, values, item_width: float) -> str:
-        """The format a colour editor `item_width` wide shows `values` in. Worked
-        out once per width and text length (the panels draw nine colours a frame,
-        and measuring text each time cost about a tenth of a millisecond)."""
-        key = (item_width, max(len(COLOUR_FORMAT % v) for v in values))
+    def _channel_format(self, values, fields_width: float, spacing: float) -> str:
+        """The format three channel fields sharing `fields_width` show `values` in.
+        Worked out once per width and text length (the panels draw nine colours
+        a frame, and measuring text each time cost about a tenth of a millisecond)."""
+        key = (fields_width, max(len(COLOUR_FORMAT % v) for v in values))
         fmt = self._channel_formats.get(key)
         if fmt is None:
-            spacing = imgui.get_style().item_inner_spacing.x
-            fields_width = max(item_width - imgui.get_frame_height() - spacing, 1.0)
             fmt = self._channel_formats[key] = fitting_format(
                 values, _channel_text_width(fields_width, spacing), lambda s: imgui.calc_text_size(s).x)
         return fmt
