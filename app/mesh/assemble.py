@@ -25,8 +25,9 @@ def assemble_mesh(positions: np.ndarray, faces: np.ndarray, corner_normal: np.nd
     if faces.shape[0] == 0:
         raise MeshError(name, "no faces")
     if not any_face_has_area(positions, faces):  # it would draw nothing and say nothing
-        raise MeshError(name, f"no face has any area (the corners of each of its {faces.shape[0]} "
-                              "triangles lie on one line): nothing to draw")
+        count = faces.shape[0]
+        which = "its one triangle" if count == 1 else f"each of its {count} triangles"
+        raise MeshError(name, f"no face has any area (the corners of {which} lie on one line): nothing to draw")
     if corner_normal is None:
         corner_normal = np.full(faces.shape, -1, np.int64)
     missing = corner_normal < 0
