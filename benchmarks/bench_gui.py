@@ -15,8 +15,12 @@ scene (teapot, 16k triangles) and builtin:icosphere:7 (328k), MSAA off:
   frame of the render command, as the issue defines one);
 - window idle: one whole window frame (panels, 3D view, ImGui, swap) with no
   input, then ctx.finish();
-- window orbit: the same while the camera orbits (the drag the mouse makes,
-  one step a frame; the panels unchanged);
+- window orbit: the same while the camera orbits, driven as a user drags:
+  one press of the left button in the 3D view, then the pointer's moves
+  through the window's own event handlers (6 px a frame, back and forth;
+  the panels unchanged), which leave ImGui out of the frames whose panels
+  would be the last frame's (app/ui/window/still_panels.py); "ImGui every
+  frame" is the same drag with the panels built in every frame, as before;
 - slider: the same while the material's shininess changes every frame (what
   dragging its slider does: the panels and the scene change), and that
   frame's parts, each between two ctx.finish(): the scene drawn (core), its
@@ -29,7 +33,9 @@ scene (teapot, 16k triangles) and builtin:icosphere:7 (328k), MSAA off:
 Each case runs --frames frames, the cases taking turns frame by frame (the
 machine is shared: a load that comes and goes weighs on all alike); its
 number is the median of its frames, and the minimum of that over --repeats
-rounds.
+rounds. The cases that need no button held (idle, slider, before the
+caches) take turns first, then, with the button held down in the view, the
+core, the orbit and the core + read.
 
 Start-up: a fresh process opens the window with the default scene and draws
 and swaps its first frame; the time from before the process is spawned to
@@ -93,7 +99,6 @@ class Cases:
 
     def __init__(self, config, source: str):
         from app.render.targets import OffscreenTarget
-        from app.ui.view.input import MouseDrag
 
         state = config.state
         scene = replace(state.scene, mesh=replace(state.scene.mesh, source=source))
@@ -104,12 +109,36 @@ class Cases:
         _, _, width, height = config.layout.viewport()
         self.size, self.triangles = (width, height), config.state.mesh.triangles
         self.target = OffscreenTarget(config.ctx, width, height)
-        self.drag, self.step = MouseDrag(), 0
+        x, y, w, h = config.layout.view_rect  # window units, y down
+        self.pointer, self.step = [x + w / 2, y + h / 2], 0
         self.caches = (config.view.cached, config.gui.layer)
+        self.left_out = 0  # orbit frames that left ImGui out
 
     def window_frames(self, count: int) -> None:
         from app.ui.window.main import run_frames
         run_frames(self.config, count, pace=False)
+
+    # -- the drag, as the window's event handlers get it -----------------------
+
+    def press(self) -> None:
+        from app.ui.view.input import LEFT
+        self.config.on_mouse_position_event(*self.pointer, 0, 0)
+        self.config.on_mouse_press_event(*self.pointer, LEFT)
+        self.window_frames(3)  # ImGui takes the press in (and finds the click outside its windows)
+
+    def release(self) -> None:
+        from app.ui.view.input import LEFT
+        self.config.on_mouse_release_event(*self.pointer, LEFT)
+        self.window_frames(3)
+
+    def _orbit_step(self) -> None:
+        """The pointer 6 px on, back and forth (it stays in the view)."""
+        self.step += 1
+        dx = 6.0 if self.step % 2 else -6.0
+        self.pointer[0] += dx
+        self.config.on_mouse_drag_event(*self.pointer, dx, 0.0)
+
+    # -- the cases -------------------------------------------------------------
 
     def _core_frame(self, read: bool) -> None:
         self.config.view.renderer.draw(self.config.state.scene, self.target.framebuffer, self.target.viewport)
@@ -128,13 +157,21 @@ class Cases:
     def idle(self) -> float:
         return frame_ms(self.ctx, lambda: self.window_frames(1))
 
-    def _orbit_step(self) -> None:
-        self.drag.press(1, False, False)
-        self.config.state = self.drag.move(self.config.state, 6.0, 0.0, self.size[1])
-        self.drag.release(1)
-
     def orbit(self) -> float:
-        return frame_ms(self.ctx, lambda: self.window_frames(1), self._orbit_step)
+        gui = self.config.gui
+        before = gui.frames_left_out
+        ms = frame_ms(self.ctx, lambda: self.window_frames(1), self._orbit_step)
+        self.left_out += gui.frames_left_out - before
+        return ms
+
+    def orbit_imgui(self) -> float:
+        """The orbit frame with the panels built every frame (as before still_panels)."""
+        config = self.config
+        config._panels_may_wait = lambda: False
+        try:
+            return frame_ms(self.ctx, lambda: self.window_frames(1), self._orbit_step)
+        finally:
+            del config._panels_may_wait
 
     def _slider_step(self) -> None:
         self.step += 1
@@ -171,7 +208,7 @@ class Cases:
         parts["rest"] = parts["frame"] - sum(parts[k] for k in ("core", "view copy", "UI raster", "UI composite"))
         return parts
 
-    def release(self) -> None:
+    def drop(self) -> None:
         self.target.release()
 
 
@@ -192,8 +229,22 @@ def _timed(ctx, parts: dict, name, owner, method: str):
     return lambda: delattr(owner, method)
 
 
-CASES = ("uncached_idle", "core", "orbit", "idle", "core_read", "slider")
+# No button held; idle after the slider, as the uncached frame drops the view's picture.
+UNHELD_CASES = ("uncached_idle", "slider", "idle")
+HELD_CASES = ("core", "orbit", "orbit_imgui", "core_read")   # the left button held down in the view
+CASES = UNHELD_CASES + HELD_CASES
 CPU_CASES = ("core", "orbit")
+
+
+def _turns(cases, names, frames: int, times: dict, cpu_times: dict) -> None:
+    """`frames` frames of each case in `names`, frame by frame in turn."""
+    for _ in range(frames):
+        for name in names:
+            # The process's CPU time: this thread's and llvmpipe's rasteriser threads'.
+            start = time.process_time()
+            times[name].append(getattr(cases, name)())
+            if name in CPU_CASES:
+                cpu_times[name].append((time.process_time() - start) * 1e3)
 
 
 def measure(config, source: str, frames: int, repeats: int) -> dict:
@@ -206,14 +257,11 @@ def measure(config, source: str, frames: int, repeats: int) -> dict:
             # Frame by frame in turn, so that a load that comes and goes weighs on every case.
             times = {name: [] for name in CASES}
             cpu_times = {name: [] for name in CPU_CASES}
-            for _ in range(frames):
-                for name in CASES:
-                    # The process's CPU time: this thread's and llvmpipe's rasteriser threads'.
-                    start = time.process_time()
-                    times[name].append(getattr(cases, name)())
-                    if name in CPU_CASES:
-                        cpu_times[name].append((time.process_time() - start) * 1e3)
-                cases.window_frames(2)  # settle after the uncached frame (the caches start over)
+            _turns(cases, UNHELD_CASES, frames, times, cpu_times)
+            cases.window_frames(2)  # settle after the uncached frame (the caches start over)
+            cases.press()
+            _turns(cases, HELD_CASES, frames, times, cpu_times)
+            cases.release()
             for name in CASES:
                 best[name] = min(best[name], statistics.median(times[name]))
             for name in CPU_CASES:
@@ -224,11 +272,12 @@ def measure(config, source: str, frames: int, repeats: int) -> dict:
         cases.window_frames(5)
         idle_counts = (config.view.redraw_count - counts[0], config.gui.layer.raster_count - counts[1])
     finally:
-        cases.release()
+        cases.drop()
     # The slider frame's parts: the round with the smallest median frame.
     medians = [{k: statistics.median(p[k] for p in round_) for k in round_[0]} for round_ in parts]
     return {**best, "cpu": cpu, "parts": min(medians, key=lambda m: m["frame"]), "size": cases.size,
-            "triangles": cases.triangles, "idle_counts": idle_counts}
+            "triangles": cases.triangles, "idle_counts": idle_counts,
+            "left_out": (cases.left_out, frames * repeats)}
 
 
 # -- start-up -----------------------------------------------------------------
@@ -301,13 +350,18 @@ def report(rows, startup, renderer_name: str, args, loads) -> str:
              f"Each number: median of {args.frames} frames (the cases in turn, frame by frame), minimum over "
              f"{args.repeats} rounds; every frame ends in `ctx.finish()`.", "",
              "| scene | triangles | 3D view | core (ms) | core + read (ms) | window idle (ms) | window orbit (ms) "
-             "| orbit / core | orbit / (core + read) | slider (ms) | before the caches, idle (ms) |",
-             "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "| orbit / core | orbit / (core + read) | orbit, ImGui every frame (ms) | slider (ms) "
+             "| before the caches, idle (ms) |",
+             "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for name, r in rows:
         w, h = r["size"]
         lines.append(f"| {name} | {r['triangles']:,} | {w}x{h} | {r['core']:.1f} | {r['core_read']:.1f} | "
                      f"{r['idle']:.1f} | {r['orbit']:.1f} | {r['orbit'] / r['core']:.2f} | "
-                     f"{r['orbit'] / r['core_read']:.2f} | {r['slider']:.1f} | {r['uncached_idle']:.1f} |")
+                     f"{r['orbit'] / r['core_read']:.2f} | {r['orbit_imgui']:.1f} | {r['slider']:.1f} | "
+                     f"{r['uncached_idle']:.1f} |")
+    left_out = "; ".join(f"{name}: {r['left_out'][0]} of {r['left_out'][1]}" for name, r in rows)
+    lines += ["", f"Orbit frames that left ImGui out (the others built the panels: the press's first frames, "
+              f"a new frame time in the status line): {left_out}."]
     lines += ["", "CPU time of the same frames (the process's: Python's thread and llvmpipe's rasteriser threads; "
               "the X server's copy to the screen is not in it), median, minimum over rounds. On 2 cores the "
               "window's extra CPU work can hide behind the rasteriser's only where a core is idle:", "",

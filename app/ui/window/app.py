@@ -32,6 +32,7 @@ from app.ui.state.ui_state import OPEN, FrameStats, UiState
 from app.ui.window.style import apply_style
 from app.ui.window.ui_layer import UiLayer
 from app.ui.window.present import CopyPresenter
+from app.ui.window.still_panels import StillPanels
 from app.ui.analysis.state import SINGLE
 from app.ui.view.draw import View3D, view_key
 
@@ -41,6 +42,7 @@ IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw 
 # changes the panels stay byte for byte the same, so their cached picture is
 # shown instead of rasterising them again every frame.
 STATS_EVERY_S = 0.5
+CAMERA_DRAGS = ("orbit", "pan")   # MouseDrag modes that move only the camera
 
 
 def moved(shown: FrameStats, measured: FrameStats, by: float = 0.25) -> bool:
@@ -82,6 +84,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self.gui = ImguiWindow(self.wnd)
+        self.still = StillPanels()  # frames of a camera drag that leave ImGui out
         self.frame_clock = FrameClock()  # fed by app.ui.window.main.run_frames, around render and swap
         self.plot_context = PlotContext()
         apply_style()
@@ -101,6 +104,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.sweeps = SweepController(self.ctx, self.gui.renderer)
         self.world = WorldController(self.view, self.gui.renderer)
         self.pointer = (0.0, 0.0)
+        self._view_only = False     # this frame drew the view alone: only its box goes on screen
         self._pending_press = None  # (button, ctrl, shift) of a press the gizmo may take, decided next frame
         self.session, self.settings_saver = self.startup.session, self.startup.settings
         self.lab_saver = self.startup.lab
@@ -147,6 +151,11 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     # -- one frame ------------------------------------------------------------
 
     def on_render(self, time_s: float, frame_time: float) -> None:
+        self._view_only = self._panels_may_wait()
+        if self._view_only:
+            self._view_only_frame(frame_time)
+            return
+        self.still.building()
         self.gui.new_frame(frame_time)
         self.layout = self._layout(self.state.settings.side_width)
         self.widgets.area, self.widgets.view_rect = self.layout.float_area, self.layout.view_rect
@@ -172,6 +181,29 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self._capture(before_ui=True)
         with self.view.timer.span("ui"):
             self.gui.render()
+        if self.gui.layer is not None:
+            self.still.built(before, self.state, self.gui.layer.unchanged)
+        self._finish_frame()
+
+    def _panels_may_wait(self) -> bool:
+        """This frame's panels would be the last frame's (app.ui.window.still_panels):
+        only under a kept window buffer, with nothing going on that changes them by itself."""
+        # Only while the camera is dragged: ImGui shows no hover then, where a
+        # pointer at rest over a panel would wait for its tooltip's frames.
+        if self.drag.mode not in CAMERA_DRAGS or self.gui.io.want_text_input:
+            return False
+        if self.presenter is None or not self.gui.screen_kept or not self._frames_finished:
+            return False
+        busy = (self.host.native is not None or self.host.loading or self.host.pending_capture is not None
+                or self.sweeps.run is not None or self._pending_press is not None
+                or self.gesture.mode is not None)
+        return self.still.may_skip(self.state, busy) and self.gui.only_pointer_moves_queued()
+
+    def _view_only_frame(self, frame_time: float) -> None:
+        """The 3D view drawn again, the panels left as the kept buffer holds them."""
+        self.gui.leave_out(frame_time)
+        self._draw_scene()
+        self.gui.render()  # draws nothing: kept for callers that wrap it (tests read the frame there)
         self._finish_frame()
 
     def _draw_scene(self) -> None:
@@ -219,7 +251,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         if self.presenter is None:
             self.wnd.swap_buffers()
             return
-        self.presenter.present(self.wnd.buffer_size)
+        # A frame that drew only the view shows only the view's box.
+        self.presenter.present(self.wnd.buffer_size, self.layout.viewport() if self._view_only else None)
         self.gui.screen_kept = True
 
     def _capture(self, before_ui: bool) -> None:
@@ -307,6 +340,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def on_resize(self, width: int, height: int) -> None:
         self._active()
+        self.still.input()
         self.gui.on_resize(width, height)
         self.gui.screen_kept = False  # a resized buffer holds nothing of the last frame
         self.view.drop_msaa()
@@ -319,6 +353,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def on_key_event(self, key, action, modifiers) -> None:
         self._active()
+        self.still.input()
         self.gui.on_key_event(key, action, modifiers)
         if action != self.wnd.keys.ACTION_PRESS or self.gui.want_capture_keyboard or self._modal_open():
             return
@@ -328,15 +363,18 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def on_unicode_char_entered(self, char: str) -> None:
         self._active()
+        self.still.input()
         self.gui.on_unicode_char_entered(char)
 
     def on_mouse_position_event(self, x, y, dx, dy) -> None:
         self._active()
+        self.still.input()
         self.gui.on_mouse_position_event(x, y, dx, dy)
         self.pointer = (x, y)
 
     def on_mouse_press_event(self, x, y, button) -> None:
         self._active()
+        self.still.input()
         self.gui.on_mouse_press_event(x, y, button)
         self.pointer = (x, y)
         if self._view_takes_pointer(x, y):
@@ -357,9 +395,12 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.pointer = (x, y)
         self.state = self.gesture.move(self.state, self.layout, x, y)
         self.state = self.drag.move(self.state, dx, dy, round(self.layout.view_rect[3]))
+        if self.drag.mode not in CAMERA_DRAGS:  # a camera's drag changes nothing ImGui draws
+            self.still.input()
 
     def on_mouse_release_event(self, x, y, button) -> None:
         self._active()
+        self.still.input()
         self.gui.on_mouse_release_event(x, y, button)
         if self._pending_press is not None and self._pending_press[0] == button:
             self._pending_press = None  # released before it was decided: a click, no orbit to start
@@ -368,11 +409,13 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def on_mouse_scroll_event(self, x_offset, y_offset) -> None:
         self._active()
+        self.still.input()
         self.gui.on_mouse_scroll_event(x_offset, y_offset)
         if self._view_takes_pointer(*self.pointer):
             self.state = scroll(self.state, y_offset)
 
     def on_files_dropped_event(self, x, y, paths) -> None:
         self._active()
+        self.still.input()
         for path in paths:
             self.state = self.state.ask(OPEN, str(path))

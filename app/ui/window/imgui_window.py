@@ -48,6 +48,7 @@ import moderngl_window
 from imgui_bundle import imgui
 
 from app.ui.window.imgui_renderer import ImguiRenderer
+from app.ui.window.still_panels import only_pointer_moves_queued
 
 # moderngl-window key names (BaseKeys) -> ImGui keys; letters and digits are added below.
 _NAMED_KEYS = {
@@ -138,6 +139,9 @@ class ImguiWindow:
         self.layer = None
         self.view_viewport = None
         self.screen_kept = False
+        self.left_out = False      # this frame leaves ImGui out (app.ui.window.still_panels)
+        self._time_left_out = 0.0  # seconds of the frames left out, added to the next frame's
+        self.frames_left_out = 0   # for tests and the benchmark
         self._key_map = build_key_map(wnd.keys)
         self._modifier_keys = modifier_codes(wnd.keys)
         self.on_resize(*wnd.buffer_size)
@@ -182,12 +186,29 @@ class ImguiWindow:
     def new_frame(self, frame_time: float) -> None:
         """Start an ImGui frame; call before any panel function."""
         imgui.set_current_context(self.context)
+        # After frames left out, ImGui's clock (double clicks, key repeat) catches up.
+        frame_time, self._time_left_out = frame_time + self._time_left_out, 0.0
         self.io.delta_time = frame_time if frame_time > 0 else 1.0 / 60.0
+        self.left_out = False
         imgui.new_frame()
+
+    def leave_out(self, frame_time: float) -> None:
+        """This frame builds no panels (in place of new_frame): `render` then
+        draws nothing, the window's kept buffer holds the panels."""
+        self._time_left_out += max(frame_time, 0.0)
+        self.left_out = True
+        self.frames_left_out += 1
+
+    def only_pointer_moves_queued(self) -> bool:
+        """ImGui has no input waiting but the pointer's moves."""
+        imgui.set_current_context(self.context)
+        return only_pointer_moves_queued()
 
     def render(self) -> None:
         """End the ImGui frame and draw it over the window's framebuffer
         (through the cached layer when there is one and the view is known)."""
+        if self.left_out:
+            return
         imgui.render()
         if self.layer is not None and self.view_viewport is not None:
             self.layer.present(imgui.get_draw_data(), self.wnd.fbo, self.view_viewport, self.screen_kept)

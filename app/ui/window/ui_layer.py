@@ -160,7 +160,11 @@ class UiLayer:
         # it draws into a given view box.
         self._pictures = None
         self._touches: dict[tuple, bool] = {}
+        self._same = False
         self.over_view = False  # ImGui drew over the 3D view last frame: the view needs its picture again
+        # Last frame's draw data equalled the one before, with no picture of a
+        # panel's own and nothing over the view (app.ui.window.still_panels).
+        self.unchanged = False
         self.raster_count = 0  # for tests and the benchmark: times the panels were rasterised
 
     @property
@@ -199,6 +203,7 @@ class UiLayer:
         if over_view:
             self.renderer.render(draw_data, screen, clip_to=view)
         self.over_view = over_view
+        self.unchanged = not boxes and not over_view and self._same
         return bool(boxes)
 
     def _rasterise(self, draw_data: imgui.ImDrawData, target: moderngl.Framebuffer):
@@ -206,7 +211,7 @@ class UiLayer:
         pending = textures_pending()
         self.renderer.update_textures()  # before reading texture ids: a new one has none yet
         copy = copy_draw_data(draw_data)
-        same = not pending and self._copy is not None and identical(self._copy, copy)
+        same = self._same = not pending and self._copy is not None and identical(self._copy, copy)
         if same:
             boxes = []
         else:  # other draw data: what its commands show is worked out again
