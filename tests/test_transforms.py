@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from app.model.transforms import look_at, mirrors, model_matrix, normal_matrix, perspective, transform_points
 from app.scene.model import Transform
@@ -59,3 +60,24 @@ def test_mirroring_is_an_odd_number_of_negative_scales():
     assert mirrors(model_matrix(Transform(scale=(-1.0, 1.0, 1.0))))
     assert not mirrors(model_matrix(Transform(scale=(-1.0, -1.0, 1.0))))
     assert mirrors(model_matrix(Transform(scale=(-1e300, 1e300, 1e300))))  # no overflow
+
+
+def test_the_markers_mesh_radius_is_the_spectral_norm_of_view_times_model():
+    """app.ui.view.draw.mesh_radius takes the largest |scale| for the spectral
+    norm of (view · M)'s 3x3: the view is rigid and M is T·R·S."""
+    from types import SimpleNamespace
+
+    from app.model.transforms import model_matrix, view_matrix
+    from app.scene.model import Camera, Transform
+    from app.ui.view.draw import mesh_radius
+
+    rng = np.random.default_rng(7)
+    mesh = SimpleNamespace(bounds_min=(-1.0, -0.5, -2.0), bounds_max=(1.5, 0.5, 0.25))
+    half_diagonal = 0.5 * float(np.linalg.norm(np.subtract(mesh.bounds_max, mesh.bounds_min)))
+    for _ in range(200):
+        transform = Transform(translate=tuple(rng.normal(size=3)), rotate_deg=tuple(rng.uniform(-180, 180, 3)),
+                              scale=tuple(rng.choice([-1, 1], 3) * 10 ** rng.uniform(-3, 3, 3)))
+        camera = Camera(eye=tuple(rng.normal(size=3) * 5), target=tuple(rng.normal(size=3)))
+        model_view = view_matrix(camera) @ model_matrix(transform)
+        expected = half_diagonal * float(np.linalg.norm(model_view[:3, :3], 2))
+        assert mesh_radius(mesh, transform) == pytest.approx(expected, rel=1e-12)

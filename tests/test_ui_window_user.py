@@ -409,8 +409,11 @@ def test_eight_lights_a_new_spot_aims_and_its_cone_stays_near_the_mesh(tmp):
             "a light switched to spot does not point at the target"
         frames(config, 2)
         mesh = config.view.renderer.prepared_mesh(scene.mesh)
-        matrices = FrameMatrices.of(scene, mesh, 900, 676)
-        size = mesh_radius(mesh, matrices)
+        size = mesh_radius(mesh, scene.transform)
+        matrices = FrameMatrices.of(scene, mesh, 900, 676)  # the spectral norm the radius stands for
+        spectral = 0.5 * float(np.linalg.norm(np.subtract(mesh.bounds_max, mesh.bounds_min))) \
+            * float(np.linalg.norm(matrices.model_view[:3, :3], 2))
+        assert abs(size - spectral) <= 1e-12 * spectral
         assert 0.5 < size < 2.0  # the normalised teapot
         (cone,) = [place for index, shape, place, _ in light_shapes(scene, view_matrix(scene.camera), size)
                    if shape == "cone"]

@@ -51,15 +51,26 @@ SHAPES = {"marker": _marker(), "cone": _cone(), "arrow": _arrow()}
 RIM_VERTICES = 2 * RIM_SEGMENTS  # the cone's rim alone: its first vertices, before the spokes
 
 
+def _cross(a, b) -> tuple[float, float, float]:
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _unit(v) -> tuple[float, float, float] | None:
+    length = math.hypot(*v)
+    return tuple(c / length for c in v) if length > 0 else None
+
+
 def placement(origin, axis, scale: float) -> np.ndarray:
-    """Template -> eye space: the template's -z along `axis`, scaled, at `origin`."""
-    back = -np.asarray(axis, dtype=np.float64)
-    back = back / np.linalg.norm(back) if np.linalg.norm(back) > 0 else np.array([0.0, 0.0, 1.0])
-    helper = np.array([0.0, 1.0, 0.0]) if abs(back[1]) < 0.9 else np.array([1.0, 0.0, 0.0])
-    side = np.cross(helper, back)
-    side /= np.linalg.norm(side)
+    """Template -> eye space: the template's -z along `axis`, scaled, at `origin`.
+    Plain float64 arithmetic on 3-vectors: numpy's per-call overhead for
+    them was a tenth of a millisecond per marker, every frame of an orbit."""
+    back = _unit([-float(c) for c in axis]) or (0.0, 0.0, 1.0)
+    helper = (0.0, 1.0, 0.0) if abs(back[1]) < 0.9 else (1.0, 0.0, 0.0)
+    side = _unit(_cross(helper, back))
+    up = _cross(back, side)
     matrix = np.identity(4)
-    matrix[:3, 0], matrix[:3, 1], matrix[:3, 2] = side * scale, np.cross(back, side) * scale, back * scale
+    matrix[:3, 0], matrix[:3, 1], matrix[:3, 2] = side, up, back
+    matrix[:3, :3] *= scale
     matrix[:3, 3] = origin
     return matrix
 

@@ -8,14 +8,15 @@ picture is copied into the window when it is needed, so an idle window or one
 whose panels change draws no scene at all. `update` draws, `show` copies."""
 from __future__ import annotations
 
-import moderngl
-import numpy as np
+import math
 
-from app.render.frame import FrameMatrices
+import moderngl
+
 from app.render.overlay import LightOverlay
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.render.variant import Variant
+from app.scene.model import Transform
 from app.ui.view.blit import Blitter
 from app.ui.view.gpu_timer import GpuTimer
 from app.ui.view.window_order import WindowOrder
@@ -37,10 +38,12 @@ def view_key(state: UiState, renderer: Renderer, viewport, *more) -> tuple:
             lab_text, program, *more)
 
 
-def mesh_radius(mesh, matrices: FrameMatrices) -> float:
-    """Half the mesh's box diagonal in eye space (the view is rigid: world size)."""
-    half_diagonal = 0.5 * float(np.linalg.norm(np.subtract(mesh.bounds_max, mesh.bounds_min)))
-    return half_diagonal * float(np.linalg.norm(matrices.model_view[:3, :3], 2))
+def mesh_radius(mesh, transform: Transform) -> float:
+    """Half the mesh's box diagonal in eye space. The view is rigid and the
+    model matrix is T·R·S, so lengths grow by at most the largest |scale|
+    (the spectral norm of its 3x3, without an SVD every frame)."""
+    half_diagonal = 0.5 * math.dist(mesh.bounds_max, mesh.bounds_min)
+    return half_diagonal * max(abs(float(s)) for s in transform.scale)
 
 
 class View3D:
@@ -136,7 +139,7 @@ class View3D:
             mesh = self.renderer.prepared_mesh(scene.mesh)
             matrices = self.renderer.frame_matrices(scene, viewport)
             self.overlay.draw(scene, matrices, framebuffer, viewport, state.selected_light,
-                              mesh_radius(mesh, matrices))
+                              mesh_radius(mesh, scene.transform))
         self.ctx.enable_only(moderngl.NOTHING)
 
     def release(self) -> None:
