@@ -122,12 +122,17 @@ def _steady(config):
     frames(config, 3)
 
 
-def _press_in_view(config):
+def _press_in_view(config, button=LEFT):
+    """On a steady window, a press in the middle of the view and a first move,
+    which makes the scene unsaved (the panels are built for that); the pointer."""
+    _steady(config)
     x, y, w, h = config.layout.view_rect
     pointer = [x + w / 2, y + h / 2]
     config.on_mouse_position_event(*pointer, 0, 0)
-    config.on_mouse_press_event(*pointer, LEFT)
+    config.on_mouse_press_event(*pointer, button)
     frames(config, 3)
+    _drag(config, pointer)
+    frames(config, 2)
     return pointer
 
 
@@ -157,11 +162,7 @@ def _built_afresh(config):
 def test_a_camera_drag_leaves_imgui_out_and_shows_the_same(tmp):
     config = open_explorer()
     try:
-        _steady(config)
         pointer = _press_in_view(config)
-        # The first move makes the scene unsaved: built once more (frames_left_out counts none).
-        _drag(config, pointer)
-        frames(config, 2)
         left_out, redraws = config.gui.frames_left_out, config.view.redraw_count
         for step in range(4):
             _drag(config, pointer, 8.0)
@@ -185,13 +186,7 @@ def test_a_pan_is_left_out_too_and_imgui_keeps_its_clock(tmp):
 
     config = open_explorer()
     try:
-        _steady(config)
-        x, y, w, h = config.layout.view_rect
-        pointer = [x + w / 2, y + h / 2]
-        config.on_mouse_press_event(*pointer, 2)  # the right button pans
-        frames(config, 3)
-        _drag(config, pointer)  # the first move makes the scene unsaved: built once more
-        frames(config, 2)
+        pointer = _press_in_view(config, 2)  # the right button pans
         left_out, target = config.gui.frames_left_out, config.state.scene.camera.target
         # The pointer's moves come in while a frame is shown, as X delivers
         # them; the last event is the release.
@@ -223,9 +218,8 @@ def test_a_pan_is_left_out_too_and_imgui_keeps_its_clock(tmp):
 def test_other_input_or_a_change_builds_the_panels(tmp):
     config = open_explorer()
     try:
-        _steady(config)
         pointer = _press_in_view(config)
-        for _ in range(3):
+        for _ in range(2):
             _drag(config, pointer)
             frames(config, 1)
         left_out = config.gui.frames_left_out
