@@ -181,6 +181,37 @@ def test_a_camera_drag_leaves_imgui_out_and_shows_the_same(tmp):
 
 
 @window_test
+def test_a_long_drag_with_markers_in_view_leaves_nothing_behind(tmp):
+    """Frames without ImGui copy and show only the boxes of the last and the
+    new drawing (app/render/screen_box.py): after a drag that carries the
+    teapot, a spot's cone and a directional light's arrow far across the
+    view, the window holds what drawing everything anew gives."""
+    spot = Light(type="spot", position=(0.6, 0.5, 1.2), direction=(-0.4, -0.3, -0.9), cutoff_deg=25.0, edge_deg=8.0)
+    config = open_explorer()
+    try:
+        config.state = config.state.with_(scene=replace(config.state.scene, lights=(spot, LIGHTS[2])))
+        pointer = _press_in_view(config)
+        left_out = config.gui.frames_left_out
+        boxes = []
+        for step in range(6):
+            _drag(config, pointer, 35.0)
+            if step == 2:
+                config.on_mouse_drag_event(*pointer, 0.0, -40.0)  # and up
+            shown = screen_after_frame(config)
+            boxes.append(config._damage)
+        assert config.gui.frames_left_out == left_out + 6
+        width, height = config.layout.viewport()[2:]
+        assert all(box is not None and 0 < box[2] * box[3] < width * height for box in boxes), boxes
+        assert _mostly_equal(on_x_screen(config), shown)
+        assert np.array_equal(_built_afresh(config), shown)
+        assert _mostly_equal(on_x_screen(config), shown)
+        config.on_mouse_release_event(*pointer, LEFT)
+        frames(config, 2)
+    finally:
+        close_explorer(config)
+
+
+@window_test
 def test_a_pan_is_left_out_too_and_imgui_keeps_its_clock(tmp):
     from app.ui.window.main import run_frames
 

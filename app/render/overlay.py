@@ -13,6 +13,7 @@ import numpy as np
 from app.model.lighting import lights_in_eye_space
 from app.render.frame import FrameMatrices
 from app.render.programs import ProgramCache
+from app.render.screen_box import ball_outside
 from app.render.uniforms import column_major, set_uniforms
 from app.scene.model import NO_CONE_DEG, Scene
 
@@ -48,6 +49,7 @@ def _arrow() -> np.ndarray:
 
 
 SHAPES = {"marker": _marker(), "cone": _cone(), "arrow": _arrow()}
+TEMPLATE = np.concatenate(list(SHAPES.values()))  # every shape's vertices, as uploaded (in float32)
 RIM_VERTICES = 2 * RIM_SEGMENTS  # the cone's rim alone: its first vertices, before the spokes
 
 
@@ -73,6 +75,28 @@ def placement(origin, axis, scale: float) -> np.ndarray:
     matrix[:3, :3] *= scale
     matrix[:3, 3] = origin
     return matrix
+
+
+# Every template shape lies in the unit ball: the marker's tips are at 1, a
+# cone point t·(sin δ cos φ, sin δ sin φ, −cos δ) has length t ≤ 1 (overlay.glsl),
+# the arrow ends at (0, 0, −1) and its head is within 0.89.
+SHAPE_REACH = 1.0
+
+
+def shape_points(shape: str, place: np.ndarray, cone: tuple | None, ranges: dict) -> np.ndarray:
+    """The eye-space corners of a shape's lines, as overlay.glsl places them
+    (every line lies in their convex hull)."""
+    first, count = ranges[shape]
+    points = TEMPLATE[first:first + count]
+    if cone is not None:
+        sine, cosine = cone
+        points = points[:, 2:3] * np.c_[sine * points[:, 0], sine * points[:, 1], np.full(len(points), -cosine)]
+    return points @ place[:3, :3].T + place[:3, 3]
+
+
+def shape_ball(place: np.ndarray) -> tuple[np.ndarray, float]:
+    """(centre, radius) in eye space of a ball holding a shape at `place`."""
+    return place[:3, 3].copy(), SHAPE_REACH * float(np.max(np.linalg.norm(place[:3, :3], axis=0)))
 
 
 def light_shapes(scene: Scene, view: np.ndarray,
@@ -112,7 +136,7 @@ class LightOverlay:
     def __init__(self, ctx: moderngl.Context, programs: ProgramCache):
         self.ctx = ctx
         self.program = programs.get("overlay", {})
-        vertices = np.concatenate(list(SHAPES.values())).astype(np.float32)
+        vertices = TEMPLATE.astype(np.float32)
         self.ranges, first = {}, 0
         for name, shape in SHAPES.items():
             self.ranges[name] = (first, len(shape))
@@ -123,11 +147,18 @@ class LightOverlay:
 
     def draw(self, scene: Scene, matrices: FrameMatrices, target: moderngl.Framebuffer,
              viewport: tuple[int, int, int, int], selected: int | None = None,
-             scene_size: float | None = None) -> None:
+             scene_size: float | None = None) -> list[np.ndarray]:
+        """Draw the markers; the eye-space corners of the lines drawn (shape_points).
+        A shape wholly outside the view is not drawn: under llvmpipe even an
+        empty draw costs its set-up (a tenth of a millisecond)."""
+        shown = [(shape, shape_ball(shape[2])) for shape in light_shapes(scene, matrices.view, scene_size)]
+        shown = [(shape, ball) for shape, ball in shown if not ball_outside(matrices.projection, *ball)]
+        if not shown:
+            return []
         target.use()
         target.viewport = viewport
         self.ctx.enable_only(moderngl.NOTHING)
-        for index, shape, place, cone in light_shapes(scene, matrices.view, scene_size):
+        for (index, shape, place, cone), _ in shown:
             set_uniforms(self.program, {
                 "u_placement": column_major(place), "u_projection": column_major(matrices.projection),
                 "u_cone": cone or (0.0, 1.0),
@@ -135,6 +166,7 @@ class LightOverlay:
                 "u_is_cone": int(cone is not None)})
             first, count = self.ranges[shape]
             self.vao.render(moderngl.LINES, vertices=count, first=first)
+        return [shape_points(shape, place, cone, self.ranges) for (_, shape, place, cone), _ in shown]
 
     def release(self) -> None:
         self.vao.release()

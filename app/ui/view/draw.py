@@ -12,8 +12,10 @@ import math
 
 import moderngl
 
+from app.render.frame import FrameMatrices
 from app.render.overlay import LightOverlay
 from app.render.renderer import Renderer
+from app.render.screen_box import box_corners, projected_box, union
 from app.render.targets import OffscreenTarget
 from app.render.variant import Variant
 from app.scene.model import Transform
@@ -46,6 +48,16 @@ def mesh_radius(mesh, transform: Transform) -> float:
     return half_diagonal * max(abs(float(s)) for s in transform.scale)
 
 
+def drawn_box(mesh, matrices: FrameMatrices, size: tuple[int, int], markers) -> tuple | None:
+    """The box (view pixels) outside which a draw of `mesh` and of the marker
+    lines with corners `markers` (eye space) leaves only the background; None: anywhere."""
+    box = projected_box(matrices.projection @ matrices.model_view,
+                        box_corners(mesh.bounds_min, mesh.bounds_max), size)
+    for corners in markers:
+        box = union(box, projected_box(matrices.projection, corners, size))
+    return box
+
+
 class View3D:
     """Owns what the window draws the scene with; `renderer` is the same core
     the render command uses."""
@@ -64,6 +76,7 @@ class View3D:
         self._msaa: OffscreenTarget | None = None
         self._picture: OffscreenTarget | None = None  # the view as last drawn, of its exact size
         self._picture_key = None
+        self.drawn_box = None  # of the last draw_scene (app.render.screen_box)
         self.redraw_count = 0  # for tests and the benchmark: scenes actually drawn
 
     def _msaa_target(self, size: tuple[int, int], samples: int) -> OffscreenTarget:
@@ -108,9 +121,15 @@ class View3D:
         self._picture_key, self.redraw_count = key, self.redraw_count + 1
         return True
 
-    def show(self, screen: moderngl.Framebuffer, viewport) -> None:
-        """Copy the view's picture into `viewport` of `screen` (one pass)."""
-        self.blitter.copy(self._picture.resolved, self._picture.viewport, screen, tuple(viewport[:2]))
+    def show(self, screen: moderngl.Framebuffer, viewport, box=None) -> None:
+        """Copy the view's picture into `viewport` of `screen` (one pass), or
+        only its `box` (app.render.screen_box: view pixels) where the rest is
+        known to be in `screen` already."""
+        x, y = viewport[:2]
+        if box is None:
+            self.blitter.copy(self._picture.resolved, self._picture.viewport, screen, (x, y))
+        elif box[2] and box[3]:
+            self.blitter.copy(self._picture.resolved, box, screen, (x + box[0], y + box[1]))
 
     def draw(self, state: UiState, screen: moderngl.Framebuffer, viewport, screen_size) -> None:
         """Draw the scene (and markers) so that `screen` (`screen_size` pixels)
@@ -133,14 +152,17 @@ class View3D:
                 self.draw_scene(state, state.scene, screen, viewport)
 
     def draw_scene(self, state: UiState, scene, framebuffer, viewport) -> None:
-        """`scene` (the state's, or a compare pane's variant of it) and its light markers."""
+        """`scene` (the state's, or a compare pane's variant of it) and its
+        light markers; `drawn_box` says where in `viewport` they can be."""
         self.renderer.draw(scene, framebuffer, viewport)
+        mesh = self.renderer.prepared_mesh(scene.mesh)
+        matrices = self.renderer.frame_matrices(scene, viewport)
+        markers = []
         if state.settings.show_light:
-            mesh = self.renderer.prepared_mesh(scene.mesh)
-            matrices = self.renderer.frame_matrices(scene, viewport)
-            self.overlay.draw(scene, matrices, framebuffer, viewport, state.selected_light,
-                              mesh_radius(mesh, scene.transform))
+            markers = self.overlay.draw(scene, matrices, framebuffer, viewport, state.selected_light,
+                                      mesh_radius(mesh, scene.transform))
         self.ctx.enable_only(moderngl.NOTHING)
+        self.drawn_box = drawn_box(mesh, matrices, tuple(viewport[2:]), markers)
 
     def release(self) -> None:
         self.drop_msaa()

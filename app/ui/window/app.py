@@ -32,7 +32,8 @@ from app.ui.state.ui_state import OPEN, FrameStats, UiState
 from app.ui.window.style import apply_style
 from app.ui.window.ui_layer import UiLayer
 from app.ui.window.present import CopyPresenter
-from app.ui.window.still_panels import StillPanels
+from app.ui.window.still_panels import StillPanels, panels_read_camera
+from app.render.screen_box import EMPTY, union
 from app.ui.analysis.state import SINGLE
 from app.ui.view.draw import View3D, view_key
 
@@ -105,6 +106,10 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.world = WorldController(self.view, self.gui.renderer)
         self.pointer = (0.0, 0.0)
         self._view_only = False     # this frame drew the view alone: only its box goes on screen
+        # Boxes (app.render.screen_box, view pixels; None: anywhere) outside
+        # which the view's picture, the window's copy of it and this frame's
+        # copy hold only the background.
+        self._picture_box = self._window_box = self._damage = None
         self._pending_press = None  # (button, ctrl, shift) of a press the gizmo may take, decided next frame
         self.session, self.settings_saver = self.startup.session, self.startup.settings
         self.lab_saver = self.startup.lab
@@ -183,6 +188,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.gui.render()
         if self.gui.layer is not None:
             self.still.built(before, self.state, self.gui.layer.unchanged)
+            if self.gui.layer.over_view:
+                self._window_box = None  # the window's view holds ImGui's pixels too
         self._finish_frame()
 
     def _panels_may_wait(self) -> bool:
@@ -214,6 +221,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
                 self._present_scene()
             else:
                 self.state = self.analysis.draw(self.state, self.wnd.fbo, self.layout)
+                self._window_box = None
         except USER_ERRORS as exc:  # e.g. the mesh file vanished while dropped from the GPU
             self.state = self._with_mesh(self.state.with_(scene=replace(self.state.scene, mesh=MeshSpec())))
             self.state = self.state.report(describe(exc), True)
@@ -241,9 +249,18 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         """The view's picture, drawn again only when what it shows changed."""
         viewport = self.layout.viewport()
         drawn = self._update_picture(self.state, self._view_key(self.state, viewport))
+        if drawn:
+            # The probe, the panes and the gizmo draw more than drawn_box holds.
+            self._picture_box = None if panels_read_camera(self.state) else self.view.drawn_box
+        self._damage = EMPTY
         # Into a kept buffer only when the picture changed, or when ImGui drew over it last frame.
         if drawn or not self.gui.screen_kept or self.gui.layer.over_view:
-            self.view.show(self.wnd.fbo, viewport)
+            # In a frame without ImGui only the boxes of the last picture's
+            # drawing and this one's can differ: the rest is background in both.
+            kept = self._view_only and self.gui.screen_kept and not self.gui.layer.over_view
+            self._damage = union(self._window_box, self._picture_box) if kept else None
+            self.view.show(self.wnd.fbo, viewport, self._damage)
+            self._window_box = self._picture_box
         self.gui.view_viewport = viewport
 
     def present(self) -> None:
@@ -251,9 +268,17 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         if self.presenter is None:
             self.wnd.swap_buffers()
             return
-        # A frame that drew only the view shows only the view's box.
-        self.presenter.present(self.wnd.buffer_size, self.layout.viewport() if self._view_only else None)
+        # A frame that drew only the view shows only what it wrote of the view.
+        self.presenter.present(self.wnd.buffer_size, self._shown_box() if self._view_only else None)
         self.gui.screen_kept = True
+
+    def _shown_box(self) -> tuple:
+        """The window's box (GL pixels) a frame without ImGui wrote into."""
+        x, y, w, h = viewport = self.layout.viewport()
+        if self._damage is None:
+            return viewport
+        bx, by, bw, bh = self._damage
+        return (x + bx, y + by, bw, bh)
 
     def _capture(self, before_ui: bool) -> None:
         """Write a pending screenshot read from the window, when due."""

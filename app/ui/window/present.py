@@ -56,5 +56,6 @@ class CopyPresenter:
         w, h; GL pixels, y up) where nothing else changed, and take pending events.
         Measured under Xvfb: 0.1 ms and about 0.5 ns a pixel (0.6 ms for 1280x720)."""
         x, y, w, h = box if box is not None else (0, 0, *size)
-        self._copy(self._display, self._drawable, int(x), int(y), int(w), int(h))
+        if w > 0 and h > 0:  # an empty box: nothing changed, nothing to send
+            self._copy(self._display, self._drawable, int(x), int(y), int(w), int(h))
         self.native.dispatch_events()

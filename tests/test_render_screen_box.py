@@ -1,0 +1,140 @@
+"""Boxes bounding what a frame draws (app/render/screen_box.py), which the
+window uses to send only part of the 3D view and to skip markers outside
+it: every drawn point is in its box, a ball called outside the view has no
+point inside it, and a view drawn with the markers culled is the view drawn
+with every marker."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from app.model.transforms import projection_matrix, view_matrix
+from app.render import screen_box
+from app.render.overlay import LightOverlay, light_shapes, shape_ball
+from app.render.renderer import Renderer
+from app.render.targets import OffscreenTarget
+from app.scene.model import Camera, Light, Scene
+from app.ui.view.draw import drawn_box, mesh_radius
+
+SIZE = (320, 240)
+rng = np.random.default_rng(11)
+
+
+def _inside_clip(clip: np.ndarray) -> np.ndarray:
+    w = clip[:, 3:4]
+    return np.all(np.abs(clip[:, :3]) <= w, axis=1) & (w[:, 0] > 0)
+
+
+def _ball_points(centre, radius, count=400) -> np.ndarray:
+    directions = rng.normal(size=(count, 3))
+    directions /= np.linalg.norm(directions, axis=1)[:, None]
+    return np.asarray(centre) + directions * radius * rng.uniform(0, 1, (count, 1)) ** (1 / 3)
+
+
+def test_a_ball_said_outside_has_no_point_in_the_view():
+    projection = projection_matrix(Camera(fov_y_deg=50.0, near=0.1, far=20.0), *SIZE)
+    outside = inside = 0
+    for _ in range(3000):
+        centre, radius = rng.normal(size=3) * 4.0 + (0.0, 0.0, -5.0), float(10 ** rng.uniform(-2, 0.7))
+        points = np.c_[_ball_points(centre, radius), np.ones(400)] @ projection.T
+        if screen_box.ball_outside(projection, centre, radius):
+            outside += 1
+            assert not _inside_clip(points).any(), (centre, radius)
+        elif _inside_clip(points).any():
+            inside += 1
+    assert outside > 300 and inside > 300  # both answers were tried
+    # A ball around a point in the view is never outside, however small.
+    assert not screen_box.ball_outside(projection, (0.0, 0.0, -5.0), 1e-9)
+
+
+def test_every_projected_point_is_in_its_box():
+    projection = projection_matrix(Camera(fov_y_deg=40.0), *SIZE)
+    for _ in range(500):
+        corners = rng.normal(size=(8, 3)) + (0.0, 0.0, -float(rng.uniform(0.5, 6.0)))
+        box = screen_box.projected_box(projection, corners, SIZE)
+        clip = np.c_[corners, np.ones(8)] @ projection.T
+        if np.any(clip[:, 3] <= 0):
+            assert box is None
+            continue
+        pixels = (clip[:, :2] / clip[:, 3:4] + 1.0) / 2.0 * SIZE
+        x, y, w, h = box
+        visible = np.all((pixels >= 0) & (pixels <= SIZE), axis=1)
+        assert np.all(pixels[visible] >= (x, y)) and np.all(pixels[visible] <= (x + w, y + h))
+        assert 0 <= x and 0 <= y and x + w <= SIZE[0] and y + h <= SIZE[1]
+
+
+def test_union_of_boxes():
+    assert screen_box.union((0, 0, 4, 4), (10, 2, 2, 8)) == (0, 0, 12, 10)
+    assert screen_box.union(screen_box.EMPTY, (1, 2, 3, 4)) == (1, 2, 3, 4)
+    assert screen_box.union((1, 2, 3, 4), None) is None
+
+
+SCENES = {
+    "light off screen": Scene(),
+    "spot in view": Scene(lights=(Light(type="spot", position=(0.6, 0.5, 1.2), direction=(-0.4, -0.3, -0.9),
+                                        cutoff_deg=25.0, edge_deg=8.0),
+                                  Light(type="directional", direction=(0.3, -0.2, -1.0)))),
+    "headlight": Scene(lights=(Light(type="point", space="camera", position=(0.3, 0.2, -1.0)),)),
+}
+
+
+def _picture(gl_context, renderer, overlay, scene, cull=True):
+    target = OffscreenTarget(gl_context, *SIZE)
+    try:
+        target.framebuffer.clear(0.1, 0.1, 0.1, 1.0)
+        renderer.draw(scene, target.framebuffer, target.viewport)
+        mesh = renderer.prepared_mesh(scene.mesh)
+        matrices = renderer.frame_matrices(scene, target.viewport)
+        kept = screen_box.ball_outside
+        if not cull:
+            screen_box.ball_outside = lambda *args: False
+        try:
+            markers = overlay.draw(scene, matrices, target.framebuffer, target.viewport, 0,
+                                 mesh_radius(mesh, scene.transform))
+        finally:
+            screen_box.ball_outside = kept
+        return target.read(), drawn_box(mesh, matrices, SIZE, markers)
+    finally:
+        target.release()
+
+
+def _cleared(gl_context) -> np.ndarray:
+    """The background's pixel: a target cleared as _picture clears it."""
+    target = OffscreenTarget(gl_context, 2, 2)
+    try:
+        target.framebuffer.clear(0.1, 0.1, 0.1, 1.0)
+        return target.read()[0, 0]
+    finally:
+        target.release()
+
+
+@pytest.mark.parametrize("scene", SCENES.values(), ids=SCENES.keys())
+def test_culled_markers_draw_the_same_and_the_box_holds_every_drawn_pixel(gl_context, scene):
+    renderer = Renderer(gl_context)
+    overlay = LightOverlay(gl_context, renderer.programs)
+    background = _cleared(gl_context)
+    try:
+        for camera in (scene.camera, replace(scene.camera, eye=(1.5, 0.8, 2.2)), replace(scene.camera, eye=(-2.5, 0.3, 0.4))):
+            moved = scene.with_(camera=camera)
+            culled, box = _picture(gl_context, renderer, overlay, moved)
+            every, _ = _picture(gl_context, renderer, overlay, moved, cull=False)
+            assert np.array_equal(culled, every)
+            # Outside the box only the background (rows top first in the picture).
+            x, y, w, h = box
+            outside = np.ones(culled.shape[:2], bool)
+            outside[SIZE[1] - (y + h):SIZE[1] - y, x:x + w] = False
+            assert np.all(culled[outside] == background)
+            assert (culled[~outside] != background).any()  # the box is not empty for nothing
+    finally:
+        overlay.release()
+        renderer.release()
+
+
+def test_the_default_lights_marker_is_off_screen_and_not_drawn():
+    scene = Scene()
+    view = view_matrix(scene.camera)
+    projection = projection_matrix(scene.camera, *SIZE)
+    (shape,) = light_shapes(scene, view, 1.0)
+    assert screen_box.ball_outside(projection, *shape_ball(shape[2]))
