@@ -116,8 +116,8 @@ def test_culled_markers_draw_the_same_and_the_box_holds_every_drawn_pixel(gl_con
     overlay = LightOverlay(gl_context, renderer.programs)
     background = _cleared(gl_context)
     try:
-        for camera in (scene.camera, replace(scene.camera, eye=(1.5, 0.8, 2.2)), replace(scene.camera, eye=(-2.5, 0.3, 0.4))):
-            moved = scene.with_(camera=camera)
+        for eye in (scene.camera.eye, (1.5, 0.8, 2.2), (-2.5, 0.3, 0.4)):
+            moved = scene.with_(camera=replace(scene.camera, eye=eye))
             culled, box = _picture(gl_context, renderer, overlay, moved)
             every, _ = _picture(gl_context, renderer, overlay, moved, cull=False)
             assert np.array_equal(culled, every)
