@@ -23,24 +23,30 @@ queued event and the time that passed.
 """
 from __future__ import annotations
 
-from dataclasses import replace
+from dataclasses import fields
 
 from imgui_bundle import imgui
 from imgui_bundle.imgui import internal
 
-from app.scene.model import Camera
+from app.scene.model import Camera, Scene
 from app.ui.analysis.state import SINGLE
 from app.ui.state.ui_state import UiState
 
-_PLACED = Camera()  # stands in for the eye, target and up, which no side panel shows
+# The fields read field by field: a dataclasses.replace of the whole state
+# every frame cost a tenth of a millisecond.
+_STATE_FIELDS = tuple(f.name for f in fields(UiState) if f.name != "scene")
+_SCENE_FIELDS = tuple(f.name for f in fields(Scene) if f.name != "camera")
+_CAMERA_FIELDS = tuple(f.name for f in fields(Camera) if f.name not in ("eye", "target", "up"))
 
 
 def panels_view(state: UiState) -> tuple:
     """What the panels read of `state`, with where the camera is left out
-    (its field of view and depth range are kept: the View panel shows them)."""
-    camera = state.scene.camera
-    placed_out = replace(camera, eye=_PLACED.eye, target=_PLACED.target, up=_PLACED.up)
-    return state.with_(scene=replace(state.scene, camera=placed_out)), state.unsaved
+    (its field of view and depth range are kept: the View panel shows them;
+    its eye, target and up no side panel shows)."""
+    scene, camera = state.scene, state.scene.camera
+    return (tuple(getattr(state, name) for name in _STATE_FIELDS),
+            tuple(getattr(scene, name) for name in _SCENE_FIELDS),
+            tuple(getattr(camera, name) for name in _CAMERA_FIELDS), state.unsaved)
 
 
 def panels_read_camera(state: UiState) -> bool:
