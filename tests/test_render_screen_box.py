@@ -16,7 +16,7 @@ from app.render.overlay import LightOverlay, light_shapes, shape_ball
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.scene.model import Camera, Light, Scene
-from app.ui.view.draw import drawn_box, mesh_radius
+from app.ui.view.draw import mesh_radius, scene_box
 
 SIZE = (320, 240)
 rng = np.random.default_rng(11)
@@ -95,7 +95,7 @@ def _picture(gl_context, renderer, overlay, scene, cull=True):
                                  mesh_radius(mesh, scene.transform))
         finally:
             screen_box.ball_outside = kept
-        return target.read(), drawn_box(mesh, matrices, SIZE, markers)
+        return target.read(), scene_box(mesh, matrices, SIZE, markers)
     finally:
         target.release()
 

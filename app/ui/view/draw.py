@@ -48,7 +48,7 @@ def mesh_radius(mesh, transform: Transform) -> float:
     return half_diagonal * max(abs(float(s)) for s in transform.scale)
 
 
-def drawn_box(mesh, matrices: FrameMatrices, size: tuple[int, int], markers) -> tuple | None:
+def scene_box(mesh, matrices: FrameMatrices, size: tuple[int, int], markers) -> tuple | None:
     """The box (view pixels) outside which a draw of `mesh` and of the marker
     lines with corners `markers` (eye space) leaves only the background; None: anywhere."""
     box = projected_box(matrices.projection @ matrices.model_view,
@@ -76,7 +76,7 @@ class View3D:
         self._msaa: OffscreenTarget | None = None
         self._picture: OffscreenTarget | None = None  # the view as last drawn, of its exact size
         self._picture_key = None
-        self.drawn_box = None  # of the last draw_scene (app.render.screen_box)
+        self._last_draw = None  # (mesh, matrices, size, marker corners) of the last draw_scene
         self.redraw_count = 0  # for tests and the benchmark: scenes actually drawn
 
     def _msaa_target(self, size: tuple[int, int], samples: int) -> OffscreenTarget:
@@ -153,7 +153,7 @@ class View3D:
 
     def draw_scene(self, state: UiState, scene, framebuffer, viewport) -> None:
         """`scene` (the state's, or a compare pane's variant of it) and its
-        light markers; `drawn_box` says where in `viewport` they can be."""
+        light markers; last_scene_box says where in `viewport` they can be."""
         self.renderer.draw(scene, framebuffer, viewport)
         mesh = self.renderer.prepared_mesh(scene.mesh)
         matrices = self.renderer.frame_matrices(scene, viewport)
@@ -162,7 +162,12 @@ class View3D:
             markers = self.overlay.draw(scene, matrices, framebuffer, viewport, state.selected_light,
                                       mesh_radius(mesh, scene.transform))
         self.ctx.enable_only(moderngl.NOTHING)
-        self.drawn_box = drawn_box(mesh, matrices, tuple(viewport[2:]), markers)
+        self._last_draw = (mesh, matrices, tuple(viewport[2:]), markers)
+
+    def last_scene_box(self) -> tuple | None:
+        """scene_box of the last draw_scene (worked out only when asked: the
+        compare panes never are)."""
+        return scene_box(*self._last_draw) if self._last_draw is not None else None
 
     def release(self) -> None:
         self.drop_msaa()

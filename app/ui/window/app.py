@@ -250,8 +250,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         viewport = self.layout.viewport()
         drawn = self._update_picture(self.state, self._view_key(self.state, viewport))
         if drawn:
-            # The probe, the panes and the gizmo draw more than drawn_box holds.
-            self._picture_box = None if panels_read_camera(self.state) else self.view.drawn_box
+            # The probe, the panes and the gizmo draw more than scene_box holds.
+            self._picture_box = None if panels_read_camera(self.state) else self.view.last_scene_box()
         self._damage = EMPTY
         # Into a kept buffer only when the picture changed, or when ImGui drew over it last frame.
         if drawn or not self.gui.screen_kept or self.gui.layer.over_view:

@@ -46,9 +46,9 @@ them; ImGui draws over the whole framebuffer whatever the 3D viewport is.
 
 import moderngl_window
 from imgui_bundle import imgui
+from imgui_bundle.imgui import internal
 
 from app.ui.window.imgui_renderer import ImguiRenderer
-from app.ui.window.still_panels import only_pointer_moves_queued
 
 # moderngl-window key names (BaseKeys) -> ImGui keys; letters and digits are added below.
 _NAMED_KEYS = {
@@ -202,7 +202,8 @@ class ImguiWindow:
     def only_pointer_moves_queued(self) -> bool:
         """ImGui has no input waiting but the pointer's moves."""
         imgui.set_current_context(self.context)
-        return only_pointer_moves_queued()
+        moved = internal.InputEventType.mouse_pos
+        return all(event.type == moved for event in imgui.get_current_context().input_events_queue)
 
     def render(self) -> None:
         """End the ImGui frame and draw it over the window's framebuffer

@@ -25,9 +25,6 @@ from __future__ import annotations
 
 from dataclasses import fields
 
-from imgui_bundle import imgui
-from imgui_bundle.imgui import internal
-
 from app.scene.model import Camera, Scene
 from app.ui.analysis.state import SINGLE
 from app.ui.state.ui_state import UiState
@@ -61,12 +58,6 @@ def panels_read_camera(state: UiState) -> bool:
             or state.confirm is not None or state.loading is not None or state.highlight_offer is not None)
 
 
-def only_pointer_moves_queued() -> bool:
-    """ImGui's input queue (current context) holds nothing but pointer moves."""
-    moved = internal.InputEventType.mouse_pos
-    return all(event.type == moved for event in imgui.get_current_context().input_events_queue)
-
-
 class StillPanels:
     """Decides, frame by frame, whether ImGui may be left out (module doc)."""
 
@@ -90,6 +81,6 @@ class StillPanels:
         self._seen = seen if keep else None
 
     def may_skip(self, state: UiState, busy: bool) -> bool:
-        """This frame's panels would be the last frame's: ImGui may be left out."""
-        return (self._seen is not None and not self._input and not busy and only_pointer_moves_queued()
-                and panels_view(state) == self._seen)
+        """This frame's panels would be the last frame's, as far as the state
+        and the input seen here tell (the window also asks ImGui's own queue)."""
+        return self._seen is not None and not self._input and not busy and panels_view(state) == self._seen

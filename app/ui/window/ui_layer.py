@@ -160,7 +160,6 @@ class UiLayer:
         # it draws into a given view box.
         self._pictures = None
         self._touches: dict[tuple, bool] = {}
-        self._same = False
         self.over_view = False  # ImGui drew over the 3D view last frame: the view needs its picture again
         # Last frame's draw data equalled the one before, with no picture of a
         # panel's own and nothing over the view (app.ui.window.still_panels).
@@ -191,7 +190,7 @@ class UiLayer:
         changed is written. True when the panels were rasterised anew."""
         size = framebuffer_size(draw_data)  # screen.size is the window's size when the context was made
         target = self._target(size)
-        boxes = self._rasterise(draw_data, target)
+        boxes, same = self._rasterise(draw_data, target)
         view = tuple(view_viewport)
         over_view = self._touches.get(view)
         if over_view is None:
@@ -203,15 +202,16 @@ class UiLayer:
         if over_view:
             self.renderer.render(draw_data, screen, clip_to=view)
         self.over_view = over_view
-        self.unchanged = not boxes and not over_view and self._same
+        self.unchanged = same and not boxes and not over_view
         return bool(boxes)
 
     def _rasterise(self, draw_data: imgui.ImDrawData, target: moderngl.Framebuffer):
-        """Bring the picture up to `draw_data`; the boxes rasterised again ("all", or a list)."""
+        """Bring the picture up to `draw_data`; the boxes rasterised again ("all",
+        or a list) and whether the draw data was the last frame's."""
         pending = textures_pending()
         self.renderer.update_textures()  # before reading texture ids: a new one has none yet
         copy = copy_draw_data(draw_data)
-        same = self._same = not pending and self._copy is not None and identical(self._copy, copy)
+        same = not pending and self._copy is not None and identical(self._copy, copy)
         if same:
             boxes = []
         else:  # other draw data: what its commands show is worked out again
@@ -234,7 +234,7 @@ class UiLayer:
             self._copy, self.raster_count = copy, self.raster_count + 1
         elif not same:  # no pixel can differ: the picture is this draw data's too (and so are the answers above)
             self._copy = copy
-        return boxes
+        return boxes, same
 
     def forget(self) -> None:
         """Rasterise at the next frame whatever the draw data (tests: the uncached picture)."""
