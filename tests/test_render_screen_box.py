@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from app.model.transforms import projection_matrix, view_matrix
+from app.render import overlay as overlay_module
 from app.render import screen_box
 from app.render.overlay import LightOverlay, light_shapes, shape_ball
 from app.render.renderer import Renderer
@@ -65,6 +66,83 @@ def test_every_projected_point_is_in_its_box():
         assert 0 <= x and 0 <= y and x + w <= SIZE[0] and y + h <= SIZE[1]
 
 
+def _random_view(distance: float) -> np.ndarray:
+    """A rotation about the origin, then the origin `distance` in front of the eye."""
+    view = np.identity(4)
+    view[:3, :3] = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+    view[2, 3] = -distance
+    return view
+
+
+def _meshes() -> dict:
+    from app.mesh.builtins import builtin_mesh
+    teapot = builtin_mesh("teapot").positions
+    flat = rng.uniform(-1, 1, (500, 3)) * (1.0, 1.0, 0.0)  # no depth at all
+    return {"teapot": teapot, "flat": flat, "one triangle": np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]),
+            "cloud": rng.normal(size=(3000, 3)) * (3.0, 0.2, 1.0) + 5.0, "one point": np.ones((4, 3))}
+
+
+@pytest.mark.parametrize("name", ["teapot", "flat", "one triangle", "cloud", "one point"])
+def test_the_box_of_the_enclosing_points_holds_every_vertex(name):
+    positions = _meshes()[name]
+    points = screen_box.enclosing_points(positions)
+    assert len(points) <= 6 * 2 * 4 * screen_box.ENCLOSING_CELLS ** 2  # a few hundred, whatever the mesh
+    for clip in _clip_matrices(positions, 300):
+        box = screen_box.projected_box(clip, points, SIZE)
+        if box is None:
+            continue
+        # The vertices' own box (with the same margin) lies within it.
+        assert screen_box.union(box, screen_box.projected_box(clip, positions, SIZE)) == box
+
+
+def _occupied_cell_corners(positions: np.ndarray, cells: int) -> np.ndarray:
+    """Every corner of every grid cell holding a vertex, found cell by cell."""
+    low, high = positions.min(axis=0), positions.max(axis=0)
+    size = (high - low) / cells
+    held = set()
+    for point in positions:
+        held.add(tuple(0 if size[k] <= 0 else min(int((point[k] - low[k]) // size[k]), cells - 1) for k in range(3)))
+    corners = {(i + a, j + b, k + c) for i, j, k in held for a in (0, 1) for b in (0, 1) for c in (0, 1)}
+    return low + np.array(sorted(corners)) * size
+
+
+@pytest.mark.parametrize("name", ["teapot", "flat", "one triangle", "cloud"])
+def test_the_enclosing_points_have_the_hull_of_the_occupied_cells(name):
+    # Support functions equal in every sampled direction: the same convex hull,
+    # so no hull vertex was dropped (and none added).
+    positions = _meshes()[name]
+    points = screen_box.enclosing_points(positions)
+    every = _occupied_cell_corners(positions, screen_box.ENCLOSING_CELLS)
+    directions = rng.normal(size=(20000, 3))
+    scale = float(np.abs(positions).max())
+    assert np.allclose((points @ directions.T).max(axis=0), (every @ directions.T).max(axis=0),
+                       rtol=0, atol=1e-12 * scale)
+    assert len(points) <= len(np.unique(every, axis=0))
+
+
+def _clip_matrices(positions: np.ndarray, count: int):
+    """Object -> clip of `count` random views around `positions`, from 1.2 to 4 extents away."""
+    projection = projection_matrix(Camera(fov_y_deg=45.0, near=0.05, far=100.0), *SIZE)
+    to_centre = np.identity(4)
+    to_centre[:3, 3] = -positions.mean(axis=0)
+    extent = float(np.ptp(positions, axis=0).max()) or 1.0
+    for _ in range(count):
+        yield projection @ _random_view(float(rng.uniform(1.2, 4.0)) * extent) @ to_centre
+
+
+def test_the_teapots_enclosing_box_is_tighter_than_its_corners():
+    from app.mesh.builtins import builtin_mesh
+    positions = builtin_mesh("teapot").positions
+    points = screen_box.enclosing_points(positions)
+    corners = screen_box.box_corners(positions.min(axis=0), positions.max(axis=0))
+    ratios = []
+    for clip in _clip_matrices(positions, 200):
+        tight, loose = (screen_box.projected_box(clip, p, SIZE) for p in (points, corners))
+        ratios.append(tight[2] * tight[3] / (loose[2] * loose[3]))
+    assert np.median(ratios) < 0.7
+    assert max(ratios) <= 1.0
+
+
 def test_union_of_boxes():
     assert screen_box.union((0, 0, 4, 4), (10, 2, 2, 8)) == (0, 0, 12, 10)
     assert screen_box.union(screen_box.EMPTY, (1, 2, 3, 4)) == (1, 2, 3, 4)
@@ -87,15 +165,16 @@ def _picture(gl_context, renderer, overlay, scene, cull=True):
         renderer.draw(scene, target.framebuffer, target.viewport)
         mesh = renderer.prepared_mesh(scene.mesh)
         matrices = renderer.frame_matrices(scene, target.viewport)
-        kept = screen_box.ball_outside
+        kept = overlay_module.ball_outside  # the name overlay.draw calls
         if not cull:
-            screen_box.ball_outside = lambda *args: False
+            overlay_module.ball_outside = lambda *args: False
         try:
             markers = overlay.draw(scene, matrices, target.framebuffer, target.viewport, 0,
                                  mesh_radius(mesh, scene.transform))
         finally:
-            screen_box.ball_outside = kept
-        return target.read(), scene_box(mesh, matrices, SIZE, markers)
+            overlay_module.ball_outside = kept
+        box = scene_box(screen_box.enclosing_points(mesh.positions), matrices, SIZE, markers)
+        return target.read(), box, len(markers)
     finally:
         target.release()
 
@@ -115,18 +194,22 @@ def test_culled_markers_draw_the_same_and_the_box_holds_every_drawn_pixel(gl_con
     renderer = Renderer(gl_context)
     overlay = LightOverlay(gl_context, renderer.programs)
     background = _cleared(gl_context)
+    left_out = 0  # markers culled, over the cameras
     try:
         for eye in (scene.camera.eye, (1.5, 0.8, 2.2), (-2.5, 0.3, 0.4)):
             moved = scene.with_(camera=replace(scene.camera, eye=eye))
-            culled, box = _picture(gl_context, renderer, overlay, moved)
-            every, _ = _picture(gl_context, renderer, overlay, moved, cull=False)
+            culled, box, drawn = _picture(gl_context, renderer, overlay, moved)
+            every, _, all_drawn = _picture(gl_context, renderer, overlay, moved, cull=False)
             assert np.array_equal(culled, every)
+            left_out += all_drawn - drawn
             # Outside the box only the background (rows top first in the picture).
             x, y, w, h = box
             outside = np.ones(culled.shape[:2], bool)
             outside[SIZE[1] - (y + h):SIZE[1] - y, x:x + w] = False
             assert np.all(culled[outside] == background)
             assert (culled[~outside] != background).any()  # the box is not empty for nothing
+        if scene is SCENES["light off screen"]:  # the comparison compared something
+            assert left_out == 3
     finally:
         overlay.release()
         renderer.release()

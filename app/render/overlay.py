@@ -70,11 +70,11 @@ def placement(origin, axis, scale: float) -> np.ndarray:
     helper = (0.0, 1.0, 0.0) if abs(back[1]) < 0.9 else (1.0, 0.0, 0.0)
     side = _unit(_cross(helper, back))
     up = _cross(back, side)
-    matrix = np.identity(4)
-    matrix[:3, 0], matrix[:3, 1], matrix[:3, 2] = side, up, back
-    matrix[:3, :3] *= scale
-    matrix[:3, 3] = origin
-    return matrix
+    x, y, z = (float(c) for c in origin)
+    return np.array([[side[0] * scale, up[0] * scale, back[0] * scale, x],
+                     [side[1] * scale, up[1] * scale, back[1] * scale, y],
+                     [side[2] * scale, up[2] * scale, back[2] * scale, z],
+                     [0.0, 0.0, 0.0, 1.0]])
 
 
 # Every template shape lies in the unit ball: the marker's tips are at 1, a
@@ -94,9 +94,11 @@ def shape_points(shape: str, place: np.ndarray, cone: tuple | None, ranges: dict
     return points @ place[:3, :3].T + place[:3, 3]
 
 
-def shape_ball(place: np.ndarray) -> tuple[np.ndarray, float]:
+def shape_ball(place: np.ndarray) -> tuple[tuple[float, float, float], float]:
     """(centre, radius) in eye space of a ball holding a shape at `place`."""
-    return place[:3, 3].copy(), SHAPE_REACH * float(np.max(np.linalg.norm(place[:3, :3], axis=0)))
+    rows = place.tolist()
+    reach = max(math.hypot(rows[0][k], rows[1][k], rows[2][k]) for k in range(3))
+    return (rows[0][3], rows[1][3], rows[2][3]), SHAPE_REACH * reach
 
 
 def light_shapes(scene: Scene, view: np.ndarray,

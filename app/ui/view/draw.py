@@ -11,11 +11,12 @@ from __future__ import annotations
 import math
 
 import moderngl
+import numpy as np
 
 from app.render.frame import FrameMatrices
 from app.render.overlay import LightOverlay
 from app.render.renderer import Renderer
-from app.render.screen_box import box_corners, projected_box, union
+from app.render.screen_box import enclosing_points, projected_box, union
 from app.render.targets import OffscreenTarget
 from app.render.variant import Variant
 from app.scene.model import Transform
@@ -48,11 +49,12 @@ def mesh_radius(mesh, transform: Transform) -> float:
     return half_diagonal * max(abs(float(s)) for s in transform.scale)
 
 
-def scene_box(mesh, matrices: FrameMatrices, size: tuple[int, int], markers) -> tuple | None:
-    """The box (view pixels) outside which a draw of `mesh` and of the marker
-    lines with corners `markers` (eye space) leaves only the background; None: anywhere."""
-    box = projected_box(matrices.projection @ matrices.model_view,
-                        box_corners(mesh.bounds_min, mesh.bounds_max), size)
+def scene_box(enclosing: np.ndarray, matrices: FrameMatrices, size: tuple[int, int], markers) -> tuple | None:
+    """The box (view pixels) outside which a draw of a mesh with `enclosing`
+    points (screen_box.enclosing_points: their hull holds the mesh) and of
+    the marker lines with corners `markers` (eye space) leaves only the
+    background; None: anywhere."""
+    box = projected_box(matrices.projection @ matrices.model_view, enclosing, size)
     for corners in markers:
         box = union(box, projected_box(matrices.projection, corners, size))
     return box
@@ -77,6 +79,7 @@ class View3D:
         self._picture: OffscreenTarget | None = None  # the view as last drawn, of its exact size
         self._picture_key = None
         self._last_draw = None  # (mesh, matrices, size, marker corners) of the last draw_scene
+        self._enclosing = None  # (mesh, its enclosing_points)
         self.redraw_count = 0  # for tests and the benchmark: scenes actually drawn
 
     def _msaa_target(self, size: tuple[int, int], samples: int) -> OffscreenTarget:
@@ -167,7 +170,16 @@ class View3D:
     def last_scene_box(self) -> tuple | None:
         """scene_box of the last draw_scene (worked out only when asked: the
         compare panes never are)."""
-        return scene_box(*self._last_draw) if self._last_draw is not None else None
+        if self._last_draw is None:
+            return None
+        mesh, *rest = self._last_draw
+        return scene_box(self._enclosing_points(mesh), *rest)
+
+    def _enclosing_points(self, mesh) -> np.ndarray:
+        """enclosing_points of `mesh`, found once per mesh (5-40 ms)."""
+        if self._enclosing is None or self._enclosing[0] is not mesh:
+            self._enclosing = (mesh, enclosing_points(mesh.positions))
+        return self._enclosing[1]
 
     def release(self) -> None:
         self.drop_msaa()
