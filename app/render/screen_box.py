@@ -69,7 +69,7 @@ def projected_box(clip_from: np.ndarray, corners: np.ndarray, size: tuple[int, i
 ENCLOSING_CELLS = 12  # per axis: the teapot's box is then about half its corner box's, from ~500 points
 
 
-def enclosing_points(positions: np.ndarray, cells: int = ENCLOSING_CELLS) -> np.ndarray:
+def enclosing_points(positions: np.ndarray, bounds=None, cells: int = ENCLOSING_CELLS) -> np.ndarray:
     """A few hundred points whose convex hull holds every one of `positions`
     (n x 3, float64), for a screen box tighter than the bounding box's
     corners (whose projection, for the teapot, is 2.5x the drawing's area).
@@ -84,15 +84,20 @@ def enclosing_points(positions: np.ndarray, cells: int = ENCLOSING_CELLS) -> np.
     x row's first and last occupied cells hold every vertex of the hull.
     Projection keeps segments straight in front of the eye, so their
     projections' box is the hull's.
+
+    `bounds`: (low, high), the points' exact per-axis minimum and maximum
+    where known (a PreparedMesh's), saving two passes over them.
     """
-    low, high = positions.min(axis=0), positions.max(axis=0)
+    low, high = bounds if bounds is not None else (
+        np.array([positions[:, k].min() for k in range(3)]), np.array([positions[:, k].max() for k in range(3)]))
     size = (high - low) / cells
     flat = size <= 0  # a flat mesh: one cell across that axis, of no width
-    index = np.floor((positions - low) / np.where(flat, 1.0, size)).astype(np.int64)
-    index = np.clip(index, 0, cells - 1)
-    index[:, flat] = 0
-    occupied = np.zeros((cells,) * 3, bool)
-    occupied[index[:, 0], index[:, 1], index[:, 2]] = True
+    # Truncation is the floor here: every offset is >= 0.
+    index = ((positions - low) * np.where(flat, 0.0, 1.0 / np.where(flat, 1.0, size))).astype(np.int32)
+    np.minimum(index, cells - 1, out=index)
+    occupied = np.zeros(cells ** 3, bool)
+    occupied[(index[:, 0] * cells + index[:, 1]) * cells + index[:, 2]] = True
+    occupied = occupied.reshape((cells,) * 3)
     y, z = np.nonzero(occupied.any(axis=0))  # the x rows holding a vertex
     first = occupied.argmax(axis=0)[y, z]
     last = cells - 1 - occupied[::-1].argmax(axis=0)[y, z]
