@@ -27,3 +27,7 @@ fi
 [ -x .venv/bin/python ] || "$PYTHON" -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip >/dev/null 2>&1 || true
 .venv/bin/python -m pip install -q -e ".[dev]"
+# An editable install leaves the project's own modules uncompiled: writing
+# their bytecode now spares the first start compiling ~200 of them (a
+# quarter of a second of the window's start-up on a 2-core machine).
+.venv/bin/python -m compileall -q app

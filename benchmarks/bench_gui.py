@@ -38,7 +38,8 @@ caches) take turns first, then, with the button held down in the view, the
 core, the orbit and the core + read.
 
 Start-up: a fresh process opens the window with the default scene and draws
-and swaps its first frame; the time from before the process is spawned to
+and swaps its first frame, the project's bytecode written as install.sh
+writes it; the time from before the process is spawned to
 that swap (CLOCK_MONOTONIC, shared by both processes), minimum and median of
 --startups runs; and the largest imports of one start (python -X importtime).
 """
@@ -315,7 +316,11 @@ def top_imports(log: str, count: int = 8) -> list[tuple[str, float]]:
 
 def measure_startup(runs: int) -> dict:
     env = {**os.environ, "XDG_CONFIG_HOME": tempfile.mkdtemp(prefix="bench_gui_start_")}
-    startup_once(env)  # warm the file cache and write the .pyc files
+    # The project's bytecode as install.sh writes it (and as Python writes it
+    # on a first start, unless PYTHONDONTWRITEBYTECODE is set, as it is on
+    # some build machines: compiling ~200 modules is a quarter of a second).
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(ROOT / "app")], check=True)
+    startup_once(env)  # warm the file cache
     times = [startup_once(env)[0] for _ in range(runs)]
     _, log = startup_once(env, importtime=True)
     shutil.rmtree(env["XDG_CONFIG_HOME"], ignore_errors=True)
@@ -383,7 +388,8 @@ def report(rows, startup, renderer_name: str, args, loads) -> str:
     redraws = ", ".join(f"{name}: {r['idle_counts'][0]} scene draws, {r['idle_counts'][1]} UI rasters"
                         for name, r in rows)
     lines += ["", f"Over 5 idle frames after the runs: {redraws}.", "",
-              f"Start-up, process spawned to the first frame swapped (default scene, 1280x720): "
+              f"Start-up, process spawned to the first frame swapped (default scene, 1280x720, the project's bytecode "
+              f"written as install.sh writes it): "
               f"**{startup['min']:.2f} s** best, {startup['median']:.2f} s median of {startup['runs']} runs.", "",
               "Largest top-level imports of one start (`python -X importtime`, cumulative):", "",
               "| module | ms |", "|---|---:|"]
