@@ -10,7 +10,6 @@ import math
 import moderngl
 import numpy as np
 
-from app.model.lighting import lights_in_eye_space
 from app.render.frame import FrameMatrices
 from app.render.programs import ProgramCache
 from app.render.screen_box import ball_outside
@@ -101,29 +100,48 @@ def shape_ball(place: np.ndarray) -> tuple[tuple[float, float, float], float]:
     return (rows[0][3], rows[1][3], rows[2][3]), SHAPE_REACH * reach
 
 
+def _through(rows, point, translate: bool = True) -> tuple[float, float, float]:
+    """`point` through the 4x4 matrix `rows` (nested lists): as a point, or
+    (translate=False) as a direction."""
+    x, y, z = (float(c) for c in point)
+    return tuple(r[0] * x + r[1] * y + r[2] * z + (r[3] if translate else 0.0) for r in rows[:3])
+
+
+def _eye_pose(light, rows) -> tuple[tuple, tuple]:
+    """(position, unit direction) of `light` in eye space, as
+    lights_in_eye_space gives them (to rounding), in plain floats."""
+    position, direction = light.position, light.direction
+    if light.space == "world":
+        position, direction = _through(rows, position), _through(rows, direction, translate=False)
+    return tuple(float(c) for c in position), _unit(direction) or tuple(float(c) for c in direction)
+
+
 def light_shapes(scene: Scene, view: np.ndarray,
                  scene_size: float | None = None) -> list[tuple[int, str, np.ndarray, tuple | None]]:
     """(light index, shape, placement, cone (sin δ, cos δ) or None) for every
     line shape to draw, in eye space. A spot's cone reaches towards the
-    target, at most CONE_LENGTH × `scene_size` (the mesh's radius) when given."""
-    target = view[:3, :3] @ np.asarray(scene.camera.target) + view[:3, 3]
-    distance = float(np.linalg.norm(target))
+    target, at most CONE_LENGTH × `scene_size` (the mesh's radius) when given.
+    Plain floats: it runs in every frame of an orbit, where numpy's calls on
+    3-vectors cost more than their arithmetic."""
+    rows = view.tolist()
+    target = _through(rows, scene.camera.target)
+    distance = math.hypot(*target)
     shapes = []
-    for index, eye_light in enumerate(lights_in_eye_space(scene.lights, view)):
-        light, position = eye_light.light, eye_light.position
+    for index, light in enumerate(scene.lights):
+        position, direction = _eye_pose(light, rows)
         if light.type == "directional":
             length = ARROW_LENGTH * distance
-            shapes.append((index, "arrow", placement(target - eye_light.direction * length,
-                                                     eye_light.direction, length), None))
+            origin = tuple(t - d * length for t, d in zip(target, direction))
+            shapes.append((index, "arrow", placement(origin, direction, length), None))
             continue
         depth = max(abs(position[2]), 1e-6)
         shapes.append((index, "marker", placement(position, (0.0, 0.0, -1.0), MARKER_SIZE * depth), None))
         if light.type == "spot" and light.cutoff_deg != NO_CONE_DEG:
-            reach = float(np.linalg.norm(target - position)) or 1.0
+            reach = math.dist(target, position) or 1.0
             if scene_size:
                 reach = min(reach, CONE_LENGTH * scene_size)
             delta = math.radians(light.cutoff_deg)
-            place = placement(position, eye_light.direction, reach)
+            place = placement(position, direction, reach)
             shapes.append((index, "cone", place, (math.sin(delta), math.cos(delta))))
             if light.edge_deg > 0.0:
                 inner = math.radians(light.cutoff_deg - light.edge_deg)

@@ -128,16 +128,17 @@ class Renderer:
             return written[2]
         return FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
 
-    def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> None:
-        """Clear `viewport` of `target` to the background and draw the scene in it."""
-        self.draw_with(self.frame_program(Variant.of(scene)), set_uniforms, scene, target, viewport)
+    def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> FrameMatrices:
+        """Clear `viewport` of `target` to the background and draw the scene in
+        it; the matrices it drew with (what frame_matrices gives, at no cost)."""
+        return self.draw_with(self.frame_program(Variant.of(scene)), set_uniforms, scene, target, viewport)
 
     def draw_with(self, program: moderngl.Program, write_uniforms: Callable[[moderngl.Program, dict], None],
-                  scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> None:
+                  scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> FrameMatrices:
         """`draw` with another program (the benchmarks' all-features one) and
         its own way of writing the frame's uniforms."""
         mesh = self.gpu_mesh(scene.mesh)
-        cull = self._write_frame(program, write_uniforms, scene, mesh, tuple(viewport))
+        cull, matrices = self._write_frame(program, write_uniforms, scene, mesh, tuple(viewport))
         target.use()
         target.viewport = viewport
         self.ctx.scissor = viewport
@@ -147,20 +148,23 @@ class Renderer:
             self._draw_dithered_background(scene, viewport)
         self._set_state(cull)
         mesh.draw(program)
+        return matrices
 
-    def _write_frame(self, program, write_uniforms, scene: Scene, mesh: GpuMesh, viewport: tuple) -> str | None:
-        """Write the frame's uniforms unless they already hold exactly these; the cull mode."""
+    def _write_frame(self, program, write_uniforms, scene: Scene, mesh: GpuMesh,
+                     viewport: tuple) -> tuple[str | None, FrameMatrices]:
+        """Write the frame's uniforms unless they already hold exactly these;
+        (the cull mode, the frame's matrices)."""
         # The program object itself is in the key: the shader lab releases
         # programs, and GL may give a later one the same name (glo).
         key = (scene, viewport, id(mesh), write_uniforms, program)
         written = self._written.get(program.glo)
         if written is not None and written[0] == key:
-            return written[1]
+            return written[1], written[2]
         matrices = FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
         write_uniforms(program, frame_uniforms(scene, matrices, viewport))
         cull = cull_mode(scene, mesh.mesh, matrices)
         self._written[program.glo] = (key, cull, matrices)
-        return cull
+        return cull, matrices
 
     def _draw_dithered_background(self, scene: Scene, viewport: tuple[int, int, int, int]) -> None:
         """Each background pixel dithered where it sits (a clear writes one value)."""

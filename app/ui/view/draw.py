@@ -157,9 +157,8 @@ class View3D:
     def draw_scene(self, state: UiState, scene, framebuffer, viewport) -> None:
         """`scene` (the state's, or a compare pane's variant of it) and its
         light markers; last_scene_box says where in `viewport` they can be."""
-        self.renderer.draw(scene, framebuffer, viewport)
+        matrices = self.renderer.draw(scene, framebuffer, viewport)
         mesh = self.renderer.prepared_mesh(scene.mesh)
-        matrices = self.renderer.frame_matrices(scene, viewport)
         markers = []
         if state.settings.show_light:
             markers = self.overlay.draw(scene, matrices, framebuffer, viewport, state.selected_light,
