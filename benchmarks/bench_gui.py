@@ -314,12 +314,16 @@ def top_imports(log: str, count: int = 8) -> list[tuple[str, float]]:
     return sorted(rows, key=lambda r: -r[1])[:count]
 
 
+def compile_project() -> None:
+    """The project's bytecode as install.sh writes it (and as Python writes it
+    on a first start, unless PYTHONDONTWRITEBYTECODE is set, as it is on some
+    build machines: compiling ~200 modules is a quarter of a second)."""
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(ROOT / "app")], check=True)
+
+
 def measure_startup(runs: int) -> dict:
     env = {**os.environ, "XDG_CONFIG_HOME": tempfile.mkdtemp(prefix="bench_gui_start_")}
-    # The project's bytecode as install.sh writes it (and as Python writes it
-    # on a first start, unless PYTHONDONTWRITEBYTECODE is set, as it is on
-    # some build machines: compiling ~200 modules is a quarter of a second).
-    subprocess.run([sys.executable, "-m", "compileall", "-q", str(ROOT / "app")], check=True)
+    compile_project()
     startup_once(env)  # warm the file cache
     times = [startup_once(env)[0] for _ in range(runs)]
     _, log = startup_once(env, importtime=True)

@@ -11,6 +11,8 @@
    Xvfb), and to a window with no frame yet, best of `--runs`.
 3. `lighting-explorer render` of the default scene (800x600 teapot) and a
    bare `python -c "import app.cli"`, best of `--runs`.
+
+The project's bytecode is written first, as install.sh writes it.
 """
 from __future__ import annotations
 
@@ -26,7 +28,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.bench_core import write_obj  # noqa: E402
-from benchmarks.bench_gui import private_display  # noqa: E402
+from benchmarks.bench_gui import compile_project, private_display  # noqa: E402
 
 EXE = Path(sys.executable).with_name("lighting-explorer")
 # The window, started as app.ui.main.run_window starts it, stopped after its
@@ -111,6 +113,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--runs", type=int, default=3)
     args = parser.parse_args()
+    compile_project()  # each process starts as after install.sh
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         ours, theirs, ours_cpu, theirs_cpu = bench_obj_load(args.runs, folder)
