@@ -15,11 +15,14 @@ def written_values(program: moderngl.Program, values: dict) -> dict:
     KeyError for those), per-light arrays trimmed to the program's length."""
     written = {}
     for name, value in values.items():
-        if name not in program:
+        try:
+            # Not `name in program`: Program has no __contains__, so that walks every member.
+            uniform = program[name]
+        except KeyError:
             continue
         if isinstance(value, list):
             # A per-light array the compiler trimmed past its last used index.
-            value = value[:program[name].array_length]
+            value = value[:uniform.array_length]
         written[name] = value
     return written
 
