@@ -134,7 +134,8 @@ def test_the_teapots_enclosing_box_is_tighter_than_its_corners():
     from app.mesh.builtins import builtin_mesh
     positions = builtin_mesh("teapot").positions
     points = screen_box.enclosing_points(positions)
-    corners = screen_box.box_corners(positions.min(axis=0), positions.max(axis=0))
+    low, high = positions.min(axis=0), positions.max(axis=0)
+    corners = np.array([(x, y, z) for x in (low[0], high[0]) for y in (low[1], high[1]) for z in (low[2], high[2])])
     ratios = []
     for clip in _clip_matrices(positions, 200):
         tight, loose = (screen_box.projected_box(clip, p, SIZE) for p in (points, corners))

@@ -108,12 +108,6 @@ def enclosing_points(positions: np.ndarray, bounds=None, cells: int = ENCLOSING_
     return np.unique(np.where(corners == cells, high, low + corners * size), axis=0)
 
 
-def box_corners(low, high) -> np.ndarray:
-    """The eight corners of an axis-aligned box."""
-    return np.array([(x, y, z) for x in (low[0], high[0]) for y in (low[1], high[1]) for z in (low[2], high[2])],
-                    dtype=np.float64)
-
-
 def union(a, b):
     """The smallest box holding both (None: anywhere)."""
     if a is None or b is None:
