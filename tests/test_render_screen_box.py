@@ -222,3 +222,46 @@ def test_the_default_lights_marker_is_off_screen_and_not_drawn():
     projection = projection_matrix(scene.camera, *SIZE)
     (shape,) = light_shapes(scene, view, 1.0)
     assert screen_box.ball_outside(projection, *shape_ball(shape[2]))
+
+
+def test_the_views_box_follows_the_mesh_drawn_and_holds_it_weakly(gl_context):
+    """View3D finds a mesh's enclosing points once and keeps them for that
+    mesh only: after another mesh is drawn, the box is the new mesh's, and a
+    mesh the renderer has dropped is not kept alive by them."""
+    import gc
+    import weakref
+
+    from app.scene.model import MeshSpec
+    from app.ui.state.settings import Settings
+    from app.ui.state.ui_state import UiState
+    from app.ui.view.draw import View3D
+
+    view = View3D(gl_context)
+    target = OffscreenTarget(gl_context, *SIZE)
+
+    def draw(source: str) -> Scene:
+        scene = Scene(mesh=MeshSpec(source))
+        state = UiState(scene=scene, settings=Settings(show_light=False, screenshot_dir="/tmp"))
+        view.draw_scene(state, scene, target.framebuffer, target.viewport)
+        return scene
+
+    def expected_box(scene: Scene) -> tuple:
+        points = screen_box.enclosing_points(view.renderer.prepared_mesh(scene.mesh).positions)
+        return scene_box(points, view.renderer.frame_matrices(scene, target.viewport), SIZE, [])
+
+    try:
+        boxes = {}
+        for source in ("builtin:teapot", "builtin:torus", "builtin:teapot"):
+            scene = draw(source)
+            assert view.last_scene_box() == expected_box(scene)
+            boxes[source] = view.last_scene_box()
+        assert boxes["builtin:teapot"] != boxes["builtin:torus"]  # the two meshes' boxes do differ
+        # The teapot's points are the last found; the cube is drawn and its box never asked.
+        teapot = weakref.ref(view.renderer.prepared_mesh(MeshSpec("builtin:teapot")))
+        draw("builtin:cube")
+        view.renderer.forget_meshes()
+        gc.collect()
+        assert teapot() is None
+    finally:
+        view.release()
+        target.release()

@@ -9,6 +9,7 @@ whose panels change draws no scene at all. `update` draws, `show` copies."""
 from __future__ import annotations
 
 import math
+import weakref
 
 import moderngl
 import numpy as np
@@ -79,7 +80,7 @@ class View3D:
         self._picture: OffscreenTarget | None = None  # the view as last drawn, of its exact size
         self._picture_key = None
         self._last_draw = None  # (mesh, matrices, size, marker corners) of the last draw_scene
-        self._enclosing = None  # (mesh, its enclosing_points)
+        self._enclosing = None  # (a weak reference to a mesh, its enclosing_points)
         self.redraw_count = 0  # for tests and the benchmark: scenes actually drawn
 
     def _msaa_target(self, size: tuple[int, int], samples: int) -> OffscreenTarget:
@@ -175,9 +176,11 @@ class View3D:
         return scene_box(self._enclosing_points(mesh), *rest)
 
     def _enclosing_points(self, mesh) -> np.ndarray:
-        """enclosing_points of `mesh`, found once per mesh (about 60 ns a vertex)."""
-        if self._enclosing is None or self._enclosing[0] is not mesh:
-            self._enclosing = (mesh, enclosing_points(mesh.positions, (mesh.bounds_min, mesh.bounds_max)))
+        """enclosing_points of `mesh`, found once per mesh (about 60 ns a vertex).
+        The mesh is held weakly: a mesh dropped for another is not kept alive."""
+        if self._enclosing is None or self._enclosing[0]() is not mesh:
+            points = enclosing_points(mesh.positions, (mesh.bounds_min, mesh.bounds_max))
+            self._enclosing = (weakref.ref(mesh), points)
         return self._enclosing[1]
 
     def release(self) -> None:
