@@ -256,3 +256,15 @@ def test_sweep_and_export_say_a_scene_s_missing_mesh_as_the_scene_s(tmp_path, ca
     code, err = run(capsys, *argv)
     assert (code, err) == (2, f"lighting-explorer: s.json: mesh.source: {tmp_path}/missing.obj: no such file\n")
     assert sorted(os.listdir(tmp_path)) == ["s.json"]
+
+
+@pytest.mark.parametrize("vary", ["mesh.source =builtin:cube,builtin:torus",
+                                  'mesh={"source": "builtin:cube"},{"source": "builtin:torus"}'])
+def test_a_sweep_that_replaces_a_missing_mesh_in_every_cell_renders(tmp_path, capsys, monkeypatch, vary):
+    """Only a mesh some cell keeps from the scene is checked (a check on the
+    --vary text once missed these spellings and refused the sweep)."""
+    write(tmp_path / "s.json", {**SMALL, "mesh": {"source": "missing.obj"}})
+    monkeypatch.chdir(tmp_path)
+    code, err = run(capsys, "sweep", "s.json", "--vary", vary, "--jobs", "1", "--out", "o.png")
+    assert (code, err) == (0, "")
+    assert sorted(os.listdir(tmp_path)) == ["o.png", "s.json"]

@@ -33,7 +33,6 @@ def _jobs(text: str | None) -> int | None:
 
 def _sweep_of(args):
     from app.api import load_scene
-    from app.overrides import check_scene_mesh
     from app.scene.png import is_png
     from app.sweep.plan import make_sweep, sweep_from_dict
     from app.sweep.sheet import read_sheet_json
@@ -43,10 +42,7 @@ def _sweep_of(args):
         return sweep_from_dict(sheet.get("sweep"), args.scene, args.size)
     if not args.vary:
         raise SceneError("--vary", "", "expected at least one --vary KEY=V1,V2,… (or a sheet to render again)")
-    scene = load_scene(args.scene)
-    if not any(vary.startswith("mesh.source=") for vary in args.vary):
-        check_scene_mesh(scene, args.scene)  # the scene's own typo, told as the scene's
-    return make_sweep(scene, args.vary, args.size)
+    return make_sweep(load_scene(args.scene), args.vary, args.size, scene_origin=args.scene)
 
 
 def run_sweep(args: argparse.Namespace) -> int:

@@ -124,8 +124,11 @@ def parse_vary(argument: str, base: Scene) -> Vary:
     return Vary(key, tuple(values), tuple(labels))
 
 
-def make_sweep(base: Scene, vary_arguments: list[str], size: str | None = None) -> Sweep:
-    """A Sweep from the command line's --vary arguments and optional --size WxH."""
+def make_sweep(base: Scene, vary_arguments: list[str], size: str | None = None,
+               scene_origin: str | None = None) -> Sweep:
+    """A Sweep from the command line's --vary arguments and optional --size WxH.
+    `scene_origin`: the base scene's file, named by an error in a mesh that
+    cells keep from it (checked_cells)."""
     if not 1 <= len(vary_arguments) <= MAX_VARIED_KEYS:
         raise SceneError("--vary", "", f"expected 1 or 2 varied keys, got {len(vary_arguments)}")
     varies = tuple(parse_vary(a, base) for a in vary_arguments)
@@ -133,7 +136,7 @@ def make_sweep(base: Scene, vary_arguments: list[str], size: str | None = None) 
         raise SceneError("--vary", varies[1].key, "is varied twice")
     cell_size = parse_size(size, DEFAULT_MAX_SIZE) if size is not None else base.image
     sweep = Sweep(base, varies, cell_size)
-    checked_cells(sweep, "--vary")
+    checked_cells(sweep, "--vary", scene_origin)
     return sweep
 
 
@@ -168,15 +171,19 @@ def _origin(sweep: Sweep, row: int, column: int) -> str:
     return origin
 
 
-def checked_cells(sweep: Sweep, source: str) -> list[Cell]:
+def checked_cells(sweep: Sweep, source: str, scene_origin: str | None = None) -> list[Cell]:
     """The cells, refused before anything renders: too many of them (counted
     before a scene is validated for each), any combination not a valid scene,
-    or a mesh file that cannot be one (app.sweep.mesh_files)."""
+    or a mesh file that cannot be one (app.sweep.mesh_files). A mesh the
+    cells keep from the base scene is told as `scene_origin`'s where given
+    (the scene file's typo, not a --vary value's); one no cell keeps (every
+    cell varies it) is not checked."""
     check_cell_count(*sweep.shape, source)
     grid = cells(sweep)
     first_cells: dict[str, str] = {}
     for cell in grid:
-        first_cells.setdefault(cell.scene.mesh.source, _origin(sweep, cell.row, cell.column))
+        kept = scene_origin is not None and cell.scene.mesh.source == sweep.base.mesh.source
+        first_cells.setdefault(cell.scene.mesh.source, scene_origin if kept else _origin(sweep, cell.row, cell.column))
     check_mesh_files(first_cells)
     return grid
 
