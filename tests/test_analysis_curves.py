@@ -10,7 +10,7 @@ import pytest
 from app.analysis.curves import (attenuation_curve, attenuation_range, lobe_curve, probe_marks,
                                  spot_angles, spot_curve)
 from app.mesh.load import load_mesh
-from app.model.lighting import lights_in_eye_space
+from app.model.lighting import lights_in_eye_space, surface_terms
 from app.model.probe import probe_pixel
 from app.model.transforms import view_matrix
 from app.scene.model import Camera, Light, Lighting, Material, MeshSpec, Scene
@@ -76,7 +76,7 @@ def test_probe_marks_lie_on_the_curves():
     mesh = load_mesh("builtin:icosphere:3", True, 180.0)
     probe = probe_pixel(scene, mesh, 64, 64, 36, 28)
     axis = lights_in_eye_space(scene.lights, view_matrix(scene.camera))[0].direction
-    marks = probe_marks(probe, 0, axis, 20.0)
+    marks = probe_marks(probe, 0, axis)
     d, att = marks.attenuation
     assert att == pytest.approx(1.0 / (1.0 + 0.2 * d + 0.05 * d * d), rel=1e-12)
     theta, spot = marks.spot
@@ -106,7 +106,7 @@ def test_a_soft_edged_spot_s_curve_holds_its_edge_and_the_probe_s_mark():
         probe = probe_pixel(scene, mesh, 64, 64, column, 32)
         if probe is None:
             continue
-        theta, spot = probe_marks(probe, 0, axis, 20.0).spot
+        theta, spot = probe_marks(probe, 0, axis).spot
         if 10.0 < theta < 20.0:  # on the soft edge: between the curve's samples, so interpolated
             assert np.interp(theta, curve.x, curve.y) == pytest.approx(spot, abs=2e-3), theta
             checked += 1
@@ -121,18 +121,32 @@ def test_under_blinn_the_lobe_mark_is_n_dot_h_to_the_alpha():
     probe = probe_pixel(scene, mesh, 64, 64, 36, 28)
     axis = lights_in_eye_space(scene.lights, view_matrix(scene.camera))[0].direction
     terms = probe.lights[0].terms
-    phi, lobe = probe_marks(probe, 0, axis, 20.0, blinn=True).lobe
+    phi, lobe = probe_marks(probe, 0, axis, blinn=True).lobe
     assert phi == pytest.approx(math.degrees(math.acos(float(terms["n_dot_h"]))), rel=1e-12)
     assert lobe == pytest.approx(float(terms["n_dot_h"]) ** 20.0, rel=1e-12)
     ks_ls = np.multiply(scene.material.specular, light.specular)
     assert np.allclose(terms["specular"], ks_ls * lobe)
-    assert probe_marks(probe, 0, axis, 20.0).lobe[1] != pytest.approx(lobe, rel=1e-3)  # (R·V)^α differs
+    assert float(terms["r_dot_v"]) ** 20.0 != pytest.approx(lobe, rel=1e-3)  # (R·V)^α differs
+    # Without the flag the mark's angle is R·V's (the lobe is the model's either way).
+    assert probe_marks(probe, 0, axis).lobe[0] == pytest.approx(math.degrees(math.acos(float(terms["r_dot_v"]))))
 
 
 def test_with_specular_everywhere_the_lobe_mark_is_not_cut_on_the_dark_side():
-    probe = type("P", (), {})()
-    terms = {"attenuation": 1.0, "spot": 1.0, "n_dot_l": -0.2, "r_dot_v": 0.9, "n_dot_h": 0.8}
-    probe.lights = [type("L", (), {"terms": terms, "distance": 2.0, "L": np.array([0.0, 0.0, 1.0])})()]
+    # A point lit from behind (N·L = -0.2) whose R·V is 0.9: the model's own
+    # terms there, without and with the mistake, as the probe carries them.
+    N = np.array([[0.0, 0.0, 1.0]])
+    L = np.array([[math.sqrt(1.0 - 0.04), 0.0, -0.2]])
+    R = 2.0 * N * -0.2 - L
+    V = 0.9 * R + math.sqrt(1.0 - 0.81) * np.array([[0.0, 1.0, 0.0]])
+    light, material = Light(type="point"), Material(shininess=10.0)
+
+    def probe_with(mistakes):
+        t = surface_terms(light, material, N, L, V, np.ones(1), mistakes=mistakes)
+        terms = {"attenuation": 1.0, "spot": 1.0, **{k: t[k][0] for k in ("n_dot_l", "r_dot_v", "n_dot_h", "lobe")}}
+        probe = type("P", (), {})()
+        probe.lights = [type("L", (), {"terms": terms, "distance": 2.0, "L": L[0]})()]
+        return probe
+
     axis = np.array([0.0, 0.0, -1.0])
-    assert probe_marks(probe, 0, axis, 10.0).lobe[1] == 0.0
-    assert probe_marks(probe, 0, axis, 10.0, specular_everywhere=True).lobe[1] == pytest.approx(0.9 ** 10)
+    assert probe_marks(probe_with(()), 0, axis).lobe[1] == 0.0
+    assert probe_marks(probe_with(("specular_everywhere",)), 0, axis).lobe[1] == pytest.approx(0.9 ** 10)

@@ -91,18 +91,17 @@ def angle_deg(cosine: float) -> float:
     return math.degrees(math.acos(max(-1.0, min(1.0, float(cosine)))))
 
 
-def probe_marks(probe: Probe, light_index: int, spot_axis: np.ndarray, shininess: float,
-                blinn: bool = False, specular_everywhere: bool = False) -> ProbeMarks:
+def probe_marks(probe: Probe, light_index: int, spot_axis: np.ndarray, blinn: bool = False) -> ProbeMarks:
     """The probed point's distance/attenuation, θ/spot factor and φ/lobe for a
     light; `spot_axis` is the light's unit direction in eye space. `blinn`:
-    the lobe is (N·H)^α; `specular_everywhere` (that mistake acting): the
-    lobe is not cut where N·L ≤ 0, as in app.model.lighting.surface_terms."""
+    φ is the angle of N·H, not of R·V. The lobe is the model's own at the
+    point (app.model.lighting.surface_terms: cut where the point is unlit,
+    as the scene's mistakes say), so the mark cannot drift from the picture."""
     light = probe.lights[light_index]
     terms = light.terms
     distance = light.distance
     attenuation = (distance, float(terms["attenuation"])) if math.isfinite(distance) else None
     theta = angle_deg(-np.dot(light.L, spot_axis))
     cosine = float(terms["n_dot_h" if blinn else "r_dot_v"])
-    lit = specular_everywhere or float(terms["n_dot_l"]) > 0.0
-    lobe = float(pow0(max(cosine, 0.0), shininess)) if lit else 0.0
+    lobe = float(terms["lobe"])
     return ProbeMarks(attenuation, (theta, float(terms["spot"])), (angle_deg(cosine), lobe))

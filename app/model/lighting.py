@@ -150,7 +150,7 @@ def surface_terms(light: Light, material: Material, N, L, V, att_spot, lighting:
         total = att_spot[:, None] * (ambient + diffuse + specular)
     else:
         total = ambient + att_spot[:, None] * (diffuse + specular)
-    return {"R": R, "H": H, "n_dot_l": n_dot_l, "r_dot_v": r_dot_v, "n_dot_h": n_dot_h,
+    return {"R": R, "H": H, "n_dot_l": n_dot_l, "r_dot_v": r_dot_v, "n_dot_h": n_dot_h, "lobe": lobe,
             "ambient": ambient, "diffuse": diffuse, "specular": specular, "total": total}
 
 

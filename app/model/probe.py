@@ -16,7 +16,7 @@ from app.scene.lighting import active_mistakes
 from app.scene.model import Scene
 
 TERM_NAMES = ("ambient", "diffuse", "specular", "attenuation", "spot", "edge", "n_dot_l", "r_dot_v",
-              "n_dot_h", "total")
+              "n_dot_h", "lobe", "total")
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,6 @@ from app.analysis.curves import (attenuation_curve, attenuation_range, lobe_curv
                                  spot_curve)
 from app.model.lighting import lights_in_eye_space
 from app.model.transforms import view_matrix
-from app.scene.lighting import active_mistakes
 from app.ui.state.ui_state import UiState
 
 Y_HEADROOM = 1.05
@@ -23,9 +22,7 @@ def marks_for(state: UiState, index: int):
         return None
     scene = state.scene
     axis = lights_in_eye_space(scene.lights, view_matrix(scene.camera))[index].direction
-    everywhere = "specular_everywhere" in active_mistakes(scene.lighting, scene.shading)
-    return probe_marks(probe, index, axis, scene.material.shininess, scene.lighting.specular == "blinn",
-                       everywhere)
+    return probe_marks(probe, index, axis, scene.lighting.specular == "blinn")
 
 
 def light_to_target(state: UiState, index: int) -> float:
