@@ -6,12 +6,11 @@ pointer's move onto it (before ImGuizmo saw the pointer there) waits for
 the answer of the frame that takes the click in (`gizmo_in_view`, `gizmo_took_press`)."""
 from __future__ import annotations
 
-from app.ui.analysis.state import SINGLE
 from app.ui.state.ui_state import UiState
 from app.ui.view.draw import View3D
 from app.ui.window.layout import Layout
 from app.ui.world.draw import WorldRenderer
-from app.ui.world.panel import view_gizmo, world_window
+from app.ui.world.panel import view_gizmo, view_gizmo_drawn, world_window
 from app.ui.world.widgets import ImguiWorldWidgets, gizmo
 
 
@@ -32,6 +31,7 @@ class WorldController:
 
     def frame(self, state: UiState, layout: Layout) -> UiState:
         gizmo.begin_frame()
+        self.widgets.gizmo_using.clear()  # a gizmo not drawn this frame is not being dragged
         self.widgets.area = layout.float_area  # its window stays between menu bar and status line
         _, _, width, height = layout.viewport()
         self.main_aspect = width / height
@@ -41,7 +41,7 @@ class WorldController:
     @staticmethod
     def gizmo_in_view(state: UiState) -> bool:
         """The light's gizmo is drawn over the 3D view (as view_gizmo decides)."""
-        return state.world.gizmo_in_view and state.analysis.view_mode == SINGLE
+        return view_gizmo_drawn(state)
 
     def gizmo_took_press(self) -> bool:
         """The view's gizmo is being dragged this frame. Asked in the frame of a

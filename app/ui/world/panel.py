@@ -92,9 +92,16 @@ def world_window(state: UiState, ui, layout: Layout, render: Render) -> UiState:
     return state if still_open else state.with_(world=state.world.with_(show=False))
 
 
+def view_gizmo_drawn(state: UiState) -> bool:
+    """The gizmo is drawn over the main 3D view: asked for, one picture only
+    (not over compare panes), and a light selected to put it on."""
+    return (state.world.gizmo_in_view and state.analysis.view_mode == SINGLE
+            and 0 <= state.selected_light < len(state.scene.lights))
+
+
 def view_gizmo(state: UiState, ui, layout: Layout) -> UiState:
-    """The gizmo over the main 3D view (one picture only: not over compare panes)."""
-    if not state.world.gizmo_in_view or state.analysis.view_mode != SINGLE:
+    """The gizmo over the main 3D view, where view_gizmo_drawn."""
+    if not view_gizmo_drawn(state):
         return state
     _, _, width, height = layout.viewport()
     ui.begin_overlay(layout.view_rect)
