@@ -37,3 +37,12 @@ def test_a_colour_field_shows_the_most_decimals_that_fit_it():
     assert fitting_format(emerald_ka, monospaced("0"), monospaced) == "%.0f"   # never cut, even then
     # The widest of the three decides: an HDR light's 10 needs a place more.
     assert fitting_format((10.0, 0.2, 0.2), monospaced("0.000"), monospaced) == "%.2f"
+
+
+def test_number_text_is_the_panels_one_spelling_of_a_number():
+    from app.ui.widgets import number_text
+    assert number_text(0.12344) == "0.1234" and number_text(-1.5) == "-1.5000"
+    assert number_text(-0.00001) == "0.0000" and number_text(-0.0) == "0.0000"  # no sign on a shown zero
+    assert number_text(float("inf")) == "inf" and number_text(-float("inf")) == "-inf"
+    assert number_text(float("nan")) == "nan"  # once spelt "-inf"
+    assert number_text(2.0 / 3.0, 2) == "0.67"

@@ -10,6 +10,7 @@ mark the scene as changed while nobody touched it.
 from __future__ import annotations
 
 import ctypes
+import math
 import re
 from collections.abc import Callable, Sequence
 from typing import Protocol, TypeVar
@@ -83,6 +84,15 @@ def float_window(state: S, ui: Widgets, title: str, rect, contents: Callable[[S]
 
 COLOUR_FORMAT = "%.3f"  # a colour channel's decimals: what its field shows where it has room, and what is kept
 _DECIMALS = re.compile(r"%[-+ #0]*\d*(?:\.(\d+))?[fF]")
+
+
+def number_text(value: float, digits: int = 4) -> str:
+    """A number as a panel shows it: `digits` decimals, inf as inf, and a value
+    that shows as zero without its minus sign (-0.0000 only adds width)."""
+    if not math.isfinite(value):
+        return "nan" if math.isnan(value) else "inf" if value > 0 else "-inf"
+    text = f"{value:.{digits}f}"
+    return text[1:] if text.startswith("-") and float(text) == 0.0 else text
 
 
 def shown_value(value: float, fmt: str) -> float:

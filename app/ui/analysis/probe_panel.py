@@ -3,8 +3,6 @@ point, per light, in float64 (app.model.probe). The numbers are the probe's
 own, formatted; nothing is recomputed here."""
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from app.model.output import written_levels_at
@@ -12,9 +10,8 @@ from app.model.probe import LightProbe, Probe
 from app.scene.lighting import active_mistakes
 from app.scene.model import NO_CONE_DEG, Light, Scene
 from app.ui.state.ui_state import UiState
-from app.ui.widgets import Widgets
+from app.ui.widgets import Widgets, number_text
 
-DIGITS = 4
 # (row label, key in LightProbe.terms), in the order the equation reads;
 # with the Blinn specular the lobe's row R·V becomes N·H.
 BLINN_LOBE_ROW = ("N·H", "n_dot_h")
@@ -24,12 +21,6 @@ TERM_ROWS = (("N·L", "n_dot_l"), ("R·V", "r_dot_v"), ("attenuation", "attenuat
 # Mistakes the probe, evaluating one point per fragment, cannot show.
 NOT_PROBED = {"lecture_interpolation": "the lecture's interpolation", "affine_interpolation": "affine interpolation"}
 HINT = "Alt+click the mesh to probe a point."
-
-
-def number_text(value: float) -> str:
-    if not math.isfinite(value):
-        return "inf" if value > 0 else "-inf"
-    return f"{value:.{DIGITS}f}"
 
 
 def value_text(value) -> str:

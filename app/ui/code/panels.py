@@ -9,7 +9,7 @@ from app.ui.code.formula import (GENERAL_LATEX, GENERAL_TEXT, formula_terms, not
                                  term_text, total_latex, total_text)
 from app.ui.code.uniform_rows import ATTENUATION, CONE, EXPONENT, POSITION, SHININESS, UniformRow, edited_scene
 from app.ui.state.ui_state import UiState
-from app.ui.widgets import Widgets
+from app.ui.widgets import Widgets, number_text
 
 # drag speed and format per editable parameter (the value is the uniform's)
 DRAGS = {SHININESS: (0.5, "%.3f"), ATTENUATION: (0.01, "%.4f"), EXPONENT: (0.1, "%.3f"),
@@ -26,12 +26,6 @@ class CodeWidgets(Widgets, Protocol):
     def formula(self, latex: str, text: str) -> None: ...
 
 
-def number_text(value: float) -> str:
-    """Four decimals; a value that shows as zero without its minus sign (-0.0000 only adds width)."""
-    text = f"{value:.4f}"
-    return text[1:] if text.startswith("-") and float(text) == 0.0 else text
-
-
 def matrix_lines(row: UniformRow) -> list[str]:
     """A matrix as its rows, one line each, every column right-aligned to its widest number
     (in a monospaced font the numbers line up as the matrix's columns)."""
@@ -42,8 +36,7 @@ def matrix_lines(row: UniformRow) -> list[str]:
 
 
 def value_text(row: UniformRow) -> str:
-    if len(row.shape) == 2:
-        return "\n".join(matrix_lines(row))
+    """A scalar or a vector (value_cell shows a matrix by its lines)."""
     numbers = [number_text(v) for v in row.value]
     return numbers[0] if not row.shape else "(" + ", ".join(numbers) + ")"
 
