@@ -69,7 +69,7 @@ class Startup:
     state: UiState
     session: Autosaver
     settings: Autosaver
-    lab: Autosaver | None = None   # the shader lab's text (app.ui.lab.kept)
+    lab: Autosaver   # the shader lab's text (app.ui.lab.kept)
 
 
 class ExplorerWindow(moderngl_window.WindowConfig):
@@ -138,6 +138,12 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def _active(self) -> None:
         self.last_activity = time.perf_counter()
 
+    def _input(self) -> None:
+        """An event ImGui must take in: the window is active, and the next
+        frame builds the panels (StillPanels)."""
+        self._active()
+        self.still.input()
+
     def _with_mesh(self, state: UiState) -> UiState:
         """Load the starting mesh; a missing or bad one falls back to the teapot."""
         try:
@@ -187,7 +193,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         with self.view.timer.span("ui"):
             self.gui.render()
         if self.gui.layer is not None:
-            self.still.built(before, self.state, self.gui.layer.unchanged)
+            if self.presenter is not None:  # only a kept buffer lets a frame leave ImGui out
+                self.still.built(before, self.state, self.gui.layer.unchanged)
             if self.gui.layer.over_view:
                 self._window_box = None  # the window's view holds ImGui's pixels too
         self._finish_frame()
@@ -257,8 +264,9 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         if drawn or not self.gui.screen_kept or self.gui.layer.over_view:
             # In a frame without ImGui only the boxes of the last picture's
             # drawing and this one's can differ: the rest is background in both.
-            kept = self._view_only and self.gui.screen_kept and not self.gui.layer.over_view
-            self._damage = union(self._window_box, self._picture_box) if kept else None
+            # (Such a frame has a kept buffer, and follows a built frame that
+            # drew nothing over the view: _panels_may_wait, StillPanels.built.)
+            self._damage = union(self._window_box, self._picture_box) if self._view_only else None
             self.view.show(self.wnd.fbo, viewport, self._damage)
             self._window_box = self._picture_box
         self.gui.view_viewport = viewport
@@ -306,9 +314,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def _persist(self, now: float | None = None) -> None:
         """Autosave the scene, the settings and the lab's text when changed
         (every few seconds; now=None: at once)."""
-        kept = [(self.session, self.state.scene), (self.settings_saver, self.state.settings)]
-        if self.lab_saver is not None:
-            kept.append((self.lab_saver, kept_text(self.state.lab)))
+        kept = ((self.session, self.state.scene), (self.settings_saver, self.state.settings),
+                (self.lab_saver, kept_text(self.state.lab)))
         for saver, value in kept:
             error = saver.maybe_save(value, now) if now is not None else saver.flush(value)
             if error:
@@ -364,8 +371,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         return not self.gui.wants_press_at(x, y)
 
     def on_resize(self, width: int, height: int) -> None:
-        self._active()
-        self.still.input()
+        self._input()
         self.gui.on_resize(width, height)
         self.gui.screen_kept = False  # a resized buffer holds nothing of the last frame
         self.view.drop_msaa()
@@ -377,8 +383,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self._persist(None)
 
     def on_key_event(self, key, action, modifiers) -> None:
-        self._active()
-        self.still.input()
+        self._input()
         self.gui.on_key_event(key, action, modifiers)
         if action != self.wnd.keys.ACTION_PRESS or self.gui.want_capture_keyboard or self._modal_open():
             return
@@ -387,19 +392,16 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.state = run_command(self.state, command)
 
     def on_unicode_char_entered(self, char: str) -> None:
-        self._active()
-        self.still.input()
+        self._input()
         self.gui.on_unicode_char_entered(char)
 
     def on_mouse_position_event(self, x, y, dx, dy) -> None:
-        self._active()
-        self.still.input()
+        self._input()
         self.gui.on_mouse_position_event(x, y, dx, dy)
         self.pointer = (x, y)
 
     def on_mouse_press_event(self, x, y, button) -> None:
-        self._active()
-        self.still.input()
+        self._input()
         self.gui.on_mouse_press_event(x, y, button)
         self.pointer = (x, y)
         if self._view_takes_pointer(x, y):
@@ -424,8 +426,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.still.input()
 
     def on_mouse_release_event(self, x, y, button) -> None:
-        self._active()
-        self.still.input()
+        self._input()
         self.gui.on_mouse_release_event(x, y, button)
         if self._pending_press is not None and self._pending_press[0] == button:
             self._pending_press = None  # released before it was decided: a click, no orbit to start
@@ -433,14 +434,12 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.drag.release(button)
 
     def on_mouse_scroll_event(self, x_offset, y_offset) -> None:
-        self._active()
-        self.still.input()
+        self._input()
         self.gui.on_mouse_scroll_event(x_offset, y_offset)
         if self._view_takes_pointer(*self.pointer):
             self.state = scroll(self.state, y_offset)
 
     def on_files_dropped_event(self, x, y, paths) -> None:
-        self._active()
-        self.still.input()
+        self._input()
         for path in paths:
             self.state = self.state.ask(OPEN, str(path))

@@ -76,9 +76,10 @@ class StillPanels:
     def built(self, before: UiState, after: UiState, unchanged: bool) -> None:
         """The panels were built from `before` and left `after`; `unchanged`:
         their draw data equalled the last frame's and drew nothing over the view."""
-        seen = panels_view(before)
-        keep = unchanged and not panels_read_camera(before) and panels_view(after) == seen
-        self._seen = seen if keep else None
+        self._seen = None
+        if unchanged and not panels_read_camera(before):
+            seen = panels_view(before)
+            self._seen = seen if panels_view(after) == seen else None
 
     def may_skip(self, state: UiState, busy: bool) -> bool:
         """This frame's panels would be the last frame's, as far as the state
