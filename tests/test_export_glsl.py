@@ -257,14 +257,14 @@ def test_a_full_disk_leaves_the_folder_as_it_was(tmp_path, monkeypatch, existing
         export_glsl(scene_for("flat", "point"), out)
         (out / "notes.txt").write_text("mine")
     before = folder_state(out) if existing else None
-    real_write, written = export_folder._write_whole, []
+    real_write, written = export_folder.write_new_file, []
 
     def disk_full_on_the_second(path, text, mode):
         if written:
             raise OSError(errno.ENOSPC, "No space left on device", str(path))
         written.append(path)
         real_write(path, text, mode)
-    monkeypatch.setattr(export_folder, "_write_whole", disk_full_on_the_second)
+    monkeypatch.setattr(export_folder, "write_new_file", disk_full_on_the_second)
     with pytest.raises(OSError, match="No space left on device"):
         export_glsl(scene_for("phong", "spot"), out)
     # The first file was written, in a staging folder: inside an existing

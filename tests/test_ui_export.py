@@ -84,14 +84,14 @@ def test_a_failed_export_leaves_the_folder_as_it_was(state, tmp_path, monkeypatc
     folder = tmp_path / "out"
     folder.mkdir()
     (folder / "notes.txt").write_text("mine")
-    real_write, written = export_folder._write_whole, []
+    real_write, written = export_folder.write_new_file, []
 
     def disk_full_on_the_second(path, text, mode):  # the first file is whole, the second fails
         if written:
             raise OSError(28, "No space left on device", str(path))
         written.append(path)
         real_write(path, text, mode)
-    monkeypatch.setattr(export_folder, "_write_whole", disk_full_on_the_second)
+    monkeypatch.setattr(export_folder, "write_new_file", disk_full_on_the_second)
     failed = export(state, folder)
     assert written and failed.status.error and "No space left on device" in failed.status.text
     assert listing(folder) == ["notes.txt"] and failed.scene == state.scene

@@ -25,11 +25,11 @@ import shutil
 import stat
 from pathlib import Path
 
-from app.scene.jsonfile import sync_folder
+from app.scene.jsonfile import NOT_FILE_KINDS, sync_folder, write_new_file
 
-# How each kind of thing in the way is called in a refusal.
-_KINDS = ((stat.S_ISDIR, "a folder"), (stat.S_ISLNK, "a symbolic link"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
-          (stat.S_ISSOCK, "a socket"), (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"))
+# How each kind of thing in the way is called in a refusal: what any write
+# refuses, and links and devices, which an export's own files never are.
+_KINDS = (*NOT_FILE_KINDS, (stat.S_ISLNK, "a symbolic link"), (stat.S_ISCHR, "a character device"))
 
 
 class InTheWay(OSError):
@@ -52,7 +52,7 @@ def replace_files(folder: str | os.PathLike, files: dict[str, str], owned: tuple
     staging = _make_staging(folder.parent if is_new else folder, folder.name)
     try:
         for name, text in files.items():
-            _write_whole(staging / name, text, _mode_of(folder / name))
+            write_new_file(staging / name, text.encode("utf-8"), _mode_of(folder / name))
         if is_new:  # the folder appears with every file in it at once
             os.rename(staging, folder)
         else:
@@ -98,15 +98,6 @@ def _mode_of(path: Path) -> int | None:
     with contextlib.suppress(FileNotFoundError):
         return stat.S_IMODE(os.lstat(path).st_mode)
     return None
-
-
-def _write_whole(path: Path, text: str, mode: int | None) -> None:
-    with open(path, "x", encoding="utf-8", newline="\n") as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    if mode is not None:
-        os.chmod(path, mode)
 
 
 def _move_in(staging: Path, folder: Path, files: dict[str, str], owned: tuple[str, ...]) -> None:

@@ -227,9 +227,10 @@ class NotAFileError(OSError):
     a FIFO, a socket or a block device."""
 
 
-# What each kind of non-regular file is called in a refusal.
-_KINDS = ((stat.S_ISDIR, "a folder"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
-          (stat.S_ISSOCK, "a socket"), (stat.S_ISBLK, "a block device"))
+# What each kind of non-regular file a write refuses is called in the
+# refusal (app.export.folder refuses links and character devices too).
+NOT_FILE_KINDS = ((stat.S_ISDIR, "a folder"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
+                  (stat.S_ISSOCK, "a socket"), (stat.S_ISBLK, "a block device"))
 
 
 def write_atomic(path: str | os.PathLike, content: str | bytes) -> None:
@@ -265,7 +266,7 @@ def _existing_output(path: Path) -> os.stat_result | None:
         info = os.stat(path)
     except FileNotFoundError:  # nothing there, or a link to a file not yet made
         return None
-    for is_kind, kind in _KINDS:
+    for is_kind, kind in NOT_FILE_KINDS:
         if is_kind(info.st_mode):
             raise NotAFileError(errno.EINVAL, f"it is {kind}, not a regular file; "
                                               "refusing to replace it", str(path))
@@ -282,21 +283,28 @@ def _write_device(path: str | os.PathLike, data: bytes) -> None:
 def _replace_file(target: Path, data: bytes, mode: int | None) -> None:
     """The temporary file beside `target`, given `mode` (else the umask's), renamed over it."""
     temp = target.with_name(f".{target.name}.{secrets.token_hex(4)}.tmp")
-    # os.open with 0o666 lets the umask decide the mode, as for a plain open().
-    fd = os.open(temp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
     try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        if mode is not None:  # the file replaced keeps its permissions: a 600 stays 600
-            os.chmod(temp, mode)
+        write_new_file(temp, data, mode)
         os.replace(temp, target)
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(temp)
         raise
     sync_folder(target.parent)
+
+
+def write_new_file(path: Path, data: bytes, mode: int | None) -> None:
+    """`data` in a file made at `path` (never one already there), on disk when
+    this returns, given `mode` (else the umask's: os.open with 0o666, as a
+    plain open() does). A file that replaces another keeps its permissions
+    this way: a 600 stays 600."""
+    fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+    with os.fdopen(fd, "wb") as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+    if mode is not None:
+        os.chmod(path, mode)
 
 
 def sync_folder(folder: Path) -> None:
