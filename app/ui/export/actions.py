@@ -23,8 +23,7 @@ def export_glsl_to(state: UiState, request: Request, host) -> UiState:
     """The handler for app.ui.state.actions: OSError, SceneError, MeshError
     propagate to run_requests, which reports them in red."""
     folder = Path(os.path.expanduser(request.path)).absolute()
-    if folder.exists() and not folder.is_dir():
-        raise NotADirectoryError(20, "not a folder", str(folder))
+    # A file in the folder's place is refused by export_glsl (app.export.folder), as on the command line.
     existing = would_replace(folder) if folder.is_dir() else []
     if existing and not request.confirmed:
         question = f"{folder} already holds {', '.join(existing)}. Replace them with the current program?"
