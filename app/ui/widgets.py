@@ -318,6 +318,8 @@ class ImguiWidgets:
         key = (fields_width, max(len(COLOUR_FORMAT % v) for v in values))
         fmt = self._channel_formats.get(key)
         if fmt is None:
+            if len(self._channel_formats) > 64:  # widths passed through while the side panel was dragged
+                self._channel_formats.clear()
             fmt = self._channel_formats[key] = fitting_format(
                 values, _channel_text_width(fields_width, spacing), lambda s: imgui.calc_text_size(s).x)
         return fmt

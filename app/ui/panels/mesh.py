@@ -5,12 +5,11 @@ from __future__ import annotations
 import os
 from dataclasses import replace
 
-from app.mesh.builtins import normals_origin
+from app.mesh.builtins import PREFIX, normals_origin
 from app.ui.state.ui_state import CANCEL_LOAD, CHOOSE, FRAME_MESH, OPEN_MESH, LoadProgress, UiState
 from app.ui.widgets import Widgets
 
 BUILTINS = ("teapot", "plane", "cube", "torus", "icosphere")
-PREFIX = "builtin:"
 MAX_ICOSPHERE_LEVEL = 8
 DEFAULT_ICOSPHERE_LEVEL = 4
 FILE = "(file)"
