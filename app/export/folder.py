@@ -5,6 +5,9 @@ system; only once all of them are complete are they renamed into place. So a
 full disk, or anything else that fails while writing, leaves the destination
 as it was (and the staging folder is removed). What could make a rename fail
 (a folder where a file goes) is refused before the first byte is written.
+Into an existing folder the files move one rename each: should one of those
+renames fail all the same (the folder changed under the export, a file
+system error), the files moved before it stay new; each file is whole.
 
 A new folder is staged beside its place and renamed there whole. An existing
 one is staged inside itself: the only place sure to be on its file system
