@@ -32,9 +32,13 @@ def test_every_binding_is_its_key_and_only_with_its_modifier():
     keys = fake_keys()
     for binding in BINDINGS:
         wanted, other = (CTRL, PLAIN) if binding.ctrl else (PLAIN, CTRL)
+        if binding.shift:
+            wanted, other = SimpleNamespace(ctrl=binding.ctrl, shift=True), wanted
         for name in binding.key_names():
             assert key_command(keys, getattr(keys, name), wanted) == binding.name, binding
-            assert key_command(keys, getattr(keys, name), other) is None, binding
+            # Without its Shift a Ctrl+Shift key is the plain Ctrl one's (Ctrl+Z), never its own.
+            unshifted = key_command(keys, getattr(keys, name), other)
+            assert (unshifted != binding.name) if binding.shift else (unshifted is None), binding
     assert key_command(keys, 1, PLAIN) is None
     assert key_command(keys, keys.NUMPAD_2, PLAIN) == key_command(keys, keys.NUMBER_2, PLAIN) == "gouraud"
 
@@ -107,3 +111,13 @@ def test_the_view_labels_and_probe_arrows_need_no_gl():
             "print(sorted(m for m in sys.modules if m.split('.')[0] == 'moderngl' or m.startswith('app.render')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=REPO)
     assert out.stdout.strip() == "[]"
+
+
+def test_undo_and_redo_keys_tell_shift_apart():
+    keys = SimpleNamespace(Z=26, Y=25)
+    ctrl_shift = SimpleNamespace(ctrl=True, shift=True)
+    assert key_command(keys, 26, SimpleNamespace(ctrl=True, shift=False)) == "undo"
+    assert key_command(keys, 26, ctrl_shift) == "redo"
+    assert key_command(keys, 25, CTRL) == "redo"
+    assert key_command(keys, 26, PLAIN) is None
+    assert key_of("redo") == "Ctrl+Shift+Z"  # the first of its keys, shown in the Edit menu

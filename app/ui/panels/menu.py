@@ -1,4 +1,4 @@
-"""The menu bar's menus: File, View, Help."""
+"""The menu bar's menus: File, Edit, View, Help."""
 from __future__ import annotations
 
 import os
@@ -56,6 +56,18 @@ def file_menu(state: UiState, ui: Widgets) -> UiState:
     return state
 
 
+def edit_menu(state: UiState, ui: Widgets) -> UiState:
+    """Undo and redo, each naming the change it takes back (app.ui.state.history)."""
+    if not ui.begin_menu("Edit"):
+        return state
+    for command, label in (("undo", state.history.undo_label), ("redo", state.history.redo_label)):
+        text = f"{command.capitalize()} {label}" if label else command.capitalize()
+        if ui.menu_item(f"{text}###{command}", key_of(command), enabled=label is not None):
+            state = run_command(state, command)
+    ui.end_menu()
+    return state
+
+
 def view_menu(state: UiState, ui: Widgets) -> UiState:
     if not ui.begin_menu("View"):
         return state
@@ -78,7 +90,7 @@ def view_menu(state: UiState, ui: Widgets) -> UiState:
 
 
 def menu_panel(state: UiState, ui: Widgets) -> UiState:
-    state = view_menu(file_menu(state, ui), ui)
+    state = view_menu(edit_menu(file_menu(state, ui), ui), ui)
     if ui.begin_menu("Help"):
         state = command_item(state, ui, "Keys and mouse", "help")
         if ui.menu_item("Messages"):

@@ -8,6 +8,7 @@ from app.scene.model import SHADING_MODES
 from app.ui.analysis.commands import run_analysis_command
 from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, FRAME_MESH, OPEN, QUIT, RESET_CAMERA, SAVE_SCENE,
                                    SCREENSHOT, UiState)
+from app.ui.state.history import redone, shown_scene, undone
 
 
 def save_scene(state: UiState) -> UiState:
@@ -18,10 +19,25 @@ def save_scene(state: UiState) -> UiState:
     return state.ask(CHOOSE, SAVE_SCENE)
 
 
+def step_history(state: UiState, name: str) -> UiState:
+    """Undo or redo one step: the scene as it was before (after) it, said in the status line."""
+    history = state.history
+    label = history.undo_label if name == "undo" else history.redo_label
+    if label is None:
+        return state.report(f"Nothing to {name}")
+    history = undone(history) if name == "undo" else redone(history)
+    scene = shown_scene(history)
+    selected = min(state.selected_light, len(scene.lights) - 1)
+    verb = "Undone" if name == "undo" else "Redone"
+    return state.with_(scene=scene, history=history, selected_light=selected).report(f"{verb}: {label}")
+
+
 def run_command(state: UiState, name: str) -> UiState:
     """The state after a command (file work is queued as a request)."""
     if name in SHADING_MODES:
         return state.with_(scene=replace(state.scene, shading=name))
+    if name in ("undo", "redo"):
+        return step_history(state, name)
     if name == "save_scene":
         return save_scene(state)
     if name == "open":

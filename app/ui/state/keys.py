@@ -18,9 +18,13 @@ class Binding:
     def ctrl(self) -> bool:
         return self.key.startswith("Ctrl+")
 
+    @property
+    def shift(self) -> bool:
+        return "Shift+" in self.key
+
     def key_names(self) -> tuple[str, ...]:
         """moderngl-window's key attribute names for it (a digit: the row and the keypad)."""
-        bare = self.key.removeprefix("Ctrl+")
+        bare = self.key.removeprefix("Ctrl+").removeprefix("Shift+")
         return (f"NUMBER_{bare}", f"NUMPAD_{bare}") if bare.isdigit() else (bare.upper(),)
 
 
@@ -31,6 +35,9 @@ BINDINGS = (
     Binding("frame_mesh", "F", "Frame the mesh from the current direction"),
     Binding("open", "Ctrl+O", "Open a scene, mesh, preset or screenshot"),
     Binding("save_scene", "Ctrl+S", "Save the scene"),
+    Binding("undo", "Ctrl+Z", "Undo the last change to the scene (Edit menu: which one)"),
+    Binding("redo", "Ctrl+Shift+Z", "Redo the change undone last"),
+    Binding("redo", "Ctrl+Y", "Redo (as Ctrl+Shift+Z)"),
     Binding("quit", "Ctrl+Q", "Quit (asks first while the scene has unsaved changes)"),
     Binding("help", "F1", "Show or hide the help (keys and mouse)"),
     Binding("view_mode", "V", "Next view: single, compare (flat | Gouraud | Phong), error map"),
@@ -46,7 +53,7 @@ MOUSE = (
     ("Drag the wipe's divider", "move it (View: Compare as Wipe)"),
     ("Drop a file", "open it (OBJ/PLY/STL/OFF/GLB, scene or preset JSON, our PNGs)"),
 )
-_BY_NAME = {b.name: b for b in BINDINGS}
+_BY_NAME = {b.name: b for b in reversed(BINDINGS)}  # a command's first key is the one shown
 KEYS_BEGIN, KEYS_END = "<!-- keys: from app/ui/state/keys.py -->", "<!-- end of keys -->"
 
 
@@ -57,8 +64,11 @@ def key_of(name: str) -> str:
 
 def key_command(keys, key, modifiers) -> str | None:
     """The command a key press stands for, or None. keys: the backend's key
-    codes (a key it lacks is skipped); Ctrl must match exactly, Shift is ignored."""
-    for binding in BINDINGS:
+    codes (a key it lacks is skipped); Ctrl must match exactly; Shift is ignored
+    unless the binding names it (those are tried first: Ctrl+Shift+Z is not Ctrl+Z)."""
+    for binding in sorted(BINDINGS, key=lambda b: not b.shift):
+        if binding.shift and not getattr(modifiers, "shift", False):
+            continue
         if binding.ctrl == bool(modifiers.ctrl) and any(
                 getattr(keys, name, None) == key for name in binding.key_names()):
             return binding.name

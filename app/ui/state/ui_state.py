@@ -12,6 +12,7 @@ from app.ui.world.state import WorldState
 from app.ui.code.state import CodeState
 from app.ui.lab.state import LabState
 from app.ui.state.highlight import HighlightOffer
+from app.ui.state.history import History
 from app.ui.state.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
@@ -148,6 +149,7 @@ class UiState:
     code: CodeState = field(default_factory=CodeState)  # the code view
     lab: LabState = field(default_factory=LabState)     # the shader lab
     highlight_offer: HighlightOffer | None = None  # α to match the highlight after a specular switch
+    history: History = field(default_factory=History)  # undo and redo (app.ui.state.history)
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)

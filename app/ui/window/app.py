@@ -8,6 +8,7 @@ import time
 from dataclasses import dataclass, replace
 
 import moderngl_window
+from imgui_bundle import imgui
 
 from app.scene.model import MeshSpec
 from app.ui.state.actions import apply_mesh_change, describe, run_requests
@@ -28,6 +29,7 @@ from app.ui.analysis.plots import ImguiAnalysisWidgets, PlotContext
 from app.ui.lab.kept import kept_text
 from app.ui.state.session import Autosaver
 from app.ui.state.keys import key_command
+from app.ui.state.history import recorded
 from app.ui.state.ui_state import OPEN, FrameStats, UiState
 from app.ui.window.style import apply_style
 from app.ui.window.ui_layer import UiLayer
@@ -187,7 +189,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.wnd.title = title
         if state.quit:
             self.wnd.is_closing = True
-        self.state = state
+        self.state = self._record_step(state)
         self._draw_scene()
         self._capture(before_ui=True)
         with self.view.timer.span("ui"):
@@ -198,6 +200,13 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             if self.gui.layer.over_view:
                 self._window_box = None  # the window's view holds ImGui's pixels too
         self._finish_frame()
+
+    def _record_step(self, state: UiState) -> UiState:
+        """The scene as an undo step, once no drag or load is under way (a whole
+        drag is one step: it is recorded at the release)."""
+        dragging = (imgui.is_any_item_active() or self.drag.mode is not None or self.gesture.mode is not None
+                    or any(self.world.widgets.gizmo_using.values()) or self.host.loading)
+        return state if dragging else state.with_(history=recorded(state.history, state.scene, time.monotonic()))
 
     def _panels_may_wait(self) -> bool:
         """This frame's panels would be the last frame's (app.ui.window.still_panels):
@@ -389,7 +398,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             return
         command = key_command(self.wnd.keys, key, modifiers)
         if command:
-            self.state = run_command(self.state, command)
+            before = self.state  # undo may bring back another mesh: loaded as a panel's change would be
+            self.state = apply_mesh_change(before, run_command(before, command), self.host)
 
     def on_unicode_char_entered(self, char: str) -> None:
         self._input()
