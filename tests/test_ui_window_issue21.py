@@ -75,3 +75,70 @@ def test_ctrl_z_undoes_a_slider_drag_as_one_step_and_redo_keys_bring_it_back(tmp
         assert config.state.scene == start and config.wnd.title == "Lighting Explorer"
     finally:
         close_explorer(config)
+
+
+def projected_extent(scene, mesh, size) -> float:
+    """The largest |x| or |y| of the mesh's vertices in normalised device
+    coordinates (float64, the pane's own projection): inside the pane <= 1."""
+    import numpy as np
+
+    from app.render.frame import FrameMatrices
+    matrices = FrameMatrices.of(scene, mesh, *size)
+    points = np.c_[mesh.positions, np.ones(len(mesh.positions))] @ (matrices.projection @ matrices.model_view).T
+    assert (points[:, 3] > 0).all(), "a vertex behind the eye"
+    return float(np.abs(points[:, :2] / points[:, 3:4]).max())
+
+
+def drawn_columns(screen, pane, background):
+    import numpy as np
+    left, bottom, width, height = pane.viewport
+    top = screen.shape[0] - bottom - height
+    picture = screen[top:top + height, left:left + width].astype(int)
+    mesh = np.abs(picture - background).max(axis=2) > 3
+    return np.flatnonzero(mesh.any(axis=0)), np.flatnonzero(mesh.any(axis=1)), width, height
+
+
+@window_test
+def test_every_pane_of_every_layout_frames_the_whole_mesh(tmp):
+    import numpy as np
+
+    from app.ui.analysis.contrast import MISTAKE, OPTION, pair_of
+    from app.ui.analysis.draw import pane_scene
+    from app.ui.view.panes import view_panes
+    from ui_support import screen_after_frame
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        config.state = config.state.with_(settings=replace(config.state.settings, show_light=False))
+        frames(config, 2)
+        mesh = config.view.renderer.prepared_mesh(config.state.scene.mesh)
+        view_size = tuple(config.layout.viewport()[2:])
+        layouts = {"single": {"view_mode": "single"}, "shading modes": {"view_mode": "compare"},
+                   "correct | mistake": {"view_mode": "compare", "contrast": MISTAKE},
+                   "lecture | option": {"view_mode": "compare", "contrast": OPTION},
+                   "error": {"view_mode": "error"}, "wipe": {"view_mode": "compare", "compare_layout": "wipe"}}
+        background = np.round(np.asarray(config.state.scene.background) * 255)
+        for name, choice in layouts.items():
+            analysis = config.state.analysis.with_(**choice)
+            pair = pair_of(config.state.scene, analysis)
+            for pane in view_panes(config.layout, analysis):
+                scene = config.state.scene if pane.side is None else pair[pane.side][1]
+                extent = projected_extent(pane_scene(scene, pane, view_size), mesh, pane.size)
+                assert extent < 0.98, f"{name}: the mesh reaches {extent:.3f} of the pane's half-width"
+        user.move(*view_centre(config))
+        for name, contrast in (("mistake", MISTAKE), ("option", OPTION)):
+            config.state = config.state.with_(analysis=config.state.analysis.with_(view_mode="compare",
+                                                                                   contrast=contrast))
+            frames(config, 3)
+            screen = screen_after_frame(config)
+            panes = view_panes(config.layout, config.state.analysis)
+            assert len(panes) == 2
+            for pane in panes:
+                columns, rows, width, height = drawn_columns(screen, pane, background)
+                assert len(columns) > width / 3, f"{name}: the pane shows little of the mesh"
+                assert columns[0] > 2 and columns[-1] < width - 3, \
+                    f"{name}: the mesh is cut at the pane's side (columns {columns[0]}..{columns[-1]} of {width})"
+                assert rows[0] > 2 and rows[-1] < height - 3, f"{name}: the mesh is cut at the top or bottom"
+            keep_shot(config, tmp, f"issue21-two-pane-{name}.png")
+    finally:
+        close_explorer(config)

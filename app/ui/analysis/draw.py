@@ -33,12 +33,12 @@ def shifted(viewport, origin) -> tuple[int, int, int, int]:
 
 
 def pane_scene(scene, pane: Pane, view_size: tuple[int, int]):
-    """What one pane shows: its shading mode, the camera stepped back so the
-    view's framing fits the pane's own aspect (a third of the view is narrow)."""
-    if pane.shading is None:
-        return scene
+    """What one pane shows: its shading mode (None: the scene's), the camera
+    stepped back so the view's framing fits the pane's own aspect (a third or
+    a half of the view is narrow)."""
     (view_w, view_h), (w, h) = view_size, pane.size
-    return scene.with_(shading=pane.shading, camera=refit(scene.camera, view_w / view_h, w / h))
+    camera = refit(scene.camera, view_w / view_h, w / h)
+    return scene.with_(shading=pane.shading or scene.shading, camera=camera)
 
 
 def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
@@ -139,7 +139,7 @@ class AnalysisView:
             return state
         self._clear_view(screen, layout_viewport)
         for pane in panes:
-            self._draw_scene(state, pair[pane.side][1], screen, pane.viewport)
+            self._draw_scene(state, pane_scene(pair[pane.side][1], pane, self._view_size), screen, pane.viewport)
         return state
 
     def _clear_view(self, screen, viewport) -> None:
