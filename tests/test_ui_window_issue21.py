@@ -142,3 +142,44 @@ def test_every_pane_of_every_layout_frames_the_whole_mesh(tmp):
             keep_shot(config, tmp, f"issue21-two-pane-{name}.png")
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_add_light_aims_the_new_light_at_the_target_and_it_lights_the_mesh(tmp):
+    import numpy as np
+
+    from app.scene.model import Light
+    from ui_support import screen_after_frame
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        from test_ui_window import bring_into_view
+        spot = Light(type="spot", position=(2.0, 2.0, 2.0), direction=(-1.0, -1.0, -1.0), cutoff_deg=30.0)
+        scene = config.state.scene.with_(lights=(spot,))
+        config.state = config.state.with_(scene=scene, settings=replace(config.state.settings, show_light=False))
+        frames(config, 2)
+        bring_into_view(config, "Add light")
+        user.click("Add light")
+        lights = config.state.scene.lights
+        assert len(lights) == 2 and config.state.selected_light == 1
+        new = lights[1]
+        eye, target = np.asarray(scene.camera.eye), np.asarray(scene.camera.target)
+        to_target = target - np.asarray(new.position)
+        assert np.allclose(new.direction, to_target / np.linalg.norm(to_target), atol=1e-4), new
+        assert np.asarray(new.position) @ (eye - target) > 0, "the new light is behind the mesh"
+        assert new.position == (-2.0, 2.0, 2.0)  # light 1 mirrored across the view's vertical plane
+        angle = np.degrees(np.arccos(np.clip(np.dot(new.direction, to_target) / np.linalg.norm(new.direction)
+                                             / np.linalg.norm(to_target), -1, 1)))
+        assert angle < 1e-2 < new.cutoff_deg
+        keep_shot(config, tmp, "issue21-add-light.png")
+        # The new light alone, no ambient: its cone lights the mesh.
+        alone = config.state.scene.with_(lights=(replace(new, ambient=(0.0, 0.0, 0.0)),))
+        config.state = config.state.with_(scene=alone, selected_light=0)
+        screen = screen_after_frame(config, before_ui=True).astype(int)
+        x, y, w, h = config.layout.viewport()
+        view = screen[screen.shape[0] - y - h:screen.shape[0] - y, x:x + w]
+        background = np.round(np.asarray(alone.background) * 255)
+        lit = (view - background).max(axis=2) > 40
+        assert lit.mean() > 0.05, f"the new light lights {lit.mean():.3f} of the view"
+    finally:
+        close_explorer(config)

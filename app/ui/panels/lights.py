@@ -4,10 +4,9 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-import numpy as np
-
 from app.scene.model import LIGHT_SPACES, LIGHT_TYPES, MAX_LIGHTS, NO_CONE_DEG, Light, Scene
 from app.ui.panels.colour_row import colour_row
+from app.ui.panels.new_light import aimed_at_target, new_light
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
@@ -24,7 +23,7 @@ def light_label(index: int, light: Light) -> str:
 
 
 def light_list(state: UiState, ui: Widgets) -> UiState:
-    """Select, add (a copy of the selected light, mirrored in x) and remove."""
+    """Select, add (app.ui.panels.new_light: aimed at the target) and remove."""
     lights, selected = state.scene.lights, min(state.selected_light, len(state.scene.lights) - 1)
     for i, light in enumerate(lights):
         if ui.selectable(light_label(i, light), i == selected):
@@ -32,9 +31,7 @@ def light_list(state: UiState, ui: Widgets) -> UiState:
     if len(lights) >= MAX_LIGHTS:
         ui.line(f"{MAX_LIGHTS} lights, the most a scene has", dim=True)
     elif ui.button("Add light"):
-        source = lights[selected]
-        x, y, z = source.position
-        lights = (*lights, replace(source, position=(-x, y, z)))
+        lights = (*lights, new_light(lights[selected], state.scene))
         selected = len(lights) - 1
     if len(lights) > 1:
         ui.same_line()
@@ -43,16 +40,6 @@ def light_list(state: UiState, ui: Widgets) -> UiState:
             selected = min(selected, len(lights) - 1)
     scene = state.scene if lights is state.scene.lights else replace(state.scene, lights=lights)
     return state.with_(scene=scene, selected_light=selected)
-
-
-def aimed_at_target(light: Light, scene: Scene) -> tuple[float, float, float]:
-    """The direction from the light to the camera's target, in the light's space."""
-    target = np.asarray(scene.camera.target, dtype=np.float64)
-    if light.space == "camera":  # the target as the eye sees it: straight ahead
-        target = np.array([0.0, 0.0, -np.linalg.norm(np.subtract(scene.camera.eye, target))])
-    direction = target - np.asarray(light.position, dtype=np.float64)
-    norm = np.linalg.norm(direction)
-    return tuple(float(c) for c in direction / norm) if norm > 0 else light.direction
 
 
 def placement(light: Light, scene: Scene, ui: Widgets, key: str) -> Light:
