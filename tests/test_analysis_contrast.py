@@ -21,7 +21,7 @@ from app.scene.model import LECTURE, OPENGL1, Camera, Light, Lighting, Material,
 from app.ui.analysis.contrast import (MISTAKE, OPTION, OPTIONS, SHADING, contrast_note, mistake_pair,
                                       option_pair)
 from app.ui.analysis.contrast_rows import side_labels
-from app.ui.analysis.draw import AnalysisView
+from app.ui.analysis.draw import AnalysisView, pane_scene
 from app.ui.analysis.labels import view_overlay
 from app.ui.analysis.probe_panel import probe_panel
 from app.ui.analysis.state import COMPARE, ERROR, WIPE, ProbeTarget
@@ -169,7 +169,8 @@ def test_compare_panes_are_correct_and_the_mistake(views, pool, mistake):
     panes = view_panes(LAYOUT, state.analysis)
     pictures = [region(image, p.viewport) for p in panes]
     for picture, pane, expected_scene in zip(pictures, panes, mistake_pair(scene, mistake)):
-        expected = pool.render(expected_scene, *pane.size, float_target=False)
+        # each pane framed for its own aspect (half the view is narrow: the camera steps back)
+        expected = pool.render(pane_scene(expected_scene, pane, LAYOUT.viewport()[2:]), *pane.size, float_target=False)
         assert np.abs(picture - expected).max() <= 2, f"side {pane.side}"
     assert np.abs(pictures[0] - pictures[1]).max() > 20, "the mistake should change the picture"
     assert side_labels(scene, state.analysis) == ("Correct", MISTAKE_TITLES[mistake])

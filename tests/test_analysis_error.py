@@ -184,6 +184,19 @@ def test_error_stats_by_hand():
     assert error_stats(a, b, np.zeros((2, 2), bool)).rmse == 0.0
 
 
+def test_the_auto_scale_is_the_99th_percentile_of_the_pixels_errors_by_hand():
+    # 1000 covered pixels: 985 at 2 levels, 10 at 6, 5 outliers at 162 (the lid knob).
+    a = np.zeros((1, 1000, 3), np.uint8)
+    b = a.copy()
+    b[0, :985, 1] = 2
+    b[0, 985:995, 2] = 6
+    b[0, 995:, 0] = 162
+    stats = error_stats(a, b, np.ones((1, 1000), bool))
+    # nearest rank: the 990th smallest of the sorted errors is a 6
+    assert stats.max_level == 162 and stats.p99_level == 6
+    assert full_scale("auto", stats) == 6 and full_scale("max", stats) == 162 and full_scale("16", stats) == 16
+
+
 def test_colour_map_and_legend():
     lut = heat_lut()
     assert lut.shape == (256, 3) and lut.dtype == np.uint8

@@ -131,12 +131,15 @@ def test_compare_labels_name_each_pane():
 
 
 def test_error_legend_runs_from_zero_to_the_scale():
-    stats = ErrorStats(2.0, 37, 100, 200)
+    stats = ErrorStats(2.0, 37, 100, 200, p99_level=12)
     state = analysis_state(SCENE.with_(shading="flat"), view_mode=ERROR, error=stats)
     _, ui = run(view_overlay, state, None, (), LAYOUT)
     (rect, colours, ticks, caption), = ui.bars
-    assert ticks[0] == (0.0, "0") and ticks[-1] == (1.0, "37")
-    assert "max 37" in caption and colours.shape[1] == 3
+    # auto: the 99th percentile, said on the legend; the max stays in the numbers, past the top colour
+    assert ticks[0] == (0.0, "0") and ticks[-1] == (1.0, "12+")
+    assert "99th percentile (12)" in caption and "max 37" in caption and colours.shape[1] == 3
+    _, ui = run(view_overlay, state.with_(analysis=state.analysis.with_(error_scale="max")), None, (), LAYOUT)
+    assert ui.bars[0][2][-1] == (1.0, "37") and "scale: max (37)" in ui.bars[0][3]
     assert [t for _, _, t in ui.labels] == [
         "Error: |Flat - Phong on the finer surface|",
         "Reference: the sphere itself (a level-7 icosphere, 327,680 triangles)"]

@@ -183,3 +183,41 @@ def test_add_light_aims_the_new_light_at_the_target_and_it_lights_the_mesh(tmp):
         assert lit.mean() > 0.05, f"the new light lights {lit.mean():.3f} of the view"
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_the_error_map_s_auto_scale_is_the_99th_percentile_and_the_map_shows_the_pattern(tmp):
+    import numpy as np
+
+    from app.analysis.error_stats import UNCOVERED
+    from ui_support import frames_until, screen_after_frame
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        config.state = config.state.with_(settings=replace(config.state.settings, show_light=False))
+        user.move(*view_centre(config))
+        user.run("key", "2", frames_after=2)  # Gouraud
+        user.run("key", "v", frames_after=2)
+        user.run("key", "v", frames_after=2)
+        assert config.state.analysis.view_mode == "error" and config.state.analysis.error_scale == "auto"
+        frames_until(config, lambda: config.state.analysis.error is not None)
+        frames(config, 3)
+        stats = config.state.analysis.error
+        assert stats.p99_level < stats.max_level, stats  # a few pixels far off: the max is an outlier
+
+        def map_brightness():
+            screen = screen_after_frame(config, before_ui=True).astype(int)
+            x, y, w, h = config.layout.viewport()
+            view = screen[screen.shape[0] - y - h:screen.shape[0] - y, x:x + w]
+            covered = np.abs(view - np.array(UNCOVERED)).max(axis=2) > 2
+            return view[covered].mean()
+        auto = map_brightness()
+        config.state = config.state.with_(analysis=config.state.analysis.with_(error_scale="max"))
+        frames(config, 2)
+        by_max = map_brightness()
+        assert auto > 1.5 * by_max, f"auto {auto:.1f} is no brighter than max {by_max:.1f}"
+        config.state = config.state.with_(analysis=config.state.analysis.with_(error_scale="auto"))
+        frames(config, 3)
+        keep_shot(config, tmp, "issue21-error-auto-scale.png")
+    finally:
+        close_explorer(config)

@@ -18,7 +18,11 @@ LEVELS = 255
 HEAT_STOPS = ((0.0, (0, 0, 4)), (0.14, (40, 11, 84)), (0.29, (101, 21, 110)), (0.43, (159, 42, 99)),
               (0.57, (212, 72, 66)), (0.71, (245, 125, 21)), (0.86, (250, 193, 39)), (1.0, (252, 255, 164)))
 UNCOVERED = (48, 48, 52)   # pixels where either picture shows background
-SCALES = ("auto", "4", "16", "32", "64", "255")   # the heat map's full-scale choices, in levels
+SCALES = ("auto", "max", "4", "16", "32", "64", "255")   # the heat map's full-scale choices, in levels
+# "auto" is this percentile of the covered pixels' errors: a few pixels far
+# off (the teapot's lid knob under Gouraud) would otherwise set the scale and
+# leave the rest of the map black.
+AUTO_PERCENTILE = 99.0
 
 
 @dataclass(frozen=True)
@@ -28,6 +32,7 @@ class ErrorStats:
     max_level: int
     covered: int       # pixels counted
     pixels: int        # pixels in the picture
+    p99_level: int = 0  # AUTO_PERCENTILE of the per-pixel error (largest channel), nearest rank
 
 
 def error_levels(current: np.ndarray, reference: np.ndarray) -> np.ndarray:
@@ -42,13 +47,22 @@ def error_stats(current: np.ndarray, reference: np.ndarray, covered: np.ndarray)
     if diff.size == 0:
         return ErrorStats(0.0, 0, 0, int(covered.size))
     rmse = float(np.sqrt(np.mean(diff.astype(np.float64) ** 2)))
-    return ErrorStats(rmse, int(diff.max()), int(covered.sum()), int(covered.size))
+    return ErrorStats(rmse, int(diff.max()), int(covered.sum()), int(covered.size), percentile_level(diff.max(axis=1)))
+
+
+def percentile_level(levels: np.ndarray, percent: float = AUTO_PERCENTILE) -> int:
+    """The nearest-rank percentile of whole levels: the smallest level that
+    at least `percent`% of them do not exceed."""
+    ranked = np.sort(np.asarray(levels).ravel())
+    rank = max(1, int(np.ceil(percent / 100.0 * ranked.size)))
+    return int(ranked[rank - 1])
 
 
 def full_scale(choice: str, stats: ErrorStats | None) -> int:
-    """Levels shown as the top colour: the current max for "auto" (at least 1)."""
-    if choice == "auto":
-        return max(1, stats.max_level if stats else 1)
+    """Levels shown as the top colour: the 99th percentile for "auto", the
+    max for "max" (at least 1)."""
+    if choice in ("auto", "max"):
+        return max(1, (stats.p99_level if choice == "auto" else stats.max_level) if stats else 1)
     return int(choice)
 
 

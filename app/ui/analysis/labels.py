@@ -67,7 +67,9 @@ def error_legend(state: UiState, ui, layout: Layout) -> None:
         ticks[-1] = (1.0, f"{scale}+")
     bar_w, bar_h = min(LEGEND_SIZE[0], w - 4 * MARGIN), LEGEND_SIZE[1]
     rect = (x + 2 * MARGIN, y + h - 4 * MARGIN - bar_h, bar_w, bar_h)
-    ui.colour_bar(rect, colours, ticks, "levels (8-bit).  " + error_text(analysis.error))
+    named = {"auto": f"scale: 99th percentile ({scale})", "max": f"scale: max ({scale})"}.get(analysis.error_scale)
+    caption = "levels (8-bit)" + (f", {named}" if named else "")
+    ui.colour_bar(rect, colours, ticks, f"{caption}.  " + error_text(analysis.error))
 
 
 def probe_labels(state: UiState, ui, layout: Layout) -> None:

@@ -14,7 +14,7 @@ from app.ui.state.shading import SHADING_LABELS
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
-SCALE_LABELS = {s: ("auto (max)" if s == "auto" else f"{s} levels") for s in SCALES}
+SCALE_LABELS = {s: {"auto": "auto (99th percentile)", "max": "max"}.get(s, f"{s} levels") for s in SCALES}
 LAYOUT_LABELS = {SIDE_BY_SIDE: "Side by side", WIPE: "Wipe"}
 
 
