@@ -120,3 +120,11 @@ def test_render_to_a_fifo_is_one_line_naming_it(tmp_path, capsys):
     assert err == (f"lighting-explorer: {fifo}: cannot write the PNG: it is a FIFO (named pipe), "
                    "not a regular file; refusing to replace it\n")
     assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+
+
+def test_a_failed_write_names_the_path_asked_for_not_its_temporary_file(tmp_path):
+    wanted = tmp_path / "missing" / "out.png"  # the folder is not there: the temporary file cannot be made
+    with pytest.raises(FileNotFoundError) as caught:
+        write_atomic(wanted, b"png")
+    assert caught.value.filename == str(wanted) and caught.value.filename2 is None
+    assert ".tmp" not in str(caught.value)

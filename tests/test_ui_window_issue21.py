@@ -221,3 +221,35 @@ def test_the_error_map_s_auto_scale_is_the_99th_percentile_and_the_map_shows_the
         keep_shot(config, tmp, "issue21-error-auto-scale.png")
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_a_save_path_through_an_existing_file_names_that_path_not_a_staging_file(tmp):
+    from app.ui.state.ui_state import SCREENSHOT
+    (tmp / "sweep.png").mkdir()  # a folder named like a picture (a sweep saved into it): "missing" is not in it
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        recent = (str(tmp / "earlier.json"),)  # the chooser opens in tmp
+        config.state = config.state.with_(settings=replace(config.state.settings, recent=recent))
+        user.move(*view_centre(config))
+        user.run("key", "ctrl+s", frames_after=4)
+        assert config.state.dialog is not None and config.state.dialog.folder == str(tmp)
+        typed = "sweep.png/missing/scene.json"
+        user.click("File name or path")
+        user.run("key", "ctrl+a")  # over the name offered
+        user.run("type", "--delay", "20", typed, frames_after=3 * len(typed) + 5)
+        user.run("key", "Return", frames_after=5)
+        message = config.state.status
+        assert message.error and ".tmp" not in message.text, message
+        assert message.text.startswith(str(tmp / "sweep.png" / "missing" / "scene.json") + ":"), message
+        keep_shot(config, tmp, "issue21-message-names-the-path.png")
+        shot = tmp / "sweep.png" / "missing" / "out.png"
+        config.state = config.state.ask(SCREENSHOT, str(shot))
+        frames(config, 4)
+        message = config.state.status
+        assert message.error and ".tmp" not in message.text and str(shot) in message.text, message
+        assert all(".tmp" not in m.text for m in config.state.messages)
+        assert list((tmp / "sweep.png").iterdir()) == []  # nothing half-written left behind
+    finally:
+        close_explorer(config)

@@ -254,7 +254,14 @@ def write_atomic(path: str | os.PathLike, content: str | bytes) -> None:
         return
     target = Path(os.path.realpath(path))  # a link's target, so the link survives
     mode = None if existing is None else stat.S_IMODE(existing.st_mode)
-    _replace_file(target, data, mode)
+    try:
+        _replace_file(target, data, mode)
+    except OSError as exc:
+        # The error names the path asked for, never the temporary file (a
+        # ".out.png.5c196c25.tmp" means nothing to the user): the one place
+        # that turns these into messages (describe) shows exc.filename.
+        exc.filename, exc.filename2 = os.fspath(path), None
+        raise
 
 
 def _existing_output(path: Path) -> os.stat_result | None:

@@ -8,6 +8,7 @@ import os
 from dataclasses import replace
 from pathlib import Path
 
+from app.export.folder import InTheWay
 from app.export.glsl import EXPORT_FILES, export_glsl
 from app.ui.state.ui_state import Confirm, Request, UiState
 
@@ -28,5 +29,12 @@ def export_glsl_to(state: UiState, request: Request, host) -> UiState:
     if existing and not request.confirmed:
         question = f"{folder} already holds {', '.join(existing)}. Replace them with the current program?"
         return state.with_(confirm=Confirm(question, replace(request, path=str(folder), confirmed=True)))
-    names = [path.name for path in export_glsl(state.scene, folder)]
+    try:
+        names = [path.name for path in export_glsl(state.scene, folder)]
+    except OSError as exc:
+        # What is in the way is named itself (DIR/mesh.frag); any other failure
+        # names the folder chosen, not the hidden staging folder beside it.
+        if not isinstance(exc, InTheWay):
+            exc.filename, exc.filename2 = str(folder), None
+        raise
     return state.report(f"Exported GLSL ({state.scene.shading}): {', '.join(names)} in {folder}")
