@@ -86,14 +86,26 @@ def test_opengl1_and_lecture_buttons_say_what_they_changed():
     state = UiState(scene=scene)
     opengl1, _ = edit(model_panel, state, clicks={"OpenGL 1.x"})
     expected, note = switch_to_opengl1(scene)
-    assert opengl1.scene == expected and opengl1.status.text == note
+    assert opengl1.scene == expected and opengl1.status.text == note.removesuffix(".") + "; Lecture gives them back."
     assert opengl1.scene.lighting == replace(OPENGL1, output="srgb")
     assert [l.ambient for l in opengl1.scene.lights] == [(0.0, 0.0, 0.0)] * 3
     assert "lights[0], lights[2]" in opengl1.status.text and "set to 0" in opengl1.status.text
     lecture, _ = edit(model_panel, opengl1, clicks={"Lecture"})
-    assert (lecture.scene, lecture.status.text) == switch_to_lecture(opengl1.scene)
+    # The La values OpenGL 1.x took come back (light 2 had none), and the note says which.
+    assert lecture.scene == switch_to_lecture(opengl1.scene)[0].with_(lights=scene.lights)
     assert lecture.scene.lighting == Lighting(output="srgb")
-    assert "ambient is 0" in lecture.status.text
+    assert lecture.status.text == ("Lighting set to the lecture's model; ambient La given back (as before "
+                                   "OpenGL 1.x): lights[0] (0.2, 0.2, 0.2), lights[2] (0.1, 0, 0).")
+    assert lecture.taken_ambients == ()
+    # An La set by hand after the switch is the user's: Lecture leaves it.
+    edited = opengl1.with_(scene=opengl1.scene.with_(lights=(replace(opengl1.scene.lights[0], ambient=(0.5,) * 3),
+                                                             *opengl1.scene.lights[1:])))
+    lecture, _ = edit(model_panel, edited, clicks={"Lecture"})
+    assert [l.ambient for l in lecture.scene.lights] == [(0.5,) * 3, (0.0,) * 3, (0.1, 0.0, 0.0)]
+    # Nothing taken (lights at 0 from the start): the lecture's own note, nothing given back.
+    plain, _ = edit(model_panel, UiState(scene=expected), clicks={"Lecture"})
+    assert (plain.scene, plain.status.text) == switch_to_lecture(expected)
+    assert "ambient is 0" in plain.status.text
 
 
 def test_each_option_edits_the_lighting_key():

@@ -253,3 +253,28 @@ def test_a_save_path_through_an_existing_file_names_that_path_not_a_staging_file
         assert list((tmp / "sweep.png").iterdir()) == []  # nothing half-written left behind
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_lecture_after_opengl1_gives_back_the_lights_ambient_and_says_so(tmp):
+    from app.scene.model import Light
+    from test_ui_window import bring_into_view
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        lights = (Light(ambient=(0.2, 0.2, 0.2)), Light(position=(-2.0, 2.0, 2.0), ambient=(0.05, 0.1, 0.3)))
+        config.state = config.state.with_(scene=config.state.scene.with_(lights=lights))
+        frames(config, 2)
+        bring_into_view(config, "OpenGL 1.x")
+        user.click("OpenGL 1.x")
+        assert [l.ambient for l in config.state.scene.lights] == [(0.0, 0.0, 0.0)] * 2
+        assert "set to 0" in config.state.status.text and "Lecture gives them back" in config.state.status.text
+        user.click("Lecture")
+        assert [l.ambient for l in config.state.scene.lights] == [l.ambient for l in lights]
+        assert config.state.status.text.endswith("lights[0] (0.2, 0.2, 0.2), lights[1] (0.05, 0.1, 0.3).")
+        assert config.state.scene.lighting.specular == "phong"
+        user.move(*view_centre(config))  # the button's tooltip would cover the status line
+        frames(config, 3)
+        keep_shot(config, tmp, "issue21-lecture-gives-back-la.png")
+    finally:
+        close_explorer(config)

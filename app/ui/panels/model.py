@@ -6,10 +6,10 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from app.scene.lighting import switch_to_lecture, switch_to_opengl1
 from app.scene.mistakes_text import MISTAKE_TITLES, MISTAKE_WRONGS, ignored_text
 from app.scene.model import LECTURE, MISTAKE_MODES, MISTAKES, OPENGL1, Lighting, Scene
 from app.ui.panels.colour_row import colour_row
+from app.ui.panels.model_switch import to_lecture, to_opengl1
 from app.ui.state.highlight import offer_for, still_open
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
@@ -41,14 +41,14 @@ def switch_buttons(state: UiState, ui: Widgets) -> UiState:
     ui.text(model_name(state.scene.lighting), dim=True)
     opengl1 = ui.button("OpenGL 1.x")
     ui.tooltip("Blinn, infinite viewer, attenuated ambient, global ambient 0.2, and every light's "
-               "ambient set to 0 (OpenGL's lights have none)")
+               "ambient set to 0 (OpenGL's lights have none; Lecture gives them back)")
     ui.same_line()
     lecture = ui.button("Lecture")
-    ui.tooltip("The lecture's model: every option at its default (output and dither kept, no mistakes)")
+    ui.tooltip("The lecture's model: every option at its default (output and dither kept, no mistakes); "
+               "the lights' ambient La that OpenGL 1.x set to 0 given back")
     if not (opengl1 or lecture):
         return state
-    scene, note = (switch_to_opengl1 if opengl1 else switch_to_lecture)(state.scene)
-    return state.with_(scene=scene, highlight_offer=None).report(note)
+    return to_opengl1(state) if opengl1 else to_lecture(state)
 
 
 def highlight_rows(state: UiState, ui: Widgets) -> UiState:

@@ -150,6 +150,7 @@ class UiState:
     lab: LabState = field(default_factory=LabState)     # the shader lab
     highlight_offer: HighlightOffer | None = None  # α to match the highlight after a specular switch
     history: History = field(default_factory=History)  # undo and redo (app.ui.state.history)
+    taken_ambients: tuple[tuple[float, float, float], ...] = ()  # lights' La before OpenGL 1.x (model_switch)
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)
