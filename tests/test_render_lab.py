@@ -126,6 +126,7 @@ def test_compiler_messages_are_mapped_to_the_users_lines():
     messages = parse_messages(log)
     assert messages[0].line == 12 and messages[0].text == "error: `phong' undeclared"
     assert messages[1].line is None and "line 40 outside your function" in messages[1].text
+    assert "the prelude was broken by the edit" in messages[1].text
     assert messages[2].line is None and "guard" in messages[2].text
 
 
@@ -163,7 +164,7 @@ def test_frame_uniforms_are_the_values_the_draw_writes(lab_renderer):
 
 @pytest.mark.parametrize("text, expected", [
     ('#include "nothere"\n' + EXACT, "cannot include"), ("", "must define vec3 phong"),
-    ("#version 450\n" + EXACT, "#version"), ("#if 1\n" + EXACT, "Unterminated #if"),
+    ("#version 450\n" + EXACT, "#version"), ("#if 1\n" + EXACT, "#if not closed by an #endif"),
 ], ids=["unknown-include", "empty", "version", "unterminated-if"])
 def test_any_text_is_messages_never_an_exception(gl_context, text, expected):
     lab = LightingLab(gl_context)
@@ -209,3 +210,18 @@ def test_many_edits_in_a_row_each_draw_with_their_own_uniforms(lab_renderer):
         renderer.lighting_override = None
         lab.use(None)
     assert lab.kept <= KEPT_BUILDS
+
+
+def test_conditional_directives_out_of_place_are_told_at_the_editors_line(gl_context):
+    from app.render.lab_directives import directive_problems
+    text = "\n".join(["#ifdef FOO", "#else", "#elif BAR", "#endif", "#endif", "/* #else */", "#if 1"])
+    assert directive_problems(text) == [(3, "#elif after #else (the #if is at line 1)"),
+                                        (5, "#endif without an #if before it in your function"),
+                                        (7, "#if not closed by an #endif in your function")]
+    assert directive_problems("#if A\n#elif B\n#else\n#endif\n") == []
+    lab = LightingLab(gl_context)
+    build = lab.build(EXACT + "\n#else\n", Variant.of(Scene()))
+    line = len((EXACT + "\n").split("\n"))  # the #else's own line in the editor
+    assert not build.ok and [(m.line, m.text) for m in build.messages] == \
+        [(line, "#else without an #if before it in your function")]
+    lab.release()

@@ -278,3 +278,58 @@ def test_lecture_after_opengl1_gives_back_the_lights_ambient_and_says_so(tmp):
         keep_shot(config, tmp, "issue21-lecture-gives-back-la.png")
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_the_shader_lab_types_over_a_closing_bracket_and_gives_up_the_keys_to_a_click_in_the_view(tmp):
+    from imgui_bundle.imgui_color_text_edit import TextEditor
+    from ui_support import x_click
+    config = open_explorer(size=(1400, 900))
+    user = user_of(config)
+    try:
+        config.state = config.state.with_(lab=config.state.lab.with_(show=True),
+                                          settings=replace(config.state.settings, show_light=False))
+        frames(config, 3)
+        editor = config.code_tools.lab_window.editor
+        x_click(config, config.code_tools.lab_window.editor_rect)
+        editor.set_cursor(TextEditor.DocPos(0, 0))  # the start of the text: what follows is one line
+        frames(config, 2)
+        first = editor.get_line_text(0)
+        user.run("type", "--delay", "60", "for(;;){}", frames_after=30)
+        user.run("key", "Return", frames_after=4)
+        assert editor.get_line_text(0) == "for(;;){}", repr(editor.get_line_text(0))
+        assert editor.get_line_text(1) == first, (editor.get_line_text(1), first)
+        typed = editor.get_text()
+
+        # A click in the 3D view takes the keys from the editor: "3" is Phong, not a character.
+        config.state = config.state.with_(scene=config.state.scene.with_(shading="flat"))
+        x, y, w, h = config.layout.view_rect
+        x_click(config, (x + 40, y + h - 60, x + 40, y + h - 60))
+        user.run("key", "3", frames_after=4)
+        assert editor.get_text() == typed, "the key went into the shader"
+        assert config.state.scene.shading == "phong"
+        keep_shot(config, tmp, "issue21-lab-typed-over.png")
+        # A click back in the editor gives it the keys again.
+        x_click(config, config.code_tools.lab_window.editor_rect)
+        user.run("key", "End", frames_after=2)
+        user.run("type", "--delay", "60", "x", frames_after=6)
+        assert editor.get_text() != typed and config.state.scene.shading == "phong"
+        typed = editor.get_text()
+        # With the pointer moved over the view (no click), a key is the view's too.
+        user.move(x + 40, y + h - 60)
+        user.run("key", "2", frames_after=4)
+        assert editor.get_text() == typed and config.state.scene.shading == "gouraud"
+
+        # A stray #else would end mesh.glsl's own #if: told at the editor's line, not line 617.
+        import time
+
+        from app.ui.lab.state import DEBOUNCE_S, exact_lighting, replaced
+        config.state = config.state.with_(lab=replaced(config.state.lab, "#else\n" + exact_lighting()))
+        frames(config, 2)
+        time.sleep(DEBOUNCE_S + 0.05)
+        frames(config, 4)
+        assert [(m.line, m.text) for m in config.state.lab.messages] == \
+            [(1, "#else without an #if before it in your function")], config.state.lab.messages
+        assert editor.get_line_text(0) == "#else"
+    finally:
+        close_explorer(config)

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import moderngl
 
+from app.render.lab_directives import directive_problems
 from app.render.lab_loops import (COUNTER, LOOP_LIMIT, LOOP_STOPPED_COLOUR, LoopGuardError, guard_loops,
                                   loop_counter_source)
 from app.render.programs import STAGES, LIGHTING_INCLUDE, shader_source, stage_source
@@ -134,9 +135,10 @@ def _message(line: str) -> CompileMessage:
             error = not text.lower().startswith("warning")
             if source == USER_SOURCE:
                 return CompileMessage(number, text, error)
-            where = ("the guard around your function" if source == GUARD_SOURCE
-                     else f"line {number} outside your function (mesh.glsl or the lab's guard)")
-            return CompileMessage(None, f"{text} (in {where})", error)
+            # Only an edit can break what compiles with the exact function: say so plainly.
+            where = ("the lab's guard around your function" if source == GUARD_SOURCE
+                     else f"line {number} outside your function")
+            return CompileMessage(None, f"{text} (in {where}: the prelude was broken by the edit)", error)
     return CompileMessage(None, line, not line.lower().startswith("warning"))
 
 
@@ -164,6 +166,9 @@ class LightingLab:
     def _compile(self, lighting: str, variant: Variant) -> LabBuild:
         if not _DEFINES_PHONG.search(lighting):
             return LabBuild(None, (CompileMessage(None, MISSING_PHONG),))
+        problems = directive_problems(lighting)
+        if problems:  # they would break the program around the text: told at the user's lines
+            return LabBuild(None, tuple(CompileMessage(line, text) for line, text in problems))
         self.compile_count += 1
         try:
             program = self.ctx.program(**lab_stage_sources(lighting, variant))

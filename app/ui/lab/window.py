@@ -46,6 +46,10 @@ class LabWindow:
         self.editor = glsl_editor()
         self.editor.set_tab_size(4)
         self.editor.set_insert_spaces_on_tabs(True)
+        # The editor's paired-glyph completion types over a closing bracket
+        # only straight after its opener: "for(;;){}" came out "for(;;){})".
+        # Without it what is typed is what the text holds.
+        self.editor.set_complete_paired_glyphs(False)
         self.widgets = ImguiAnalysisWidgets()
         self.revision: int | None = None      # of the text last put in the editor from the state
         self.undo_index: int | None = None    # the editor's, when its text was last read

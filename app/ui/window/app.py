@@ -391,10 +391,21 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def on_close(self) -> None:
         self._persist(None)
 
+    def _keys_to_view(self) -> bool:
+        """The pointer is over the 3D view, on no ImGui window, no modal open:
+        a key there is the view's shortcut, never text for an editor (the
+        Shader lab's) that kept the focus."""
+        return (self.layout.in_view(*self.pointer) and not self._modal_open()
+                and not self.gui.holds_press_at(*self.pointer))
+
     def on_key_event(self, key, action, modifiers) -> None:
         self._input()
+        to_view = action == self.wnd.keys.ACTION_PRESS and self._keys_to_view()
+        if to_view:
+            self.gui.drop_focus()
         self.gui.on_key_event(key, action, modifiers)
-        if action != self.wnd.keys.ACTION_PRESS or self.gui.want_capture_keyboard or self._modal_open():
+        if action != self.wnd.keys.ACTION_PRESS or self._modal_open() or (
+                self.gui.want_capture_keyboard and not to_view):
             return
         command = key_command(self.wnd.keys, key, modifiers)
         if command:
@@ -403,7 +414,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def on_unicode_char_entered(self, char: str) -> None:
         self._input()
-        self.gui.on_unicode_char_entered(char)
+        if not self._keys_to_view():  # over the view a character is a shortcut's, typed into nothing
+            self.gui.on_unicode_char_entered(char)
 
     def on_mouse_position_event(self, x, y, dx, dy) -> None:
         self._input()

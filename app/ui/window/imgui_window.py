@@ -251,6 +251,11 @@ class ImguiWindow:
         self.io.add_key_event(imgui.Key.mod_shift, held["shift"])
         self.io.add_key_event(imgui.Key.mod_alt, held["alt"])
 
+    def drop_focus(self) -> None:
+        """No ImGui window has the keyboard any more (as a click on no window does)."""
+        imgui.set_current_context(self.context)
+        imgui.set_window_focus(None)  # "use None to remove focus"
+
     def on_unicode_char_entered(self, char: str) -> None:
         """Forward typed text."""
         for c in char:
