@@ -333,3 +333,38 @@ def test_the_shader_lab_types_over_a_closing_bracket_and_gives_up_the_keys_to_a_
         assert editor.get_line_text(0) == "#else"
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_the_unsaved_changes_question_has_a_save_button_that_saves_then_quits(tmp):
+    import json
+
+    from app.scene.io import save_scene
+    path = tmp / "scene.json"
+    config = open_explorer()
+    save_scene(config.state.scene, path)
+    close_explorer(config)
+    config = open_explorer(str(path))
+    user = user_of(config)
+    try:
+        user.move(*view_centre(config))
+        user.run("key", "1", frames_after=3)  # flat: unsaved
+        assert config.state.unsaved
+        user.run("key", "ctrl+q", frames_after=5)
+        assert config.state.confirm is not None and config.state.confirm.title == "Unsaved changes"
+        config.widgets.rects = {}
+        frames(config, 2)
+        assert "Save##confirm" in config.widgets.rects
+        keep_shot(config, tmp, "issue21-unsaved-save-button.png")
+        user.click("Save##confirm")
+        frames(config, 3)
+        # The file was opened, not yet saved to: replacing it is asked first, then saved, then quit.
+        assert config.state.confirm is not None and config.state.confirm.title == "Replace file?"
+        config.widgets.rects = {}
+        frames(config, 2)
+        user.click("Replace")
+        frames(config, 3)
+        assert json.loads(path.read_text())["shading"] == "flat"
+        assert config.wnd.is_closing and not config.state.unsaved
+    finally:
+        close_explorer(config)

@@ -6,6 +6,7 @@ import os
 from dataclasses import replace
 
 from app.ui.panels.messages import wrap_lines
+from app.ui.state.commands import save_then
 from app.ui.state.ui_state import PathDialog, UiState
 from app.ui.widgets import Widgets
 
@@ -89,6 +90,11 @@ def confirm_panel(state: UiState, ui: Widgets) -> UiState:
         return state
     for line in wrap_lines(confirm.question, QUESTION_WIDTH, ui.text_width):
         ui.line(line)  # paths break after a separator, never inside a name
+    if confirm.offers_save:
+        if ui.button("Save##confirm"):
+            state = save_then(state.with_(confirm=None), confirm.request)
+            ui.close_modal()
+        ui.same_line()
     if ui.button(confirm.yes):
         state = state.with_(confirm=None, requests=(*state.requests, confirm.request))
         ui.close_modal()

@@ -126,7 +126,7 @@ def losing_changes(state: UiState, request: Request, question: str, yes: str) ->
     if request.confirmed or not state.unsaved:
         return None
     return state.with_(confirm=Confirm(question, replace(request, confirmed=True), "Unsaved changes", yes,
-                                       "Nothing was lost: the scene is as it was."))
+                                       "Nothing was lost: the scene is as it was.", offers_save=True))
 
 
 def open_any(state: UiState, request: Request, host: Host) -> UiState:
@@ -169,8 +169,9 @@ def save_scene_to(state: UiState, request: Request, host: Host) -> UiState:
     if pending:
         return pending
     save_scene(state.scene, request.path)
-    return state.with_(scene_path=request.path, scene_path_confirmed=True, saved_scene=state.scene,
-                       settings=add_recent(state.settings, request.path)).report(f"Saved {request.path}")
+    state = state.with_(scene_path=request.path, scene_path_confirmed=True, saved_scene=state.scene,
+                        settings=add_recent(state.settings, request.path)).report(f"Saved {request.path}")
+    return state if request.then is None else state.with_(requests=(*state.requests, request.then))
 
 
 def save_preset_to(state: UiState, request: Request, host: Host) -> UiState:

@@ -7,7 +7,7 @@ from dataclasses import replace
 from app.scene.model import SHADING_MODES
 from app.ui.analysis.commands import run_analysis_command
 from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, FRAME_MESH, OPEN, QUIT, RESET_CAMERA, SAVE_SCENE,
-                                   SCREENSHOT, UiState)
+                                   SCREENSHOT, Request, UiState)
 from app.ui.state.history import redone, shown_scene, undone
 
 
@@ -17,6 +17,17 @@ def save_scene(state: UiState) -> UiState:
     if state.scene_path and state.scene_path_confirmed:
         return state.ask(SAVE_SCENE, state.scene_path, confirmed=True)
     return state.ask(CHOOSE, SAVE_SCENE)
+
+
+def save_then(state: UiState, then: Request) -> UiState:
+    """The unsaved-changes question's Save: save the scene to its file (asking
+    before replacing one the user has not saved to yet), then do what was
+    asked, only once the file is written. With no scene file yet the chooser
+    asks where, and the user asks once more."""
+    if not state.scene_path:
+        return state.ask(CHOOSE, SAVE_SCENE)
+    return state.ask(SAVE_SCENE, state.scene_path, confirmed=state.scene_path_confirmed,
+                     then=replace(then, confirmed=False))
 
 
 def step_history(state: UiState, name: str) -> UiState:

@@ -41,6 +41,7 @@ class Request:
     path: str = ""
     confirmed: bool = False
     include_ui: bool = False     # screenshots: the whole window, panels included
+    then: "Request | None" = None  # a scene save: what to do once it is written (quit, open)
 
 
 @dataclass(frozen=True)
@@ -117,6 +118,7 @@ class Confirm:
     title: str = "Replace file?"
     yes: str = "Replace"
     cancelled: str = "Nothing was written."
+    offers_save: bool = False  # unsaved changes: a Save button saves, then goes on (app.ui.state.commands.save_then)
 
 
 @dataclass(frozen=True)
