@@ -368,3 +368,64 @@ def test_the_unsaved_changes_question_has_a_save_button_that_saves_then_quits(tm
         assert config.wnd.is_closing and not config.state.unsaved
     finally:
         close_explorer(config)
+
+
+def grab_and_text_columns(screen, rect):
+    """Columns (window units) of the slider's grab (its colour) and of its value text (near-white) inside its frame."""
+    import numpy as np
+
+    from app.ui.window.style import COLOURS
+    x0, y0, x1, y1 = (round(v) for v in rect)
+    frame = screen[y0 + 3:y1 - 3, x0 + 3:x1 - 3].astype(int)
+    grab_rgb = np.round(np.asarray(COLOURS["slider_grab"][:3]) * 255)
+    grab = (np.abs(frame - grab_rgb).max(axis=2) <= 6).any(axis=0)
+    text = (frame.min(axis=2) > 200).any(axis=0)
+    return np.flatnonzero(grab), np.flatnonzero(text)
+
+
+@window_test
+def test_a_slider_s_grab_never_sits_on_its_value_text(tmp):
+    from test_ui_window import bring_into_view
+    from ui_support import screen_after_frame
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        label = "strength##light0.diffuse"
+        for strength in (5.0, 4.7, 5.3, 0.0, 10.0):  # mid-track: where ImGui's centred text meets the grab
+            light = replace(config.state.scene.lights[0], diffuse=(strength,) * 3)
+            config.state = config.state.with_(scene=config.state.scene.with_(lights=(light,)))
+            frames(config, 2)
+            rect = bring_into_view(config, label)
+            grab, text = grab_and_text_columns(screen_after_frame(config), rect)
+            assert len(grab) >= 6 and len(text) >= 10, (strength, len(grab), len(text))
+            assert not set(grab) & set(text), f"at {strength} the grab covers columns {sorted(set(grab) & set(text))}"
+        user.move(*view_centre(config))
+        light = replace(config.state.scene.lights[0], diffuse=(5.0,) * 3)
+        config.state = config.state.with_(scene=config.state.scene.with_(lights=(light,)))
+        frames(config, 3)
+        keep_shot(config, tmp, "issue21-slider-text-clear.png")
+    finally:
+        close_explorer(config)
+
+
+@window_test
+def test_an_unchecked_checkbox_s_edge_has_text_contrast_against_the_panel_and_its_fill(tmp):
+    from app.ui.window.style import CONTRASTS, contrast_ratio
+    from ui_support import screen_after_frame
+    assert ("border", "window_bg", 4.5) in CONTRASTS and ("border", "frame_bg", 4.5) in CONTRASTS
+    config = open_explorer()
+    user_of(config)
+    try:
+        config.state = config.state.with_(scene=config.state.scene.with_(two_sided=False))
+        frames(config, 2)
+        screen = screen_after_frame(config).astype(float) / 255.0
+        x0, y0, x1, y1 = (round(v) for v in config.widgets.rects["Two-sided lighting"])
+        middle = (y0 + y1) // 2
+        edge = screen[middle - 3:middle + 3, x0].mean(axis=0)
+        panel, fill = screen[middle, x0 - 3], screen[middle, x0 + 5]
+        for what, behind in (("the panel", panel), ("the box's fill", fill)):
+            ratio = contrast_ratio(edge, behind)
+            assert ratio >= 4.5, f"the unchecked box's edge is {ratio:.2f}:1 against {what}"
+        keep_shot(config, tmp, "issue21-unchecked-checkbox.png")
+    finally:
+        close_explorer(config)

@@ -17,6 +17,8 @@ from typing import Protocol, TypeVar
 
 from imgui_bundle import imgui
 
+from app.ui.slider_text import keep_text_clear
+
 ERROR_COLOUR = (1.0, 0.45, 0.4, 1.0)
 DIM_COLOUR = (0.65, 0.65, 0.65, 1.0)
 KEY_COLUMN = 170.0  # where Help's descriptions start
@@ -261,7 +263,11 @@ class ImguiWidgets:
 
     def slider(self, label, value, lo, hi, fmt="%.3f", log=False):
         flags = imgui.SliderFlags_.logarithmic if log else 0
+        typed = imgui.internal.temp_input_is_active(imgui.get_id(label))  # ctrl+click: a text field
+        frame_width = imgui.calc_item_width()
         changed, new = imgui.slider_float(label, float(value), lo, hi, fmt, flags)
+        if not typed:
+            keep_text_clear(new, lo, hi, fmt, log, frame_width)
         self._note(label)
         return shown_value(new, fmt) if changed else value
 

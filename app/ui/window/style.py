@@ -16,7 +16,7 @@ WINDOW_BG = (0.11, 0.11, 0.12, 1.0)
 COLOURS = {
     "window_bg": WINDOW_BG,
     "frame_bg": (0.19, 0.19, 0.21, 1.0),           # checkbox, slider track, field
-    "border": (0.50, 0.50, 0.56, 1.0),             # every control's outline (frame_border_size 1)
+    "border": (0.62, 0.62, 0.68, 1.0),             # every control's outline (frame_border_size 1)
     "slider_grab": (0.40, 0.64, 0.98, 1.0),
     "slider_grab_active": (0.55, 0.75, 1.0, 1.0),
     "check_mark": (0.45, 0.70, 1.0, 1.0),
@@ -26,8 +26,11 @@ COLOURS = {
     "button": (0.20, 0.36, 0.60, 1.0),
 }
 # (what, against what, the least ratio): control boundaries 3:1, text 4.5:1.
+# An outline is one pixel wide: it is held to text's 4.5:1, against the panel
+# and against the control's own fill, so an unchecked box reads as a box.
 CONTRASTS = (
-    ("border", "window_bg", 3.0), ("check_mark", "frame_bg", 3.0), ("slider_grab", "frame_bg", 3.0),
+    ("border", "window_bg", 4.5), ("border", "frame_bg", 4.5), ("check_mark", "frame_bg", 3.0),
+    ("slider_grab", "frame_bg", 3.0),
     ("scrollbar_grab", "scrollbar_bg", 3.0), ("text", "frame_bg", 4.5), ("text", "button", 4.5),
     ("text_disabled", "window_bg", 4.5),
 )
