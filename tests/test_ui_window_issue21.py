@@ -429,3 +429,53 @@ def test_an_unchecked_checkbox_s_edge_has_text_contrast_against_the_panel_and_it
         keep_shot(config, tmp, "issue21-unchecked-checkbox.png")
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_a_gizmo_drag_and_a_ctrl_drag_of_the_light_leave_typed_decimals_in_the_scene_file(tmp):
+    import json
+
+    import numpy as np
+
+    from app.model.transforms import projection_matrix, view_matrix
+    from app.ui.state.ui_state import SAVE_SCENE
+    from test_ui_world import screen_point
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        camera = config.state.scene.camera
+        halfway = np.add(camera.target, 0.5 * np.subtract(camera.eye, camera.target))
+        light = replace(config.state.scene.lights[0], position=tuple(halfway + (0.15, 0.1, 0.0)))
+        config.state = config.state.with_(world=config.state.world.with_(gizmo_in_view=True),
+                                          scene=config.state.scene.with_(lights=(light,)))
+        frames(config, 3)
+        scene = config.state.scene
+        _, _, vw, vh = config.layout.viewport()
+        view, projection = view_matrix(scene.camera), projection_matrix(scene.camera, vw, vh)
+        origin = screen_point(light.position, view, projection, config.layout.view_rect)
+        ahead = screen_point(np.add(light.position, (0.05, 0.0, 0.0)), view, projection, config.layout.view_rect)
+        along = (ahead - origin) / np.linalg.norm(ahead - origin)
+        start = origin + along * 0.6 * 0.1 * config.layout.view_rect[3]  # on the +x arrow
+        user.drag(tuple(start), tuple(start + along * 47), steps=5)
+        frames(config, 3)
+        moved = config.state.scene.lights[0]
+        assert moved.position != light.position, "the gizmo did not move the light"
+        for c in (*moved.position, *moved.direction):
+            assert c == round(c, 3), f"{c!r} carries more decimals than a typed value"
+        x, y, w, h = config.layout.view_rect
+        away = (x + 20, y + h - 20)
+        user.move(*away)
+        user.run("keydown", "ctrl")
+        user.drag(away, (away[0] + 37, away[1] - 13), steps=4)
+        user.run("keyup", "ctrl")
+        turned = config.state.scene.lights[0]
+        assert turned.position != moved.position, "Ctrl+drag did not move the light"
+        frames(config, 2)
+        keep_shot(config, tmp, "issue21-gizmo-rounded.png")
+        config.state = config.state.ask(SAVE_SCENE, str(tmp / "saved.json"))
+        frames(config, 2)
+        saved = json.loads((tmp / "saved.json").read_text())["lights"][0]
+        for c in (*saved["position"], *saved.get("direction", ())):
+            assert c == round(c, 3), f"the scene file holds {c!r}"
+    finally:
+        close_explorer(config)

@@ -17,7 +17,7 @@ from app.ui.analysis.draw import AnalysisView
 from app.ui.code.tools import CodeTools
 from app.ui.state.commands import run_command
 from app.ui.sweep.controller import SweepController
-from app.ui.world.controller import WorldController
+from app.ui.world.controller import WorldController, settled_light
 from app.ui.window.compose import bar_heights, draw_ui
 from app.ui.window.frame_clock import FrameClock
 from app.ui.state.files import USER_ERRORS
@@ -453,6 +453,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         if self._pending_press is not None and self._pending_press[0] == button:
             self._pending_press = None  # released before it was decided: a click, no orbit to start
         self.gesture.release(button)
+        if self.drag.mode == "light" and button == self.drag.button:  # a Ctrl+drag of the light ends
+            self.state = settled_light(self.state)
         self.drag.release(button)
 
     def on_mouse_scroll_event(self, x_offset, y_offset) -> None:

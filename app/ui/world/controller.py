@@ -12,6 +12,17 @@ from app.ui.window.layout import Layout
 from app.ui.world.draw import WorldRenderer
 from app.ui.world.panel import view_gizmo, view_gizmo_drawn, world_window
 from app.ui.world.widgets import ImguiWorldWidgets, gizmo
+from app.ui.world.handle import rounded_light, with_light
+
+
+def settled_light(state: UiState) -> UiState:
+    """The selected light as a finished drag leaves it (rounded_light)."""
+    index = state.selected_light
+    if not 0 <= index < len(state.scene.lights):
+        return state
+    light = state.scene.lights[index]
+    rounded = rounded_light(light)
+    return state if rounded == light else state.with_(scene=with_light(state.scene, index, rounded))
 
 
 class WorldController:
@@ -22,6 +33,7 @@ class WorldController:
         self.widgets = ImguiWorldWidgets()
         self.renderer: WorldRenderer | None = None
         self.main_aspect = 4.0 / 3.0
+        self._was_dragged = False  # a gizmo was being dragged last frame
 
     def _render(self, state: UiState, size: tuple[int, int]) -> int:
         if self.renderer is None:
@@ -36,7 +48,9 @@ class WorldController:
         _, _, width, height = layout.viewport()
         self.main_aspect = width / height
         state = world_window(state, self.widgets, layout, self._render)
-        return view_gizmo(state, self.widgets, layout)
+        state = view_gizmo(state, self.widgets, layout)
+        dragged, self._was_dragged = self._was_dragged, any(self.widgets.gizmo_using.values())
+        return settled_light(state) if dragged and not self._was_dragged else state
 
     @staticmethod
     def gizmo_in_view(state: UiState) -> bool:

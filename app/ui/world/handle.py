@@ -15,6 +15,7 @@ from app.ui.world.geometry import axis_frame, scene_unit, world_light
 from app.ui.world.state import MOVE
 
 DIRECTIONAL_HANDLE = 8.0  # units from the target, against the light's travel
+TYPED_DIGITS = 3          # the lights panel's Position and Direction fields: "%.3f"
 
 
 def handle_matrix(scene: Scene, index: int) -> np.ndarray:
@@ -50,6 +51,18 @@ def light_from_handle(scene: Scene, index: int, matrix: np.ndarray, operation: s
         return light
     direction = to_light_space[:3, :3] @ (direction / np.linalg.norm(direction))
     return replace(light, direction=tuple(float(x) for x in direction))
+
+
+def rounded_light(light: Light) -> Light:
+    """Position and direction to the decimals their fields show and a typed
+    value keeps (%.3f): what a finished drag leaves in the scene file, never
+    float32 noise like 3.5006721019744873. Rounded once the drag ends, not
+    every frame, so a slow turn is not rounded away."""
+    def keep(v):
+        return tuple(float(f"{c:.{TYPED_DIGITS}f}") + 0.0 for c in v)  # + 0.0: no -0.0
+    direction = keep(light.direction)
+    return replace(light, position=keep(light.position),
+                   direction=direction if any(direction) else light.direction)
 
 
 def with_light(scene: Scene, index: int, light: Light) -> Scene:
