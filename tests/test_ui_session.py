@@ -98,7 +98,6 @@ def test_scripted_user_session(tmp):
         assert config.state.dialog is not None
         user.click("File name or path")
         user.run("key", "ctrl+a")
-        # ImGui trickles queued key events, about two frames per typed key.
         user.run("type", "--delay", "20", "session_preset", frames_after=3 * len("session_preset") + 5)
         user.click("Save")
         preset = tmp / "config/lighting-explorer/presets/session_preset.json"
@@ -119,7 +118,9 @@ def test_scripted_user_session(tmp):
         moved = config.state.scene.lights[0].position
         assert moved != scene.lights[0].position and config.state.scene.camera == scene.camera
         radius = lambda p: float(np.linalg.norm(np.subtract(p, scene.camera.target)))  # noqa: E731
-        assert radius(moved) == pytest.approx(radius(scene.lights[0].position))
+        # On the sphere around the target, to the position's three typed decimals (a finished drag
+        # is rounded as a typed value: each coordinate by at most 0.0005, the radius by 0.0005·√3).
+        assert radius(moved) == pytest.approx(radius(scene.lights[0].position), abs=0.0005 * 3 ** 0.5)
 
         user.run("key", "ctrl+s")
         assert config.state.dialog is not None and config.state.dialog.purpose == "save_scene"

@@ -479,3 +479,27 @@ def test_a_gizmo_drag_and_a_ctrl_drag_of_the_light_leave_typed_decimals_in_the_s
             assert c == round(c, 3), f"the scene file holds {c!r}"
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_a_burst_of_typing_is_applied_in_the_next_frame(tmp):
+    from imgui_bundle.imgui_color_text_edit import TextEditor
+    from ui_support import x_click
+    config = open_explorer(size=(1400, 900))
+    user = user_of(config)
+    try:
+        config.state = config.state.with_(lab=config.state.lab.with_(show=True))
+        frames(config, 3)
+        editor = config.code_tools.lab_window.editor
+        x_click(config, config.code_tools.lab_window.editor_rect)
+        editor.set_cursor(TextEditor.DocPos(0, 0))
+        frames(config, 2)
+        burst = "float burst_of_keys;"
+        user.run("type", "--delay", "1", burst, frames_after=0)
+        import time
+        time.sleep(0.3)  # every key is in the X server's queue before the frames run
+        frames(config, 2)  # one takes the events in (pyglet), the next applies them all
+        assert editor.get_line_text(0).startswith(burst), repr(editor.get_line_text(0))
+        keep_shot(config, tmp, "issue21-burst-of-keys.png")
+    finally:
+        close_explorer(config)

@@ -49,6 +49,7 @@ from imgui_bundle import imgui
 from imgui_bundle.imgui import internal
 
 from app.ui.window.imgui_renderer import ImguiRenderer
+from app.ui.window.input_batches import InputBatches
 
 # moderngl-window key names (BaseKeys) -> ImGui keys; letters and digits are added below.
 _NAMED_KEYS = {
@@ -109,6 +110,24 @@ def window_at(x: float, y: float) -> bool:
     return False
 
 
+MODIFIER_KEYS = (imgui.Key.mod_ctrl, imgui.Key.mod_shift, imgui.Key.mod_alt, imgui.Key.left_ctrl,
+                 imgui.Key.left_shift, imgui.Key.right_shift)
+
+
+def _apply(io, event) -> None:
+    kind = event[0]
+    if kind == "key":
+        io.add_key_event(event[1], event[2])
+    elif kind == "text":
+        io.add_input_character(event[1])
+    elif kind == "pos":
+        io.add_mouse_pos_event(event[1], event[2])
+    elif kind == "button":
+        io.add_mouse_button_event(event[1], event[2])
+    else:
+        io.add_mouse_wheel_event(event[1], event[2])
+
+
 def modifier_codes(keys) -> dict[str, set]:
     """The key codes of each modifier's keys, those the backend has."""
     codes = {}
@@ -144,6 +163,10 @@ class ImguiWindow:
         self.frames_left_out = 0   # for tests and the benchmark
         self._key_map = build_key_map(wnd.keys)
         self._modifier_keys = modifier_codes(wnd.keys)
+        # The input queue goes in whole each frame, held back only where a
+        # change must wait (app.ui.window.input_batches): not ImGui's trickle.
+        self.io.config_input_trickle_event_queue = False
+        self.inputs = InputBatches(modifiers=frozenset(MODIFIER_KEYS))
         self.on_resize(*wnd.buffer_size)
 
     @property
@@ -190,6 +213,8 @@ class ImguiWindow:
         frame_time, self._time_left_out = frame_time + self._time_left_out, 0.0
         self.io.delta_time = frame_time if frame_time > 0 else 1.0 / 60.0
         self.left_out = False
+        for event in self.inputs.next_frame():
+            _apply(self.io, event)
         imgui.new_frame()
 
     def leave_out(self, frame_time: float) -> None:
@@ -203,7 +228,8 @@ class ImguiWindow:
         """ImGui has no input waiting but the pointer's moves."""
         imgui.set_current_context(self.context)
         moved = internal.InputEventType.mouse_pos
-        return all(event.type == moved for event in imgui.get_current_context().input_events_queue)
+        held = all(event[0] == "pos" for batch in self.inputs.batches for event in batch)
+        return held and all(event.type == moved for event in imgui.get_current_context().input_events_queue)
 
     def render(self) -> None:
         """End the ImGui frame and draw it over the window's framebuffer
@@ -244,12 +270,12 @@ class ImguiWindow:
                 held[name] = down
         self._forward_modifiers(held)
         if key in self._key_map:
-            self.io.add_key_event(self._key_map[key], down)
+            self.inputs.key(self._key_map[key], down)
 
     def _forward_modifiers(self, held: dict) -> None:
-        self.io.add_key_event(imgui.Key.mod_ctrl, held["ctrl"])
-        self.io.add_key_event(imgui.Key.mod_shift, held["shift"])
-        self.io.add_key_event(imgui.Key.mod_alt, held["alt"])
+        self.inputs.key(imgui.Key.mod_ctrl, held["ctrl"])
+        self.inputs.key(imgui.Key.mod_shift, held["shift"])
+        self.inputs.key(imgui.Key.mod_alt, held["alt"])
 
     def drop_focus(self) -> None:
         """No ImGui window has the keyboard any more (as a click on no window does)."""
@@ -259,15 +285,15 @@ class ImguiWindow:
     def on_unicode_char_entered(self, char: str) -> None:
         """Forward typed text."""
         for c in char:
-            self.io.add_input_character(ord(c))
+            self.inputs.text(ord(c))
 
     def on_mouse_position_event(self, x: int, y: int, dx: int, dy: int) -> None:
         """Forward pointer motion with no button held."""
-        self.io.add_mouse_pos_event(x, y)
+        self.inputs.pointer(x, y)
 
     def on_mouse_drag_event(self, x: int, y: int, dx: int, dy: int) -> None:
         """Forward pointer motion with a button held."""
-        self.io.add_mouse_pos_event(x, y)
+        self.inputs.pointer(x, y)
 
     def has_seen_down(self, button: int) -> bool:
         """ImGui's frame has taken in a press of `button` (moderngl-window's
@@ -285,12 +311,12 @@ class ImguiWindow:
 
     def on_mouse_scroll_event(self, x_offset: float, y_offset: float) -> None:
         """Forward wheel motion."""
-        self.io.add_mouse_wheel_event(x_offset, y_offset)
+        self.inputs.wheel(x_offset, y_offset)
 
     def _mouse_button(self, x: int, y: int, button: int, down: bool) -> None:
         if down:  # the press carries the modifiers held now: Ctrl+click on a slider types a value
             mods = self.wnd.modifiers
             self._forward_modifiers({"ctrl": bool(mods.ctrl), "shift": bool(mods.shift), "alt": bool(mods.alt)})
-        self.io.add_mouse_pos_event(x, y)
+        self.inputs.pointer(x, y)
         if button in _MOUSE_BUTTONS:
-            self.io.add_mouse_button_event(_MOUSE_BUTTONS[button], down)
+            self.inputs.button(_MOUSE_BUTTONS[button], down)
