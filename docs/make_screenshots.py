@@ -47,7 +47,7 @@ def _close(config) -> None:
 def world_view() -> None:
     import numpy as np
     from app.scene.model import Light
-    from app.ui.analysis.state import ProbeTarget
+    from app.ui.state.analysis import ProbeTarget
     from app.ui.window.main import run_frames
     config = _window()
     state = config.state

@@ -7,7 +7,7 @@ from contextlib import contextmanager
 from app.render.targets import OffscreenTarget
 from app.scene.model import Scene
 from app.ui.analysis.draw import AnalysisView
-from app.ui.analysis.state import AnalysisState
+from app.ui.state.analysis import AnalysisState
 from app.ui.state.ui_state import UiState
 from app.ui.view.draw import View3D
 from ui_support import ScriptedWidgets

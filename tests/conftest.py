@@ -5,6 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+# The app's composition root registers every feature of app/ui with the base, as
+# the window does before its first frame: panels and requests tested alone see them too.
+import app.ui.window.features  # noqa: F401
+
 
 @pytest.fixture(scope="session", autouse=True)
 def own_config_folder(tmp_path_factory):

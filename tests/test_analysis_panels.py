@@ -11,8 +11,8 @@ from app.analysis.error_stats import ErrorStats
 from app.mesh.load import load_mesh
 from app.model.probe import probe_pixel
 from app.scene.model import Camera, Light, Material, MeshSpec, Scene
-from app.ui.analysis.state import COMPARE, ERROR, SINGLE, WIPE, ProbeTarget
-from app.ui.window.layout import Layout
+from app.ui.state.analysis import COMPARE, ERROR, SINGLE, WIPE, ProbeTarget
+from app.ui.layout import Layout
 from app.ui.analysis.view_rows import error_text, view_mode_rows
 from app.ui.analysis.window import analysis_window
 from app.ui.analysis.curves_panel import curves_panel

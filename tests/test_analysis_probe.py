@@ -15,9 +15,9 @@ from app.model.transforms import projection_matrix, view_matrix
 from app.model.probe_arrows import eye_to_pixel, probe_arrows
 from app.scene.model import Camera, Light, Material, MeshSpec, Scene
 from app.ui.analysis.input import AnalysisGesture
-from app.ui.analysis.state import COMPARE, WIPE, ProbeTarget
+from app.ui.state.analysis import COMPARE, WIPE, ProbeTarget
 from app.ui.view.input import LEFT, RIGHT
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 from app.ui.analysis.probe_panel import TERM_ROWS, probe_panel, probe_tool_rows
 from app.ui.view.panes import pane_pixel, pixel_at, pixel_to_window, split_rect, view_panes
 from analysis_support import ScriptedAnalysisWidgets, analysis_state

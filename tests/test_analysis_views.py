@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 
 from app.scene.model import Light, Material, MeshSpec, Scene
-from app.ui.analysis.state import COMPARE, ERROR, WIPE, ProbeTarget
+from app.ui.state.analysis import COMPARE, ERROR, WIPE, ProbeTarget
 from app.ui.analysis.draw import pane_scene
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 from app.ui.view.panes import view_panes
 from app.ui.state.settings import Settings
 from analysis_support import analysis_state, analysis_views

@@ -78,7 +78,7 @@ def quiet(config):
 @window_test
 def test_compare_panes_are_the_render_commands_pictures(tmp):
     from app.ui.analysis.draw import pane_scene
-    from app.ui.analysis.state import COMPARE, SINGLE
+    from app.ui.state.analysis import COMPARE, SINGLE
     from app.ui.view.screenshot import sized
     from app.ui.view.panes import view_panes
 
@@ -111,7 +111,7 @@ def test_compare_panes_are_the_render_commands_pictures(tmp):
 @window_test
 def test_error_view_measures_and_recomputes_only_on_change(tmp):
     from app.analysis.error_stats import UNCOVERED
-    from app.ui.analysis.state import ERROR
+    from app.ui.state.analysis import ERROR
 
     config = open_explorer()
     try:
@@ -200,7 +200,7 @@ def test_alt_click_probes_the_pixel_under_the_pointer(tmp):
 
 @window_test
 def test_wipe_divider_drags_and_probe_tool_key(tmp):
-    from app.ui.analysis.state import COMPARE, WIPE
+    from app.ui.state.analysis import COMPARE, WIPE
 
     config = open_explorer()
     try:

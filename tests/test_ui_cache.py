@@ -215,11 +215,11 @@ def test_the_error_view_waits_for_its_reference_then_draws_the_map(gl_context, m
     from app.render.targets import OffscreenTarget
     from app.scene.model import MeshSpec, Scene
     from app.ui.analysis.draw import AnalysisView
-    from app.ui.analysis.state import ERROR
+    from app.ui.state.analysis import ERROR
     from app.ui.state.settings import Settings
     from app.ui.state.ui_state import UiState
     from app.ui.view.draw import View3D
-    from app.ui.window.layout import Layout
+    from app.ui.layout import Layout
 
     release = threading.Event()
     build = reference_meshes._build

@@ -24,7 +24,7 @@ from app.ui.code.panels import uniform_table
 from app.ui.code.uniform_rows import CONE, POSITION, edited_scene, uniform_rows
 from app.ui.lab.files import LOAD_LIGHTING, SAVE_LIGHTING
 from app.ui.lab.panels import LOAD, RESET, SAVE, drawing_line, lab_toolbar
-from app.ui.lab.state import DEBOUNCE_S, LabState, compiled, drawing_text, due, edited, exact_lighting
+from app.ui.state.lab import DEBOUNCE_S, LabState, compiled, drawing_text, due, edited, exact_lighting
 from app.ui.state.actions import run_requests
 from app.ui.state.ui_state import CHOOSE, UiState
 from ui_support import ScriptedWidgets, TextureBook

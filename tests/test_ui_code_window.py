@@ -56,7 +56,7 @@ def menu(config, top: str, item: str) -> None:
 
 def settle_compile(config) -> None:
     """Let the lab's debounce pass and the compile land."""
-    from app.ui.lab.state import DEBOUNCE_S
+    from app.ui.state.lab import DEBOUNCE_S
     time.sleep(DEBOUNCE_S + 0.05)
     frames(config, 3)
 
@@ -187,7 +187,7 @@ def paste(config, text: str) -> None:
 def test_shader_lab_survives_bad_edits_and_the_last_good_program_draws(tmp):
     from app.render.lab import NAN_COLOUR
     from app.render.lab_loops import LOOP_STOPPED_COLOUR
-    from app.ui.lab.state import drawing_text, exact_lighting
+    from app.ui.state.lab import drawing_text, exact_lighting
 
     config = open_explorer()
     try:
@@ -267,7 +267,7 @@ def test_shader_lab_survives_bad_edits_and_the_last_good_program_draws(tmp):
 @window_test
 def test_shader_lab_saves_and_loads_glsl_files(tmp):
     from app.ui.lab.files import LOAD_LIGHTING, SAVE_LIGHTING
-    from app.ui.lab.state import exact_lighting
+    from app.ui.state.lab import exact_lighting
 
     config = open_explorer()
     try:

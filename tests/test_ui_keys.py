@@ -9,7 +9,7 @@ from pathlib import Path
 from types import SimpleNamespace
 
 from app.scene.model import SHADING_MODES, Scene
-from app.ui.analysis.state import COMPARE_MODES
+from app.ui.state.analysis import COMPARE_MODES
 from app.ui.panels.help import help_panel
 from app.ui.panels.menu import menu_panel
 from app.ui.panels.shading import shading_panel

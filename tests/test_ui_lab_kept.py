@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.ui.lab.kept import kept_text, read_kept, restored, write_kept
-from app.ui.lab.state import LabState, exact_lighting
+from app.ui.state.lab import LabState, exact_lighting
 from ui_support import close_explorer, frames, open_explorer, window_test, xvfb_display  # noqa: F401
 
 HALF = exact_lighting().replace("    return clamp(sum, 0.0, 1.0);\n}", "    return clamp(0.5 * sum, 0.0, 1.0);\n}", 1)
@@ -49,7 +49,7 @@ def test_an_unreadable_kept_file_is_set_aside_and_said(tmp_path):
 def test_the_lab_text_comes_back_at_the_next_start_and_draws_once_opened(tmp):
     from dataclasses import replace
     from test_ui_code_window import open_lab, settle_compile, view_pixels
-    from app.ui.lab.state import drawing_text, replaced
+    from app.ui.state.lab import drawing_text, replaced
     from app.userdirs import lab_text_path
 
     config = open_explorer()

@@ -14,7 +14,7 @@ from app.model.transforms import view_matrix
 from app.scene.io import scene_from_dict, scene_to_dict
 from app.scene.model import Camera, Light, Scene
 from app.ui.view import camera as orbit
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 from app.ui.state.session import Autosaver, load_session
 from app.ui.state.settings import MAX_RECENT, Settings, add_recent, load_settings, save_settings
 

@@ -68,7 +68,7 @@ def test_blinn_opengl1_and_a_mistake_show_what_render_gives(tmp):
     from app.scene.lighting import switch_to_opengl1
     from app.scene.model import Light
     from app.model.output import srgb_encode
-    from app.ui.analysis.state import ProbeTarget
+    from app.ui.state.analysis import ProbeTarget
     from app.ui.panels.lights import light_panel
     from app.ui.panels.material import material_panel
     from app.ui.panels.model import model_panel
@@ -146,7 +146,7 @@ def test_blinn_opengl1_and_a_mistake_show_what_render_gives(tmp):
 def test_compare_view_correct_against_a_mistake(tmp):
     from app.scene.model import Camera, Light, Lighting, Transform
     from app.ui.analysis.contrast import MISTAKE, mistake_pair
-    from app.ui.analysis.state import COMPARE, ERROR
+    from app.ui.state.analysis import COMPARE, ERROR
     from app.ui.view.panes import view_panes
     from app.ui.view.screenshot import sized
 

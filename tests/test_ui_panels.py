@@ -207,7 +207,7 @@ def test_panels_keep_float32_noise_out_of_the_scene():
 
 def test_messages_window_lists_every_message_and_its_close_button_hides_it():
     from app.ui.panels.messages import TITLE, messages_window
-    from app.ui.window.layout import Layout
+    from app.ui.layout import Layout
 
     layout = Layout(1280.0, 720.0, 20.0, 22.0)
     state = UiState(scene=Scene(), show_messages=True).report("Opened a.json").report("b.json: not JSON", True)

@@ -17,8 +17,8 @@ from app.sweep.plan import cells, make_sweep
 from app.ui.state.ui_state import Request, UiState
 from app.ui.sweep.params import LECTURE_PARAMETERS, make_vary, sweep_parameters
 from app.ui.sweep.panel import sweep_window
-from app.ui.sweep.state import CANCEL, SAVE_SHEET, START, SweepState
-from app.ui.window.layout import Layout
+from app.ui.state.sweep import CANCEL, SAVE_SHEET, START, SweepState
+from app.ui.layout import Layout
 from sweep_support import ScriptedSweepWidgets
 from ui_support import (TextureBook, close_explorer, frames, need_xdotool, open_explorer, screen_after_frame,  # noqa: F401
                         window_test, x_click, xvfb_display)

@@ -21,15 +21,15 @@ import pytest
 from app.model.lighting import lights_in_eye_space
 from app.model.transforms import projection_matrix, view_matrix
 from app.scene.model import NO_CONE_DEG, Camera, Light, Scene
-from app.ui.analysis.state import COMPARE
+from app.ui.state.analysis import COMPARE
 from app.ui.state.ui_state import UiState
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 from app.ui.world.camera import orbited, world_camera, zoomed
 from app.ui.world.geometry import (EDGE_COLOUR, FRUSTUM_COLOUR, RIM_SEGMENTS, cone_rim, frustum_corners,
                                    light_lines, world_lines, world_scene)
 from app.ui.world.handle import handle_matrix, light_from_handle
 from app.ui.world.panel import view_gizmo, world_window
-from app.ui.world.state import MOVE, TURN, WorldState
+from app.ui.state.world import MOVE, TURN, WorldState
 from ui_support import (close_explorer, frames, need_xdotool, open_explorer, screen_after_frame,  # noqa: F401
                         window_test, xvfb_display)
 from world_support import ScriptedWorldWidgets

@@ -21,8 +21,8 @@ sys.path.insert(0, str(ROOT / "tests"))
 from ui_support import close_explorer, frames, open_explorer, screen_after_frame  # noqa: E402
 
 from app.scene.model import Light  # noqa: E402
-from app.ui.analysis.state import ProbeTarget  # noqa: E402
-from app.ui.lab.state import DEBOUNCE_S, exact_lighting, replaced  # noqa: E402
+from app.ui.state.analysis import ProbeTarget  # noqa: E402
+from app.ui.state.lab import DEBOUNCE_S, exact_lighting, replaced  # noqa: E402
 
 SIZE = (1500, 950)
 SPOT = Light(type="spot", position=(-1.5, 2.5, 1.5), direction=(0.5, -0.8, -0.5), cutoff_deg=35.0, exponent=8.0)

@@ -2,7 +2,7 @@
 (single, compare, error), P switches the probe tool (the keys: app.ui.state.keys)."""
 from __future__ import annotations
 
-from app.ui.analysis.state import VIEW_LABELS, VIEW_MODES
+from app.ui.state.analysis import VIEW_LABELS, VIEW_MODES
 from app.ui.state.keys import key_of
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets

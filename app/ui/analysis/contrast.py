@@ -18,9 +18,8 @@ from dataclasses import replace
 from app.scene.lighting import active_mistakes, switch_to_lecture, switch_to_opengl1
 from app.scene.mistakes_text import MISTAKE_TITLES, ignored_text
 from app.scene.model import LECTURE, NO_CONE_DEG, OPENGL1, Scene
+from app.ui.state.analysis import CONTRASTS, MISTAKE, OPTION, SHADING
 
-SHADING, MISTAKE, OPTION = "shading", "mistake", "option"
-CONTRASTS = (SHADING, MISTAKE, OPTION)
 CONTRAST_LABELS = {SHADING: "Shading modes", MISTAKE: "Correct | this mistake", OPTION: "Lecture | this option"}
 OPTION_LABELS = {
     "opengl1": "OpenGL 1.x (all of it)", "specular": "Blinn specular", "viewer": "Infinite viewer",

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from app.scene.mistakes_text import MISTAKE_TITLES
 from app.ui.analysis.contrast import CONTRAST_LABELS, MISTAKE, OPTION, OPTION_LABELS, note_of, pair_of
-from app.ui.analysis.state import AnalysisState
+from app.ui.state.analysis import AnalysisState
 from app.ui.state.shading import SHADING_LABELS
 from app.ui.widgets import Widgets
 

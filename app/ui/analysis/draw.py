@@ -17,9 +17,9 @@ from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
 from app.render.wipe import Wipe, split_column
 from app.ui.analysis.contrast import pair_of
-from app.ui.analysis.state import COMPARE, ERROR, WIPE, AnalysisState, ProbeTarget
+from app.ui.state.analysis import COMPARE, ERROR, WIPE, AnalysisState, ProbeTarget
 from app.ui.view.camera import refit
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 from app.ui.view.panes import Pane, view_panes
 from app.ui.state.ui_state import UiState
 from app.ui.view.draw import View3D

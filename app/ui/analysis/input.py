@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from app.ui.analysis.state import COMPARE, WIPE, ProbeTarget
+from app.ui.state.analysis import COMPARE, WIPE, ProbeTarget
 from app.ui.view.input import LEFT
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 from app.ui.view.panes import pixel_at
 from app.ui.state.ui_state import UiState
 

@@ -11,13 +11,12 @@ from app.analysis.reference import reference_words
 from app.model.transforms import projection_matrix
 from app.model.probe_arrows import arrow_length, eye_to_pixel, probe_arrows
 from app.ui.analysis.contrast_rows import difference_title, side_labels
-from app.ui.analysis.state import COMPARE, ERROR, WIPE
-from app.ui.window.layout import Layout
+from app.ui.state.analysis import COMPARE, ERROR, WIPE
+from app.ui.layout import Layout
 from app.ui.analysis.view_rows import error_text
 from app.ui.state.shading import SHADING_LABELS
 from app.ui.view.panes import pixel_to_window, view_panes
-from app.ui.panels.status import frame_time
-from app.ui.state.ui_state import FrameStats, UiState
+from app.ui.state.ui_state import FrameStats, UiState, frame_time
 
 MARGIN = 8.0
 LINE = 22.0   # a label's height and a little

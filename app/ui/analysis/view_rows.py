@@ -8,7 +8,7 @@ from app.analysis.reference import reference_words
 from app.scene.model import SHADING_MODES
 from app.ui.analysis.contrast import SHADING
 from app.ui.analysis.contrast_rows import contrast_rows, difference_title
-from app.ui.analysis.state import (COMPARE, ERROR, SIDE_BY_SIDE, VIEW_LABELS, VIEW_MODES, WIPE,
+from app.ui.state.analysis import (COMPARE, ERROR, SIDE_BY_SIDE, VIEW_LABELS, VIEW_MODES, WIPE,
                                    AnalysisState)
 from app.ui.state.shading import SHADING_LABELS
 from app.ui.state.ui_state import UiState

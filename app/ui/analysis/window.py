@@ -3,8 +3,9 @@ movable window first placed along the right edge of the 3D view. Opened
 from the View panel or by probing; closing it ends the probe tool."""
 from __future__ import annotations
 
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 from app.ui.analysis.curves_panel import curves_panel
+from app.ui.analysis.labels import view_overlay
 from app.ui.analysis.probe_panel import probe_panel
 from app.ui.state.ui_state import UiState
 
@@ -31,3 +32,8 @@ def analysis_window(state: UiState, ui, layout: Layout) -> UiState:
     if still_open:
         return state
     return state.with_(analysis=state.analysis.with_(show_window=False, probe_tool=False))
+
+
+def analysis_windows(state: UiState, ui, layout: Layout) -> UiState:
+    """The labels over the 3D view, then the Analysis window: the feature's window each frame."""
+    return analysis_window(view_overlay(state, ui, layout), ui, layout)

@@ -8,7 +8,7 @@ from imgui_bundle import imgui
 
 from app.render.renderer import Renderer
 from app.render.variant import Variant
-from app.ui.analysis.plots import ImguiAnalysisWidgets
+from app.ui.plots import ImguiAnalysisWidgets
 from app.ui.code.editor import glsl_editor
 from app.ui.code.fonts import CODE_FONT_SIZE, code_font
 from app.ui.code.formula_view import FormulaView
@@ -17,7 +17,7 @@ from app.ui.code.panels import formula_panel, uniform_table
 from app.ui.code.uniform_rows import uniform_rows
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import float_window
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 
 TITLE = "Code view"
 MARGIN = 8.0

@@ -9,7 +9,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from app.scene.jsonfile import write_atomic
-from app.ui.lab.state import replaced
+from app.ui.state.lab import replaced
 from app.ui.state.ui_state import Request, UiState
 
 SAVE_LIGHTING = "save_lighting"

@@ -15,7 +15,7 @@ from app.render.renderer import Renderer
 from app.render.texture_target import TextureTarget
 from app.render.uniforms import set_uniforms
 from app.render.variant import Variant
-from app.ui.lab.state import compiled, drawing_text, due
+from app.ui.state.lab import compiled, drawing_text, due
 from app.ui.state.ui_state import UiState
 
 HEAT_WIDTH = 360   # pixels of the lab window's heat map (the measurement is at the 3D view's size)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from app.scene.jsonfile import write_atomic
 from app.ui.lab.files import read_lighting
-from app.ui.lab.state import LabState, exact_lighting
+from app.ui.state.lab import LabState, exact_lighting
 from app.ui.state.session import set_aside
 
 

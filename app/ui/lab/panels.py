@@ -6,7 +6,7 @@ from __future__ import annotations
 from app.render.lab import NAN_COLOUR, CompileMessage
 from app.render.lab_loops import LOOP_LIMIT, LOOP_STOPPED_COLOUR
 from app.ui.lab.files import LOAD_LIGHTING, SAVE_LIGHTING
-from app.ui.lab.state import drawing_text, exact_lighting, reset
+from app.ui.state.lab import drawing_text, exact_lighting, reset
 from app.ui.state.ui_state import CHOOSE, UiState
 from app.ui.widgets import Widgets
 

@@ -11,15 +11,15 @@ from imgui_bundle.imgui_color_text_edit import TextEditor
 
 from app.analysis.error_stats import full_scale, legend_ticks
 from app.render.lab import CompileMessage
-from app.ui.analysis.plots import ImguiAnalysisWidgets
+from app.ui.plots import ImguiAnalysisWidgets
 from app.ui.code.editor import glsl_editor
 from app.ui.code.fonts import CODE_FONT_SIZE, code_font
 from app.ui.lab.host import LabHost
 from app.ui.lab.panels import lab_error, lab_messages, lab_toolbar
-from app.ui.lab.state import edited
+from app.ui.state.lab import edited
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import float_window
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 
 TITLE = "Shader lab"
 MARGIN = 8.0

@@ -4,8 +4,7 @@ from __future__ import annotations
 import os
 
 from app.scene.model import SHADING_MODES
-from app.ui.analysis.commands import analysis_menu_items
-from app.ui.code.commands import code_menu_items
+from app.ui.state import features
 from app.ui.state.commands import run_command
 from app.ui.state.keys import key_of
 from app.ui.state.shading import SHADING_LABELS
@@ -64,15 +63,13 @@ def view_menu(state: UiState, ui: Widgets) -> UiState:
     ui.separator()
     state = command_item(state, ui, "Reset camera", "reset_camera")
     state = command_item(state, ui, "Frame mesh", "frame_mesh")
-    ui.separator()
-    state = analysis_menu_items(state, ui)
-    ui.separator()
-    # A window's item is checked while it is open and closes it, as the Analysis window's.
-    if ui.menu_item("World view", selected=state.world.show):
-        state = state.with_(world=state.world.with_(show=not state.world.show))
-    if ui.menu_item("Sweep...", selected=state.sweep.show):
-        state = state.with_(sweep=state.sweep.with_(show=not state.sweep.show))
-    state = code_menu_items(state, ui)
+    # Each feature's items (app.ui.state.features). A window's item is checked while it is open and
+    # closes it, as the Analysis window's.
+    for feature in features.registered():
+        if feature.menu:
+            if feature.menu_separator:
+                ui.separator()
+            state = feature.menu(state, ui)
     ui.end_menu()
     return state
 

@@ -9,7 +9,7 @@ from collections.abc import Callable
 
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets, float_window
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 
 ELLIPSIS = "…"
 SEPARATORS = ("/", "\\")

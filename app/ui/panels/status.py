@@ -5,25 +5,14 @@ from __future__ import annotations
 from app.ui.panels.mesh import loading_text
 from app.ui.panels.messages import status_message
 from app.ui.state.shading import SHADING_LABELS
-from app.ui.state.ui_state import FrameStats, UiState
+from app.ui.state.ui_state import UiState, frame_time
 from app.ui.widgets import Widgets
-
-
-def _ms(value: float | None) -> str:
-    return "…" if value is None else f"{value:.1f} ms"
 
 
 WALL_HINT = ("Software GL: timer queries miss the rasterisation (done on worker threads), so this is "
              "the wall time from a frame's start to its swap, averaged over the last 20 frames that drew "
              "the 3D view (an unchanged view is not drawn again)")
 GPU_HINT = "GPU time of the 3D and UI passes from GL timer queries, averaged over 20 frames"
-
-
-def frame_time(stats: FrameStats) -> str:
-    """'frame 8.9 ms (wall)' under software GL, else 'GPU 3D 4.1 ms + UI 0.6 ms'."""
-    if stats.partial:
-        return f"frame {_ms(stats.wall_ms)} (wall)"
-    return f"GPU 3D {_ms(stats.scene_ms)} + UI {_ms(stats.ui_ms)}"
 
 
 def frame_summary(state: UiState) -> str:

@@ -14,16 +14,12 @@ from app.scene.io import list_presets, save_preset, save_scene
 from app.scene.materials import load_preset_file
 from app.scene.errors import SceneError
 from app.scene.model import Material, MeshSpec
-from app.ui.view import camera as orbit
 from app.ui.state.files import USER_ERRORS, open_file
-from app.ui.state.paths import user_presets_dir
+from app.ui.state import features
+from app.ui.state.paths import next_screenshot_path, user_presets_dir
 from app.ui.state.settings import add_recent
-from app.ui.lab.files import LAB_HANDLERS
-from app.ui.export.actions import export_glsl_to
-from app.ui.sweep.state import SAVE_SHEET
-from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, EXPORT_GLSL, FRAME_MESH, LOAD_PRESET, OPEN, OPEN_MESH,
-                                   QUIT, RESET_CAMERA, SAVE_PRESET, SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR,
-                                   Confirm, MeshInfo, Request, UiState)
+from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, LOAD_PRESET, OPEN, OPEN_MESH, QUIT, SAVE_PRESET,
+                                   SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo, Request, UiState)
 
 
 Finish = Callable[[UiState, MeshInfo], UiState]
@@ -190,8 +186,6 @@ def load_preset(state: UiState, request: Request, host: Host) -> UiState:
 
 
 def screenshot(state: UiState, request: Request, host: Host) -> UiState:
-    from app.ui.view.screenshot import next_screenshot_path
-
     folder = Path(state.settings.screenshot_dir)
     folder.mkdir(parents=True, exist_ok=True)
     path = Path(request.path) if request.path else next_screenshot_path(folder)
@@ -208,29 +202,12 @@ def set_screenshot_dir(state: UiState, request: Request, host: Host) -> UiState:
     return state.with_(settings=settings).report(f"Screenshots go to {settings.screenshot_dir}")
 
 
-def recamera(state: UiState, request: Request, host: Host) -> UiState:
-    centre, radius = host.mesh_sphere(state)
-    aspect = host.view_aspect()
-    camera = (orbit.reset(centre, radius, aspect) if request.kind == RESET_CAMERA
-              else orbit.frame(state.scene.camera, centre, radius, aspect))
-    state = state.with_(scene=replace(state.scene, camera=camera))
-    if orbit.too_fine_for_float32(centre, radius):
-        where = ", ".join(f"{c:.3g}" for c in centre)
-        return state.report(f"The mesh (radius {radius:.3g}) is too small for its distance from the origin "
-                            f"({where}) to show at the GPU's float32 precision: tick Normalise in Mesh", True)
-    return state
-
-
 HANDLERS = {
     OPEN: open_any, OPEN_MESH: open_mesh, SAVE_SCENE: save_scene_to, SAVE_PRESET: save_preset_to,
     LOAD_PRESET: load_preset, SCREENSHOT: screenshot, SET_SCREENSHOT_DIR: set_screenshot_dir,
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
-    RESET_CAMERA: recamera, FRAME_MESH: recamera, CANCEL_LOAD: cancel_load, QUIT: quit_window,
-    EXPORT_GLSL: export_glsl_to,
-    # The sheet's pictures are the Sweep window's (app.ui.sweep.controller): its next frame writes it.
-    SAVE_SHEET: lambda state, request, host: state.with_(requests=(*state.requests, request)),
-    **LAB_HANDLERS,
-}
+    CANCEL_LOAD: cancel_load, QUIT: quit_window,
+}  # and each feature's (app.ui.state.features): camera framing, export, the lab's files, the sweep's sheet
 
 
 def run_requests(state: UiState, host: Host) -> UiState:
@@ -239,7 +216,7 @@ def run_requests(state: UiState, host: Host) -> UiState:
     pending, state = state.requests, state.with_(requests=())
     for request in pending:
         try:
-            state = HANDLERS[request.kind](state, request, host)
+            state = (HANDLERS.get(request.kind) or features.handlers()[request.kind])(state, request, host)
         except USER_ERRORS as exc:
             state = state.report(describe(exc), error=True)
     return state

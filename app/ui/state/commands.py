@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from app.scene.model import SHADING_MODES
-from app.ui.analysis.commands import run_analysis_command
+from app.ui.state import features
 from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, FRAME_MESH, OPEN, QUIT, RESET_CAMERA, SAVE_SCENE,
                                    SCREENSHOT, UiState)
 
@@ -28,8 +28,9 @@ def run_command(state: UiState, name: str) -> UiState:
         return state.ask(CHOOSE, OPEN)
     if name == "help":
         return state.with_(show_help=not state.show_help)
-    if name in ("view_mode", "probe_tool"):
-        return run_analysis_command(state, name)
+    feature_command = features.command(name)  # e.g. the analysis tools' view_mode, probe_tool
+    if feature_command:
+        return feature_command(state, name)
     simple = {"quit": QUIT, "screenshot": SCREENSHOT, "reset_camera": RESET_CAMERA, "frame_mesh": FRAME_MESH,
               "cancel_load": CANCEL_LOAD}
     return state.ask(simple[name])

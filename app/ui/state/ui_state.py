@@ -6,11 +6,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from app.scene.model import Material, Scene
-from app.ui.analysis.state import AnalysisState
-from app.ui.sweep.state import SweepState
-from app.ui.world.state import WorldState
-from app.ui.code.state import CodeState
-from app.ui.lab.state import LabState
+from app.ui.state.analysis import AnalysisState
+from app.ui.state.sweep import SweepState
+from app.ui.state.world import WorldState
+from app.ui.state.lab import CodeState, LabState
 from app.ui.state.highlight import HighlightOffer
 from app.ui.state.settings import Settings
 
@@ -69,6 +68,17 @@ class FrameStats:
     ui_ms: float | None = None
     partial: bool = False
     wall_ms: float | None = None
+
+
+def _ms(value: float | None) -> str:
+    return "…" if value is None else f"{value:.1f} ms"
+
+
+def frame_time(stats: FrameStats) -> str:
+    """'frame 8.9 ms (wall)' under software GL, else 'GPU 3D 4.1 ms + UI 0.6 ms'."""
+    if stats.partial:
+        return f"frame {_ms(stats.wall_ms)} (wall)"
+    return f"GPU 3D {_ms(stats.scene_ms)} + UI {_ms(stats.ui_ms)}"
 
 
 @dataclass(frozen=True)

@@ -18,9 +18,9 @@ from app.sweep.workers import SweepRun, default_jobs
 from app.ui.state.actions import asks_first, describe
 from app.ui.state.ui_state import Request, UiState
 from app.ui.sweep.panel import sweep_window
-from app.ui.sweep.state import CANCEL, SAVE_SHEET, START
+from app.ui.state.sweep import CANCEL, SAVE_SHEET, START
 from app.ui.sweep.widgets import ImguiSweepWidgets
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 
 MAX_JOBS = 4  # more workers than this only compete with the window for the cores
 

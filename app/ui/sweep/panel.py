@@ -11,9 +11,9 @@ from app.sweep.plan import Sweep
 from app.ui.state.ui_state import CHOOSE, UiState
 from app.ui.sweep.params import parameter, sweep_parameters
 from app.ui.sweep.plan_of import cell_at, cell_caption, planned_sweep
-from app.ui.sweep.state import CANCEL, NO_ROWS, SAVE_SHEET, START, SweepState
+from app.ui.state.sweep import CANCEL, NO_ROWS, SAVE_SHEET, START, SweepState
 from app.ui.widgets import float_window
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 
 TITLE = "Sweep"
 MARGIN = 8.0
@@ -123,4 +123,11 @@ def window_contents(state: UiState, ui) -> UiState:
     if state.sweep.plan is not None:
         progress(state.sweep, ui)
         state = grid(state, ui)
+    return state
+
+
+def sweep_menu_item(state: UiState, ui) -> UiState:
+    """View menu: Sweep..., checked while open."""
+    if ui.menu_item("Sweep...", selected=state.sweep.show):
+        state = state.with_(sweep=state.sweep.with_(show=not state.sweep.show))
     return state

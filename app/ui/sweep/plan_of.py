@@ -7,7 +7,7 @@ from app.scene.model import ImageSize, Scene
 from app.sweep.plan import MAX_VARIED_KEYS, Cell, Sweep, cells, checked_cells
 from app.sweep.sheet import check_sheet
 from app.ui.sweep.params import make_vary, parameter
-from app.ui.sweep.state import NO_ROWS, SweepState
+from app.ui.state.sweep import NO_ROWS, SweepState
 
 CELL_SIZES = (16, 1024)  # a thumbnail's width and height, pixels: readable, and a sheet that fits memory
 

@@ -6,7 +6,7 @@ from typing import Protocol
 
 from imgui_bundle import imgui
 
-from app.ui.analysis.plots import AnalysisWidgets, ImguiAnalysisWidgets
+from app.ui.plots import AnalysisWidgets, ImguiAnalysisWidgets
 
 PENDING_COLOUR = (0.22, 0.22, 0.24, 1.0)
 

@@ -11,6 +11,7 @@ from dataclasses import replace
 import numpy as np
 
 from app.scene.model import Camera, Light
+from app.ui.state.ui_state import RESET_CAMERA, Request, UiState
 
 ORBIT_DEG_PER_PIXEL = 0.4
 ZOOM_PER_STEP = 0.9  # distance factor per wheel notch (towards the target)
@@ -150,3 +151,17 @@ def drag_light(light: Light, camera: Camera, view: np.ndarray, dx: float, dy: fl
         turn, pivot = to_eye @ turn @ to_eye.T, to_eye @ pivot + view[:3, 3]
     position = pivot + turn @ np.subtract(light.position, pivot)
     return replace(light, position=_tuple(position), direction=_tuple(turn @ np.asarray(light.direction)))
+
+
+# The RESET_CAMERA and FRAME_MESH requests' handler (registered by app.ui.window.features).
+def recamera(state: UiState, request: Request, host) -> UiState:
+    centre, radius = host.mesh_sphere(state)
+    aspect = host.view_aspect()
+    camera = (reset(centre, radius, aspect) if request.kind == RESET_CAMERA
+              else frame(state.scene.camera, centre, radius, aspect))
+    state = state.with_(scene=replace(state.scene, camera=camera))
+    if too_fine_for_float32(centre, radius):
+        where = ", ".join(f"{c:.3g}" for c in centre)
+        return state.report(f"The mesh (radius {radius:.3g}) is too small for its distance from the origin "
+                            f"({where}) to show at the GPU's float32 precision: tick Normalise in Mesh", True)
+    return state

@@ -6,9 +6,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from app.ui.analysis.contrast import SHADING
-from app.ui.analysis.state import COMPARE, COMPARE_MODES, SIDE_BY_SIDE, AnalysisState
-from app.ui.window.layout import Layout
+from app.ui.state.analysis import COMPARE, COMPARE_MODES, SHADING, SIDE_BY_SIDE, AnalysisState
+from app.ui.layout import Layout
 
 PANE_GAP = 4.0           # window units between compare panes
 # moderngl-window's pyglet backend reports y = height - y_pyglet, and pyglet's

@@ -3,7 +3,6 @@ context (no panels, the same Renderer so nothing is compiled or uploaded
 anew), or the whole window as shown. Both embed the scene in the PNG."""
 from __future__ import annotations
 
-import time
 from dataclasses import replace
 from pathlib import Path
 
@@ -14,19 +13,6 @@ from app.render.readback import rows_top_first
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.scene.model import ImageSize, Scene
-
-NAME_PREFIX = "lighting-explorer"
-
-
-def next_screenshot_path(folder: Path, now: float | None = None) -> Path:
-    """A new name in `folder` (never an existing file): lighting-explorer-YYYYmmdd-HHMMSS[-N].png"""
-    stamp = time.strftime("%Y%m%d-%H%M%S", time.localtime(now))
-    path, counter = folder / f"{NAME_PREFIX}-{stamp}.png", 1
-    while path.exists():
-        counter += 1
-        path = folder / f"{NAME_PREFIX}-{stamp}-{counter}.png"
-    return path
-
 
 def sized(scene: Scene, width: int, height: int) -> Scene:
     """The scene as it will be embedded: `image` is the picture's size, so

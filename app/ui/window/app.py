@@ -13,18 +13,19 @@ from app.scene.model import MeshSpec
 from app.ui.state.actions import apply_mesh_change, describe, run_requests
 from app.ui.analysis.input import AnalysisGesture
 from app.ui.analysis.draw import AnalysisView
-from app.ui.code.tools import CodeTools
+from app.ui.window.code_tools import CodeTools
 from app.ui.state.commands import run_command
 from app.ui.sweep.controller import SweepController
 from app.ui.world.controller import WorldController
+from app.ui.window import features  # noqa: F401  (registers every feature before the first frame)
 from app.ui.window.compose import bar_heights, draw_ui
 from app.ui.window.frame_clock import FrameClock
 from app.ui.state.files import USER_ERRORS
 from app.ui.window.host import WindowHost
 from app.ui.window.imgui_window import ImguiWindow
 from app.ui.view.input import MouseDrag, scroll
-from app.ui.window.layout import Layout
-from app.ui.analysis.plots import ImguiAnalysisWidgets, PlotContext
+from app.ui.layout import Layout
+from app.ui.plots import ImguiAnalysisWidgets, PlotContext
 from app.ui.lab.kept import kept_text
 from app.ui.state.session import Autosaver
 from app.ui.state.keys import key_command
@@ -34,7 +35,7 @@ from app.ui.window.ui_layer import UiLayer
 from app.ui.window.present import CopyPresenter
 from app.ui.window.still_panels import StillPanels, panels_read_camera
 from app.render.screen_box import EMPTY, union
-from app.ui.analysis.state import SINGLE
+from app.ui.state.analysis import SINGLE
 from app.ui.view.draw import View3D, view_key
 
 CLEAR_COLOUR = (0.16, 0.16, 0.17)

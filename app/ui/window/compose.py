@@ -6,8 +6,7 @@ from dataclasses import replace
 
 from imgui_bundle import imgui
 
-from app.ui.window.layout import Layout
-from app.ui.analysis.window import analysis_window
+from app.ui.layout import Layout
 from app.ui.panels.screenshot import capture_panel
 from app.ui.panels.dialogs import confirm_panel, path_dialog_panel
 from app.ui.panels.help import help_panel
@@ -20,8 +19,8 @@ from app.ui.panels.model import model_panel
 from app.ui.panels.shading import shading_panel
 from app.ui.panels.status import status_panel
 from app.ui.panels.view import view_panel
-from app.ui.analysis.labels import view_overlay
-from app.ui.analysis.plots import ImguiAnalysisWidgets
+from app.ui.plots import ImguiAnalysisWidgets
+from app.ui.state import features
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 
@@ -99,7 +98,9 @@ def draw_ui(state: UiState, layout: Layout, ui: Widgets | None = None) -> UiStat
     state = side_column(state, ui, layout)
     state = column_splitter(state, layout)
     state = status_line(state, ui, layout)
-    state = analysis_window(view_overlay(state, ui, layout), ui, layout)
+    for feature in features.registered():   # the Analysis window and labels, and each new window
+        if feature.window:
+            state = feature.window(state, ui, layout)
     state = help_panel(state, ui)
     state = messages_window(state, ui, layout)
     state = path_dialog_panel(state, ui)

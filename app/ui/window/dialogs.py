@@ -13,7 +13,7 @@ from app.ui.lab.files import LOAD_LIGHTING, SAVE_LIGHTING, SUFFIX as LIGHTING_SU
 from app.ui.state.files import MESH_SUFFIXES, SCENE_SUFFIXES
 from app.ui.state.paths import user_presets_dir
 from app.ui.state.ui_state import EXPORT_GLSL
-from app.ui.sweep.state import SAVE_SHEET
+from app.ui.state.sweep import SAVE_SHEET
 from app.ui.state.ui_state import (LOAD_PRESET, OPEN, OPEN_MESH, SAVE_PRESET, SAVE_SCENE, SET_SCREENSHOT_DIR,
                           DialogEntry, PathDialog, UiState)
 

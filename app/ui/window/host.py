@@ -13,7 +13,7 @@ from app.scene.model import MeshSpec
 from app.scene.png import write_png
 from app.ui.view.screenshot import read_window, render_view, sized
 from app.ui.window.dialogs import PURPOSES, NativeDialog, in_window_dialog, native_available, relisted
-from app.ui.analysis.state import SINGLE
+from app.ui.state.analysis import SINGLE
 from app.ui.state.actions import Finish, describe
 from app.ui.state.files import USER_ERRORS
 from app.ui.state.ui_state import MeshInfo, UiState

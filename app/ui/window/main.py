@@ -17,7 +17,7 @@ from app.render.context import ContextError
 from app.render.current import release_headless_current
 from app.scene.model import Scene
 from app.ui.lab.kept import kept_text, read_kept, restored, write_kept
-from app.ui.lab.state import LabState
+from app.ui.state.lab import LabState
 from app.ui.state.actions import with_presets
 from app.ui.state.paths import lab_text_path, session_path, settings_path
 from app.ui.state.session import Autosaver, load_session

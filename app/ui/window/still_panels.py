@@ -26,7 +26,7 @@ from __future__ import annotations
 from dataclasses import fields
 
 from app.scene.model import Camera, Scene
-from app.ui.analysis.state import SINGLE
+from app.ui.state.analysis import SINGLE
 from app.ui.state.ui_state import UiState
 
 # The fields read field by field: a dataclasses.replace of the whole state

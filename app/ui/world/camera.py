@@ -8,7 +8,7 @@ import numpy as np
 
 from app.scene.model import Camera, Scene
 from app.ui.world.geometry import world_scene
-from app.ui.world.state import WorldState
+from app.ui.state.world import WorldState
 
 FOV_DEG = 40.0
 MARGIN = 1.05         # the framed sphere, × this

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from app.ui.state.ui_state import UiState
 from app.ui.view.draw import View3D
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 from app.ui.world.draw import WorldRenderer
 from app.ui.world.panel import view_gizmo, view_gizmo_drawn, world_window
 from app.ui.world.widgets import ImguiWorldWidgets, gizmo

@@ -16,7 +16,7 @@ from app.scene.model import Scene
 from app.ui.view.draw import View3D
 from app.ui.world.camera import world_camera
 from app.ui.world.geometry import Lines, world_lines, world_scene
-from app.ui.world.state import WorldState
+from app.ui.state.world import WorldState
 
 HIDDEN_STRENGTH = 0.35
 

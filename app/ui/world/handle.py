@@ -12,7 +12,7 @@ import numpy as np
 from app.model.transforms import view_matrix
 from app.scene.model import Light, Scene
 from app.ui.world.geometry import axis_frame, scene_unit, world_light
-from app.ui.world.state import MOVE
+from app.ui.state.world import MOVE
 
 DIRECTIONAL_HANDLE = 8.0  # units from the target, against the light's travel
 

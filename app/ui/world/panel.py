@@ -10,13 +10,13 @@ import numpy as np
 
 from app.model.probe_arrows import eye_to_pixel
 from app.model.transforms import projection_matrix, view_matrix
-from app.ui.analysis.state import SINGLE
+from app.ui.state.analysis import SINGLE
 from app.ui.state.ui_state import UiState
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 from app.ui.world.camera import orbited, world_camera, zoomed
 from app.ui.world.geometry import PROBE_ARROW, probe_lines, scene_unit
 from app.ui.world.handle import handle_matrix, light_from_handle, moves_position, with_light
-from app.ui.world.state import MOVE, TURN
+from app.ui.state.world import MOVE, TURN
 
 TITLE = "World view"
 MARGIN = 8.0
@@ -109,4 +109,11 @@ def view_gizmo(state: UiState, ui, layout: Layout) -> UiState:
     state = light_gizmo(state, ui, "view", view_matrix(camera), projection_matrix(camera, width, height),
                         layout.view_rect)
     ui.end_overlay()
+    return state
+
+
+def world_menu_item(state: UiState, ui) -> UiState:
+    """View menu: World view, checked while open."""
+    if ui.menu_item("World view", selected=state.world.show):
+        state = state.with_(world=state.world.with_(show=not state.world.show))
     return state

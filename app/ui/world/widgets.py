@@ -10,8 +10,8 @@ import numpy as np
 from imgui_bundle import imgui, imguizmo
 
 from app.render.uniforms import column_major
-from app.ui.analysis.plots import AnalysisWidgets, ImguiAnalysisWidgets
-from app.ui.world.state import MOVE
+from app.ui.plots import AnalysisWidgets, ImguiAnalysisWidgets
+from app.ui.state.world import MOVE
 
 gizmo = imguizmo.im_guizmo
 MIN_PICTURE = 64.0

@@ -1,4 +1,4 @@
-"""The shader lab as plain data, and what an edit, a compile and Reset do to
+"""The code view's and the shader lab's state. The lab as plain data, and what an edit, a compile and Reset do to
 it. The editor's text is `text`; `good` is the last text that compiled,
 the one drawing (None: the exact function draws). An edit waits DEBOUNCE_S
 of quiet before it is compiled, so typing does not compile every key."""
@@ -21,6 +21,15 @@ def exact_lighting() -> str:
     """The exact lighting function, app/shaders/phong.glsl (read once: panels compare with it every frame)."""
     from app.render.programs import LIGHTING_INCLUDE, shader_source
     return shader_source(LIGHTING_INCLUDE)
+
+
+@dataclass(frozen=True)
+class CodeState:
+    """The code view: whether it is shown."""
+    show: bool = False
+
+    def with_(self, **changes) -> "CodeState":
+        return replace(self, **changes)
 
 
 @dataclass(frozen=True)

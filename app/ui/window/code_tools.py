@@ -8,7 +8,7 @@ from app.ui.lab.host import LabHost
 from app.ui.lab.window import LabWindow
 from app.ui.state.ui_state import UiState
 from app.ui.view.draw import View3D
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 
 
 class CodeTools:

@@ -11,6 +11,10 @@ from app.analysis.error_stats import ErrorStats
 from app.model.probe import Probe
 from app.scene.model import MISTAKES, SHADING_MODES, Scene
 
+# What the compare and error views set side by side (app.ui.analysis.contrast).
+SHADING, MISTAKE, OPTION = "shading", "mistake", "option"
+CONTRASTS = (SHADING, MISTAKE, OPTION)
+
 SINGLE, COMPARE, ERROR = "single", "compare", "error"
 VIEW_MODES = (SINGLE, COMPARE, ERROR)
 VIEW_LABELS = {SINGLE: "Single", COMPARE: "Compare", ERROR: "Error"}
@@ -40,7 +44,7 @@ class AnalysisState:
     probe: Probe | None = field(default=None, compare=False)   # found at probe_at (None: background)
     probed: Scene | None = field(default=None, compare=False)  # the scene probed (a contrast pane's own)
     error: ErrorStats | None = None                      # of the error view's last picture
-    contrast: str = "shading"                            # app.ui.analysis.contrast.CONTRASTS
+    contrast: str = SHADING                              # one of CONTRASTS
     contrast_mistake: str = MISTAKES[0]                  # "correct | this mistake"
     contrast_option: str = "specular"                    # "lecture | this option"
 

@@ -1,0 +1,68 @@
+"""The features' sockets in the base: what a feature (a folder of app/ui beside
+state/, such as analysis or lab) hands the window, so that nothing in the base
+imports a feature. A feature's state is plain data in app.ui.state (UiState
+holds it); the rest it registers here as a Feature: handlers for its Request
+kinds (run by app.ui.state.actions.run_requests), commands (run_command's
+names its keys and menu items run), its View-menu items and a window drawn
+each frame. app.ui.window.features, the one composition root, registers them
+all before the window opens."""
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from app.ui.layout import Layout
+    from app.ui.state.ui_state import Request, UiState
+    from app.ui.widgets import Widgets
+
+Handler = Callable[["UiState", "Request", Any], "UiState"]   # (state, request, host) -> state
+Command = Callable[["UiState", str], "UiState"]                # (state, command name) -> state
+MenuItems = Callable[["UiState", "Widgets"], "UiState"]
+Window = Callable[["UiState", "Widgets", "Layout"], "UiState"]
+
+
+@dataclass(frozen=True)
+class Feature:
+    name: str
+    handlers: Mapping[str, Handler] = field(default_factory=dict)   # Request kind -> handler
+    commands: Mapping[str, Command] = field(default_factory=dict)   # command name -> what it does
+    menu: MenuItems | None = None         # its items in the View menu
+    menu_separator: bool = False          # a line in the View menu before its items
+    window: Window | None = None          # drawn each frame after the status line, before the popups
+
+
+_registered: list[Feature] = []
+
+
+def register(*features: Feature) -> None:
+    """Add features in the order their menu items and windows appear; one
+    registered again under its name replaces the earlier (a re-import)."""
+    for feature in features:
+        names = [known.name for known in _registered]
+        if feature.name in names:
+            _registered[names.index(feature.name)] = feature
+        else:
+            _registered.append(feature)
+        clashes = [kind for other in _registered if other.name != feature.name
+                   for kind in (*other.handlers, *other.commands) if kind in (*feature.handlers, *feature.commands)]
+        if clashes:
+            raise ValueError(f"feature {feature.name!r}: {', '.join(clashes)} already belong to another feature")
+
+
+def registered() -> tuple[Feature, ...]:
+    return tuple(_registered)
+
+
+def handlers() -> dict[str, Handler]:
+    """Every feature's Request handlers, by kind."""
+    return {kind: handler for feature in _registered for kind, handler in feature.handlers.items()}
+
+
+def command(name: str) -> Command | None:
+    """The feature command called `name`, if a feature has one."""
+    for feature in _registered:
+        if name in feature.commands:
+            return feature.commands[name]
+    return None

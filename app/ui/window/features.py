@@ -1,0 +1,35 @@
+"""The composition root: every feature of app/ui, registered with the base
+(app.ui.state.features) in the order their View-menu items and windows
+appear. The only module that imports every feature; no feature imports it.
+A new feature adds its one Feature(...) here."""
+from __future__ import annotations
+
+from app.ui.analysis.commands import analysis_menu_items, run_analysis_command
+from app.ui.analysis.window import analysis_windows
+from app.ui.code.commands import code_menu_items
+from app.ui.export.actions import export_glsl_to
+from app.ui.lab.files import LAB_HANDLERS
+from app.ui.state.features import Feature, register
+from app.ui.state.sweep import SAVE_SHEET
+from app.ui.state.ui_state import EXPORT_GLSL, FRAME_MESH, RESET_CAMERA
+from app.ui.sweep.panel import sweep_menu_item
+from app.ui.view.camera import recamera
+from app.ui.world.panel import world_menu_item
+
+
+def _hand_to_sweep_window(state, request, host):
+    """The sheet's pictures are the Sweep window's (app.ui.sweep.controller): its next frame writes it."""
+    return state.with_(requests=(*state.requests, request))
+
+
+FEATURES = (
+    Feature("view", handlers={RESET_CAMERA: recamera, FRAME_MESH: recamera}),
+    Feature("analysis", commands={"view_mode": run_analysis_command, "probe_tool": run_analysis_command},
+            menu=analysis_menu_items, menu_separator=True, window=analysis_windows),
+    Feature("world", menu=world_menu_item, menu_separator=True),
+    Feature("sweep", handlers={SAVE_SHEET: _hand_to_sweep_window}, menu=sweep_menu_item),
+    Feature("code", menu=code_menu_items),      # the Code view and Shader lab items
+    Feature("lab", handlers=LAB_HANDLERS),
+    Feature("export", handlers={EXPORT_GLSL: export_glsl_to}),
+)
+register(*FEATURES)
