@@ -8,7 +8,19 @@ Scripting API:
 """
 from __future__ import annotations
 
+from app.scene.model import Scene as _Scene
+
 __all__ = ["load_scene", "render_image", "HeadlessRenderer", "Scene"]
+
+
+def _scene_png(scene: _Scene) -> bytes:
+    """How Jupyter shows a Scene: a small picture of it, rendered headless."""
+    from app.preview import preview_png  # GL only once a notebook asks
+    return preview_png(scene)
+
+
+# Attached here, above both: app.scene imports nothing of app.render (Scene._repr_png_).
+_Scene._repr_png_ = _scene_png
 
 
 def __getattr__(name: str):

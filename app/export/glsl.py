@@ -19,6 +19,7 @@ from pathlib import Path
 from app.export.constants import bake_uniforms
 from app.export.folder import replace_files
 from app.export.preprocess import inline_includes, resolve_conditionals
+from app.export.readme import readme_text
 from app.mesh.load import load_mesh
 from app.mesh.model import PreparedMesh
 from app.render.frame import FrameMatrices, background_defines, frame_uniforms
@@ -104,9 +105,8 @@ def export_glsl(scene: Scene, out_dir: str | os.PathLike, mesh: PreparedMesh | N
     missing), whole or not at all (app.export.folder): every text is built,
     then written beside the folder, then moved in; an earlier export's file
     this one does not write (mesh.geom) is removed."""
-    from app.export.readme import readme_text
     mesh = mesh if mesh is not None else load_scene_mesh(scene)
     files = stage_sources(scene, mesh)
-    files[README] = readme_text(scene, mesh, files)
+    files[README] = readme_text(scene, mesh, files, frame_values(scene, mesh)[0])
     replace_files(out_dir, files, EXPORT_FILES)
     return [Path(out_dir) / name for name in files]

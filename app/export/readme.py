@@ -7,7 +7,7 @@ import re
 import numpy as np
 
 from app.mesh.model import PreparedMesh
-from app.render.frame import clear_colour, cull_mode
+from app.render.frame import FrameMatrices, clear_colour, cull_mode
 from app.scene.model import Scene
 
 _MATRIX_DOCS = (
@@ -85,10 +85,9 @@ def _clear(scene: Scene) -> str:
     return f"the background {colour} (linear RGB)"
 
 
-def readme_text(scene: Scene, mesh: PreparedMesh, files: dict[str, str]) -> str:
-    """The README for this scene's export (files: the stages written beside it, by name)."""
-    from app.export.glsl import frame_values
-    matrices, _ = frame_values(scene, mesh)
+def readme_text(scene: Scene, mesh: PreparedMesh, files: dict[str, str], matrices: FrameMatrices) -> str:
+    """The README for this scene's export (files: the stages written beside it, by name; matrices:
+    the frame's, app.export.glsl.frame_values)."""
     cull = cull_mode(scene, mesh, matrices)
     lights = ", ".join(f"{l.type} ({l.space} space)" for l in scene.lights)
     lines = [

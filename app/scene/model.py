@@ -125,7 +125,4 @@ class Scene:
         """A copy with some fields replaced (dataclasses.replace, shorter)."""
         return replace(self, **changes)
 
-    def _repr_png_(self) -> bytes:
-        """How Jupyter shows a Scene: a small picture of it, rendered headless."""
-        from app.preview import preview_png  # rendering sits above this plain-data module
-        return preview_png(self)
+    # _repr_png_ (how Jupyter shows a Scene) is attached by app/__init__.py: rendering sits above this module.
