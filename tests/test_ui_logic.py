@@ -232,3 +232,38 @@ def test_overlay_draws_the_cone_edge_and_timer_reports(gl_context):
     assert (marked[changed] == np.round(np.array([1.0, 0.85, 0.2]) * 255)).all(axis=1).mean() > 0.9
     assert timer.ms("scene") is not None and timer.ms("scene") >= 0.0
     gl_context.enable_only(0)
+
+
+def test_partial_redraw_writes_the_last_and_new_drawings_box_only_in_a_frame_without_imgui():
+    from app.ui.window.partial_redraw import PartialRedraw
+    redraw = PartialRedraw()
+    redraw.view_only, redraw.window_box = True, (0, 0, 10, 10)
+    redraw.picture_drawn((20, 20, 5, 5))
+    assert redraw.must_show(drawn=True, kept=True, imgui_over_view=False)
+    assert redraw.damage == (0, 0, 25, 25)          # by hand: the box holding both
+    assert redraw.shown_box((100, 50, 200, 100)) == (100, 50, 25, 25)
+    redraw.shown()
+    assert redraw.window_box == (20, 20, 5, 5)
+    assert not redraw.must_show(drawn=False, kept=True, imgui_over_view=False)   # nothing changed
+    assert redraw.damage == (0, 0, 0, 0)
+    redraw.view_only = False                        # ImGui drawn too: the whole view
+    assert redraw.must_show(drawn=False, kept=True, imgui_over_view=True) and redraw.damage is None
+    assert redraw.shown_box((100, 50, 200, 100)) == (100, 50, 200, 100)
+
+
+def test_persistence_saves_scene_settings_and_lab_text_and_reports_a_failure(tmp_path):
+    from app.ui.state.ui_state import UiState
+    from app.ui.window.persistence import Persistence
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    texts = []
+    persistence = Persistence(Autosaver(tmp_path / "session.json"),
+                              Autosaver(blocker / "settings.json", write=lambda value, path: path.write_text("")),
+                              Autosaver(tmp_path / "lab.glsl", write=lambda value, path: texts.append(value)))
+    scene = Scene(shading="gouraud")
+    state = persistence.save(UiState(scene=scene).with_(lab=UiState(scene=scene).lab.with_(text="x")), None)
+    assert load_session(tmp_path / "session.json")[0] == scene
+    assert texts == ["x"]
+    assert state.status.error and "could not save" in state.status.text
+    placed = Persistence.window_placed(state, (800, 600), (10, 20))
+    assert (placed.settings.window_size, placed.settings.window_position) == ((800, 600), (10, 20))

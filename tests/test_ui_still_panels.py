@@ -198,7 +198,7 @@ def test_a_long_drag_with_markers_in_view_leaves_nothing_behind(tmp):
             if step == 2:
                 config.on_mouse_drag_event(*pointer, 0.0, -40.0)  # and up
             shown = screen_after_frame(config)
-            boxes.append(config._damage)
+            boxes.append(config.redraw.damage)
         assert config.gui.frames_left_out == left_out + 6
         width, height = config.layout.viewport()[2:]
         assert all(box is not None and 0 < box[2] * box[3] < width * height for box in boxes), boxes

@@ -26,15 +26,15 @@ from app.ui.window.imgui_window import ImguiWindow
 from app.ui.view.input import MouseDrag, scroll
 from app.ui.layout import Layout
 from app.ui.plots import ImguiAnalysisWidgets, PlotContext
-from app.ui.lab.kept import kept_text
 from app.ui.state.session import Autosaver
 from app.ui.state.keys import key_command
 from app.ui.state.ui_state import OPEN, FrameStats, UiState
 from app.ui.window.style import apply_style
 from app.ui.window.ui_layer import UiLayer
+from app.ui.window.partial_redraw import PartialRedraw
+from app.ui.window.persistence import Persistence
 from app.ui.window.present import CopyPresenter
 from app.ui.window.still_panels import StillPanels, panels_read_camera
-from app.render.screen_box import EMPTY, union
 from app.ui.state.analysis import SINGLE
 from app.ui.view.draw import View3D, view_key
 
@@ -106,14 +106,9 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.sweeps = SweepController(self.ctx, self.gui.renderer)
         self.world = WorldController(self.view, self.gui.renderer)
         self.pointer = (0.0, 0.0)
-        self._view_only = False     # this frame drew the view alone: only its box goes on screen
-        # Boxes (app.render.screen_box, view pixels; None: anywhere) outside
-        # which the view's picture, the window's copy of it and this frame's
-        # copy hold only the background.
-        self._picture_box = self._window_box = self._damage = None
+        self.redraw = PartialRedraw()  # which boxes a frame without ImGui writes (software GL)
         self._pending_press = None  # (button, ctrl, shift) of a press the gizmo may take, decided next frame
-        self.session, self.settings_saver = self.startup.session, self.startup.settings
-        self.lab_saver = self.startup.lab
+        self.persistence = Persistence(self.startup.session, self.startup.settings, self.startup.lab)
         self.layout = self._layout(self.startup.state.settings.side_width)
         self.state = self._with_mesh(self.startup.state)
         self.last_activity = time.perf_counter()
@@ -163,8 +158,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     # -- one frame ------------------------------------------------------------
 
     def on_render(self, time_s: float, frame_time: float) -> None:
-        self._view_only = self._panels_may_wait()
-        if self._view_only:
+        self.redraw.view_only = self._panels_may_wait()
+        if self.redraw.view_only:
             self._view_only_frame(frame_time)
             return
         self.still.building()
@@ -197,7 +192,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             if self.presenter is not None:  # only a kept buffer lets a frame leave ImGui out
                 self.still.built(before, self.state, self.gui.layer.unchanged)
             if self.gui.layer.over_view:
-                self._window_box = None  # the window's view holds ImGui's pixels too
+                self.redraw.window_holds_anything()  # the window's view holds ImGui's pixels too
         self._finish_frame()
 
     def _panels_may_wait(self) -> bool:
@@ -229,7 +224,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
                 self._present_scene()
             else:
                 self.state = self.analysis.draw(self.state, self.wnd.fbo, self.layout)
-                self._window_box = None
+                self.redraw.window_holds_anything()
         except USER_ERRORS as exc:  # e.g. the mesh file vanished while dropped from the GPU
             self.state = self._with_mesh(self.state.with_(scene=replace(self.state.scene, mesh=MeshSpec())))
             self.state = self.state.report(describe(exc), True)
@@ -259,17 +254,10 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         drawn = self._update_picture(self.state, self._view_key(self.state, viewport))
         if drawn:
             # The probe, the panes and the gizmo draw more than scene_box holds.
-            self._picture_box = None if panels_read_camera(self.state) else self.view.last_scene_box()
-        self._damage = EMPTY
-        # Into a kept buffer only when the picture changed, or when ImGui drew over it last frame.
-        if drawn or not self.gui.screen_kept or self.gui.layer.over_view:
-            # In a frame without ImGui only the boxes of the last picture's
-            # drawing and this one's can differ: the rest is background in both.
-            # (Such a frame has a kept buffer, and follows a built frame that
-            # drew nothing over the view: _panels_may_wait, StillPanels.built.)
-            self._damage = union(self._window_box, self._picture_box) if self._view_only else None
-            self.view.show(self.wnd.fbo, viewport, self._damage)
-            self._window_box = self._picture_box
+            self.redraw.picture_drawn(None if panels_read_camera(self.state) else self.view.last_scene_box())
+        if self.redraw.must_show(drawn, self.gui.screen_kept, self.gui.layer.over_view):
+            self.view.show(self.wnd.fbo, viewport, self.redraw.damage)
+            self.redraw.shown()
         self.gui.view_viewport = viewport
 
     def present(self) -> None:
@@ -278,16 +266,9 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.wnd.swap_buffers()
             return
         # A frame that drew only the view shows only what it wrote of the view.
-        self.presenter.present(self.wnd.buffer_size, self._shown_box() if self._view_only else None)
+        box = self.redraw.shown_box(self.layout.viewport()) if self.redraw.view_only else None
+        self.presenter.present(self.wnd.buffer_size, box)
         self.gui.screen_kept = True
-
-    def _shown_box(self) -> tuple:
-        """The window's box (GL pixels) a frame without ImGui wrote into."""
-        x, y, w, h = viewport = self.layout.viewport()
-        if self._damage is None:
-            return viewport
-        bx, by, bw, bh = self._damage
-        return (x + bx, y + by, bw, bh)
 
     def _capture(self, before_ui: bool) -> None:
         """Write a pending screenshot read from the window, when due."""
@@ -315,22 +296,11 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def _persist(self, now: float | None = None) -> None:
         """Autosave the scene, the settings and the lab's text when changed
         (every few seconds; now=None: at once)."""
-        kept = ((self.session, self.state.scene), (self.settings_saver, self.state.settings),
-                (self.lab_saver, kept_text(self.state.lab)))
-        for saver, value in kept:
-            error = saver.maybe_save(value, now) if now is not None else saver.flush(value)
-            if error:
-                self.state = self.state.report(error, True)
-
-    def _remember_window(self) -> None:
-        """The window's size and place, for the next start."""
-        placed = replace(self.state.settings, window_size=tuple(self.wnd.size),
-                         window_position=tuple(self.wnd.position))
-        self.state = self.state.with_(settings=placed)
+        self.state = self.persistence.save(self.state, now)
 
     def shutdown(self) -> None:
         """Save the session and settings (with the window's size and place), release GL objects."""
-        self._remember_window()
+        self.state = Persistence.window_placed(self.state, self.wnd.size, self.wnd.position)
         self._persist(None)
         self.host.cancel_loading()
         self.sweeps.release()

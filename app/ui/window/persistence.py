@@ -1,0 +1,29 @@
+"""What the window keeps between runs: the scene (the session), the settings
+and the shader lab's text, each autosaved every few seconds when changed and
+at once on closing, with the window's size and place."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+from app.ui.lab.kept import kept_text
+from app.ui.state.session import Autosaver
+from app.ui.state.ui_state import UiState
+
+
+class Persistence:
+    def __init__(self, session: Autosaver, settings: Autosaver, lab: Autosaver):
+        self.session, self.settings, self.lab = session, settings, lab
+
+    def save(self, state: UiState, now: float | None = None) -> UiState:
+        """Save what changed (now=None: at once); a failure is a red status line."""
+        kept = ((self.session, state.scene), (self.settings, state.settings), (self.lab, kept_text(state.lab)))
+        for saver, value in kept:
+            error = saver.maybe_save(value, now) if now is not None else saver.flush(value)
+            if error:
+                state = state.report(error, True)
+        return state
+
+    @staticmethod
+    def window_placed(state: UiState, size: tuple, position: tuple) -> UiState:
+        """`state` remembering the window's size and place, for the next start."""
+        return state.with_(settings=replace(state.settings, window_size=tuple(size), window_position=tuple(position)))
