@@ -11,7 +11,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from app.analysis.error_stats import error_stats
+from app.accuracy.error_stats import error_stats
 from app.mesh.load import load_mesh
 from app.model.output import bayer_matrix, srgb_encode
 from app.model.probe import probe_pixel

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from app.analysis.curves import (attenuation_curve, attenuation_range, lobe_curve, probe_marks,
+from app.model.curves import (attenuation_curve, attenuation_range, lobe_curve, probe_marks,
                                  spot_angles, spot_curve)
 from app.mesh.load import load_mesh
 from app.model.lighting import lights_in_eye_space, surface_terms

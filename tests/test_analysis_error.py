@@ -12,12 +12,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from app.analysis.error_stats import (UNCOVERED, error_levels, error_stats, full_scale, heat_colours,
-                                      heat_lut, legend_ticks, lut_index)
+from app.accuracy.error_stats import error_levels, error_stats
+from app.accuracy.heat_map import (UNCOVERED, full_scale, heat_colours, heat_lut, legend_ticks,
+                                   lut_index)
 import time
 from pathlib import Path
 
-from app.analysis.reference import SPHERE_REFERENCE_LEVEL, reference_scene
+from app.accuracy.reference import SPHERE_REFERENCE_LEVEL, reference_scene
 from app.render.error_map import ErrorMap
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget

@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.analysis.curves import lobe_curve, spot_curve
-from app.analysis.error_stats import ErrorStats
+from app.model.curves import lobe_curve, spot_curve
+from app.accuracy.error_stats import ErrorStats
 from app.mesh.load import load_mesh
 from app.model.probe import probe_pixel
 from app.scene.model import Camera, Light, Material, MeshSpec, Scene

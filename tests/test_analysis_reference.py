@@ -1,4 +1,4 @@
-"""The error view's reference (app.analysis.reference, app.mesh.finer): which
+"""The error view's reference (app.accuracy.reference, app.mesh.finer): which
 finer surface each mesh is measured against, in every shading mode, and
 that it lies exactly in the coarse mesh's frame."""
 from __future__ import annotations
@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from app.analysis.reference import (coarse_spec, is_reference, reference_scene, reference_spec,
+from app.accuracy.reference import (coarse_spec, is_reference, reference_scene, reference_spec,
                                     reference_words)
 from app.mesh.finer import finer_mesh
 from app.mesh.load import load_mesh

@@ -110,7 +110,7 @@ def test_compare_panes_are_the_render_commands_pictures(tmp):
 
 @window_test
 def test_error_view_measures_and_recomputes_only_on_change(tmp):
-    from app.analysis.error_stats import UNCOVERED
+    from app.accuracy.heat_map import UNCOVERED
     from app.ui.state.analysis import ERROR
 
     config = open_explorer()

@@ -1,5 +1,5 @@
 """The error view on the GPU: the scene drawn in its own shading mode and
-as its reference (app.analysis.reference: per fragment on the mesh's finer
+as its reference (app.accuracy.reference: per fragment on the mesh's finer
 surface, built once by app.render.reference_meshes) into texture targets, the heat map
 of their difference drawn by app/shaders/error_map.glsl, and the numbers
 (RMSE, max) from the same two pictures read back once.
@@ -12,8 +12,9 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from app.analysis.error_stats import UNCOVERED, ErrorStats, error_stats, heat_lut
-from app.analysis.reference import is_reference, reference_scene
+from app.accuracy.error_stats import ErrorStats, error_stats
+from app.accuracy.heat_map import UNCOVERED, heat_lut
+from app.accuracy.reference import is_reference, reference_scene
 from app.render.reference_meshes import ReferenceMeshes
 from app.render.renderer import Renderer
 from app.render.texture_target import TextureTarget

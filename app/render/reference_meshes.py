@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections import OrderedDict
 from concurrent.futures import Future, ThreadPoolExecutor
 
-from app.analysis.reference import coarse_spec
+from app.accuracy.reference import coarse_spec
 from app.mesh.errors import MeshError
 from app.mesh.finer import finer_mesh
 from app.mesh.model import PreparedMesh

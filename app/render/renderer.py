@@ -7,7 +7,7 @@ from collections.abc import Callable
 
 import moderngl
 
-from app.analysis.reference import coarse_spec
+from app.accuracy.reference import coarse_spec
 from app.mesh.errors import MeshError
 from app.mesh.load import load_mesh
 from app.mesh.model import PreparedMesh

@@ -9,7 +9,7 @@ from typing import Protocol
 import numpy as np
 from imgui_bundle import imgui, implot
 
-from app.analysis.curves import Curve
+from app.model.curves import Curve
 from app.ui.widgets import ImguiWidgets, Widgets
 
 PLOT_HEIGHT = 125.0

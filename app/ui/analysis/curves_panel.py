@@ -1,12 +1,12 @@
 """Plots panel: the selected light's attenuation against distance, its spot
 factor against the angle θ off the axis, and the material's specular lobe
 against the angle φ between R and V, each with the probed point marked.
-The arrays come from app.analysis.curves; drawing is the widgets' job."""
+The arrays come from app.model.curves; drawing is the widgets' job."""
 from __future__ import annotations
 
 import numpy as np
 
-from app.analysis.curves import (attenuation_curve, attenuation_range, lobe_curve, probe_marks,
+from app.model.curves import (attenuation_curve, attenuation_range, lobe_curve, probe_marks,
                                  spot_curve)
 from app.model.lighting import lights_in_eye_space
 from app.model.transforms import view_matrix

@@ -10,7 +10,7 @@ from dataclasses import replace
 
 import moderngl
 
-from app.analysis.error_stats import full_scale
+from app.accuracy.heat_map import full_scale
 from app.model.probe import probe_pixel
 from app.model.transforms import projection_matrix
 from app.render.error_map import ErrorMap

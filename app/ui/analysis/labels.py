@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.analysis.error_stats import full_scale, heat_lut, legend_ticks
-from app.analysis.reference import reference_words
+from app.accuracy.heat_map import full_scale, heat_lut, legend_ticks
+from app.accuracy.reference import reference_words
 from app.model.transforms import projection_matrix
 from app.model.probe_arrows import arrow_length, eye_to_pixel, probe_arrows
 from app.ui.analysis.contrast_rows import difference_title, side_labels

@@ -3,8 +3,9 @@ layout (side by side, or a wipe between two modes), and the error view's
 numbers and colour-map scale."""
 from __future__ import annotations
 
-from app.analysis.error_stats import SCALES, ErrorStats
-from app.analysis.reference import reference_words
+from app.accuracy.error_stats import ErrorStats
+from app.accuracy.heat_map import SCALES
+from app.accuracy.reference import reference_words
 from app.scene.model import SHADING_MODES
 from app.ui.analysis.contrast import SHADING
 from app.ui.analysis.contrast_rows import contrast_rows, difference_title
@@ -50,7 +51,7 @@ def compare_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> Analys
 
 
 def reference_text(scene, triangles: int | None = None) -> str:
-    """What the error map measures against (app.analysis.reference), in words."""
+    """What the error map measures against (app.accuracy.reference), in words."""
     mode = SHADING_LABELS[scene.shading]
     return (f"|{mode} - Phong (per fragment) on the finer surface|, largest channel. "
             f"Reference: {reference_words(scene.mesh, triangles)}.")

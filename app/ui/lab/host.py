@@ -8,7 +8,7 @@ import time
 
 import moderngl
 
-from app.analysis.error_stats import full_scale
+from app.accuracy.heat_map import full_scale
 from app.render.error_map import ErrorMap
 from app.render.lab import CompileMessage, LightingLab
 from app.render.renderer import Renderer

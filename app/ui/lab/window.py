@@ -9,7 +9,7 @@ import time
 from imgui_bundle import imgui
 from imgui_bundle.imgui_color_text_edit import TextEditor
 
-from app.analysis.error_stats import full_scale, legend_ticks
+from app.accuracy.heat_map import full_scale, legend_ticks
 from app.render.lab import CompileMessage
 from app.ui.plots import ImguiAnalysisWidgets
 from app.ui.code.editor import glsl_editor

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from app.analysis.error_stats import ErrorStats
+from app.accuracy.error_stats import ErrorStats
 from app.model.probe import Probe
 from app.scene.model import MISTAKES, SHADING_MODES, Scene
 
@@ -37,7 +37,7 @@ class AnalysisState:
     compare_layout: str = SIDE_BY_SIDE
     wipe_modes: tuple[str, str] = ("gouraud", "phong")   # left of the divider, right of it
     wipe_split: float = 0.5                              # divider, fraction of the view's width
-    error_scale: str = "auto"                            # app.analysis.error_stats.SCALES
+    error_scale: str = "auto"                            # app.accuracy.error_stats.SCALES
     probe_tool: bool = False                             # left click probes instead of orbiting
     show_window: bool = False                            # the Analysis window (probe numbers, plots)
     probe_at: ProbeTarget | None = None

@@ -8,7 +8,7 @@ import functools
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
-from app.analysis.error_stats import ErrorStats
+from app.accuracy.error_stats import ErrorStats
 
 if TYPE_CHECKING:  # UiState holds this: importing it must not load moderngl (panels are tested without GL)
     from app.render.lab import CompileMessage

@@ -1,16 +1,14 @@
-"""How far a shading mode's picture is from the per-fragment reference, in
-8-bit levels: the per-pixel error (largest channel difference), RMSE and max
-over the pixels the mesh covers in both pictures, and the heat colour map.
-
-The GPU heat map (app/shaders/error_map.glsl) does the same integer
-arithmetic as `heat_colours`, so the two agree exactly."""
+"""The error view's heat map: each error level's colour, dark for none, from
+0 to a full scale (a fixed number of levels or the picture's own max), and
+the legend's ticks. The GPU heat map (app/shaders/error_map.glsl) does the
+same integer arithmetic as `heat_colours`, so the two agree exactly."""
 from __future__ import annotations
-
-from dataclasses import dataclass
 
 import functools
 
 import numpy as np
+
+from app.accuracy.error_stats import ErrorStats
 
 LEVELS = 255
 # Colour-map stops (position, RGB 0-255), an approximation of matplotlib's
@@ -19,30 +17,6 @@ HEAT_STOPS = ((0.0, (0, 0, 4)), (0.14, (40, 11, 84)), (0.29, (101, 21, 110)), (0
               (0.57, (212, 72, 66)), (0.71, (245, 125, 21)), (0.86, (250, 193, 39)), (1.0, (252, 255, 164)))
 UNCOVERED = (48, 48, 52)   # pixels where either picture shows background
 SCALES = ("auto", "4", "16", "32", "64", "255")   # the heat map's full-scale choices, in levels
-
-
-@dataclass(frozen=True)
-class ErrorStats:
-    """Over the pixels covered in both pictures, all channels, 8-bit levels."""
-    rmse: float
-    max_level: int
-    covered: int       # pixels counted
-    pixels: int        # pixels in the picture
-
-
-def error_levels(current: np.ndarray, reference: np.ndarray) -> np.ndarray:
-    """|current − reference| per pixel, the largest channel, in levels (H×W int)."""
-    diff = np.abs(current.astype(np.int16) - reference.astype(np.int16))
-    return diff.max(axis=2).astype(np.int32)
-
-
-def error_stats(current: np.ndarray, reference: np.ndarray, covered: np.ndarray) -> ErrorStats:
-    """RMSE and max of |current − reference| over `covered` pixels (uint8 images)."""
-    diff = np.abs(current.astype(np.int16) - reference.astype(np.int16))[covered]
-    if diff.size == 0:
-        return ErrorStats(0.0, 0, 0, int(covered.size))
-    rmse = float(np.sqrt(np.mean(diff.astype(np.float64) ** 2)))
-    return ErrorStats(rmse, int(diff.max()), int(covered.sum()), int(covered.size))
 
 
 def full_scale(choice: str, stats: ErrorStats | None) -> int:

@@ -1,2 +1,0 @@
-"""Speed against error, in numpy: the curves the Plots panel draws and the
-error statistics of a shading mode against the per-fragment reference."""
