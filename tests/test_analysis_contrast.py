@@ -26,7 +26,7 @@ from app.ui.analysis.labels import view_overlay
 from app.ui.analysis.probe_panel import probe_panel
 from app.ui.state.analysis import COMPARE, ERROR, WIPE, ProbeTarget
 from app.ui.analysis.view_rows import view_mode_rows
-from app.ui.state.settings import Settings
+from app.ui.files.settings import Settings
 from app.ui.view.panes import view_panes
 from app.ui.layout import Layout
 from analysis_support import ScriptedAnalysisWidgets, analysis_state, analysis_views

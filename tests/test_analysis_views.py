@@ -15,7 +15,7 @@ from app.ui.state.analysis import COMPARE, ERROR, WIPE, ProbeTarget
 from app.ui.analysis.draw import pane_scene
 from app.ui.layout import Layout
 from app.ui.view.panes import view_panes
-from app.ui.state.settings import Settings
+from app.ui.files.settings import Settings
 from analysis_support import analysis_state, analysis_views
 
 LAYOUT = Layout(640.0, 360.0, 20.0, 22.0, side_width=190.0)

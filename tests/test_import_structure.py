@@ -1,6 +1,6 @@
 """Imports go one way (docs/gui.md): scene → mesh → model → render → ui; no
 module of app/ imports itself back through others; app/ui's folders form no
-cycle; the base of app/ui (state, widgets, layout, plots) imports no feature
+cycle; the base of app/ui (state, files, widgets, layout, plots) imports no feature
 and no feature imports the composition root (app/ui/window). The graph is read
 with ast from the files, imports inside functions included, those under
 `if TYPE_CHECKING:` left out (they never run). Each check is also fed a small
@@ -12,8 +12,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 LAYERS = ("scene", "mesh", "model", "render", "ui")        # lower to upper
-UI_BASE = ("state", "widgets", "layout", "plots")           # under app.ui
-UI_FEATURES = ("analysis", "code", "lab", "sweep", "world", "export", "view", "panels")
+UI_BASE = ("state", "files", "widgets", "layout", "plots")  # under app.ui
+UI_FEATURES = ("analysis", "code", "lab", "sweep", "world", "view", "panels")
 UI_ROOT = "window"                                          # the composition root's folder
 
 
@@ -188,7 +188,7 @@ def test_a_cycle_between_ui_folders_is_found():
 
 
 def test_a_base_to_feature_and_a_feature_to_root_arrow_are_found():
-    graph = {"app.ui.state.ui_state": {"app.ui.lab.state", "app.ui.state.settings"},
+    graph = {"app.ui.state.ui_state": {"app.ui.lab.state", "app.ui.files.settings"},
              "app.ui.layout": {"app.ui.widgets"},
              "app.ui.world.panel": {"app.ui.window.app", "app.ui.view.draw"}}
     assert wrong_way_in_ui(graph) == ["app.ui.state.ui_state -> app.ui.lab.state",

@@ -232,7 +232,7 @@ def test_the_views_box_follows_the_mesh_drawn_and_holds_it_weakly(gl_context):
     import weakref
 
     from app.scene.model import MeshSpec
-    from app.ui.state.settings import Settings
+    from app.ui.files.settings import Settings
     from app.ui.state.ui_state import UiState
     from app.ui.view.draw import View3D
 

@@ -17,7 +17,7 @@ from app.ui.state.actions import apply_mesh_change, preset_choices, run_requests
 from app.ui.window.dialogs import in_window_dialog, relisted
 from app.ui.panels.dialogs import confirm_panel, path_dialog_panel
 from app.ui.panels.material import material_panel
-from app.ui.state.settings import Settings
+from app.ui.files.settings import Settings
 from app.ui.state.ui_state import CANCEL_LOAD, LOAD_PRESET, OPEN, OPEN_MESH, SAVE_SCENE, SCREENSHOT, LoadProgress, MeshInfo, Request, UiState
 from ui_support import ScriptedWidgets
 
@@ -258,7 +258,7 @@ def write_preset(path, name, ambient, diffuse, specular, shininess):
 
 
 def test_a_preset_loaded_from_a_file_shows_its_name_also_after_a_restart(home):
-    from app.ui.state.paths import session_path
+    from app.ui.files.paths import session_path
     from app.ui.window.main import initial_state
 
     state, _ = initial_state(None, None, None)  # as the window starts

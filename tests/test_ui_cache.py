@@ -216,7 +216,7 @@ def test_the_error_view_waits_for_its_reference_then_draws_the_map(gl_context, m
     from app.scene.model import MeshSpec, Scene
     from app.ui.analysis.draw import AnalysisView
     from app.ui.state.analysis import ERROR
-    from app.ui.state.settings import Settings
+    from app.ui.files.settings import Settings
     from app.ui.state.ui_state import UiState
     from app.ui.view.draw import View3D
     from app.ui.layout import Layout

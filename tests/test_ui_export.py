@@ -15,7 +15,7 @@ from app.scene.model import Material, Scene
 from app.ui.panels.dialogs import confirm_panel
 from app.ui.panels.menu import menu_panel
 from app.ui.state.actions import run_requests
-from app.ui.state.settings import Settings
+from app.ui.files.settings import Settings
 from app.ui.state.ui_state import CHOOSE, EXPORT_GLSL, UiState
 from ui_support import (ScriptedWidgets, close_explorer, frames, need_xdotool, open_explorer, window_test,  # noqa: F401
                         x_click, xvfb_display)

@@ -15,8 +15,8 @@ from app.scene.io import scene_from_dict, scene_to_dict
 from app.scene.model import Camera, Light, Scene
 from app.ui.view import camera as orbit
 from app.ui.layout import Layout
-from app.ui.state.session import Autosaver, load_session
-from app.ui.state.settings import MAX_RECENT, Settings, add_recent, load_settings, save_settings
+from app.ui.files.session import Autosaver, load_session
+from app.ui.files.settings import MAX_RECENT, Settings, add_recent, load_settings, save_settings
 
 
 def distance(camera):
@@ -133,7 +133,7 @@ def test_settings_tolerate_bad_entries_and_keep_recent_short(tmp_path):
 
 
 def test_xdg_config_home_decides_the_folder(monkeypatch, tmp_path):
-    from app.ui.state.paths import config_dir, session_path
+    from app.ui.files.paths import config_dir, session_path
 
     monkeypatch.setenv("XDG_CONFIG_HOME", str(tmp_path))
     assert session_path() == tmp_path / "lighting-explorer" / "session.json"

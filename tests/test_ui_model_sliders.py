@@ -9,7 +9,7 @@ from app.scene.model import Light, MeshSpec, Scene
 from app.ui.panels.lights import light_panel
 from app.ui.panels.material import material_panel
 from app.ui.panels.model import model_panel
-from app.ui.state.settings import Settings
+from app.ui.files.settings import Settings
 from app.ui.state.ui_state import UiState
 from app.ui.view.draw import View3D
 from ui_support import ScriptedWidgets

@@ -15,7 +15,7 @@ from app.ui.panels.material import material_panel
 from app.ui.panels.mesh import mesh_panel
 from app.ui.panels.shading import shading_panel
 from app.ui.panels.view import view_panel
-from app.ui.state.settings import Settings
+from app.ui.files.settings import Settings
 from app.ui.state.ui_state import CHOOSE, LOAD_PRESET, SAVE_PRESET, SCREENSHOT, UiState
 from ui_support import ScriptedWidgets, Track
 

@@ -15,7 +15,7 @@ from imgui_bundle import imgui
 from app.scene.model import OPENGL1, Light, Scene
 from app.ui.panels.menu import menu_panel
 from app.ui.panels.status import status_panel
-from app.ui.state.settings import Settings
+from app.ui.files.settings import Settings
 from app.ui.state.ui_state import UiState
 from app.ui.view import camera as moves
 from app.ui.view.input import LEFT

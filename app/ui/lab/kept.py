@@ -9,7 +9,7 @@ from pathlib import Path
 from app.scene.jsonfile import write_atomic
 from app.ui.lab.files import read_lighting
 from app.ui.state.lab import LabState, exact_lighting
-from app.ui.state.session import set_aside
+from app.ui.files.session import set_aside
 
 
 def kept_text(lab: LabState) -> str | None:

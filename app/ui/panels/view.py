@@ -5,7 +5,7 @@ from dataclasses import replace
 
 from app.ui.analysis.view_rows import view_mode_rows
 from app.ui.analysis.probe_panel import probe_tool_rows
-from app.ui.state.settings import MSAA_CHOICES
+from app.ui.files.settings import MSAA_CHOICES
 from app.ui.state.keys import key_of
 from app.ui.state.ui_state import FRAME_MESH, RESET_CAMERA, UiState
 from app.ui.widgets import Widgets

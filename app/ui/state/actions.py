@@ -1,5 +1,5 @@
 """Carrying out the requests panels queue: opening, saving, screenshots,
-dialogs, camera framing. A bad file becomes a red status line and leaves the
+dialogs, the GLSL export. A bad file becomes a red status line and leaves the
 state as it was; nothing is replaced without the user's yes; every write is
 atomic (app.scene.jsonfile.write_atomic underneath)."""
 from __future__ import annotations
@@ -10,16 +10,18 @@ from pathlib import Path
 from collections.abc import Callable
 from typing import Protocol
 
+from app.export.glsl import EXPORT_FILES, export_glsl
 from app.scene.io import list_presets, save_preset, save_scene
 from app.scene.materials import load_preset_file
 from app.scene.errors import SceneError
 from app.scene.model import Material, MeshSpec
-from app.ui.state.files import USER_ERRORS, open_file
+from app.ui.files.opened import USER_ERRORS, open_file
 from app.ui.state import features
-from app.ui.state.paths import next_screenshot_path, user_presets_dir
-from app.ui.state.settings import add_recent
-from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, LOAD_PRESET, OPEN, OPEN_MESH, QUIT, SAVE_PRESET,
-                                   SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo, Request, UiState)
+from app.ui.files.paths import next_screenshot_path, user_presets_dir
+from app.ui.files.settings import add_recent
+from app.ui.state.ui_state import (CANCEL_LOAD, CHOOSE, EXPORT_GLSL, LOAD_PRESET, OPEN, OPEN_MESH, QUIT,
+                                   SAVE_PRESET, SAVE_SCENE, SCREENSHOT, SET_SCREENSHOT_DIR, Confirm, MeshInfo,
+                                   Request, UiState)
 
 
 Finish = Callable[[UiState, MeshInfo], UiState]
@@ -185,6 +187,28 @@ def load_preset(state: UiState, request: Request, host: Host) -> UiState:
     return state.with_(scene=replace(state.scene, material=material)).report(f"Material: {material.name}")
 
 
+# File → Export GLSL: the scene's program written by app.export.glsl into the chosen folder, asking
+# first before replacing files there, and whole or not at all (app.export.folder stages every file
+# and only then moves them in).
+def would_replace(folder: Path) -> list[str]:
+    """The files of an earlier export in `folder`: an export replaces each, or
+    removes it when this scene's program has no such file (a flat export's
+    mesh.geom under a Phong one)."""
+    return [name for name in EXPORT_FILES if (folder / name).exists()]
+
+
+def export_glsl_to(state: UiState, request: Request, host) -> UiState:
+    """OSError, SceneError, MeshError propagate to run_requests, which reports them in red."""
+    folder = Path(os.path.expanduser(request.path)).absolute()
+    # A file in the folder's place is refused by export_glsl (app.export.folder), as on the command line.
+    existing = would_replace(folder) if folder.is_dir() else []
+    if existing and not request.confirmed:
+        question = f"{folder} already holds {', '.join(existing)}. Replace them with the current program?"
+        return state.with_(confirm=Confirm(question, replace(request, path=str(folder), confirmed=True)))
+    names = [path.name for path in export_glsl(state.scene, folder)]
+    return state.report(f"Exported GLSL ({state.scene.shading}): {', '.join(names)} in {folder}")
+
+
 def screenshot(state: UiState, request: Request, host: Host) -> UiState:
     folder = Path(state.settings.screenshot_dir)
     folder.mkdir(parents=True, exist_ok=True)
@@ -206,8 +230,8 @@ HANDLERS = {
     OPEN: open_any, OPEN_MESH: open_mesh, SAVE_SCENE: save_scene_to, SAVE_PRESET: save_preset_to,
     LOAD_PRESET: load_preset, SCREENSHOT: screenshot, SET_SCREENSHOT_DIR: set_screenshot_dir,
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
-    CANCEL_LOAD: cancel_load, QUIT: quit_window,
-}  # and each feature's (app.ui.state.features): camera framing, export, the lab's files, the sweep's sheet
+    CANCEL_LOAD: cancel_load, QUIT: quit_window, EXPORT_GLSL: export_glsl_to,
+}  # and each feature's (app.ui.state.features): camera framing, the lab's files, the sweep's sheet
 
 
 def run_requests(state: UiState, host: Host) -> UiState:

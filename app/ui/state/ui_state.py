@@ -11,7 +11,7 @@ from app.ui.state.sweep import SweepState
 from app.ui.state.world import WorldState
 from app.ui.state.lab import CodeState, LabState
 from app.ui.state.highlight import HighlightOffer
-from app.ui.state.settings import Settings
+from app.ui.files.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
 # may replace an existing file.

@@ -20,13 +20,13 @@ from app.ui.world.controller import WorldController
 from app.ui.window import features  # noqa: F401  (registers every feature before the first frame)
 from app.ui.window.compose import bar_heights, draw_ui
 from app.ui.window.frame_clock import FrameClock
-from app.ui.state.files import USER_ERRORS
+from app.ui.files.opened import USER_ERRORS
 from app.ui.window.host import WindowHost
 from app.ui.window.imgui_window import ImguiWindow
 from app.ui.view.input import MouseDrag, scroll
 from app.ui.layout import Layout
 from app.ui.plots import ImguiAnalysisWidgets, PlotContext
-from app.ui.state.session import Autosaver
+from app.ui.files.session import Autosaver
 from app.ui.state.keys import key_command
 from app.ui.state.ui_state import OPEN, FrameStats, UiState
 from app.ui.window.style import apply_style

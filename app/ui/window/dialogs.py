@@ -10,8 +10,8 @@ from pathlib import Path
 
 from app.scene.materials import presets_dir
 from app.ui.lab.files import LOAD_LIGHTING, SAVE_LIGHTING, SUFFIX as LIGHTING_SUFFIX
-from app.ui.state.files import MESH_SUFFIXES, SCENE_SUFFIXES
-from app.ui.state.paths import user_presets_dir
+from app.ui.files.opened import MESH_SUFFIXES, SCENE_SUFFIXES
+from app.ui.files.paths import user_presets_dir
 from app.ui.state.ui_state import EXPORT_GLSL
 from app.ui.state.sweep import SAVE_SHEET
 from app.ui.state.ui_state import (LOAD_PRESET, OPEN, OPEN_MESH, SAVE_PRESET, SAVE_SCENE, SET_SCREENSHOT_DIR,

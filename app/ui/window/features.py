@@ -7,11 +7,10 @@ from __future__ import annotations
 from app.ui.analysis.commands import analysis_menu_items, run_analysis_command
 from app.ui.analysis.window import analysis_windows
 from app.ui.code.commands import code_menu_items
-from app.ui.export.actions import export_glsl_to
 from app.ui.lab.files import LAB_HANDLERS
 from app.ui.state.features import Feature, register
 from app.ui.state.sweep import SAVE_SHEET
-from app.ui.state.ui_state import EXPORT_GLSL, FRAME_MESH, RESET_CAMERA
+from app.ui.state.ui_state import FRAME_MESH, RESET_CAMERA
 from app.ui.sweep.panel import sweep_menu_item
 from app.ui.view.camera import recamera
 from app.ui.world.panel import world_menu_item
@@ -30,6 +29,5 @@ FEATURES = (
     Feature("sweep", handlers={SAVE_SHEET: _hand_to_sweep_window}, menu=sweep_menu_item),
     Feature("code", menu=code_menu_items),      # the Code view and Shader lab items
     Feature("lab", handlers=LAB_HANDLERS),
-    Feature("export", handlers={EXPORT_GLSL: export_glsl_to}),
 )
 register(*FEATURES)

@@ -15,7 +15,7 @@ from app.ui.view.screenshot import read_window, render_view, sized
 from app.ui.window.dialogs import PURPOSES, NativeDialog, in_window_dialog, native_available, relisted
 from app.ui.state.analysis import SINGLE
 from app.ui.state.actions import Finish, describe
-from app.ui.state.files import USER_ERRORS
+from app.ui.files.opened import USER_ERRORS
 from app.ui.state.ui_state import MeshInfo, UiState
 from app.ui.view.draw import View3D
 from app.ui.window.mesh_loader import MeshJob, MeshLoader

@@ -19,9 +19,9 @@ from app.scene.model import Scene
 from app.ui.lab.kept import kept_text, read_kept, restored, write_kept
 from app.ui.state.lab import LabState
 from app.ui.state.actions import with_presets
-from app.ui.state.paths import lab_text_path, session_path, settings_path
-from app.ui.state.session import Autosaver, load_session
-from app.ui.state.settings import load_settings, save_settings
+from app.ui.files.paths import lab_text_path, session_path, settings_path
+from app.ui.files.session import Autosaver, load_session
+from app.ui.files.settings import load_settings, save_settings
 from app.ui.state.keys import key_of
 from app.ui.state.ui_state import Status, UiState
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from app.ui.lab.kept import kept_text
-from app.ui.state.session import Autosaver
+from app.ui.files.session import Autosaver
 from app.ui.state.ui_state import UiState
 
 

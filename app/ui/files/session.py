@@ -16,7 +16,7 @@ from typing import Any
 from app.scene.errors import SceneError
 from app.scene.io import load_scene, save_scene
 from app.scene.model import Scene
-from app.ui.state.paths import ensure_parent
+from app.ui.files.paths import ensure_parent
 
 log = logging.getLogger(__name__)
 

@@ -12,8 +12,8 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
 from app.scene.jsonfile import write_atomic
-from app.ui.state.paths import default_screenshots_dir, ensure_parent
-from app.ui.state.session import set_aside
+from app.ui.files.paths import default_screenshots_dir, ensure_parent
+from app.ui.files.session import set_aside
 from app.scene.validate import DEFAULT_MAX_SIZE
 
 MAX_RECENT = 10

@@ -1,1 +1,0 @@
-"""File → Export GLSL…: the current variant written as standalone GLSL."""
