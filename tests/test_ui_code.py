@@ -94,10 +94,10 @@ def imgui_fonts():
     """A bare ImGui context (no window: the atlas reads font files on the CPU)."""
     from imgui_bundle import imgui
 
-    from app.ui.code import fonts
+    from app.ui.code import editor
     context = imgui.create_context()
     yield imgui
-    fonts._fonts.pop(id(context), None)  # the next context may get this one's address
+    editor._fonts.pop(id(context), None)  # the next context may get this one's address
     imgui.destroy_context(context)
 
 
@@ -109,7 +109,7 @@ def missing_glyphs(font, text: str) -> set[str]:
 def test_every_character_of_the_shown_glsl_has_a_glyph_in_the_editors_font(imgui_fonts):
     """The Code view's listing (every variant, every stage) and the Shader lab's text are drawn
     in code_font(); a character it lacks shows as a replacement box (the ⊙ once did)."""
-    from app.ui.code.fonts import code_font
+    from app.ui.code.editor import code_font
     from app.ui.window.style import FONT_SIZE, font_path
     font = code_font()
     assert font is not None, "Inconsolata is missing from imgui_bundle's assets"

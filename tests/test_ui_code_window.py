@@ -141,7 +141,7 @@ def test_code_view_shows_the_frames_program_and_its_values_drag(tmp):
 @window_test
 def test_code_view_matrices_show_one_line_per_row_inside_their_column_at_the_default_size(tmp):
     """At 1280x720 each row of u_model_view and u_projection once wrapped onto two lines."""
-    from app.ui.code.fonts import CODE_FONT_SIZE
+    from app.ui.code.editor import CODE_FONT_SIZE
 
     config = open_explorer()   # 1280x720, the first start's size
     try:

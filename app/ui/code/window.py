@@ -9,8 +9,7 @@ from imgui_bundle import imgui
 from app.render.renderer import Renderer
 from app.render.variant import Variant
 from app.ui.plots import ImguiAnalysisWidgets
-from app.ui.code.editor import glsl_editor
-from app.ui.code.fonts import CODE_FONT_SIZE, code_font
+from app.ui.code.editor import CODE_FONT_SIZE, code_font, glsl_editor
 from app.ui.code.formula_view import FormulaView
 from app.ui.code.listing import Listing, program_listing
 from app.ui.code.panels import formula_panel, uniform_table

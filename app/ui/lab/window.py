@@ -12,8 +12,7 @@ from imgui_bundle.imgui_color_text_edit import TextEditor
 from app.accuracy.heat_map import full_scale, legend_ticks
 from app.render.lab import CompileMessage
 from app.ui.plots import ImguiAnalysisWidgets
-from app.ui.code.editor import glsl_editor
-from app.ui.code.fonts import CODE_FONT_SIZE, code_font
+from app.ui.code.editor import CODE_FONT_SIZE, code_font, glsl_editor
 from app.ui.lab.host import LabHost
 from app.ui.lab.panels import lab_error, lab_messages, lab_toolbar
 from app.ui.state.lab import edited

@@ -7,7 +7,7 @@ from dataclasses import replace
 import numpy as np
 
 from app.scene.model import LIGHT_SPACES, LIGHT_TYPES, MAX_LIGHTS, NO_CONE_DEG, Light, Scene
-from app.ui.panels.colour_row import colour_row
+from app.ui.panels.colour import colour_row
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
 

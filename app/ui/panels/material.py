@@ -4,7 +4,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from app.scene.model import Material
-from app.ui.panels.colour_row import colour_row
+from app.ui.panels.colour import colour_row
 from app.ui.state.ui_state import CHOOSE, LOAD_PRESET, SAVE_PRESET, UiState
 from app.ui.widgets import Widgets
 
