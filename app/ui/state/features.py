@@ -40,15 +40,16 @@ def register(*features: Feature) -> None:
     """Add features in the order their menu items and windows appear; one
     registered again under its name replaces the earlier (a re-import)."""
     for feature in features:
+        others = [known for known in _registered if known.name != feature.name]
+        taken = {kind for other in others for kind in (*other.handlers, *other.commands)}
+        clashes = sorted(taken & {*feature.handlers, *feature.commands})
+        if clashes:  # checked before anything changes: one kind, one feature
+            raise ValueError(f"feature {feature.name!r}: {', '.join(clashes)} already belong to another feature")
         names = [known.name for known in _registered]
         if feature.name in names:
             _registered[names.index(feature.name)] = feature
         else:
             _registered.append(feature)
-        clashes = [kind for other in _registered if other.name != feature.name
-                   for kind in (*other.handlers, *other.commands) if kind in (*feature.handlers, *feature.commands)]
-        if clashes:
-            raise ValueError(f"feature {feature.name!r}: {', '.join(clashes)} already belong to another feature")
 
 
 def registered() -> tuple[Feature, ...]:
