@@ -8,19 +8,19 @@ Scripting API:
 """
 from __future__ import annotations
 
-from app.scene.model import Scene as _Scene
+from app import notebook as _notebook
 
 __all__ = ["load_scene", "render_image", "HeadlessRenderer", "Scene"]
 
 
-def _scene_png(scene: _Scene) -> bytes:
+def _scene_png(scene) -> bytes:
     """How Jupyter shows a Scene: a small picture of it, rendered headless."""
     from app.preview import preview_png  # GL only once a notebook asks
     return preview_png(scene)
 
 
-# Attached here, above both: app.scene imports nothing of app.render (Scene._repr_png_).
-_Scene._repr_png_ = _scene_png
+# Filled here, above both: app.scene imports nothing of app.render (Scene._repr_png_ reads the slot).
+_notebook.scene_png = _scene_png
 
 
 def __getattr__(name: str):

@@ -125,4 +125,7 @@ class Scene:
         """A copy with some fields replaced (dataclasses.replace, shorter)."""
         return replace(self, **changes)
 
-    # _repr_png_ (how Jupyter shows a Scene) is attached by app/__init__.py: rendering sits above this module.
+    def _repr_png_(self) -> bytes:
+        """How Jupyter shows a Scene: a small picture of it, rendered headless."""
+        from app import notebook  # rendering sits above this plain-data module: app/__init__.py fills the slot
+        return notebook.scene_png(self)
