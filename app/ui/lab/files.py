@@ -9,6 +9,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from app.scene.jsonfile import write_atomic
+from app.ui.state.actions import save_waits, with_suffix
 from app.ui.state.lab import replaced
 from app.ui.state.ui_state import Request, UiState
 
@@ -37,7 +38,6 @@ def load_lighting(state: UiState, request: Request, host) -> UiState:
 
 
 def save_lighting(state: UiState, request: Request, host) -> UiState:
-    from app.ui.state.actions import save_waits, with_suffix
     request = replace(request, path=with_suffix(request.path, SUFFIX))
     pending = save_waits(state, request, host, SAVE_LIGHTING, "lighting function")
     if pending:
