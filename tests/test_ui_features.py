@@ -5,6 +5,8 @@ View menu, compose's window loop, run_requests and run_command without any
 base module naming it."""
 from __future__ import annotations
 
+from dataclasses import dataclass, replace
+
 import pytest
 
 from app.scene.model import Scene
@@ -66,3 +68,20 @@ def test_a_kind_two_features_claim_is_refused_and_changes_nothing(registry):
     with pytest.raises(ValueError, match="save_lighting already belong"):
         registry.register(Feature("other", handlers={"save_lighting": lambda s, r, h: s}))
     assert registry.registered() == before
+
+
+@dataclass(frozen=True)
+class TermsState:
+    show: bool = False
+    term: str = "ambient"
+
+
+def test_a_new_features_state_lives_in_uistate_without_a_field_of_its_own(registry):
+    registry.register(Feature("terms", state=TermsState))
+    state = UiState(scene=Scene())
+    assert state.feature("terms") == TermsState()                      # its first state
+    shown = state.with_feature("terms", replace(state.feature("terms"), show=True))
+    assert shown.feature("terms") == TermsState(show=True) and state.feature("terms") == TermsState()
+    assert shown != state and shown.with_feature("terms", TermsState()) == state.with_feature("terms", TermsState())
+    with pytest.raises(KeyError, match="lobe"):
+        state.feature("lobe")

@@ -1,7 +1,9 @@
 """The features' sockets in the base: what a feature (a folder of app/ui beside
 state/, such as analysis or lab) hands the window, so that nothing in the base
-imports a feature. A feature's state is plain data in app.ui.state (UiState
-holds it); the rest it registers here as a Feature: handlers for its Request
+imports a feature. A feature's state is plain data: the older features' in
+app.ui.state (a UiState field each), a new one's from its Feature.state,
+kept in UiState.extras (state.feature(name), state.with_feature(name, value)).
+The rest it registers here as a Feature: handlers for its Request
 kinds (run by app.ui.state.actions.run_requests), commands (run_command's
 names its keys and menu items run), its View-menu items and a window drawn
 each frame. app.ui.window.features, the one composition root, registers them
@@ -26,6 +28,7 @@ Window = Callable[["UiState", "Widgets", "Layout"], "UiState"]
 @dataclass(frozen=True)
 class Feature:
     name: str
+    state: Callable[[], Any] | None = None   # its state's first value (frozen data): UiState.feature(name)
     handlers: Mapping[str, Handler] = field(default_factory=dict)   # Request kind -> handler
     commands: Mapping[str, Command] = field(default_factory=dict)   # command name -> what it does
     menu: MenuItems | None = None         # its items in the View menu
@@ -59,6 +62,14 @@ def registered() -> tuple[Feature, ...]:
 def handlers() -> dict[str, Handler]:
     """Every feature's Request handlers, by kind."""
     return {kind: handler for feature in _registered for kind, handler in feature.handlers.items()}
+
+
+def initial_state(name: str) -> Any:
+    """The first state of the feature called `name` (KeyError: none such, or it keeps none)."""
+    for feature in _registered:
+        if feature.name == name and feature.state is not None:
+            return feature.state()
+    raise KeyError(f"no registered feature {name!r} keeps a state")
 
 
 def command(name: str) -> Command | None:

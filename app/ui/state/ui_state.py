@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from app.scene.model import Material, Scene
+from app.ui.state import features
 from app.ui.state.analysis import AnalysisState
 from app.ui.state.sweep import SweepState
 from app.ui.state.world import WorldState
@@ -158,6 +159,7 @@ class UiState:
     code: CodeState = field(default_factory=CodeState)  # the code view
     lab: LabState = field(default_factory=LabState)     # the shader lab
     highlight_offer: HighlightOffer | None = None  # α to match the highlight after a specular switch
+    extras: tuple[tuple[str, object], ...] = ()  # (name, state) of features registered with one (feature())
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)
@@ -188,6 +190,16 @@ class UiState:
         if value is not None:
             drafts[key] = value
         return replace(self, drafts=tuple(sorted(drafts.items())))
+
+    def feature(self, name: str):
+        """The state of the registered feature `name` (app.ui.state.features): its first until changed."""
+        held = dict(self.extras)
+        return held[name] if name in held else features.initial_state(name)
+
+    def with_feature(self, name: str, value) -> "UiState":
+        held = dict(self.extras)
+        held[name] = value
+        return replace(self, extras=tuple(sorted(held.items(), key=lambda item: item[0])))
 
     def report(self, text: str, error: bool = False) -> "UiState":
         status = Status(text, error)
