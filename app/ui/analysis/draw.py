@@ -10,16 +10,16 @@ from dataclasses import replace
 
 import moderngl
 
-from app.analysis.error_stats import full_scale
+from app.accuracy.heat_map import full_scale
 from app.model.probe import probe_pixel
 from app.model.transforms import projection_matrix
 from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
 from app.render.wipe import Wipe, split_column
 from app.ui.analysis.contrast import pair_of
-from app.ui.analysis.state import COMPARE, ERROR, WIPE, AnalysisState, ProbeTarget
+from app.ui.state.analysis import COMPARE, ERROR, WIPE, AnalysisState, ProbeTarget
 from app.ui.view.camera import refit
-from app.ui.window.layout import Layout
+from app.ui.layout import Layout
 from app.ui.view.panes import Pane, view_panes
 from app.ui.state.ui_state import UiState
 from app.ui.view.draw import View3D
