@@ -189,7 +189,7 @@ def test_add_light_aims_the_new_light_at_the_target_and_it_lights_the_mesh(tmp):
 def test_the_error_map_s_auto_scale_is_the_99th_percentile_and_the_map_shows_the_pattern(tmp):
     import numpy as np
 
-    from app.analysis.error_stats import UNCOVERED
+    from app.accuracy.heat_map import UNCOVERED
     from ui_support import frames_until, screen_after_frame
     config = open_explorer()
     user = user_of(config)
@@ -323,7 +323,7 @@ def test_the_shader_lab_types_over_a_closing_bracket_and_gives_up_the_keys_to_a_
         # A stray #else would end mesh.glsl's own #if: told at the editor's line, not line 617.
         import time
 
-        from app.ui.lab.state import DEBOUNCE_S, exact_lighting, replaced
+        from app.ui.state.lab import DEBOUNCE_S, exact_lighting, replaced
         config.state = config.state.with_(lab=replaced(config.state.lab, "#else\n" + exact_lighting()))
         frames(config, 2)
         time.sleep(DEBOUNCE_S + 0.05)

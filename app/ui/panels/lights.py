@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from app.scene.model import LIGHT_SPACES, LIGHT_TYPES, MAX_LIGHTS, NO_CONE_DEG, Light, Scene
-from app.ui.panels.colour_row import colour_row
+from app.ui.panels.colour import colour_row
 from app.ui.panels.new_light import aimed_at_target, new_light
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets

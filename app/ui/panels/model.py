@@ -8,7 +8,7 @@ from dataclasses import replace
 
 from app.scene.mistakes_text import MISTAKE_TITLES, MISTAKE_WRONGS, ignored_text
 from app.scene.model import LECTURE, MISTAKE_MODES, MISTAKES, OPENGL1, Lighting, Scene
-from app.ui.panels.colour_row import colour_row
+from app.ui.panels.colour import colour_row
 from app.ui.panels.model_switch import to_lecture, to_opengl1
 from app.ui.state.highlight import offer_for, still_open
 from app.ui.state.ui_state import UiState
