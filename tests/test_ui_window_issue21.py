@@ -11,7 +11,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from test_ui_session import User
-from ui_support import close_explorer, frames, need_xdotool, on_x_screen, open_explorer, window_test, xvfb_display  # noqa: F401,E501
+from ui_support import close_explorer, frames, frames_until, need_xdotool, on_x_screen, open_explorer, window_test, xvfb_display  # noqa: F401,E501
 
 
 def user_of(config) -> User:
@@ -73,6 +73,20 @@ def test_ctrl_z_undoes_a_slider_drag_as_one_step_and_redo_keys_bring_it_back(tmp
         keep_shot(config, tmp, "issue21-undo-edit-menu.png")
         user.click("Undo Diffuse Ld###undo")
         assert config.state.scene == start and config.wnd.title == "Lighting Explorer"
+
+        # A mesh replaced is a step too; undoing it shows the mesh before (its info too).
+        teapot = config.state.mesh.triangles
+        from app.ui.state.actions import apply_mesh_change
+        sphere = config.state.with_(scene=config.state.scene.with_(
+            mesh=replace(config.state.scene.mesh, source="builtin:icosphere:2")))
+        config.state = apply_mesh_change(config.state, sphere, config.host)  # as a panel's change goes
+        frames(config, 2)
+        frames_until(config, lambda: config.state.loading is None and not config.host.loading)
+        frames(config, 2)
+        assert config.state.mesh.triangles == 320 and config.state.history.undo_label == "Mesh"
+        user.move(*view_centre(config))
+        user.run("key", "ctrl+z", frames_after=4)
+        assert config.state.scene.mesh == start.mesh and config.state.mesh.triangles == teapot
     finally:
         close_explorer(config)
 
