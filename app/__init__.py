@@ -8,6 +8,10 @@ Scripting API:
 """
 from __future__ import annotations
 
+# The one place the version is written: pyproject.toml reads it (setuptools'
+# dynamic version), `lighting-explorer --version` prints it.
+__version__ = "0.1.0"
+
 __all__ = ["load_scene", "render_image", "HeadlessRenderer", "Scene"]
 
 

@@ -1,72 +1,69 @@
-"""The console script `lighting-explorer`: the GUI, `render`, `bench`, `sweep` and `export-glsl`.
+"""The console script `lighting-explorer` (also `python -m app`): the window,
+or one of the subcommands in SUBCOMMANDS.
 
 Exit status 0 on success, 2 on bad input with one line on stderr saying what
 was wrong and where, never a traceback for a user's mistake, never a partial
 output file.
+
+Adding a subcommand is one Subcommand entry: its name, its one line for
+`--help`, and two "module:function" names, one that adds its arguments to the
+parser it is given and one that runs it with the parsed arguments. They are
+imported only when that subcommand runs, so the window's start stays light.
 """
 from __future__ import annotations
 
 import argparse
+import importlib
 import os
 import sys
+from dataclasses import dataclass
 
-from app.command_line import EXIT_BAD_INPUT, PROG, Parser, UsageError, error_line, output_path, user_errors
+from app import __version__
+from app.command_line import EXIT_BAD_INPUT, PROG, Parser, UsageError, error_line, user_errors
+from app.render_command import RENDER_STEPS, scene_arguments
 
-__all__ = ["EXIT_BAD_INPUT", "UsageError", "main"]
-
-
-def _scene_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--mesh", metavar="M", help="an .obj (or .ply/.stl/.off/.glb) file, or builtin:NAME")
-    parser.add_argument("--material", metavar="P", help="a preset name (emerald, gold…) or a preset .json")
+__all__ = ["EXIT_BAD_INPUT", "RENDER_STEPS", "SUBCOMMANDS", "Subcommand", "UsageError", "main"]
 
 
-def render_parser() -> argparse.ArgumentParser:
-    parser = Parser(prog=f"{PROG} render", description="Render a scene to PNG without a window.")
-    parser.add_argument("scene", metavar="SCENE.json", help="a scene file (or one of our PNGs)")
-    parser.add_argument("--out", required=True, type=output_path, metavar="OUT.png")
-    parser.add_argument("--size", metavar="WxH")
-    parser.add_argument("--shading", metavar="MODE", help="flat, gouraud or phong")
-    _scene_arguments(parser)
-    return parser
+@dataclass(frozen=True)
+class Subcommand:
+    name: str
+    help: str        # one line, listed by `lighting-explorer --help`
+    arguments: str   # "module:function", function(parser) adds the arguments
+    run: str         # "module:function", function(args) -> exit status
+
+    def parser(self) -> Parser:
+        parser = Parser(prog=f"{PROG} {self.name}", description=self.help[0].upper() + self.help[1:] + ".")
+        _function(self.arguments)(parser)
+        return parser
 
 
-def gui_parser() -> argparse.ArgumentParser:
-    parser = Parser(prog=PROG,
-                    description="Explore the Phong lighting model. Subcommands: render, bench, sweep, export-glsl.")
+def _function(spec: str):
+    module, name = spec.split(":")
+    return getattr(importlib.import_module(module), name)
+
+
+SUBCOMMANDS = {command.name: command for command in (
+    Subcommand("render", "render a scene to PNG without a window",
+               "app.render_command:render_arguments", "app.render_command:run_render"),
+    Subcommand("bench", "measure speed against error of flat, Gouraud and Phong shading",
+               "app.bench.cli:bench_arguments", "app.bench.cli:run_bench"),
+    Subcommand("sweep", "render a contact sheet of one or two varied keys",
+               "app.sweep.cli:sweep_arguments", "app.sweep.cli:run_sweep"),
+    Subcommand("export-glsl", "write the scene's program as standalone GLSL",
+               "app.export.cli:export_arguments", "app.export.cli:run_export"),
+)}
+
+
+def gui_parser() -> Parser:
+    listed = "\n".join(f"  {name:<13} {command.help}" for name, command in SUBCOMMANDS.items())
+    parser = Parser(prog=PROG, formatter_class=argparse.RawDescriptionHelpFormatter,
+                    description="Explore the Phong lighting model: with no subcommand, open the window.",
+                    epilog=f"subcommands (see {PROG} SUBCOMMAND --help):\n{listed}")
     parser.add_argument("scene", nargs="?", metavar="SCENE.json", help="open this scene (default scene if none)")
-    _scene_arguments(parser)
+    scene_arguments(parser)
+    parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
     return parser
-
-
-RENDER_STEPS = ("reading the scene", "loading the mesh", "drawing", "writing the PNG")
-
-
-def run_render(argv: list[str]) -> int:
-    from app.api import load_scene
-    from app.overrides import apply_overrides, check_scene_mesh
-    from app.progress import Progress
-    from app.render.headless import HeadlessRenderer
-    from app.scene.png import write_png
-
-    args = render_parser().parse_args(argv)
-    with Progress("render", steps=RENDER_STEPS) as progress:
-        scene = load_scene(args.scene)
-        if args.mesh is None:  # --mesh is checked as it is applied
-            check_scene_mesh(scene, args.scene)
-        scene = apply_overrides(scene, size=args.size, shading=args.shading,
-                                mesh=args.mesh, material=args.material)
-        with HeadlessRenderer(scene.image.width, scene.image.height) as renderer:
-            progress.next()
-            renderer.prepare(scene)
-            progress.next()
-            image = renderer.render(scene)
-        progress.next()
-        try:
-            write_png(args.out, image, scene)
-        except OSError as exc:
-            raise UsageError(f"{args.out}: cannot write the PNG: {exc.strerror or exc}") from None
-        progress.next()
-    return 0
 
 
 def run_gui(argv: list[str]) -> int:
@@ -86,31 +83,18 @@ def _refuse_unknown_subcommand(scene: str) -> None:
                      f"(subcommands: {', '.join(SUBCOMMANDS)}; see {PROG} --help)")
 
 
-def run_bench(argv: list[str]) -> int:
-    from app.bench.cli import run_bench as bench
-    return bench(argv)
-
-
-def run_sweep(argv: list[str]) -> int:
-    from app.sweep.cli import run_sweep as sweep, sweep_arguments
-    parser = Parser(prog=f"{PROG} sweep", description="Render a contact sheet of one or two varied keys.")
-    return sweep(sweep_arguments(parser).parse_args(argv))
-
-
-def run_export_glsl(argv: list[str]) -> int:
-    from app.export.cli import export_arguments, run_export
-    parser = Parser(prog=f"{PROG} export-glsl", description="Write the scene's program as standalone GLSL.")
-    return run_export(export_arguments(parser).parse_args(argv))
-
-
-SUBCOMMANDS = {"render": run_render, "bench": run_bench, "sweep": run_sweep, "export-glsl": run_export_glsl}
+def run_subcommand(name: str, argv: list[str]) -> int:
+    """Parse argv for the named subcommand and run it; a user's mistake raises."""
+    command = SUBCOMMANDS[name]
+    return _function(command.run)(command.parser().parse_args(argv))
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
-    command = SUBCOMMANDS.get(argv[0]) if argv else None
     try:
-        return command(argv[1:]) if command else run_gui(argv)
+        if argv and argv[0] in SUBCOMMANDS:
+            return run_subcommand(argv[0], argv[1:])
+        return run_gui(argv)
     except user_errors() as exc:
         print(error_line(exc), file=sys.stderr)
         return EXIT_BAD_INPUT

@@ -20,8 +20,7 @@ from app.bench.report_csv import COLUMNS
 from app.bench.run import run_benchmark
 from app.bench.scenes import LIGHTS, MATERIALS, BenchScene, bench_scenes
 from app.bench.summary import ModePoint, cheapest_within, cost_clock, pareto_front
-from app.cli import EXIT_BAD_INPUT, UsageError, main
-from app.bench.cli import run_bench
+from app.cli import EXIT_BAD_INPUT, UsageError, main, run_subcommand
 from app.mesh.load import load_mesh
 from app.model.sphere import render_sphere_truth
 from app.scene.errors import SceneError
@@ -271,7 +270,7 @@ def test_bench_quick_command_writes_the_report(tmp_path, capsys):
                                          (["--quick", "extra"], UsageError)])
 def test_bad_arguments_are_refused_in_one_line(argv, error, capsys):
     with pytest.raises(error):
-        run_bench(argv)
+        run_subcommand("bench", argv)
     assert main(["bench", *argv]) == EXIT_BAD_INPUT
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("lighting-explorer: ")

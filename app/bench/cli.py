@@ -1,16 +1,12 @@
 """`lighting-explorer bench [--out DIR] [--quick] [--size WxH]`."""
 from __future__ import annotations
 
+import argparse
 import shlex
-import sys
 import time
 
 from app.bench.config import FULL, QUICK
-from app.bench.output import ensure_out_dir, write_report
-from app.bench.run import measurement_count, run_benchmark
-from app.command_line import PROG, Parser, UsageError, output_path
-from app.overrides import parse_size
-from app.progress import Progress
+from app.command_line import PROG, UsageError, output_path
 
 DEFAULT_OUT = "bench-report"
 # The float64 truth peaks near 250 bytes a pixel: 4096x4096 is about 4 GB.
@@ -18,22 +14,24 @@ DEFAULT_OUT = "bench-report"
 SIZE_LIMIT = 4096
 
 
-def bench_parser() -> Parser:
-    parser = Parser(prog=f"{PROG} bench",
-                     description="Measure speed against error of flat, Gouraud and Phong shading on the "
-                                 "icosphere (levels 0-7) against the exact sphere; write report.md, "
-                                 "report.csv and speed_vs_error.png.")
+def bench_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.description = ("Measure speed against error of flat, Gouraud and Phong shading on the "
+                          "icosphere (levels 0-7) against the exact sphere; write report.md, "
+                          "report.csv and speed_vs_error.png.")
     parser.add_argument("--out", default=DEFAULT_OUT, type=output_path, metavar="DIR",
                         help=f"folder for the report (default {DEFAULT_OUT}/)")
     parser.add_argument("--quick", action="store_true",
                         help="fewer levels and frames at 256x192: under a minute on software GL")
     parser.add_argument("--size", metavar="WxH", help="render size (default 640x480, or 256x192 with --quick)")
-    return parser
 
 
-def run_bench(argv: list[str], progress=None) -> int:
+def run_bench(args: argparse.Namespace) -> int:
     """Run the bench as the command line says; 0 on success."""
-    args = bench_parser().parse_args(argv)
+    from app.bench.output import ensure_out_dir, write_report
+    from app.bench.run import measurement_count, run_benchmark
+    from app.overrides import parse_size
+    from app.progress import Progress
+
     config = QUICK if args.quick else FULL
     if args.size is not None:
         size = parse_size(args.size, SIZE_LIMIT)
@@ -41,7 +39,7 @@ def run_bench(argv: list[str], progress=None) -> int:
     _writable(args.out, ensure_out_dir)
     started = time.perf_counter()
     with Progress("bench", measurement_count(config) + 1, unit="step") as bar:  # + writing the report
-        say = progress or bar.say
+        say = bar.say
 
         def measured(line: str) -> None:
             say(line)
@@ -50,10 +48,17 @@ def run_bench(argv: list[str], progress=None) -> int:
         say(f"bench: {config.width}x{config.height}, levels {config.levels[0]}-{config.levels[-1]}, "
             f"{config.frames} frames after {config.warmup} warm-up")
         result = run_benchmark(config, measured)
-        paths = _writable(args.out, lambda out: write_report(result, out, f"{PROG} bench " + shlex.join(argv)))
+        paths = _writable(args.out, lambda out: write_report(result, out, _command_line(args)))
         bar.advance()
     say(f"bench: wrote {', '.join(str(p) for p in paths)} in {time.perf_counter() - started:.1f} s")
     return 0
+
+
+def _command_line(args: argparse.Namespace) -> str:
+    """The command that made the report, for its header, from what was parsed."""
+    words = [PROG, "bench"] + ["--quick"] * args.quick
+    words += ["--size", args.size] * (args.size is not None) + ["--out", args.out] * (args.out != DEFAULT_OUT)
+    return shlex.join(words)
 
 
 def _writable(out: str, write):
@@ -62,7 +67,3 @@ def _writable(out: str, write):
         return write(out)
     except OSError as exc:
         raise UsageError(f"{out}: cannot write the report there: {exc.strerror or exc}") from None
-
-
-if __name__ == "__main__":
-    sys.exit(run_bench(sys.argv[1:]))

@@ -36,12 +36,21 @@ def _padded(data: bytes, uniform) -> bytes:
 def write_uber_uniforms(program: moderngl.Program, scene: Scene, uniforms: dict) -> None:
     """The frame's uniforms (as float32) plus the switches (as int32); names the
     compiler dropped are skipped."""
-    for name, value in uniforms.items():
-        if name in program:
-            program[name].write(_padded(as_float32(value), program[name]))
-    for name, value in switch_uniforms(scene).items():
-        if name in program:
-            program[name].write(_padded(np.asarray(value, np.int32).tobytes(), program[name]))
+    for uniform, value in _present(program, uniforms):
+        uniform.write(_padded(as_float32(value), uniform))
+    for uniform, value in _present(program, switch_uniforms(scene)):
+        uniform.write(_padded(np.asarray(value, np.int32).tobytes(), uniform))
+
+
+def _present(program: moderngl.Program, values: dict):
+    """(uniform, value) for each name the program has. Not `name in program`:
+    Program has no __contains__, so that walks every member (render/uniforms.py)."""
+    for name, value in values.items():
+        try:
+            uniform = program[name]
+        except KeyError:
+            continue
+        yield uniform, value
 
 
 def draw_uber(renderer: Renderer, scene: Scene, target: moderngl.Framebuffer,

@@ -1,0 +1,50 @@
+"""`lighting-explorer render SCENE.json --out OUT.png [--size WxH] [--shading MODE]
+[--mesh M] [--material P]`: one scene to one PNG, without a window."""
+from __future__ import annotations
+
+import argparse
+
+from app.command_line import UsageError, output_path
+
+RENDER_STEPS = ("reading the scene", "loading the mesh", "drawing", "writing the PNG")
+
+
+def scene_arguments(parser: argparse.ArgumentParser) -> None:
+    """--mesh and --material, which the window takes too."""
+    parser.add_argument("--mesh", metavar="M", help="an .obj (or .ply/.stl/.off/.glb) file, or builtin:NAME")
+    parser.add_argument("--material", metavar="P", help="a preset name (emerald, gold…) or a preset .json")
+
+
+def render_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("scene", metavar="SCENE.json", help="a scene file (or one of our PNGs)")
+    parser.add_argument("--out", required=True, type=output_path, metavar="OUT.png")
+    parser.add_argument("--size", metavar="WxH")
+    parser.add_argument("--shading", metavar="MODE", help="flat, gouraud or phong")
+    scene_arguments(parser)
+
+
+def run_render(args: argparse.Namespace) -> int:
+    from app.api import load_scene
+    from app.overrides import apply_overrides, check_scene_mesh
+    from app.progress import Progress
+    from app.render.headless import HeadlessRenderer
+    from app.scene.png import write_png
+
+    with Progress("render", steps=RENDER_STEPS) as progress:
+        scene = load_scene(args.scene)
+        if args.mesh is None:  # --mesh is checked as it is applied
+            check_scene_mesh(scene, args.scene)
+        scene = apply_overrides(scene, size=args.size, shading=args.shading,
+                                mesh=args.mesh, material=args.material)
+        with HeadlessRenderer(scene.image.width, scene.image.height) as renderer:
+            progress.next()
+            renderer.prepare(scene)
+            progress.next()
+            image = renderer.render(scene)
+        progress.next()
+        try:
+            write_png(args.out, image, scene)
+        except OSError as exc:
+            raise UsageError(f"{args.out}: cannot write the PNG: {exc.strerror or exc}") from None
+        progress.next()
+    return 0
