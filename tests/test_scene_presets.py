@@ -70,10 +70,13 @@ def test_list_presets_puts_extra_folders_before_the_shipped_ones(tmp_path):
     assert len(listed) == len(ROWS) + 1
 
 
-def test_shipped_presets_are_read_from_inside_the_package():
-    from importlib import resources
-    assert presets_dir() == resources.files("app") / "presets"
-    assert (presets_dir() / "gold.json").is_file()
+def test_shipped_presets_are_the_top_level_folder_in_a_checkout():
+    """presets/ beside app/ is the one copy (the wheel maps it to app/presets,
+    which .ci/check_wheel_renders.py checks from an installed wheel)."""
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    assert Path(str(presets_dir())) == root / "presets"
+    assert (root / "presets" / "gold.json").is_file() and not (root / "app" / "presets").exists()
 
 
 def test_load_preset_by_path(tmp_path):

@@ -6,10 +6,10 @@ form. Colours are RGB or RGBA in [0, 1] (alpha checked, then dropped);
 shininess is the Phong exponent itself.
 
 A name is looked up first in the user's presets folder (app.userdirs), then
-among the presets shipped inside the package (app/presets/, read through
-importlib.resources): a preset the user saved under a shipped name is the one
-that name means on their machine, in the window, on the command line and in
-scene files alike.
+among the shipped presets (the repository's top-level presets/, which the
+wheel carries inside the package as app/presets/): a preset the user saved
+under a shipped name is the one that name means on their machine, in the
+window, on the command line and in scene files alike.
 """
 from __future__ import annotations
 
@@ -34,9 +34,14 @@ REQUIRED_KEYS = ("ambient", "diffuse", "specular", "shininess")
 
 
 def presets_dir() -> Traversable:
-    """The shipped presets: `app/presets/`, inside the package in a checkout,
-    an editable install and a wheel alike."""
-    return resources.files("app") / "presets"
+    """The shipped presets: `app/presets/` inside an installed package (the
+    wheel maps the repository's presets/ there, setup.py), else the checkout's
+    top-level `presets/` beside `app/`. The package is asked first: beside an
+    installed `app` lies site-packages, whose `presets` is no folder of ours."""
+    packaged = resources.files("app") / "presets"
+    if packaged.is_dir():
+        return packaged
+    return Path(__file__).resolve().parents[2] / "presets"
 
 
 def preset_folders(extra_dirs: Iterable[str | os.PathLike] = ()) -> list[Path | Traversable]:
