@@ -11,7 +11,7 @@ from PIL import Image
 
 import app
 from app.cli import main
-from app.scene import Scene, list_presets, load_preset, presets_dir
+from app.scene import ImageSize, Scene, list_presets, load_preset, presets_dir
 
 PRESET_COUNT = 29  # one per row of the classic materials table
 
@@ -45,7 +45,21 @@ def main_checks() -> None:
     for name in names:
         assert main(["render", "small.json", "--out", f"preset-{name}.png", "--material", name]) == 0, name
         assert checked_png(f"preset-{name}.png", 64, 48).material == load_preset(name), name
-    print(f"ci: default.png, gold.png and all {len(names)} presets rendered from the wheel in {Path.cwd()}")
+    twice_in_one_renderer()
+    print(f"ci: default.png, gold.png, all {len(names)} presets and one scene twice in one renderer "
+          f"rendered from the wheel in {Path.cwd()}")
+
+
+def twice_in_one_renderer() -> None:
+    """The second frame reorders the mesh for the vertex cache: without the
+    `fast` extra (no compiler here), by the numpy-only order; same pixels."""
+    import importlib.util
+    assert importlib.util.find_spec("meshoptimizer") is None, "meshoptimizer installed without the fast extra"
+    scene = Scene(image=ImageSize(96, 72))
+    with app.HeadlessRenderer(96, 72) as renderer:
+        first, second = renderer.render(scene), renderer.render(scene)
+        assert renderer.renderer.gpu_mesh(scene.mesh).order.vertices is not None, "not reordered"
+    assert np.array_equal(first, second), "the reordered mesh drew other pixels"
 
 
 if __name__ == "__main__":

@@ -8,7 +8,10 @@ The bench_vtk scene (1280x720, Phong, one spot light, icospheres) drawn by
 - file: the mesh's own triangle order (the icosphere's subdivision order,
   which reuses no shaded vertex), indices 16-bit where they fit;
 - cache-32: vertex-cache order (meshoptimizer) with 32-bit indices;
-- cache: vertex-cache order, 16-bit indices where they fit (what the core uses).
+- cache: vertex-cache order (meshoptimizer), 16-bit indices where they fit
+  (what the core uses with the `fast` extra installed);
+- curve: the numpy-only Morton-curve order, 16-bit indices where they fit
+  (what the core uses without it).
 
 Each layout runs in its own process, the processes alternating `--rounds`
 times; the table gives the best median wall time per frame and the best
@@ -32,15 +35,17 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from benchmarks.bench_vtk import HEIGHT, LEVELS, WARM_UP, WIDTH, scene_for  # noqa: E402
 
-LAYOUTS = ("file", "cache-32", "cache")
+LAYOUTS = ("file", "cache-32", "cache", "curve")
 
 
 def layout(name: str, mesh):
-    from app.render.draw_order import DrawOrder, cache_order, file_order
+    from app.render.draw_order import DrawOrder, curve_order, file_order, meshoptimizer_order
     count = mesh.positions.shape[0]
     if name == "file":
         return file_order(mesh.faces, count)
-    order = cache_order(mesh.faces, count)
+    if name == "curve":
+        return curve_order(mesh.faces, mesh.positions)
+    order = meshoptimizer_order(mesh.faces, count)
     if name == "cache-32":
         return DrawOrder(order.indices.astype(np.uint32), order.vertices)
     return order

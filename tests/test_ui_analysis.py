@@ -21,7 +21,7 @@ import pytest
 from ui_support import close_explorer, frames, frames_until, open_explorer, screen_after_frame, window_test, xvfb_display  # noqa: F401
 
 if shutil.which("xdotool") is None:
-    pytest.fail("xdotool is not installed: ./install.sh installs it", pytrace=False)
+    pytest.fail("xdotool is not installed: ./install.sh --dev installs it", pytrace=False)
 
 
 def xdo(config, *args: str, frames_after: int = 3) -> None:

@@ -33,7 +33,7 @@ TOLERANCE = 2  # 8-bit steps: float colours are rounded once when blended into t
 def xvfb_display():
     """Start Xvfb on the first free display :99..:120, export DISPLAY, stop it afterwards."""
     if shutil.which("Xvfb") is None:
-        pytest.fail("Xvfb is not installed: ./install.sh installs it")
+        pytest.fail("Xvfb is not installed: ./install.sh --dev installs it")
     for number in range(99, 121):
         if not (Path(f"/tmp/.X11-unix/X{number}").exists() or Path(f"/tmp/.X{number}-lock").exists()):
             break
@@ -279,7 +279,7 @@ def test_scripted_track_positions_match_imgui_logarithmic_slider(app):
 
 def test_real_x_mouse_events_move_slider(app):
     if shutil.which("xdotool") is None:
-        pytest.fail("xdotool is not installed: ./install.sh installs it")
+        pytest.fail("xdotool is not installed: ./install.sh --dev installs it")
     wx, wy = app.wnd.position
     sx0, sy0, sx1, sy1 = app.slider_rect
     y = wy + (sy0 + sy1) // 2

@@ -15,7 +15,7 @@ import pytest
 from ui_support import close_explorer, frames, loaded, open_explorer, window_test, xvfb_display  # noqa: F401
 
 if shutil.which("xdotool") is None:
-    pytest.fail("xdotool is not installed: ./install.sh installs it", pytrace=False)
+    pytest.fail("xdotool is not installed: ./install.sh --dev installs it", pytrace=False)
 
 OBJ = """v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nv 0 0 1\nf 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\nf 1 4 3 2\n"""
 

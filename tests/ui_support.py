@@ -35,7 +35,7 @@ def xvfb_display():
     so a window never opens inside the pytest process itself (see window_test).
     """
     if shutil.which("Xvfb") is None:
-        pytest.fail("Xvfb is not installed: ./install.sh installs it")
+        pytest.fail("Xvfb is not installed: ./install.sh --dev installs it")
     number = _free_display()
     if number is None:
         pytest.fail("no free X display number")
@@ -124,7 +124,7 @@ def loaded(config) -> int:
 def need_xdotool() -> None:
     """Fail (in a window test's child process) where real X input cannot be sent."""
     if shutil.which("xdotool") is None:
-        raise AssertionError("xdotool is not installed: ./install.sh installs it")
+        raise AssertionError("xdotool is not installed: ./install.sh --dev installs it")
 
 
 def x_click(config, rect, frames_after: int = 4) -> None:

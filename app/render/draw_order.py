@@ -3,15 +3,23 @@
 Mesa's llvmpipe shades vertices on one CPU thread, caching the shaded ones for
 a short stretch of the index buffer; a file's (or the icosphere's) triangle
 order can defeat that cache completely: every corner shaded anew, three times
-per triangle. `cache_order` reorders the triangles for a 16-entry FIFO vertex
-cache (meshoptimizer's fast variant: the same frame as its LRU-model
-optimiser, in half the time) and the vertices in the order the triangles
-first use them, which halves the frame of a 328k-triangle mesh. Every triangle keeps its own
-corners in their order (winding, the flat shader's face normal, interpolation
-all unchanged): the picture is the same, since the depth test keeps the
-nearest fragment whichever triangle comes first. Only fragments of two
-triangles at exactly the same depth (coincident faces) could resolve
-differently; the z-buffer then keeps the first drawn.
+per triangle. `cache_order` reorders the triangles so that neighbours follow
+each other, and the vertices in the order the triangles first use them, which
+halves the frame of a 328k-triangle mesh. Two ways, the first available:
+
+- meshoptimizer (the optional extra `lighting-explorer[fast]`, built from
+  source): its FIFO optimiser for a 16-entry cache (the same frame as its
+  LRU-model optimiser, in half the time);
+- numpy alone (`curve_order`): the triangles along a Morton (Z-order) curve
+  through their centroids. On icosphere:6, vertex shader runs per triangle
+  for a 16-entry FIFO cache: 3.0 in the file's order, 0.85 along the curve,
+  0.62 with meshoptimizer (tests/test_draw_order.py measures them).
+
+Every triangle keeps its own corners in their order (winding, the flat
+shader's face normal, interpolation all unchanged): the picture is the same,
+since the depth test keeps the nearest fragment whichever triangle comes
+first. Only fragments of two triangles at exactly the same depth (coincident
+faces) could resolve differently; the z-buffer then keeps the first drawn.
 """
 from __future__ import annotations
 
@@ -55,10 +63,20 @@ def file_order(faces: np.ndarray, vertex_count: int) -> DrawOrder:
     return DrawOrder(indices, None)
 
 
-def cache_order(faces: np.ndarray, vertex_count: int) -> DrawOrder:
+def cache_order(faces: np.ndarray, positions: np.ndarray) -> DrawOrder:
     """Triangles reordered for the post-transform vertex cache, vertices in
-    the order the triangles first use them (see the module docstring)."""
-    import meshoptimizer  # only here: file_order needs none of it
+    the order the triangles first use them: meshoptimizer's order where it is
+    installed, else the curve order (see the module docstring)."""
+    try:
+        import meshoptimizer  # noqa: F401  (only here: file_order needs none of it)
+    except ImportError:
+        return curve_order(faces, positions)
+    return meshoptimizer_order(faces, positions.shape[0])
+
+
+def meshoptimizer_order(faces: np.ndarray, vertex_count: int) -> DrawOrder:
+    """meshoptimizer's FIFO vertex-cache order and its first-use vertex remap."""
+    import meshoptimizer
 
     flat = np.ascontiguousarray(faces, dtype=np.uint32).reshape(-1)
     optimised = np.empty_like(flat)
@@ -69,3 +87,36 @@ def cache_order(faces: np.ndarray, vertex_count: int) -> DrawOrder:
     vertices = np.empty(used, np.int64)
     vertices[new_index[kept]] = kept
     return DrawOrder(new_index[optimised].astype(index_dtype(used)), vertices)
+
+
+def curve_order(faces: np.ndarray, positions: np.ndarray) -> DrawOrder:
+    """The triangles sorted along a Morton curve through their centroids
+    (near in space, mostly near in the buffer, so they share shaded corners),
+    then the vertices in first-use order. numpy only."""
+    faces = np.asarray(faces, dtype=np.int64)
+    ordered = faces[np.argsort(morton_keys(positions[faces].mean(axis=1)), kind="stable")].reshape(-1)
+    used, first = np.unique(ordered, return_index=True)
+    vertices = used[np.argsort(first, kind="stable")]  # each used vertex, in the order first met
+    new_index = np.empty(positions.shape[0], np.int64)
+    new_index[vertices] = np.arange(vertices.shape[0])
+    return DrawOrder(new_index[ordered].astype(index_dtype(vertices.shape[0])), vertices)
+
+
+MORTON_BITS = 10  # per axis: a 1024³ grid; finer changed no ACMR on the built-in meshes
+
+
+def morton_keys(points: np.ndarray) -> np.ndarray:
+    """Each point's Morton code: its grid cell's x, y, z bits interleaved, on
+    one grid (the same step on every axis) over the points' bounding box."""
+    low = points.min(axis=0)
+    span = float((points.max(axis=0) - low).max()) or 1.0
+    cells = np.minimum((points - low) * ((1 << MORTON_BITS) / span), (1 << MORTON_BITS) - 1).astype(np.uint64)
+    return _spread(cells[:, 0]) | _spread(cells[:, 1]) << np.uint64(1) | _spread(cells[:, 2]) << np.uint64(2)
+
+
+def _spread(bits: np.ndarray) -> np.ndarray:
+    """The low 10 bits of each value, two zero bits put after each."""
+    spread = np.zeros_like(bits)
+    for bit in range(MORTON_BITS):
+        spread |= ((bits >> np.uint64(bit)) & np.uint64(1)) << np.uint64(3 * bit)
+    return spread

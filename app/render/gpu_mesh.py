@@ -38,7 +38,7 @@ class GpuMesh:
         """Draw every triangle with `program` (its uniforms already set)."""
         self.draw_count += 1
         if self.auto_reorder and self.draw_count == REORDER_AT_DRAW:
-            self.relayout(cache_order(self.mesh.faces, self.mesh.positions.shape[0]))
+            self.relayout(cache_order(self.mesh.faces, self.mesh.positions))
         self.vertex_array(program).render(moderngl.TRIANGLES)
 
     def vertex_array(self, program: moderngl.Program) -> moderngl.VertexArray:
