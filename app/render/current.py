@@ -13,12 +13,14 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
+import sys
 from contextlib import contextmanager
 from functools import lru_cache
 
 import moderngl
 
-from app.render.context import ContextError, create_headless_context, is_headless
+from app.render.context import (ContextError, create_headless_context, forget, headless_glx_handles,
+                                headless_kind, is_headless)
 
 
 class _Library:
@@ -58,6 +60,8 @@ def _current_glx() -> tuple | None:
     glx = _glx()
     if glx.glXGetCurrentContext is None or not glx.glXGetCurrentContext():
         return None
+    if glx.glXGetCurrentContext() in headless_glx_handles():  # a headless GLX context is no window's
+        return None
     return (glx.glXGetCurrentDisplay(), glx.glXGetCurrentDrawable(), glx.glXGetCurrentReadDrawable(),
             glx.glXGetCurrentContext())
 
@@ -81,6 +85,13 @@ def release_window_current() -> None:
         _glx().glXMakeContextCurrent(window[0], 0, 0, None)
 
 
+def _release_glx_current() -> None:
+    """Make no GLX context current on this thread, whichever is."""
+    glx = _glx()
+    if glx.glXGetCurrentContext is not None and glx.glXGetCurrentContext():
+        glx.glXMakeContextCurrent(glx.glXGetCurrentDisplay(), 0, 0, None)
+
+
 @contextmanager
 def window_set_aside():
     """Run the block with no GLX context current (EGL cannot be made current
@@ -97,7 +108,7 @@ def window_set_aside():
 
 @contextmanager
 def made_current(ctx: moderngl.Context):
-    """Run the block with `ctx` (a standalone EGL context) current. A window's
+    """Run the block with `ctx` (a standalone EGL or platform context) current. A window's
     GLX context current before is current again after; otherwise `ctx` stays
     current, so code that uses it directly (as tests do) keeps working. A
     window's own context (not headless) is left to its window: the block runs as is."""
@@ -105,11 +116,21 @@ def made_current(ctx: moderngl.Context):
         yield ctx
         return
     with window_set_aside():
-        ctx.__enter__()  # glcontext's enter is eglMakeCurrent for this context
-        egl = _egl()
-        if egl.eglGetCurrentContext is not None and not egl.eglGetCurrentContext():
+        ctx.__enter__()  # glcontext's enter: eglMakeCurrent (or glXMakeCurrent…) for this context
+        if _nothing_current(headless_kind(ctx)):
             raise ContextError("cannot make the headless OpenGL context current on this thread")
         yield ctx
+
+
+def _nothing_current(kind: str) -> bool:
+    """Whether the API of a headless context of `kind` has none current (where
+    it can tell: WGL and CGL are not asked)."""
+    if kind == "egl":
+        egl = _egl()
+        return egl.eglGetCurrentContext is not None and not egl.eglGetCurrentContext()
+    glx = _glx()
+    return sys.platform.startswith("linux") and glx.glXGetCurrentContext is not None \
+        and not glx.glXGetCurrentContext()
 
 
 def release_all(ctx: moderngl.Context, resources, owns_ctx: bool) -> None:
@@ -119,13 +140,16 @@ def release_all(ctx: moderngl.Context, resources, owns_ctx: bool) -> None:
         for resource in resources:
             resource.release()
         if owns_ctx:
+            kind = headless_kind(ctx)
             ctx.release()
-            release_headless_current()  # a destroyed context stays current until unbound
+            forget(ctx)
+            # A destroyed context stays current until unbound.
+            release_headless_current() if kind == "egl" else _release_glx_current()
 
 
 def new_headless_context() -> moderngl.Context:
-    """A standalone EGL context, made with a window's context set aside (EGL
-    cannot become current over GLX); it is current when this returns unless a
+    """A headless context (context.py's order), made with a window's context
+    set aside (EGL cannot become current over GLX); it is current when this returns unless a
     window's context was, which is current again."""
     with window_set_aside():
         return create_headless_context()

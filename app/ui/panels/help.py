@@ -13,7 +13,7 @@ def help_panel(state: UiState, ui: Widgets) -> UiState:
     visible, still_open = ui.begin_window("Help")
     if visible:
         for binding in BINDINGS:
-            ui.key_row(binding.key, binding.description)
+            ui.key_row(binding.shown(), binding.description)
         ui.separator()
         for gesture, effect in MOUSE:
             ui.key_row(gesture, effect)

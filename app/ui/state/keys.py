@@ -3,20 +3,31 @@
 tables in README.md and docs/gui.md (checked by a test) all read these."""
 from __future__ import annotations
 
+import sys
 from dataclasses import dataclass
 
 from app.ui.state.shading import SHADING_LABELS
+
+# Which modifier the Ctrl+ shortcuts take: Cmd on macOS, as its users expect
+# (the window reports Cmd as Ctrl there: app/ui/window/main.py), Ctrl elsewhere.
+SHORTCUT_MODIFIERS = {"darwin": "Cmd"}
+PLATFORM_NAMES = {"darwin": "macOS"}
+SHORTCUT_MODIFIER = SHORTCUT_MODIFIERS.get(sys.platform, "Ctrl")
 
 
 @dataclass(frozen=True)
 class Binding:
     name: str          # the command it runs (app.ui.state.commands.run_command)
-    key: str           # as shown to the user: "F12", "Ctrl+O", "1"
+    key: str           # "F12", "Ctrl+O" (Cmd+O on macOS: `shown`), "1"
     description: str
 
     @property
     def ctrl(self) -> bool:
         return self.key.startswith("Ctrl+")
+
+    def shown(self, modifier: str = SHORTCUT_MODIFIER) -> str:
+        """The key as this platform's user presses it."""
+        return f"{modifier}+{self.key.removeprefix('Ctrl+')}" if self.ctrl else self.key
 
     def key_names(self) -> tuple[str, ...]:
         """moderngl-window's key attribute names for it (a digit: the row and the keypad)."""
@@ -51,8 +62,8 @@ KEYS_BEGIN, KEYS_END = "<!-- keys: from app/ui/state/keys.py -->", "<!-- end of 
 
 
 def key_of(name: str) -> str:
-    """The key shown beside a command (in the menu)."""
-    return _BY_NAME[name].key
+    """The key shown beside a command (in the menu), as this platform says it."""
+    return _BY_NAME[name].shown()
 
 
 def key_command(keys, key, modifiers) -> str | None:
@@ -65,9 +76,16 @@ def key_command(keys, key, modifiers) -> str | None:
     return None
 
 
+def _both_keys(binding: Binding) -> str:
+    """`Ctrl+O` (`Cmd+O` on macOS): the docs serve every platform."""
+    others = [f"`{binding.shown(modifier)}` on {PLATFORM_NAMES[platform]}"
+              for platform, modifier in SHORTCUT_MODIFIERS.items()] if binding.ctrl else []
+    return f"`{binding.key}`" + (f" ({', '.join(others)})" if others else "")
+
+
 def keys_markdown() -> str:
     """The table README.md and docs/gui.md carry between their keys markers."""
-    rows = [(f"`{b.key}`", b.description) for b in BINDINGS] + list(MOUSE)
+    rows = [(_both_keys(b), b.description) for b in BINDINGS] + list(MOUSE)
     cell = lambda text: text.replace("|", "\\|")  # a bare | would split the cell
     return "\n".join([KEYS_BEGIN, "| Input | Action |", "|---|---|",
                       *(f"| {cell(i)} | {cell(a)} |" for i, a in rows), KEYS_END])

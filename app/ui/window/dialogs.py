@@ -1,10 +1,13 @@
-"""File dialogs: the desktop's own (portable_file_dialogs, which runs zenity,
-kdialog, qarma or matedialog) where one exists, else the in-window chooser
-(panels/dialogs.py), for which this module lists folders."""
+"""File dialogs: the desktop's own through imgui-bundle's portable_file_dialogs
+(on Windows the Win32 dialogs, on macOS osascript's, both always there; on
+Linux it runs zenity, kdialog, qarma or matedialog where one is installed),
+else the in-window chooser (panels/dialogs.py), for which this module lists
+folders."""
 from __future__ import annotations
 
 import os
 import shutil
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -42,8 +45,13 @@ PURPOSES = {
 }
 
 
-def native_available() -> bool:
-    return not os.environ.get(NO_NATIVE_ENV) and any(shutil.which(t) for t in NATIVE_TOOLS)
+NATIVE_ALWAYS = ("win32", "darwin")  # platforms whose dialogs need no tool installed
+
+
+def native_available(platform: str = sys.platform) -> bool:
+    if os.environ.get(NO_NATIVE_ENV):
+        return False
+    return platform in NATIVE_ALWAYS or any(shutil.which(t) for t in NATIVE_TOOLS)
 
 
 def _recent_folder(state: UiState) -> str:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import logging
 import os
 import signal
+import sys
 import time
 
 from app.overrides import apply_overrides
@@ -71,10 +72,31 @@ def on_a_screen(wnd, position) -> bool:
     return screen.x <= x < screen.x + screen.width - 50 and screen.y <= y < screen.y + screen.height - 50
 
 
+def needs_a_display(platform: str = sys.platform) -> bool:
+    """Windows and macOS always have a desktop to open on; X11 systems need DISPLAY."""
+    return platform not in ("win32", "darwin")
+
+
+MOD_COMMAND = 1 << 6  # pyglet.window.key.MOD_COMMAND (macOS's Cmd)
+
+
+def command_as_ctrl(wnd) -> None:
+    """macOS: Cmd counts as Ctrl, so Cmd+O opens (keys.py shows Cmd there).
+    moderngl-window's pyglet backend keeps only shift, ctrl and alt of
+    pyglet's modifiers; its one modifier hook is wrapped to keep Cmd too."""
+    handle = wnd._handle_modifiers
+
+    def with_command(mods: int) -> None:
+        handle(mods)
+        if mods & MOD_COMMAND:
+            wnd._modifiers.ctrl = True
+    wnd._handle_modifiers = with_command
+
+
 def open_window(state: UiState, saved: Scene | None, size=None, visible: bool = True):
     """Create the window (pyglet backend) and its config instance, at the
     given size or the one it had when it last closed, where it was then."""
-    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+    if needs_a_display() and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
         raise ContextError("no display to open a window on (DISPLAY is not set); "
                            "use `lighting-explorer render` without one")
     import pyglet
@@ -94,6 +116,8 @@ def open_window(state: UiState, saved: Scene | None, size=None, visible: bool = 
     release_headless_current()  # a window's GLX context cannot become current over an EGL one
     config = moderngl_window.create_window_config_instance(
         cls, args=["--window", "pyglet", "--vsync", "true"])
+    if sys.platform == "darwin":
+        command_as_ctrl(config.wnd)
     if size is None and settings.window_position and on_a_screen(config.wnd, settings.window_position):
         config.wnd.position = settings.window_position
     return config
