@@ -1,4 +1,5 @@
-"""The public scripting API: load a scene, render it to a numpy image."""
+"""The public scripting API: load a scene, render it to a numpy image, save
+the image as a PNG carrying its scene."""
 from __future__ import annotations
 
 import os
@@ -9,8 +10,9 @@ import numpy as np
 
 from app.render.headless import HeadlessRenderer
 from app.scene import io as scene_io
-from app.scene.model import Scene
-from app.scene.png import is_png, read_png_scene
+from app.scene.errors import SceneError
+from app.scene.model import ImageSize, Scene
+from app.scene.png import is_png, read_png_scene, write_png
 
 
 def load_scene(path_or_dict: str | os.PathLike | Mapping, *,
@@ -24,12 +26,27 @@ def load_scene(path_or_dict: str | os.PathLike | Mapping, *,
 
 
 def render_image(scene: Scene | str | os.PathLike | Mapping, width: int | None = None,
-                 height: int | None = None) -> np.ndarray:
+                 height: int | None = None, *, mesh=None) -> np.ndarray:
     """Render once without a window: H×W×3 uint8, row 0 at the top. The size
-    defaults to the scene's `image`."""
+    defaults to the scene's `image`. `mesh`: a trimesh.Trimesh or a
+    (positions, faces[, normals]) tuple of arrays drawn in place of the
+    scene's mesh.source (see HeadlessRenderer)."""
     if not isinstance(scene, Scene):
         scene = load_scene(scene)
     width = scene.image.width if width is None else width
     height = scene.image.height if height is None else height
     with HeadlessRenderer(width, height) as renderer:
-        return renderer.render(scene)
+        return renderer.render(scene, mesh=mesh)
+
+
+def save_png(path: str | os.PathLike, image: np.ndarray, scene: Scene) -> None:
+    """Write `image` (H×W×3 uint8, as render_image gives) as a PNG carrying
+    `scene` at the image's size, so load_scene(path) gives back the scene
+    that renders it. Written whole or not at all."""
+    if not isinstance(scene, Scene):
+        raise SceneError("save_png", "scene", f"expected a Scene, got {type(scene).__name__}")
+    image = np.asarray(image)
+    if image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8 or 0 in image.shape:
+        raise SceneError("save_png", "image", f"expected an H×W×3 uint8 array (as render_image gives), "
+                                              f"got {image.dtype} of shape {image.shape}")
+    write_png(path, image, scene.with_(image=ImageSize(image.shape[1], image.shape[0])))

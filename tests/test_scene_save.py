@@ -9,6 +9,7 @@ import pytest
 
 from app.scene import (Camera, ImageSize, Light, Material, MeshSpec, Scene, SceneError,
                        Transform, load_scene, save_scene, scene_to_dict)
+from app.scene.model import checked_elsewhere
 
 
 def unit3(rng: random.Random) -> tuple[float, float, float]:
@@ -91,7 +92,10 @@ def test_invalid_scene_is_not_saved_and_does_not_clobber(tmp_path):
     path = tmp_path / "s.json"
     save_scene(Scene(), path)
     before = path.read_bytes()
-    bad = Scene(camera=Camera(near=5.0, far=1.0))
+    with pytest.raises(SceneError):  # a typed Scene is checked as it is made...
+        Scene(camera=Camera(near=5.0, far=1.0))
+    with checked_elsewhere():  # ...and save_scene checks again what got past that
+        bad = Scene(camera=Camera(near=5.0, far=1.0))
     with pytest.raises(SceneError) as caught:
         save_scene(bad, path)
     assert caught.value.path == "camera.far"
@@ -100,8 +104,10 @@ def test_invalid_scene_is_not_saved_and_does_not_clobber(tmp_path):
 
 
 def test_nan_scene_is_not_saved(tmp_path):
+    with checked_elsewhere():
+        bad = Scene(background=(float("nan"), 0.0, 0.0))
     with pytest.raises(SceneError):
-        save_scene(Scene(background=(float("nan"), 0.0, 0.0)), tmp_path / "s.json")
+        save_scene(bad, tmp_path / "s.json")
     assert os.listdir(tmp_path) == []
 
 

@@ -175,13 +175,22 @@ def test_the_3d_views_gizmo_uses_the_main_camera_and_only_in_one_picture():
     assert not off.gizmos
 
 
+def no_light(scene):
+    """A scene with no light, which no file or typed Scene can be: built past
+    the check, to see the gizmo's own guard."""
+    from dataclasses import replace
+    from app.scene.model import checked_elsewhere
+    with checked_elsewhere():
+        return replace(scene, lights=())
+
+
 def test_the_window_holds_a_press_for_the_gizmo_only_where_one_is_drawn():
     """view_gizmo_drawn (what the window asks before holding a press back a
     frame) answers as view_gizmo draws: not over compare panes, not without a
     light to put the gizmo on."""
     from app.ui.world.panel import view_gizmo_drawn
     asked = shown(gizmo_in_view=True)
-    states = {"asked": asked, "off": shown(), "no light": asked.with_(scene=asked.scene.with_(lights=())),
+    states = {"asked": asked, "off": shown(), "no light": asked.with_(scene=no_light(asked.scene)),
               "compare": asked.with_(analysis=asked.analysis.with_(view_mode=COMPARE))}
     for name, state in states.items():
         ui = ScriptedWorldWidgets()

@@ -1,15 +1,21 @@
 """Rendering without a window, into an offscreen framebuffer."""
 from __future__ import annotations
 
+from dataclasses import replace
+
 import moderngl
 import numpy as np
 
-from app.render.context import max_framebuffer_size
+from app.mesh.arrays import fingerprint, mesh_arrays, mesh_data
+from app.mesh.prepare import prepare
+from app.render.context import ContextError, max_framebuffer_size
 from app.render.current import made_current, new_headless_context, release_all
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.scene.errors import SceneError
-from app.scene.model import Scene
+from app.scene.model import MeshSpec, Scene, checked_elsewhere
+
+MEMORY_PREFIX = "memory:"  # the MeshSpec source an in-memory mesh is held under
 
 
 def check_image_size(width: int, height: int, limit: int) -> None:
@@ -32,12 +38,19 @@ class HeadlessRenderer:
     `float_target=True` renders into a float32 framebuffer (render returns
     float32 colours): tests use it to see a NaN that an 8-bit target would hide.
     `samples` > 0 renders with MSAA and resolves before reading.
+
+    `mesh=`: draw the scene with a mesh held in memory instead of its
+    mesh.source: a trimesh.Trimesh or a (positions, faces[, normals]) tuple
+    of arrays, drawn exactly as the same mesh written to an OBJ file
+    (app.mesh.arrays); the scene's normalize and crease angle apply. The
+    last such mesh stays uploaded while the same arrays come again.
     """
 
     def __init__(self, width: int, height: int, *, samples: int = 0, float_target: bool = False,
                  ctx: moderngl.Context | None = None):
         self.width, self.height = int(width), int(height)
         self._owns_ctx = ctx is None
+        self._memory_spec: MeshSpec | None = None
         self.ctx = ctx or new_headless_context()
         with made_current(self.ctx):
             check_image_size(self.width, self.height, max_framebuffer_size(self.ctx))
@@ -45,26 +58,48 @@ class HeadlessRenderer:
             self.target = OffscreenTarget(self.ctx, self.width, self.height, samples=samples,
                                           dtype="f4" if float_target else "f1")
 
-    def prepare(self, scene: Scene) -> None:
+    def prepare(self, scene: Scene, mesh=None) -> None:
         """Load and upload the scene's mesh now (draw does it on first use):
         the command line shows loading as its own step."""
-        with made_current(self.ctx):
-            self.renderer.gpu_mesh(scene.mesh)
+        with made_current(self._open()):
+            self.renderer.gpu_mesh(self._drawn(scene, mesh).mesh)
 
-    def draw(self, scene: Scene) -> None:
+    def draw(self, scene: Scene, mesh=None) -> None:
         """Draw without reading back (benchmarks time this with ctx.finish())."""
-        with made_current(self.ctx):
-            self.renderer.draw(scene, self.target.framebuffer, self.target.viewport)
+        with made_current(self._open()):
+            self.renderer.draw(self._drawn(scene, mesh), self.target.framebuffer, self.target.viewport)
             self.target.resolve()
 
     def read(self) -> np.ndarray:
         """The last frame as an H×W×3 array, row 0 at the top."""
-        with made_current(self.ctx):
+        with made_current(self._open()):
             return self.target.read(resolve=False)  # draw() resolved
 
-    def render(self, scene: Scene) -> np.ndarray:
-        self.draw(scene)
+    def render(self, scene: Scene, mesh=None) -> np.ndarray:
+        self.draw(scene, mesh)
         return self.read()
+
+    def _open(self) -> moderngl.Context:
+        if self.ctx is None:
+            raise ContextError("this HeadlessRenderer is closed (close() was called, or its with block "
+                               "ended): make a new one to render again")
+        return self.ctx
+
+    def _drawn(self, scene: Scene, mesh) -> Scene:
+        """The scene as drawn: with an in-memory mesh, under a MeshSpec named
+        by the arrays' content, uploaded here when they are new."""
+        if mesh is None:
+            return scene
+        arrays = mesh_arrays(mesh)
+        spec = MeshSpec(MEMORY_PREFIX + fingerprint(arrays), scene.mesh.normalize, scene.mesh.crease_angle_deg)
+        if spec != self._memory_spec:
+            if self._memory_spec is not None:
+                self.renderer.forget_mesh(self._memory_spec)  # one in-memory mesh held at a time
+            self._memory_spec = None
+            self.renderer.adopt_mesh(spec, prepare(mesh_data(arrays, spec.crease_angle_deg), spec.normalize), None)
+            self._memory_spec = spec
+        with checked_elsewhere():  # the scene is checked; the spec names no file on purpose
+            return replace(scene, mesh=spec)
 
     def close(self) -> None:
         if self.ctx is None:

@@ -185,6 +185,13 @@ class Renderer:
         self.ctx.front_face = "ccw"
         self.ctx.depth_func = "<"
 
+    def forget_mesh(self, spec: MeshSpec) -> None:
+        """Drop one uploaded mesh (a headless renderer's last in-memory one)."""
+        held = self._meshes.pop(spec, None)
+        if held is not None:
+            held[1].release()
+            self._written.clear()
+
     def forget_meshes(self) -> None:
         """Drop every uploaded mesh (e.g. when the GUI opens another file)."""
         for _, mesh in self._meshes.values():

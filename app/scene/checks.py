@@ -16,6 +16,7 @@ from app.file_names import name_problem
 from app.messages import quoted
 
 from .errors import SceneError
+from .model import checked_elsewhere
 
 
 @dataclass(frozen=True)
@@ -171,7 +172,8 @@ def read_record(value: Any, where: Where, make: Callable[..., Any],
     """An object read field by field; absent fields keep `make`'s defaults."""
     obj = read_object(value, where, tuple(readers))
     given = {name: readers[name](obj[name], where.key(name)) for name in readers if name in obj}
-    return make(**given)
+    with checked_elsewhere():  # the caller checks what involves several fields, at its own place
+        return make(**given)
 
 
 def number(ok: Callable[[float], bool] | None = None, expected: str = "a number") -> Reader:

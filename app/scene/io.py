@@ -45,12 +45,12 @@ def load_scene(path_or_dict: str | os.PathLike | Mapping, *, max_size: int = DEF
                            base_dir=path.absolute().parent, max_size=max_size)
 
 
-def _plain(value: Any) -> Any:
+def plain(value: Any) -> Any:
     """Dataclasses to dicts and tuples to lists, recursively (JSON-ready)."""
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
-        return {f.name: _plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
+        return {f.name: plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
     if isinstance(value, (tuple, list)):
-        return [_plain(v) for v in value]
+        return [plain(v) for v in value]
     return value
 
 
@@ -60,7 +60,7 @@ def scene_to_dict(scene: Scene) -> dict:
     The mesh source is written as stored (absolute for files), so the dict
     means the same wherever it is saved or embedded.
     """
-    data = _plain(scene)
+    data = plain(scene)
     data["material"] = material_to_dict(scene.material)
     for light in data["lights"]:
         if light["type"] != "spot":

@@ -27,7 +27,7 @@ from .checks import (Where, check_file_name, describe, read_number, read_object,
                      read_vector, read_whole)
 from .errors import SceneError
 from .jsonfile import dumps, read_json, write_atomic
-from .model import Material
+from .model import Material, checked_elsewhere
 
 PRESET_KEYS = ("format", "name", "ambient", "diffuse", "specular", "shininess", "emission")
 REQUIRED_KEYS = ("ambient", "diffuse", "specular", "shininess")
@@ -69,6 +69,11 @@ def material_from_dict(value: Any, where: Where, default_name: str | None = None
     if "format" in obj:
         read_whole(obj["format"], where.key("format"), lambda n: n == 1, "1 (the only format version)")
     name = read_string(obj["name"], where.key("name")) if "name" in obj else default_name
+    with checked_elsewhere():
+        return _material(obj, where, name)
+
+
+def _material(obj: Mapping, where: Where, name: str | None) -> Material:
     return Material(
         ambient=_read_colour(obj["ambient"], where.key("ambient")),
         diffuse=_read_colour(obj["diffuse"], where.key("diffuse")),

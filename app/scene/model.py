@@ -5,6 +5,9 @@ from JSON (validating once, at the edge) and writes them back.
 """
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass, field, replace
 
 Vec3 = tuple[float, float, float]
@@ -28,9 +31,43 @@ MISTAKE_MODES = {
 }
 MISTAKES = tuple(MISTAKE_MODES)
 
+# A typed Scene, Light or Material is checked when it is made (and so by
+# with_) by the JSON reader's own checks, which live above this module:
+# app/scene/typed.py attaches them here. A reader that builds values it has
+# checked itself builds them inside `checked_elsewhere()`.
+CHECKS: dict[type, Callable[[object], None]] = {}
+_CHECKED_ELSEWHERE: ContextVar[bool] = ContextVar("checked_elsewhere", default=False)
+
+
+@contextmanager
+def checked_elsewhere() -> Iterator[None]:
+    token = _CHECKED_ELSEWHERE.set(True)
+    try:
+        yield
+    finally:
+        _CHECKED_ELSEWHERE.reset(token)
+
+
+def _check(value: object) -> None:
+    check = CHECKS.get(type(value))
+    if check is not None and not _CHECKED_ELSEWHERE.get():
+        with checked_elsewhere():  # what the check builds is not checked again
+            check(value)
+
+
+class _Checked:
+    """__post_init__ runs the attached check; with_ is replace, checked too."""
+
+    def __post_init__(self) -> None:
+        _check(self)
+
+    def with_(self, **changes):
+        """A copy with some fields replaced (dataclasses.replace, shorter), checked."""
+        return replace(self, **changes)
+
 
 @dataclass(frozen=True)
-class Material:
+class Material(_Checked):
     """Phong material: ka, kd, ks (RGB) and the specular exponent alpha."""
     ambient: Vec3 = (0.0215, 0.1745, 0.0215)
     diffuse: Vec3 = (0.07568, 0.61424, 0.07568)
@@ -41,7 +78,7 @@ class Material:
 
 
 @dataclass(frozen=True)
-class Light:
+class Light(_Checked):
     """One light. `position` is unused by directional lights, `direction` by point lights."""
     type: str = "point"
     space: str = "world"
@@ -108,7 +145,7 @@ class ImageSize:
 
 
 @dataclass(frozen=True)
-class Scene:
+class Scene(_Checked):
     format: int = 1
     mesh: MeshSpec = field(default_factory=MeshSpec)
     transform: Transform = field(default_factory=Transform)
@@ -120,10 +157,6 @@ class Scene:
     lighting: Lighting = field(default_factory=Lighting)
     background: Vec3 = (0.1, 0.1, 0.1)
     image: ImageSize = field(default_factory=ImageSize)
-
-    def with_(self, **changes) -> "Scene":
-        """A copy with some fields replaced (dataclasses.replace, shorter)."""
-        return replace(self, **changes)
 
     def _repr_png_(self) -> bytes:
         """How Jupyter shows a Scene: a small picture of it, rendered headless."""

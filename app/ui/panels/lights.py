@@ -93,7 +93,8 @@ def falloff(light: Light, ui: Widgets, key: str) -> Light:
         if any(terms):  # all zero would be an infinitely bright light
             light = replace(light, attenuation=terms)
     if light.type == "spot":
-        light = replace(light, cutoff_deg=cone(light, ui, key))
+        cutoff = cone(light, ui, key)  # a narrower cone takes the soft edge with it, at once
+        light = replace(light, cutoff_deg=cutoff, edge_deg=min(light.edge_deg, cutoff))
         exponent = ui.slider(f"Spot exponent##{key}", light.exponent, 0.0, MAX_SPOT_EXPONENT, "%.1f")
         ui.tooltip("cos(θ)^e falloff inside the cone; ctrl+click to type values above 128")
         light = replace(light, exponent=max(0.0, float(exponent)))
