@@ -11,6 +11,8 @@ Scripting API (docs/api.md):
 """
 from __future__ import annotations
 
+from app import notebook as _notebook
+
 # The one place the version is written: pyproject.toml reads it (setuptools'
 # dynamic version), `lighting-explorer --version` prints it.
 __version__ = "0.1.0"
@@ -18,6 +20,16 @@ __version__ = "0.1.0"
 _FROM_API = ("load_scene", "render_image", "save_png")
 _FROM_SCENE = ("Scene", "Light", "Material", "Camera", "MeshSpec", "Transform", "ImageSize", "SceneError")
 __all__ = [*_FROM_API, "HeadlessRenderer", *_FROM_SCENE, "__version__"]
+
+
+def _scene_png(scene) -> bytes:
+    """How Jupyter shows a Scene: a small picture of it, rendered headless."""
+    from app.preview import preview_png  # GL only once a notebook asks
+    return preview_png(scene)
+
+
+# Filled here, above both: app.scene imports nothing of app.render (Scene._repr_png_ reads the slot).
+_notebook.scene_png = _scene_png
 
 
 def __getattr__(name: str):
