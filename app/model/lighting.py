@@ -146,12 +146,13 @@ def surface_terms(light: Light, material: Material, N, L, V, att_spot, lighting:
     ambient = np.broadcast_to(np.multiply(material.ambient, light.ambient), N.shape)
     diffuse = np.multiply(material.diffuse, light.diffuse) * np.maximum(n_dot_l, 0.0)[:, None]
     specular = np.multiply(material.specular, light.specular) * lobe[:, None]
-    if lighting.ambient_attenuated:
-        total = att_spot[:, None] * (ambient + diffuse + specular)
-    else:
-        total = ambient + att_spot[:, None] * (diffuse + specular)
+    # This light's share of each pane of the terms view (TERMS); they add up to its total.
+    panes = {"ambient": att_spot[:, None] * ambient if lighting.ambient_attenuated else ambient,
+             "diffuse": att_spot[:, None] * diffuse, "specular": att_spot[:, None] * specular}
+    total = panes["ambient"] + panes["diffuse"] + panes["specular"]
     return {"R": R, "H": H, "n_dot_l": n_dot_l, "r_dot_v": r_dot_v, "n_dot_h": n_dot_h, "lobe": lobe,
-            "ambient": ambient, "diffuse": diffuse, "specular": specular, "total": total}
+            "ambient": ambient, "diffuse": diffuse, "specular": specular, "total": total,
+            "panes": panes}
 
 
 def light_terms(eye_light: EyeLight, material: Material, P, N, V, lighting: Lighting = LECTURE,
@@ -176,16 +177,34 @@ def view_vectors(P: np.ndarray, N: np.ndarray, lighting: Lighting) -> np.ndarray
     return unit_or(-P, N)
 
 
-def shade(P, N, material: Material, eye_lights, lighting: Lighting = LECTURE, mistakes=()) -> np.ndarray:
+# The panes of the terms view, in order: each is one term of the sum; "sum" is all of them.
+TERMS = ("ambient", "diffuse", "specular", "sum")
+
+
+def light_term(terms: dict, term: str) -> np.ndarray:
+    """One light's part of the pane `term` from its light_terms/surface_terms:
+    ka⊙La (times att·spot when the ambient is attenuated), att·spot·kd⊙Ld·(N·L),
+    att·spot·ks⊙Ls·lobe, or their total."""
+    return terms["total"] if term == "sum" else terms["panes"][term]
+
+
+def pane_constant(material: Material, lighting: Lighting, term: str) -> np.ndarray:
+    """The constant terms (emission + ka⊙global_ambient) in the panes that hold them."""
+    return constant_terms(material, lighting) if term in ("ambient", "sum") else np.zeros(3)
+
+
+def shade(P, N, material: Material, eye_lights, lighting: Lighting = LECTURE, mistakes=(),
+          term: str = "sum") -> np.ndarray:
     """Unclamped intensity I = emission + ka⊙global_ambient + Σ I_light at
     eye-space points P with normals N; `mistakes` are those active in the mode.
-    A point without a normal gets the ambient terms only."""
+    A point without a normal gets the ambient terms only. `term` (TERMS): one
+    pane of the terms view alone; the four add up: ambient + diffuse + specular = sum."""
     P = np.asarray(P, dtype=np.float64).reshape(-1, 3)
     N, _ = valid_normals(np.asarray(N).reshape(-1, 3), renormalize="no_renormalize" not in mistakes)
     V = view_vectors(P, N, lighting)
-    total = np.broadcast_to(constant_terms(material, lighting), P.shape).copy()
+    total = np.broadcast_to(pane_constant(material, lighting, term), P.shape).copy()
     for el in eye_lights:
-        total += light_terms(el, material, P, N, V, lighting, mistakes)["total"]
+        total += light_term(light_terms(el, material, P, N, V, lighting, mistakes), term)
     return total
 
 

@@ -110,12 +110,14 @@ def surface_hits(scene: Scene, mesh: PreparedMesh, rays: np.ndarray) -> SurfaceH
                        on_screen * (-1.0 if mirrors(model_view) else 1.0), front, side)
 
 
-def render_reference(scene: Scene, mesh: PreparedMesh, width: int, height: int) -> ReferenceImage:
-    """The scene as the spec defines it, in float64."""
+def render_reference(scene: Scene, mesh: PreparedMesh, width: int, height: int,
+                     term: str = "sum") -> ReferenceImage:
+    """The scene as the spec defines it, in float64; `term`: one pane of the
+    terms view alone (app.model.lighting.TERMS), clamped and written as a picture."""
     rays = pixel_rays(width, height, scene.camera.fov_y_deg).reshape(-1, 3)
     hits = surface_hits(scene, mesh, rays)
     projection = projection_matrix(scene.camera, width, height)
-    colour = _shade_hits(scene, hits, lights_in_eye_space(scene.lights, hits.view), projection)
+    colour = _shade_hits(scene, hits, lights_in_eye_space(scene.lights, hits.view), projection, term)
     return _assemble(scene, width, height, hits.hit, hits.triangle, hits.front, hits.points, colour)
 
 
@@ -140,16 +142,16 @@ def screen_barycentrics(hits: SurfaceHits, projection: np.ndarray) -> np.ndarray
     return np.stack([1.0 - u - v, u, v], axis=1)
 
 
-def _shade_hits(scene, hits: SurfaceHits, lights, projection: np.ndarray):
+def _shade_hits(scene, hits: SurfaceHits, lights, projection: np.ndarray, term: str = "sum"):
     m, faces, side = scene.material, hits.faces, hits.side
     mistakes = active_mistakes(scene.lighting, scene.shading)
     if scene.shading == "flat":
         centroid = hits.eye_vertices[faces].mean(axis=1)
-        return final_colour(shade(centroid, side * hits.face_normals, m, lights, scene.lighting, mistakes))
+        return final_colour(shade(centroid, side * hits.face_normals, m, lights, scene.lighting, mistakes, term))
     bary = screen_barycentrics(hits, projection) if "affine_interpolation" in mistakes else hits.bary
     if scene.shading == "gouraud":
-        return shade_gouraud(scene, hits, lights, bary, mistakes)
-    return shade_phong(scene, hits, lights, bary, mistakes)
+        return shade_gouraud(scene, hits, lights, bary, mistakes, term)
+    return shade_phong(scene, hits, lights, bary, mistakes, term)
 
 
 def eye_normals(normals: np.ndarray, model_view: np.ndarray, model_view_normals: bool = False) -> np.ndarray:

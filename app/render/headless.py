@@ -8,6 +8,7 @@ from app.render.context import max_framebuffer_size
 from app.render.current import made_current, new_headless_context, release_all
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
+from app.render.variant import TERMS
 from app.scene.errors import SceneError
 from app.scene.model import Scene
 
@@ -51,10 +52,11 @@ class HeadlessRenderer:
         with made_current(self.ctx):
             self.renderer.gpu_mesh(scene.mesh)
 
-    def draw(self, scene: Scene) -> None:
-        """Draw without reading back (benchmarks time this with ctx.finish())."""
+    def draw(self, scene: Scene, terms: str = "sum") -> None:
+        """Draw without reading back (benchmarks time this with ctx.finish());
+        `terms` picks one pane of the terms view (Renderer.draw)."""
         with made_current(self.ctx):
-            self.renderer.draw(scene, self.target.framebuffer, self.target.viewport)
+            self.renderer.draw(scene, self.target.framebuffer, self.target.viewport, terms)
             self.target.resolve()
 
     def read(self) -> np.ndarray:
@@ -62,9 +64,14 @@ class HeadlessRenderer:
         with made_current(self.ctx):
             return self.target.read(resolve=False)  # draw() resolved
 
-    def render(self, scene: Scene) -> np.ndarray:
-        self.draw(scene)
+    def render(self, scene: Scene, terms: str = "sum") -> np.ndarray:
+        self.draw(scene, terms)
         return self.read()
+
+    def render_terms(self, scene: Scene) -> dict[str, np.ndarray]:
+        """The terms view's panes by name, in TERMS order: ambient, diffuse,
+        specular and sum, each an H×W×3 array as `render` gives."""
+        return {terms: self.render(scene, terms) for terms in TERMS}
 
     def close(self) -> None:
         if self.ctx is None:

@@ -99,8 +99,9 @@ class Renderer:
 
     def frame_program(self, variant: Variant) -> moderngl.Program:
         """The program `draw` uses: the shader lab's when it has one for this
-        variant, else the exact one."""
-        if self.lighting_override is not None:
+        variant, else the exact one. The terms view's panes are always the
+        exact model's (a lab's function has no terms to switch off)."""
+        if self.lighting_override is not None and variant.terms == "sum":
             program = self.lighting_override.program(variant)
             if program is not None:
                 return program
@@ -128,10 +129,13 @@ class Renderer:
             return written[2]
         return FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
 
-    def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> FrameMatrices:
+    def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int],
+             terms: str = "sum") -> FrameMatrices:
         """Clear `viewport` of `target` to the background and draw the scene in
-        it; the matrices it drew with (what frame_matrices gives, at no cost)."""
-        return self.draw_with(self.frame_program(Variant.of(scene)), set_uniforms, scene, target, viewport)
+        it; the matrices it drew with (what frame_matrices gives, at no cost).
+        `terms`: one pane of the terms view (app.render.variant.TERMS), the
+        other terms switched off by #define; "sum" is the ordinary picture."""
+        return self.draw_with(self.frame_program(Variant.of(scene, terms)), set_uniforms, scene, target, viewport)
 
     def draw_with(self, program: moderngl.Program, write_uniforms: Callable[[moderngl.Program, dict], None],
                   scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> FrameMatrices:

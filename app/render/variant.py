@@ -1,10 +1,14 @@
 """Which program a scene needs: only its discrete choices (shading mode,
 two-sidedness, the number and types of its lights, the lighting options and
-mistakes it uses) pick a variant. Everything a slider moves is a uniform."""
+mistakes it uses) pick a variant. Everything a slider moves is a uniform.
+The terms view's panes (ambient, diffuse, specular; the sum is the ordinary
+picture) are variants too: one TERMS_* define each, and only the options that
+can act on that term."""
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+from app.model.lighting import TERMS  # the terms view's panes, in order; "sum" is the ordinary picture
 from app.scene.lighting import active_mistakes
 from app.scene.model import NO_CONE_DEG, Scene
 
@@ -38,6 +42,9 @@ DEFINE_REASONS = {
     "MISTAKE_MODEL_VIEW_NORMALS": "mistake model_view_normals: normals moved by model-view, not its inverse transpose",
     "MISTAKE_SPECULAR_EVERYWHERE": "mistake specular_everywhere: the highlight is not cut where N·L <= 0",
     "MISTAKE_AFFINE_INTERPOLATION": "mistake affine_interpolation: values are interpolated in screen space (noperspective)",
+    "TERMS_AMBIENT": "the terms view's ambient pane: emission + ka·global ambient + Σ ka·La alone",
+    "TERMS_DIFFUSE": "the terms view's diffuse pane: Σ att·spot·kd·Ld·(N·L) alone",
+    "TERMS_SPECULAR": "the terms view's specular pane: Σ att·spot·ks·Ls·(R·V)^α (N·H under Blinn) alone",
     "LECTURE_VERTEX": "the per-vertex L and att · spot of each light, for lecture_interpolation: {value}",
 }
 UNKNOWN_REASON = "(no reason recorded in app/render/variant.py DEFINE_REASONS)"
@@ -65,6 +72,34 @@ def lecture_vertex(light_types: tuple[str, ...]) -> str:
                     for i, kind in enumerate(light_types))
 
 
+# Options that cannot change a pane's term, so its variant leaves their code out:
+# the diffuse term does not depend on the view or the specular model, the
+# ambient term on neither, and the attenuated ambient is not in the other panes.
+_INERT_IN_TERM = {
+    "ambient": {"SPECULAR_BLINN", "VIEWER_INFINITE", "MISTAKE_SPECULAR_EVERYWHERE"},
+    "diffuse": {"SPECULAR_BLINN", "VIEWER_INFINITE", "AMBIENT_ATTENUATED", "MISTAKE_SPECULAR_EVERYWHERE"},
+    "specular": {"AMBIENT_ATTENUATED"},
+    "sum": set(),
+}
+# Without the attenuated ambient the ambient pane is one constant colour: only
+# how it is written out can change it.
+_CONSTANT_AMBIENT_OPTIONS = {"OUTPUT_SRGB", "DITHER"}
+
+
+def check_terms(terms: str) -> str:
+    if terms not in TERMS:
+        raise ValueError(f"terms: expected one of {', '.join(TERMS)}, got {terms!r}")
+    return terms
+
+
+def term_options(options: tuple[str, ...], terms: str) -> tuple[str, ...]:
+    """The option and mistake defines that act on the pane `terms`."""
+    kept = [name for name in options if name not in _INERT_IN_TERM[terms]]
+    if terms == "ambient" and "AMBIENT_ATTENUATED" not in kept:
+        kept = [name for name in kept if name in _CONSTANT_AMBIENT_OPTIONS]
+    return tuple(kept)
+
+
 def option_defines(scene: Scene) -> tuple[str, ...]:
     """The option and mistake defines a scene's program needs, sorted. None for
     the lecture's model; a mistake in a mode where it does not act adds none."""
@@ -90,19 +125,30 @@ class Variant:
     two_sided: bool
     light_types: tuple[str, ...]
     options: tuple[str, ...] = ()  # option and mistake defines (option_defines)
+    terms: str = "sum"              # the terms view's pane (TERMS); "sum": the ordinary picture
 
     @classmethod
-    def of(cls, scene: Scene) -> "Variant":
-        return cls(scene.shading, scene.two_sided, tuple(l.type for l in scene.lights), option_defines(scene))
+    def of(cls, scene: Scene, terms: str = "sum") -> "Variant":
+        options = term_options(option_defines(scene), check_terms(terms))
+        return cls(scene.shading, scene.two_sided, tuple(l.type for l in scene.lights), options, terms)
+
+    @property
+    def lights_lit(self) -> bool:
+        """Whether any light's code is in the program: not in the ambient pane
+        unless the ambient is attenuated (then each light's ka·La is)."""
+        return self.terms != "ambient" or "AMBIENT_ATTENUATED" in self.options
 
     def defines(self) -> dict[str, str]:
         """The #define set of this variant (the program cache key)."""
         defines = {f"SHADING_{self.shading.upper()}": "1", "NUM_LIGHTS": str(len(self.light_types))}
         if self.two_sided:
             defines["TWO_SIDED"] = "1"
-        for kind in sorted(set(self.light_types)):
-            defines[f"HAS_{kind.upper()}"] = "1"
-        defines["LIGHT_SUM(P, N, V)"] = light_sum([_LIGHT_FUNCTIONS[k] for k in self.light_types])
+        if self.terms != "sum":
+            defines[f"TERMS_{self.terms.upper()}"] = "1"
+        if self.lights_lit:
+            for kind in sorted(set(self.light_types)):
+                defines[f"HAS_{kind.upper()}"] = "1"
+            defines["LIGHT_SUM(P, N, V)"] = light_sum([_LIGHT_FUNCTIONS[k] for k in self.light_types])
         for name in self.options:
             defines[name] = "1"
         if "MISTAKE_LECTURE_INTERPOLATION" in self.options:

@@ -17,19 +17,38 @@
 //   MISTAKE_SPECULAR_EVERYWHERE, MISTAKE_NO_RENORMALIZE, MISTAKE_LECTURE_INTERPOLATION.
 // Emission and the global ambient need no code: they are constant terms of the
 // sum, added into u_ambient in float64 on the CPU.
+//
+// The terms view (render --terms) draws one term alone: TERMS_AMBIENT (the
+// constant terms and each light's ka*La), TERMS_DIFFUSE or TERMS_SPECULAR; none
+// of them is the sum, this file as it was. A pane's variant carries only its
+// term's code (app/render/variant.py drops the options that cannot act in it:
+// AMBIENT_ATTENUATED in the diffuse and specular panes, for one).
 
 // Below this length a vector has no direction (same threshold as the float64 reference).
 const float DEGENERATE_LENGTH = 1e-12;
 // Floor of the attenuation denominator: with a = 0 at d = 0 the light saturates.
 const float MIN_ATTENUATION_DENOMINATOR = 1e-30;
 
+#if defined TERMS_DIFFUSE || defined TERMS_SPECULAR
+#define NO_CONSTANT_TERMS                    // the ambient pane's terms are not in this picture
+#else
 uniform vec3 u_ambient;                      // emission + ka*global_ambient + Σ ka*La (unless attenuated)
+#endif
 #ifdef AMBIENT_ATTENUATED
 uniform vec3 u_light_ambient[NUM_LIGHTS];    // ka*La, inside att·spot·(…)
 #endif
+#if !defined TERMS_AMBIENT && !defined TERMS_DIFFUSE
+#define LIT_SPECULAR                         // the specular term is in this picture
+#endif
+#ifdef LIT_SPECULAR
 uniform float u_shininess;                   // α
+#endif
+#if !defined TERMS_AMBIENT && !defined TERMS_SPECULAR
 uniform vec3 u_light_diffuse[NUM_LIGHTS];    // kd*Ld
+#endif
+#ifdef LIT_SPECULAR
 uniform vec3 u_light_specular[NUM_LIGHTS];   // ks*Ls
+#endif
 #if defined HAS_POINT || defined HAS_SPOT
 uniform vec3 u_light_position[NUM_LIGHTS];   // eye space
 uniform vec3 u_light_attenuation[NUM_LIGHTS]; // (a, b, c)
@@ -51,7 +70,15 @@ float pow0(float x, float a) {
     return x > 0.0 ? pow(x, a) : 0.0;
 }
 
-#if defined SPECULAR_BLINN || defined MISTAKE_SPECULAR_EVERYWHERE || defined MISTAKE_LECTURE_INTERPOLATION
+#if defined TERMS_AMBIENT
+// The ambient pane: no light lights the surface (only its ka*La, below).
+#elif defined TERMS_DIFFUSE
+// The diffuse pane: kd*Ld·max(N·L, 0) alone, whatever the options and mistakes
+// (none of them changes the diffuse term; a zero normal gives 0).
+vec3 diffuse_specular(int i, vec3 N, vec3 L, vec3 V) {
+    return u_light_diffuse[i] * max(dot(N, L), 0.0);
+}
+#elif defined SPECULAR_BLINN || defined MISTAKE_SPECULAR_EVERYWHERE || defined MISTAKE_LECTURE_INTERPOLATION || defined TERMS_SPECULAR
 #if defined SPECULAR_BLINN
 // Blinn: (N·H)^α with the halfway vector H (N where L + V has no direction).
 float specular_lobe(vec3 N, vec3 L, vec3 V, float n_dot_l) {
@@ -82,10 +109,18 @@ vec3 diffuse_specular(int i, vec3 N, vec3 L, vec3 V) {
     // On purpose: the highlight is added on the unlit side too. A zero normal
     // (ambient only) still gets none.
     if (all(equal(N, vec3(0.0)))) return vec3(0.0);
+#ifdef TERMS_SPECULAR
+    return u_light_specular[i] * specular_lobe(N, L, V, n_dot_l);
+#else
     return u_light_diffuse[i] * max(n_dot_l, 0.0) + u_light_specular[i] * specular_lobe(N, L, V, n_dot_l);
+#endif
 #else
     if (n_dot_l <= 0.0) return vec3(0.0);
+#ifdef TERMS_SPECULAR
+    return u_light_specular[i] * specular_lobe(N, L, V, n_dot_l);
+#else
     return u_light_diffuse[i] * n_dot_l + u_light_specular[i] * specular_lobe(N, L, V, n_dot_l);
+#endif
 #endif
 }
 #else
@@ -99,7 +134,10 @@ vec3 diffuse_specular(int i, vec3 N, vec3 L, vec3 V) {
 }
 #endif
 
-#ifdef AMBIENT_ATTENUATED
+#if defined AMBIENT_ATTENUATED && defined TERMS_AMBIENT
+// The ambient pane under OpenGL 1.x's rule: each light's ambient, attenuated and cut by the cone.
+#define LIGHT_TERMS(i, N, L, V) u_light_ambient[i]
+#elif defined AMBIENT_ATTENUATED
 // OpenGL 1.x: the light's ambient is attenuated and cut by the cone with the rest.
 #define LIGHT_TERMS(i, N, L, V) (u_light_ambient[i] + diffuse_specular(i, N, L, V))
 #else
@@ -175,11 +213,17 @@ vec3 spot_light(int i, vec3 P, vec3 N, vec3 V) {
 // The final colour clamp(Σ I_light, 0, 1) at eye-space point P with normal n
 // (not yet normalised; a zero or non-finite one gets ambient only).
 vec3 phong(vec3 P, vec3 n) {
+#if defined TERMS_AMBIENT && !defined AMBIENT_ATTENUATED
+    // The ambient pane: the constant terms alone, the same at every point.
+    return clamp(u_ambient, 0.0, 1.0);
+#else
     float n_length = length(n);
 #ifdef AMBIENT_ATTENUATED
     // Ambient only, each light's still attenuated and cut by its cone (N = 0 lights nothing else).
     if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length))
         return clamp(u_ambient + LIGHT_SUM(P, vec3(0.0), vec3(0.0)), 0.0, 1.0);
+#elif defined NO_CONSTANT_TERMS
+    if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length)) return vec3(0.0);
 #else
     if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length)) return clamp(u_ambient, 0.0, 1.0);
 #endif
@@ -188,14 +232,21 @@ vec3 phong(vec3 P, vec3 n) {
 #else
     vec3 N = n / n_length;
 #endif
-#ifdef VIEWER_INFINITE
+#if defined TERMS_AMBIENT || defined TERMS_DIFFUSE
+    vec3 V = vec3(0.0);  // this pane's term does not depend on the view
+#elif defined VIEWER_INFINITE
     vec3 V = vec3(0.0, 0.0, 1.0);  // every point sees the eye straight along +z
 #else
     float p_length = length(P);
     vec3 V = p_length > DEGENERATE_LENGTH ? -P / p_length : N;
 #endif
+#ifdef NO_CONSTANT_TERMS
+    return clamp(LIGHT_SUM(P, N, V), 0.0, 1.0);
+#else
     vec3 sum = u_ambient + LIGHT_SUM(P, N, V);
     return clamp(sum, 0.0, 1.0);
+#endif
+#endif
 }
 
 #ifdef MISTAKE_LECTURE_INTERPOLATION
@@ -230,9 +281,17 @@ vec3 lecture_phong(vec3 N, vec3 V, vec3 L[NUM_LIGHTS], float att_spot[NUM_LIGHTS
 #ifdef VIEWER_INFINITE
     V = vec3(0.0, 0.0, 1.0);
 #endif
+#ifdef NO_CONSTANT_TERMS
+    vec3 sum = vec3(0.0);
+#else
     vec3 sum = u_ambient;
+#endif
     for (int i = 0; i < NUM_LIGHTS; ++i) {
+#ifdef TERMS_AMBIENT
+        vec3 lit = vec3(0.0);  // the ambient pane: only the light's ka*La below
+#else
         vec3 lit = has_normal ? diffuse_specular(i, N, L[i], V) : vec3(0.0);
+#endif
 #ifdef AMBIENT_ATTENUATED
         lit += u_light_ambient[i];
 #endif
