@@ -1,4 +1,4 @@
-"""The console script `lighting-explorer`: the GUI, `render`, `bench`, `sweep` and `export-glsl`.
+"""The console script `lighting-explorer`: the GUI, `render`, `bench`, `sweep`, `export-glsl`, `lobe` and `figures`.
 
 Exit status 0 on success, 2 on bad input with one line on stderr saying what
 was wrong and where, never a traceback for a user's mistake, never a partial
@@ -26,13 +26,16 @@ def render_parser() -> argparse.ArgumentParser:
     parser.add_argument("--out", required=True, type=output_path, metavar="OUT.png")
     parser.add_argument("--size", metavar="WxH")
     parser.add_argument("--shading", metavar="MODE", help="flat, gouraud or phong")
+    parser.add_argument("--terms", action="store_true",
+                        help="write the terms view: ambient | diffuse | specular | sum, one 4W×H PNG")
     _scene_arguments(parser)
     return parser
 
 
 def gui_parser() -> argparse.ArgumentParser:
     parser = Parser(prog=PROG,
-                    description="Explore the Phong lighting model. Subcommands: render, bench, sweep, export-glsl.")
+                    description="Explore the Phong lighting model. Subcommands: render, bench, sweep, export-glsl, "
+                                "lobe, figures.")
     parser.add_argument("scene", nargs="?", metavar="SCENE.json", help="open this scene (default scene if none)")
     _scene_arguments(parser)
     return parser
@@ -46,6 +49,7 @@ def run_render(argv: list[str]) -> int:
     from app.overrides import apply_overrides, check_scene_mesh
     from app.progress import Progress
     from app.render.headless import HeadlessRenderer
+    from app.render.terms import terms_strip
     from app.scene.png import write_png
 
     args = render_parser().parse_args(argv)
@@ -59,7 +63,7 @@ def run_render(argv: list[str]) -> int:
             progress.next()
             renderer.prepare(scene)
             progress.next()
-            image = renderer.render(scene)
+            image = terms_strip(renderer.render_terms(scene)) if args.terms else renderer.render(scene)
         progress.next()
         try:
             write_png(args.out, image, scene)
@@ -103,7 +107,20 @@ def run_export_glsl(argv: list[str]) -> int:
     return run_export(export_arguments(parser).parse_args(argv))
 
 
-SUBCOMMANDS = {"render": run_render, "bench": run_bench, "sweep": run_sweep, "export-glsl": run_export_glsl}
+def run_lobe(argv: list[str]) -> int:
+    from app.lecture.cli import lobe_arguments, run_lobe as lobe
+    parser = Parser(prog=f"{PROG} lobe", description="Write the material's lobe in the plane of incidence as CSV.")
+    return lobe(lobe_arguments(parser).parse_args(argv))
+
+
+def run_figures(argv: list[str]) -> int:
+    from app.lecture.cli import figures_arguments, run_figures as figures
+    parser = Parser(prog=f"{PROG} figures", description="Write the lecture's figures (PNG) and figures.md.")
+    return figures(figures_arguments(parser).parse_args(argv))
+
+
+SUBCOMMANDS = {"render": run_render, "bench": run_bench, "sweep": run_sweep, "export-glsl": run_export_glsl,
+               "lobe": run_lobe, "figures": run_figures}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -40,9 +40,10 @@ class InTheWay(OSError):
     is its path."""
 
 
-def replace_files(folder: str | os.PathLike, files: dict[str, str], owned: tuple[str, ...]) -> None:
+def replace_files(folder: str | os.PathLike, files: dict[str, str | bytes], owned: tuple[str, ...]) -> None:
     """Make `folder` (and its parents, if missing) hold exactly `files` of the
-    names in `owned`: each written, the other owned names removed.
+    names in `owned`: each written (text as UTF-8, bytes as they are), the
+    other owned names removed.
 
     OSError (InTheWay before anything is written) on failure; then `folder`
     is as it was and no staging folder is left.
@@ -55,7 +56,8 @@ def replace_files(folder: str | os.PathLike, files: dict[str, str], owned: tuple
     staging = _make_staging(folder.parent if is_new else folder, folder.name)
     try:
         for name, text in files.items():
-            write_new_file(staging / name, text.encode("utf-8"), _mode_of(folder / name))
+            data = text if isinstance(text, bytes) else text.encode("utf-8")
+            write_new_file(staging / name, data, _mode_of(folder / name))
         if is_new:  # the folder appears with every file in it at once
             os.rename(staging, folder)
         else:
