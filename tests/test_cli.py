@@ -144,7 +144,7 @@ def test_a_mistyped_subcommand_is_refused_not_opened_as_a_scene(tmp_path, capsys
     code, err = run(capsys, *argv)
     assert code == 2 and err.count("\n") == 1, err
     assert err.startswith(f"lighting-explorer: no subcommand or scene file named '{argv[0]}' "
-                          "(subcommands: render, bench, sweep, export-glsl;"), err
+                          "(subcommands: render, bench, sweep, export-glsl, lobe, figures;"), err
     assert sorted(os.listdir(tmp_path)) == ["s.json"]
 
 
