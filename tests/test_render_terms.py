@@ -166,3 +166,22 @@ def test_panes_add_no_uniform(pool):
 def test_unknown_pane_is_refused():
     with pytest.raises(ValueError, match="terms: expected one of ambient, diffuse, specular, sum"):
         Variant.of(make_scene("phong", {}), "emission")
+
+
+def test_draw_terms_into_one_target_is_the_strip(pool, gl_context):
+    """The window's way: the four panes into four viewports of one framebuffer
+    give the very pictures render_terms does (the dither indexed per pane)."""
+    from app.render.targets import OffscreenTarget
+    from app.render.terms import terms_strip
+    scene = make_scene("gouraud", LIGHTINGS["srgb-dither"])
+    renderer = pool.get(*SIZE)
+    width, height = SIZE
+    target = OffscreenTarget(gl_context, 4 * width, height, dtype="f4")
+    try:
+        renderer.renderer.draw_terms(scene, target.framebuffer,
+                                     tuple((k * width, 0, width, height) for k in range(4)))
+        assert np.array_equal(target.read(), terms_strip(renderer.render_terms(scene)))
+    finally:
+        target.release()
+    with pytest.raises(ValueError, match="expected 4 viewports, got 1"):
+        renderer.renderer.draw_terms(scene, renderer.target.framebuffer, ((0, 0, width, height),))

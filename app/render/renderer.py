@@ -16,7 +16,7 @@ from app.render.frame import (FrameMatrices, background_defines, clear_colour, c
 from app.render.gpu_mesh import GpuMesh
 from app.render.programs import LIGHTING_INCLUDE, ProgramCache
 from app.render.uniforms import set_uniforms, written_values
-from app.render.variant import Variant
+from app.render.variant import TERMS, Variant
 from app.scene.model import MeshSpec, Scene
 
 
@@ -136,6 +136,15 @@ class Renderer:
         `terms`: one pane of the terms view (app.render.variant.TERMS), the
         other terms switched off by #define; "sum" is the ordinary picture."""
         return self.draw_with(self.frame_program(Variant.of(scene, terms)), set_uniforms, scene, target, viewport)
+
+    def draw_terms(self, scene: Scene, target: moderngl.Framebuffer,
+                   viewports: tuple[tuple[int, int, int, int], ...]) -> None:
+        """The terms view: pane TERMS[k] (ambient, diffuse, specular, sum) into
+        viewports[k] of `target`, each pane its own program variant."""
+        if len(viewports) != len(TERMS):
+            raise ValueError(f"draw_terms: expected {len(TERMS)} viewports, got {len(viewports)}")
+        for terms, viewport in zip(TERMS, viewports):
+            self.draw(scene, target, viewport, terms)
 
     def draw_with(self, program: moderngl.Program, write_uniforms: Callable[[moderngl.Program, dict], None],
                   scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> FrameMatrices:
