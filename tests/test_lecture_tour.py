@@ -3,7 +3,7 @@ step's scenes render headless and show what the step says, and a broken tour
 file is refused with one line naming the file and the key."""
 from __future__ import annotations
 
-import copy
+from dataclasses import replace
 import json
 import math
 from importlib import resources
@@ -55,8 +55,7 @@ def test_both_languages_walk_the_lectures_steps_in_order(tours):
     assert all(a.title != b.title and a.text != b.text for a, b in zip(en.steps, es.steps))
     assert [s.scene for s in en.steps] == [s.scene for s in es.steps]
     assert en.step("model").code and "vec4 phong(vec3 N, vec3 L, vec3 V)" in es.step("model").code
-    assert [s.equations for s in en.steps if s.equations] == [[1], [2], [3], [4, 5], [4], [6]] or \
-        [list(s.equations) for s in en.steps if s.equations] == [[1], [2], [3], [4, 5], [4], [6]]
+    assert [s.equations for s in en.steps if s.equations] == [(1,), (2,), (3,), (4, 5), (4,), (6,)]
 
 
 @pytest.mark.parametrize("language", LANGUAGES)
@@ -238,3 +237,14 @@ def test_a_translation_must_walk_the_same_steps():
 def test_an_unknown_language_is_refused():
     with pytest.raises(SceneError, match="language: expected one of en, es, got \"fr\""):
         load_tour("fr")
+
+
+def test_numbers_beside_the_formula_are_the_scenes_live_values(tours):
+    step = tours["es"].step("ambient")
+    assert [(n.symbol, n.key) for n in step.numbers] == [("ka", "material.ambient"), ("La", "lights[0].ambient")]
+    assert step.numbers[0].value(step.scene) == list(step.scene.material.ambient)
+    moved = step.scene.with_(lights=(replace(step.scene.lights[0], ambient=(0.5, 0.25, 0.0)),))
+    assert step.numbers[1].value(moved) == [0.5, 0.25, 0.0]
+    with pytest.raises(SceneError) as caught:
+        tour_from_dict(broken(lambda d: d["steps"][1]["numbers"][0].update(key="material.glow")), "en.json", "en")
+    assert caught.value.path == "steps[1].numbers[0].key"

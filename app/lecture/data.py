@@ -15,12 +15,6 @@ def data_source(name: str) -> str:
     return f"app/lecture/{name}"
 
 
-def data_names(folder: str) -> list[str]:
-    """The .json files of a data folder, sorted by name."""
-    entries = resources.files(PACKAGE).joinpath(folder).iterdir()
-    return sorted(e.name for e in entries if e.name.endswith(".json"))
-
-
 def read_data(name: str) -> Any:
     """The parsed JSON of app/lecture/<name> (SceneError naming it when malformed)."""
     text = resources.files(PACKAGE).joinpath(name).read_text(encoding="utf-8")

@@ -40,13 +40,6 @@ FIGURE_NAMES = tuple(f.name for f in FIGURES)
 MARKDOWN = "figures.md"
 
 
-def figure(name: str) -> Figure:
-    for f in FIGURES:
-        if f.name == name:
-            return f
-    raise KeyError(name)
-
-
 def figure_scene(name: str) -> Scene:
     """The figure's scene, from app/lecture/figures/<name>.json, validated."""
     path = f"figures/{name}.json"

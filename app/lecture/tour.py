@@ -35,7 +35,7 @@ COMPARE_PANES = (2, 3, 4)
 EQUATIONS = range(1, 7)   # the lecture's equations (1)–(6)
 _ID = re.compile(r"[a-z][a-z0-9_]*\Z")
 _TOUR_KEYS = ("format", "language", "title", "steps")
-_STEP_KEYS = ("id", "title", "text", "formula", "equations", "code", "scene", "view", "control")
+_STEP_KEYS = ("id", "title", "text", "formula", "equations", "numbers", "code", "scene", "view", "control")
 
 
 @dataclass(frozen=True)
@@ -49,12 +49,25 @@ class View:
 
 
 @dataclass(frozen=True)
+class Number:
+    """A live number beside the formula: `symbol` (as the formula writes it,
+    e.g. "ka") is the scene's value at the key path `key`."""
+    symbol: str
+    key: str
+
+    def value(self, scene: Scene) -> Any:
+        """The number (or vector) now, in `scene` (the user may have moved it)."""
+        return get_value(scene_to_dict(scene), self.key)
+
+
+@dataclass(frozen=True)
 class Step:
     id: str              # the same in every language
     title: str
     text: str            # the project's own words
     formula: str         # the lecture's equation(s), as text
     equations: tuple[int, ...]
+    numbers: tuple[Number, ...]             # the formula's symbols and where their values are
     code: str | None     # Listing 1, where the step shows it
     figure: str          # the figure whose scene the step starts from
     changes: tuple[tuple[str, Any], ...]   # (key path, value) applied to it, in order
@@ -106,7 +119,7 @@ def check_same_steps(reference: Tour, tour: Tour, source: str) -> None:
                                           f"{tour_source(reference.language)}), got "
                                           f"{', '.join(s.id for s in tour.steps)}")
     for i, (a, b) in enumerate(zip(reference.steps, tour.steps)):
-        for field in ("figure", "changes", "view", "control", "equations"):
+        for field in ("figure", "changes", "view", "control", "equations", "numbers"):
             if getattr(a, field) != getattr(b, field):
                 raise SceneError(source, f"steps[{i}].{'scene' if field in ('figure', 'changes') else field}",
                                  f"differs from {tour_source(reference.language)}'s step {a.id!r}")
@@ -157,9 +170,24 @@ def read_step(value: Any, where: Where) -> Step:
     figure, changes, scene_dict, scene = read_scene(obj["scene"], where.key("scene"))
     view, pane_scenes = read_view(obj["view"], where.key("view"), scene_dict, scene)
     control = read_control(obj["control"], where.key("control"), scene_dict)
+    numbers = read_numbers(obj.get("numbers", []), where.key("numbers"), scene_dict)
     return Step(step_id, _text(obj["title"], where.key("title")), _text(obj["text"], where.key("text")),
-                _text(obj["formula"], where.key("formula")), equations, code, figure, changes, scene,
+                _text(obj["formula"], where.key("formula")), equations, numbers, code, figure, changes, scene,
                 view, pane_scenes, control)
+
+
+def read_numbers(value: Any, where: Where, scene_dict: dict) -> tuple[Number, ...]:
+    """[{"symbol": "ka", "key": "material.ambient"}, …]: each key names something in the scene."""
+    items = read_list(value, where, range(0, 17), "a list of up to 16 numbers")
+    numbers = []
+    for i, item in enumerate(items):
+        at = where.index(i)
+        obj = read_object(item, at, ("symbol", "key"))
+        for key in ("symbol", "key"):
+            if key not in obj:
+                at.key(key).fail("missing (required)")
+        numbers.append(Number(_text(obj["symbol"], at.key("symbol")), read_control(obj["key"], at.key("key"), scene_dict)))
+    return tuple(numbers)
 
 
 def _scene(data: dict, where: Where) -> Scene:
