@@ -19,10 +19,11 @@
 // sum, added into u_ambient in float64 on the CPU.
 //
 // The terms view (render --terms) draws one term alone: TERMS_AMBIENT (the
-// constant terms and each light's ka*La), TERMS_DIFFUSE or TERMS_SPECULAR; none
-// of them is the sum, this file as it was. A pane's variant carries only its
-// term's code (app/render/variant.py drops the options that cannot act in it:
-// AMBIENT_ATTENUATED in the diffuse and specular panes, for one).
+// constant terms and each light's ka*La), TERMS_DIFFUSE or TERMS_SPECULAR. With
+// none of them defined the program is the sum, exactly as before. A pane's
+// variant carries only its term's code (app/render/variant.py also drops the
+// options that cannot act on it: AMBIENT_ATTENUATED in the diffuse and specular
+// panes, for one).
 
 // Below this length a vector has no direction (same threshold as the float64 reference).
 const float DEGENERATE_LENGTH = 1e-12;
