@@ -137,3 +137,11 @@ def test_lobe_command_refuses_a_bad_scene(tmp_path, capsys):
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and "lights[0].cutoff_deg" in err
     assert not out.exists()
+
+
+def test_luminance_is_the_bt709_weighting():
+    from app.model.lobe import luminance
+    result = lobe(make_scene(), 20.0, samples=5)
+    by_hand = [0.2126 * r + 0.7152 * g + 0.0722 * b for r, g, b in result.rgb.tolist()]
+    np.testing.assert_allclose(luminance(result.rgb), by_hand, rtol=1e-15)
+    assert luminance([1.0, 1.0, 1.0]) == pytest.approx(1.0, abs=1e-15)

@@ -114,6 +114,16 @@ def hemisphere_lobe(scene: Scene, incidence_deg: float, light: int = 0, polar_sa
     return HemisphereLobe(polar, azimuth, rgb.reshape(polar_samples, azimuth_samples, 3), float(incidence_deg))
 
 
+# Relative luminance of linear RGB (ITU-R BT.709 primaries, as sRGB's): the
+# lobe plotted as one curve instead of three.
+LUMINANCE_WEIGHTS = (0.2126, 0.7152, 0.0722)
+
+
+def luminance(rgb: np.ndarray) -> np.ndarray:
+    """Y = 0.2126 R + 0.7152 G + 0.0722 B of each row of linear RGB (…, 3)."""
+    return np.asarray(rgb, dtype=np.float64) @ np.array(LUMINANCE_WEIGHTS)
+
+
 def lobe_csv(result: Lobe) -> str:
     """`angle_deg,r,g,b`, one row an angle, every number exact (repr of the float64)."""
     rows = ["angle_deg,r,g,b"]
