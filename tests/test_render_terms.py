@@ -136,10 +136,11 @@ def test_a_pane_carries_only_its_terms_code():
     scene = make_scene("phong", LIGHTINGS["opengl1-like"])
     ambient, diffuse, specular, whole = (_fragment_source(Variant.of(scene, t)) for t in TERMS)
     # the diffuse pane: no lobe, no shininess, no view vector's options, no ambient
-    for absent in ("u_shininess", "specular_lobe", "u_light_specular", "u_ambient", "u_light_ambient"):
+    # (u_ambient is a macro for 0 there: the ambient pane's constant terms are no uniform)
+    for absent in ("u_shininess", "specular_lobe", "u_light_specular", "uniform vec3 u_ambient", "u_light_ambient"):
         assert absent not in diffuse
     # the specular pane: no kd·Ld, no ambient
-    for absent in ("u_light_diffuse", "u_ambient", "u_light_ambient"):
+    for absent in ("u_light_diffuse", "uniform vec3 u_ambient", "u_light_ambient"):
         assert absent not in specular
     assert "specular_lobe" in specular and "N, H" not in diffuse
     # the ambient pane (attenuated here): each light's ka·La, no diffuse or specular
@@ -161,6 +162,8 @@ def test_panes_add_no_uniform(pool):
             names = {t: set(renderer.program(Variant.of(scene, t))) for t in TERMS}
             for term in TERMS[:3]:
                 assert names[term] <= names["sum"], (shading, lighting, term, names[term] - names["sum"])
+            assert not {"u_ambient", "u_light_ambient"} & (names["diffuse"] | names["specular"])
+            assert not {"u_light_diffuse", "u_light_specular", "u_shininess"} & names["ambient"]
 
 
 def test_unknown_pane_is_refused():

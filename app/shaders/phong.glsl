@@ -31,7 +31,7 @@ const float DEGENERATE_LENGTH = 1e-12;
 const float MIN_ATTENUATION_DENOMINATOR = 1e-30;
 
 #if defined TERMS_DIFFUSE || defined TERMS_SPECULAR
-#define NO_CONSTANT_TERMS                    // the ambient pane's terms are not in this picture
+#define u_ambient vec3(0.0)                  // the ambient pane's terms are not in this picture
 #else
 uniform vec3 u_ambient;                      // emission + ka*global_ambient + Σ ka*La (unless attenuated)
 #endif
@@ -213,18 +213,18 @@ vec3 spot_light(int i, vec3 P, vec3 N, vec3 V) {
 
 // The final colour clamp(Σ I_light, 0, 1) at eye-space point P with normal n
 // (not yet normalised; a zero or non-finite one gets ambient only).
-vec3 phong(vec3 P, vec3 n) {
 #if defined TERMS_AMBIENT && !defined AMBIENT_ATTENUATED
-    // The ambient pane: the constant terms alone, the same at every point.
+// The ambient pane: the constant terms alone, the same at every point.
+vec3 phong(vec3 P, vec3 n) {
     return clamp(u_ambient, 0.0, 1.0);
+}
 #else
+vec3 phong(vec3 P, vec3 n) {
     float n_length = length(n);
 #ifdef AMBIENT_ATTENUATED
     // Ambient only, each light's still attenuated and cut by its cone (N = 0 lights nothing else).
     if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length))
         return clamp(u_ambient + LIGHT_SUM(P, vec3(0.0), vec3(0.0)), 0.0, 1.0);
-#elif defined NO_CONSTANT_TERMS
-    if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length)) return vec3(0.0);
 #else
     if (!(n_length > DEGENERATE_LENGTH) || isinf(n_length)) return clamp(u_ambient, 0.0, 1.0);
 #endif
@@ -241,14 +241,10 @@ vec3 phong(vec3 P, vec3 n) {
     float p_length = length(P);
     vec3 V = p_length > DEGENERATE_LENGTH ? -P / p_length : N;
 #endif
-#ifdef NO_CONSTANT_TERMS
-    return clamp(LIGHT_SUM(P, N, V), 0.0, 1.0);
-#else
     vec3 sum = u_ambient + LIGHT_SUM(P, N, V);
     return clamp(sum, 0.0, 1.0);
-#endif
-#endif
 }
+#endif
 
 #ifdef MISTAKE_LECTURE_INTERPOLATION
 // The lecture's own Phong shader (listing 1), on purpose: L and att·spot are
@@ -282,11 +278,7 @@ vec3 lecture_phong(vec3 N, vec3 V, vec3 L[NUM_LIGHTS], float att_spot[NUM_LIGHTS
 #ifdef VIEWER_INFINITE
     V = vec3(0.0, 0.0, 1.0);
 #endif
-#ifdef NO_CONSTANT_TERMS
-    vec3 sum = vec3(0.0);
-#else
     vec3 sum = u_ambient;
-#endif
     for (int i = 0; i < NUM_LIGHTS; ++i) {
 #ifdef TERMS_AMBIENT
         vec3 lit = vec3(0.0);  // the ambient pane: only the light's ka*La below
