@@ -52,6 +52,10 @@ SUBCOMMANDS = {command.name: command for command in (
                "app.sweep.cli:sweep_arguments", "app.sweep.cli:run_sweep"),
     Subcommand("export-glsl", "write the scene's program as standalone GLSL",
                "app.export.cli:export_arguments", "app.export.cli:run_export"),
+    Subcommand("lobe", "write the material's lobe in the plane of incidence as CSV",
+               "app.lecture.cli:lobe_arguments", "app.lecture.cli:run_lobe"),
+    Subcommand("figures", "write the lecture's figures (PNG) and figures.md",
+               "app.lecture.cli:figures_arguments", "app.lecture.cli:run_figures"),
 )}
 
 
