@@ -10,6 +10,7 @@ from app.scene.model import Light, Scene
 from app.ui.panels.menu import menu_panel
 from app.ui.state.commands import run_command
 from app.ui.state.history import History, change_label, recorded, redone, shown_scene, undone
+from app.ui.state.keys import key_of
 from app.ui.state.ui_state import UiState
 from ui_support import ScriptedWidgets
 
@@ -97,6 +98,6 @@ def test_edit_menu_names_the_next_undo_and_runs_it():
     state = UiState(scene=b).with_(history=recorded(recorded(History(), a), b))
     ui = ScriptedWidgets()
     menu_panel(state, ui)
-    assert "Undo Diffuse Ld###undo" in ui.seen and ui.shortcuts["Undo Diffuse Ld###undo"] == "Ctrl+Z"
+    assert "Undo Diffuse Ld###undo" in ui.seen and ui.shortcuts["Undo Diffuse Ld###undo"] == key_of("undo")
     assert ("disabled", "Redo###redo") in ui.seen
     assert menu_panel(state, ScriptedWidgets(clicks={"Undo Diffuse Ld###undo"})).scene == a

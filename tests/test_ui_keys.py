@@ -13,7 +13,7 @@ from app.ui.state.analysis import COMPARE_MODES
 from app.ui.panels.help import help_panel
 from app.ui.panels.menu import menu_panel
 from app.ui.panels.shading import shading_panel
-from app.ui.state.keys import BINDINGS, MOUSE, key_command, key_of, keys_markdown
+from app.ui.state.keys import _BY_NAME, BINDINGS, MOUSE, key_command, key_of, keys_markdown
 from app.ui.state.shading import SHADING_LABELS
 from app.ui.state.ui_state import RESET_CAMERA, SCREENSHOT, UiState
 from ui_support import ScriptedWidgets
@@ -120,4 +120,4 @@ def test_undo_and_redo_keys_tell_shift_apart():
     assert key_command(keys, 26, ctrl_shift) == "redo"
     assert key_command(keys, 25, CTRL) == "redo"
     assert key_command(keys, 26, PLAIN) is None
-    assert key_of("redo") == "Ctrl+Shift+Z"  # the first of its keys, shown in the Edit menu
+    assert _BY_NAME["redo"].key == "Ctrl+Shift+Z"  # the first of its keys, shown in the Edit menu
