@@ -12,6 +12,7 @@ from app.ui.state.sweep import SweepState
 from app.ui.state.world import WorldState
 from app.ui.state.lab import CodeState, LabState
 from app.ui.state.highlight import HighlightOffer
+from app.ui.state.history import History
 from app.ui.files.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
@@ -40,6 +41,7 @@ class Request:
     path: str = ""
     confirmed: bool = False
     include_ui: bool = False     # screenshots: the whole window, panels included
+    then: "Request | None" = None  # a scene save: what to do once it is written (quit, open)
 
 
 @dataclass(frozen=True)
@@ -127,6 +129,7 @@ class Confirm:
     title: str = "Replace file?"
     yes: str = "Replace"
     cancelled: str = "Nothing was written."
+    offers_save: bool = False  # unsaved changes: a Save button saves, then goes on (app.ui.state.commands.save_then)
 
 
 @dataclass(frozen=True)
@@ -159,6 +162,8 @@ class UiState:
     code: CodeState = field(default_factory=CodeState)  # the code view
     lab: LabState = field(default_factory=LabState)     # the shader lab
     highlight_offer: HighlightOffer | None = None  # α to match the highlight after a specular switch
+    history: History = field(default_factory=History)  # undo and redo (app.ui.state.history)
+    taken_ambients: tuple[tuple[float, float, float], ...] = ()  # lights' La before OpenGL 1.x (model_switch)
     extras: tuple[tuple[str, object], ...] = ()  # (name, state) of features registered with one (feature())
 
     def with_(self, **changes) -> "UiState":
