@@ -97,13 +97,15 @@ def test_cache_order_leaves_out_vertices_no_triangle_uses(reorder):
 def test_the_curve_order_keeps_most_of_the_vertex_cache_gain():
     """icosphere:6's subdivision order reuses no shaded corner (3 runs a
     triangle); the issue measured 0.86 along a space-filling curve against
-    meshoptimizer's 0.62 for a 16-entry cache. A 32-entry cache reuses more."""
+    meshoptimizer's 0.62 for a 16-entry cache. A 32-entry cache reuses more.
+    A closed triangle mesh has about twice as many triangles as vertices, so
+    no order gets below 0.5."""
     mesh = load_mesh("builtin:icosphere:6")
     file_acmr = fifo_misses_per_triangle(mesh.faces.reshape(-1), 32)
     curve = curve_order(mesh.faces, mesh.positions).indices
     assert file_acmr == pytest.approx(3.0, abs=0.01)
-    assert fifo_misses_per_triangle(curve, 16) < 0.87
-    assert fifo_misses_per_triangle(curve, 32) < 0.75
+    assert 0.5 < fifo_misses_per_triangle(curve, 16) < 0.86
+    assert 0.5 < fifo_misses_per_triangle(curve, 32) < 0.75
 
 
 def test_without_meshoptimizer_the_core_uses_the_curve_order(monkeypatch):

@@ -51,14 +51,17 @@ def assert_view_is_render(config, tmp: Path, name: str) -> np.ndarray:
     expected = render_command(sized(config.state.scene, width, height), tmp, name)
     assert shown.shape == expected.shape
     difference = np.abs(shown.astype(int) - expected).max(axis=2)
-    if config.state.scene.shading == "flat":
-        # A pixel centre on an edge between two flat triangles may go to either
-        # (the rasteriser decides, and the window's view sits at an offset):
-        # there only, a few pixels may take the neighbouring triangle's colour.
-        edge = colour_range_3x3(expected.astype(np.float64) / 255.0) > 3.0 / 255.0
-        assert not (difference > 2)[~edge].any(), f"{name}: the window differs from render inside a face"
-        assert (difference > 2).sum() <= 8, f"{name}: {(difference > 2).sum()} edge pixels differ"
-        difference = np.where(edge, 0, difference)
+    # A pixel centre on an edge between two flat triangles may go to either
+    # (the rasteriser decides, and the window's view sits at an offset); and
+    # where a front and a back face meet on the silhouette (the teapot is
+    # open, drawn two-sided) their fragments can tie in depth by the shared
+    # edge, won by the triangle drawn first: the window draws in vertex-cache
+    # order from its second frame, `render` its one frame in the file's order
+    # (app/render/draw_order.py). There only, a few pixels may differ.
+    edge = colour_range_3x3(expected.astype(np.float64) / 255.0) > 3.0 / 255.0
+    assert not (difference > 2)[~edge].any(), f"{name}: the window differs from render inside a face"
+    assert (difference > 2).sum() <= 8, f"{name}: {(difference > 2).sum()} edge pixels differ"
+    difference = np.where(edge, 0, difference)
     assert difference.max() <= 2, f"{name}: the window differs from render by {difference.max()}/255"
     return expected
 

@@ -10,16 +10,22 @@ halves the frame of a 328k-triangle mesh. Two ways, the first available:
 - meshoptimizer (the optional extra `lighting-explorer[fast]`, built from
   source): its FIFO optimiser for a 16-entry cache (the same frame as its
   LRU-model optimiser, in half the time);
-- numpy alone (`curve_order`): the triangles along a Morton (Z-order) curve
-  through their centroids. On icosphere:6, vertex shader runs per triangle
-  for a 16-entry FIFO cache: 3.0 in the file's order, 0.85 along the curve,
-  0.62 with meshoptimizer (tests/test_draw_order.py measures them).
+- numpy alone (`curve_order`): the vertices along a Morton (Z-order) curve,
+  each triangle drawn at its first corner on it. On icosphere:6, vertex
+  shader runs per triangle for a 16-entry FIFO cache: 3.0 in the file's
+  order, 0.79 along the curve, 0.62 with meshoptimizer
+  (tests/test_draw_order.py measures them).
 
 Every triangle keeps its own corners in their order (winding, the flat
 shader's face normal, interpolation all unchanged): the picture is the same,
 since the depth test keeps the nearest fragment whichever triangle comes
-first. Only fragments of two triangles at exactly the same depth (coincident
-faces) could resolve differently; the z-buffer then keeps the first drawn.
+first. Only fragments of two triangles at exactly the same depth could
+resolve differently; the z-buffer then keeps the first drawn. That happens
+at coincident faces, and on a silhouette where a front and a back face meet
+(an open mesh drawn two-sided): there a pixel by the shared edge may go to
+either. Measured on the teapot, 3 views at 6 viewport offsets, 900x756:
+meshoptimizer's order changed no pixel against the file's, the curve order
+8 (of 12 million), each on the silhouette.
 """
 from __future__ import annotations
 
@@ -90,11 +96,15 @@ def meshoptimizer_order(faces: np.ndarray, vertex_count: int) -> DrawOrder:
 
 
 def curve_order(faces: np.ndarray, positions: np.ndarray) -> DrawOrder:
-    """The triangles sorted along a Morton curve through their centroids
-    (near in space, mostly near in the buffer, so they share shaded corners),
-    then the vertices in first-use order. numpy only."""
+    """The vertices along a Morton curve through their positions, each
+    triangle drawn at its first corner on that curve (a fan around each
+    vertex in turn: near in space, near in the buffer, so they share shaded
+    corners; a fan keeps its triangles in the file's order), then the
+    vertices renumbered in first-use order. numpy only."""
     faces = np.asarray(faces, dtype=np.int64)
-    ordered = faces[np.argsort(morton_keys(positions[faces].mean(axis=1)), kind="stable")].reshape(-1)
+    rank = np.empty(positions.shape[0], np.int64)
+    rank[np.argsort(morton_keys(positions), kind="stable")] = np.arange(positions.shape[0])
+    ordered = faces[np.argsort(rank[faces].min(axis=1), kind="stable")].reshape(-1)
     used, first = np.unique(ordered, return_index=True)
     vertices = used[np.argsort(first, kind="stable")]  # each used vertex, in the order first met
     new_index = np.empty(positions.shape[0], np.int64)
@@ -102,7 +112,7 @@ def curve_order(faces: np.ndarray, positions: np.ndarray) -> DrawOrder:
     return DrawOrder(new_index[ordered].astype(index_dtype(vertices.shape[0])), vertices)
 
 
-MORTON_BITS = 10  # per axis: a 1024³ grid; finer changed no ACMR on the built-in meshes
+MORTON_BITS = 10  # per axis: a 1024³ grid
 
 
 def morton_keys(points: np.ndarray) -> np.ndarray:
