@@ -1,5 +1,5 @@
 """`lighting-explorer render SCENE.json --out OUT.png [--size WxH] [--shading MODE]
-[--mesh M] [--material P]`: one scene to one PNG, without a window."""
+[--mesh M] [--material P] [--terms]`: one scene to one PNG, without a window."""
 from __future__ import annotations
 
 import argparse
@@ -20,6 +20,8 @@ def render_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", required=True, type=output_path, metavar="OUT.png")
     parser.add_argument("--size", metavar="WxH")
     parser.add_argument("--shading", metavar="MODE", help="flat, gouraud or phong")
+    parser.add_argument("--terms", action="store_true",
+                        help="write the terms view: ambient | diffuse | specular | sum, one 4W×H PNG")
     scene_arguments(parser)
 
 
@@ -28,6 +30,7 @@ def run_render(args: argparse.Namespace) -> int:
     from app.overrides import apply_overrides, check_scene_mesh
     from app.progress import Progress
     from app.render.headless import HeadlessRenderer
+    from app.render.terms import terms_strip
     from app.scene.png import write_png
 
     with Progress("render", steps=RENDER_STEPS) as progress:
@@ -40,7 +43,7 @@ def run_render(args: argparse.Namespace) -> int:
             progress.next()
             renderer.prepare(scene)
             progress.next()
-            image = renderer.render(scene)
+            image = terms_strip(renderer.render_terms(scene)) if args.terms else renderer.render(scene)
         progress.next()
         try:
             write_png(args.out, image, scene)
