@@ -213,13 +213,10 @@ vec3 spot_light(int i, vec3 P, vec3 N, vec3 V) {
 
 // The final colour clamp(Σ I_light, 0, 1) at eye-space point P with normal n
 // (not yet normalised; a zero or non-finite one gets ambient only).
+vec3 phong(vec3 P, vec3 n) {
 #if defined TERMS_AMBIENT && !defined AMBIENT_ATTENUATED
-// The ambient pane: the constant terms alone, the same at every point.
-vec3 phong(vec3 P, vec3 n) {
-    return clamp(u_ambient, 0.0, 1.0);
-}
+    return clamp(u_ambient, 0.0, 1.0);  // the ambient pane: the constant terms alone, the same everywhere
 #else
-vec3 phong(vec3 P, vec3 n) {
     float n_length = length(n);
 #ifdef AMBIENT_ATTENUATED
     // Ambient only, each light's still attenuated and cut by its cone (N = 0 lights nothing else).
@@ -243,8 +240,8 @@ vec3 phong(vec3 P, vec3 n) {
 #endif
     vec3 sum = u_ambient + LIGHT_SUM(P, N, V);
     return clamp(sum, 0.0, 1.0);
-}
 #endif
+}
 
 #ifdef MISTAKE_LECTURE_INTERPOLATION
 // The lecture's own Phong shader (listing 1), on purpose: L and att·spot are
