@@ -216,7 +216,8 @@ vec3 spot_light(int i, vec3 P, vec3 N, vec3 V) {
 vec3 phong(vec3 P, vec3 n) {
 #if defined TERMS_AMBIENT && !defined AMBIENT_ATTENUATED
     return clamp(u_ambient, 0.0, 1.0);  // the ambient pane: the constant terms alone, the same everywhere
-#else
+}
+#else  // each branch closes the function, so the sum's body ends as it always has
     float n_length = length(n);
 #ifdef AMBIENT_ATTENUATED
     // Ambient only, each light's still attenuated and cut by its cone (N = 0 lights nothing else).
@@ -240,8 +241,8 @@ vec3 phong(vec3 P, vec3 n) {
 #endif
     vec3 sum = u_ambient + LIGHT_SUM(P, N, V);
     return clamp(sum, 0.0, 1.0);
-#endif
 }
+#endif
 
 #ifdef MISTAKE_LECTURE_INTERPOLATION
 // The lecture's own Phong shader (listing 1), on purpose: L and att·spot are
