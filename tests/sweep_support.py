@@ -1,4 +1,4 @@
-"""Scripted widgets for the Sweep window's panel (tests/test_ui_sweep.py)."""
+"""Scripted widgets for the Sweep window's panel (tests/ui/sweep/test_ui_sweep.py)."""
 from __future__ import annotations
 
 from analysis_support import ScriptedAnalysisWidgets

@@ -1,4 +1,4 @@
-"""Shared helpers for the window tests (tests/test_ui_*.py): a private Xvfb
+"""Shared helpers for the window tests (tests/ui/): a private Xvfb
 display, a config folder in a temporary directory, the real window with a
 given number of frames, and a scripted Widgets for testing panels as
 functions. Import the fixtures into a test module with
@@ -58,21 +58,28 @@ def window_test(body):
     in `tmp` and the in-window file chooser. The child's assertion traceback
     fails the test; a traceback or ERROR anywhere in its log fails it too."""
     def test(xvfb_display, tmp_path):
-        run_in_child(body.__module__, body.__name__, xvfb_display, tmp_path)
+        run_in_child(body.__module__, body.__name__, xvfb_display, tmp_path, _folder_of(body.__module__))
     test.__name__, test.__doc__, test.body = body.__name__, body.__doc__, body
     return test
 
 
-def child_env(display: str, tmp: Path) -> dict:
+def _folder_of(module: str) -> str | None:
+    """The folder of a test module (tests/ui/window/, say): the child imports it by name."""
+    file = getattr(sys.modules.get(module), "__file__", None)
+    return str(Path(file).resolve().parent) if file else None
+
+
+def child_env(display: str, tmp: Path, test_folder: str | None = None) -> dict:
     tests = str(Path(__file__).resolve().parent)
     return {**os.environ, "DISPLAY": display, "XDG_CONFIG_HOME": str(tmp / "config"),
             "XDG_PICTURES_DIR": str(tmp / "pictures"), "LIGHTING_EXPLORER_NO_NATIVE_DIALOGS": "1",
-            "PYTHONPATH": os.pathsep.join(filter(None, (tests, os.environ.get("PYTHONPATH"))))}
+            "PYTHONPATH": os.pathsep.join(filter(None, (test_folder, tests, os.environ.get("PYTHONPATH"))))}
 
 
-def run_in_child(module: str, name: str, display: str, tmp: Path, timeout: float = 300) -> str:
-    proc = subprocess.run([sys.executable, __file__, module, name, str(tmp)], env=child_env(display, tmp),
-                          capture_output=True, text=True, timeout=timeout)
+def run_in_child(module: str, name: str, display: str, tmp: Path, test_folder: str | None = None,
+                 timeout: float = 300) -> str:
+    proc = subprocess.run([sys.executable, __file__, module, name, str(tmp)],
+                          env=child_env(display, tmp, test_folder), capture_output=True, text=True, timeout=timeout)
     log = proc.stdout + proc.stderr
     (tmp / "child.log").write_text(log)
     if proc.returncode != 0:

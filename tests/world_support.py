@@ -1,5 +1,7 @@
-"""Scripted widgets for the World window's panel (tests/test_ui_world.py)."""
+"""Scripted widgets for the World window's panel (tests/ui/world/test_ui_world.py)."""
 from __future__ import annotations
+
+import numpy as np
 
 from analysis_support import ScriptedAnalysisWidgets
 
@@ -28,3 +30,11 @@ class ScriptedWorldWidgets(ScriptedAnalysisWidgets):
     def world_label(self, x, y, text, colour): self.world_labels.append((x, y, text))
     def begin_overlay(self, rect): self.overlays.append(rect)
     def end_overlay(self): pass
+
+
+def screen_point(point, view, projection, rect) -> np.ndarray:
+    """Where a world point lands in a window rect (x, y, w, h; y down), under view and projection:
+    shared by the World window's tests and the user session's gizmo drag (tests/ui/window/)."""
+    x, y, w, h = rect
+    clip = projection @ view @ np.append(point, 1.0)
+    return np.array([x + (clip[0] / clip[3] + 1) * 0.5 * w, y + (1 - clip[1] / clip[3]) * 0.5 * h])

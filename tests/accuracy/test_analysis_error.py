@@ -16,19 +16,19 @@ from app.accuracy.error_stats import error_levels, error_stats
 from app.accuracy.heat_map import (UNCOVERED, full_scale, heat_colours, heat_lut, legend_ticks,
                                    lut_index)
 import time
-from pathlib import Path
 
 from app.accuracy.reference import SPHERE_REFERENCE_LEVEL, reference_scene
 from app.render.error_map import ErrorMap
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.scene.model import Light, Material, MeshSpec, Scene
+from repo_paths import MESHES
 
 SIZE = (96, 72)
 SHINY = Material((0.05, 0.05, 0.05), (0.5, 0.4, 0.3), (1.0, 1.0, 1.0), 80.0, None)
 SPHERE = Scene(mesh=MeshSpec("builtin:icosphere:2"), material=SHINY,
                lights=(Light(position=(1.0, 1.5, 3.0)),))
-BLUB = str((Path(__file__).parent / "data" / "meshes" / "blub_lowres.obj").resolve())
+BLUB = str(MESHES / "blub_lowres.obj")
 
 
 @pytest.fixture(scope="module")

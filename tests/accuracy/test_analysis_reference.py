@@ -3,7 +3,6 @@ finer surface each mesh is measured against, in every shading mode, and
 that it lies exactly in the coarse mesh's frame."""
 from __future__ import annotations
 
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,8 +12,9 @@ from app.accuracy.reference import (coarse_spec, is_reference, reference_scene, 
 from app.mesh.finer import finer_mesh
 from app.mesh.load import load_mesh
 from app.scene.model import MeshSpec, Scene
+from repo_paths import MESHES
 
-BLUB = str((Path(__file__).parent / "data" / "meshes" / "blub_lowres.obj").resolve())
+BLUB = str(MESHES / "blub_lowres.obj")
 
 
 @pytest.mark.parametrize("source", ["builtin:teapot", "builtin:torus", "builtin:icosphere:0",

@@ -6,9 +6,10 @@ from __future__ import annotations
 import contextlib
 import io
 import re
-from pathlib import Path
 
-DOC = Path(__file__).resolve().parents[1] / "docs" / "api.md"
+from repo_paths import ROOT
+
+DOC = ROOT / "docs" / "api.md"
 BLOCK = re.compile(r"^```(\w+)\n(.*?)^```$", re.S | re.M)
 
 

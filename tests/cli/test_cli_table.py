@@ -5,14 +5,13 @@ from __future__ import annotations
 import subprocess
 import sys
 import tomllib
-from pathlib import Path
 
 import pytest
 
 import app
 from app.cli import SUBCOMMANDS, main
+from repo_paths import ROOT
 
-ROOT = Path(__file__).resolve().parents[1]
 # The subcommands the README documents: each must stay in the table.
 DOCUMENTED = ["render", "bench", "sweep", "export-glsl"]
 

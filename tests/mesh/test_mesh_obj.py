@@ -7,8 +7,7 @@ import numpy as np
 import pytest
 
 from app.mesh import MeshError, load_mesh, read_mesh
-
-MESHES = Path(__file__).resolve().parent / "data" / "meshes"  # sources in SOURCES.md there
+from repo_paths import MESHES, ROOT
 
 
 def triangle_areas(positions, faces):
@@ -381,7 +380,7 @@ def test_importing_the_mesh_package_does_not_import_trimesh():
     code = ("import sys, app.mesh; app.mesh.load_mesh('builtin:teapot');"
             "print('trimesh' in sys.modules)")
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                            cwd=Path(__file__).resolve().parents[1], check=True)
+                            cwd=ROOT, check=True)
     assert result.stdout.strip() == "False"
 
 

@@ -5,7 +5,6 @@ watertight, zero normals make no NaN, the result is deterministic."""
 from __future__ import annotations
 
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,8 +15,7 @@ from app.mesh.load import read_mesh
 from app.mesh.model import MeshData
 from app.mesh.pn_triangles import pn_refine
 from app.mesh.prepare import is_closed
-
-MESHES = Path(__file__).parent / "data" / "meshes"
+from repo_paths import MESHES
 
 
 def radial_error(points: np.ndarray) -> float:

@@ -79,8 +79,7 @@ def test_closed_flags_of_the_builtins():
 
 
 def test_closed_files_stay_closed_when_vertices_are_split_per_normal():
-    from pathlib import Path
-    meshes = Path(__file__).resolve().parent / "data" / "meshes"
+    from repo_paths import MESHES as meshes
     blub = load_mesh(str(meshes / "blub_lowres.obj"))  # one normal per face
     assert blub.data.vertex_count == 3 * 1886 and blub.closed
     assert load_mesh(str(meshes / "box.obj")).closed

@@ -10,7 +10,8 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
+from repo_paths import ROOT
+
 LAYERS = ("scene", "mesh", "model", "render", "ui")        # lower to upper
 UI_BASE = ("state", "files", "widgets", "layout", "plots")  # under app.ui
 UI_FEATURES = ("analysis", "code", "lab", "sweep", "world", "view", "panels")

@@ -9,7 +9,9 @@ from pathlib import Path
 
 import pytest
 
-INSTALL = Path(__file__).resolve().parents[1] / "install.sh"
+from repo_paths import ROOT
+
+INSTALL = ROOT / "install.sh"
 
 
 def tools(folder: Path, *names: str) -> Path:

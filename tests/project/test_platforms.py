@@ -4,7 +4,6 @@ Cmd for the shortcuts, and a window that needs no DISPLAY there."""
 from __future__ import annotations
 
 import re
-from pathlib import Path
 from types import SimpleNamespace
 
 import pytest
@@ -14,8 +13,8 @@ from app.ui.state.keys import BINDINGS, key_command
 from app.ui.window import dialogs
 from app.ui.window.imgui_renderer import _FRAGMENT_SHADER, _VERTEX_SHADER
 from app.ui.window.main import command_as_ctrl, needs_a_display
+from repo_paths import ROOT
 
-ROOT = Path(__file__).resolve().parents[1]
 MACOS_CORE = 410  # the newest GLSL macOS compiles (OpenGL 4.1 core, forward-compatible)
 # What a forward-compatible core profile no longer has (GLSL 1.x / compatibility).
 REMOVED = ("gl_FragColor", "gl_FragData", "gl_ModelViewMatrix", "gl_NormalMatrix", "texture2D(",

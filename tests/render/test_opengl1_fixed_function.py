@@ -21,10 +21,11 @@ from app.scene.lighting import switch_to_opengl1
 from app.scene.materials import load_preset
 from app.scene.model import OPENGL1, Camera, Light, Material, MeshSpec, Scene, Transform
 from render_checks import interior_mask, prepared
+from repo_paths import TESTS
 
 W, H = 96, 72
 TOLERANCE_LEVELS = 2
-SCRIPT = Path(__file__).with_name("fixed_function_gl.py")
+SCRIPT = TESTS / "fixed_function_gl.py"
 
 POINT = Light(type="point", position=(1.5, 1.2, 2.0), attenuation=(1.0, 0.05, 0.02), ambient=(0.1, 0.05, 0.0))
 DIRECTIONAL = Light(type="directional", direction=(-0.5, -0.4, -1.0), diffuse=(0.9, 0.8, 0.7))

@@ -9,7 +9,6 @@ from __future__ import annotations
 import subprocess
 import sys
 import textwrap
-from pathlib import Path
 
 import pytest
 from hypothesis import given, settings
@@ -20,8 +19,8 @@ from app.render.lab_loops import BREAK_HEAD, LOOP_LIMIT, LOOP_STOPPED_COLOUR, Lo
 from app.render.programs import LIGHTING_INCLUDE, shader_source
 from app.render.variant import Variant
 from app.scene.model import Scene
+from repo_paths import ROOT
 
-ROOT = Path(__file__).resolve().parents[1]
 EXACT = shader_source(LIGHTING_INCLUDE)
 G = BREAK_HEAD
 

@@ -4,9 +4,7 @@ every option and mistake against the float64 reference within 2/255 in every
 mode where it applies (small images: 64×48)."""
 from __future__ import annotations
 
-import sys
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -17,10 +15,10 @@ from app.scene.lighting import active_mistakes
 from app.scene.model import MISTAKE_MODES, OPENGL1, Camera, Light, Lighting, Material, MeshSpec, Scene, Transform
 from render_checks import assert_matches_reference, compare
 
-sys.path.insert(0, str(Path(__file__).parent))
 from glsl_text import program_text  # noqa: E402
+from repo_paths import TEST_DATA
 
-SAVED = Path(__file__).parent / "data" / "lecture_programs"
+SAVED = TEST_DATA / "lecture_programs"
 INCLUDES = ("phong", "face", "fullscreen", "output")
 W, H = 64, 48
 

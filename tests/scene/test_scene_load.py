@@ -8,8 +8,9 @@ from pathlib import Path
 import pytest
 
 from app.scene import Material, Scene, SceneError, load_scene, save_preset
+from repo_paths import ROOT
 
-SPEC = Path(__file__).resolve().parents[1] / "docs" / "scene-format.md"
+SPEC = ROOT / "docs" / "scene-format.md"
 
 
 def spec_example() -> dict:

@@ -74,7 +74,7 @@ def test_shipped_presets_are_the_top_level_folder_in_a_checkout():
     """presets/ beside app/ is the one copy (the wheel maps it to app/presets,
     which .ci/check_wheel_renders.py checks from an installed wheel)."""
     from pathlib import Path
-    root = Path(__file__).resolve().parents[1]
+    from repo_paths import ROOT as root
     assert Path(str(presets_dir())) == root / "presets"
     assert (root / "presets" / "gold.json").is_file() and not (root / "app" / "presets").exists()
 

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import re
 from dataclasses import replace
-from pathlib import Path
 
 import pytest
 
@@ -21,8 +20,9 @@ from app.ui.panels.model import model_panel
 from app.ui.state.highlight import HighlightOffer
 from app.ui.state.ui_state import UiState
 from ui_support import ScriptedWidgets, Track
+from repo_paths import ROOT
 
-DOCS = Path(__file__).resolve().parents[1] / "docs" / "lighting-model.md"
+DOCS = ROOT / "docs" / "lighting-model.md"
 BLINN, PHONG = "Blinn (N·H)", "Phong (R·V)"
 
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import subprocess
 import sys
-from pathlib import Path
 from types import SimpleNamespace
 
 from app.scene.model import SHADING_MODES, Scene
@@ -17,8 +16,9 @@ from app.ui.state.keys import BINDINGS, MOUSE, key_command, key_of, keys_markdow
 from app.ui.state.shading import SHADING_LABELS
 from app.ui.state.ui_state import RESET_CAMERA, SCREENSHOT, UiState
 from ui_support import ScriptedWidgets
+from repo_paths import ROOT
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = ROOT
 PLAIN, CTRL = SimpleNamespace(ctrl=False), SimpleNamespace(ctrl=True)
 
 

@@ -622,7 +622,7 @@ def test_a_press_that_arrives_with_the_pointer_on_the_view_s_gizmo_moves_the_lig
     with the pointer's move onto it orbited the camera while ImGuizmo moved
     the light. Now such a press waits a frame for ImGuizmo's answer."""
     import numpy as np
-    from test_ui_world import screen_point
+    from world_support import screen_point
     from app.model.transforms import projection_matrix, view_matrix
 
     config = open_explorer()

@@ -32,7 +32,7 @@ from app.ui.world.panel import view_gizmo, world_window
 from app.ui.state.world import MOVE, TURN, WorldState
 from ui_support import (close_explorer, frames, need_xdotool, open_explorer, screen_after_frame,  # noqa: F401
                         window_test, xvfb_display)
-from world_support import ScriptedWorldWidgets
+from world_support import ScriptedWorldWidgets, screen_point
 
 LAYOUT = Layout(1280, 720, 20, 22)
 CAMERA = Camera(eye=(1.0, 2.0, 4.0), target=(0.2, -0.1, 0.3), up=(0.0, 1.0, 0.0), fov_y_deg=50.0)
@@ -214,12 +214,6 @@ def click(config, rect) -> None:
     x0, y0, x1, y1 = rect
     point_at(config, (x0 + x1) / 2, (y0 + y1) / 2)
     xdo(config, "click", "1", frames_after=4)
-
-
-def screen_point(point, view, projection, rect) -> np.ndarray:
-    x, y, w, h = rect
-    clip = projection @ view @ np.append(point, 1.0)
-    return np.array([x + (clip[0] / clip[3] + 1) * 0.5 * w, y + (1 - clip[1] / clip[3]) * 0.5 * h])
 
 
 def drag_gizmo_x_arrow(config, view, projection, rect, light_position) -> None:
