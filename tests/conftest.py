@@ -10,6 +10,24 @@ import pytest
 import app.ui.window.features  # noqa: F401
 
 
+# The fixtures that make a headless GL context (gl_context, and pool on it) and
+# the one that starts a real window's X server (ui_support.xvfb_display, which
+# every window_test uses). A test is marked from the fixtures it uses, those it
+# uses through others included: `pytest -m "not window"` runs the fast part,
+# `-m "not gl"` the part with no GL at all. A window has a GL context too.
+GL_FIXTURES = frozenset({"gl_context", "pool"})
+WINDOW_FIXTURES = frozenset({"xvfb_display"})
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        used = set(getattr(item, "fixturenames", ()))
+        if used & WINDOW_FIXTURES:
+            item.add_marker(pytest.mark.window)
+        if used & (GL_FIXTURES | WINDOW_FIXTURES):
+            item.add_marker(pytest.mark.gl)
+
+
 @pytest.fixture(scope="session", autouse=True)
 def own_config_folder(tmp_path_factory):
     """An empty config folder for the whole run: the developer's own presets,
