@@ -141,7 +141,8 @@ def test_gpu_heat_map_equals_the_numpy_colour_map(error_map, scale):
     assert np.array_equal(heat_on_gpu(error_map, levels_scale), expected)
 
 
-def test_pictures_are_the_renderers_and_stats_are_over_covered_pixels(error_map, pool):
+def test_error_stats_cover_only_drawn_pixels(error_map, pool):
+    """Pictures are the renderers and stats are over covered pixels."""
     scene = SPHERE.with_(shading="gouraud", mesh=MeshSpec("builtin:cube"))   # its own reference
     stats = error_map.update(scene, SIZE)
     current, reference, covered = error_map.pictures()

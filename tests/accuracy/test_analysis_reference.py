@@ -19,7 +19,8 @@ BLUB = str(MESHES / "blub_lowres.obj")
 
 @pytest.mark.parametrize("source", ["builtin:teapot", "builtin:torus", "builtin:icosphere:0",
                                     "builtin:icosphere:6", BLUB])
-def test_a_mesh_with_a_finer_surface_is_measured_against_it_in_every_mode(source):
+def test_finer_surface_is_the_reference(source):
+    """A mesh with a finer surface is measured against it in every mode."""
     spec = MeshSpec(source, normalize=False, crease_angle_deg=40.0)
     for shading in ("flat", "gouraud", "phong"):
         reference = reference_scene(Scene(mesh=spec, shading=shading))
@@ -53,7 +54,8 @@ def test_the_reference_in_words():
     assert reference_words(MeshSpec(BLUB), 600_000).startswith("the mesh itself: no finer surface, as 600,000")
 
 
-def test_the_teapots_reference_is_its_patches_finer_in_the_same_frame():
+def test_teapot_reference_is_finer_patches():
+    """The teapots reference is its patches finer in the same frame."""
     coarse = load_mesh("builtin:teapot")
     fine = finer_mesh("builtin:teapot", coarse, True, 180.0)
     assert fine.data.triangle_count == 261_632 and coarse.data.triangle_count == 16_256
@@ -64,7 +66,8 @@ def test_the_teapots_reference_is_its_patches_finer_in_the_same_frame():
 
 
 @pytest.mark.parametrize("normalize", [True, False])
-def test_a_file_meshs_reference_passes_through_its_vertices_in_its_frame(normalize):
+def test_file_mesh_reference_keeps_its_vertices(normalize):
+    """A file meshs reference passes through its vertices in its frame."""
     coarse = load_mesh(BLUB, normalize)
     fine = finer_mesh(BLUB, coarse, normalize, 180.0)
     assert fine.data.triangle_count == 1886 * 256 and fine.closed

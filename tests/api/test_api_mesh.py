@@ -70,7 +70,8 @@ def test_arrays_with_normals_draw_the_pixels_of_their_obj(tmp_path):
     assert not np.array_equal(image, app.render_image(SCENE, mesh=(positions, faces)))
 
 
-def test_a_trimesh_draws_the_pixels_of_its_obj_with_the_scenes_crease_angle(tmp_path):
+def test_trimesh_draws_like_its_obj(tmp_path):
+    """A trimesh draws the pixels of its obj with the scenes crease angle."""
     positions, faces = bumpy_sphere(8, 12)
     mesh = trimesh.Trimesh(positions, faces, process=False)
     scene = SCENE.with_(mesh=app.MeshSpec(crease_angle_deg=20.0, normalize=False))

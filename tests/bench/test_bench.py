@@ -244,7 +244,8 @@ def highlight_between_vertices() -> BenchScene:
     return BenchScene("headlight", "tight", scene)
 
 
-def test_phong_beats_gouraud_when_the_highlight_falls_between_vertices(gl_context):
+def test_phong_beats_gouraud_between_vertices(gl_context):
+    """Phong beats gouraud when the highlight falls between vertices."""
     config = BenchConfig(width=64, height=64, levels=(0, 1, 2, 3), frames=1, warmup=0, uber_levels=(),
                          option_levels=(), blinn_lights=())
     result = run_benchmark(config, lambda line: None, ctx=gl_context, scenes=[highlight_between_vertices()])

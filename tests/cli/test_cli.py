@@ -148,7 +148,8 @@ def test_a_mistyped_subcommand_is_refused_not_opened_as_a_scene(tmp_path, capsys
     assert sorted(os.listdir(tmp_path)) == ["s.json"]
 
 
-def test_the_console_script_refuses_an_unknown_argument_with_one_prefix():
+def test_unknown_argument_refused_with_prefix():
+    """The console script refuses an unknown argument with one prefix."""
     done = subprocess.run([sys.executable, "-m", "app.cli", "render", "s.json", "--out", "o.png", "--frob"],
                           capture_output=True, text=True, timeout=60)
     assert done.returncode == 2

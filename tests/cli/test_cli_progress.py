@@ -76,7 +76,8 @@ def test_render_on_a_terminal_is_quiet_until_the_delay(tmp_path):
     assert (code, output) == (0, "")
 
 
-def test_render_without_a_terminal_prints_nothing_whatever_the_delay(tmp_path):
+def test_no_progress_without_a_terminal(tmp_path):
+    """Render without a terminal prints nothing whatever the delay."""
     scene = tmp_path / "s.json"
     scene.write_text(json.dumps(SMALL))
     done = subprocess.run([sys.executable, "-m", "app.cli", "render", str(scene), "--out", str(tmp_path / "o.png")],

@@ -103,7 +103,8 @@ def test_mirrored_one_sided_scene_matches_too(gl_context, pool, tmp_path):
 
 
 @pytest.mark.parametrize("shading", ["flat", "phong"])
-def test_files_are_standalone_with_only_the_matrices_left_as_uniforms(tmp_path, shading):
+def test_export_is_standalone_but_matrices(tmp_path, shading):
+    """Files are standalone with only the matrices left as uniforms."""
     export_glsl(scene_for(shading, "spot"), tmp_path)
     names = sorted(p.name for p in tmp_path.iterdir())
     assert names == (["README.txt", "mesh.frag", "mesh.geom", "mesh.vert"] if shading == "flat"
@@ -227,7 +228,8 @@ def folder_state(folder):
     return {p.name: (p.read_text() if p.is_file() else "<folder>") for p in folder.iterdir()}
 
 
-def test_a_folder_where_a_file_goes_is_refused_before_anything_is_written(tmp_path, capsys):
+def test_folder_in_a_files_place_refused(tmp_path, capsys):
+    """A folder where a file goes is refused before anything is written."""
     scene_file = tmp_path / "plain.json"
     scene_file.write_text(json.dumps({"mesh": {"source": "builtin:cube"}}))
     (tmp_path / "g2" / "mesh.frag").mkdir(parents=True)

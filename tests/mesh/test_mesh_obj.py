@@ -52,7 +52,8 @@ def test_blub_keeps_the_files_normals():
                                rtol=0, atol=1e-15)
 
 
-def test_box_quads_become_twelve_triangles_with_missing_materials_ignored():
+def test_box_quads_become_twelve_triangles():
+    """Box quads become twelve triangles with missing materials ignored."""
     mesh = read_mesh(str(MESHES / "box.obj"))
     assert mesh.triangle_count == 12
     assert triangle_areas(mesh.positions, mesh.faces).sum() == pytest.approx(24.0)

@@ -86,8 +86,9 @@ def test_closed_files_stay_closed_when_vertices_are_split_per_normal():
     assert not load_mesh(str(meshes / "polygonfaces.obj")).closed
 
 
-def test_position_ids_from_the_loader_survive_dropping_unused_vertices(tmp_path):
+def test_position_ids_survive_unused_vertices(tmp_path):
     # Unused vertex first, and every tetrahedron corner written twice.
+    """Position ids from the loader survive dropping unused vertices."""
     points = np.concatenate([[[9.0, 9, 9]], TETRA, TETRA])
     faces = np.concatenate([TETRA_FACES[:2] + 1, TETRA_FACES[2:] + 5])
     data = read_mesh(write_obj(tmp_path, points, faces))

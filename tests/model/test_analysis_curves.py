@@ -88,7 +88,7 @@ def test_probe_marks_lie_on_the_curves():
     assert np.allclose(terms["specular"], ks_ls * lobe)
 
 
-def test_a_soft_edged_spot_s_curve_holds_its_edge_and_the_probe_s_mark():
+def test_soft_spot_curve_holds_edge_and_mark():
     """The plot once left the soft edge out: at θ = 18.09° of a 20° cone with a
     10° edge the curve read 0.904 where the point's spot factor was 0.132."""
     light = Light(type="spot", position=(0.0, 0.0, 3.0), direction=(0.0, 0.0, -1.0), cutoff_deg=20.0,
@@ -131,9 +131,10 @@ def test_under_blinn_the_lobe_mark_is_n_dot_h_to_the_alpha():
     assert probe_marks(probe, 0, axis).lobe[0] == pytest.approx(math.degrees(math.acos(float(terms["r_dot_v"]))))
 
 
-def test_with_specular_everywhere_the_lobe_mark_is_not_cut_on_the_dark_side():
+def test_lobe_mark_not_cut_on_dark_side():
     # A point lit from behind (N·L = -0.2) whose R·V is 0.9: the model's own
     # terms there, without and with the mistake, as the probe carries them.
+    """With specular everywhere the lobe mark is not cut on the dark side."""
     N = np.array([[0.0, 0.0, 1.0]])
     L = np.array([[math.sqrt(1.0 - 0.04), 0.0, -0.2]])
     R = 2.0 * N * -0.2 - L

@@ -47,7 +47,8 @@ def test_model_matrix_scales_then_rotates_x_y_z_then_translates():
     assert np.allclose(transform_points(model_matrix(rz), np.array([[1.0, 0.0, 0.0]])), [[0, 1, 0]])
 
 
-def test_normal_matrix_keeps_normals_perpendicular_under_non_uniform_scale():
+def test_normal_matrix_under_non_uniform_scale():
+    """Normal matrix keeps normals perpendicular under non uniform scale."""
     m = model_matrix(Transform(rotate_deg=(10.0, 20.0, 30.0), scale=(3.0, 0.5, 1.0)))
     nm = normal_matrix(m)
     assert np.allclose(nm / np.abs(nm).max(), np.linalg.inv(m[:3, :3]).T / np.abs(np.linalg.inv(m[:3, :3]).T).max())
@@ -62,7 +63,7 @@ def test_mirroring_is_an_odd_number_of_negative_scales():
     assert mirrors(model_matrix(Transform(scale=(-1e300, 1e300, 1e300))))  # no overflow
 
 
-def test_the_markers_mesh_radius_is_the_spectral_norm_of_view_times_model():
+def test_marker_radius_is_spectral_norm():
     """app.ui.view.draw.mesh_radius takes the largest |scale| for the spectral
     norm of (view · M)'s 3x3: the view is rigid and M is T·R·S."""
     from types import SimpleNamespace

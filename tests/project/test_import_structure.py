@@ -168,7 +168,8 @@ def test_app_ui_folders_form_no_cycle():
     assert cycles(ui_folder_graph(APP)) == []
 
 
-def test_the_ui_base_imports_no_feature_and_no_feature_the_composition_root():
+def test_ui_base_imports_no_feature():
+    """The ui base imports no feature and no feature the composition root."""
     assert wrong_way_in_ui(APP) == []
 
 
@@ -202,7 +203,8 @@ def test_an_upward_layer_arrow_is_found():
     assert upward(graph) == ["app.scene.model -> app.render.renderer"]
 
 
-def test_the_reader_sees_function_level_and_relative_imports_but_not_type_checking(tmp_path):
+def test_import_reader_scope(tmp_path):
+    """The reader sees function level and relative imports but not type checking."""
     package = tmp_path / "pkg"
     (package / "sub").mkdir(parents=True)
     (package / "__init__.py").write_text("")

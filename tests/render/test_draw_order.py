@@ -53,7 +53,8 @@ def fifo_misses_per_triangle(indices, cache_size):
 
 
 @pytest.mark.parametrize("source", ["builtin:teapot", "builtin:torus", "builtin:icosphere:5"])
-def test_cache_order_draws_every_triangle_once_with_its_corners_in_order(source, reorder):
+def test_cache_order_keeps_every_triangle(source, reorder):
+    """Cache order draws every triangle once with its corners in order."""
     mesh = load_mesh(source)
     count = mesh.positions.shape[0]
     order = reorder(mesh.faces, mesh.positions)

@@ -53,7 +53,8 @@ def test_a_loop_on_a_preprocessor_line_is_refused_at_its_line():
         guard_loops("#define SPIN \\\n    for (;;) {}\n")
 
 
-def test_statements_nested_too_deep_are_refused_not_compiled_unguarded():
+def test_too_deep_nesting_refused():
+    """Statements nested too deep are refused not compiled unguarded."""
     with pytest.raises(LoopGuardError):
         guard_loops("do " * 5000 + "x++;" + " while (a);" * 5000)
 
@@ -84,7 +85,7 @@ def test_a_refused_text_is_a_message_at_its_line_and_no_program(gl_context):
     lab.release()
 
 
-def test_a_loop_of_the_limits_length_runs_whole_and_draws_the_exact_pixels(gl_context):
+def test_loop_at_the_limit_runs_whole(gl_context):
     """A loop of exactly LOOP_LIMIT turns at the top of the exact function:
     the picture is still the exact one; one turn more and every call is
     stopped and shown as such."""

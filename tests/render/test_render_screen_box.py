@@ -191,7 +191,8 @@ def _cleared(gl_context) -> np.ndarray:
 
 
 @pytest.mark.parametrize("scene", SCENES.values(), ids=SCENES.keys())
-def test_culled_markers_draw_the_same_and_the_box_holds_every_drawn_pixel(gl_context, scene):
+def test_culled_markers_draw_the_same(gl_context, scene):
+    """Culled markers draw the same and the box holds every drawn pixel."""
     renderer = Renderer(gl_context)
     overlay = LightOverlay(gl_context, renderer.programs)
     background = _cleared(gl_context)

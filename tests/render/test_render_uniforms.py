@@ -38,7 +38,8 @@ SPOT = Light(type="spot", position=(0.0, 3.0, 0.0), direction=(0.0, -1.0, 0.0), 
 SCENE = Scene(mesh=MeshSpec("builtin:icosphere:2"), lights=(SPOT, Light()))
 
 
-def test_each_uniform_gets_its_own_type_and_dropped_names_are_skipped(gl_context):
+def test_uniform_types_and_dropped_names(gl_context):
+    """Each uniform gets its own type and dropped names are skipped."""
     program = gl_context.program(vertex_shader=VERTEX, fragment_shader=FRAGMENT)
     try:
         assert "u_unused" not in program

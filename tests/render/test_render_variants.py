@@ -176,7 +176,7 @@ def test_frame_matrices_are_the_last_draws_when_it_drew_exactly_that(pool, monke
     assert len(worked_out) == 2
 
 
-def test_an_edited_mesh_file_reloads_and_a_broken_edit_keeps_the_mesh(gl_context, tmp_path):
+def test_edited_mesh_file_reloads(gl_context, tmp_path):
     """The window shows a file being edited elsewhere: a rewrite reloads it
     (the old upload released), a half-written or removed file keeps what was shown."""
     import os

@@ -200,7 +200,8 @@ def test_number_length_limit(token, refused):
         assert parse_json(text, "n.json")["far"] == int(token)
 
 
-def test_integer_past_4300_digits_in_a_dict_is_described_not_converted():
+def test_huge_integer_described_not_converted():
+    """Integer past 4300 digits in a dict is described not converted."""
     with pytest.raises(SceneError, match=r"camera.near: expected a finite number, got an integer of 5001 digits"):
         scene_from_dict({"camera": {"near": 10 ** 5000}})
 
@@ -229,7 +230,8 @@ def test_png_scene_that_inflates_past_the_limit_is_refused(tmp_path):
         tracemalloc.stop()
 
 
-def test_png_claiming_a_huge_picture_gives_its_scene_without_decoding(tmp_path):
+def test_huge_png_scene_read_without_decoding(tmp_path):
+    """Png claiming a huge picture gives its scene without decoding."""
     png = png_bytes(np.zeros((2, 2, 3), np.uint8), Scene().with_(shading="flat"))
     ihdr = bytearray(BASE[0][1])
     ihdr[0:8] = (60000).to_bytes(4, "big") * 2  # 60000 x 60000: 10 GB of pixels
@@ -442,7 +444,8 @@ def test_the_readers_name_a_lone_surrogate_as_such(read):
         read("a\ud800b")
 
 
-def test_a_scene_built_in_python_with_such_a_name_fails_in_the_mesh_loader_not_in_os_stat():
+def test_bad_mesh_name_fails_in_loader():
+    """A scene built in python with such a name fails in the mesh loader not in os stat."""
     from app.render.renderer import file_identity
     from app.scene.model import MeshSpec
     assert file_identity(MeshSpec(source="a\0b.obj")) is None  # load_mesh then says why

@@ -36,7 +36,8 @@ def cell_pixels(sheet: np.ndarray, rect) -> np.ndarray:
     return sheet[y:y + h, x:x + w]
 
 
-def test_each_cell_is_render_of_its_scene_and_the_sheet_renders_again(pool, tmp_path, scene_file, capsys):
+def test_cells_are_renders_of_their_scenes(pool, tmp_path, scene_file, capsys):
+    """Each cell is render of its scene and the sheet renders again."""
     out = tmp_path / "sheet.png"
     code = main(["sweep", str(scene_file), "--vary", "material.shininess=3,100", "--vary", "shading=flat,phong",
                  "--size", "32x24", "--jobs", "2", "--out", str(out)])
@@ -92,7 +93,8 @@ def test_values_are_parsed_by_the_type_the_key_holds():
     assert split_values("[1,0,0],[0,1,0], 2") == ["[1,0,0]", "[0,1,0]", "2"]
 
 
-def test_a_vary_value_is_checked_by_the_scene_validation_with_every_other_value():
+def test_vary_values_validated_as_scenes():
+    """A vary value is checked by the scene validation with every other value."""
     base = load_scene(SCENE)
     sweep = make_sweep(base, ["material.specular=0,1", "lights[0].attenuation[2]=0,0.5"], "8x6")
     scenes = [c.scene for c in cells(sweep)]
@@ -132,7 +134,8 @@ def test_a_key_inside_another_varied_key_is_applied_after_it():
 LEVELS = "mesh.source=builtin:icosphere:1,builtin:icosphere:3,builtin:icosphere:5"
 
 
-def test_a_label_too_wide_keeps_the_part_that_differs_between_the_values():
+def test_wide_label_keeps_differing_part():
+    """A label too wide keeps the part that differs between the values."""
     at_most = lambda n: lambda text: len(text) <= n  # noqa: E731 (a width in characters)
     levels = ["builtin:icosphere:1", "builtin:icosphere:3", "builtin:icosphere:10"]
     assert short_labels(levels, at_most(30)) == levels  # fits: untouched
@@ -145,7 +148,8 @@ def test_a_label_too_wide_keeps_the_part_that_differs_between_the_values():
     assert short_labels(["aaaaaaaaaaaaaaaa", "bbbbbbbbbbbbbbbbbbbb"], at_most(8)) == ["aaa…aaaa", "bbb…bbbb"]
 
 
-def test_the_sheet_labels_of_mesh_levels_differ_where_their_columns_are_narrow():
+def test_narrow_mesh_labels_still_differ():
+    """The sheet labels of mesh levels differ where their columns are narrow."""
     base = load_scene({"mesh": {"source": "builtin:icosphere:1"}})
     sweep = make_sweep(base, [LEVELS, "lights[0].exponent=1,2"], "96x96")
     font = sheet_font(font_size(sweep))
@@ -225,7 +229,8 @@ def png_claiming(width: int, height: int) -> bytes:
         chunk(b"IEND", b"")
 
 
-def test_a_png_claiming_a_huge_picture_is_read_for_its_sweep_without_decoding(tmp_path, capsys):
+def test_huge_png_sweep_without_decoding(tmp_path, capsys):
+    """A png claiming a huge picture is read for its sweep without decoding."""
     huge = tmp_path / "huge.png"
     huge.write_bytes(png_claiming(60000, 60000))  # Pillow would refuse it as a decompression bomb
     assert read_sheet_json(huge) is None
@@ -236,8 +241,9 @@ def test_a_png_claiming_a_huge_picture_is_read_for_its_sweep_without_decoding(tm
 
 @pytest.mark.parametrize("name, problem", [("empty.obj", "file is empty"), ("missing.obj", "no such file"),
                                            ("folder.obj", "is a directory, not a mesh file")])
-def test_a_bad_mesh_file_in_a_cell_is_refused_before_any_cell_renders(tmp_path, scene_file, capsys, monkeypatch,
+def test_bad_mesh_cell_refused_first(tmp_path, scene_file, capsys, monkeypatch,
                                                                      name, problem):
+    """A bad mesh file in a cell is refused before any cell renders."""
     monkeypatch.setattr(workers, "render_cells", lambda *args: pytest.fail("a cell was rendered"))
     (tmp_path / "empty.obj").write_bytes(b"")
     (tmp_path / "folder.obj").mkdir()

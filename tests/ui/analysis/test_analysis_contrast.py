@@ -60,7 +60,8 @@ def test_option_pair_is_the_lectures_value_against_the_option_on(name, key, on):
     assert with_option == SCENE.with_(lighting=replace(LECTURE, **{key: on}))
 
 
-def test_option_pair_keeps_the_scenes_own_value_and_the_other_options():
+def test_option_pair_keeps_scene_values():
+    """Option pair keeps the scenes own value and the other options."""
     scene = SCENE.with_(lighting=Lighting(global_ambient=(0.5, 0.1, 0.0), output="srgb"))
     lecture, on = option_pair(scene, "global_ambient")
     assert lecture.lighting == Lighting(output="srgb") and on == scene
@@ -70,7 +71,8 @@ def test_option_pair_keeps_the_scenes_own_value_and_the_other_options():
     assert option_pair(scene, "opengl1")[1].lighting == replace(OPENGL1, output="srgb")
 
 
-def test_emission_and_soft_edge_pairs_use_the_scenes_values_or_say_there_are_none():
+def test_emission_and_edge_pairs():
+    """Emission and soft edge pairs use the scenes values or say there are none."""
     glowing = SCENE.with_(material=replace(SCENE.material, emission=(0.3, 0.1, 0.0)))
     dark, lit = option_pair(glowing, "emission")
     assert dark.material.emission == (0.0, 0.0, 0.0) and lit == glowing
@@ -84,7 +86,8 @@ def test_emission_and_soft_edge_pairs_use_the_scenes_values_or_say_there_are_non
 
 
 @pytest.mark.parametrize("name", OPTIONS)
-def test_every_option_pair_differs_where_the_scene_has_a_value_for_it(name):
+def test_every_option_pair_differs(name):
+    """Every option pair differs where the scene has a value for it."""
     scene = SCENE.with_(material=replace(SCENE.material, emission=(0.1, 0.0, 0.0)),
                         lights=(Light(type="spot", cutoff_deg=30.0, edge_deg=5.0),))
     lecture, on = option_pair(scene, name)

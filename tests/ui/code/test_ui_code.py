@@ -50,7 +50,8 @@ class TableWidgets(ScriptedWidgets):
 # -- the listing ---------------------------------------------------------------
 
 @pytest.mark.parametrize("shading", ["flat", "gouraud", "phong"])
-def test_the_listing_is_the_compiled_prelude_then_the_lighting_function(shading):
+def test_listing_is_prelude_then_function(shading):
+    """The listing is the compiled prelude then the lighting function."""
     variant = Variant.of(two_light_scene().with_(shading=shading))
     listing = program_listing(variant, shader_source(LIGHTING_INCLUDE))
     lines = listing.text.split("\n")
@@ -106,7 +107,7 @@ def missing_glyphs(font, text: str) -> set[str]:
     return {c for c in set(text) - {"\n"} if not font.is_glyph_in_font(ord(c))}
 
 
-def test_every_character_of_the_shown_glsl_has_a_glyph_in_the_editors_font(imgui_fonts):
+def test_editor_font_has_every_glyph(imgui_fonts):
     """The Code view's listing (every variant, every stage) and the Shader lab's text are drawn
     in code_font(); a character it lacks shows as a replacement box (the ⊙ once did)."""
     from app.ui.code.editor import code_font
@@ -134,7 +135,8 @@ def frame_values(scene, size=(320, 240)):
     return frame_uniforms(scene, FrameMatrices.of(scene, mesh, *size))
 
 
-def test_rows_list_every_array_entry_and_only_scene_values_are_editable():
+def test_only_scene_values_are_editable():
+    """Rows list every array entry and only scene values are editable."""
     scene = two_light_scene()
     rows = {row.label: row for row in uniform_rows(frame_values(scene), scene)}
     assert rows["u_shininess"].value == (scene.material.shininess,) and rows["u_shininess"].param
@@ -164,7 +166,8 @@ def test_a_matrix_is_drawn_one_line_per_row_its_columns_aligned():
     assert "-0.0000" not in "".join(model_view)
 
 
-def test_a_drag_on_a_scene_value_edits_the_scene_and_the_uniform_follows():
+def test_dragged_value_edits_the_scene():
+    """A drag on a scene value edits the scene and the uniform follows."""
     scene = two_light_scene()
     state = UiState(scene=scene)
     rows = uniform_rows(frame_values(scene), scene)
@@ -244,7 +247,8 @@ def test_formula_six_is_shown_only_for_the_lectures_model():
 
 # -- the shader lab ---------------------------------------------------------------
 
-def test_an_edit_compiles_only_after_a_quiet_spell_and_a_failure_keeps_the_last_good():
+def test_edit_compiles_after_a_pause():
+    """An edit compiles only after a quiet spell and a failure keeps the last good."""
     lab = LabState(show=True)
     good_text = exact_lighting().replace("clamp(sum", "clamp(0.5 * sum")
     lab = edited(lab, good_text, now=10.0)
@@ -260,7 +264,8 @@ def test_an_edit_compiles_only_after_a_quiet_spell_and_a_failure_keeps_the_last_
     assert drawing_text(compiled(edited(lab, exact_lighting(), 30.0), True, ())) is None  # exact: the exact program
 
 
-def test_the_toolbar_asks_for_the_files_and_reset_puts_the_exact_function_back():
+def test_toolbar_files_and_reset():
+    """The toolbar asks for the files and reset puts the exact function back."""
     state = UiState(scene=Scene(), lab=LabState(show=True, text="float f;", good=None))
     after = lab_toolbar(state, ScriptedWidgets(clicks={SAVE}))
     assert [(r.kind, r.path) for r in after.requests] == [(CHOOSE, SAVE_LIGHTING)]
@@ -308,7 +313,8 @@ def test_a_message_at_a_line_is_clicked_to_show_that_line():
     assert lab_messages(state, ScriptedWidgets()) is None
 
 
-def test_the_lab_host_compiles_when_due_and_a_function_that_fails_in_another_mode_leaves_it_exact(gl_context):
+def test_lab_host_compiles_when_due(gl_context):
+    """The lab host compiles when due and a function that fails in another mode leaves it exact."""
     from app.render.renderer import Renderer
     from app.ui.lab.host import LabHost
     renderer, book = Renderer(gl_context), TextureBook()

@@ -139,7 +139,7 @@ def test_code_view_shows_the_frames_program_and_its_values_drag(tmp):
 
 
 @window_test
-def test_code_view_matrices_show_one_line_per_row_inside_their_column_at_the_default_size(tmp):
+def test_code_view_matrix_rows_fit(tmp):
     """At 1280x720 each row of u_model_view and u_projection once wrapped onto two lines."""
     from app.ui.code.editor import CODE_FONT_SIZE
 
@@ -184,7 +184,8 @@ def paste(config, text: str) -> None:
 
 
 @window_test
-def test_shader_lab_survives_bad_edits_and_the_last_good_program_draws(tmp):
+def test_lab_survives_bad_edits(tmp):
+    """Shader lab survives bad edits and the last good program draws."""
     from app.render.lab import NAN_COLOUR
     from app.render.lab_loops import LOOP_STOPPED_COLOUR
     from app.ui.state.lab import drawing_text, exact_lighting

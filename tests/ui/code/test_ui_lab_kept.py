@@ -46,7 +46,8 @@ def test_an_unreadable_kept_file_is_set_aside_and_said(tmp_path):
 
 
 @window_test
-def test_the_lab_text_comes_back_at_the_next_start_and_draws_once_opened(tmp):
+def test_lab_text_kept_across_starts(tmp):
+    """The lab text comes back at the next start and draws once opened."""
     from dataclasses import replace
     from test_ui_code_window import open_lab, settle_compile, view_pixels
     from app.ui.state.lab import drawing_text, replaced

@@ -51,7 +51,8 @@ def test_untouched_model_panel_changes_nothing(shading):
     assert "OpenGL 1.x" in ui.seen and "Lecture" in ui.seen
 
 
-def test_blinn_switch_offers_four_alpha_and_never_applies_it_silently():
+def test_blinn_switch_offers_four_alpha():
+    """Blinn switch offers four alpha and never applies it silently."""
     state = state_with(material=Material(shininess=50.0, name="x"))
     blinn, ui = edit(model_panel, state, {"Specular": BLINN})
     assert blinn.scene.lighting.specular == "blinn"

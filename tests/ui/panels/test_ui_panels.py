@@ -48,7 +48,8 @@ def test_shading_radio_switches_mode():
     assert new.scene.two_sided is False and new.scene.shading == "gouraud"
 
 
-def test_material_colour_editor_sets_the_term_and_drops_the_preset_name():
+def test_colour_edit_drops_preset_name():
+    """Material colour editor sets the term and drops the preset name."""
     new, _ = edit(material_panel, base_state(), {"Diffuse kd##material.diffuse": (0.5, 0.25, 0.0)})
     assert new.scene.material.diffuse == (0.5, 0.25, 0.0)
     assert new.scene.material.name is None
@@ -205,7 +206,8 @@ def test_panels_keep_float32_noise_out_of_the_scene():
     assert new.scene == state.scene and replace(new, requests=()) == state
 
 
-def test_messages_window_lists_every_message_and_its_close_button_hides_it():
+def test_messages_window_lists_and_closes():
+    """Messages window lists every message and its close button hides it."""
     from app.ui.panels.messages import TITLE, messages_window
     from app.ui.layout import Layout
 

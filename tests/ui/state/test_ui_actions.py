@@ -142,7 +142,8 @@ def test_bad_mesh_from_a_panel_is_undone(state):
     assert new.scene.mesh == state.scene.mesh and new.status.error and "nonsense" in new.status.text
 
 
-def test_a_mesh_still_loading_leaves_the_old_one_shown_until_it_is_ready(state, home):
+def test_old_mesh_shown_while_loading(state, home):
+    """A mesh still loading leaves the old one shown until it is ready."""
     obj = home / "cube.obj"
     obj.write_text(CUBE_OBJ)
     host = LoadingHost()
@@ -257,7 +258,8 @@ def write_preset(path, name, ambient, diffuse, specular, shininess):
     return path
 
 
-def test_a_preset_loaded_from_a_file_shows_its_name_also_after_a_restart(home):
+def test_file_preset_name_survives_restart(home):
+    """A preset loaded from a file shows its name also after a restart."""
     from app.ui.files.paths import session_path
     from app.ui.window.main import initial_state
 
@@ -278,7 +280,7 @@ def test_a_preset_loaded_from_a_file_shows_its_name_also_after_a_restart(home):
     assert preset_combo(edited)[0] == "(edited)", "an edit drops the preset's name"
 
 
-def test_a_preset_file_named_as_a_listed_preset_shows_the_name_only_with_its_values(home):
+def test_preset_name_only_with_its_values(home):
     """A copy of the listed gold is gold; another "gold" differs from the
     preset the name stands for in the list: "(edited)", and picking gold in
     the list gives the listed one."""

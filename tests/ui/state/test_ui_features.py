@@ -29,7 +29,8 @@ def registry(monkeypatch):
     return features
 
 
-def test_the_composition_root_registers_each_feature_once_in_menu_order():
+def test_features_registered_once_in_order():
+    """The composition root registers each feature once in menu order."""
     assert [f.name for f in features.registered()] == ["view", "analysis", "world", "sweep", "code", "lab"]
     assert features.registered() == FEATURES
     assert {"reset_camera", "frame_mesh", "save_lighting", "load_lighting", "save_sheet"} <= set(features.handlers())
@@ -76,7 +77,8 @@ class TermsState:
     term: str = "ambient"
 
 
-def test_a_new_features_state_lives_in_uistate_without_a_field_of_its_own(registry):
+def test_feature_state_needs_no_field(registry):
+    """A new features state lives in uistate without a field of its own."""
     registry.register(Feature("terms", state=TermsState))
     state = UiState(scene=Scene())
     assert state.feature("terms") == TermsState()                      # its first state

@@ -69,7 +69,8 @@ WINDOW_ITEMS = {  # the View menu's item for each window: whether the state show
 }
 
 
-def test_each_windows_menu_item_is_checked_while_it_is_open_and_closes_it():
+def test_window_menu_items_toggle():
+    """Each windows menu item is checked while it is open and closes it."""
     state = UiState(scene=Scene())
     for label, shown in WINDOW_ITEMS.items():
         ui = ScriptedWidgets(clicks={label})

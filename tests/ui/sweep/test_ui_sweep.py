@@ -31,7 +31,8 @@ def shown(**setup) -> UiState:
     return UiState(scene=SPOT, sweep=SweepState(show=True, **setup))
 
 
-def test_table_has_the_lecture_parameters_and_every_option_and_mistake():
+def test_table_has_every_parameter():
+    """Table has the lecture parameters and every option and mistake."""
     parameters = sweep_parameters()
     keys = {p.key for p in parameters}
     for key in ("material.shininess", "material.ambient", "material.diffuse", "material.specular",
@@ -138,7 +139,8 @@ def controller(gl_context):
     assert not textures.textures, "textures left registered"
 
 
-def test_controller_renders_each_cell_as_render_does_and_saves_the_sheet(controller, pool, tmp_path):
+def test_controller_renders_and_saves(controller, pool, tmp_path):
+    """Controller renders each cell as render does and saves the sheet."""
     from app.sweep.sheet import read_sheet_json
     plan = make_sweep(SPOT, ["material.shininess=3,100", "shading=flat,phong"], "48x36")
     state = UiState(scene=SPOT, sweep=SweepState(show=True, plan=plan, command=START, running=True))
@@ -227,7 +229,8 @@ def test_sweep_window_renders_adopts_and_saves_in_the_real_window(tmp):
         close_explorer(config)
 
 
-def test_a_spot_varied_to_another_type_drops_its_soft_edge_only_there():
+def test_varied_spot_type_drops_soft_edge():
+    """A spot varied to another type drops its soft edge only there."""
     sweep = make_sweep(SPOT, ["lights[0].type=point,spot,directional"])
     lights = [cell.scene.lights[0] for cell in cells(sweep)]
     assert [(l.type, l.edge_deg) for l in lights] == [("point", 0.0), ("spot", 5.0), ("directional", 0.0)]

@@ -74,7 +74,8 @@ def internal_format(texture) -> int:
     return value.value
 
 
-def test_a_window_ordered_framebuffer_is_stored_top_row_first_from_bgra_pixels(gl_context, order):
+def test_window_order_is_top_row_first(gl_context, order):
+    """A window ordered framebuffer is stored top row first from bgra pixels."""
     framebuffer = order.framebuffer((W, H))
     plain_texture = gl_context.texture((W, H), 4)
     plain = gl_context.framebuffer([plain_texture])
@@ -119,7 +120,8 @@ def _pictures(gl_context, renderer, scene, make, samples=0):
 
 
 @pytest.mark.parametrize("name", SCENES)
-def test_the_scene_drawn_in_window_order_is_the_render_commands_picture(gl_context, renderer, order, name):
+def test_window_order_matches_render(gl_context, renderer, order, name):
+    """The scene drawn in window order is the render commands picture."""
     expected, drawn = _pictures(gl_context, renderer, SCENES[name], order.framebuffer)
     differ = np.abs(drawn - expected).max(axis=2)
     assert (differ > 1).sum() <= 3, f"{name}: {(differ > 1).sum()} pixels more than a level apart"
@@ -138,7 +140,7 @@ def test_the_dither_pattern_stays_where_it_was(gl_context, renderer, order):
     assert np.array_equal(drawn[corner], expected[corner])
 
 
-def test_a_multisampled_picture_resolves_to_the_render_commands_exactly(gl_context, renderer, order):
+def test_multisampled_matches_render(gl_context, renderer, order):
     """The samples are drawn in GL's order (flipped, their positions would
     move and anti-aliased edges differ); only the resolve turns them over."""
     expected, drawn = _pictures(gl_context, renderer, Scene(), order.framebuffer, samples=4)

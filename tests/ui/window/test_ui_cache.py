@@ -178,7 +178,8 @@ class _Lab:
         return None
 
 
-def test_the_view_key_changes_with_the_shader_labs_text_and_the_program(gl_context):
+def test_view_key_follows_lab_text(gl_context):
+    """The view key changes with the shader labs text and the program."""
     from app.render.renderer import Renderer
     from app.scene.model import Scene
     from app.ui.state.ui_state import UiState

@@ -97,7 +97,8 @@ def test_a_failed_export_leaves_the_folder_as_it_was(state, tmp_path, monkeypatc
     assert listing(folder) == ["notes.txt"] and failed.scene == state.scene
 
 
-def test_a_flat_exports_geometry_stage_goes_with_a_phong_export_after_yes(state, tmp_path):
+def test_phong_export_replaces_flat_stage(state, tmp_path):
+    """A flat exports geometry stage goes with a phong export after yes."""
     folder = tmp_path / "out"
     export(state.with_(scene=state.scene.with_(shading="flat")), folder)
     (folder / "notes.txt").write_text("mine")

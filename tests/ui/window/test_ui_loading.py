@@ -133,7 +133,8 @@ def view_pixels(config) -> np.ndarray:
 
 
 @window_test
-def test_a_large_mesh_loads_while_the_window_keeps_drawing_and_esc_stops_it(tmp):
+def test_large_mesh_loads_in_background(tmp):
+    """A large mesh loads while the window keeps drawing and esc stops it."""
     import os
     import subprocess
 

@@ -40,7 +40,8 @@ def test_orbit_pitch_stops_short_of_the_up_vector():
     assert pitch == pytest.approx(orbit.MAX_PITCH_DEG)
 
 
-def test_pan_moves_eye_and_target_together_and_zoom_stays_within_near_far():
+def test_pan_and_zoom_limits():
+    """Pan moves eye and target together and zoom stays within near far."""
     panned = orbit.pan(Camera(), 10, 0, 600)
     assert panned.eye[0] < 0 and panned.target[0] == pytest.approx(panned.eye[0])
     assert distance(orbit.zoom(Camera(), 1)) == pytest.approx(3.0 * orbit.ZOOM_PER_STEP)
@@ -55,7 +56,8 @@ def test_reset_on_a_normalised_mesh_is_the_default_camera():
     assert framed.target == (10.0, 0.0, 0.0) and distance(framed) > 100 and framed.far > distance(framed) + 100
 
 
-def test_dragging_a_light_moves_it_on_a_sphere_and_keeps_a_spot_aimed():
+def test_light_drag_stays_on_sphere():
+    """Dragging a light moves it on a sphere and keeps a spot aimed."""
     camera = Camera()
     spot = Light(type="spot", position=(0.0, 0.0, 2.0), direction=(0.0, 0.0, -1.0))
     moved = orbit.drag_light(spot, camera, view_matrix(camera), 60, 0)
@@ -159,7 +161,7 @@ def test_overlay_shapes_for_each_light_type():
     assert tip[:3] == pytest.approx([0.0, 0.0, -3.0])
 
 
-def test_a_soft_spot_shows_its_inner_rim_where_the_light_is_full_again():
+def test_soft_spot_shows_inner_rim():
     """As the World view does: the cone at δ and, for a soft edge, a rim at
     γ = δ − edge_deg on the same placement (the cone's rim vertices alone)."""
     from dataclasses import replace
@@ -234,7 +236,8 @@ def test_overlay_draws_the_cone_edge_and_timer_reports(gl_context):
     gl_context.enable_only(0)
 
 
-def test_partial_redraw_writes_the_last_and_new_drawings_box_only_in_a_frame_without_imgui():
+def test_partial_redraw_writes_two_boxes():
+    """Partial redraw writes the last and new drawings box only in a frame without imgui."""
     from app.ui.window.partial_redraw import PartialRedraw
     redraw = PartialRedraw()
     redraw.view_only, redraw.window_box = True, (0, 0, 10, 10)
@@ -251,7 +254,8 @@ def test_partial_redraw_writes_the_last_and_new_drawings_box_only_in_a_frame_wit
     assert redraw.shown_box((100, 50, 200, 100)) == (100, 50, 200, 100)
 
 
-def test_persistence_saves_scene_settings_and_lab_text_and_reports_a_failure(tmp_path):
+def test_persistence_saves_and_reports(tmp_path):
+    """Persistence saves scene settings and lab text and reports a failure."""
     from app.ui.state.ui_state import UiState
     from app.ui.window.persistence import Persistence
     blocker = tmp_path / "file"

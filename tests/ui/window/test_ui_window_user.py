@@ -96,7 +96,8 @@ def resize(config, size) -> None:
 
 
 @window_test
-def test_windows_stay_inside_and_the_column_is_resizable_and_remembered(tmp):
+def test_column_resizable_and_remembered(tmp):
+    """Windows stay inside and the column is resizable and remembered."""
     config = open_explorer()
     user = user_of(config)
     try:
@@ -215,7 +216,8 @@ def test_fit_text_keeps_both_ends_and_cuts_only_when_needed():
 
 
 @window_test
-def test_status_messages_stay_whole_on_hover_and_in_the_messages_window(tmp):
+def test_status_messages_stay_whole(tmp):
+    """Status messages stay whole on hover and in the messages window."""
     folder = tmp / "config" / "lighting-explorer"
     folder.mkdir(parents=True)
     (folder / "session.json").write_text("{\n  \"shading\": \"phong\",,\n}")
@@ -267,7 +269,8 @@ def test_every_control_colour_stands_out_from_what_is_behind_it():
 
 
 @window_test
-def test_an_unchecked_checkbox_and_a_slider_track_show_their_edges_on_screen(tmp):
+def test_widget_edges_visible(tmp):
+    """An unchecked checkbox and a slider track show their edges on screen."""
     import numpy as np
 
     from app.ui.window.style import contrast_ratio
@@ -375,7 +378,8 @@ def overlaps(a, b) -> bool:
 
 
 @window_test
-def test_eight_lights_a_new_spot_aims_and_its_cone_stays_near_the_mesh(tmp):
+def test_eight_lights_and_new_spot_aim(tmp):
+    """Eight lights a new spot aims and its cone stays near the mesh."""
     import numpy as np
 
     from app.model.transforms import view_matrix
@@ -424,7 +428,9 @@ def test_eight_lights_a_new_spot_aims_and_its_cone_stays_near_the_mesh(tmp):
 
 
 @window_test
-def test_smaller_things_replace_box_tooltip_free_shots_view_marks_ctrl_click_and_no_float32_residue(tmp):
+def test_small_window_details(tmp):
+    """Smaller things: the Replace box shows whole names, screenshots leave the tooltip out,
+    the view's marks, Ctrl+click, and no float32 residue in what is saved."""
     import json
 
     import numpy as np
@@ -502,7 +508,8 @@ def test_smaller_things_replace_box_tooltip_free_shots_view_marks_ctrl_click_and
 
 
 @window_test
-def test_compare_panes_frame_the_mesh_f12_saves_the_screen_and_phong_error_has_a_reference(tmp):
+def test_compare_panes_and_f12(tmp):
+    """Compare panes frame the mesh f12 saves the screen and phong error has a reference."""
     import numpy as np
     from PIL import Image
 
@@ -575,7 +582,8 @@ def assert_camera_kept(config, camera, unsaved: bool, what: str) -> None:
 
 
 @window_test
-def test_a_press_that_arrives_with_the_pointer_on_a_window_is_the_windows_not_the_cameras(tmp):
+def test_press_on_window_not_camera(tmp):
+    """A press that arrives with the pointer on a window is the windows not the cameras."""
     config = open_explorer()
     user = user_of(config)
     try:
@@ -617,7 +625,7 @@ def test_a_press_that_arrives_with_the_pointer_on_a_window_is_the_windows_not_th
 
 
 @window_test
-def test_a_press_that_arrives_with_the_pointer_on_the_view_s_gizmo_moves_the_light_not_the_camera(tmp):
+def test_press_on_gizmo_moves_light(tmp):
     """The light's gizmo over the 3D view is no ImGui window: a press that came
     with the pointer's move onto it orbited the camera while ImGuizmo moved
     the light. Now such a press waits a frame for ImGuizmo's answer."""
@@ -681,7 +689,8 @@ FLOATING_WINDOWS = {  # title: the state with it open
 
 
 @window_test
-def test_every_floating_window_dragged_past_the_edges_stays_inside_and_closable(tmp):
+def test_floating_windows_stay_inside(tmp):
+    """Every floating window dragged past the edges stays inside and closable."""
     config = open_explorer()
     user = user_of(config)
     closed = config.state

@@ -116,7 +116,8 @@ def test_the_handle_round_trips_each_light_exactly(index):
             or operation == MOVE
 
 
-def test_a_moved_handle_moves_the_position_a_turned_one_the_direction():
+def test_handle_moves_and_turns_light():
+    """A moved handle moves the position a turned one the direction."""
     matrix = handle_matrix(SCENE, 0)
     moved = matrix.copy()
     moved[:3, 3] += (0.5, 0.0, 0.0)
@@ -138,7 +139,8 @@ def shown(**world) -> UiState:
     return UiState(scene=SCENE, world=WorldState(show=True, **world))
 
 
-def test_world_window_renders_orbits_and_its_gizmo_moves_the_selected_light():
+def test_world_window_gizmo_moves_light():
+    """World window renders orbits and its gizmo moves the selected light."""
     rendered = []
     moved = handle_matrix(SCENE, 0)
     moved[:3, 3] += (0.0, 0.0, -1.0)
@@ -161,7 +163,8 @@ def test_operation_and_closing():
     assert not closed.world.show
 
 
-def test_the_3d_views_gizmo_uses_the_main_camera_and_only_in_one_picture():
+def test_view_gizmo_uses_main_camera():
+    """The 3d views gizmo uses the main camera and only in one picture."""
     ui = ScriptedWorldWidgets()
     view_gizmo(shown(gizmo_in_view=True), ui, LAYOUT)
     (label, view, projection, rect, _, _), = ui.gizmos
@@ -184,7 +187,7 @@ def no_light(scene):
         return replace(scene, lights=())
 
 
-def test_the_window_holds_a_press_for_the_gizmo_only_where_one_is_drawn():
+def test_gizmo_press_only_where_drawn():
     """view_gizmo_drawn (what the window asks before holding a press back a
     frame) answers as view_gizmo draws: not over compare panes, not without a
     light to put the gizmo on."""
