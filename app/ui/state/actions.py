@@ -232,6 +232,7 @@ HANDLERS = {
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
     CANCEL_LOAD: cancel_load, QUIT: quit_window, EXPORT_GLSL: export_glsl_to,
 }  # and each feature's (app.ui.state.features): camera framing, the lab's files, the sweep's sheet
+features.reserve_base_kinds(*HANDLERS)  # a feature's handler for one of these would never run
 
 
 def run_requests(state: UiState, host: Host) -> UiState:

@@ -37,12 +37,28 @@ class Feature:
 
 
 _registered: list[Feature] = []
+# The Request kinds the base's own handlers carry out (app.ui.state.actions
+# reserves them): run_requests asks the base first, so a feature's handler
+# for one of them would never run.
+_base_kinds: set[str] = set()
+
+
+def reserve_base_kinds(*kinds: str) -> None:
+    """The base's Request kinds, which no feature may handle (one a feature
+    already handles is refused, and nothing is reserved)."""
+    claimed = sorted({*kinds} & {kind for feature in _registered for kind in feature.handlers})
+    if claimed:
+        raise ValueError(f"the base handles {', '.join(claimed)}, which a feature already claims")
+    _base_kinds.update(kinds)
 
 
 def register(*features: Feature) -> None:
     """Add features in the order their menu items and windows appear; one
     registered again under its name replaces the earlier (a re-import)."""
     for feature in features:
+        base = sorted(_base_kinds & {*feature.handlers})
+        if base:  # the base's handler would shadow it
+            raise ValueError(f"feature {feature.name!r}: {', '.join(base)} already handled by the base")
         others = [known for known in _registered if known.name != feature.name]
         taken = {kind for other in others for kind in (*other.handlers, *other.commands)}
         clashes = sorted(taken & {*feature.handlers, *feature.commands})

@@ -15,7 +15,7 @@ from app.ui.state import features
 from app.ui.state.actions import run_requests
 from app.ui.state.commands import run_command
 from app.ui.state.features import Feature
-from app.ui.state.ui_state import UiState
+from app.ui.state.ui_state import OPEN, UiState
 from app.ui.window.features import FEATURES
 from ui_support import ScriptedWidgets
 
@@ -69,6 +69,21 @@ def test_a_kind_two_features_claim_is_refused_and_changes_nothing(registry):
     with pytest.raises(ValueError, match="save_lighting already belong"):
         registry.register(Feature("other", handlers={"save_lighting": lambda s, r, h: s}))
     assert registry.registered() == before
+
+
+def test_a_kind_the_base_handles_is_refused(registry):
+    """run_requests asks the base's handlers first: a feature's OPEN handler would never run."""
+    before = registry.registered()
+    with pytest.raises(ValueError, match="open already handled by the base"):
+        registry.register(Feature("other", handlers={OPEN: lambda s, r, h: s, TERMS: lambda s, r, h: s}))
+    assert registry.registered() == before and TERMS not in registry.handlers()
+
+
+def test_the_base_cannot_take_a_kind_a_feature_handles(registry, monkeypatch):
+    monkeypatch.setattr(features, "_base_kinds", set(features._base_kinds))
+    with pytest.raises(ValueError, match="save_lighting, which a feature already claims"):
+        registry.reserve_base_kinds(TERMS, "save_lighting")
+    assert TERMS not in features._base_kinds
 
 
 @dataclass(frozen=True)
