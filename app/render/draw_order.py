@@ -13,7 +13,7 @@ halves the frame of a 328k-triangle mesh. Two ways, the first available:
 - numpy alone (`curve_order`): the triangles along a Morton (Z-order) curve
   through their centroids. On icosphere:6, vertex shader runs per triangle
   for a 16-entry FIFO cache: 3.0 in the file's order, 0.85 along the curve,
-  0.62 with meshoptimizer (tests/test_draw_order.py measures them).
+  0.62 with meshoptimizer (tests/render/test_draw_order.py measures them).
 
 Every triangle keeps its own corners in their order (winding, the flat
 shader's face normal, interpolation all unchanged): the picture is the same,

@@ -1,7 +1,7 @@
 """The classic mistakes in words: a short name and one sentence saying what
 each gets wrong. One table for the window's checklist and
 docs/lighting-model.md (whose "What it gets wrong:" lines are these
-sentences; tests/test_ui_model_panel.py keeps the two the same)."""
+sentences; tests/ui/panels/test_ui_model_panel.py keeps the two the same)."""
 from __future__ import annotations
 
 from .model import MISTAKE_MODES, MISTAKES

@@ -10,7 +10,7 @@ when all three are known not to have moved since a frame that built the
 panels and found them unchanged:
 - the state as the panels read it is the same but for the camera's eye,
   target and up, and no window that shows what those change is open
-  (`panels_read_camera`; tests/test_ui_still_panels.py checks every side
+  (`panels_read_camera`; tests/ui/window/test_ui_still_panels.py checks every side
   panel, each section open, against orbited and panned cameras);
 - the only input since then is the pointer moving while the camera is
   dragged (ImGui clears its hover while a button pressed outside its

@@ -143,7 +143,7 @@ def _drag(config, pointer, dx=8.0):
 
 def _mostly_equal(shown, drawn) -> bool:
     """The X server's picture is the drawn frame (a few pixels a level or two
-    apart, as tests/test_ui_window.py finds for every frame)."""
+    apart, as tests/ui/window/test_ui_window.py finds for every frame)."""
     return shown.shape == drawn.shape and (np.abs(shown.astype(int) - drawn).max(axis=2) > 2).mean() < 0.001
 
 
