@@ -62,7 +62,8 @@ def test_phong_against_itself_is_zero_everywhere(error_map):
     assert np.all(heat[~covered] == UNCOVERED)
 
 
-def test_phong_on_a_coarse_icosphere_is_measured_against_the_sphere(error_map):
+def test_coarse_icosphere_against_the_sphere(error_map):
+    """Phong on a coarse icosphere is measured against the sphere."""
     stats = error_map.update(SPHERE.with_(shading="phong"), SIZE)
     assert reference_scene(SPHERE.with_(shading="phong")).mesh.source == "reference:builtin:icosphere:2"
     reference = error_map.renderer.prepared_mesh(reference_scene(SPHERE).mesh)
@@ -197,7 +198,8 @@ def test_colour_map_and_legend():
     assert full_scale("auto", None) == 1 and full_scale("16", None) == 16
 
 
-def test_a_mesh_too_large_for_a_finer_surface_is_its_own_reference(gl_context, monkeypatch):
+def test_too_large_mesh_is_its_own_reference(gl_context, monkeypatch):
+    """A mesh too large for a finer surface is its own reference."""
     import app.mesh.finer as finer
     monkeypatch.setattr(finer, "PN_BUDGET", 4 * 1886 - 1)     # blub split even 4 ways passes it
     renderer = Renderer(gl_context)

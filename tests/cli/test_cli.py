@@ -209,7 +209,7 @@ def test_a_missing_file_a_scene_names_is_said_as_the_scene_s(tmp_path, capsys, m
     (["--mesh", "builtin:nope"], f"--mesh: builtin:nope: unknown built-in mesh (known: {KNOWN_BUILTINS})"),
 ])
 @pytest.mark.parametrize("command", [["render", "s.json", "--out", "o.png"], ["s.json"], []])
-def test_mesh_and_material_flags_are_checked_first_in_every_command(tmp_path, capsys, monkeypatch,
+def test_mesh_and_material_flags_checked_first(tmp_path, capsys, monkeypatch,
                                                                     command, flags, expected):
     """--mesh "" once opened the working folder as a mesh; in the window command
     a missing --mesh was only told after "no display to open a window on"."""
@@ -250,7 +250,7 @@ def test_a_flag_with_its_value_missing_is_still_said_so(tmp_path, capsys, monkey
 
 @pytest.mark.parametrize("argv", [["sweep", "s.json", "--vary", "shading=flat,phong", "--out", "o.png"],
                                   ["export-glsl", "s.json", "--out", "glsl"]], ids=lambda argv: argv[0])
-def test_sweep_and_export_say_a_scene_s_missing_mesh_as_the_scene_s(tmp_path, capsys, monkeypatch, argv):
+def test_missing_mesh_named_as_the_scenes(tmp_path, capsys, monkeypatch, argv):
     """The sweep once blamed the first --vary value, export-glsl named no scene."""
     write(tmp_path / "s.json", {**SMALL, "mesh": {"source": "missing.obj"}})
     monkeypatch.chdir(tmp_path)
@@ -261,7 +261,7 @@ def test_sweep_and_export_say_a_scene_s_missing_mesh_as_the_scene_s(tmp_path, ca
 
 @pytest.mark.parametrize("vary", ["mesh.source =builtin:cube,builtin:torus",
                                   'mesh={"source": "builtin:cube"},{"source": "builtin:torus"}'])
-def test_a_sweep_that_replaces_a_missing_mesh_in_every_cell_renders(tmp_path, capsys, monkeypatch, vary):
+def test_sweep_replacing_missing_mesh_renders(tmp_path, capsys, monkeypatch, vary):
     """Only a mesh some cell keeps from the scene is checked (a check on the
     --vary text once missed these spellings and refused the sweep)."""
     write(tmp_path / "s.json", {**SMALL, "mesh": {"source": "missing.obj"}})

@@ -276,7 +276,8 @@ def test_a_full_disk_leaves_the_folder_as_it_was(tmp_path, monkeypatch, existing
     assert sorted(p.name for p in tmp_path.iterdir()) == (["out"] if existing else [])
 
 
-def test_an_earlier_exports_stage_is_removed_and_other_files_kept(tmp_path):
+def test_old_export_stage_removed_others_kept(tmp_path):
+    """An earlier exports stage is removed and other files kept."""
     out = tmp_path / "out"
     export_glsl(scene_for("flat", "point"), out)
     (out / "notes.txt").write_text("mine")

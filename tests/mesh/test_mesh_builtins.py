@@ -147,11 +147,12 @@ def test_teapot_patches_are_consistently_oriented(teapot):
     assert shared.mean() > 0.98  # all but the rim, lid edge, spout and handle ends
 
 
-def test_teapot_spout_and_handle_normals_point_out_of_their_tubes(teapot):
+def test_teapot_tube_normals_point_out(teapot):
     # Beyond the body's radius of 2 there are only the spout (+x) and the
     # handle (-x), tubes symmetric about z = 0: on either side of that plane
     # the outward normal leans the same way as the point. (Not at the spout's
     # tip, whose lip curls into the opening; the orientation test covers it.)
+    """Teapot spout and handle normals point out of their tubes."""
     p, n = teapot.positions, teapot.normals
     handle_or_spout = (p[:, 0] < -2.05) | ((p[:, 0] > 2.05) & (p[:, 1] < 2.3))
     tube = handle_or_spout & (np.abs(p[:, 2]) > 0.05)

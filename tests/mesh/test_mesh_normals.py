@@ -135,7 +135,7 @@ def test_corner_normals_at_huge_and_tiny_scales_match_unit_scale():
                                    atol=1e-15)
 
 
-def test_denormal_coordinates_give_the_face_normal_without_warnings(tmp_path):
+def test_denormal_coordinates_give_face_normal(tmp_path):
     """1e-320 is denormal: rescaling it by 2**1062 in one multiply overflowed
     (RuntimeWarnings, NaN normals: the triangle rendered ambient only)."""
     text = "v -1e-320 -1e-320 0\nv 1e-320 -1e-320 0\nv 0 1e-320 0\nf 1 2 3\n"

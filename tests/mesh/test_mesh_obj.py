@@ -142,8 +142,9 @@ def test_polygon_seen_whole_from_its_first_corner_stays_a_fan(tmp_path):
     assert triangle_areas(mesh.positions, mesh.faces).sum() == pytest.approx(3.0)
 
 
-def test_concave_polygon_out_of_plane_is_clipped_in_its_own_plane(tmp_path):
+def test_concave_polygon_clipped_in_its_plane(tmp_path):
     # The same L, tilted and moved: ear clipping uses the best-fit plane.
+    """Concave polygon out of plane is clipped in its own plane."""
     rotation = np.linalg.qr(np.array([[1.0, 2, 3], [0, 1, 4], [5, 6, 0]]))[0]
     points = np.array([(x, y, 0.0) for x, y in L_SHAPE]) @ rotation.T + 7.0
     text = "".join("v %.17g %.17g %.17g\n" % tuple(p) for p in points) + "f 1 2 3 4 5 6\n"

@@ -38,7 +38,8 @@ def off_own_faces(coarse: MeshData, refined: MeshData, segments: int) -> float:
     return float(np.abs(np.einsum("fkc,fc->fk", points - corners[:, :1], normal)).max())
 
 
-def test_a_refined_icosphere_is_closer_to_the_sphere_than_its_facets():
+def test_refined_icosphere_is_closer():
+    """A refined icosphere is closer to the sphere than its facets."""
     coarse = icosphere(1)
     refined = pn_refine(coarse, 4)
     centres = coarse.positions[coarse.faces].mean(axis=1)

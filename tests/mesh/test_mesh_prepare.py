@@ -78,7 +78,8 @@ def test_closed_flags_of_the_builtins():
     assert not load_mesh("builtin:teapot").closed
 
 
-def test_closed_files_stay_closed_when_vertices_are_split_per_normal():
+def test_closed_files_stay_closed_when_split():
+    """Closed files stay closed when vertices are split per normal."""
     from repo_paths import MESHES as meshes
     blub = load_mesh(str(meshes / "blub_lowres.obj"))  # one normal per face
     assert blub.data.vertex_count == 3 * 1886 and blub.closed

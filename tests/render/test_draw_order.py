@@ -129,7 +129,8 @@ SCENES = [
 
 
 @pytest.mark.parametrize("scene", SCENES, ids=lambda s: f"{s.mesh.source}-{s.shading}")
-def test_cache_order_renders_exactly_the_pixels_of_the_file_order(gl_context, scene):
+def test_cache_order_renders_the_same_pixels(gl_context, scene):
+    """Cache order renders exactly the pixels of the file order."""
     scene = scene.with_(image=ImageSize(160, 120))
     with HeadlessRenderer(160, 120, float_target=True, ctx=gl_context) as core:
         before = core.render(scene)  # first draw: the file's order

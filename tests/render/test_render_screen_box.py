@@ -107,9 +107,10 @@ def _occupied_cell_corners(positions: np.ndarray, cells: int) -> np.ndarray:
 
 
 @pytest.mark.parametrize("name", ["teapot", "flat", "one triangle", "cloud"])
-def test_the_enclosing_points_have_the_hull_of_the_occupied_cells(name):
+def test_enclosing_points_hull_occupied_cells(name):
     # Support functions equal in every sampled direction: the same convex hull,
     # so no hull vertex was dropped (and none added).
+    """The enclosing points have the hull of the occupied cells."""
     positions = _meshes()[name]
     points = screen_box.enclosing_points(positions)
     every = _occupied_cell_corners(positions, screen_box.ENCLOSING_CELLS)
@@ -225,7 +226,7 @@ def test_the_default_lights_marker_is_off_screen_and_not_drawn():
     assert screen_box.ball_outside(projection, *shape_ball(shape[2]))
 
 
-def test_the_views_box_follows_the_mesh_drawn_and_holds_it_weakly(gl_context):
+def test_view_box_follows_the_mesh(gl_context):
     """View3D finds a mesh's enclosing points once and keeps them for that
     mesh only: after another mesh is drawn, the box is the new mesh's, and a
     mesh the renderer has dropped is not kept alive by them."""

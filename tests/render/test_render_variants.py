@@ -150,7 +150,7 @@ def test_the_uniform_writer_runs_only_when_the_frame_changes(pool):
     assert len(writes) == 4
 
 
-def test_frame_matrices_are_the_last_draws_when_it_drew_exactly_that(pool, monkeypatch):
+def test_frame_matrices_are_the_last_draws(pool, monkeypatch):
     """What the window draws over the scene (the light markers) asks for the
     frame's matrices every frame: after a draw of the same scene and
     viewport they are that draw's, not worked out again; otherwise they are."""

@@ -178,7 +178,8 @@ def test_nesting_past_the_depth_limit_is_refused_by_line(depth, refused, tmp_pat
                                 "shading, two_sided, camera, lights, material, lighting, background, image)")
 
 
-def test_escaped_quotes_do_not_hide_brackets_from_the_depth_check(tmp_path):
+def test_escaped_quotes_keep_depth_check(tmp_path):
+    """Escaped quotes do not hide brackets from the depth check."""
     path = tmp_path / "deep.json"
     path.write_text('{"a": "\\\\", "b": ' + "[" * 40 + "]" * 40 + "}")
     with pytest.raises(SceneError, match="nested more than"):
@@ -304,7 +305,8 @@ def test_sources_the_system_refuses_are_mesh_errors(source, expected):
 
 # --- the quoting helper --------------------------------------------------------
 
-def test_quoted_keeps_short_values_and_cuts_long_ones_in_the_middle():
+def test_quoted_cuts_long_values_in_the_middle():
+    """Quoted keeps short values and cuts long ones in the middle."""
     assert quoted("nan") == "'nan'"
     assert quoted("x" * 60) == repr("x" * 60)
     long = "a" * 50 + "b" * 1000 + "c.obj"
@@ -348,7 +350,7 @@ def test_a_scene_may_be_a_pipe(tmp_path):
         writer.wait(timeout=30)
 
 
-def test_a_fifo_nothing_writes_to_is_refused_not_waited_on_for_ever(tmp_path, monkeypatch):
+def test_silent_fifo_refused_not_awaited(tmp_path, monkeypatch):
     """`render fifo` once blocked for ever in open(), waiting for a writer."""
     from app.scene import jsonfile
     monkeypatch.setattr(jsonfile, "PIPE_WRITER_WAIT_S", 0.2)
@@ -428,7 +430,7 @@ def test_every_command_refuses_a_mesh_source_no_file_can_have(tmp_path, capsys, 
 
 @pytest.mark.parametrize("spelled, reason", [("a\\u0000b.json", NUL_REASON), ("a\\ud800b.json", SURROGATE_REASON),
                                              ("gold\\u0000", NUL_REASON)])
-def test_a_material_no_file_can_have_is_refused_for_what_it_holds(tmp_path, spelled, reason):
+def test_impossible_material_refused(tmp_path, spelled, reason):
     """A lone surrogate was once reported as a NUL character."""
     path = tmp_path / "m.json"
     path.write_text('{"material": "%s"}' % spelled)

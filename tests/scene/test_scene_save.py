@@ -136,7 +136,7 @@ def test_failed_write_leaves_no_file(tmp_path, monkeypatch):
     assert os.listdir(tmp_path) == []
 
 
-def test_a_mesh_name_that_is_not_utf8_on_disk_saves_and_reads_back(tmp_path):
+def test_non_utf8_mesh_name_round_trips(tmp_path):
     """Python spells such a name with lone surrogates, which UTF-8 cannot
     hold: the save once raised UnicodeEncodeError; now they are JSON escapes."""
     mesh = os.fsdecode(bytes(tmp_path) + b"/t\xffx.obj")

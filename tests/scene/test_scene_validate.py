@@ -112,7 +112,8 @@ def test_message_is_the_documented_one_line():
      "expected a number at least |target - eye| / 2^24 (1.7881393432617188e-07: a 24-bit depth buffer "
      "tells nothing 3.0 away from the background with a nearer near plane), got 1e-08"),
 ])
-def test_values_beyond_what_the_gpu_draws_are_refused_with_the_range(fragment, path, message):
+def test_values_beyond_the_gpu_refused(fragment, path, message):
+    """Values beyond what the gpu draws are refused with the range."""
     with pytest.raises(SceneError) as caught:
         load_scene(fragment)
     assert (caught.value.path, caught.value.message) == (path, message)

@@ -42,7 +42,8 @@ def test_a_user_preset_resolves_in_a_scene_file(config, tmp_path):
     assert load_scene(scene_file).material == SHINY_GOLD
 
 
-def test_the_users_preset_wins_over_a_shipped_one_of_the_same_name(config):
+def test_user_preset_wins_over_shipped(config):
+    """The users preset wins over a shipped one of the same name."""
     mine = Material((0.5, 0.5, 0.5), (0.1, 0.1, 0.1), (0.0, 0.0, 0.0), 2.0, "gold")
     save_preset(mine, config / "gold.json")
     assert load_preset("gold") == mine

@@ -255,7 +255,8 @@ def test_bad_mesh_cell_refused_first(tmp_path, scene_file, capsys, monkeypatch,
     assert not (tmp_path / "sheet.png").exists()
 
 
-def test_a_mistyped_built_in_mesh_is_refused_before_any_cell_renders(tmp_path, scene_file, capsys, monkeypatch):
+def test_mistyped_builtin_refused_first(tmp_path, scene_file, capsys, monkeypatch):
+    """A mistyped built in mesh is refused before any cell renders."""
     monkeypatch.setattr(workers, "render_cells", lambda *args: pytest.fail("a cell was rendered"))
     assert main(["sweep", str(scene_file), "--vary", "mesh.source=builtin:cube,builtin:cubee",
                  "--size", "8x6", "--out", str(tmp_path / "sheet.png")]) == 2
@@ -301,7 +302,8 @@ def test_a_worker_out_of_memory_says_so_in_one_line(monkeypatch, fresh_worker_gl
     assert workers._render_cell(scene) == "not enough memory to render the cell and hand it back"
 
 
-def test_a_picture_too_big_to_hand_back_is_one_line_naming_the_cell():
+def test_too_big_picture_names_the_cell():
+    """A picture too big to hand back is one line naming the cell."""
     from concurrent.futures import Future
     sweep = make_sweep(load_scene(SCENE), ["shading=flat,phong"], "8x6")
     failed = Future()

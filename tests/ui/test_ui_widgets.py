@@ -21,7 +21,8 @@ def test_a_tooltip_breaks_only_at_spaces_and_keeps_1_x_whole():
     assert all(monospaced(line) <= width for line in lines)
 
 
-def test_wrapping_keeps_line_breaks_short_text_and_a_word_too_wide():
+def test_wrapping_keeps_breaks_and_long_words():
+    """Wrapping keeps line breaks short text and a word too wide."""
     assert wrap_at_spaces("short", 700.0, monospaced) == "short"
     assert wrap_at_spaces("one\ntwo three", 35.0, monospaced) == "one\ntwo\nthree"
     path = "/home/user/meshes/a-very-long-name.obj"

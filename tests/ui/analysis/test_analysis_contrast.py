@@ -189,7 +189,8 @@ def test_wipe_between_lecture_and_an_option(views, pool):
     assert np.abs(shown[:, split + 1:] - blinn[:, split + 1:]).max() <= 2
 
 
-def test_error_view_measures_the_mistake_against_the_correct_picture(views):
+def test_error_view_measures_the_mistake(views):
+    """Error view measures the mistake against the correct picture."""
     analysis, _ = views
     scene = SCENE.with_(shading="gouraud")
     state, _ = draw(views, analysis_state(scene, view_mode=ERROR, contrast=MISTAKE,
@@ -273,7 +274,8 @@ def test_probe_panel_says_which_mistakes_its_numbers_leave_out(shading, said):
     assert (note in [e[1] for e in ui.seen if isinstance(e, tuple) and e[0] == "text"]) == said
 
 
-def test_probe_panel_without_options_shows_the_lectures_rows_only():
+def test_probe_panel_shows_lecture_rows_only():
+    """Probe panel without options shows the lectures rows only."""
     mesh = load_mesh(PROBE_SCENE.mesh.source, PROBE_SCENE.mesh.normalize, PROBE_SCENE.mesh.crease_angle_deg)
     plain = PROBE_SCENE.with_(lighting=Lighting(), material=replace(PROBE_SCENE.material, emission=(0.0, 0.0, 0.0)),
                               lights=(replace(PROBE_SCENE.lights[0], edge_deg=0.0),))

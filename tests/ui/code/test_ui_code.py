@@ -218,7 +218,8 @@ def test_the_rows_are_what_the_program_is_written(gl_context):
 
 # -- formula (6) ------------------------------------------------------------------
 
-def test_formula_six_with_the_probes_numbers_adds_up_to_the_probe():
+def test_formula_six_adds_up_to_the_probe():
+    """Formula six with the probes numbers adds up to the probe."""
     from app.mesh.load import load_mesh
     scene = two_light_scene().with_(material=replace(Scene().material, shininess=20.0))
     mesh = load_mesh(scene.mesh.source, scene.mesh.normalize, scene.mesh.crease_angle_deg)
@@ -293,7 +294,8 @@ def test_save_and_load_a_lighting_function(tmp_path):
 
 
 @pytest.mark.parametrize("content", [b"\xff\xfe not utf-8", None], ids=["not-utf8", "missing"])
-def test_a_bad_file_is_one_red_line_and_the_editor_keeps_its_text(tmp_path, content):
+def test_bad_file_is_one_red_line(tmp_path, content):
+    """A bad file is one red line and the editor keeps its text."""
     path = tmp_path / "bad.glsl"
     if content is not None:
         path.write_bytes(content)

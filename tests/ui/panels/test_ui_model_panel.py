@@ -71,7 +71,8 @@ def test_blinn_switch_offers_four_alpha():
     assert kept.highlight_offer is None and kept.scene.material.shininess == 200.0
 
 
-def test_the_offer_lapses_when_alpha_or_the_model_changes_otherwise():
+def test_blinn_offer_lapses():
+    """The offer lapses when alpha or the model changes otherwise."""
     blinn, _ = edit(model_panel, state_with(), {"Specular": BLINN})
     moved = blinn.with_(scene=blinn.scene.with_(material=replace(blinn.scene.material, shininess=10.0)))
     lapsed, ui = edit(model_panel, moved)
@@ -120,7 +121,8 @@ def test_mistakes_checklist_in_phong_with_a_sentence_each():
     assert cleared.scene.lighting.mistakes == ("affine_interpolation",)
 
 
-def test_mistakes_outside_their_modes_are_greyed_with_why_and_kept():
+def test_mistakes_outside_modes_are_greyed():
+    """Mistakes outside their modes are greyed with why and kept."""
     state = state_with(shading="flat", lighting=Lighting(mistakes=("no_renormalize",)))
     edits = {mistake_label("no_renormalize"): False, mistake_label("affine_interpolation"): True,
              mistake_label("specular_everywhere"): True}

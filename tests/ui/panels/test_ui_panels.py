@@ -86,7 +86,8 @@ def test_preset_picker_and_buttons_queue_requests():
     assert [(r.kind, r.path) for r in new.requests] == [(CHOOSE, LOAD_PRESET), (CHOOSE, SAVE_PRESET)]
 
 
-def test_light_switched_to_spot_with_cone_and_exponent_beyond_128():
+def test_light_switched_to_spot():
+    """Light switched to spot with cone and exponent beyond 128."""
     edits = {"Type##light0": "spot", "Cone δ##light0": 12.5, "Spot exponent##light0": 300.0}
     new, _ = edit(light_panel, base_state(), edits)
     light = new.scene.lights[0]

@@ -64,7 +64,8 @@ def test_a_new_feature_plugs_in_with_one_registration(registry):
     assert [f.name for f in registry.registered()].count("terms") == 1 and TERMS not in registry.handlers()
 
 
-def test_a_kind_two_features_claim_is_refused_and_changes_nothing(registry):
+def test_kind_claimed_twice_is_refused(registry):
+    """A kind two features claim is refused and changes nothing."""
     before = registry.registered()
     with pytest.raises(ValueError, match="save_lighting already belong"):
         registry.register(Feature("other", handlers={"save_lighting": lambda s, r, h: s}))

@@ -163,7 +163,8 @@ def test_controller_renders_and_saves(controller, pool, tmp_path):
                                                                           confirmed=True)
 
 
-def test_controller_cancels_and_a_new_render_forgets_the_old_cells(controller):
+def test_controller_cancels_and_forgets(controller):
+    """Controller cancels and a new render forgets the old cells."""
     big = make_sweep(SPOT, ["material.shininess=1,2,3,4,5,6,7,8", "shading=flat,gouraud,phong"], "256x192")
     state = controller.frame(UiState(scene=SPOT, sweep=SweepState(plan=big, command=START, running=True)), LAYOUT)
     cancelled = controller.frame(state.with_(sweep=state.sweep.with_(command=CANCEL)), LAYOUT)
@@ -192,7 +193,8 @@ def wait_for_sweep(config, timeout: float = 120.0) -> None:
 
 
 @window_test
-def test_sweep_window_renders_adopts_and_saves_in_the_real_window(tmp):
+def test_sweep_window_renders_adopts_saves(tmp):
+    """Sweep window renders adopts and saves in the real window."""
     from PIL import Image
     from app.sweep.sheet import read_sheet_json
 

@@ -39,7 +39,8 @@ def _steady(config):
 
 
 @window_test
-def test_cached_pictures_show_what_drawing_everything_again_shows(tmp):
+def test_cached_pictures_match_full_redraw(tmp):
+    """Cached pictures show what drawing everything again shows."""
     config = open_explorer()
     try:
         _steady(config)
@@ -65,7 +66,7 @@ def test_cached_pictures_show_what_drawing_everything_again_shows(tmp):
 
 
 @window_test
-def test_under_llvmpipe_both_pictures_are_stored_as_the_window_is(tmp):
+def test_llvmpipe_pictures_stored_as_window(tmp):
     """The view's picture and the panels' are copied into the window as
     memcpys only when stored top row first in BGRA (app/ui/view/window_order.py)."""
     config = open_explorer()
@@ -206,7 +207,7 @@ def test_view_key_follows_lab_text(gl_context):
         renderer.release()
 
 
-def test_the_error_view_waits_for_its_reference_then_draws_the_map(gl_context, monkeypatch):
+def test_error_view_waits_for_reference(gl_context, monkeypatch):
     """While the reference mesh is built the scene stands in; once the build is
     done awaiting_reference turns False (the window's key changes, so the
     cached picture is drawn again) and the next draw is the error map."""

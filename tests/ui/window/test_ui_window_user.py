@@ -20,7 +20,8 @@ def user_of(config) -> User:
 
 
 @window_test
-def test_escape_cancels_and_quitting_asks_while_changes_are_unsaved(tmp):
+def test_escape_cancels_and_quit_asks(tmp):
+    """Escape cancels and quitting asks while changes are unsaved."""
     from app.scene.io import save_scene
 
     config = open_explorer()
@@ -160,7 +161,8 @@ def mesh_cover(config) -> float:
 
 
 @window_test
-def test_frame_and_normalise_always_bring_a_finite_mesh_into_view(tmp):
+def test_frame_and_normalise_show_the_mesh(tmp):
+    """Frame and normalise always bring a finite mesh into view."""
     from app.scene.io import save_scene
     from app.scene.model import MeshSpec, Scene
     from app.ui.panels.mesh import mesh_panel
@@ -294,7 +296,8 @@ def test_widget_edges_visible(tmp):
 
 
 @window_test
-def test_the_file_chooser_takes_enter_and_goes_into_a_typed_folder(tmp):
+def test_file_chooser_enter_and_typed_folder(tmp):
+    """The file chooser takes enter and goes into a typed folder."""
     folder = tmp / "meshes"
     folder.mkdir()
     cube_obj(folder / "cube.obj", 1.0)

@@ -234,7 +234,8 @@ def drag_gizmo_x_arrow(config, view, projection, rect, light_position) -> None:
 
 
 @window_test
-def test_world_view_shows_the_scene_and_its_gizmo_drags_the_light(tmp):
+def test_world_view_gizmo_drags_light(tmp):
+    """World view shows the scene and its gizmo drags the light."""
     from PIL import Image
     need_xdotool()
     config = open_explorer()
