@@ -187,7 +187,7 @@ def test_error_stats_by_hand():
     assert error_stats(a, b, np.zeros((2, 2), bool)).rmse == 0.0
 
 
-def test_the_auto_scale_is_the_99th_percentile_of_the_pixels_errors_by_hand():
+def test_auto_scale_is_99th_percentile_by_hand():
     # 1000 covered pixels: 985 at 2 levels, 10 at 6, 5 outliers at 162 (the lid knob).
     a = np.zeros((1, 1000, 3), np.uint8)
     b = a.copy()

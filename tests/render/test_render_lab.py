@@ -212,7 +212,7 @@ def test_many_edits_in_a_row_each_draw_with_their_own_uniforms(lab_renderer):
     assert lab.kept <= KEPT_BUILDS
 
 
-def test_conditional_directives_out_of_place_are_told_at_the_editors_line(gl_context):
+def test_stray_directives_told_at_the_editors_line(gl_context):
     from app.render.lab_directives import directive_problems
     text = "\n".join(["#ifdef FOO", "#else", "#elif BAR", "#endif", "#endif", "/* #else */", "#if 1"])
     assert directive_problems(text) == [(3, "#elif after #else (the #if is at line 1)"),

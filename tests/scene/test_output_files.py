@@ -122,7 +122,7 @@ def test_render_to_a_fifo_is_one_line_naming_it(tmp_path, capsys):
     assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
 
 
-def test_a_failed_write_names_the_path_asked_for_not_its_temporary_file(tmp_path):
+def test_failed_write_names_the_path_asked_for(tmp_path):
     wanted = tmp_path / "missing" / "out.png"  # the folder is not there: the temporary file cannot be made
     with pytest.raises(FileNotFoundError) as caught:
         write_atomic(wanted, b"png")

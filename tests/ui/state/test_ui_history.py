@@ -35,7 +35,7 @@ def test_each_change_is_named_as_its_panel_names_it():
     assert change_label(start, start.with_(shading="flat", background=(0, 0, 0))) == "Scene"
 
 
-def test_undo_and_redo_walk_the_steps_and_a_new_change_drops_the_redo_ones():
+def test_undo_redo_walk_and_new_change_drops_redo():
     a = Scene()
     b, c, d = a.with_(shading="flat"), a.with_(shading="gouraud"), a.with_(two_sided=False)
     history = recorded(recorded(recorded(History(), a), b), c)
@@ -59,7 +59,7 @@ def test_the_history_keeps_its_last_limit_steps():
     assert shown_scene(history) == scenes[99]  # 200 undos, then nothing more
 
 
-def test_camera_ticks_close_together_are_one_step_and_far_apart_two():
+def test_close_camera_ticks_are_one_step():
     a = Scene()
     eyes = [a.with_(camera=replace(a.camera, eye=(0.0, 0.0, 3.0 + i / 10))) for i in range(1, 4)]
     history = recorded(History(), a, 0.0)
@@ -70,7 +70,7 @@ def test_camera_ticks_close_together_are_one_step_and_far_apart_two():
     assert len(later.steps) == 3
 
 
-def test_undo_command_restores_the_scene_says_what_and_clears_the_unsaved_mark():
+def test_undo_restores_scene_and_clears_unsaved_mark():
     saved = Scene()
     state = UiState(scene=saved, saved_scene=saved).with_(history=recorded(History(), saved))
     edited = with_light(saved, diffuse=(0.2, 0.2, 0.2))
@@ -85,7 +85,7 @@ def test_undo_command_restores_the_scene_says_what_and_clears_the_unsaved_mark()
     assert run_command(redone_state, "redo").status.text == "Nothing to redo"
 
 
-def test_undoing_an_added_light_keeps_the_selection_on_a_light_that_exists():
+def test_undoing_added_light_keeps_a_valid_selection():
     one = Scene()
     two = one.with_(lights=(*one.lights, Light(position=(-2.0, 2.0, 2.0))))
     state = UiState(scene=two, selected_light=1).with_(history=recorded(recorded(History(), one), two))

@@ -22,7 +22,7 @@ def typed(batches: InputBatches, text: str) -> None:
         batches.key(c, False)
 
 
-def test_a_burst_of_typing_goes_in_one_frame_and_its_releases_in_the_next():
+def test_typing_burst_is_one_frame():
     batches = InputBatches(modifiers=frozenset({CTRL}))
     typed(batches, "abc")
     first, second = frames_of(batches)
@@ -31,7 +31,7 @@ def test_a_burst_of_typing_goes_in_one_frame_and_its_releases_in_the_next():
     assert second == [("key", "a", False), ("key", "b", False), ("key", "c", False)]
 
 
-def test_a_character_typed_twice_is_two_characters_in_one_frame_and_a_key_pressed_twice_two_presses():
+def test_repeated_keys_and_characters_are_all_applied():
     batches = InputBatches()
     typed(batches, "ss;")
     assert frames_of(batches) == [[("key", "s", True), ("text", 115), ("text", 115), ("key", ";", True), ("text", 59)],
@@ -43,7 +43,7 @@ def test_a_character_typed_twice_is_two_characters_in_one_frame_and_a_key_presse
                                   [("key", "backspace", True)], [("key", "backspace", False)]]
 
 
-def test_ctrl_stays_down_for_the_keys_pressed_under_it_and_a_key_after_its_release_waits_for_it():
+def test_ctrl_holds_for_the_keys_pressed_under_it():
     batches = InputBatches(modifiers=frozenset({CTRL}))
     batches.key(CTRL, True)
     batches.key("z", True)
@@ -55,7 +55,7 @@ def test_ctrl_stays_down_for_the_keys_pressed_under_it_and_a_key_after_its_relea
                                   [("key", "z", False), ("key", CTRL, False), ("key", "x", True)]]
 
 
-def test_a_click_is_down_for_a_frame_and_a_ctrl_click_carries_ctrl():
+def test_click_down_a_frame_and_ctrl_click_carries_ctrl():
     batches = InputBatches(modifiers=frozenset({CTRL}))
     batches.pointer(10, 20)
     batches.button(0, True)
@@ -72,7 +72,7 @@ def test_a_click_is_down_for_a_frame_and_a_ctrl_click_carries_ctrl():
     assert not batches.waiting()
 
 
-def test_shift_for_a_capital_holds_nothing_back_but_a_command_under_ctrl_keeps_its_frame():
+def test_shift_is_not_held_back_but_ctrl_commands_are():
     shift = "shift"
     batches = InputBatches(modifiers=frozenset({CTRL, shift}))
     batches.key(shift, True)

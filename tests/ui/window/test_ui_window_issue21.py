@@ -39,7 +39,7 @@ def view_centre(config) -> tuple[float, float]:
 
 
 @window_test
-def test_ctrl_z_undoes_a_slider_drag_as_one_step_and_redo_keys_bring_it_back(tmp):
+def test_ctrl_z_undoes_a_slider_drag_as_one_step(tmp):
     from test_ui_window import bring_into_view
     config = open_explorer()
     user = user_of(config)
@@ -159,7 +159,7 @@ def test_every_pane_of_every_layout_frames_the_whole_mesh(tmp):
 
 
 @window_test
-def test_add_light_aims_the_new_light_at_the_target_and_it_lights_the_mesh(tmp):
+def test_add_light_aims_at_the_target(tmp):
     import numpy as np
 
     from app.scene.model import Light
@@ -200,7 +200,7 @@ def test_add_light_aims_the_new_light_at_the_target_and_it_lights_the_mesh(tmp):
 
 
 @window_test
-def test_the_error_map_s_auto_scale_is_the_99th_percentile_and_the_map_shows_the_pattern(tmp):
+def test_error_map_auto_scale_is_99th_percentile(tmp):
     import numpy as np
 
     from app.accuracy.heat_map import UNCOVERED
@@ -238,7 +238,7 @@ def test_the_error_map_s_auto_scale_is_the_99th_percentile_and_the_map_shows_the
 
 
 @window_test
-def test_a_save_path_through_an_existing_file_names_that_path_not_a_staging_file(tmp):
+def test_save_error_names_the_path_not_a_staging_file(tmp):
     from app.ui.state.ui_state import SCREENSHOT
     (tmp / "sweep.png").mkdir()  # a folder named like a picture (a sweep saved into it): "missing" is not in it
     config = open_explorer()
@@ -270,7 +270,7 @@ def test_a_save_path_through_an_existing_file_names_that_path_not_a_staging_file
 
 
 @window_test
-def test_lecture_after_opengl1_gives_back_the_lights_ambient_and_says_so(tmp):
+def test_lecture_after_opengl1_gives_back_la(tmp):
     from app.scene.model import Light
     from test_ui_window import bring_into_view
     config = open_explorer()
@@ -295,7 +295,7 @@ def test_lecture_after_opengl1_gives_back_the_lights_ambient_and_says_so(tmp):
 
 
 @window_test
-def test_the_shader_lab_types_over_a_closing_bracket_and_gives_up_the_keys_to_a_click_in_the_view(tmp):
+def test_lab_text_is_as_typed_and_a_view_click_takes_keys(tmp):
     from imgui_bundle.imgui_color_text_edit import TextEditor
     from ui_support import x_click
     config = open_explorer(size=(1400, 900))
@@ -350,7 +350,7 @@ def test_the_shader_lab_types_over_a_closing_bracket_and_gives_up_the_keys_to_a_
 
 
 @window_test
-def test_the_unsaved_changes_question_has_a_save_button_that_saves_then_quits(tmp):
+def test_unsaved_question_save_button_saves_then_quits(tmp):
     import json
 
     from app.scene.io import save_scene
@@ -423,7 +423,7 @@ def test_a_slider_s_grab_never_sits_on_its_value_text(tmp):
 
 
 @window_test
-def test_an_unchecked_checkbox_s_edge_has_text_contrast_against_the_panel_and_its_fill(tmp):
+def test_unchecked_checkbox_edge_has_text_contrast(tmp):
     from app.ui.window.style import CONTRASTS, contrast_ratio
     from ui_support import screen_after_frame
     assert ("border", "window_bg", 4.5) in CONTRASTS and ("border", "frame_bg", 4.5) in CONTRASTS
@@ -446,7 +446,7 @@ def test_an_unchecked_checkbox_s_edge_has_text_contrast_against_the_panel_and_it
 
 
 @window_test
-def test_a_gizmo_drag_and_a_ctrl_drag_of_the_light_leave_typed_decimals_in_the_scene_file(tmp):
+def test_light_drags_write_typed_decimals(tmp):
     import json
 
     import numpy as np
