@@ -11,6 +11,7 @@ import os
 import sys
 
 from app.command_line import EXIT_BAD_INPUT, PROG, Parser, UsageError, error_line, output_path, user_errors
+from app.output_checks import EXIT_INTERRUPTED, INTERRUPTED_LINE, check_output, force_argument, mesh_file, preset_file
 
 __all__ = ["EXIT_BAD_INPUT", "UsageError", "main"]
 
@@ -27,6 +28,7 @@ def render_parser() -> argparse.ArgumentParser:
     parser.add_argument("--size", metavar="WxH")
     parser.add_argument("--shading", metavar="MODE", help="flat, gouraud or phong")
     _scene_arguments(parser)
+    force_argument(parser)
     return parser
 
 
@@ -55,6 +57,8 @@ def run_render(argv: list[str]) -> int:
             check_scene_mesh(scene, args.scene)
         scene = apply_overrides(scene, size=args.size, shading=args.shading,
                                 mesh=args.mesh, material=args.material)
+        check_output(args.out, [args.scene, mesh_file(scene.mesh.source), preset_file(args.material)],
+                     force=args.force)
         with HeadlessRenderer(scene.image.width, scene.image.height) as renderer:
             progress.next()
             renderer.prepare(scene)
@@ -114,6 +118,9 @@ def main(argv: list[str] | None = None) -> int:
     except user_errors() as exc:
         print(error_line(exc), file=sys.stderr)
         return EXIT_BAD_INPUT
+    except KeyboardInterrupt:  # every output is written atomically: nothing partial is left
+        print(error_line(INTERRUPTED_LINE), file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 import threading
 import time
 from collections.abc import Iterator
@@ -43,6 +44,9 @@ def default_jobs() -> int:
 
 def _start_worker(width: int, height: int, threads_each: int) -> None:
     global _renderer, _startup_error
+    # A Ctrl+C reaches every process of the terminal's group: the parent ends
+    # the run with one line, so a worker must not print a traceback of its own.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     # llvmpipe starts one raster thread per core in every context: with a worker
     # per core that is cores² threads fighting over the cores.
     os.environ.setdefault("LP_NUM_THREADS", str(threads_each))
@@ -147,8 +151,25 @@ class SweepRun:
     def __enter__(self) -> "SweepRun":
         return self
 
-    def __exit__(self, *exc) -> None:
-        self.close()
+    def __exit__(self, kind, *exc) -> None:
+        if kind is KeyboardInterrupt:
+            self.stop_now()  # a Ctrl+C: not even the cells in hand are waited for
+        else:
+            self.close()
+
+    def stop_now(self) -> None:
+        """Cancel and end the workers at once, their current cells unfinished."""
+        terminate = getattr(self._pool, "terminate_workers", None)  # Python 3.14+
+        if terminate is not None:
+            self._cancelled.set()
+            terminate()
+            return
+        # Before Python 3.14 only the pool's own table knows its processes
+        # (and shutdown() forgets it): taken first.
+        processes = list((getattr(self._pool, "_processes", None) or {}).values())
+        self.cancel()
+        for process in processes:
+            process.terminate()
 
 
 def render_cells(sweep: Sweep, jobs: int | None = None) -> dict[tuple[int, int], np.ndarray]:
