@@ -165,3 +165,39 @@ def test_a_loop_that_never_ends_is_stopped_and_shown(tmp_path):
     script.write_text(CHILD.format(root=str(ROOT)))
     proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0 and "ENDED" in proc.stdout, proc.stderr[-3000:]
+
+
+# What the preprocessor could turn into a loop the scan does not see (issue
+# 20: `wh\` newline `ile` and `CAT(f,or)` ran unguarded, 9.6 s a frame).
+@pytest.mark.parametrize("source, line, why", [
+    ("float x;\nwh\\\nile (true) {}", 2, "backslash"),
+    ("wh\\\r\nile (true) {}", 1, "backslash"),
+    ("#define CAT(a, b) a ## b\nvoid f() { CAT(f, or) (;;) {} }", 1, "##"),
+    ("#define CAT(a, b) a##b\nCAT(wh, ile) (true) {}", 1, "##"),
+    ("#define H (true)\nwhile H {}", 2, "do not balance"),
+    ("#define OPEN (\nwhile OPEN true) {}", 1, "#define"),
+    ("#define X(a) a\nX(for) (;;) {}", 2, "do not balance"),
+    ("#define E else\ndo if (a) x; E y; while (true) {}", 1, "statement word"),
+    ("#define L while\nL (true) {}", 1, "#define"),
+    ("#define for if\nfor (true) {}", 1, "#define"),
+    ("/**/ #define W while\nW (true) {}", 1, "comment"),
+    ("/* a\n */ #define W while\nW (true) {}", 1, "comment"),
+    ("#define A /*\n*/ while\nA (true) {}", 1, "comment"),
+    ("for\n#if 0\n(int i = 0; i < 1; ++i)\n#endif\n(;;) {}", 2, "inside a loop's head"),
+    ("do x++;\n#if 0\nwhile (false);\n#endif\nwhile (true);", 2, "between a 'do'"),
+])
+def test_preprocessor_tricks_that_hide_a_loop_are_refused_saying_why(source, line, why):
+    with pytest.raises(LoopGuardError) as caught:
+        guard_loops(source)
+    assert caught.value.line == line and why in str(caught.value), str(caught.value)
+
+
+@pytest.mark.parametrize("source, expected", [
+    # A comment inside a word splits it, for the compiler as for the scan: no loop.
+    ("wh/**/ile (true) {}", "wh/**/ile (true) {}"),
+    ("#define SQ(x) ((x) * (x))\nfor (;;) { y = SQ(y); }", f"#define SQ(x) ((x) * (x))\nfor (;;){G} {{ y = SQ(y); }}"),
+    ("#define ID(a) a\nID(for (;;)) {}", f"#define ID(a) a\nID(for (;;){G}) {{}}"),  # still guarded when expanded
+    ("#ifdef A\nfor (;;) {}\n#else\nwhile (b) {}\n#endif", f"#ifdef A\nfor (;;){G} {{}}\n#else\nwhile (b){G} {{}}\n#endif"),
+])
+def test_harmless_preprocessor_use_is_guarded_as_written(source, expected):
+    assert guard_loops(source) == expected
