@@ -103,8 +103,15 @@ def test_message_is_the_documented_one_line():
 @pytest.mark.parametrize("fragment, path, message", [
     # Finite, but past what the GPU holds: these once rendered an empty picture with exit 0.
     ({"transform": {"scale": [1, -1e308, 1]}}, "transform.scale[1]",
-     "expected a non-zero number from -1e+38 to 1e+38 (the GPU's float32 holds no more than 3.4e+38), "
-     "got -1e+308"),
+     "expected a number of either sign from 1.1754944e-38 to 1e+38 in size (the GPU's float32 holds no "
+     "more than 3.4e+38, and a smaller scale makes a matrix it cannot invert), got -1e+308"),
+    # Below float32's smallest normal number the model matrix is singular on the
+    # GPU: 1e-320 once rendered ambient light only, with exit 0.
+    ({"transform": {"scale": [1, 1, 1e-320]}}, "transform.scale[2]",
+     "expected a number of either sign from 1.1754944e-38 to 1e+38 in size (the GPU's float32 holds no "
+     "more than 3.4e+38, and a smaller scale makes a matrix it cannot invert), got 1e-320"),
+    ({"transform": {"scale": [-1e-38, 1, 1]}}, "transform.scale[0]", None),  # a float32 denormal
+    ({"transform": {"scale": [1e-300, 1, 1]}}, "transform.scale[0]", None),
     ({"camera": {"near": 1e-300, "far": 1e300}}, "camera.near",
      "expected a number at least |target - eye| / 2^24 (1.7881393432617188e-07: a 24-bit depth buffer "
      "tells nothing 3.0 away from the background with a nearer near plane), got 1e-300"),
@@ -115,10 +122,12 @@ def test_message_is_the_documented_one_line():
 def test_values_beyond_what_the_gpu_draws_are_refused_with_the_range(fragment, path, message):
     with pytest.raises(SceneError) as caught:
         load_scene(fragment)
-    assert (caught.value.path, caught.value.message) == (path, message)
+    assert caught.value.path == path
+    assert caught.value.message == message or message is None and "cannot invert" in caught.value.message
 
 
-@pytest.mark.parametrize("fragment", [{"transform": {"scale": [1e38, -1e38, 1e-300]}},
+@pytest.mark.parametrize("fragment", [{"transform": {"scale": [1e38, -1e38, 2.0 ** -126]}},
+                                      {"transform": {"scale": [-1.2e-38, 1, 1]}},
                                       {"camera": {"near": 3.0 / 2 ** 24, "far": 1e300}},
                                       {"camera": {"near": 0.001, "far": 1e5}},
                                       {"camera": {"near": 1e30, "far": 1e37, "eye": [0, 0, 1e31]}}])

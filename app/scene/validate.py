@@ -64,17 +64,25 @@ MAX_SCALE = 1e38
 DEPTH_STEPS = 2.0 ** 24
 
 
+# The smallest normal float32 (2**-126): a scale below it is zero on the GPU
+# (or a denormal that GPUs flush to zero), so the model matrix drawn with is
+# not invertible there: the mesh collapses and only ambient light is left
+# (a scale of 1e-320 rendered so, issue 20).
+MIN_SCALE = 2.0 ** -126
+
+
 def _valid_scale(x: float) -> bool:
     # A zero scale collapses the mesh and makes the normal matrix singular.
-    return x != 0.0 and abs(x) <= MAX_SCALE
+    return MIN_SCALE <= abs(x) <= MAX_SCALE
 
 
 def read_transform(value: Any, where: Where) -> Transform:
     return read_record(value, where, Transform, {
         "translate": vec3(),
         "rotate_deg": vec3(),
-        "scale": vec3(_valid_scale, f"a non-zero number from -{MAX_SCALE:g} to {MAX_SCALE:g} "
-                                    "(the GPU's float32 holds no more than 3.4e+38)"),
+        "scale": vec3(_valid_scale, f"a number of either sign from {MIN_SCALE:.8g} to {MAX_SCALE:g} in size "
+                                    "(the GPU's float32 holds no more than 3.4e+38, and a smaller scale "
+                                    "makes a matrix it cannot invert)"),
     })
 
 
