@@ -120,3 +120,26 @@ def test_render_to_a_fifo_is_one_line_naming_it(tmp_path, capsys):
     assert err == (f"lighting-explorer: {fifo}: cannot write the PNG: it is a FIFO (named pipe), "
                    "not a regular file; refusing to replace it\n")
     assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+
+
+def test_stale_temporary_files_of_ours_are_removed_at_the_next_write(tmp_path):
+    """kill -9 during a write leaves `.NAME.xxxxxxxx.tmp`: the next write into
+    the folder removes ours once older than STALE_TEMP_S, and nothing else."""
+    from app.scene.jsonfile import STALE_TEMP_S
+    old = os.path.getmtime(tmp_path) - STALE_TEMP_S - 60
+    names = {"stale": ".scene.json.0123abcd.tmp", "other_stale": ".shot.png.deadbeef.tmp",
+             "fresh": ".scene.json.89abcdef.tmp", "not_ours": ".scene.json.tmp",
+             "not_hex": ".scene.json.0123abcz.tmp", "user_file": "notes.0123abcd.tmp"}
+    for key, name in names.items():
+        (tmp_path / name).write_bytes(b"x")
+        if key != "fresh":
+            os.utime(tmp_path / name, (old, old))
+    (tmp_path / "elsewhere").write_bytes(b"kept")
+    link = tmp_path / ".link.png.00112233.tmp"
+    link.symlink_to(tmp_path / "elsewhere")
+    os.utime(link, (old, old), follow_symlinks=False)
+    write_atomic(tmp_path / "scene.json", "{}\n")
+    left = sorted(p.name for p in tmp_path.iterdir())
+    assert left == sorted([names["fresh"], names["not_ours"], names["not_hex"], names["user_file"],
+                           "elsewhere", link.name, "scene.json"])
+    assert (tmp_path / "elsewhere").read_bytes() == b"kept"

@@ -280,8 +280,34 @@ def _write_device(path: str | os.PathLike, data: bytes) -> None:
         f.write(data)
 
 
+# Our temporary files: ".NAME.<8 hex digits>.tmp" (see _replace_file).
+_TEMP_NAME = re.compile(r"\..+\.[0-9a-f]{8}\.tmp")
+# A temporary file this old is a left-over of a write that was killed (kill -9,
+# a power cut): no write of ours takes this long between making and renaming it.
+STALE_TEMP_S = 600.0
+
+
+def remove_stale_temps(folder: Path, now: float | None = None) -> list[str]:
+    """Remove our own temporary files in `folder` older than STALE_TEMP_S
+    (regular files only, never a link); the names removed. Failures are
+    ignored: a left-over is untidy, not a reason to refuse a write."""
+    now = time.time() if now is None else now
+    removed = []
+    with contextlib.suppress(OSError), os.scandir(folder) as entries:
+        for entry in entries:
+            if not _TEMP_NAME.fullmatch(entry.name):
+                continue
+            with contextlib.suppress(OSError):
+                info = entry.stat(follow_symlinks=False)
+                if stat.S_ISREG(info.st_mode) and now - info.st_mtime > STALE_TEMP_S:
+                    os.unlink(entry.path)
+                    removed.append(entry.name)
+    return removed
+
+
 def _replace_file(target: Path, data: bytes, mode: int | None) -> None:
     """The temporary file beside `target`, given `mode` (else the umask's), renamed over it."""
+    remove_stale_temps(target.parent)
     temp = target.with_name(f".{target.name}.{secrets.token_hex(4)}.tmp")
     try:
         write_new_file(temp, data, mode)
