@@ -11,6 +11,7 @@ import os
 import sys
 
 from app.command_line import EXIT_BAD_INPUT, PROG, Parser, UsageError, error_line, output_path, user_errors
+from app.quiet import quiet_numpy
 from app.output_checks import EXIT_INTERRUPTED, INTERRUPTED_LINE, check_output, force_argument, mesh_file, preset_file
 
 __all__ = ["EXIT_BAD_INPUT", "UsageError", "main"]
@@ -114,7 +115,8 @@ def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     command = SUBCOMMANDS.get(argv[0]) if argv else None
     try:
-        return command(argv[1:]) if command else run_gui(argv)
+        with quiet_numpy():
+            return command(argv[1:]) if command else run_gui(argv)
     except user_errors() as exc:
         print(error_line(exc), file=sys.stderr)
         return EXIT_BAD_INPUT

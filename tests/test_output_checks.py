@@ -139,3 +139,26 @@ def test_ctrl_c_in_sweep_is_one_line_exit_130_and_no_file(folder):
     assert not (folder / "sheet.png").exists()
     assert [p.name for p in folder.iterdir() if p.name.startswith(".")] == []
     (folder / "rendering").unlink()
+
+
+# Valid, extreme coordinates overflow in numpy on the way (handled: the
+# picture is drawn), which once printed RuntimeWarning lines around the run.
+_EXTREME = b"v 1e308 0 0\nv -1e308 0 0\nv 0 1e308 0\nf 1 2 3\n"
+_TINY = b"v 0 0 0\nv 1e-310 0 0\nv 0 1e-310 0\nv 1 1 1\nf 1 2 3\nf 1 2 4\n"
+
+
+@pytest.mark.parametrize("argv", [
+    ["render", "s.json", "--mesh", "huge.obj", "--out", "o.png"],
+    ["render", "s.json", "--mesh", "tiny.obj", "--out", "o.png"],
+    ["sweep", "s.json", "--vary", "mesh.source=huge.obj,tiny.obj", "--jobs", "1", "--out", "o.png"],
+])
+def test_numpy_warnings_never_reach_stderr(folder, argv):
+    (folder / "huge.obj").write_bytes(_EXTREME)
+    (folder / "tiny.obj").write_bytes(_TINY)
+    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+               PYTHONWARNINGS="default")
+    done = subprocess.run([sys.executable, "-m", "app.cli", *argv], cwd=folder, env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert "Warning" not in done.stderr, done.stderr
+    assert (folder / "o.png").exists()

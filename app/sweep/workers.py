@@ -24,6 +24,7 @@ from concurrent.futures.process import BrokenProcessPool
 import numpy as np
 
 from app.mesh.errors import MeshError
+from app.quiet import quiet_numpy_for_good
 from app.render.context import ContextError
 from app.scene.errors import SceneError
 from app.scene.model import Scene
@@ -47,6 +48,7 @@ def _start_worker(width: int, height: int, threads_each: int) -> None:
     # A Ctrl+C reaches every process of the terminal's group: the parent ends
     # the run with one line, so a worker must not print a traceback of its own.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    quiet_numpy_for_good()  # as the command around it is (app.quiet)
     # llvmpipe starts one raster thread per core in every context: with a worker
     # per core that is cores² threads fighting over the cores.
     os.environ.setdefault("LP_NUM_THREADS", str(threads_each))
