@@ -12,6 +12,7 @@ are applied here, walking the loader's graph edges from the root.
 """
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -20,12 +21,30 @@ from .assemble import assemble_mesh
 from .errors import MeshError
 from .model import MeshData
 from .normals import unit_normals
+from .off import read_off
+from .ply import read_ply
+from .polygon_mesh import polygon_mesh
 
 FOREIGN_SUFFIXES = {".ply": "ply", ".stl": "stl", ".off": "off", ".glb": "glb", ".gltf": "gltf"}
 
 
-def read_foreign(path: Path, name: str, crease_angle_deg: float) -> MeshData:
-    """MeshData from a non-OBJ mesh file, normals kept only if it had them."""
+def read_foreign(path: Path, name: str, crease_angle_deg: float, data: bytes | None = None) -> MeshData:
+    """MeshData from a non-OBJ mesh file, normals kept only if it had them.
+
+    PLY and OFF (polygons) are read by our own readers from `data`, the
+    file's bytes; STL (triangles only) and glTF through trimesh.
+    """
+    kind = FOREIGN_SUFFIXES[path.suffix.lower()]
+    if kind == "ply" and data is not None:
+        ply = read_ply(data, name)
+        del data
+        return polygon_mesh(ply.positions, ply.corner_vertex, ply.sizes, ply.normals, crease_angle_deg, name)
+    if kind == "off" and data is not None:
+        positions, corner_vertex, sizes = read_off(data, name)
+        del data
+        return polygon_mesh(positions, corner_vertex, sizes, None, crease_angle_deg, name)
+    if kind == "gltf" and data is not None:
+        _check_gltf_json(data, name)
     parts = [_part_arrays(mesh, transform, name) for mesh, transform in _load_parts(path, name)]
     if not parts:
         raise MeshError(name, "no faces")
@@ -33,6 +52,17 @@ def read_foreign(path: Path, name: str, crease_angle_deg: float) -> MeshData:
     if not np.all(np.isfinite(positions)):
         raise MeshError(name, "a vertex has a non-finite coordinate")
     return assemble_mesh(positions, faces, corner_normal, table, crease_angle_deg, name)
+
+
+def _check_gltf_json(data: bytes, name: str) -> None:
+    """A glTF's JSON read once here, so that its problem is told as such:
+    trimesh takes any JSON it cannot parse for a missing 'model.gltf'."""
+    try:
+        json.loads(data)
+    except RecursionError:
+        raise MeshError(name, "not a readable glTF file: its JSON is nested too deep to read") from None
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise MeshError(name, f"not a readable glTF file: its JSON is not valid ({exc})") from None
 
 
 def _load_parts(path: Path, name: str):
@@ -81,6 +111,10 @@ def _placed_meshes(loaded: dict):
 
 def _load_failure(path: Path, exc: Exception) -> str:
     kind = path.suffix.lstrip(".").upper()
+    if isinstance(exc, RecursionError):
+        return f"not a readable {kind} file: its JSON is nested too deep to read"
+    if isinstance(exc, MemoryError):
+        return "not enough memory to read the file"
     if isinstance(exc, ImportError):
         # trimesh reaches for an optional module (charset_normalizer) when a
         # file is neither valid binary nor valid UTF-8 text: i.e. garbage.

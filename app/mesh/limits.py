@@ -16,12 +16,36 @@ MAX_VERTICES = 20_000_000
 # `f` lines, and face corners in all (a polygon of n corners is n - 2 triangles).
 MAX_FACES = 20_000_000
 MAX_CORNERS = 3 * MAX_FACES
+# Corners of one polygon. A concave polygon is ear-clipped, which takes time
+# growing with the square of its corners (10,000 corners took 7.5 s, 40,000
+# over a minute): past this a polygon is refused, naming it. Real meshes'
+# polygons have a handful of corners; a 4096-gon is a very fine disc.
+MAX_POLYGON_CORNERS = 4096
 
 
 def check_count(count: int, limit: int, what: str, source: str) -> None:
     """Refuse `count` things over `limit`, e.g. "25000000 vertices (at most ...)"."""
     if count > limit:
         raise MeshError(source, f"{count} {what}, more than the {limit} a mesh may have")
+
+
+def polygon_too_big(sizes) -> int | None:
+    """The index of the first face with more than MAX_POLYGON_CORNERS corners, or None."""
+    import numpy as np
+    over = np.flatnonzero(sizes > MAX_POLYGON_CORNERS)
+    return int(over[0]) if over.size else None
+
+
+def polygon_problem(corners: int) -> str:
+    return (f"face has {corners} corners, more than the {MAX_POLYGON_CORNERS} one polygon may have "
+            "(split it into smaller faces)")
+
+
+def check_polygon_size(sizes, source: str) -> None:
+    """MeshError naming the first face (1-based) with too many corners."""
+    face = polygon_too_big(sizes)
+    if face is not None:
+        raise MeshError(source, f"{polygon_problem(int(sizes[face]))} (face {face + 1})")
 
 
 def check_file_size(size: int, source: str) -> None:

@@ -39,8 +39,8 @@ def read_mesh(source: str, crease_angle_deg: float = 180.0) -> MeshData:
     suffix = _known_suffix(path, source)
     if suffix == ".obj":
         return parse_obj(_read_bytes(path, source), source, crease_angle_deg)
-    _read_bytes(path, source)  # same clear message for a missing file
-    return read_foreign(path, source, crease_angle_deg)
+    data = _read_bytes(path, source)  # same clear message for a missing file
+    return read_foreign(path, source, crease_angle_deg, data)
 
 
 def check_source(source: str) -> None:

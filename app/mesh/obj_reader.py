@@ -17,7 +17,7 @@ from .errors import MeshError
 from .model import MeshData
 from .normals import unit_normals
 from .obj_faces import parse_face_corners
-from .limits import MAX_CORNERS, MAX_FACES, MAX_VERTICES, check_count
+from .limits import MAX_CORNERS, MAX_FACES, MAX_VERTICES, check_count, polygon_problem, polygon_too_big
 from .obj_numbers import PayloadError, parse_float_rows, token_starts
 from .obj_records import ObjRecords, Records, split_records
 from .obj_text import ObjText, clean_obj_text
@@ -40,6 +40,9 @@ def parse_obj(raw: bytes, name: str, crease_angle_deg: float = 180.0) -> MeshDat
     except PayloadError as exc:
         problem = where.explain(records.faces, exc, "an index")
         raise where.error(records.faces, exc.row, f"face {problem}") from None
+    big = polygon_too_big(corners.sizes)
+    if big is not None:
+        raise where.error(records.faces, big, polygon_problem(int(corners.sizes[big])))
     vertex, normal = _resolve_corners(corners, records, where)
     triangles = triangulate(positions, vertex, corners.sizes)
     corner_normal = normal[triangles] if records.normals.count else None
