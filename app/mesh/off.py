@@ -25,6 +25,11 @@ _BLANKS = bytes.maketrans(b"\t\r\f\v", b"    ")
 
 def read_off(data: bytes, name: str):
     """(positions (V, 3), corner_vertex (C,), sizes (F,)) of an OFF file."""
+    with np.errstate(all="ignore"):  # casts of NaN or huge values, refused after
+        return _read_off(data, name)
+
+
+def _read_off(data: bytes, name: str):
     keyword = _KEYWORD.match(data)
     if keyword and data[keyword.end():].lstrip(b" \t").startswith(b"BINARY"):
         raise MeshError(name, "binary OFF files are not supported (only text OFF)")
@@ -65,7 +70,7 @@ def _mesh(numbers, lines, first, name):
     face_first = first[1 + vertices:1 + vertices + faces]
     face_tokens = lines[1 + vertices:1 + vertices + faces]
     sizes = numbers[face_first]
-    if not np.all((sizes >= 0) & (sizes == np.floor(sizes))):
+    if not np.all((sizes >= 0) & (sizes == np.floor(sizes)) & (sizes < 2.0 ** 31)):
         raise MeshError(name, "a face's corner count is not a whole number")
     sizes = sizes.astype(np.int64)
     short = np.flatnonzero(face_tokens < sizes + 1)
@@ -77,8 +82,8 @@ def _mesh(numbers, lines, first, name):
     items -= np.repeat(np.cumsum(sizes) - sizes, sizes)
     items += np.repeat(face_first + 1, sizes)
     corners = numbers[items]
-    if not np.all(corners == np.floor(corners)):
-        raise MeshError(name, "a face's vertex index is not a whole number")
+    if not np.all((corners == np.floor(corners)) & (np.abs(corners) < 2.0 ** 62)):
+        raise MeshError(name, "a face's vertex index is not a whole number of a vertex")
     return positions, corners.astype(np.int64), sizes
 
 

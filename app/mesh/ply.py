@@ -57,6 +57,12 @@ class PlyPolygons:
 
 
 def read_ply(data: bytes, name: str) -> PlyPolygons:
+    # Casts of NaN or huge values warn; such values are refused after.
+    with np.errstate(all="ignore"):
+        return _read_ply(data, name)
+
+
+def _read_ply(data: bytes, name: str) -> PlyPolygons:
     try:
         header_end, order, elements = _header(data)
         _check_counts(elements, name)
@@ -202,7 +208,7 @@ class _Ascii:
         if at >= self.numbers.shape[0]:
             raise _Bad("the file ends before its last element")
         value = self.numbers[at]
-        if not (value >= 0 and value == int(value) and value <= 1 << 31):
+        if not (np.isfinite(value) and value >= 0 and value == int(value) and value <= 1 << 31):
             raise _Bad(f"a list length of {value!r}")
         return int(value)
 
@@ -332,6 +338,6 @@ def _polygons(columns: dict, lists: dict, name: str) -> PlyPolygons:
     if found is None:
         raise MeshError(name, "no faces (no 'face' element with a vertex_indices list)")
     sizes, values = found
-    if values.dtype.kind == "f" and not np.all(values == np.floor(values)):
-        raise MeshError(name, "a face's vertex index is not a whole number")
+    if values.dtype.kind == "f" and not np.all((values == np.floor(values)) & (np.abs(values) < 2.0 ** 62)):
+        raise MeshError(name, "a face's vertex index is not a whole number of a vertex")
     return PlyPolygons(positions, normals, values.astype(np.int64), sizes)
