@@ -9,7 +9,7 @@ from pathlib import Path
 from app.scene.jsonfile import write_atomic
 from app.ui.lab.files import read_lighting
 from app.ui.lab.state import LabState, exact_lighting
-from app.ui.state.session import set_aside
+from app.startup_files import read_startup_file
 
 
 def kept_text(lab: LabState) -> str | None:
@@ -29,18 +29,10 @@ def write_kept(text: str | None, path: Path) -> None:
 
 def read_kept(path: Path) -> tuple[str | None, str | None]:
     """(the kept text or None, a message for the status line or None). A file
-    that cannot be read is left where it is (never lost) and reported; the lab
-    then starts from the exact function."""
-    if not path.exists():
-        return None, None
-    try:
-        return read_lighting(str(path)), None
-    except OSError as exc:
-        try:
-            aside = set_aside(path)  # never lost, never overwritten by the next edit
-        except OSError as rename_error:
-            return None, f"the shader lab's kept text is unusable ({exc}) and could not be set aside: {rename_error}"
-        return None, f"the shader lab's kept text was unusable and was set aside as {aside.name}: {exc}"
+    that cannot be read is set aside (never lost, never overwritten by the
+    next edit: app.startup_files) and reported; the lab then starts from the
+    exact function."""
+    return read_startup_file(path, "shader lab's kept text", lambda p: read_lighting(str(p)))
 
 
 def restored(lab: LabState, text: str | None) -> LabState:

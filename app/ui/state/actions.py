@@ -14,6 +14,7 @@ from app.scene.io import list_presets, save_preset, save_scene
 from app.scene.materials import load_preset_file
 from app.scene.errors import SceneError
 from app.scene.model import Material, MeshSpec
+from app.startup_files import read_startup_file
 from app.ui.view import camera as orbit
 from app.ui.state.files import USER_ERRORS, open_file
 from app.ui.state.paths import user_presets_dir
@@ -56,19 +57,37 @@ def preset_choices() -> tuple[tuple[str, str], ...]:
 def preset_materials(presets: tuple[tuple[str, str], ...]) -> tuple[tuple[str, Material], ...]:
     """What each listed preset holds. A file that does not read is left out:
     picking it says why."""
-    held = []
+    return _read_presets(presets)[0]
+
+
+def _read_presets(presets):
+    """(what each preset that reads holds, messages): a user's preset that does
+    not read is set aside through app.startup_files, as every file read at
+    start is; a built-in one never is."""
+    held, messages, own = [], [], Path(user_presets_dir()).resolve()
     for name, path in presets:
-        try:
-            held.append((name, load_preset_file(Path(path))))
-        except SceneError:
+        if Path(path).resolve().parent != own:
+            try:
+                held.append((name, load_preset_file(Path(path))))
+            except SceneError:
+                continue
             continue
-    return tuple(held)
+        material, message = read_startup_file(Path(path), f"preset {name!r}", load_preset_file)
+        if material is not None:
+            held.append((name, material))
+        if message:
+            messages.append(message)
+    return tuple(held), messages
 
 
 def with_presets(state: UiState) -> UiState:
-    """`state` listing the presets as they are on disk now, with what they hold."""
-    presets = preset_choices()
-    return state.with_(presets=presets, preset_materials=preset_materials(presets))
+    """`state` listing the presets as they are on disk now, with what they hold;
+    a user's preset that does not read is set aside and said."""
+    materials, messages = _read_presets(preset_choices())
+    if messages:
+        materials, _ = _read_presets(preset_choices())  # the list without the files set aside
+        state = state.report("; ".join(messages), error=True)
+    return state.with_(presets=preset_choices(), preset_materials=materials)
 
 
 def with_suffix(path: str, suffix: str) -> str:

@@ -6,7 +6,6 @@ The session file is an ordinary scene file, so `lighting-explorer render
 """
 from __future__ import annotations
 
-import logging
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -16,24 +15,11 @@ from typing import Any
 from app.scene.errors import SceneError
 from app.scene.io import load_scene, save_scene
 from app.scene.model import Scene
+from app.startup_files import read_startup_file, set_aside
 from app.ui.state.paths import ensure_parent
 
-log = logging.getLogger(__name__)
-
 AUTOSAVE_INTERVAL_S = 3.0
-
-
-def set_aside(path: Path, now: float | None = None) -> Path:
-    """Rename a corrupt file to <name>.corrupt-YYYYmmdd-HHMMSS (never deleted:
-    the user may want it back) and return the new path."""
-    stamp = time.strftime("%Y%m%d-%H%M%S", time.localtime(now))
-    target = path.with_name(f"{path.name}.corrupt-{stamp}")
-    counter = 1
-    while target.exists():  # two corruptions within one second keep both
-        counter += 1
-        target = path.with_name(f"{path.name}.corrupt-{stamp}-{counter}")
-    path.rename(target)
-    return target
+__all__ = ["AUTOSAVE_INTERVAL_S", "Autosaver", "load_session", "set_aside"]
 
 
 def load_session(path: Path) -> tuple[Scene | None, str | None]:
@@ -42,17 +28,7 @@ def load_session(path: Path) -> tuple[Scene | None, str | None]:
     A missing file is a first start; an unreadable or invalid one is set aside
     and the default scene is used, never a crash.
     """
-    if not path.exists():
-        return None, None
-    try:
-        return load_scene(path), None
-    except SceneError as exc:
-        try:
-            aside = set_aside(path)
-        except OSError as rename_error:
-            return None, f"the saved session is unusable ({exc}) and could not be set aside: {rename_error}"
-        log.warning("session %s set aside as %s: %s", path, aside, exc)
-        return None, f"the saved session was unusable and was set aside as {aside.name}: {exc.message}"
+    return read_startup_file(path, "saved session", load_scene)
 
 
 @dataclass

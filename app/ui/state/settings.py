@@ -11,9 +11,9 @@ import json
 from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
-from app.scene.jsonfile import write_atomic
+from app.scene.jsonfile import read_json, write_atomic
 from app.ui.state.paths import default_screenshots_dir, ensure_parent
-from app.ui.state.session import set_aside
+from app.startup_files import read_startup_file
 from app.scene.validate import DEFAULT_MAX_SIZE
 
 MAX_RECENT = 10
@@ -73,6 +73,8 @@ def settings_from_dict(data) -> Settings:
     for f in fields(Settings):
         value = data.get(f.name, getattr(default, f.name))
         if f.name in data and _valid(f.name, value):
+            if f.name == "recent":
+                value = [p for p in value if p and "\0" not in p][:MAX_RECENT]
             values[f.name] = (tuple(value) if isinstance(value, list)
                               else float(value) if f.name == "side_width" else value)
     return replace(default, **values)
@@ -80,18 +82,23 @@ def settings_from_dict(data) -> Settings:
 
 def load_settings(path: Path) -> Settings:
     """The saved settings, or the defaults (a corrupt file is set aside)."""
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError:
-        return Settings()
-    try:
-        return settings_from_dict(json.loads(text))
-    except ValueError:
-        try:
-            set_aside(path)
-        except OSError:
-            pass
-        return Settings()
+    return load_settings_reporting(path)[0]
+
+
+def load_settings_reporting(path: Path) -> tuple[Settings, str | None]:
+    """(the saved settings or the defaults, a message for the status line or
+    None). Read through app.startup_files: invalid UTF-8, JSON nested too deep
+    or not an object sets the file aside; an ill-typed entry alone falls back
+    to its default."""
+    settings, message = read_startup_file(path, "settings file", _read_settings)
+    return settings or Settings(), message
+
+
+def _read_settings(path: Path) -> Settings:
+    data = read_json(path, regular_only=True)
+    if not isinstance(data, dict):
+        raise ValueError(f"expected a JSON object, got {type(data).__name__}")
+    return settings_from_dict(data)
 
 
 def save_settings(settings: Settings, path: Path) -> None:

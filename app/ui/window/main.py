@@ -21,7 +21,7 @@ from app.ui.lab.state import LabState
 from app.ui.state.actions import with_presets
 from app.ui.state.paths import lab_text_path, session_path, settings_path
 from app.ui.state.session import Autosaver, load_session
-from app.ui.state.settings import load_settings, save_settings
+from app.ui.state.settings import load_settings_reporting, save_settings
 from app.ui.state.keys import key_of
 from app.ui.state.ui_state import Status, UiState
 
@@ -42,10 +42,11 @@ def initial_state(scene_path: str | None, mesh: str | None, material: str | None
     scene = load_scene(scene_path) if scene_path else (saved or Scene())
     scene = apply_overrides(scene, mesh=mesh, material=material)
     lab_text, lab_message = read_kept(lab_text_path())
-    message = "; ".join(m for m in (message, lab_message) if m) or None
+    settings, settings_message = load_settings_reporting(settings_path())
+    message = "; ".join(m for m in (message, lab_message, settings_message) if m) or None
     own_file = scene_path and scene_path.lower().endswith(".json")
     status = Status(message, error=True) if message else Status(FIRST_HINT if saved is None else "")
-    state = with_presets(UiState(scene=scene, saved_scene=scene, settings=load_settings(settings_path()),
+    state = with_presets(UiState(scene=scene, saved_scene=scene, settings=settings,
                                  scene_path=os.path.abspath(scene_path) if own_file else None, status=status,
                                  messages=(status,) if status.text else (), lab=restored(LabState(), lab_text)))
     return state, saved
