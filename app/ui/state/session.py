@@ -14,6 +14,7 @@ from typing import Any
 
 from app.scene.errors import SceneError
 from app.scene.io import load_scene, save_scene
+from app.scene.jsonfile import write_atomic
 from app.scene.model import Scene
 from app.startup_files import read_startup_file, set_aside
 from app.ui.state.paths import ensure_parent
@@ -42,6 +43,9 @@ class Autosaver:
     interval_s: float = AUTOSAVE_INTERVAL_S
     saved: Any = None
     last_write: float = float("-inf")
+    # Keep the file as it was before this run's first write as <name>.bak
+    # (the session: a run that goes wrong leaves the last good one).
+    backup: bool = False
 
     def maybe_save(self, value, now: float) -> str | None:
         """Save if changed and due; returns an error message or None."""
@@ -56,8 +60,16 @@ class Autosaver:
         self.last_write = time.monotonic() if now is None else now
         try:
             ensure_parent(self.path)
+            if self.backup:
+                self._back_up()
             self.write(value, self.path)
         except (OSError, SceneError) as exc:
             return f"could not save {self.path}: {exc}"
         self.saved = value
         return None
+
+    def _back_up(self) -> None:
+        """Once a run: the file as it stands, copied to <name>.bak (atomically)."""
+        self.backup = False
+        if self.path.is_file():
+            write_atomic(self.path.with_name(self.path.name + ".bak"), self.path.read_bytes())

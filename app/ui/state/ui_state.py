@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from app.scene.model import Material, Scene
+from app.scene.model import Material, Scene, MeshSpec
 from app.ui.analysis.state import AnalysisState
 from app.ui.sweep.state import SweepState
 from app.ui.world.state import WorldState
@@ -140,6 +140,7 @@ class UiState:
     stats: FrameStats = field(default_factory=FrameStats)
     show_help: bool = False
     loading: LoadProgress | None = None  # a mesh being loaded; scene.mesh is still the shown one
+    session_mesh: MeshSpec | None = None  # the session's mesh while the teapot stands in (app.ui.state.session_mesh)
     messages: tuple[Status, ...] = ()  # every message shown, oldest first (the Messages window)
     show_messages: bool = False
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe

@@ -9,8 +9,8 @@ from dataclasses import dataclass, replace
 
 import moderngl_window
 
-from app.scene.model import MeshSpec
-from app.ui.state.actions import apply_mesh_change, describe, run_requests
+from app.ui.state.actions import apply_mesh_change, describe, run_requests, use_mesh
+from app.ui.state.session_mesh import session_scene, settled, standing_in
 from app.ui.analysis.input import AnalysisGesture
 from app.ui.analysis.draw import AnalysisView
 from app.ui.code.tools import CodeTools
@@ -145,13 +145,24 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.still.input()
 
     def _with_mesh(self, state: UiState) -> UiState:
-        """Load the starting mesh; a missing or bad one falls back to the teapot."""
+        """The starting mesh: a built-in at once; a file is read off the UI
+        thread (cancellable like any load) with the teapot shown meanwhile,
+        and a missing or bad one leaves the teapot shown while the session
+        keeps naming it (app.ui.state.session_mesh)."""
+        spec = state.scene.mesh
+        if spec.source.startswith("builtin:"):
+            try:
+                return state.with_(mesh=self.host.mesh_info(spec))
+            except USER_ERRORS as exc:
+                state = state.report(f"{describe(exc)}; showing the teapot instead", True)
+        state = standing_in(state, spec)
+        state = state.with_(mesh=self.host.mesh_info(state.scene.mesh))
+        if spec.source.startswith("builtin:"):
+            return state
         try:
-            return state.with_(mesh=self.host.mesh_info(state.scene.mesh))
+            return use_mesh(state, spec, self.host, f"Mesh: {spec.source}")
         except USER_ERRORS as exc:
-            scene = replace(state.scene, mesh=MeshSpec())
-            state = state.with_(scene=scene).report(f"{describe(exc)}; showing the teapot instead", True)
-            return state.with_(mesh=self.host.mesh_info(scene.mesh))
+            return state.report(f"{describe(exc)}; showing the teapot instead", True)
 
     def _layout(self, side_width: float) -> Layout:
         width, height = self.wnd.size
@@ -230,8 +241,10 @@ class ExplorerWindow(moderngl_window.WindowConfig):
                 self.state = self.analysis.draw(self.state, self.wnd.fbo, self.layout)
                 self._window_box = None
         except USER_ERRORS as exc:  # e.g. the mesh file vanished while dropped from the GPU
-            self.state = self._with_mesh(self.state.with_(scene=replace(self.state.scene, mesh=MeshSpec())))
-            self.state = self.state.report(describe(exc), True)
+            lost = self.state.scene.mesh
+            self.state = standing_in(self.state, lost)
+            self.state = self.state.with_(mesh=self.host.mesh_info(self.state.scene.mesh))
+            self.state = self.state.report(f"{describe(exc)}; showing the teapot instead", True)
 
     def _view_key(self, state: UiState, viewport) -> tuple:
         # While the error view shows the scene in place of a reference still
@@ -314,7 +327,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def _persist(self, now: float | None = None) -> None:
         """Autosave the scene, the settings and the lab's text when changed
         (every few seconds; now=None: at once)."""
-        kept = ((self.session, self.state.scene), (self.settings_saver, self.state.settings),
+        self.state = settled(self.state)
+        kept = ((self.session, session_scene(self.state)), (self.settings_saver, self.state.settings),
                 (self.lab_saver, kept_text(self.state.lab)))
         for saver, value in kept:
             error = saver.maybe_save(value, now) if now is not None else saver.flush(value)

@@ -87,7 +87,7 @@ def open_window(state: UiState, saved: Scene | None, size=None, visible: bool = 
     from app.ui.window.app import Startup
 
     settings = state.settings
-    startup = Startup(state, Autosaver(session_path(), saved=saved),
+    startup = Startup(state, Autosaver(session_path(), saved=saved, backup=True),
                       Autosaver(settings_path(), write=save_settings, saved=settings),
                       Autosaver(lab_text_path(), write=write_kept, saved=kept_text(state.lab)))
     cls = window_class(startup)
