@@ -120,6 +120,9 @@ def main(argv: list[str] | None = None) -> int:
     except user_errors() as exc:
         print(error_line(exc), file=sys.stderr)
         return EXIT_BAD_INPUT
+    except MemoryError:  # past what the readers check: the machine's, not the input's
+        print(error_line("not enough memory to finish; nothing was written"), file=sys.stderr)
+        return EXIT_BAD_INPUT
     except KeyboardInterrupt:  # every output is written atomically: nothing partial is left
         print(error_line(INTERRUPTED_LINE), file=sys.stderr)
         return EXIT_INTERRUPTED

@@ -23,6 +23,16 @@ MAX_CORNERS = 3 * MAX_FACES
 MAX_POLYGON_CORNERS = 4096
 
 
+# Peak memory of loading a mesh, above that of loading a tiny mesh of the
+# same format, at most this many times the file's size (measured on a child
+# process by tests/test_mesh_memory.py; docs/limits.md). Text OBJ meets the
+# 8x target; the compact formats hold more triangles per byte, and the
+# triangles' own float64 arrays (positions, normals, the welding and the
+# normals' temporaries) are what take the memory there.
+PEAK_MEMORY_FACTOR = {"obj": 8.0, "obj-quads": 8.0, "ply-ascii": 11.0, "off": 11.0, "stl": 14.0,
+                      "glb": 16.0, "ply-binary": 20.0}
+
+
 def check_count(count: int, limit: int, what: str, source: str) -> None:
     """Refuse `count` things over `limit`, e.g. "25000000 vertices (at most ...)"."""
     if count > limit:

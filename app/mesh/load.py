@@ -1,6 +1,7 @@
 """``load_mesh``: a scene's mesh source to a PreparedMesh."""
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import stat
@@ -12,9 +13,9 @@ from app.messages import quoted
 from .builtins import PREFIX, builtin_mesh, check_builtin
 from .errors import MeshError
 from .foreign import FOREIGN_SUFFIXES, read_foreign
-from .limits import check_file_size
+from .limits import PEAK_MEMORY_FACTOR, check_file_size
 from .model import MeshData, PreparedMesh
-from .obj_reader import parse_obj
+from .obj_reader import parse_obj_taking
 from .prepare import prepare
 
 
@@ -25,11 +26,28 @@ def load_mesh(source: str, normalize: bool = True, crease_angle_deg: float = 180
     resolves them against the scene file first). Every bad input raises
     MeshError with a one-line message.
     """
-    return prepare(read_mesh(source, crease_angle_deg), normalize)
+    data = read_mesh(source, crease_angle_deg)
+    with memory_is_mesh_error(source):
+        return prepare(data, normalize)
+
+
+@contextlib.contextmanager
+def memory_is_mesh_error(source: str):
+    """MemoryError anywhere inside, as the one-line MeshError of `source`."""
+    try:
+        yield
+    except MemoryError:
+        raise MeshError(source, "not enough memory to load the mesh (loading takes up to "
+                                f"{max(PEAK_MEMORY_FACTOR.values()):g} times the file's size: docs/limits.md)") from None
 
 
 def read_mesh(source: str, crease_angle_deg: float = 180.0) -> MeshData:
     """The MeshData of a source, before re-centring and normalising."""
+    with memory_is_mesh_error(source):
+        return _read_mesh(source, crease_angle_deg)
+
+
+def _read_mesh(source: str, crease_angle_deg: float) -> MeshData:
     _check_crease(source, crease_angle_deg)
     if source.startswith(PREFIX):
         return builtin_mesh(source)
@@ -38,7 +56,7 @@ def read_mesh(source: str, crease_angle_deg: float = 180.0) -> MeshData:
         raise MeshError(source, "is a directory, not a mesh file")
     suffix = _known_suffix(path, source)
     if suffix == ".obj":
-        return parse_obj(_read_bytes(path, source), source, crease_angle_deg)
+        return parse_obj_taking([_read_bytes(path, source)], source, crease_angle_deg)
     data = _read_bytes(path, source)  # same clear message for a missing file
     return read_foreign(path, source, crease_angle_deg, data)
 

@@ -78,11 +78,26 @@ def corner_normals(positions: np.ndarray, faces: np.ndarray, crease_angle_deg: f
 _PLAIN_RANGE = (1e-100, 1e100)
 
 
+# Faces per step of face_geometry: its temporaries (a dozen (n, 3) float64
+# arrays) stay a few tens of MB whatever the mesh's size (docs/limits.md).
+FACE_CHUNK = 1 << 15
+
+
 def face_geometry(positions: np.ndarray, faces: np.ndarray):
     """Unit face normals (zero for zero-area faces) and (F, 3) corner angles."""
     positions = _rescaled(positions)
+    unit = np.empty((faces.shape[0], 3))
+    angle = np.empty((faces.shape[0], 3))
+    for start in range(0, faces.shape[0], FACE_CHUNK):
+        part = slice(start, start + FACE_CHUNK)
+        unit[part], angle[part] = _face_geometry(positions, faces[part])
+    return unit, angle
+
+
+def _face_geometry(positions: np.ndarray, faces: np.ndarray):
     a, b, c = positions[faces[:, 0]], positions[faces[:, 1]], positions[faces[:, 2]]
     ab, bc, ca = b - a, c - b, a - c
+    del a, b, c
     normal = cross(ab, -ca)
     squared = dot(normal, normal)
     tiny = np.flatnonzero(squared < _SAFE_SQUARED[0])
@@ -136,8 +151,10 @@ def _sum_by(group: np.ndarray, angle: np.ndarray, face_normal: np.ndarray,
             count: int) -> np.ndarray:
     """Per group, the sum of angle-weighted normals of its corners."""
     flat_group = group.reshape(-1)
-    return np.stack([np.bincount(flat_group, (angle * face_normal[:, c:c + 1]).reshape(-1),
-                                 minlength=count) for c in range(3)], axis=1)
+    total = np.empty((count, 3))
+    for c in range(3):  # one axis at a time: one (F, 3) temporary, not three
+        total[:, c] = np.bincount(flat_group, (angle * face_normal[:, c:c + 1]).reshape(-1), minlength=count)
+    return total
 
 
 def _smooth_fans(corners: np.ndarray, face_normal: np.ndarray,

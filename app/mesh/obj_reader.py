@@ -26,10 +26,31 @@ from .polygons import triangulate
 
 def parse_obj(raw: bytes, name: str, crease_angle_deg: float = 180.0) -> MeshData:
     """MeshData from the bytes of an OBJ file (``name`` is used in errors)."""
+    return parse_obj_taking([raw], name, crease_angle_deg)
+
+
+def parse_obj_taking(box: list, name: str, crease_angle_deg: float = 180.0) -> MeshData:
+    """parse_obj of the bytes in the one-item list `box`, which it empties once
+    the text is no longer needed: the file's bytes (and the text, records and
+    corners made from them) are let go before the mesh is assembled, which
+    is where the most memory is in use (docs/limits.md)."""
+    positions, normals, vertex, normal, sizes = _read_polygons(box, name)
+    triangles = triangulate(positions, vertex, sizes)
+    faces = vertex[triangles]
+    corner_normal = None if normal is None else normal[triangles]
+    del triangles, vertex, normal, sizes
+    return assemble_mesh(positions, faces, corner_normal, normals, crease_angle_deg, name)
+
+
+def _read_polygons(box: list, name: str):
+    """(positions, unit file normals, each corner's vertex, its normal (None
+    when the file has no normals), corners per face), checked."""
+    raw = box.pop()
     text = clean_obj_text(raw, name)
     records = split_records(text.data)
     _check_counts(records, name)
     where = _Locator(text, raw, name)
+    del raw, text
     positions = where.rows(records.vertices, "vertex")
     _refuse_non_finite(positions, records.vertices, where)
     normals = unit_normals(where.rows(records.normals, "normal"))
@@ -44,10 +65,7 @@ def parse_obj(raw: bytes, name: str, crease_angle_deg: float = 180.0) -> MeshDat
     if big is not None:
         raise where.error(records.faces, big, polygon_problem(int(corners.sizes[big])))
     vertex, normal = _resolve_corners(corners, records, where)
-    triangles = triangulate(positions, vertex, corners.sizes)
-    corner_normal = normal[triangles] if records.normals.count else None
-    return assemble_mesh(positions, vertex[triangles], corner_normal, normals,
-                         crease_angle_deg, name)
+    return positions, normals, vertex, normal if records.normals.count else None, corners.sizes
 
 
 def _check_counts(records: ObjRecords, name: str) -> None:

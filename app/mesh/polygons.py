@@ -35,19 +35,28 @@ def triangulate(positions: np.ndarray, corner_vertex: np.ndarray, sizes: np.ndar
     """
     if np.all(sizes == 3):
         return np.arange(3 * sizes.shape[0], dtype=np.int64).reshape(-1, 3)
-    points = positions[corner_vertex]
     first_corner = np.cumsum(sizes) - sizes
     first_triangle = np.cumsum(sizes - 2) - (sizes - 2)
     triangles = np.empty((int((sizes - 2).sum()), 3), np.int64)
     for size in np.unique(sizes):
         polygons = np.flatnonzero(sizes == size)
-        corners = first_corner[polygons, None] + np.arange(size)
-        rows = first_triangle[polygons, None] + np.arange(size - 2)
-        triangles[rows] = _triangulate_same_size(points, corners)
+        # A step of polygons at a time: the corners' points and the fans'
+        # normals are (m, k, 3) float64 each, many times the file's bytes.
+        step = max(1, _CHUNK_CORNERS // int(size))
+        for start in range(0, polygons.shape[0], step):
+            some = polygons[start:start + step]
+            corners = first_corner[some, None] + np.arange(size)
+            rows = first_triangle[some, None] + np.arange(size - 2)
+            triangles[rows] = _triangulate_same_size(positions, corner_vertex, corners)
     return triangles
 
 
-def _triangulate_same_size(points: np.ndarray, corners: np.ndarray) -> np.ndarray:
+# Corners triangulated per step (see triangulate).
+_CHUNK_CORNERS = 1 << 16
+
+
+def _triangulate_same_size(positions: np.ndarray, corner_vertex: np.ndarray,
+                           corners: np.ndarray) -> np.ndarray:
     """(m, k-2, 3) triangles for m polygons of k corners each."""
     size = corners.shape[1]
     fans = np.stack([
@@ -55,7 +64,7 @@ def _triangulate_same_size(points: np.ndarray, corners: np.ndarray) -> np.ndarra
     ], axis=-1)
     if size == 3:
         return fans
-    polygons = points[corners]
+    polygons = positions[corner_vertex[corners]]
     for m in np.flatnonzero(~_fan_is_exact(polygons)):
         order = ear_clip(polygons[m])
         fans[m] = corners[m][order]

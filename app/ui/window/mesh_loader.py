@@ -15,7 +15,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from app.mesh.load import read_mesh
+from app.mesh.load import memory_is_mesh_error, read_mesh
 from app.mesh.model import PreparedMesh
 from app.mesh.prepare import prepare
 from app.render.renderer import file_identity
@@ -52,7 +52,8 @@ class MeshJob:
         try:
             data = self.read(self.spec.source, self.spec.crease_angle_deg)
             self._step("preparing")
-            prepared = prepare(data, self.spec.normalize)
+            with memory_is_mesh_error(self.spec.source):
+                prepared = prepare(data, self.spec.normalize)
             self._step("uploading")
             self.result = prepared
         except BaseException as exc:  # handed to the UI thread, which reports or re-raises it
