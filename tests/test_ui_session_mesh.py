@@ -103,3 +103,35 @@ def test_the_starting_mesh_loads_off_the_ui_thread_and_can_be_stopped(tmp):
     finally:
         opened.set()
         close_explorer(config)
+
+
+QUAD_PLY = ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+            "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+            "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")
+
+
+@window_test
+def test_a_session_naming_a_quad_ply_opens_it_and_a_bad_ply_dropped_is_one_red_line(tmp):
+    quad = tmp / "quad.ply"
+    quad.write_text(QUAD_PLY)  # once a traceback at every start (issue 20)
+    _session(tmp, str(quad))
+    config = open_explorer()
+    try:
+        loaded(config)
+        assert config.state.scene.mesh.source == str(quad) and config.state.mesh.triangles == 2
+        assert not config.state.status.error
+        for name, text in [("cut.ply", QUAD_PLY[:-8]), ("split.ply", QUAD_PLY.replace("1 1 0\n", "1 1\n0\n")),
+                           ("bad.off", "OFF\n4 1 0\n0 0 0\n")]:
+            path = tmp / name
+            path.write_text(text)
+            config.wnd.files_dropped_event_func(500, 300, [str(path)])
+            frames(config, 2)
+            loaded(config)
+            if name == "split.ply":  # a vertex over two lines is read as the format says
+                assert config.state.scene.mesh.source == str(path) and config.state.mesh.triangles == 2
+                continue
+            assert config.state.status.error and name in config.state.status.text
+            assert "\n" not in config.state.status.text
+        assert config.ctx.error == "GL_NO_ERROR"
+    finally:
+        close_explorer(config)
