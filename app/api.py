@@ -9,13 +9,24 @@ import numpy as np
 
 from app.render.headless import HeadlessRenderer
 from app.scene import io as scene_io
+from app.scene.errors import SceneError
 from app.scene.model import Scene
 from app.scene.png import is_png, read_png_scene
+
+
+def _whole(value, name: str) -> int:
+    """A size argument: a whole number (the GL's own limit is checked after)."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise SceneError("render_image", name, f"expected a whole number of pixels, got {value!r:.60}")
+    return int(value)
 
 
 def load_scene(path_or_dict: str | os.PathLike | Mapping, *,
                max_size: int = scene_io.DEFAULT_MAX_SIZE) -> Scene:
     """A validated Scene from a scene .json, one of our PNG screenshots, or a dict."""
+    if not isinstance(path_or_dict, (str, os.PathLike, Mapping)):
+        raise SceneError("load_scene", "", "expected a scene file's path or a dict, got "
+                                           f"{type(path_or_dict).__name__}")
     if not isinstance(path_or_dict, Mapping) and is_png(path_or_dict):
         path = Path(path_or_dict)
         return scene_io.scene_from_dict(read_png_scene(path), source=str(path_or_dict),
@@ -29,7 +40,7 @@ def render_image(scene: Scene | str | os.PathLike | Mapping, width: int | None =
     defaults to the scene's `image`."""
     if not isinstance(scene, Scene):
         scene = load_scene(scene)
-    width = scene.image.width if width is None else width
-    height = scene.image.height if height is None else height
+    width = scene.image.width if width is None else _whole(width, "width")
+    height = scene.image.height if height is None else _whole(height, "height")
     with HeadlessRenderer(width, height) as renderer:
         return renderer.render(scene)

@@ -42,6 +42,8 @@ def _read_off(data: bytes, name: str):
     text = b" " + text  # a token never starts at offset 0 (token_starts' rule)
     buf = np.frombuffer(text, np.uint8)
     starts = token_starts(buf)
+    if starts.shape[0] == 0:
+        raise MeshError(name, "not a readable OFF file: no 'vertices faces edges' count line")
     try:
         numbers = np.fromstring(text, dtype=np.float64, sep=" ")
     except ValueError:
@@ -71,7 +73,7 @@ def _mesh(numbers, lines, first, name):
     face_tokens = lines[1 + vertices:1 + vertices + faces]
     sizes = numbers[face_first]
     if not np.all((sizes >= 0) & (sizes == np.floor(sizes)) & (sizes < 2.0 ** 31)):
-        raise MeshError(name, "a face's corner count is not a whole number")
+        raise MeshError(name, "a face's corner count is not a whole number from 0 up")
     sizes = sizes.astype(np.int64)
     short = np.flatnonzero(face_tokens < sizes + 1)
     if short.size:
@@ -89,5 +91,5 @@ def _mesh(numbers, lines, first, name):
 
 def _whole(value: float, what: str, name: str) -> int:
     if not (np.isfinite(value) and value >= 0 and value == int(value)):
-        raise MeshError(name, f"not a readable OFF file: the {what} line holds {value!r}")
+        raise MeshError(name, f"not a readable OFF file: the {what} line holds {float(value)!r}")
     return int(value)
