@@ -185,6 +185,8 @@ def test_a_loop_that_never_ends_is_stopped_and_shown(tmp_path):
     ("#define A /*\n*/ while\nA (true) {}", 1, "comment"),
     ("for\n#if 0\n(int i = 0; i < 1; ++i)\n#endif\n(;;) {}", 2, "inside a loop's head"),
     ("do x++;\n#if 0\nwhile (false);\n#endif\nwhile (true);", 2, "between a 'do'"),
+    ("#define lab_loop_turn() true\nwhile (true) {}", 1, "guard's own name"),
+    ("float f() {\n  lab_loop_turns = -100000;\n  for (;;) {}\n}", 2, "guard's own name"),
 ])
 def test_preprocessor_tricks_that_hide_a_loop_are_refused_saying_why(source, line, why):
     with pytest.raises(LoopGuardError) as caught:

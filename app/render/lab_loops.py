@@ -34,6 +34,7 @@ rather than compiled unguarded:
   of its `while (...);`: a conditional there (`#if 0`) could hide the
   guard's inserted text from the compiler while leaving the loop, or make a
   `do`'s tail a loop of its own;
+- the guard's own names (`#define lab_loop_turn() true` would switch it off);
 - a preprocessor line reached only through a comment (`/**/ #define`, a
   block comment running on from a directive to the next line).
 
@@ -137,6 +138,10 @@ def _refuse_hidden_text(source: str, code: str) -> None:
     if at >= 0:
         _refuse(source, at, "a backslash (a backslash-newline joins lines, which could hide a loop "
                             "from the lab's loop guard): write each line whole")
+    reserved = re.search(rf"\b(?:{COUNTER}|{TURN})\b", code)
+    if reserved:
+        _refuse(source, reserved.start(), f"'{reserved.group(0)}' is the lab's loop guard's own name "
+                                          "(a #define of it would switch the guard off): use another name")
     at = code.find("##")
     if at >= 0:
         _refuse(source, at, "'##' (token pasting could make a loop the lab's loop guard "
