@@ -61,10 +61,32 @@ def write(kind: str, path: Path, tiny: bool = False) -> Path:
     return path
 
 
+# A child's ru_maxrss counts the memory of the process it was forked from
+# (before exec): a child of pytest never reads below pytest's own size. So
+# each measured child is started by a small Python process of its own,
+# which hands back its rusage.
+_LAUNCHER = """
+import os, subprocess, sys
+child = subprocess.Popen([sys.executable, "-c", sys.argv[1]], stderr=subprocess.PIPE, text=True)
+err = child.stderr.read()
+_, status, usage = os.wait4(child.pid, 0)
+print(usage.ru_maxrss * 1024, os.waitstatus_to_exitcode(status))
+sys.stdout.write(err)
+"""
+
+
+def measured(code: str) -> tuple[int, int, str]:
+    """(peak resident bytes, exit status, stderr) of `python -c code`."""
+    done = subprocess.run([sys.executable, "-c", _LAUNCHER, code], env=dict(os.environ, PYTHONPATH=str(ROOT)),
+                          capture_output=True, text=True, check=True)
+    first, _, err = done.stdout.partition("\n")
+    peak, status = (int(n) for n in first.split())
+    return peak, status, err
+
+
 def peak_bytes(path: Path, limit_bytes: int | None = None) -> tuple[int, int, str]:
     """(the child's peak resident bytes, its exit status, its stderr) for loading `path`."""
     code = ("import resource, sys\n"
-            "from app.cli import main\n"
             "from app.mesh.load import load_mesh\n"
             f"limit = {limit_bytes!r}\n"
             "if limit:\n"
@@ -74,11 +96,7 @@ def peak_bytes(path: Path, limit_bytes: int | None = None) -> tuple[int, int, st
             "except Exception as exc:\n"
             "    print(type(exc).__name__ + ': ' + str(exc), file=sys.stderr)\n"
             "    sys.exit(2)\n")
-    child = subprocess.Popen([sys.executable, "-c", code], env=dict(os.environ, PYTHONPATH=str(ROOT)),
-                             stderr=subprocess.PIPE, text=True)
-    err = child.stderr.read()
-    _, status, usage = os.wait4(child.pid, 0)
-    return usage.ru_maxrss * 1024, os.waitstatus_to_exitcode(status), err
+    return measured(code)
 
 
 SUFFIX = {"obj": ".obj", "obj-quads": ".obj", "ply-ascii": ".ply", "ply-binary": ".ply", "off": ".off",
@@ -94,12 +112,13 @@ def test_peak_memory_stays_within_the_stated_bound(tmp_path, kind):
     peak, status, err = peak_bytes(big)
     assert status == 0, err
     factor = (peak - base) / big.stat().st_size
+    print(f"{kind}: {factor:.2f} x {big.stat().st_size} bytes")
     assert factor <= PEAK_MEMORY_FACTOR[kind], f"{kind}: {factor:.1f} x {big.stat().st_size} bytes"
 
 
 def _address_space() -> int:
     """What a child's address space is once it has imported the loader (Linux)."""
-    code = ("import app.mesh.load, app.cli\n"
+    code = ("import app.mesh.load\n"
             "print(next(int(l.split()[1]) * 1024 for l in open('/proc/self/status') if l.startswith('VmSize')))")
     done = subprocess.run([sys.executable, "-c", code], env=dict(os.environ, PYTHONPATH=str(ROOT)),
                           capture_output=True, text=True, check=True)
@@ -113,3 +132,23 @@ def test_running_out_of_memory_while_loading_is_one_line(tmp_path, kind):
     _, status, err = peak_bytes(big, limit_bytes=_address_space() + 3 * big.stat().st_size)
     assert status == 2, err
     assert err.count("\n") == 1 and err.startswith("MeshError: ") and "not enough memory" in err, err
+
+
+def test_a_file_over_a_count_limit_is_refused_at_the_cost_of_its_bytes(tmp_path):
+    """Issue 20: refusing a 168 MB file over the vertex limit took 1.6 GB.
+    Here the limit is lowered in the child so that a few MB are over it."""
+    def run(path):
+        return measured("import sys, app.mesh.obj_reader as reader\n"
+                        "reader.MAX_VERTICES = 1000\n"
+                        "from app.mesh.load import load_mesh\n"
+                        "from app.mesh.errors import MeshError\n"
+                        "try:\n"
+                        f"    load_mesh({str(path)!r})\n"
+                        "except MeshError as exc:\n"
+                        "    print(exc, file=sys.stderr); sys.exit(2)\n")
+    big = write("obj", tmp_path / "big.obj")
+    base, status, err = run(write("obj", tmp_path / "tiny.obj", tiny=True))
+    assert status == 0, err
+    peak, status, err = run(big)
+    assert status == 2 and f"{N * N} vertices, more than the 1000" in err, err
+    assert peak - base <= 1.5 * big.stat().st_size, (peak - base) / big.stat().st_size

@@ -46,6 +46,7 @@ def _read_polygons(box: list, name: str):
     """(positions, unit file normals, each corner's vertex, its normal (None
     when the file has no normals), corners per face), checked."""
     raw = box.pop()
+    _check_counts_quickly(raw, name)
     text = clean_obj_text(raw, name)
     records = split_records(text.data)
     _check_counts(records, name)
@@ -66,6 +67,18 @@ def _read_polygons(box: list, name: str):
         raise where.error(records.faces, big, polygon_problem(int(corners.sizes[big])))
     vertex, normal = _resolve_corners(corners, records, where)
     return positions, normals, vertex, normal if records.normals.count else None, corners.sizes
+
+
+def _check_counts_quickly(raw: bytes, name: str) -> None:
+    """The count limits from the bytes alone (bytes.count makes no copy), so
+    that a file far over one is refused at the cost of its bytes, before the
+    text is cleaned and split (several times the file's size). Lines that
+    start a record with a space or tab after the keyword, as exporters write
+    them; anything else is counted exactly by _check_counts."""
+    for what, keyword, limit in (("vertices", b"v", MAX_VERTICES), ("normals", b"vn", MAX_VERTICES),
+                                 ("faces", b"f", MAX_FACES)):
+        count = sum(raw.count(b"\n" + keyword + gap) + raw.startswith(keyword + gap) for gap in (b" ", b"\t"))
+        check_count(count, limit, what, name)
 
 
 def _check_counts(records: ObjRecords, name: str) -> None:

@@ -102,7 +102,13 @@ def is_closed(positions: np.ndarray, faces: np.ndarray,
         return False
     start = corners.reshape(-1)
     end = np.roll(corners, -1, axis=1).reshape(-1)
-    undirected = np.minimum(start, end) * count + np.maximum(start, end)
+    # In place, one array of edges at a time: this runs on every mesh loaded.
+    key = np.minimum(start, end)
+    key *= count
+    key += np.maximum(start, end)
     # Sorted, a well-used edge shows as 2k (run high to low) then 2k+1 (low to high).
-    key = np.sort(undirected * 2 + (start < end))
+    key *= 2
+    key += start < end
+    del start, end, corners
+    key.sort()
     return bool(np.all(key[0::2] % 2 == 0) and np.array_equal(key[1::2], key[0::2] + 1))
