@@ -11,8 +11,8 @@ import pytest
 
 from app.startup_files import read_startup_file
 from app.ui.lab.kept import read_kept
-from app.ui.state.session import load_session
-from app.ui.state.settings import MAX_RECENT, Settings, load_settings_reporting
+from app.ui.files.session import load_session
+from app.ui.files.settings import MAX_RECENT, Settings, load_settings_reporting
 from ui_support import close_explorer, frames, open_explorer, window_test, xvfb_display  # noqa: F401
 
 DEEP = b"[" * 100_000 + b"]" * 100_000

@@ -9,7 +9,7 @@ import json
 import threading
 
 from app.scene.model import MeshSpec, Scene
-from app.ui.state.session import Autosaver
+from app.ui.files.session import Autosaver
 from app.ui.state.session_mesh import TEAPOT, session_scene, settled, standing_in
 from app.ui.state.ui_state import UiState
 from ui_support import close_explorer, frames, frames_until, loaded, open_explorer, window_test, xvfb_display  # noqa: F401

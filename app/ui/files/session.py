@@ -17,7 +17,7 @@ from app.scene.io import load_scene, save_scene
 from app.scene.jsonfile import write_atomic
 from app.scene.model import Scene
 from app.startup_files import read_startup_file, set_aside
-from app.ui.state.paths import ensure_parent
+from app.ui.files.paths import ensure_parent
 
 AUTOSAVE_INTERVAL_S = 3.0
 __all__ = ["AUTOSAVE_INTERVAL_S", "Autosaver", "load_session", "set_aside"]

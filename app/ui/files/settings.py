@@ -12,7 +12,7 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
 from app.scene.jsonfile import read_json, write_atomic
-from app.ui.state.paths import default_screenshots_dir, ensure_parent
+from app.ui.files.paths import default_screenshots_dir, ensure_parent
 from app.startup_files import read_startup_file
 from app.scene.validate import DEFAULT_MAX_SIZE
 
