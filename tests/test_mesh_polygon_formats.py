@@ -179,3 +179,34 @@ def test_a_polygon_over_the_corner_limit_is_refused_naming_it(tmp_path):
     ok = tmp_path / "ok.ply"
     ok.write_bytes(ply_ascii(ring[:-1], [list(range(n - 1))]))
     assert read_mesh(str(ok)).faces.shape[0] == n - 3
+
+
+def _glb(mode: int, indices) -> bytes:
+    import struct
+    points = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], "<f4")
+    index = np.array(indices, "<u2")
+    binary = points.tobytes() + index.tobytes()
+    binary += b"\0" * ((4 - len(binary) % 4) % 4)
+    tree = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "mode": mode}]}],
+            "buffers": [{"byteLength": len(binary)}],
+            "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": points.nbytes},
+                            {"buffer": 0, "byteOffset": points.nbytes, "byteLength": index.nbytes}],
+            "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                           "min": [0, 0, 0], "max": [1, 1, 0]},
+                          {"bufferView": 1, "componentType": 5123, "count": len(indices), "type": "SCALAR"}]}
+    text = json.dumps(tree).encode()
+    text += b" " * ((4 - len(text) % 4) % 4)
+    return (b"glTF" + struct.pack("<II", 2, 28 + len(text) + len(binary)) + struct.pack("<I", len(text))
+            + b"JSON" + text + struct.pack("<I", len(binary)) + b"BIN\0" + binary)
+
+
+def test_gltf_triangles_and_strips_read_and_fans_say_why_not(tmp_path):
+    for mode, indices in [(4, [0, 1, 2, 0, 2, 3]), (5, [0, 1, 3, 2])]:
+        got = triangles(tmp_path, f"mode{mode}.glb", _glb(mode, indices))
+        assert got.shape == (2, 3, 3) and _areas(got).sum() == pytest.approx(1.0)
+    path = tmp_path / "fan.glb"
+    path.write_bytes(_glb(6, [0, 1, 2, 3]))
+    with pytest.raises(MeshError) as caught:
+        read_mesh(str(path))
+    assert str(caught.value) == f"{path}: no faces (its primitives are triangle fans, which are not read)"

@@ -43,22 +43,50 @@ def read_foreign(path: Path, name: str, crease_angle_deg: float, data: bytes | N
         positions, corner_vertex, sizes = read_off(data, name)
         del data
         return polygon_mesh(positions, corner_vertex, sizes, None, crease_angle_deg, name)
-    if kind == "gltf" and data is not None:
-        _check_gltf_json(data, name)
+    tree = _check_gltf_json(data, name) if kind == "gltf" and data is not None else None
+    if kind == "glb" and data is not None:
+        tree = _glb_json(data)
     parts = [_part_arrays(mesh, transform, name) for mesh, transform in _load_parts(path, name)]
     if not parts:
-        raise MeshError(name, "no faces")
+        raise MeshError(name, "no faces" + _unread_primitives(tree))
     positions, faces, corner_normal, table = _concatenate(parts)
     if not np.all(np.isfinite(positions)):
         raise MeshError(name, "a vertex has a non-finite coordinate")
     return assemble_mesh(positions, faces, corner_normal, table, crease_angle_deg, name)
 
 
-def _check_gltf_json(data: bytes, name: str) -> None:
+# glTF primitive modes trimesh 5.2.5 reads as faces: triangles and strips.
+_GLTF_FACE_MODES = {4, 5}
+_GLTF_MODE_NAMES = {0: "points", 1: "lines", 2: "line loops", 3: "line strips", 6: "triangle fans"}
+
+
+def _unread_primitives(tree) -> str:
+    """Why a glTF gave no faces, when its primitives say so."""
+    try:
+        modes = {p.get("mode", 4) for m in tree["meshes"] for p in m["primitives"]}
+    except (TypeError, KeyError, AttributeError):
+        return ""
+    unread = sorted(_GLTF_MODE_NAMES.get(m, f"mode {m}") for m in modes - _GLTF_FACE_MODES
+                    if isinstance(m, int))
+    return f" (its primitives are {', '.join(unread)}, which are not read)" if unread else ""
+
+
+def _glb_json(data: bytes):
+    """The JSON chunk of a GLB, or None: only for messages."""
+    try:
+        length = int.from_bytes(data[12:16], "little")
+        if data[16:20] != b"JSON":
+            return None
+        return json.loads(data[20:20 + length])
+    except (ValueError, RecursionError, UnicodeDecodeError):
+        return None
+
+
+def _check_gltf_json(data: bytes, name: str):
     """A glTF's JSON read once here, so that its problem is told as such:
     trimesh takes any JSON it cannot parse for a missing 'model.gltf'."""
     try:
-        json.loads(data)
+        return json.loads(data)
     except RecursionError:
         raise MeshError(name, "not a readable glTF file: its JSON is nested too deep to read") from None
     except (ValueError, UnicodeDecodeError) as exc:
