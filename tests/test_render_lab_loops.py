@@ -76,12 +76,17 @@ def test_unbalanced_brackets_are_left_for_the_compiler():
     assert guard_loops("for (int i = 0; i < 3; ++i { }") == "for (int i = 0; i < 3; ++i { }"
 
 
-def test_a_refused_text_is_a_message_at_its_line_and_no_program(gl_context):
+@pytest.mark.parametrize("added, why", [
+    ("#define SPIN for (;;) {}", "#define"),
+    ("#define CAT(a, b) a ## b", "token pasting"),     # issue 20: CAT(f,or) ran unguarded
+    ("float spin() { wh\\\nile (true) {} return 0.0; }", "backslash"),  # issue 20: wh\ newline ile
+])
+def test_a_refused_text_is_a_message_at_its_line_and_no_program(gl_context, added, why):
     lab = LightingLab(gl_context)  # refused before any compile: no includes needed
-    source = EXACT.replace("vec3 phong(", "#define SPIN for (;;) {}\nvec3 phong(", 1)
-    line = source.split("\n").index("#define SPIN for (;;) {}") + 1
+    source = EXACT.replace("vec3 phong(", added + "\nvec3 phong(", 1)
+    line = source.split("\n").index(added.split("\n")[0]) + 1
     build = lab.build(source, Variant.of(Scene()))
-    assert not build.ok and build.messages[0].line == line
+    assert not build.ok and build.messages[0].line == line and why in build.messages[0].text
     lab.release()
 
 
