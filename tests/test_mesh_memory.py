@@ -112,7 +112,6 @@ def test_peak_memory_stays_within_the_stated_bound(tmp_path, kind):
     peak, status, err = peak_bytes(big)
     assert status == 0, err
     factor = (peak - base) / big.stat().st_size
-    print(f"{kind}: {factor:.2f} x {big.stat().st_size} bytes")
     assert factor <= PEAK_MEMORY_FACTOR[kind], f"{kind}: {factor:.1f} x {big.stat().st_size} bytes"
 
 
