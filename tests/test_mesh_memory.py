@@ -56,8 +56,13 @@ def write(kind: str, path: Path, tiny: bool = False) -> Path:
         path.write_text(f"OFF\n{len(vertices)} {len(quads)} 0\n" + rows + corners)
     else:  # stl, glb: written by trimesh, as other programs write them
         import trimesh
+        from trimesh.exchange.stl import export_stl_ascii
         triangles = np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]])
-        path.write_bytes(trimesh.Trimesh(vertices, triangles, process=False).export(file_type=kind))
+        mesh = trimesh.Trimesh(vertices, triangles, process=False)
+        if kind == "stl-ascii":
+            path.write_text(export_stl_ascii(mesh))
+        else:
+            path.write_bytes(mesh.export(file_type=kind))
     return path
 
 
@@ -100,7 +105,7 @@ def peak_bytes(path: Path, limit_bytes: int | None = None) -> tuple[int, int, st
 
 
 SUFFIX = {"obj": ".obj", "obj-quads": ".obj", "ply-ascii": ".ply", "ply-binary": ".ply", "off": ".off",
-          "stl": ".stl", "glb": ".glb"}
+          "stl": ".stl", "stl-ascii": ".stl", "glb": ".glb"}
 
 
 @pytest.mark.parametrize("kind", list(SUFFIX))

@@ -29,7 +29,7 @@ MAX_POLYGON_CORNERS = 4096
 # 8x target; the compact formats hold more triangles per byte, and the
 # triangles' own float64 arrays (positions, normals, the welding and the
 # normals' temporaries) are what take the memory there.
-PEAK_MEMORY_FACTOR = {"obj": 8.0, "obj-quads": 8.0, "ply-ascii": 11.0, "off": 11.0, "stl": 14.0,
+PEAK_MEMORY_FACTOR = {"obj": 8.0, "obj-quads": 8.0, "ply-ascii": 11.0, "off": 11.0, "stl": 14.0, "stl-ascii": 14.0,
                       "glb": 16.0, "ply-binary": 20.0}
 
 
