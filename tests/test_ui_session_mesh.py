@@ -135,3 +135,19 @@ def test_a_session_naming_a_quad_ply_opens_it_and_a_bad_ply_dropped_is_one_red_l
         assert config.ctx.error == "GL_NO_ERROR"
     finally:
         close_explorer(config)
+
+
+def test_opening_a_scene_forgets_the_kept_mesh(tmp_path):
+    """A scene the user opens (its mesh the teapot too) is the session's whole."""
+    from app.ui.state.actions import open_any
+    from app.ui.state.ui_state import OPEN, Request
+
+    class Host:  # the window's part open_any uses: the teapot is shown at once
+        def show_mesh(self, state, spec, finish):
+            return finish(state, None)
+    path = tmp_path / "other.json"
+    path.write_text(json.dumps({"format": 1, "shading": "flat"}))
+    spec = MeshSpec(source="/mnt/away/model.obj")
+    state = standing_in(UiState(scene=Scene(mesh=spec)), spec)
+    state = open_any(state, Request(OPEN, str(path)), Host())
+    assert state.scene.shading == "flat" and session_scene(state).mesh == TEAPOT

@@ -163,6 +163,7 @@ def open_any(state: UiState, request: Request, host: Host) -> UiState:
 
     def finish(state: UiState, info: MeshInfo) -> UiState:  # the whole scene, once its mesh is ready
         return state.with_(scene=opened.scene, saved_scene=opened.scene, mesh=info, selected_light=0,
+                           session_mesh=None,  # a scene the user opened: its mesh is the session's now
                            settings=add_recent(state.settings, opened.path),
                            scene_path=opened.path if is_scene_file else None,
                            scene_path_confirmed=False).report(f"Opened {opened.path}")
