@@ -2,8 +2,9 @@
 recent files, the screenshot folder and size, MSAA, the light marker, the
 window's size and place and the panel column's width.
 
-Tolerant on read: an unknown or ill-typed entry falls back to its default and
-a file that is not JSON is set aside, so a bad file never stops the window.
+Tolerant on read: an unknown or ill-typed entry falls back to its default;
+a file that is not UTF-8, not JSON, nested too deep or not an object is set
+aside (app.startup_files), so a bad file never stops the window.
 """
 from __future__ import annotations
 
