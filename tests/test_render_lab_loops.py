@@ -100,10 +100,12 @@ def test_a_loop_of_the_limits_length_runs_whole_and_draws_the_exact_pixels(gl_co
     renderer, lab = Renderer(gl_context), LightingLab(gl_context)
     target = OffscreenTarget(gl_context, 96, 72, dtype="f4")
     scene = Scene()
-    counted = EXACT.replace("vec3 phong(vec3 P, vec3 n) {",
-                            "vec3 phong(vec3 P, vec3 n) {\n"
-                            f"    float turns = 0.0;\n    for (int i = 0; i < {LOOP_LIMIT}; ++i) turns += 1.0;\n"
-                            f"    if (turns < {LOOP_LIMIT}.0) return vec3(0.0);", 1)
+    # The last phong() is the sum's, the one a plain scene compiles (the first,
+    # since 6a55622, is the terms view's constant ambient pane).
+    head, _, tail = EXACT.rpartition("vec3 phong(vec3 P, vec3 n) {")
+    counted = head + ("vec3 phong(vec3 P, vec3 n) {\n"
+                      f"    float turns = 0.0;\n    for (int i = 0; i < {LOOP_LIMIT}; ++i) turns += 1.0;\n"
+                      f"    if (turns < {LOOP_LIMIT}.0) return vec3(0.0);") + tail
     try:
         assert counted != EXACT and "phong(vec3 P, vec3 n) {\n    float turns" in counted
         renderer.draw(scene, target.framebuffer, target.viewport)
