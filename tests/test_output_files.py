@@ -143,3 +143,11 @@ def test_stale_temporary_files_of_ours_are_removed_at_the_next_write(tmp_path):
     assert left == sorted([names["fresh"], names["not_ours"], names["not_hex"], names["user_file"],
                            "elsewhere", link.name, "scene.json"])
     assert (tmp_path / "elsewhere").read_bytes() == b"kept"
+
+
+def test_a_failed_write_names_the_path_asked_for_not_its_temporary_file(tmp_path):
+    wanted = tmp_path / "missing" / "out.png"  # the folder is not there: the temporary file cannot be made
+    with pytest.raises(FileNotFoundError) as caught:
+        write_atomic(wanted, b"png")
+    assert caught.value.filename == str(wanted) and caught.value.filename2 is None
+    assert ".tmp" not in str(caught.value)
