@@ -25,7 +25,7 @@ MAX_POLYGON_CORNERS = 4096
 
 # Peak memory of loading a mesh, above that of loading a tiny mesh of the
 # same format, at most this many times the file's size (measured on a child
-# process by tests/test_mesh_memory.py; docs/limits.md). Text OBJ meets the
+# process by tests/mesh/test_mesh_memory.py; docs/limits.md). Text OBJ meets the
 # 8x target; the compact formats hold more triangles per byte, and the
 # triangles' own float64 arrays (positions, normals, the welding and the
 # normals' temporaries) are what take the memory there.

@@ -195,7 +195,7 @@ def test_a_loop_that_never_ends_is_stopped_and_shown(tmp_path):
     ("#define lab_loop_turn() true\nwhile (true) {}", 1, "guard's own name"),
     ("float f() {\n  lab_loop_turns = -100000;\n  for (;;) {}\n}", 2, "guard's own name"),
 ])
-def test_preprocessor_tricks_that_hide_a_loop_are_refused_saying_why(source, line, why):
+def test_preprocessor_tricks_hiding_a_loop_are_refused(source, line, why):
     with pytest.raises(LoopGuardError) as caught:
         guard_loops(source)
     assert caught.value.line == line and why in str(caught.value), str(caught.value)

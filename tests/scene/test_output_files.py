@@ -122,7 +122,7 @@ def test_render_to_a_fifo_is_one_line_naming_it(tmp_path, capsys):
     assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
 
 
-def test_stale_temporary_files_of_ours_are_removed_at_the_next_write(tmp_path):
+def test_stale_temporary_files_removed_at_next_write(tmp_path):
     """kill -9 during a write leaves `.NAME.xxxxxxxx.tmp`: the next write into
     the folder removes ours once older than STALE_TEMP_S, and nothing else."""
     from app.scene.jsonfile import STALE_TEMP_S

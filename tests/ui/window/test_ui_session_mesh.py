@@ -27,7 +27,7 @@ def test_the_session_keeps_the_mesh_the_teapot_stands_in_for():
     assert settled(picked).session_mesh is None and session_scene(settled(picked)) == picked.scene
 
 
-def test_the_session_file_is_backed_up_before_this_runs_first_write(tmp_path):
+def test_session_backed_up_before_first_write(tmp_path):
     path = tmp_path / "session.json"
     path.write_text('{"format": 1}\n')
     saver = Autosaver(path, write=lambda value, p: p.write_text(value), backup=True)
@@ -75,7 +75,7 @@ def test_a_briefly_missing_session_mesh_is_kept_in_the_session(tmp):
 
 
 @window_test
-def test_the_starting_mesh_loads_off_the_ui_thread_and_can_be_stopped(tmp):
+def test_starting_mesh_loads_off_ui_thread_and_stops(tmp):
     from app.ui.state.commands import run_command
     from app.ui.window.mesh_loader import MeshLoader
 
@@ -111,7 +111,7 @@ QUAD_PLY = ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty
 
 
 @window_test
-def test_a_session_naming_a_quad_ply_opens_it_and_a_bad_ply_dropped_is_one_red_line(tmp):
+def test_session_quad_ply_opens_and_bad_ply_is_one_line(tmp):
     quad = tmp / "quad.ply"
     quad.write_text(QUAD_PLY)  # once a traceback at every start (issue 20)
     _session(tmp, str(quad))

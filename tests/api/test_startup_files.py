@@ -35,7 +35,7 @@ def test_a_bad_settings_file_is_set_aside_and_the_defaults_used(tmp_path, case):
     assert not path.exists() and [p.read_bytes() for p in _aside(path)] == [BAD[case]]
 
 
-def test_an_ill_typed_setting_alone_falls_back_and_the_file_stays(tmp_path):
+def test_ill_typed_setting_falls_back_and_file_stays(tmp_path):
     path = tmp_path / "settings.json"
     recent = [f"/m{i}.obj" for i in range(MAX_RECENT + 5)]
     path.write_text(json.dumps({"recent": recent + [""], "msaa_samples": "lots", "show_light": False}))
@@ -70,7 +70,7 @@ def test_a_lab_text_that_is_not_utf8_is_set_aside(tmp_path, data):
     assert [p.read_bytes() for p in _aside(path)] == [data]
 
 
-def test_the_guarded_reader_catches_any_exception_and_a_missing_file_is_a_first_start(tmp_path):
+def test_guarded_reader_catches_any_exception(tmp_path):
     path = tmp_path / "x.json"
     assert read_startup_file(path, "thing", lambda p: 1 / 0) == (None, None)
     path.write_text("{}")

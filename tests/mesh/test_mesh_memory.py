@@ -15,7 +15,7 @@ import pytest
 
 from app.mesh.limits import PEAK_MEMORY_FACTOR
 
-ROOT = Path(__file__).resolve().parents[1]
+from repo_paths import ROOT
 N = 260  # a grid of N x N vertices: a few MB in every format
 
 
@@ -138,7 +138,7 @@ def test_running_out_of_memory_while_loading_is_one_line(tmp_path, kind):
     assert err.count("\n") == 1 and err.startswith("MeshError: ") and "not enough memory" in err, err
 
 
-def test_a_file_over_a_count_limit_is_refused_at_the_cost_of_its_bytes(tmp_path):
+def test_over_count_limit_refused_at_cost_of_its_bytes(tmp_path):
     """Issue 20: refusing a 168 MB file over the vertex limit took 1.6 GB.
     Here the limit is lowered in the child so that a few MB are over it."""
     def run(path):

@@ -12,6 +12,7 @@ import time
 import pytest
 
 from app.cli import main
+from repo_paths import ROOT
 
 TRIANGLE = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
 
@@ -117,7 +118,7 @@ if __name__ == "__main__":
 
 def test_ctrl_c_in_sweep_is_one_line_exit_130_and_no_file(folder):
     # The workers import the slowed renderer through the spawn's main module.
-    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
     (folder / "slow_sweep.py").write_text(_SLOW_SWEEP)
     child = subprocess.Popen(
         [sys.executable, "slow_sweep.py", "sweep", "s.json", "--vary", "shading=flat,gouraud,phong",
@@ -155,7 +156,7 @@ _TINY = b"v 0 0 0\nv 1e-310 0 0\nv 0 1e-310 0\nv 1 1 1\nf 1 2 3\nf 1 2 4\n"
 def test_numpy_warnings_never_reach_stderr(folder, argv):
     (folder / "huge.obj").write_bytes(_EXTREME)
     (folder / "tiny.obj").write_bytes(_TINY)
-    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+    env = dict(os.environ, PYTHONPATH=str(ROOT),
                PYTHONWARNINGS="default")
     done = subprocess.run([sys.executable, "-m", "app.cli", *argv], cwd=folder, env=env,
                           capture_output=True, text=True, timeout=300)
