@@ -17,7 +17,7 @@ from .errors import MeshError
 from .model import MeshData
 from .normals import unit_normals
 from .obj_faces import parse_face_corners
-from .limits import MAX_CORNERS, MAX_FACES, MAX_VERTICES, check_count
+from .limits import MAX_CORNERS, MAX_FACES, MAX_VERTICES, check_count, polygon_problem, polygon_too_big
 from .obj_numbers import PayloadError, parse_float_rows, token_starts
 from .obj_records import ObjRecords, Records, split_records
 from .obj_text import ObjText, clean_obj_text
@@ -26,10 +26,32 @@ from .polygons import triangulate
 
 def parse_obj(raw: bytes, name: str, crease_angle_deg: float = 180.0) -> MeshData:
     """MeshData from the bytes of an OBJ file (``name`` is used in errors)."""
+    return parse_obj_taking([raw], name, crease_angle_deg)
+
+
+def parse_obj_taking(box: list, name: str, crease_angle_deg: float = 180.0) -> MeshData:
+    """parse_obj of the bytes in the one-item list `box`, which it empties once
+    the text is no longer needed: the file's bytes (and the text, records and
+    corners made from them) are let go before the mesh is assembled, which
+    is where the most memory is in use (docs/limits.md)."""
+    positions, normals, vertex, normal, sizes = _read_polygons(box, name)
+    triangles = triangulate(positions, vertex, sizes)
+    faces = vertex[triangles]
+    corner_normal = None if normal is None else normal[triangles]
+    del triangles, vertex, normal, sizes
+    return assemble_mesh(positions, faces, corner_normal, normals, crease_angle_deg, name)
+
+
+def _read_polygons(box: list, name: str):
+    """(positions, unit file normals, each corner's vertex, its normal (None
+    when the file has no normals), corners per face), checked."""
+    raw = box.pop()
+    _check_counts_quickly(raw, name)
     text = clean_obj_text(raw, name)
     records = split_records(text.data)
     _check_counts(records, name)
     where = _Locator(text, raw, name)
+    del raw, text
     positions = where.rows(records.vertices, "vertex")
     _refuse_non_finite(positions, records.vertices, where)
     normals = unit_normals(where.rows(records.normals, "normal"))
@@ -40,11 +62,23 @@ def parse_obj(raw: bytes, name: str, crease_angle_deg: float = 180.0) -> MeshDat
     except PayloadError as exc:
         problem = where.explain(records.faces, exc, "an index")
         raise where.error(records.faces, exc.row, f"face {problem}") from None
+    big = polygon_too_big(corners.sizes)
+    if big is not None:
+        raise where.error(records.faces, big, polygon_problem(int(corners.sizes[big])))
     vertex, normal = _resolve_corners(corners, records, where)
-    triangles = triangulate(positions, vertex, corners.sizes)
-    corner_normal = normal[triangles] if records.normals.count else None
-    return assemble_mesh(positions, vertex[triangles], corner_normal, normals,
-                         crease_angle_deg, name)
+    return positions, normals, vertex, normal if records.normals.count else None, corners.sizes
+
+
+def _check_counts_quickly(raw: bytes, name: str) -> None:
+    """The count limits from the bytes alone (bytes.count makes no copy), so
+    that a file far over one is refused at the cost of its bytes, before the
+    text is cleaned and split (several times the file's size). Lines that
+    start a record with a space or tab after the keyword, as exporters write
+    them; anything else is counted exactly by _check_counts."""
+    for what, keyword, limit in (("vertices", b"v", MAX_VERTICES), ("normals", b"vn", MAX_VERTICES),
+                                 ("faces", b"f", MAX_FACES)):
+        count = sum(raw.count(b"\n" + keyword + gap) + raw.startswith(keyword + gap) for gap in (b" ", b"\t"))
+        check_count(count, limit, what, name)
 
 
 def _check_counts(records: ObjRecords, name: str) -> None:

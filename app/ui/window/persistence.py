@@ -7,6 +7,7 @@ from dataclasses import replace
 
 from app.ui.lab.kept import kept_text
 from app.ui.files.session import Autosaver
+from app.ui.state.session_mesh import session_scene, settled
 from app.ui.state.ui_state import UiState
 
 
@@ -16,7 +17,9 @@ class Persistence:
 
     def save(self, state: UiState, now: float | None = None) -> UiState:
         """Save what changed (now=None: at once); a failure is a red status line."""
-        kept = ((self.session, state.scene), (self.settings, state.settings), (self.lab, kept_text(state.lab)))
+        state = settled(state)  # the session's own mesh, while the teapot stands in (session_mesh)
+        kept = ((self.session, session_scene(state)), (self.settings, state.settings),
+                (self.lab, kept_text(state.lab)))
         for saver, value in kept:
             error = saver.maybe_save(value, now) if now is not None else saver.flush(value)
             if error:
