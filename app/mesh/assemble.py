@@ -28,27 +28,39 @@ def assemble_mesh(positions: np.ndarray, faces: np.ndarray, corner_normal: np.nd
         count = faces.shape[0]
         which = "its one triangle" if count == 1 else f"each of its {count} triangles"
         raise MeshError(name, f"no face has any area (the corners of {which} lie on one line): nothing to draw")
-    if corner_normal is None:
-        corner_normal = np.full(faces.shape, -1, np.int64)
-    missing = corner_normal < 0
-    table = normal_table
-    source = corner_normal
     # Welding the file's vertices once serves both smoothing and, passed on
     # as position_ids, the closed test after vertices are split.
     welded = weld_exact(positions)
-    if np.any(missing):
+    from_file = corner_normal is not None and not np.any(corner_normal < 0)
+    if from_file:
+        table, source = normal_table, corner_normal
+    else:
         computed = corner_normals(positions, faces, crease_angle_deg, welded)
-        source = np.where(missing, computed.group + normal_table.shape[0], corner_normal)
-        table = np.concatenate((normal_table, computed.normals))
+        source = computed.group
+        if corner_normal is not None:  # some corners have the file's normal: kept
+            source = np.where(corner_normal < 0, source + normal_table.shape[0], corner_normal)
+        elif normal_table.shape[0]:
+            source = source + normal_table.shape[0]  # not in place: the group may be `faces`
+        table = np.concatenate((normal_table, computed.normals)) if normal_table.shape[0] else computed.normals
+        del computed
+    del corner_normal
     vertex_of_corner, vertex_position, vertex_source = split_vertices(faces, source)
+    del faces, source
     return MeshData(
-        positions=positions[vertex_position],
-        normals=table[vertex_source],
+        positions=_taken(positions, vertex_position),
+        normals=_taken(table, vertex_source),
         faces=vertex_of_corner,
-        normals_from_file=not np.any(missing),
+        normals_from_file=from_file,
         name=name,
-        position_ids=welded[0][vertex_position],
+        position_ids=_taken(welded[0], vertex_position),
     )
+
+
+def _taken(rows: np.ndarray, index: np.ndarray) -> np.ndarray:
+    """rows[index], or rows itself when index is 0..n-1 (every vertex kept as it is)."""
+    if index.shape[0] == rows.shape[0] and np.array_equal(index, np.arange(rows.shape[0])):
+        return rows
+    return rows[index]
 
 
 def split_vertices(faces: np.ndarray, source: np.ndarray):

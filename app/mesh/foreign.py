@@ -21,35 +21,57 @@ from .assemble import assemble_mesh
 from .errors import MeshError
 from .model import MeshData
 from .normals import unit_normals
-from .off import read_off
+from .off import read_off_taking
 from .ply import read_ply
-from .polygon_mesh import polygon_mesh
+from .polygon_mesh import polygon_mesh_taking
+from .stl import binary_triangle_count, read_binary_stl_taking, weld_corners
 
 FOREIGN_SUFFIXES = {".ply": "ply", ".stl": "stl", ".off": "off", ".glb": "glb", ".gltf": "gltf"}
 
 
-def read_foreign(path: Path, name: str, crease_angle_deg: float, data: bytes | None = None) -> MeshData:
+def read_foreign(path: Path, name: str, crease_angle_deg: float, box: list | None = None) -> MeshData:
     """MeshData from a non-OBJ mesh file, normals kept only if it had them.
 
-    PLY and OFF (polygons) are read by our own readers from `data`, the
-    file's bytes; STL (triangles only) and glTF through trimesh.
+    `box`: a one-item list holding the file's bytes, emptied here once they
+    are no longer needed (as parse_obj_taking does), so that they are let go
+    before the mesh is assembled. PLY and OFF (polygons) and binary STL are
+    read by our own readers from those bytes; ASCII STL and glTF through
+    trimesh (which reads the file again).
     """
     kind = FOREIGN_SUFFIXES[path.suffix.lower()]
+    data = box.pop() if box else None
     if kind == "ply" and data is not None:
         ply = read_ply(data, name)
         del data
-        return polygon_mesh(ply.positions, ply.corner_vertex, ply.sizes, ply.normals, crease_angle_deg, name)
+        polygons = [ply.positions, ply.corner_vertex, ply.sizes, ply.normals]
+        del ply
+        return polygon_mesh_taking(polygons, crease_angle_deg, name)
     if kind == "off" and data is not None:
-        positions, corner_vertex, sizes = read_off(data, name)
+        box = [data]
         del data
-        return polygon_mesh(positions, corner_vertex, sizes, None, crease_angle_deg, name)
+        polygons = [*read_off_taking(box, name), None]
+        return polygon_mesh_taking(polygons, crease_angle_deg, name)
+    count = binary_triangle_count(data) if kind == "stl" and data is not None else None
+    if count is not None:
+        box = [data]
+        del data
+        positions, faces = read_binary_stl_taking(box, count, name)
+        return _triangles(positions, faces, None, np.zeros((0, 3)), crease_angle_deg, name)
     tree = _check_gltf_json(data, name) if kind == "gltf" and data is not None else None
     if kind == "glb" and data is not None:
         tree = _glb_json(data)
+    del data
     parts = [_part_arrays(mesh, transform, name) for mesh, transform in _load_parts(path, name)]
     if not parts:
         raise MeshError(name, "no faces" + _unread_primitives(tree))
     positions, faces, corner_normal, table = _concatenate(parts)
+    del parts
+    if kind == "stl":  # ASCII STL: every triangle's own corners, welded as binary STL's are
+        positions, faces = weld_corners(positions[faces].reshape(-1, 3))
+    return _triangles(positions, faces, corner_normal, table, crease_angle_deg, name)
+
+
+def _triangles(positions, faces, corner_normal, table, crease_angle_deg: float, name: str) -> MeshData:
     if not np.all(np.isfinite(positions)):
         raise MeshError(name, "a vertex has a non-finite coordinate")
     return assemble_mesh(positions, faces, corner_normal, table, crease_angle_deg, name)

@@ -57,8 +57,8 @@ def _read_mesh(source: str, crease_angle_deg: float) -> MeshData:
     suffix = _known_suffix(path, source)
     if suffix == ".obj":
         return parse_obj_taking([_read_bytes(path, source)], source, crease_angle_deg)
-    data = _read_bytes(path, source)  # same clear message for a missing file
-    return read_foreign(path, source, crease_angle_deg, data)
+    box = [_read_bytes(path, source)]  # same clear message for a missing file
+    return read_foreign(path, source, crease_angle_deg, box)
 
 
 def check_source(source: str) -> None:

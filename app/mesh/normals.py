@@ -15,7 +15,7 @@ import numpy as np
 
 from .grouping import bits_for, group_keys, sort_with_order
 from .vectors import cross, dot, length
-from .weld import weld_exact
+from .weld import distinct, weld_exact
 
 
 # Squared lengths in this range are computed without overflow or loss.
@@ -63,14 +63,24 @@ def corner_normals(positions: np.ndarray, faces: np.ndarray, crease_angle_deg: f
     around it that is joined by smooth edges does. A zero-area face adds
     nothing.
     """
-    welded, count = welded if welded is not None else weld_exact(positions)
-    corners = welded[faces]
-    face_normal, corner_angle = face_geometry(positions, faces)
+    welded = welded if welded is not None else weld_exact(positions)
+    corners = faces if distinct(welded) else welded[0][faces]  # no copy when every point is its own
+    count = welded[1]
     if crease_angle_deg >= 180.0:
-        group = corners
-    else:
-        group, count = _smooth_fans(corners, face_normal, crease_angle_deg)
-    return CornerNormals(group, unit_normals(_sum_by(group, corner_angle, face_normal, count)))
+        # One normal per position: summed face chunk by face chunk, so no
+        # (F, 3) float64 normals and angles are kept (docs/limits.md).
+        total = np.zeros((count, 3))
+        for part, face_normal, corner_angle in _face_geometry_chunks(positions, faces):
+            _add_weighted(total, corners[part], corner_angle, face_normal)
+        return CornerNormals(corners, unit_normals(total))
+    face_normal, corner_angle = face_geometry(positions, faces)
+    group, count = _smooth_fans(corners, face_normal, crease_angle_deg)
+    total = np.zeros((count, 3))
+    for start in range(0, faces.shape[0], FACE_CHUNK):
+        part = slice(start, start + FACE_CHUNK)
+        _add_weighted(total, group[part], corner_angle[part], face_normal[part])
+    del face_normal, corner_angle  # let go before the normals are made unit
+    return CornerNormals(group, unit_normals(total))
 
 
 # Coordinates up to this size have edge cross products far from overflow and
@@ -79,19 +89,25 @@ _PLAIN_RANGE = (1e-100, 1e100)
 
 
 # Faces per step of face_geometry: its temporaries (a dozen (n, 3) float64
-# arrays) stay a few tens of MB whatever the mesh's size (docs/limits.md).
-FACE_CHUNK = 1 << 15
+# arrays) stay a few MB whatever the mesh's size (docs/limits.md).
+FACE_CHUNK = 1 << 13
 
 
 def face_geometry(positions: np.ndarray, faces: np.ndarray):
     """Unit face normals (zero for zero-area faces) and (F, 3) corner angles."""
-    positions = _rescaled(positions)
     unit = np.empty((faces.shape[0], 3))
     angle = np.empty((faces.shape[0], 3))
+    for part, part_unit, part_angle in _face_geometry_chunks(positions, faces):
+        unit[part], angle[part] = part_unit, part_angle
+    return unit, angle
+
+
+def _face_geometry_chunks(positions: np.ndarray, faces: np.ndarray):
+    """(slice of faces, their unit normals, their corner angles), FACE_CHUNK faces at a time."""
+    positions = _rescaled(positions)
     for start in range(0, faces.shape[0], FACE_CHUNK):
         part = slice(start, start + FACE_CHUNK)
-        unit[part], angle[part] = _face_geometry(positions, faces[part])
-    return unit, angle
+        yield (part, *_face_geometry(positions, faces[part]))
 
 
 def _face_geometry(positions: np.ndarray, faces: np.ndarray):
@@ -135,7 +151,7 @@ def _face_scaled(*edges: np.ndarray) -> tuple[np.ndarray, ...]:
     return tuple(np.ldexp(e, -exponent) for e in edges)
 
 
-def any_face_has_area(positions: np.ndarray, faces: np.ndarray, chunk: int = 1 << 16) -> bool:
+def any_face_has_area(positions: np.ndarray, faces: np.ndarray, chunk: int = FACE_CHUNK) -> bool:
     """Whether some triangle's corners are not on one line (in float64, after
     _face_scaled: no underflow). Chunk by chunk, so a usual mesh answers on
     its first faces, and a mesh of nothing but lines reads each face once."""
@@ -147,14 +163,12 @@ def any_face_has_area(positions: np.ndarray, faces: np.ndarray, chunk: int = 1 <
     return False
 
 
-def _sum_by(group: np.ndarray, angle: np.ndarray, face_normal: np.ndarray,
-            count: int) -> np.ndarray:
-    """Per group, the sum of angle-weighted normals of its corners."""
+def _add_weighted(total: np.ndarray, group: np.ndarray, angle: np.ndarray, face_normal: np.ndarray) -> None:
+    """Add each corner's angle-weighted face normal to its group's row of `total`
+    (in corner order, as one bincount over all corners would)."""
     flat_group = group.reshape(-1)
-    total = np.empty((count, 3))
-    for c in range(3):  # one axis at a time: one (F, 3) temporary, not three
-        total[:, c] = np.bincount(flat_group, (angle * face_normal[:, c:c + 1]).reshape(-1), minlength=count)
-    return total
+    for c in range(3):
+        np.add.at(total[:, c], flat_group, (angle * face_normal[:, c:c + 1]).reshape(-1))
 
 
 def _smooth_fans(corners: np.ndarray, face_normal: np.ndarray,

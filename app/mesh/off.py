@@ -23,19 +23,23 @@ _KEYWORD = re.compile(rb"\s*(?:ST)?C?N?4?n?OFF\b")
 _BLANKS = bytes.maketrans(b"\t\r\f\v", b"    ")
 
 
-def read_off(data: bytes, name: str):
-    """(positions (V, 3), corner_vertex (C,), sizes (F,)) of an OFF file."""
+def read_off_taking(box: list, name: str):
+    """(positions (V, 3), corner_vertex (C,), sizes (F,)) of the OFF file whose
+    bytes are the one item of `box`, which it empties: the bytes, and the
+    text made from them, are let go once the numbers are read."""
     with np.errstate(all="ignore"):  # casts of NaN or huge values, refused after
-        return _read_off(data, name)
+        return _read_off(box, name)
 
 
-def _read_off(data: bytes, name: str):
+def _read_off(box: list, name: str):
+    data = box.pop()
     keyword = _KEYWORD.match(data)
-    if keyword and data[keyword.end():].lstrip(b" \t").startswith(b"BINARY"):
+    if keyword and data[keyword.end():keyword.end() + 64].lstrip(b" \t").startswith(b"BINARY"):
         raise MeshError(name, "binary OFF files are not supported (only text OFF)")
     text = data[keyword.end() if keyword else 0:]
     if b"\0" in text:
         raise MeshError(name, "not a text OFF file (it holds NUL bytes)")
+    del data
     text = re.sub(rb"#[^\n]*", b"", text).translate(_BLANKS)
     if not text.endswith(b"\n"):
         text += b"\n"
@@ -51,6 +55,7 @@ def _read_off(data: bytes, name: str):
     if numbers.shape[0] != starts.shape[0]:
         raise MeshError(name, "not a readable OFF file: it holds something that is not a number")
     per_line = tokens_per_line(starts, np.flatnonzero(buf == ord("\n")))
+    del text, buf, starts
     lines = per_line[per_line > 0]  # blank lines carry nothing
     first = np.cumsum(lines) - lines  # each line's first number
     return _mesh(numbers, lines, first, name)

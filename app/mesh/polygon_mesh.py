@@ -12,14 +12,18 @@ from .normals import unit_normals
 from .polygons import triangulate
 
 
-def polygon_mesh(positions: np.ndarray, corner_vertex: np.ndarray, sizes: np.ndarray,
-                 vertex_normals: np.ndarray | None, crease_angle_deg: float, name: str) -> MeshData:
-    """MeshData of polygons given corner by corner.
+def polygon_mesh_taking(box: list, crease_angle_deg: float, name: str) -> MeshData:
+    """MeshData of polygons given corner by corner, from the list `box` =
+    [positions, corner_vertex, sizes, vertex_normals], which it empties so
+    that the corners are let go once triangulated, before the mesh is
+    assembled (where the most memory is in use: docs/limits.md).
 
     positions: (V, 3); corner_vertex: (C,) 0-based vertex of each corner,
     faces concatenated; sizes: (F,) corners per face; vertex_normals: (V, 3)
     or None (the file has none).
     """
+    positions, corner_vertex, sizes, vertex_normals = box
+    box.clear()
     check_count(sizes.shape[0], MAX_FACES, "faces", name)
     check_count(corner_vertex.shape[0], MAX_CORNERS, "face corners", name)
     if sizes.shape[0] == 0:
@@ -38,11 +42,11 @@ def polygon_mesh(positions: np.ndarray, corner_vertex: np.ndarray, sizes: np.nda
                               f"not exist (the file has {positions.shape[0]}, numbered from 0)")
     triangles = triangulate(positions, corner_vertex, sizes)
     faces = corner_vertex[triangles]
-    del triangles
+    del triangles, corner_vertex, sizes
     if vertex_normals is None:
         return assemble_mesh(positions, faces, None, np.zeros((0, 3)), crease_angle_deg, name)
     table = unit_normals(np.where(np.isfinite(vertex_normals), vertex_normals, 0.0))
     return assemble_mesh(positions, faces, faces, table, crease_angle_deg, name)
 
 
-__all__ = ["MAX_POLYGON_CORNERS", "polygon_mesh"]
+__all__ = ["MAX_POLYGON_CORNERS", "polygon_mesh_taking"]

@@ -52,7 +52,7 @@ def triangulate(positions: np.ndarray, corner_vertex: np.ndarray, sizes: np.ndar
 
 
 # Corners triangulated per step (see triangulate).
-_CHUNK_CORNERS = 1 << 16
+_CHUNK_CORNERS = 1 << 14
 
 
 def _triangulate_same_size(positions: np.ndarray, corner_vertex: np.ndarray,

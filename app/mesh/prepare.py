@@ -7,7 +7,7 @@ import numpy as np
 
 from .errors import MeshError
 from .model import MeshData, PreparedMesh
-from .weld import weld_exact
+from .weld import distinct, weld_exact
 
 
 def prepare(data: MeshData, normalize: bool, frame_of: MeshData | None = None) -> PreparedMesh:
@@ -93,22 +93,36 @@ def is_closed(positions: np.ndarray, faces: np.ndarray,
         welded, count = weld_exact(positions)
     else:
         welded, count = position_ids, int(position_ids.max()) + 1 if position_ids.size else 0
-    corners = welded[faces]
+    # Every point its own (the usual shared-vertex file): faces as they are, no copy.
+    corners = faces if distinct((welded, count)) else welded[faces]
     proper = (corners[:, 0] != corners[:, 1]) & (corners[:, 1] != corners[:, 2]) & \
              (corners[:, 2] != corners[:, 0])
     if not proper.all():  # the usual mesh has no collapsed face: no copy
         corners = corners[proper]
     if corners.shape[0] == 0:
         return False
-    start = corners.reshape(-1)
-    end = np.roll(corners, -1, axis=1).reshape(-1)
-    # In place, one array of edges at a time: this runs on every mesh loaded.
-    key = np.minimum(start, end)
-    key *= count
-    key += np.maximum(start, end)
-    # Sorted, a well-used edge shows as 2k (run high to low) then 2k+1 (low to high).
-    key *= 2
-    key += start < end
-    del start, end, corners
+    # One array of edge keys, filled a column (corner k to k + 1) at a time:
+    # this runs on every mesh loaded, so its temporaries stay one per face.
+    key = np.empty(corners.shape, np.int64)
+    for k in range(3):
+        start, end, column = corners[:, k], corners[:, (k + 1) % 3], key[:, k]
+        np.minimum(start, end, out=column)
+        column *= count
+        column += np.maximum(start, end)
+        # Sorted, a well-used edge shows as 2k (run high to low) then 2k+1 (low to high).
+        column *= 2
+        column += start < end
+    del start, end, column, corners
+    key = key.reshape(-1)
     key.sort()
-    return bool(np.all(key[0::2] % 2 == 0) and np.array_equal(key[1::2], key[0::2] + 1))
+    if key.shape[0] % 2:
+        return False
+    pairs = key.reshape(-1, 2)
+    for start in range(0, pairs.shape[0], _PAIR_CHUNK):  # temporaries of a chunk, not of the mesh
+        low, high = pairs[start:start + _PAIR_CHUNK, 0], pairs[start:start + _PAIR_CHUNK, 1]
+        if np.any(low & 1) or not np.array_equal(high, low + 1):
+            return False
+    return True
+
+
+_PAIR_CHUNK = 1 << 16
