@@ -238,6 +238,9 @@ class _Binary:
             records = self._records(element, dtype)
             return ({p.name: records[f"p{i}"].astype(np.float64) for i, p in enumerate(props)}
                     if keep else {}), {}
+        records = self._uniform_records(element)
+        if records is not None:  # every list one length: the values straight from the records
+            return self._from_records(element, records, keep)
         starts = self._record_starts(element)
         columns, lists = {}, {}
         for i, prop in enumerate(props):
@@ -249,6 +252,20 @@ class _Binary:
                 first = where + np.dtype(prop.count_kind).itemsize
                 items = _items(first, sizes, np.dtype(prop.kind).itemsize)
                 lists[prop.name] = (sizes, self._values_at(items, prop.kind))
+        return columns, lists
+
+    @staticmethod
+    def _from_records(element: _Element, records: np.ndarray, keep: bool):
+        """An element's columns and lists from its records (no offsets per item)."""
+        columns, lists = {}, {}
+        for i, prop in enumerate(element.properties):
+            if prop.count_kind is None:
+                columns[prop.name] = records[f"p{i}"].astype(np.float64)
+            elif keep:
+                sizes = records[f"n{i}"].astype(np.int64)
+                values = (records[f"p{i}"].reshape(-1) if f"p{i}" in records.dtype.names
+                          else np.zeros(0, np.dtype(prop.kind)))
+                lists[prop.name] = (sizes, values)
         return columns, lists
 
     def _records(self, element: _Element, dtype: np.dtype) -> np.ndarray:
@@ -267,9 +284,6 @@ class _Binary:
 
     def _record_starts(self, element: _Element) -> np.ndarray:
         props, count = element.properties, element.count
-        uniform = self._uniform(element)
-        if uniform is not None:
-            return uniform
         sizes = [(np.dtype(p.kind).itemsize, None if p.count_kind is None else np.dtype(self.order + p.count_kind))
                  for p in props]
         starts = np.empty((count, len(props)), np.int64)
@@ -293,12 +307,13 @@ class _Binary:
         self.at = at
         return starts
 
-    def _uniform(self, element: _Element):
-        """Record starts when every list has the first record's length."""
+    def _uniform_records(self, element: _Element):
+        """The element's records (a view of the bytes), read past, when every
+        list has the first record's length; None (nothing read) when not."""
         props, count = element.properties, element.count
         if count == 0:
-            return np.zeros((0, len(props)), np.int64)
-        fields, at = [], self.at
+            return None
+        fields = []
         for i, prop in enumerate(props):
             if prop.count_kind is None:
                 fields.append((f"p{i}", self.order + prop.kind))
@@ -320,9 +335,8 @@ class _Binary:
         for i, prop in enumerate(props):
             if prop.count_kind is not None and not np.all(records[f"n{i}"] == records[f"n{i}"][0]):
                 return None
-        offsets = [dtype.fields[f"n{i}" if p.count_kind else f"p{i}"][1] for i, p in enumerate(props)]
         self.at += count * dtype.itemsize
-        return at + np.arange(count, dtype=np.int64)[:, None] * dtype.itemsize + np.array(offsets)
+        return records
 
 
 def _polygons(columns: dict, lists: dict, name: str) -> PlyPolygons:

@@ -22,6 +22,9 @@ def prepare(data: MeshData, normalize: bool, frame_of: MeshData | None = None) -
     one was placed (a finer version of a mesh over the coarse one).
     """
     data = drop_unused_vertices(data)
+    # Before the re-centred copy is made: the closed test's temporaries are
+    # the largest of preparing, so the two are not held at once.
+    closed = is_closed(data.positions, data.faces, data.position_ids)
     low, high = column_bounds(data.positions)
     frame_low, frame_high = (low, high) if frame_of is None else column_bounds(frame_of.positions)
     # Halving before adding cannot overflow, even near the float64 maximum.
@@ -42,7 +45,7 @@ def prepare(data: MeshData, normalize: bool, frame_of: MeshData | None = None) -
         data=data,
         positions=local,
         to_object=to_object,
-        closed=is_closed(data.positions, data.faces, data.position_ids),
+        closed=closed,
         bounds_min=low,
         bounds_max=high,
     )
