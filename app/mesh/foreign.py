@@ -1,10 +1,11 @@
-"""PLY, STL, OFF and glTF files, read through trimesh's public loaders and
-converted at once.
+"""PLY, STL, OFF and glTF files: PLY, OFF and binary STL by our own readers
+(app/mesh/ply.py, off.py, stl.py), ASCII STL and glTF through trimesh's
+public loaders, converted at once.
 
 trimesh is imported here only, on first use: starting the program on the
 default scene (a built-in) must not pay for it.
 
-The format loaders (`trimesh.exchange.ply.load_ply`, `gltf.load_glb`, ...)
+The format loaders (`trimesh.exchange.stl.load_stl`, `gltf.load_glb`, ...)
 return plain arrays, with `vertex_normals` only when the file has normals, so
 nothing here builds a trimesh.Trimesh (which would compute normals of its
 own) or looks into trimesh's private state. A glTF scene's node transforms

@@ -25,12 +25,12 @@ MAX_POLYGON_CORNERS = 4096
 
 # Peak memory of loading a mesh, above that of loading a tiny mesh of the
 # same format, at most this many times the file's size (measured on a child
-# process by tests/mesh/test_mesh_memory.py; docs/limits.md). Text OBJ meets the
-# 8x target; the compact formats hold more triangles per byte, and the
-# triangles' own float64 arrays (positions, normals, the welding and the
-# normals' temporaries) are what take the memory there.
-PEAK_MEMORY_FACTOR = {"obj": 8.0, "obj-quads": 8.0, "ply-ascii": 11.0, "off": 11.0, "stl": 14.0, "stl-ascii": 14.0,
-                      "glb": 16.0, "ply-binary": 20.0}
+# process by tests/mesh/test_mesh_memory.py; docs/limits.md). Every format
+# meets the 8x target: the file's bytes are let go once read, binary STL's
+# corners are welded from float32, and normals are summed a chunk of faces
+# at a time. Each bound is about 1.2x what that test measures.
+PEAK_MEMORY_FACTOR = {"obj": 8.0, "obj-quads": 7.0, "ply-ascii": 5.5, "off": 7.0, "stl": 7.0, "stl-ascii": 8.0,
+                      "glb": 8.0, "ply-binary": 8.0}
 
 
 def check_count(count: int, limit: int, what: str, source: str) -> None:

@@ -1,4 +1,4 @@
-"""PLY, STL, OFF and GLB through trimesh, normals kept only when the file has them."""
+"""PLY, STL, OFF and GLB files (ours and through trimesh), normals kept only when the file has them."""
 from __future__ import annotations
 
 import numpy as np
