@@ -16,19 +16,24 @@ one is staged inside itself: the only place sure to be on its file system
 The export owns a fixed set of names: one of them left by an earlier export
 that this one does not write (flat shading's mesh.geom, after a Phong
 export) is removed, so the folder never holds a stale stage. Other files in
-the folder are never touched.
+the folder are never touched. A staging folder left by an export that was
+killed (kill -9, a power cut) is removed by the next export into that
+folder, once older than any export takes (STALE_TEMP_S, as for temporary
+files): only our own name pattern, only a real folder of plain files.
 """
 from __future__ import annotations
 
 import contextlib
 import errno
 import os
+import re
 import secrets
+import time
 import shutil
 import stat
 from pathlib import Path
 
-from app.scene.jsonfile import NOT_FILE_KINDS, sync_folder, write_new_file
+from app.scene.jsonfile import NOT_FILE_KINDS, STALE_TEMP_S, sync_folder, write_new_file
 
 # How each kind of thing in the way is called in a refusal: what any write
 # refuses, and links and devices, which an export's own files never are.
@@ -53,6 +58,8 @@ def replace_files(folder: str | os.PathLike, files: dict[str, str | bytes], owne
     _check_destination(folder, files, named)
     is_new = not folder.exists()
     folder.parent.mkdir(parents=True, exist_ok=True)
+    for where in (folder.parent,) if is_new else (folder.parent, folder):
+        remove_stale_stagings(where, folder.name)
     staging = _make_staging(folder.parent if is_new else folder, folder.name)
     try:
         for name, text in files.items():
@@ -88,6 +95,30 @@ def _kind(path: Path) -> str | None:
     except FileNotFoundError:
         return None
     return next((kind for is_kind, kind in _KINDS if is_kind(mode)), None)
+
+
+def remove_stale_stagings(where: Path, name: str, now: float | None = None) -> list[str]:
+    """Remove from `where` the staging folders of exports into `name`
+    (".NAME.<8 hex digits>.export") older than STALE_TEMP_S: real folders
+    (never a link) holding only plain files, as ours do. The names removed;
+    failures are ignored (a left-over is untidy, not a reason to refuse)."""
+    now = time.time() if now is None else now
+    pattern = re.compile(rf"\.{re.escape(name)}\.[0-9a-f]{{8}}\.export")
+    removed = []
+    with contextlib.suppress(OSError), os.scandir(where) as entries:
+        for entry in entries:
+            with contextlib.suppress(OSError):
+                if pattern.fullmatch(entry.name) and _is_stale_staging(Path(entry.path), now):
+                    shutil.rmtree(entry.path)
+                    removed.append(entry.name)
+    return removed
+
+
+def _is_stale_staging(path: Path, now: float) -> bool:
+    info = os.lstat(path)
+    if not stat.S_ISDIR(info.st_mode) or now - info.st_mtime <= STALE_TEMP_S:
+        return False
+    return all(_is_regular(inside) for inside in path.iterdir())
 
 
 def _make_staging(where: Path, name: str) -> Path:
