@@ -48,7 +48,9 @@ def mesh_arrays(mesh) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
 def _rows(value, what: str, dtype) -> np.ndarray:
     """An (N, 3) numeric array, N >= 1."""
     try:
-        array = np.asarray(value) if dtype is None else np.asarray(value, dtype=dtype)
+        # A copy: the mesh may keep these rows as they are (assemble_mesh), and
+        # must not change when the caller later changes its own array.
+        array = np.array(value) if dtype is None else np.array(value, dtype=dtype)
     except (TypeError, ValueError) as exc:
         raise MeshError(NAME, f"{what}: expected an (N, 3) array of numbers ({exc})") from None
     if array.ndim != 2 or array.shape[1] != 3 or array.shape[0] == 0:

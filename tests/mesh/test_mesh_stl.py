@@ -75,3 +75,13 @@ def test_binary_stl_of_no_triangles_has_no_faces(tmp_path):
     path.write_bytes(b"x" * 80 + bytes(4))
     with pytest.raises(MeshError, match="none.stl: no faces"):
         read_mesh(str(path))
+
+
+def test_a_mesh_given_as_arrays_keeps_its_own_copy():
+    """assemble_mesh keeps positions as they are when every vertex is kept:
+    the caller's array changed afterwards must not change the mesh."""
+    from app.mesh.arrays import mesh_arrays, mesh_data
+    positions = POINTS.astype(np.float64)
+    data = mesh_data(mesh_arrays((positions, TRIANGLES)))
+    positions[:] = 7.0
+    np.testing.assert_array_equal(data.positions[data.faces], POINTS[TRIANGLES].astype(np.float64))
