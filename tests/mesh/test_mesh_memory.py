@@ -130,7 +130,7 @@ def _address_space() -> int:
 
 
 @pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="reads VmSize from /proc (Linux)")
-@pytest.mark.parametrize("kind", ["obj", "ply-ascii", "off"])
+@pytest.mark.parametrize("kind", ["obj", "ply-ascii", "off", "ply-binary", "stl", "glb"])
 def test_running_out_of_memory_while_loading_is_one_line(tmp_path, kind):
     big = write(kind, tmp_path / f"big{SUFFIX[kind]}")
     _, status, err = peak_bytes(big, limit_bytes=_address_space() + 3 * big.stat().st_size)
