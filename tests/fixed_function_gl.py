@@ -7,8 +7,10 @@ import, and the test process already holds moderngl's core-profile context.
 IN.npz holds positions, normals, faces (float64/int), model_view and
 projection (4×4, row-major), width, height, background, two_sided, the
 material (ambient, diffuse, specular, emission, shininess), global_ambient and
-per light (eye space): position (x, y, z, w), spot_direction, spot_cutoff,
-spot_exponent, attenuation, ambient, diffuse, specular."""
+view (4×4, the world-to-eye matrix) and per light: light_in_world (whether
+position and direction are in world space, moved by `view` as glLight moves
+them, or already in eye space), position (x, y, z, w), spot_direction,
+spot_cutoff, spot_exponent, attenuation, ambient, diffuse, specular."""
 from __future__ import annotations
 
 import ctypes
@@ -54,7 +56,6 @@ def compatibility_context(width: int, height: int):
 
 def set_lights(data) -> None:
     GL.glMatrixMode(GL.GL_MODELVIEW)
-    GL.glLoadIdentity()  # light positions and directions are given in eye space
     GL.glEnable(GL.GL_LIGHTING)
     GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, [*data["global_ambient"], 1.0])
     GL.glLightModeli(GL.GL_LIGHT_MODEL_LOCAL_VIEWER, GL.GL_FALSE)
@@ -62,6 +63,12 @@ def set_lights(data) -> None:
     for i in range(len(data["light_position"])):
         light = GL.GL_LIGHT0 + i
         GL.glEnable(light)
+        # GL moves a light's position and spot direction by GL_MODELVIEW as
+        # they are given: the view matrix for a world light, none for a camera one.
+        if data["light_in_world"][i]:
+            GL.glLoadMatrixd(np.ascontiguousarray(data["view"].T))
+        else:
+            GL.glLoadIdentity()
         GL.glLightfv(light, GL.GL_POSITION, data["light_position"][i])
         GL.glLightfv(light, GL.GL_SPOT_DIRECTION, data["spot_direction"][i])
         GL.glLightf(light, GL.GL_SPOT_CUTOFF, float(data["spot_cutoff"][i]))

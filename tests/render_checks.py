@@ -4,10 +4,11 @@ from __future__ import annotations
 import numpy as np
 
 from app.mesh.load import load_mesh
-from app.model.lighting import cos_cutoff, lights_in_eye_space
+from app.model.lighting import cos_cutoff
 from app.model.raycast import render_reference
 from app.model.transforms import model_matrix, transform_points, view_matrix
 from app.scene.model import NO_CONE_DEG
+from eye_space import lights_seen_from
 
 TOLERANCE = 2.0 / 255.0
 
@@ -40,13 +41,14 @@ def same_triangle_neighbourhood(tri: np.ndarray) -> np.ndarray:
 def _near_cone_edge(scene, points: np.ndarray) -> np.ndarray:
     """Eye-space points whose spot factor is within a float32 hair of the cone's edge."""
     near = np.zeros(points.shape[:-1], dtype=bool)
-    for el in lights_in_eye_space(scene.lights, view_matrix(scene.camera)):
-        if el.light.type != "spot" or el.light.cutoff_deg == NO_CONE_DEG:
+    for light in lights_seen_from(scene.camera, scene.lights):
+        if light.type != "spot" or light.cutoff_deg == NO_CONE_DEG:
             continue
-        to_point = points - el.position
+        to_point = points - np.array(light.position)
+        axis = np.array(light.direction) / np.linalg.norm(light.direction)
         with np.errstate(invalid="ignore", divide="ignore"):
-            cos_theta = (to_point @ el.direction) / np.linalg.norm(to_point, axis=-1)
-        near |= ~(np.abs(cos_theta - cos_cutoff(el.light.cutoff_deg)) >= 2e-3)
+            cos_theta = (to_point @ axis) / np.linalg.norm(to_point, axis=-1)
+        near |= ~(np.abs(cos_theta - cos_cutoff(light.cutoff_deg)) >= 2e-3)
     return near
 
 
@@ -78,11 +80,19 @@ def interior_mask(scene, ref, mesh) -> np.ndarray:
     return mask
 
 
+def reference(scene, mesh, width, height):
+    """The float64 reference of the scene with its world lights moved to camera
+    space by the test's own view matrix (tests/eye_space.py): the GPU moves them
+    with the app's, so a fault there is not shared by both sides."""
+    seen = scene.with_(lights=lights_seen_from(scene.camera, scene.lights))
+    return render_reference(seen, mesh, width, height)
+
+
 def compare(pool, scene, width=96, height=72):
     """(gpu colours, reference, interior mask)."""
     mesh = prepared(scene)
     gpu = pool.render(scene, width, height)
-    ref = render_reference(scene, mesh, width, height)
+    ref = reference(scene, mesh, width, height)
     return gpu, ref, interior_mask(scene, ref, mesh)
 
 

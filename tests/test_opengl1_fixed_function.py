@@ -14,13 +14,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from app.model.lighting import lights_in_eye_space
-from app.model.raycast import render_reference
-from app.model.transforms import model_matrix, projection_matrix, view_matrix
+from app.model.transforms import model_matrix, projection_matrix
 from app.scene.lighting import switch_to_opengl1
 from app.scene.materials import load_preset
 from app.scene.model import OPENGL1, Camera, Light, Material, MeshSpec, Scene, Transform
-from render_checks import interior_mask, prepared
+from eye_space import view_of
+from render_checks import interior_mask, prepared, reference
 
 W, H = 96, 72
 TOLERANCE_LEVELS = 2
@@ -37,25 +36,29 @@ SPHERE = Scene(mesh=MeshSpec("builtin:icosphere:2"), shading="gouraud", lighting
 
 
 def fixed_function_inputs(scene: Scene, mesh) -> dict:
-    view = view_matrix(scene.camera)
-    lights = lights_in_eye_space(scene.lights, view)
-    m = scene.material
+    """What glLight is handed: each light's position and direction as the scene
+    gives them, with GL_MODELVIEW the view matrix (built by the test, from eye,
+    target and up) for a world light and the identity for a camera light, so
+    OpenGL itself moves world lights to eye space."""
+    view = view_of(scene.camera)
+    lights, m = scene.lights, scene.material
     return {
         "positions": mesh.positions, "normals": mesh.normals, "faces": mesh.faces,
-        "model_view": view @ model_matrix(scene.transform) @ mesh.to_object,
+        "model_view": view @ model_matrix(scene.transform) @ mesh.to_object, "view": view,
         "projection": projection_matrix(scene.camera, W, H), "width": W, "height": H,
         "background": scene.background, "two_sided": scene.two_sided,
         "ambient": m.ambient, "diffuse": m.diffuse, "specular": m.specular, "emission": m.emission,
         "shininess": m.shininess, "global_ambient": scene.lighting.global_ambient,
-        "light_position": [(*-el.direction, 0.0) if el.light.type == "directional" else (*el.position, 1.0)
-                           for el in lights],
-        "spot_direction": [el.direction if el.light.type == "spot" else (0.0, 0.0, -1.0) for el in lights],
-        "spot_cutoff": [el.light.cutoff_deg if el.light.type == "spot" else 180.0 for el in lights],
-        "spot_exponent": [el.light.exponent if el.light.type == "spot" else 0.0 for el in lights],
-        "attenuation": [el.light.attenuation for el in lights],
-        "light_ambient": [el.light.ambient for el in lights],
-        "light_diffuse": [el.light.diffuse for el in lights],
-        "light_specular": [el.light.specular for el in lights],
+        "light_in_world": [light.space == "world" for light in lights],
+        "light_position": [(*np.negative(l.direction), 0.0) if l.type == "directional" else (*l.position, 1.0)
+                           for l in lights],
+        "spot_direction": [l.direction if l.type == "spot" else (0.0, 0.0, -1.0) for l in lights],
+        "spot_cutoff": [l.cutoff_deg if l.type == "spot" else 180.0 for l in lights],
+        "spot_exponent": [l.exponent if l.type == "spot" else 0.0 for l in lights],
+        "attenuation": [l.attenuation for l in lights],
+        "light_ambient": [l.ambient for l in lights],
+        "light_diffuse": [l.diffuse for l in lights],
+        "light_specular": [l.specular for l in lights],
     }
 
 
@@ -73,7 +76,7 @@ def assert_equals_fixed_function(pool, scene: Scene, tmp_path: Path, min_pixels:
     mesh = prepared(scene)
     ours = pool.render(scene, W, H, float_target=False).astype(int)
     theirs = mesa_fixed_function(scene, mesh, tmp_path).astype(int)
-    mask = interior_mask(scene, render_reference(scene, mesh, W, H), mesh)
+    mask = interior_mask(scene, reference(scene, mesh, W, H), mesh)
     assert mask.sum() >= min_pixels
     worst = np.abs(ours - theirs)[mask].max()
     assert worst <= TOLERANCE_LEVELS, f"{worst} levels from Mesa's fixed-function lighting"
@@ -86,6 +89,17 @@ def test_opengl1_gouraud_equals_mesa(pool, tmp_path, lights):
     scene = SPHERE.with_(lights=lights, transform=Transform(rotate_deg=(20.0, 30.0, 0.0), scale=(1.2, 0.8, 1.0)))
     ours, theirs, mask = assert_equals_fixed_function(pool, scene, tmp_path)
     assert ours[mask].max() > 100  # lit, not just ambient
+
+
+def test_turned_camera_world_and_camera_lights_equal_mesa(pool, tmp_path):
+    """A translated, rolled camera looking in from the side: OpenGL moves the
+    world lights with its own GL_MODELVIEW; a camera light stays put."""
+    headlight = Light(type="spot", space="camera", position=(0.2, 0.0, 0.0), direction=(0.0, 0.1, -1.0),
+                      cutoff_deg=25.0, exponent=3.0)
+    camera = Camera(eye=(1.9, 1.1, 2.3), target=(0.1, -0.1, 0.0), up=(0.3, 1.0, 0.1))
+    scene = SPHERE.with_(lights=(POINT, DIRECTIONAL, SPOT, headlight), camera=camera)
+    ours, _, mask = assert_equals_fixed_function(pool, scene, tmp_path)
+    assert ours[mask].max() > 100
 
 
 @pytest.mark.parametrize("two_sided", (True, False))
