@@ -18,7 +18,7 @@ MATERIAL = Material(ambient=(0.1, 0.05, 0.02), diffuse=(0.6, 0.45, 0.3), specula
                     shininess=12.0, name=None)
 POINT = Light(type="point", position=(-0.6, 0.7, 0.9), attenuation=(0.6, 0.2, 0.3),
               ambient=(0.2, 0.2, 0.2), diffuse=(1.0, 0.9, 0.8), specular=(0.9, 0.9, 0.9))
-SPOT = Light(type="spot", position=(0.5, 0.9, 1.2), direction=(-0.3, -0.7, -1.0), cutoff_deg=35.0,
+SPOT = Light(type="spot", position=(0.5, 0.9, 1.2), direction=(-0.3, -0.7, -1.0), cutoff_deg=22.0,
              exponent=4.0, attenuation=(0.7, 0.1, 0.05), ambient=(0.1, 0.1, 0.1))
 DIRECTIONAL = Light(type="directional", direction=(0.4, -0.6, -0.7), diffuse=(0.8, 0.8, 0.9),
                     ambient=(0.15, 0.15, 0.15))
@@ -85,11 +85,15 @@ def expected_pixels(light: Light) -> dict[tuple[int, int], np.ndarray]:
 @pytest.mark.parametrize("light", (POINT, SPOT, DIRECTIONAL), ids=("point", "spot", "directional"))
 def test_world_light_under_turned_camera_is_the_hand_computed_pixels(pool, light):
     expected = expected_pixels(light)
-    assert len(expected) >= 12
+    assert len(expected) >= 15
     image = pool.render(PLANE.with_(lights=(light,)), W, H)
     worst = max(np.abs(image[row, col] - colour).max() for (col, row), colour in expected.items())
     assert worst <= 0.25 / 255.0, f"{worst * 255:.2f}/255 from the hand-computed pixels"
     assert max(colour.max() for colour in expected.values()) > 0.3  # lit, not just ambient
+    if light.type == "spot":  # the cone's edge runs between the pixels: some lie outside it
+        ambient = np.multiply(MATERIAL.ambient, light.ambient)
+        outside = sum(np.allclose(colour, ambient) for colour in expected.values())
+        assert 3 <= outside <= len(expected) - 3
 
 
 def test_hand_computed_pixels_tell_a_light_left_in_camera_space(pool):
