@@ -16,7 +16,7 @@ from app.mesh.load import load_mesh
 from app.model.output import bayer_matrix, srgb_encode
 from app.model.probe import probe_pixel
 from app.scene.lighting import switch_to_lecture, switch_to_opengl1
-from app.scene.mistakes_text import MISTAKE_TITLES
+from app.scene.mistakes import MISTAKE_TITLES
 from app.scene.model import LECTURE, OPENGL1, Camera, Light, Lighting, Material, MeshSpec, Scene, Transform
 from app.ui.analysis.contrast import (MISTAKE, OPTION, OPTIONS, SHADING, contrast_note, mistake_pair,
                                       option_pair)

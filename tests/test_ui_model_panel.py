@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from app.scene.lighting import switch_to_lecture, switch_to_opengl1
-from app.scene.mistakes_text import MISTAKE_TITLES, MISTAKE_WRONGS, ignored_text
+from app.scene.mistakes import MISTAKE_TITLES, MISTAKE_WRONGS, ignored_text
 from app.scene.model import MISTAKES, OPENGL1, Light, Lighting, Material, Scene
 from app.ui.panels.lights import light_panel
 from app.ui.panels.material import material_panel

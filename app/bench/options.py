@@ -9,7 +9,8 @@ from dataclasses import dataclass, replace
 
 from app.bench.metrics import max_level_difference
 from app.bench.timing import FrameTimes
-from app.scene.model import MISTAKE_MODES, NO_CONE_DEG, OPENGL1, SHADING_MODES, Scene
+from app.scene.light_types import has_active_cone
+from app.scene.model import MISTAKE_MODES, OPENGL1, SHADING_MODES, Scene
 
 SOFT_EDGE_DEG = 6.0  # of the bench spot's 16° cone
 
@@ -19,8 +20,8 @@ def _with_lighting(**changes) -> Callable[[Scene], Scene]:
 
 
 def _soft_edge(scene: Scene) -> Scene:
-    return scene.with_(lights=tuple(replace(l, edge_deg=SOFT_EDGE_DEG) if l.type == "spot"
-                                    and l.cutoff_deg != NO_CONE_DEG else l for l in scene.lights))
+    return scene.with_(lights=tuple(replace(l, edge_deg=SOFT_EDGE_DEG) if has_active_cone(l) else l
+                                    for l in scene.lights))
 
 
 # name -> (the scene with the option, the modes where it acts)

@@ -11,7 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from app.scene.model import LECTURE, NO_CONE_DEG, Light, Lighting, Material
+from app.scene.light_types import has_active_cone, has_soft_edge, kind_of
+from app.scene.model import LECTURE, Light, Lighting, Material
 
 # Below this length a vector has no direction (a normal through zero, a light
 # or eye at the point itself). The GPU uses the same threshold.
@@ -37,7 +38,7 @@ def cos_cutoff(cutoff_deg: float) -> float:
 def cos_inner(light: Light) -> float:
     """cos γ, γ = cutoff_deg − edge_deg: where a soft edge reaches full
     strength (cos δ itself for a hard edge)."""
-    if light.type != "spot" or light.edge_deg == 0.0 or light.cutoff_deg == NO_CONE_DEG:
+    if not has_soft_edge(light):
         return cos_cutoff(light.cutoff_deg)
     return float(np.cos(np.radians(light.cutoff_deg - light.edge_deg)))
 
@@ -98,7 +99,7 @@ def edge_factor(light: Light, cos_theta: np.ndarray) -> np.ndarray:
 def spot_terms(eye_light: EyeLight, L: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(spot factor, edge factor): edge · cosθ^e; both 1 everywhere without a cone."""
     light = eye_light.light
-    if light.type != "spot" or light.cutoff_deg == NO_CONE_DEG:
+    if not has_active_cone(light):
         return np.ones(L.shape[0]), np.ones(L.shape[0])
     cos_theta = -L @ eye_light.direction
     edge = edge_factor(light, cos_theta)
@@ -113,7 +114,7 @@ def spot_factor(eye_light: EyeLight, L: np.ndarray) -> np.ndarray:
 def light_vector(eye_light: EyeLight, P: np.ndarray, N: np.ndarray):
     """(L, attenuation, d) at each point; L is N where the light sits on the point."""
     light = eye_light.light
-    if light.type == "directional":
+    if not kind_of(light).has_position:
         L = np.broadcast_to(-eye_light.direction, P.shape)
         return L, np.ones(P.shape[0]), np.full(P.shape[0], np.inf)
     to_light = eye_light.position - P

@@ -14,7 +14,8 @@ from app.render.frame import FrameMatrices
 from app.render.programs import ProgramCache
 from app.render.screen_box import ball_outside
 from app.render.uniforms import column_major, set_uniforms
-from app.scene.model import NO_CONE_DEG, Scene
+from app.scene.light_types import has_active_cone, has_soft_edge, kind_of
+from app.scene.model import Scene
 
 RIM_SEGMENTS, SPOKES = 64, 8
 MARKER_SIZE = 0.035   # × eye-space depth: about the same size on screen at any distance
@@ -129,21 +130,21 @@ def light_shapes(scene: Scene, view: np.ndarray,
     shapes = []
     for index, light in enumerate(scene.lights):
         position, direction = _eye_pose(light, rows)
-        if light.type == "directional":
+        if not kind_of(light).has_position:  # only a direction: arrows towards the target
             length = ARROW_LENGTH * distance
             origin = tuple(t - d * length for t, d in zip(target, direction))
             shapes.append((index, "arrow", placement(origin, direction, length), None))
             continue
         depth = max(abs(position[2]), 1e-6)
         shapes.append((index, "marker", placement(position, (0.0, 0.0, -1.0), MARKER_SIZE * depth), None))
-        if light.type == "spot" and light.cutoff_deg != NO_CONE_DEG:
+        if has_active_cone(light):
             reach = math.dist(target, position) or 1.0
             if scene_size:
                 reach = min(reach, CONE_LENGTH * scene_size)
             delta = math.radians(light.cutoff_deg)
             place = placement(position, direction, reach)
             shapes.append((index, "cone", place, (math.sin(delta), math.cos(delta))))
-            if light.edge_deg > 0.0:
+            if has_soft_edge(light):
                 inner = math.radians(light.cutoff_deg - light.edge_deg)
                 shapes.append((index, "rim", place, (math.sin(inner), math.cos(inner))))
     return shapes

@@ -5,10 +5,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from app.scene.light_types import LIGHT_KINDS, has_soft_edge
 from app.scene.lighting import active_mistakes
-from app.scene.model import NO_CONE_DEG, Scene
-
-_LIGHT_FUNCTIONS = {"point": "point_light", "directional": "directional_light", "spot": "spot_light"}
+from app.scene.model import Scene
 
 # Why each #define of a program's prelude is on, by macro name ({value} is the
 # define's value). The code view shows these beside the source; a new define
@@ -61,7 +60,7 @@ def light_sum(functions: list[str]) -> str:
 
 def lecture_vertex(light_types: tuple[str, ...]) -> str:
     """The body of LECTURE_VERTEX(P, N): per light, L and att·spot into the varyings."""
-    return " ".join(f"v_att_spot[{i}] = {kind}_vertex({i}, P, N, v_to_light[{i}]);"
+    return " ".join(f"v_att_spot[{i}] = {LIGHT_KINDS[kind].glsl_vertex_function}({i}, P, N, v_to_light[{i}]);"
                     for i, kind in enumerate(light_types))
 
 
@@ -74,8 +73,7 @@ def option_defines(scene: Scene) -> tuple[str, ...]:
         "VIEWER_INFINITE": lighting.viewer == "infinite",
         "AMBIENT_ATTENUATED": lighting.ambient_attenuated,
         # A soft edge needs code only where a spot light has one and a cone to soften.
-        "SOFT_EDGE": any(l.type == "spot" and l.edge_deg > 0.0 and l.cutoff_deg != NO_CONE_DEG
-                         for l in scene.lights),
+        "SOFT_EDGE": any(has_soft_edge(l) for l in scene.lights),
         "OUTPUT_SRGB": lighting.output == "srgb",
         "DITHER": lighting.dither,
     }
@@ -102,7 +100,7 @@ class Variant:
             defines["TWO_SIDED"] = "1"
         for kind in sorted(set(self.light_types)):
             defines[f"HAS_{kind.upper()}"] = "1"
-        defines["LIGHT_SUM(P, N, V)"] = light_sum([_LIGHT_FUNCTIONS[k] for k in self.light_types])
+        defines["LIGHT_SUM(P, N, V)"] = light_sum([LIGHT_KINDS[k].glsl_function for k in self.light_types])
         for name in self.options:
             defines[name] = "1"
         if "MISTAKE_LECTURE_INTERPOLATION" in self.options:

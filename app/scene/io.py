@@ -19,6 +19,7 @@ from typing import Any
 
 from .errors import SceneError
 from .jsonfile import dumps, read_json, write_atomic
+from .light_types import type_has_cone
 from .materials import (list_presets, load_preset, material_to_dict, preset_to_dict,
                         presets_dir, save_preset)
 from .model import Scene
@@ -63,7 +64,7 @@ def scene_to_dict(scene: Scene) -> dict:
     data = _plain(scene)
     data["material"] = material_to_dict(scene.material)
     for light in data["lights"]:
-        if light["type"] != "spot":
+        if not type_has_cone(light["type"]):
             del light["edge_deg"]  # a soft edge belongs to spot lights only
     return data
 

@@ -7,9 +7,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
+# One table each (app/scene/shading_modes.py, app/scene/mistakes.py); named here too.
+from .mistakes import MISTAKE_MODES, MISTAKES  # noqa: F401
+from .shading_modes import SHADING_MODES  # noqa: F401
+
 Vec3 = tuple[float, float, float]
 
-SHADING_MODES = ("flat", "gouraud", "phong")
 LIGHT_TYPES = ("point", "directional", "spot")
 LIGHT_SPACES = ("world", "camera")
 NO_CONE_DEG = 180.0  # cutoff_deg meaning "no cone" (spot factor 1, as in OpenGL)
@@ -17,16 +20,6 @@ MAX_LIGHTS = 8
 SPECULAR_MODELS = ("phong", "blinn")
 VIEWERS = ("local", "infinite")
 OUTPUTS = ("linear", "srgb")
-# Each classic mistake and the shading modes it acts in (spec: "Classic
-# mistakes, on purpose"); elsewhere it has nothing to act on and is ignored.
-MISTAKE_MODES = {
-    "lecture_interpolation": ("phong",),
-    "no_renormalize": ("phong",),
-    "model_view_normals": ("gouraud", "phong"),
-    "specular_everywhere": SHADING_MODES,
-    "affine_interpolation": ("gouraud", "phong"),
-}
-MISTAKES = tuple(MISTAKE_MODES)
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,7 @@ from typing import Any
 from .checks import (Where, check_file_name, choice, number, read_bool, read_list, read_record,
                      read_string, read_whole, vec3)
 from .geometry import is_zero, parallel, subtract
+from .light_types import kind_of
 from .lighting import read_lighting
 from .materials import material_from_value
 from .model import (LIGHT_SPACES, LIGHT_TYPES, MAX_LIGHTS, NO_CONE_DEG, SHADING_MODES, Camera,
@@ -118,7 +119,7 @@ def read_light(value: Any, where: Where) -> Light:
     _check_edge(light, value, where)
     if is_zero(light.attenuation):
         where.key("attenuation").fail("must not be all zero (the light would be infinitely bright)")
-    if light.type != "point" and is_zero(light.direction):
+    if kind_of(light).has_direction and is_zero(light.direction):
         where.key("direction").fail(f"a {light.type} light needs a non-zero direction")
     return light
 
@@ -127,7 +128,7 @@ def _check_edge(light: Light, value: Any, where: Where) -> None:
     """edge_deg only on a spot light, from 0 to its cutoff_deg."""
     if "edge_deg" not in value:
         return
-    if light.type != "spot":
+    if not kind_of(light).has_cone:
         where.key("edge_deg").fail(f"only a spot light has a soft edge (this light is {light.type})")
     if light.edge_deg > light.cutoff_deg:
         where.key("edge_deg").fail(f"expected a number from 0 to cutoff_deg ({light.cutoff_deg!r}), "

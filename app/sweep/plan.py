@@ -16,6 +16,7 @@ from typing import Any
 from app.overrides import parse_size
 from app.scene.errors import SceneError
 from app.scene.io import scene_to_dict
+from app.scene.light_types import type_has_cone
 from app.scene.model import ImageSize, Scene
 from app.scene.validate import DEFAULT_MAX_SIZE, scene_from_dict
 from app.sweep.keys import get_value, parse_key, parse_value, with_value
@@ -88,11 +89,11 @@ def _without_stray_edges(data: dict) -> dict:
     """A light varied away from spot keeps no soft edge: edge_deg belongs to
     spot lights only (as scene_to_dict writes them), and would be refused."""
     lights = data.get("lights")
-    if not isinstance(lights, list) or all(not isinstance(l, dict) or l.get("type") == "spot" or
+    if not isinstance(lights, list) or all(not isinstance(l, dict) or type_has_cone(l.get("type")) or
                                            "edge_deg" not in l for l in lights):
         return data
     return {**data, "lights": [{k: v for k, v in l.items() if k != "edge_deg"}
-                               if isinstance(l, dict) and l.get("type") != "spot" else l for l in lights]}
+                               if isinstance(l, dict) and not type_has_cone(l.get("type")) else l for l in lights]}
 
 
 def _validate(data: dict, origin: str) -> Scene:
