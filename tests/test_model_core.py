@@ -8,7 +8,8 @@ import pytest
 
 from app.model.lighting import cos_cutoff, final_colour, lights_in_eye_space, shade, to_8bit, valid_normals
 from app.model.output import written_levels_at
-from app.scene.model import Light, Material
+from app.model.sphere import render_sphere_truth
+from app.scene.model import Camera, Light, Material, MeshSpec, Scene
 
 
 @pytest.mark.parametrize("degrees, cosine", [(60.0, 0.5), (90.0, 0.0), (45.0, 0.5 ** 0.5), (180.0, -1.0)])
@@ -52,3 +53,20 @@ def test_a_normal_that_is_not_finite_gets_the_ambient_only(bad):
     colour = shade(np.array([[0.0, 0.0, -1.0]]), np.array([[0.0, bad, 1.0]]), material,
                    lights_in_eye_space([light], np.identity(4)))
     assert np.array_equal(colour, [[0.1, 0.2, 0.3]])
+
+
+def test_the_exact_sphere_seen_from_inside_is_lit_by_a_light_at_the_eye_when_two_sided():
+    """Eye and a point light at the centre of the unit sphere: the far side is
+    seen from inside. Two-sided, its normal is flipped towards the eye, so N = L
+    = V = R and every pixel is ka·La + kd·Ld + ks·Ls; one-sided, N·L = −1 and
+    only the ambient is left."""
+    material = Material(ambient=(0.1, 0.2, 0.0), diffuse=(0.3, 0.2, 0.1), specular=(0.25, 0.25, 0.5),
+                        shininess=30.0, name=None)
+    light = Light(type="point", space="camera", position=(0.0, 0.0, 0.0), ambient=(0.5, 0.5, 0.5))
+    scene = Scene(mesh=MeshSpec("builtin:icosphere:1"), camera=Camera(eye=(0.0, 0.0, 0.0), target=(0.0, 0.0, -1.0)),
+                  material=material, lights=(light,))
+    colour, hit = render_sphere_truth(scene, 16, 12)
+    assert hit.all()
+    assert np.allclose(colour, [0.05 + 0.3 + 0.25, 0.1 + 0.2 + 0.25, 0.0 + 0.1 + 0.5])
+    colour, _ = render_sphere_truth(scene.with_(two_sided=False), 16, 12)
+    assert np.allclose(colour, [0.05, 0.1, 0.0])

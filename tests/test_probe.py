@@ -1,11 +1,14 @@
 """The probe's numbers are the float64 evaluation of the spec at the probed point."""
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from app.mesh.load import load_mesh
 from app.model.probe import probe_pixel
-from app.scene.model import Camera, Light, Material, MeshSpec, Scene
+from app.model.probe_arrows import probe_arrows
+from app.scene.model import Camera, Light, Lighting, Material, MeshSpec, Scene
 
 MATERIAL = Material((0.1, 0.2, 0.3), (0.5, 0.6, 0.7), (0.8, 0.8, 0.8), 20.0)
 LIGHT = Light(type="spot", position=(0.0, 0.0, 3.0), direction=(0.0, 0.0, -1.0), cutoff_deg=40.0,
@@ -61,3 +64,26 @@ def test_back_face_flips_the_normal_when_two_sided():
     assert np.allclose(probe.world_normal, [0, 0, -1])
     one_sided = probe_pixel(behind.with_(two_sided=False), mesh, 51, 51, 25, 25)
     assert np.allclose(one_sided.world_normal, [0, 0, 1])
+
+
+def test_emission_and_global_ambient_are_in_the_total():
+    """I = emission + ka⊙global_ambient + Σ I_light: at the centre the light's
+    part is the one worked out above."""
+    scene = PLANE.with_(material=replace(MATERIAL, emission=(0.05, 0.0, 0.1)),
+                        lighting=Lighting(global_ambient=(0.5, 0.5, 0.5)))
+    probe = probe_pixel(scene, load_mesh("builtin:plane", normalize=False), 101, 101, 50, 50)
+    att = 1.0 / (1.0 + 0.1 * 3.0 + 0.01 * 9.0)
+    light = np.array([0.02, 0.04, 0.06]) + att * (np.array([0.5, 0.6, 0.7]) + 0.8)
+    assert np.allclose(probe.unclamped, light + [0.05, 0.0, 0.1] + np.array([0.05, 0.1, 0.15]))
+
+
+def test_arrows_are_n_v_and_each_lights_l_and_its_reflection():
+    """R = 2(N·L)N − L, worked out here from the probe's own N and L."""
+    probe = probe_pixel(PLANE, load_mesh("builtin:plane", normalize=False), 101, 101, 70, 40)
+    arrows = {a.label: a for a in probe_arrows(probe)}
+    assert set(arrows) == {"N", "V", "L", "R"}
+    N, L = np.array([0.0, 0.0, 1.0]), -probe.position / np.linalg.norm(probe.position)
+    assert np.allclose(arrows["N"].direction, N) and np.allclose(arrows["L"].direction, L)
+    assert np.allclose(arrows["V"].direction, L)  # the light sits at the eye
+    assert np.allclose(arrows["R"].direction, 2.0 * (N @ L) * N - L)
+    assert all(np.array_equal(a.origin, probe.position) for a in arrows.values())

@@ -13,7 +13,7 @@ from app.render.overlay import LightOverlay
 from app.render.probe_overlay import ProbeOverlay
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
-from app.render.uniforms import set_uniforms
+from app.render.uniforms import as_float32, set_uniforms
 from app.render.wipe import Wipe
 from app.scene.model import Light, MeshSpec, Scene
 
@@ -122,3 +122,10 @@ def test_both_overlays_draw_with_the_cone_switch_dropped(gl_context, drawing):
     finally:
         light_overlay.release()
         probe_overlay.release()
+
+
+def test_values_beyond_float32_upload_as_its_largest_finite_value():
+    """A float64 too large for float32 is clamped, not cast to ±inf (inf · 0 is NaN on the GPU)."""
+    uploaded = np.frombuffer(as_float32([1e300, -1e300, 3.5]), dtype=np.float32)
+    largest = np.finfo(np.float32).max
+    assert uploaded.tolist() == [largest, -largest, 3.5]

@@ -199,3 +199,17 @@ def test_an_edited_mesh_file_reloads_and_a_broken_edit_keeps_the_mesh(gl_context
 
 def covered(image) -> int:
     return int(np.any(image != image[0, 0], axis=-1).sum())
+
+
+def test_no_culling_where_a_wide_near_plane_reaches_sideways_into_the_mesh():
+    """Beside the cube (half side 0.5774), looking past it along −z, with a 90°
+    fov, a 4:1 view and near = 0.5: the near plane's corners sit 0.5 · 4 = 2 to
+    the side, so one is inside the cube though the eye is 1.5 from it."""
+    scene = SPHERE.with_(mesh=MeshSpec("builtin:cube"),
+                         camera=Camera(eye=(2.0774, 0.0, 0.0), target=(2.0774, 0.0, -1.0), fov_y_deg=90.0,
+                                       near=0.5))
+    mesh = prepared(scene)
+    assert cull_mode(scene, mesh, FrameMatrices.of(scene, mesh, 400, 100)) is None
+    # From twice as far to the side no near-plane corner can reach it.
+    far_side = scene.with_(camera=Camera(eye=(6.0, 0.0, 0.0), target=(6.0, 0.0, -1.0), fov_y_deg=90.0, near=0.5))
+    assert cull_mode(far_side, mesh, FrameMatrices.of(far_side, mesh, 400, 100)) == "back"
