@@ -21,7 +21,7 @@ from app.analysis.reference import SPHERE_REFERENCE_LEVEL, reference_scene
 from app.render.error_map import ErrorMap
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
-from app.scene.model import Light, Material, MeshSpec, Scene
+from app.scene.model import Light, Material, MeshSpec, Scene, Transform
 
 SIZE = (96, 72)
 SHINY = Material((0.05, 0.05, 0.05), (0.5, 0.4, 0.3), (1.0, 1.0, 1.0), 80.0, None)
@@ -211,3 +211,11 @@ def test_a_mesh_too_large_for_a_finer_surface_is_its_own_reference(gl_context, m
     finally:
         em.release()
         renderer.release()
+
+
+def test_only_pixels_covered_in_both_pictures_count(error_map):
+    """A sphere against one half its size: only the smaller one's pixels are in both."""
+    stats = error_map.update_pair(SPHERE, SPHERE.with_(transform=Transform(scale=(0.5, 0.5, 0.5))), SIZE)
+    in_big, in_small = error_map.current.covered(), error_map.reference.covered()
+    assert 0 < in_small.sum() < in_big.sum()
+    assert stats.covered == (in_big & in_small).sum() == in_small.sum()

@@ -3,11 +3,15 @@ share (so a pixel comparison cannot see a fault in them), against values
 worked out by hand from the spec's formulas."""
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
+from app.mesh.load import load_mesh
 from app.model.lighting import cos_cutoff, final_colour, lights_in_eye_space, shade, to_8bit, valid_normals
 from app.model.output import written_levels_at
+from app.model.raycast import render_reference
 from app.model.sphere import render_sphere_truth
 from app.scene.model import Camera, Light, Material, MeshSpec, Scene
 
@@ -70,3 +74,16 @@ def test_the_exact_sphere_seen_from_inside_is_lit_by_a_light_at_the_eye_when_two
     assert np.allclose(colour, [0.05 + 0.3 + 0.25, 0.1 + 0.2 + 0.25, 0.0 + 0.1 + 0.5])
     colour, _ = render_sphere_truth(scene.with_(two_sided=False), 16, 12)
     assert np.allclose(colour, [0.05, 0.1, 0.0])
+
+
+def test_the_reference_sees_nothing_beyond_the_far_plane():
+    """The unit sphere 3.2 from the eye has its nearest point at depth 2.2: a
+    far plane at 2.0 leaves every pixel empty, one at 2.5 keeps only the cap
+    nearer than 2.5, whose rim is at radius sqrt(1 - 0.7²) ≈ 0.714."""
+    scene = Scene(mesh=MeshSpec("builtin:icosphere:3"), camera=Camera(eye=(0.0, 0.0, 3.2), far=2.0))
+    mesh = load_mesh(scene.mesh.source, scene.mesh.normalize, scene.mesh.crease_angle_deg)
+    assert (render_reference(scene, mesh, 32, 24).triangle == -1).all()
+    cap = render_reference(scene.with_(camera=replace(scene.camera, far=2.5)), mesh, 32, 24)
+    seen = cap.position[cap.triangle >= 0]
+    assert len(seen) > 10 and seen[:, 2].min() >= -2.5
+    assert np.hypot(seen[:, 0], seen[:, 1]).max() < 0.72

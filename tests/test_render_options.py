@@ -115,6 +115,13 @@ def test_option_matches_reference(pool, option, shading, kind):
     assert_matches_reference(pool, scene, W, H, min_pixels=80)
 
 
+def test_lecture_interpolation_with_several_lights_matches_reference(pool):
+    """Each light's per-vertex L and att·spot go to its own varying."""
+    scene = SPHERE.with_(shading="phong", lights=(POINT, SPOT, DIRECTIONAL),
+                         lighting=Lighting(mistakes=("lecture_interpolation",)))
+    assert_matches_reference(pool, scene, W, H, min_pixels=80)
+
+
 @pytest.mark.parametrize("option", [o for o in OPTIONS if o not in ("srgb",)])
 def test_option_changes_the_picture(pool, option):
     """Each option and mistake does something visible in its mode (the checks

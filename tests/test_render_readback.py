@@ -37,6 +37,7 @@ def clear_top_half_red(ctx, framebuffer) -> None:
 @pytest.mark.parametrize("make, read", [
     (lambda ctx: OffscreenTarget(ctx, W, H), lambda t: t.read()),
     (lambda ctx: OffscreenTarget(ctx, W, H, dtype="f4"), lambda t: t.read() * 255),
+    (lambda ctx: OffscreenTarget(ctx, W, H, samples=4), lambda t: t.read()),  # resolved, then read
     (lambda ctx: TextureTarget(ctx, W, H), lambda t: t.read_colour()),
     (lambda ctx: BenchTarget(ctx, W, H), lambda t: t.read_colour()),
 ])
