@@ -221,6 +221,19 @@ def test_zero_and_unnormalised_normals_in_a_file(pool, tmp_path):
 
 
 @pytest.mark.parametrize("shading", ["gouraud", "phong"])
+def test_a_point_without_a_normal_is_clamped_too(pool, tmp_path, shading):
+    """Zero normals everywhere: only the ambient ka·La = 1 · 3 is left, and the
+    final colour clamps it to 1 (the float target would show 3)."""
+    v = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], float)
+    flat_out = write_obj(tmp_path / "none.obj", v, [[0, 1, 2], [0, 2, 3]], np.zeros((4, 3)))
+    scene = PLANE.with_(mesh=MeshSpec(flat_out), shading=shading, material=replace(GREY, ambient=(1.0, 1.0, 1.0)),
+                        lights=(replace(POINT, ambient=(3.0, 3.0, 3.0)),))
+    image = finite_render(pool, scene)
+    lit = covered(image)
+    assert lit.sum() > 400 and np.all(image[lit] == 1.0)
+
+
+@pytest.mark.parametrize("shading", ["gouraud", "phong"])
 def test_thin_sheet_whose_normal_passes_through_zero(pool, tmp_path, shading):
     """A double-sided strip with normals +z on the left edge and −z on the right:
     the interpolated normal passes through zero along the middle. Left lit, right
