@@ -120,5 +120,5 @@ class Scene:
 
     def _repr_png_(self) -> bytes:
         """How Jupyter shows a Scene: a small picture of it, rendered headless."""
-        from app.preview import preview_png  # rendering sits above this plain-data module
-        return preview_png(self)
+        from app import notebook  # rendering sits above this plain-data module: app/__init__.py fills the slot
+        return notebook.scene_png(self)
