@@ -15,6 +15,8 @@ from app.render.programs import shader_source
 from app.render.variant import Variant, option_defines
 from app.scene.light_types import LIGHT_KINDS, has_active_cone, has_soft_edge, kind_of, type_has_cone
 from app.scene.model import LIGHT_TYPES, Light, Scene
+from app.ui.code.formula import not_formula_six
+from app.ui.world.geometry import EDGE_COLOUR, light_lines
 
 
 def test_every_type_has_a_kind_with_what_the_spec_gives_it():
@@ -50,7 +52,9 @@ CASES = [
 
 @pytest.mark.parametrize("light, cone, soft", CASES)
 def test_soft_edge_is_one_rule_everywhere(light, cone, soft):
-    """The predicate, the SOFT_EDGE define, cos γ and the drawn rim all agree."""
+    """The predicate, the SOFT_EDGE define, cos γ, the drawn rims and the code
+    view's note on formula (6) all agree: a spot with cutoff 180° and edge 10°
+    has no cone to soften (the note once called it "a soft spot edge")."""
     assert has_active_cone(light) == cone
     assert has_soft_edge(light) == soft
     scene = Scene(lights=(light,))
@@ -61,6 +65,9 @@ def test_soft_edge_is_one_rule_everywhere(light, cone, soft):
     assert ("cone" in shapes) == cone
     assert ("rim" in shapes) == soft
     assert ("arrow" in shapes) == (not kind_of(light).has_position)
+    assert ("a soft spot edge" in (not_formula_six(scene) or "")) == soft
+    world = light_lines(light, (0.0, 0.0, 0.0), 0.1, (1.0, 1.0, 1.0))  # the world view's gizmo lines
+    assert bool(np.all(world.colours == EDGE_COLOUR, axis=1).any()) == soft
 
 
 def test_cos_inner_of_a_soft_spot_is_the_inner_angle():

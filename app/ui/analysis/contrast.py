@@ -16,8 +16,9 @@ from __future__ import annotations
 from dataclasses import replace
 
 from app.scene.lighting import active_mistakes, switch_to_lecture, switch_to_opengl1
-from app.scene.mistakes_text import MISTAKE_TITLES, ignored_text
-from app.scene.model import LECTURE, NO_CONE_DEG, OPENGL1, Scene
+from app.scene.light_types import has_soft_edge
+from app.scene.mistakes import MISTAKE_TITLES, ignored_text
+from app.scene.model import LECTURE, OPENGL1, Scene
 from app.ui.state.analysis import CONTRASTS, MISTAKE, OPTION, SHADING
 
 CONTRAST_LABELS = {SHADING: "Shading modes", MISTAKE: "Correct | this mistake", OPTION: "Lecture | this option"}
@@ -34,7 +35,7 @@ def _lighting(scene: Scene, **changes) -> Scene:
 
 
 def _soft_edges(scene: Scene) -> bool:
-    return any(l.type == "spot" and l.cutoff_deg != NO_CONE_DEG and l.edge_deg > 0 for l in scene.lights)
+    return any(has_soft_edge(l) for l in scene.lights)
 
 
 def _lighting_values(scene: Scene) -> dict:

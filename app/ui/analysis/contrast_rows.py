@@ -2,7 +2,7 @@
 by side (app.ui.analysis.contrast), and the words over the view for it."""
 from __future__ import annotations
 
-from app.scene.mistakes_text import MISTAKE_TITLES
+from app.scene.mistakes import MISTAKE_TITLES
 from app.ui.analysis.contrast import CONTRAST_LABELS, MISTAKE, OPTION, OPTION_LABELS, note_of, pair_of
 from app.ui.state.analysis import AnalysisState
 from app.ui.state.shading import SHADING_LABELS

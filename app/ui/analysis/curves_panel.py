@@ -10,6 +10,8 @@ from app.model.curves import (attenuation_curve, attenuation_range, lobe_curve, 
                                  spot_curve)
 from app.model.lighting import lights_in_eye_space
 from app.model.transforms import view_matrix
+from app.scene.light_types import kind_of
+from app.scene.model import NO_CONE_DEG
 from app.ui.state.ui_state import UiState
 
 Y_HEADROOM = 1.05
@@ -35,7 +37,7 @@ def light_to_target(state: UiState, index: int) -> float:
 
 def attenuation_plot(state: UiState, ui, index: int, marks) -> None:
     light = state.scene.lights[index]
-    if light.type == "directional":
+    if not kind_of(light).has_position:
         ui.text("Attenuation: 1 (a directional light has no distance).", dim=True)
         return
     mark = marks.attenuation if marks else None
@@ -48,15 +50,16 @@ def attenuation_plot(state: UiState, ui, index: int, marks) -> None:
 
 def spot_plot(state: UiState, ui, index: int, marks) -> None:
     light = state.scene.lights[index]
-    cone = "no cone" if light.cutoff_deg == 180.0 else f"δ = {light.cutoff_deg:g}°"
-    mark = marks.spot if marks and light.type == "spot" else None
-    soft = light.edge_deg > 0.0 and light.cutoff_deg != 180.0
+    cone = "no cone" if light.cutoff_deg == NO_CONE_DEG else f"δ = {light.cutoff_deg:g}°"
+    mark = marks.spot if marks and kind_of(light).has_cone else None
+    # The curve is drawn for the light's cone values whatever its type (see the note below).
+    soft = light.edge_deg > 0.0 and light.cutoff_deg != NO_CONE_DEG
     title = f"spot: {'edge · ' if soft else ''}cos(θ)^{light.exponent:g}, {cone}"
     if soft:
         title += f", soft over {light.edge_deg:g}°"
     curve = spot_curve(light.cutoff_deg, light.exponent, edge_deg=light.edge_deg)
     ui.plot(f"{title}##spot", curve, "θ (degrees)", "spot factor", mark, Y_HEADROOM)
-    if light.type != "spot":
+    if not kind_of(light).has_cone:
         ui.text("(Spot lights only: this light's spot factor is 1.)", dim=True)
 
 

@@ -7,8 +7,9 @@ import numpy as np
 
 from app.model.output import written_levels_at
 from app.model.probe import LightProbe, Probe
+from app.scene.light_types import has_soft_edge
 from app.scene.lighting import active_mistakes
-from app.scene.model import NO_CONE_DEG, Light, Scene
+from app.scene.model import Light, Scene
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets, number_text
 
@@ -29,10 +30,6 @@ def value_text(value) -> str:
     if array.ndim == 0:
         return number_text(float(array))
     return "(" + ", ".join(number_text(float(v)) for v in array) + ")"
-
-
-def has_soft_edge(light: Light) -> bool:
-    return light.type == "spot" and light.cutoff_deg != NO_CONE_DEG and light.edge_deg > 0.0
 
 
 def light_rows(ui: Widgets, index: int, scene_light: Light | None, light: LightProbe, specular: str) -> None:

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.model.probe import Probe
+from app.scene.light_types import has_soft_edge
 from app.scene.model import Scene
 
 DIGITS = 3
@@ -67,7 +68,7 @@ def not_formula_six(scene: Scene) -> str | None:
         reasons.append("an emission")
     if lighting.mistakes:
         reasons.append("mistakes " + ", ".join(lighting.mistakes))
-    if any(light.type == "spot" and light.edge_deg > 0.0 for light in scene.lights):
+    if any(has_soft_edge(light) for light in scene.lights):
         reasons.append("a soft spot edge")
     return "; ".join(reasons) or None
 

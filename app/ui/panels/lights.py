@@ -6,6 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from app.scene.light_types import LIGHT_KINDS, kind_of
 from app.scene.model import LIGHT_SPACES, LIGHT_TYPES, MAX_LIGHTS, NO_CONE_DEG, Light, Scene
 from app.ui.panels.colour import colour_row
 from app.ui.state.ui_state import UiState
@@ -59,18 +60,19 @@ def placement(light: Light, scene: Scene, ui: Widgets, key: str) -> Light:
     kind = ui.combo(f"Type##{key}", LIGHT_TYPES, light.type)
     labels = [SPACE_LABELS[s] for s in LIGHT_SPACES]
     space = LIGHT_SPACES[labels.index(ui.combo(f"Space##{key}", labels, SPACE_LABELS[light.space]))]
-    turned_spot = kind == "spot" and light.type != "spot"
+    new, old = LIGHT_KINDS[kind], kind_of(light)
+    turned_spot = new.has_cone and not old.has_cone
     light = replace(light, type=kind, space=space)
     if turned_spot:  # a new spot points at the target, not along whatever direction it had
         light = replace(light, direction=aimed_at_target(light, scene))
-    if kind != "directional":
+    if new.has_position:
         light = replace(light, position=ui.drag3(f"Position##{key}", light.position, 0.02))
-    if kind != "point":
+    if new.has_direction:
         direction = ui.drag3(f"Direction##{key}", light.direction, 0.01)
         ui.tooltip("The way the light travels (need not be unit length)")
         if any(c != 0.0 for c in direction):  # a zero direction means nothing
             light = replace(light, direction=direction)
-        if kind == "spot" and ui.button(f"Aim at target##{key}"):
+        if new.has_cone and ui.button(f"Aim at target##{key}"):
             light = replace(light, direction=aimed_at_target(light, scene))
     ui.text("Ctrl or Shift + drag in the view moves this light around the target.", dim=True)
     return light
@@ -86,13 +88,13 @@ def colours(state: UiState, light: Light, ui: Widgets, key: str) -> tuple[UiStat
 
 def falloff(light: Light, ui: Widgets, key: str) -> Light:
     """Attenuation 1/(a + b·d + c·d²) and, for a spot, the cone δ and exponent."""
-    if light.type != "directional":
+    if kind_of(light).has_position:  # attenuated with distance
         terms = [ui.drag(f"{name}##{key}", value, 0.005, 0.0, 1000.0, "%.4f")
                  for name, value in zip(("Constant a", "Linear b", "Quadratic c"), light.attenuation)]
         terms = tuple(max(0.0, float(t)) for t in terms)
         if any(terms):  # all zero would be an infinitely bright light
             light = replace(light, attenuation=terms)
-    if light.type == "spot":
+    if kind_of(light).has_cone:
         light = replace(light, cutoff_deg=cone(light, ui, key))
         exponent = ui.slider(f"Spot exponent##{key}", light.exponent, 0.0, MAX_SPOT_EXPONENT, "%.1f")
         ui.tooltip("cos(θ)^e falloff inside the cone; ctrl+click to type values above 128")

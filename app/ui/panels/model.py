@@ -7,7 +7,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from app.scene.lighting import switch_to_lecture, switch_to_opengl1
-from app.scene.mistakes_text import MISTAKE_TITLES, MISTAKE_WRONGS, ignored_text
+from app.scene.mistakes import MISTAKE_TITLES, MISTAKE_WRONGS, ignored_text
 from app.scene.model import LECTURE, MISTAKE_MODES, MISTAKES, OPENGL1, Lighting, Scene
 from app.ui.panels.colour import colour_row
 from app.ui.state.highlight import offer_for, still_open

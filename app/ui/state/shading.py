@@ -1,14 +1,9 @@
-"""The shading modes as the window shows them: one table for the Shading
-panel, the View menu, keys 1-3, the compare panes and the labels over them.
-The modes themselves (and their order) are app.scene.model.SHADING_MODES."""
+"""The shading modes' labels and hints as the window's Shading panel, View
+menu, keys 1-3, compare panes and the labels over them use them, by mode
+name: views of the one table, app.scene.shading_modes."""
 from __future__ import annotations
 
-from app.scene.model import SHADING_MODES
+from app.scene.shading_modes import SHADING_MODE_TABLE
 
-SHADING_LABELS = {"flat": "Flat", "gouraud": "Gouraud", "phong": "Phong"}
-SHADING_HINTS = {
-    "flat": "once per triangle, at its centroid, with the face normal",
-    "gouraud": "once per vertex, colours interpolated",
-    "phong": "once per pixel, normals interpolated",
-}
-assert tuple(SHADING_LABELS) == SHADING_MODES == tuple(SHADING_HINTS), "a shading mode without its label"
+SHADING_LABELS = {mode.name: mode.label for mode in SHADING_MODE_TABLE}
+SHADING_HINTS = {mode.name: mode.hint for mode in SHADING_MODE_TABLE}

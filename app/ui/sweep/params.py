@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from app.scene.errors import SceneError
+from app.scene.light_types import kind_of
 from app.scene.model import LIGHT_TYPES, MISTAKES, SHADING_MODES, SPECULAR_MODELS, Scene
 from app.sweep.plan import Vary, parse_vary
 
@@ -73,7 +74,7 @@ def make_vary(p: Parameter, values: str, base: Scene, light: int) -> Vary:
     SceneError with one line when a value does not fit the scene."""
     if p.mistake is not None:
         return _mistake_vary(p, base)
-    if p.key.endswith(".edge_deg") and 0 <= light < len(base.lights) and base.lights[light].type != "spot":
+    if p.key.endswith(".edge_deg") and 0 <= light < len(base.lights) and not kind_of(base.lights[light]).has_cone:
         raise SceneError("Sweep", p.key_for(light),
                          f"only a spot light has a soft edge (light {light + 1} is {base.lights[light].type})")
     return parse_vary(f"{p.key_for(light)}={values}", base)

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from app.scene.light_types import kind_of
 from app.scene.model import Camera, Scene
 from app.ui.world.geometry import world_scene
 from app.ui.state.world import WorldState
@@ -24,7 +25,7 @@ def framed_sphere(scene: Scene) -> tuple[np.ndarray, float]:
     target = np.asarray(camera.target, dtype=np.float64)
     reach = 0.5 * float(np.linalg.norm(np.subtract(camera.eye, camera.target)))
     points = [np.asarray(camera.eye, dtype=np.float64), target - reach, target + reach]
-    points += [np.asarray(l.position, dtype=np.float64) for l in world_scene(scene).lights if l.type != "directional"]
+    points += [np.asarray(l.position, dtype=np.float64) for l in world_scene(scene).lights if kind_of(l).has_position]
     points = np.array(points)
     centre = (points.min(axis=0) + points.max(axis=0)) / 2.0
     return centre, max(1e-6, float(np.linalg.norm(points - centre, axis=1).max()))

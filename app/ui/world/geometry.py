@@ -17,7 +17,8 @@ from app.model.probe import Probe
 from app.model.probe_arrows import COLOURS, probe_arrows
 from app.model.transforms import view_matrix
 from app.render.overlay import EDGE_COLOUR, OTHER_COLOUR, SELECTED_COLOUR
-from app.scene.model import NO_CONE_DEG, Camera, Light, Scene
+from app.scene.light_types import has_active_cone, has_soft_edge, kind_of
+from app.scene.model import Camera, Light, Scene
 
 RIM_SEGMENTS, SPOKES = 48, 8
 FRUSTUM_COLOUR = (0.55, 0.8, 1.0)
@@ -134,7 +135,7 @@ def _arrow(start, direction, length: float, head: float) -> list:
 
 def light_lines(light: Light, target, unit: float, colour) -> Lines:
     """One world-space light: see the module's docstring."""
-    if light.type == "directional":
+    if not kind_of(light).has_position:
         a, u, v = axis_frame(light.direction)
         segments = []
         for offset in (np.zeros(3), 2 * unit * u, -2 * unit * u, 2 * unit * v, -2 * unit * v):
@@ -143,16 +144,16 @@ def light_lines(light: Light, target, unit: float, colour) -> Lines:
         return Lines.of(segments, colour)
     position = np.asarray(light.position, dtype=np.float64)
     segments = _marker(position, unit)
-    if light.type != "spot":
+    if not kind_of(light).has_direction:
         return Lines.of(segments, colour)
     reach = max(float(np.linalg.norm(np.asarray(target) - position)), 4 * unit)
     segments += _arrow(position, light.direction, reach, unit)
-    if light.cutoff_deg == NO_CONE_DEG:
+    if not has_active_cone(light):
         return Lines.of(segments, colour)
     rim = cone_rim(position, light.direction, light.cutoff_deg, reach)
     segments += _ring_segments(rim) + [(position, rim[i]) for i in range(0, RIM_SEGMENTS, RIM_SEGMENTS // SPOKES)]
     parts = [Lines.of(segments, colour)]
-    if light.edge_deg > 0.0:
+    if has_soft_edge(light):
         inner = cone_rim(position, light.direction, light.cutoff_deg - light.edge_deg, reach)
         parts.append(Lines.of(_ring_segments(inner), EDGE_COLOUR))
     return Lines.join(parts)

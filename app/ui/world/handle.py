@@ -10,6 +10,7 @@ from dataclasses import replace
 import numpy as np
 
 from app.model.transforms import view_matrix
+from app.scene.light_types import kind_of
 from app.scene.model import Light, Scene
 from app.ui.world.geometry import axis_frame, scene_unit, world_light
 from app.ui.state.world import MOVE
@@ -24,7 +25,7 @@ def handle_matrix(scene: Scene, index: int) -> np.ndarray:
     a, u, v = axis_frame(light.direction)
     matrix = np.identity(4)
     matrix[:3, 0], matrix[:3, 1], matrix[:3, 2] = v, u, -a  # right-handed: v × u = -a
-    if light.type == "directional":
+    if not kind_of(light).has_position:  # only a direction: the handle sits by the target
         matrix[:3, 3] = np.asarray(scene.camera.target) - a * DIRECTIONAL_HANDLE * scene_unit(scene)
     else:
         matrix[:3, 3] = light.position
@@ -32,7 +33,7 @@ def handle_matrix(scene: Scene, index: int) -> np.ndarray:
 
 
 def moves_position(light: Light, operation: str) -> bool:
-    return operation == MOVE and light.type != "directional"
+    return operation == MOVE and kind_of(light).has_position
 
 
 def light_from_handle(scene: Scene, index: int, matrix: np.ndarray, operation: str) -> Light:
