@@ -42,7 +42,7 @@ MUTATIONS = [
  ("lighting.surface_terms R without factor 2", "app/model/lighting.py", "R = 2.0 * N * n_dot_l[:, None] - L", "R = N * n_dot_l[:, None] - L", REF),
  ("lighting.surface_terms H = L - V", "app/model/lighting.py", "H = unit_or(L + V, N)", "H = unit_or(L - V, N)", OPT + " " + FF),
  ("lighting.surface_terms specular not cut at N.L<=0", "app/model/lighting.py", "else n_dot_l > 0.0", "else has_normal", REF),
- ("lighting.surface_terms ambient attenuated ignored", "app/model/lighting.py", "total = att_spot[:, None] * (ambient + diffuse + specular)", "total = ambient + att_spot[:, None] * (diffuse + specular)", OPT + " " + FF),
+ ("lighting.surface_terms ambient attenuated ignored", "app/model/lighting.py", '"ambient": att_spot[:, None] * ambient if lighting.ambient_attenuated else ambient', '"ambient": ambient', OPT + " " + FF),
  ("lighting.surface_terms diffuse not clamped", "app/model/lighting.py", "np.maximum(n_dot_l, 0.0)[:, None]", "n_dot_l[:, None]", REF),
  ("lighting.constant_terms global ambient dropped", "app/model/lighting.py", "return np.add(material.emission, np.multiply(material.ambient, lighting.global_ambient))", "return np.asarray(material.emission, dtype=np.float64)", OPT + " " + FF),
  ("lighting.view_vectors V = +P", "app/model/lighting.py", "return unit_or(-P, N)", "return unit_or(P, N)", REF),
@@ -137,7 +137,7 @@ MUTATIONS = [
  ("phong.glsl smoothstep linear", "app/shaders/phong.glsl", "edge = t * t * (3.0 - 2.0 * t);", "edge = t;", OPT),
  ("phong.glsl V = +P", "app/shaders/phong.glsl", "-P / p_length : N;", "P / p_length : N;", REF),
  ("phong.glsl no renormalise", "app/shaders/phong.glsl", "    vec3 N = n / n_length;\n", "    vec3 N = n;\n", REF),
- ("phong.glsl ambient clamp lost", "app/shaders/phong.glsl", "return clamp(u_ambient, 0.0, 1.0);", "return u_ambient;", "tests/test_render_hard_cases.py " + OPT),
+ ("phong.glsl ambient clamp lost", "app/shaders/phong.glsl", "|| isinf(n_length)) return clamp(u_ambient, 0.0, 1.0);", "|| isinf(n_length)) return u_ambient;", "tests/test_render_hard_cases.py " + OPT),
 ]
 
 
