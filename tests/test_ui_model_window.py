@@ -51,14 +51,17 @@ def assert_view_is_render(config, tmp: Path, name: str) -> np.ndarray:
     expected = render_command(sized(config.state.scene, width, height), tmp, name)
     assert shown.shape == expected.shape
     difference = np.abs(shown.astype(int) - expected).max(axis=2)
-    if config.state.scene.shading == "flat":
-        # A pixel centre on an edge between two flat triangles may go to either
-        # (the rasteriser decides, and the window's view sits at an offset):
-        # there only, a few pixels may take the neighbouring triangle's colour.
-        edge = colour_range_3x3(expected.astype(np.float64) / 255.0) > 3.0 / 255.0
-        assert not (difference > 2)[~edge].any(), f"{name}: the window differs from render inside a face"
-        assert (difference > 2).sum() <= 8, f"{name}: {(difference > 2).sum()} edge pixels differ"
-        difference = np.where(edge, 0, difference)
+    # A pixel centre on an edge between two flat triangles may go to either
+    # (the rasteriser decides, and the window's view sits at an offset); and
+    # where a front and a back face meet on the silhouette (the teapot is
+    # open, drawn two-sided) their fragments can tie in depth by the shared
+    # edge, won by the triangle drawn first: the window draws in vertex-cache
+    # order from its second frame, `render` its one frame in the file's order
+    # (app/render/draw_order.py). There only, a few pixels may differ.
+    edge = colour_range_3x3(expected.astype(np.float64) / 255.0) > 3.0 / 255.0
+    assert not (difference > 2)[~edge].any(), f"{name}: the window differs from render inside a face"
+    assert (difference > 2).sum() <= 8, f"{name}: {(difference > 2).sum()} edge pixels differ"
+    difference = np.where(edge, 0, difference)
     assert difference.max() <= 2, f"{name}: the window differs from render by {difference.max()}/255"
     return expected
 
@@ -98,7 +101,7 @@ def test_blinn_opengl1_and_a_mistake_show_what_render_gives(tmp):
         before = config.state.scene
         click(config, "OpenGL 1.x")
         expected, note = switch_to_opengl1(before)
-        assert config.state.scene == expected and config.state.status.text == note
+        assert config.state.scene == expected and config.state.status.text.startswith(note.removesuffix("."))
         assert config.state.scene.lights[0].ambient == (0.0, 0.0, 0.0)
         assert_view_is_render(config, tmp, "opengl1")
 
@@ -146,6 +149,7 @@ def test_blinn_opengl1_and_a_mistake_show_what_render_gives(tmp):
 def test_compare_view_correct_against_a_mistake(tmp):
     from app.scene.model import Camera, Light, Lighting, Transform
     from app.ui.analysis.contrast import MISTAKE, mistake_pair
+    from app.ui.analysis.draw import pane_scene
     from app.ui.state.analysis import COMPARE, ERROR
     from app.ui.view.panes import view_panes
     from app.ui.view.screenshot import sized
@@ -171,7 +175,8 @@ def test_compare_view_correct_against_a_mistake(tmp):
             x, y, w, h = pane.viewport
             top = window.shape[0] - y - h
             shown = window[top:top + h, x:x + w].astype(int)
-            expected = render_command(sized(side, w, h), tmp, f"side{pane.side}")
+            framed = pane_scene(side, pane, tuple(config.layout.viewport()[2:]))  # framed for the pane's aspect
+            expected = render_command(sized(framed, w, h), tmp, f"side{pane.side}")
             assert np.abs(shown - expected).max() <= 2, f"side {pane.side} differs from the render command"
             pictures.append(shown)
         assert np.abs(pictures[0] - pictures[1]).max() > 20, "model_view_normals should move the light"

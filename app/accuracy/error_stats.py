@@ -1,12 +1,14 @@
 """How far a shading mode's picture is from the per-fragment reference, in
-8-bit levels: the per-pixel error (largest channel difference), RMSE and max
-over the pixels the mesh covers in both pictures (the heat map's colours:
+8-bit levels: the per-pixel error (largest channel difference), RMSE, max and
+99th percentile over the pixels the mesh covers in both pictures (the heat map's colours:
 app.accuracy.heat_map)."""
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
+
+AUTO_PERCENTILE = 99.0  # the heat map's "auto" scale (app.accuracy.heat_map)
 
 
 @dataclass(frozen=True)
@@ -16,6 +18,7 @@ class ErrorStats:
     max_level: int
     covered: int       # pixels counted
     pixels: int        # pixels in the picture
+    p99_level: int = 0  # AUTO_PERCENTILE of the per-pixel error (largest channel), nearest rank
 
 
 def error_levels(current: np.ndarray, reference: np.ndarray) -> np.ndarray:
@@ -30,4 +33,12 @@ def error_stats(current: np.ndarray, reference: np.ndarray, covered: np.ndarray)
     if diff.size == 0:
         return ErrorStats(0.0, 0, 0, int(covered.size))
     rmse = float(np.sqrt(np.mean(diff.astype(np.float64) ** 2)))
-    return ErrorStats(rmse, int(diff.max()), int(covered.sum()), int(covered.size))
+    return ErrorStats(rmse, int(diff.max()), int(covered.sum()), int(covered.size), percentile_level(diff.max(axis=1)))
+
+
+def percentile_level(levels: np.ndarray, percent: float = AUTO_PERCENTILE) -> int:
+    """The nearest-rank percentile of whole levels: the smallest level that
+    at least `percent`% of them do not exceed."""
+    ranked = np.sort(np.asarray(levels).ravel())
+    rank = max(1, int(np.ceil(percent / 100.0 * ranked.size)))
+    return int(ranked[rank - 1])
