@@ -2,8 +2,9 @@
 each one's name, the shading modes it acts in, a short title, one sentence
 saying what it gets wrong, and why it has nothing to act on elsewhere. The
 window's checklist and docs/lighting-model.md (whose "What it gets wrong:"
-lines are these sentences; tests/test_ui_model_panel.py keeps the two the
-same) read it; app.scene.model takes MISTAKE_MODES and MISTAKES from here."""
+lines are these sentences; tests/ui/panels/test_ui_model_panel.py keeps the
+two the same) read it; app.scene.model takes MISTAKE_MODES and MISTAKES from
+here."""
 from __future__ import annotations
 
 from dataclasses import dataclass

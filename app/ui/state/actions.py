@@ -16,6 +16,7 @@ from app.scene.io import list_presets, save_preset, save_scene
 from app.scene.materials import load_preset_file
 from app.scene.errors import SceneError
 from app.scene.model import Material, MeshSpec
+from app.startup_files import read_startup_file
 from app.ui.files.opened import USER_ERRORS, open_file
 from app.ui.state import features
 from app.ui.files.paths import next_screenshot_path, user_presets_dir
@@ -55,19 +56,37 @@ def preset_choices() -> tuple[tuple[str, str], ...]:
 def preset_materials(presets: tuple[tuple[str, str], ...]) -> tuple[tuple[str, Material], ...]:
     """What each listed preset holds. A file that does not read is left out:
     picking it says why."""
-    held = []
+    return _read_presets(presets)[0]
+
+
+def _read_presets(presets):
+    """(what each preset that reads holds, messages): a user's preset that does
+    not read is set aside through app.startup_files, as every file read at
+    start is; a built-in one never is."""
+    held, messages, own = [], [], Path(user_presets_dir()).resolve()
     for name, path in presets:
-        try:
-            held.append((name, load_preset_file(Path(path))))
-        except SceneError:
+        if Path(path).resolve().parent != own:
+            try:
+                held.append((name, load_preset_file(Path(path))))
+            except SceneError:
+                continue
             continue
-    return tuple(held)
+        material, message = read_startup_file(Path(path), f"preset {name!r}", load_preset_file)
+        if material is not None:
+            held.append((name, material))
+        if message:
+            messages.append(message)
+    return tuple(held), messages
 
 
 def with_presets(state: UiState) -> UiState:
-    """`state` listing the presets as they are on disk now, with what they hold."""
-    presets = preset_choices()
-    return state.with_(presets=presets, preset_materials=preset_materials(presets))
+    """`state` listing the presets as they are on disk now, with what they hold;
+    a user's preset that does not read is set aside and said."""
+    materials, messages = _read_presets(preset_choices())
+    if messages:
+        materials, _ = _read_presets(preset_choices())  # the list without the files set aside
+        state = state.report("; ".join(messages), error=True)
+    return state.with_(presets=preset_choices(), preset_materials=materials)
 
 
 def with_suffix(path: str, suffix: str) -> str:
@@ -145,6 +164,7 @@ def open_any(state: UiState, request: Request, host: Host) -> UiState:
 
     def finish(state: UiState, info: MeshInfo) -> UiState:  # the whole scene, once its mesh is ready
         return state.with_(scene=opened.scene, saved_scene=opened.scene, mesh=info, selected_light=0,
+                           session_mesh=None,  # a scene the user opened: its mesh is the session's now
                            settings=add_recent(state.settings, opened.path),
                            scene_path=opened.path if is_scene_file else None,
                            scene_path_confirmed=False).report(f"Opened {opened.path}")
@@ -241,6 +261,7 @@ HANDLERS = {
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
     CANCEL_LOAD: cancel_load, QUIT: quit_window, EXPORT_GLSL: export_glsl_to,
 }  # and each feature's (app.ui.state.features): camera framing, the lab's files, the sweep's sheet
+features.reserve_base_kinds(*HANDLERS)  # a feature's handler for one of these would never run
 
 
 def run_requests(state: UiState, host: Host) -> UiState:

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from app.scene.model import Material, Scene
+from app.scene.model import Material, MeshSpec, Scene
 from app.ui.state import features
 from app.ui.state.analysis import AnalysisState
 from app.ui.state.sweep import SweepState
@@ -154,6 +154,7 @@ class UiState:
     stats: FrameStats = field(default_factory=FrameStats)
     show_help: bool = False
     loading: LoadProgress | None = None  # a mesh being loaded; scene.mesh is still the shown one
+    session_mesh: MeshSpec | None = None  # the session's mesh while the teapot stands in (app.ui.state.session_mesh)
     messages: tuple[Status, ...] = ()  # every message shown, oldest first (the Messages window)
     show_messages: bool = False
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
