@@ -453,7 +453,7 @@ def test_light_drags_write_typed_decimals(tmp):
 
     from app.model.transforms import projection_matrix, view_matrix
     from app.ui.state.ui_state import SAVE_SCENE
-    from test_ui_world import screen_point
+    from world_support import screen_point
     config = open_explorer()
     user = user_of(config)
     try:
