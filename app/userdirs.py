@@ -52,6 +52,11 @@ def settings_path() -> Path:
     return config_dir() / "settings.json"
 
 
+def layout_path() -> Path:
+    """Where the tool windows dock and float: Dear ImGui's ini, kept for the next start."""
+    return config_dir() / "layout.ini"
+
+
 def lab_text_path() -> Path:
     """The shader lab's text when it differs from the exact function, kept for the next start."""
     return config_dir() / "shader-lab.glsl"

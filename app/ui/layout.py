@@ -2,7 +2,10 @@
 docked on the left (as wide as the user dragged its right edge, within limits
 that keep the 3D view usable), the status line at the bottom, and the 3D view
 in the rectangle left over (the Renderer's viewport), so panels never cover
-the picture. Floating windows are kept inside `float_area`."""
+the picture. The rectangle right of the column is ImGui's dock space
+(`dock_rect`, app.ui.docking): the tool windows dock beside or below the
+view there, and the view is its central node (`view`, once the frame's dock
+space is laid out). Floating windows are kept inside `float_area`."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -24,6 +27,7 @@ class Layout:
     status_height: float
     scale: tuple[float, float] = (1.0, 1.0)
     side_width: float = SIDE_WIDTH  # as the user wants it; `column_width` is what fits
+    view: tuple[float, float, float, float] | None = None  # the dock space's central node; None: all of it
 
     @property
     def column_width(self) -> float:
@@ -54,11 +58,20 @@ class Layout:
         return 0.0, self.height - self.status_height, self.width, self.status_height
 
     @property
-    def view_rect(self) -> tuple[float, float, float, float]:
-        """(x, y, w, h) of the 3D view, window units, y down; at least 1x1."""
+    def dock_rect(self) -> tuple[float, float, float, float]:
+        """(x, y, w, h) of the dock space: what the column and the bars leave; at least 1x1."""
         side = self.column_width
         height = max(1.0, self.height - self.menu_height - self.status_height)
         return side, self.menu_height, max(1.0, self.width - side), height
+
+    @property
+    def view_rect(self) -> tuple[float, float, float, float]:
+        """(x, y, w, h) of the 3D view, window units, y down; at least 1x1:
+        the dock space's central node (the whole dock space until it is known)."""
+        if self.view is None:
+            return self.dock_rect
+        x, y, w, h = self.view
+        return x, y, max(1.0, w), max(1.0, h)
 
     @property
     def buffer_size(self) -> tuple[int, int]:

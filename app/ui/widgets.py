@@ -17,6 +17,8 @@ from typing import Protocol, TypeVar
 
 from imgui_bundle import imgui
 
+from app.ui import docking
+
 ERROR_COLOUR = (1.0, 0.45, 0.4, 1.0)
 DIM_COLOUR = (0.65, 0.65, 0.65, 1.0)
 KEY_COLUMN = 170.0  # where Help's descriptions start
@@ -404,8 +406,12 @@ class ImguiWidgets:
     def begin_float(self, title, rect):
         """A movable, resizable, closable window docked at `rect` (x, y, w, h):
         it follows `rect` as the layout changes until the user moves or
-        resizes it, then floats, kept inside `area`; (visible, still open)."""
+        resizes it, then floats, kept inside `area`; (visible, still open).
+        A feature's dockable window (Feature.dock) docks at its place
+        instead (app.ui.docking); floated, it is first shown at `rect`."""
         rect = self._fitted(rect)
+        if docking.dock_next(title):
+            return self._begin_dockable(title, rect)
         placed = self._docked.get(title, ())
         if placed == ():
             imgui.set_next_window_pos(rect[:2], imgui.Cond_.always)
@@ -422,6 +428,14 @@ class ImguiWidgets:
             placed = rect
         shown = self._keep_inside()
         self._docked[title] = None if placed is None else shown
+        return visible, bool(still_open)
+
+    def _begin_dockable(self, title, rect) -> tuple[bool, bool]:
+        imgui.set_next_window_pos(rect[:2], imgui.Cond_.first_use_ever)
+        imgui.set_next_window_size(rect[2:], imgui.Cond_.first_use_ever)
+        visible, still_open = imgui.begin(title, True)
+        if not docking.is_docked():  # floated by the user: kept inside the area as any floating window
+            self._keep_inside()
         return visible, bool(still_open)
 
     def _fitted(self, rect) -> tuple[float, float, float, float]:

@@ -7,7 +7,7 @@ import time
 from pathlib import Path
 
 from app.userdirs import (APP_FOLDER, config_dir, default_screenshots_dir, lab_text_path,  # noqa: F401
-                          session_path, settings_path, user_presets_dir)
+                          layout_path, session_path, settings_path, user_presets_dir)
 
 
 def ensure_parent(path: Path) -> None:

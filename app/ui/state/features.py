@@ -34,8 +34,12 @@ class Feature:
     menu: MenuItems | None = None         # its items in the View menu
     menu_separator: bool = False          # a line in the View menu before its items
     window: Window | None = None          # drawn each frame after the status line, before the popups
+    # Where each of its windows docks at first (window title -> "right" or
+    # "bottom" of the 3D view: app.ui.docking.PLACES); the user moves them after.
+    dock: Mapping[str, str] = field(default_factory=dict)
 
 
+DOCK_PLACES = ("right", "bottom")   # beside the 3D view (full height) or below it
 _registered: list[Feature] = []
 
 
@@ -48,6 +52,9 @@ def register(*features: Feature) -> None:
         clashes = sorted(taken & {*feature.handlers, *feature.commands})
         if clashes:  # checked before anything changes: one kind, one feature
             raise ValueError(f"feature {feature.name!r}: {', '.join(clashes)} already belong to another feature")
+        odd = sorted(f"{title}: {place!r}" for title, place in feature.dock.items() if place not in DOCK_PLACES)
+        if odd:
+            raise ValueError(f"feature {feature.name!r}: no dock place {', '.join(odd)} (one of {DOCK_PLACES})")
         names = [known.name for known in _registered]
         if feature.name in names:
             _registered[names.index(feature.name)] = feature
@@ -62,6 +69,11 @@ def registered() -> tuple[Feature, ...]:
 def handlers() -> dict[str, Handler]:
     """Every feature's Request handlers, by kind."""
     return {kind: handler for feature in _registered for kind, handler in feature.handlers.items()}
+
+
+def dock_places() -> dict[str, str]:
+    """Every feature's dockable windows: title -> the place it docks at first."""
+    return {title: place for feature in _registered for title, place in feature.dock.items()}
 
 
 def initial_state(name: str) -> Any:

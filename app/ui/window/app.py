@@ -20,10 +20,12 @@ from app.ui.world.controller import WorldController
 from app.ui.window import features  # noqa: F401  (registers every feature before the first frame)
 from app.ui.window.compose import bar_heights, draw_ui
 from app.ui.window.frame_clock import FrameClock
+from app.ui.files.layout_ini import set_aside_message
 from app.ui.files.opened import USER_ERRORS
 from app.ui.window.host import WindowHost
 from app.ui.window.imgui_window import ImguiWindow
 from app.ui.view.input import MouseDrag, scroll
+from app.ui.docking import dock_area
 from app.ui.layout import Layout
 from app.ui.plots import ImguiAnalysisWidgets, PlotContext
 from app.ui.files.session import Autosaver
@@ -71,6 +73,8 @@ class Startup:
     session: Autosaver
     settings: Autosaver
     lab: Autosaver   # the shader lab's text (app.ui.lab.kept)
+    layout: Autosaver | None = None   # ImGui's ini: the tool windows' places (app.ui.files.layout_ini)
+    layout_text: str | None = None    # as read at start; None: the default layout
 
 
 class ExplorerWindow(moderngl_window.WindowConfig):
@@ -85,7 +89,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        self.gui = ImguiWindow(self.wnd)
+        self.gui = self._imgui_window()
         self.still = StillPanels()  # frames of a camera drag that leave ImGui out
         self.frame_clock = FrameClock()  # fed by app.ui.window.main.run_frames, around render and swap
         self.plot_context = PlotContext()
@@ -108,7 +112,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.pointer = (0.0, 0.0)
         self.redraw = PartialRedraw()  # which boxes a frame without ImGui writes (software GL)
         self._pending_press = None  # (button, ctrl, shift) of a press the gizmo may take, decided next frame
-        self.persistence = Persistence(self.startup.session, self.startup.settings, self.startup.lab)
+        self.persistence = Persistence(self.startup.session, self.startup.settings, self.startup.lab,
+                                       self.startup.layout)
         self.layout = self._layout(self.startup.state.settings.side_width)
         self.state = self._with_mesh(self.startup.state)
         self.last_activity = time.perf_counter()
@@ -117,6 +122,16 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         native = getattr(self.wnd, "_window", None)  # pyglet's: its close button asks first
         if native is not None:
             native.push_handlers(on_close=self._close_requested)
+
+    def _imgui_window(self) -> ImguiWindow:
+        """The ImGui bridge, starting from the saved layout; one ImGui will
+        not take is set aside (app.ui.files.layout_ini) and the default built."""
+        gui = ImguiWindow(self.wnd, ini_text=self.startup.layout_text)
+        if gui.ini_problem is not None and self.startup.layout is not None:
+            problem = set_aside_message(self.startup.layout.path, gui.ini_problem)
+            self.startup.state = self.startup.state.report(problem, True)
+            self.startup.layout.saved = None
+        return gui
 
     def _close_requested(self) -> bool:
         """The window's close button: quit as File > Quit does (asking first if needed)."""
@@ -164,7 +179,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             return
         self.still.building()
         self.gui.new_frame(frame_time)
-        self.layout = self._layout(self.state.settings.side_width)
+        self.layout = dock_area(self._layout(self.state.settings.side_width))  # the view: the central node
         self.widgets.area, self.widgets.view_rect = self.layout.float_area, self.layout.view_rect
         self.widgets.hide_tooltips = self.host.pending_capture is not None  # not in a whole-window shot
         before = self.state = self.host.poll_loading(self.state)
@@ -296,7 +311,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def _persist(self, now: float | None = None) -> None:
         """Autosave the scene, the settings and the lab's text when changed
         (every few seconds; now=None: at once)."""
-        self.state = self.persistence.save(self.state, now)
+        self.state = self.persistence.save(self.state, now, self.gui.layout_text(now=now is None))
 
     def shutdown(self) -> None:
         """Save the session and settings (with the window's size and place), release GL objects."""

@@ -28,7 +28,8 @@ from app.ui.widgets import Widgets
 SIDE_PANELS = (shading_panel, material_panel, light_panel, model_panel, mesh_panel, view_panel, capture_panel)
 LABEL_WIDTH = 110.0
 _FIXED = (imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_resize | imgui.WindowFlags_.no_collapse
-          | imgui.WindowFlags_.no_saved_settings | imgui.WindowFlags_.no_bring_to_front_on_focus)
+          | imgui.WindowFlags_.no_saved_settings | imgui.WindowFlags_.no_bring_to_front_on_focus
+          | imgui.WindowFlags_.no_docking)
 
 
 def bar_heights() -> tuple[float, float]:

@@ -5,15 +5,17 @@ A new feature adds its one Feature(...) here."""
 from __future__ import annotations
 
 from app.ui.analysis.commands import analysis_menu_items, run_analysis_command
-from app.ui.analysis.window import analysis_windows
+from app.ui.analysis.window import TITLE as ANALYSIS, analysis_windows
 from app.ui.code.commands import code_menu_items
+from app.ui.code.window import TITLE as CODE_VIEW
+from app.ui.lab.window import TITLE as SHADER_LAB
 from app.ui.lab.files import LAB_HANDLERS
 from app.ui.state.features import Feature, register
 from app.ui.state.sweep import SAVE_SHEET
 from app.ui.state.ui_state import FRAME_MESH, RESET_CAMERA
-from app.ui.sweep.panel import sweep_menu_item
+from app.ui.sweep.panel import TITLE as SWEEP, sweep_menu_item
 from app.ui.view.camera import recamera
-from app.ui.world.panel import world_menu_item
+from app.ui.world.panel import TITLE as WORLD_VIEW, world_menu_item
 
 
 def _hand_to_sweep_window(state, request, host):
@@ -24,10 +26,10 @@ def _hand_to_sweep_window(state, request, host):
 FEATURES = (
     Feature("view", handlers={RESET_CAMERA: recamera, FRAME_MESH: recamera}),
     Feature("analysis", commands={"view_mode": run_analysis_command, "probe_tool": run_analysis_command},
-            menu=analysis_menu_items, menu_separator=True, window=analysis_windows),
-    Feature("world", menu=world_menu_item, menu_separator=True),
-    Feature("sweep", handlers={SAVE_SHEET: _hand_to_sweep_window}, menu=sweep_menu_item),
-    Feature("code", menu=code_menu_items),      # the Code view and Shader lab items
-    Feature("lab", handlers=LAB_HANDLERS),
+            menu=analysis_menu_items, menu_separator=True, window=analysis_windows, dock={ANALYSIS: "right"}),
+    Feature("world", menu=world_menu_item, menu_separator=True, dock={WORLD_VIEW: "bottom"}),
+    Feature("sweep", handlers={SAVE_SHEET: _hand_to_sweep_window}, menu=sweep_menu_item, dock={SWEEP: "bottom"}),
+    Feature("code", menu=code_menu_items, dock={CODE_VIEW: "right"}),      # the Code view and Shader lab items
+    Feature("lab", handlers=LAB_HANDLERS, dock={SHADER_LAB: "right"}),
 )
 register(*FEATURES)

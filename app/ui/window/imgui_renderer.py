@@ -99,6 +99,24 @@ def drawn_box(draw_list, cmd, draw_data, fb_height: int):
     return points_box(points.min(axis=0), points.max(axis=0), draw_data, fb_height)
 
 
+def triangles_touch(draw_list, cmd, draw_data, fb_height: int, box) -> bool:
+    """Whether a triangle of the command can cover a pixel of `box` (GL):
+    each triangle's own box, not the command's, so that the dock space's
+    splitters around the 3D view (one command) do not count as over it."""
+    if cmd.elem_count == 0:
+        return False
+    vertices, indices = list_arrays(draw_list)
+    points = vertices["pos"][indices[cmd.idx_offset:cmd.idx_offset + cmd.elem_count]].reshape(-1, 3, 2)
+    offset, scale = draw_data.display_pos, draw_data.framebuffer_scale
+    low = np.floor((points.min(axis=1) - (offset.x, offset.y)) * (scale.x, scale.y))
+    high = np.ceil((points.max(axis=1) - (offset.x, offset.y)) * (scale.x, scale.y))
+    x, y, w, h = box   # GL: y up from the bottom; the points' y is down from the top
+    top, bottom = fb_height - (y + h), fb_height - y
+    hit = (low[:, 0] < x + w) & (high[:, 0] > x) & (low[:, 1] < bottom) & (high[:, 1] > top) \
+        & (high[:, 0] > low[:, 0]) & (high[:, 1] > low[:, 1])
+    return bool(hit.any())
+
+
 def _native_bytes(address: int, size: int) -> ctypes.Array:
     """View ``size`` bytes of ImGui-owned memory without copying."""
     return (ctypes.c_byte * size).from_address(address)
@@ -228,7 +246,7 @@ class ImguiRenderer:
             for cmd in draw_list.cmd_buffer:
                 scissor = intersect(self._scissor_box(cmd.clip_rect, draw_data, fb_height), box)
                 # A window's first command is clipped to the whole display: its triangles tell.
-                if scissor is not None and intersect(drawn_box(draw_list, cmd, draw_data, fb_height), scissor):
+                if scissor is not None and triangles_touch(draw_list, cmd, draw_data, fb_height, scissor):
                     return True
         return False
 

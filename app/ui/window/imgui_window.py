@@ -104,9 +104,20 @@ def window_at(x: float, y: float) -> bool:
         if not window.active or window.hidden or window.flags & imgui.WindowFlags_.no_mouse_inputs:
             continue  # not drawn last frame, or see-through (tooltips, the 3D view's gizmo layer)
         pad = regular if window.flags & fixed_size else grip
-        if window.outer_rect_clipped.contains_with_pad(imgui.ImVec2(x, y), imgui.ImVec2(*pad)):
+        if window.outer_rect_clipped.contains_with_pad(imgui.ImVec2(x, y), imgui.ImVec2(*pad)) \
+                and not _in_hole(window, x, y):
             return True
     return False
+
+
+def _in_hole(window, x: float, y: float) -> bool:
+    """(x, y) is in the window's hit test hole: the dock space's host lets
+    the pointer through to the 3D view over its central node."""
+    size, offset = window.hit_test_hole_size, window.hit_test_hole_offset
+    if size.x <= 0 or size.y <= 0:
+        return False
+    left, top = window.pos.x + offset.x, window.pos.y + offset.y
+    return left <= x < left + size.x and top <= y < top + size.y
 
 
 def modifier_codes(keys) -> dict[str, set]:
@@ -121,17 +132,27 @@ def modifier_codes(keys) -> dict[str, set]:
 class ImguiWindow:
     """An ImGui context fed by one moderngl-window window and drawn into it."""
 
-    def __init__(self, wnd: moderngl_window.BaseWindow, ini_filename: str | None = None):
-        """Create the ImGui context and renderer for ``wnd``.
+    def __init__(self, wnd: moderngl_window.BaseWindow, ini_filename: str | None = None,
+                 ini_text: str | None = None):
+        """Create the ImGui context and renderer for ``wnd``, docking on.
 
         ``ini_filename`` None (the default) keeps ImGui from writing imgui.ini
-        into the working directory.
+        into the working directory; ``ini_text`` is a saved ImGui layout
+        (the docked windows' places: app.ui.files.layout_ini) to start from.
         """
         self.wnd = wnd
         self.context = imgui.create_context()
         imgui.set_current_context(self.context)
         self.io = imgui.get_io()
         self.io.set_ini_filename(ini_filename)
+        self.io.config_flags |= imgui.ConfigFlags_.docking_enable
+        self.ini_problem = None   # why ini_text was refused (then ImGui starts without it)
+        if ini_text:
+            try:
+                imgui.load_ini_settings_from_memory(ini_text)
+            except Exception as exc:  # noqa: BLE001  (an ImGui assert comes as RuntimeError or others)
+                internal.clear_ini_settings()
+                self.ini_problem = exc
         self.renderer = ImguiRenderer(wnd.ctx)
         # With a layer (ui_layer.UiLayer, the panels cached as a picture) the
         # owner sets, each frame, the 3D view's GL box and whether the
@@ -215,6 +236,14 @@ class ImguiWindow:
             self.layer.present(imgui.get_draw_data(), self.wnd.fbo, self.view_viewport, self.screen_kept)
         else:
             self.renderer.render(imgui.get_draw_data(), self.wnd.fbo)
+
+    def layout_text(self, now: bool = False) -> str | None:
+        """ImGui's layout as ini text when it asks to be saved (or `now`), else None."""
+        imgui.set_current_context(self.context)
+        if not (now or self.io.want_save_ini_settings):
+            return None
+        self.io.want_save_ini_settings = False
+        return imgui.save_ini_settings_to_memory()
 
     def release(self) -> None:
         """Release GL objects and the ImGui context."""

@@ -19,7 +19,8 @@ from app.scene.model import Scene
 from app.ui.lab.kept import kept_text, read_kept, restored, write_kept
 from app.ui.state.lab import LabState
 from app.ui.state.actions import with_presets
-from app.ui.files.paths import lab_text_path, session_path, settings_path
+from app.ui.files.layout_ini import read_layout, write_layout
+from app.ui.files.paths import lab_text_path, layout_path, session_path, settings_path
 from app.ui.files.session import Autosaver, load_session
 from app.ui.files.settings import load_settings, save_settings
 from app.ui.state.keys import key_of
@@ -86,9 +87,13 @@ def open_window(state: UiState, saved: Scene | None, size=None, visible: bool = 
     from app.ui.window.app import Startup
 
     settings = state.settings
+    layout_text, problem = read_layout(layout_path())
+    if problem:
+        state = state.report(problem, True)
     startup = Startup(state, Autosaver(session_path(), saved=saved),
                       Autosaver(settings_path(), write=save_settings, saved=settings),
-                      Autosaver(lab_text_path(), write=write_kept, saved=kept_text(state.lab)))
+                      Autosaver(lab_text_path(), write=write_kept, saved=kept_text(state.lab)),
+                      Autosaver(layout_path(), write=write_layout, saved=layout_text), layout_text)
     cls = window_class(startup)
     cls.window_size, cls.visible = tuple(size or settings.window_size or DEFAULT_SIZE), visible
     release_headless_current()  # a window's GLX context cannot become current over an EGL one

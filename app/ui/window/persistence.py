@@ -1,6 +1,7 @@
-"""What the window keeps between runs: the scene (the session), the settings
-and the shader lab's text, each autosaved every few seconds when changed and
-at once on closing, with the window's size and place."""
+"""What the window keeps between runs: the scene (the session), the settings,
+the shader lab's text and the tool windows' layout (ImGui's ini), each
+autosaved every few seconds when changed and at once on closing, with the
+window's size and place."""
 from __future__ import annotations
 
 from dataclasses import replace
@@ -11,12 +12,15 @@ from app.ui.state.ui_state import UiState
 
 
 class Persistence:
-    def __init__(self, session: Autosaver, settings: Autosaver, lab: Autosaver):
-        self.session, self.settings, self.lab = session, settings, lab
+    def __init__(self, session: Autosaver, settings: Autosaver, lab: Autosaver, layout: Autosaver | None = None):
+        self.session, self.settings, self.lab, self.layout = session, settings, lab, layout
 
-    def save(self, state: UiState, now: float | None = None) -> UiState:
-        """Save what changed (now=None: at once); a failure is a red status line."""
+    def save(self, state: UiState, now: float | None = None, layout_text: str | None = None) -> UiState:
+        """Save what changed (now=None: at once); a failure is a red status
+        line. `layout_text`: ImGui's ini, when it asked to be saved."""
         kept = ((self.session, state.scene), (self.settings, state.settings), (self.lab, kept_text(state.lab)))
+        if self.layout is not None and layout_text is not None:
+            kept += ((self.layout, layout_text),)
         for saver, value in kept:
             error = saver.maybe_save(value, now) if now is not None else saver.flush(value)
             if error:

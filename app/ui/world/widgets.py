@@ -10,6 +10,7 @@ import numpy as np
 from imgui_bundle import imgui, imguizmo
 
 from app.render.uniforms import column_major
+from app.ui import docking
 from app.ui.plots import AnalysisWidgets, ImguiAnalysisWidgets
 from app.ui.state.world import MOVE
 
@@ -54,14 +55,17 @@ class ImguiWorldWidgets(ImguiAnalysisWidgets):
     def begin_world(self, title, rect):
         """A movable, resizable, closable window, kept inside `area` as every
         floating window (its close button stays on screen); not movable by a
-        drag on its picture."""
+        drag on its picture. Docked at its place first (Feature.dock)."""
         x, y, w, h = rect
+        dockable = docking.dock_next(title)
         imgui.set_next_window_pos((x, y), imgui.Cond_.first_use_ever)
         imgui.set_next_window_size((w, h), imgui.Cond_.first_use_ever)
-        self._limit_size()
+        if not dockable:
+            self._limit_size()
         flags = imgui.WindowFlags_.no_move if self._over_picture else 0
         visible, still_open = imgui.begin(title, True, flags | imgui.WindowFlags_.no_scrollbar)
-        self._keep_inside()
+        if not (dockable and docking.is_docked()):
+            self._keep_inside()
         return visible, bool(still_open)
 
     def picture_size(self):
