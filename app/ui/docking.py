@@ -8,6 +8,7 @@ window never covers the picture; an empty place is hidden and the view
 grows into it. imgui only."""
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 from imgui_bundle import imgui
@@ -17,6 +18,7 @@ from app.ui.layout import Layout
 from app.ui.state import features
 
 HOST = "##dock_area"
+_rebuild = False   # the dock space had no central node: build the default layout
 _DIRECTIONS = {"right": imgui.Dir.right, "bottom": imgui.Dir.down}
 # The share of the dock space a place takes when first made: the right one
 # of the whole width, the bottom one of the view's height left of it.
@@ -29,7 +31,7 @@ _HOST_FLAGS = (imgui.WindowFlags_.no_title_bar | imgui.WindowFlags_.no_collapse 
 
 
 def dock_space_id() -> int:
-    return imgui.get_id("lighting-explorer-dock")
+    return internal.im_hash_str("lighting-explorer-dock")   # fixed: the same in every frame and in the ini
 
 
 def _node(node_id: int):
@@ -57,6 +59,7 @@ def build_default(dock_id: int, size) -> None:
     nodes = {"right": right, "bottom": bottom}
     for title, place in features.dock_places().items():
         internal.dock_builder_dock_window(title, nodes[place])
+        _settled[title] = nodes[place]
     internal.dock_builder_finish(dock_id)
 
 
@@ -65,9 +68,10 @@ def dock_area(layout: Layout) -> Layout:
     when no saved layout has one); `layout` with its view the central node."""
     x, y, w, h = layout.dock_rect
     dock_id = dock_space_id()
-    central = _central(dock_id)
-    if central is None or not central.is_central_node():
+    global _rebuild
+    if _node(dock_id) is None or _rebuild:
         build_default(dock_id, (w, h))
+        _rebuild = False
     imgui.set_next_window_pos((x, y))
     imgui.set_next_window_size((w, h))
     imgui.push_style_var(imgui.StyleVar_.window_padding, (0.0, 0.0))
@@ -81,29 +85,56 @@ def dock_area(layout: Layout) -> Layout:
     imgui.dock_space(dock_id, (0.0, 0.0), DOCK_FLAGS)
     imgui.pop_style_color()
     imgui.end()
-    central = _central(dock_id)
-    if central is None:
+    central = _central(dock_id)   # known once DockSpace has laid the tree out, not straight after a load
+    if central is None or not central.is_central_node():
+        _rebuild = True   # a saved layout without a view: the default one from the next frame
         return layout
     return replace(layout, view=(central.pos.x, central.pos.y, central.size.x, central.size.y))
 
 
+# The windows ImGui has settings for without a window yet (those this
+# session has not opened), title -> their dock node: from the layout loaded
+# at start (remember_layout) or the default one. Kept here because
+# imgui-bundle's FindWindowSettingsByID and FindWindowByName hand Python an
+# object that frees ImGui's memory when collected: never called.
+_settled: dict[str, int] = {}
+_SECTION = re.compile(r"^\[Window\]\[(.*)\]\s*$")
+_DOCK_ID = re.compile(r"^DockId=0x([0-9A-Fa-f]+)")
+
+
+def remember_layout(ini_text: str | None) -> None:
+    """Note the windows a layout loaded at start names and where they were
+    docked (None: a start without one)."""
+    _settled.clear()
+    title = None
+    for line in (ini_text or "").splitlines():
+        found = _SECTION.match(line)
+        if found:
+            title = found.group(1)
+            _settled[title] = 0
+        elif line.startswith("["):
+            title = None
+        elif title is not None and _DOCK_ID.match(line):
+            _settled[title] = int(_DOCK_ID.match(line).group(1), 16)
+
+
+def _window(title: str):
+    """ImGui's window called `title`, or None."""
+    for window in imgui.get_current_context().windows:
+        if window.name == title:
+            return window
+    return None
+
+
 def _dock_of(title: str) -> int:
     """The dock node `title` is docked in (or was, when closed), 0 for none."""
-    window = internal.find_window_by_name(title)
-    if window is not None:
-        return window.dock_id
-    settings = _settings(title)
-    return settings.dock_id if settings is not None else 0
-
-
-def _settings(title: str):
-    """The window's saved settings (ImGui names a window by the hash of its title)."""
-    return internal.find_window_settings_by_id(internal.im_hash_str(title))
+    window = _window(title)
+    return window.dock_id if window is not None else _settled.get(title, 0)
 
 
 def first_seen(title: str) -> bool:
     """ImGui knows nothing of the window `title` yet: neither this session nor the saved layout."""
-    return internal.find_window_by_name(title) is None and _settings(title) is None
+    return title not in _settled and _window(title) is None
 
 
 def place_node(place: str) -> int:

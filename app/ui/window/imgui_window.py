@@ -48,6 +48,7 @@ import moderngl_window
 from imgui_bundle import imgui
 from imgui_bundle.imgui import internal
 
+from app.ui.docking import remember_layout
 from app.ui.window.imgui_renderer import ImguiRenderer
 
 # moderngl-window key names (BaseKeys) -> ImGui keys; letters and digits are added below.
@@ -147,11 +148,14 @@ class ImguiWindow:
         self.io.set_ini_filename(ini_filename)
         self.io.config_flags |= imgui.ConfigFlags_.docking_enable
         self.ini_problem = None   # why ini_text was refused (then ImGui starts without it)
+        remember_layout(None)
         if ini_text:
             try:
                 imgui.load_ini_settings_from_memory(ini_text)
+                remember_layout(ini_text)
             except Exception as exc:  # noqa: BLE001  (an ImGui assert comes as RuntimeError or others)
                 internal.clear_ini_settings()
+                remember_layout(None)
                 self.ini_problem = exc
         self.renderer = ImguiRenderer(wnd.ctx)
         # With a layer (ui_layer.UiLayer, the panels cached as a picture) the
@@ -238,7 +242,10 @@ class ImguiWindow:
             self.renderer.render(imgui.get_draw_data(), self.wnd.fbo)
 
     def layout_text(self, now: bool = False) -> str | None:
-        """ImGui's layout as ini text when it asks to be saved (or `now`), else None."""
+        """ImGui's layout as ini text when it asks to be saved (or `now`), else
+        None; None once released (the window's on_close comes after shutdown)."""
+        if self.context is None:
+            return None
         imgui.set_current_context(self.context)
         if not (now or self.io.want_save_ini_settings):
             return None
@@ -252,6 +259,7 @@ class ImguiWindow:
             self.layer.release()
         self.renderer.release()
         imgui.destroy_context(self.context)
+        self.context = None
 
     # -- moderngl-window callbacks, same signatures as WindowConfig's --------
 
