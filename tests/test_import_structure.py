@@ -1,6 +1,6 @@
 """Imports go one way (docs/gui.md): scene → mesh → model → render → ui; no
 module of app/ imports itself back through others; app/ui's folders form no
-cycle; the base of app/ui (state, files, widgets, layout, plots) imports no feature
+cycle; the base of app/ui (state, files, widgets, layout, docking, plots) imports no feature
 and no feature imports the composition root (app/ui/window). The graph is read
 with ast from the files, imports inside functions included, those under
 `if TYPE_CHECKING:` left out (they never run). Each check is also fed a small
@@ -12,7 +12,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 LAYERS = ("scene", "mesh", "model", "render", "ui")        # lower to upper
-UI_BASE = ("state", "files", "widgets", "layout", "plots")  # under app.ui
+UI_BASE = ("state", "files", "widgets", "layout", "docking", "plots")  # under app.ui
 UI_FEATURES = ("analysis", "code", "lab", "sweep", "world", "view", "panels")
 UI_ROOT = "window"                                          # the composition root's folder
 

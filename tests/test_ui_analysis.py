@@ -157,7 +157,10 @@ def test_alt_click_probes_the_pixel_under_the_pointer(tmp):
     config = open_explorer(size=(1500, 960))                      # room for the numbers and the plots
     try:
         quiet(config)
-        frames(config, 2)
+        # The Analysis window, docked beside the view, opened first: the probe
+        # would open it, and the view, narrowed, would move the pixel.
+        config.state = config.state.with_(analysis=config.state.analysis.with_(show_window=True))
+        frames(config, 3)
         before = view_pixels(config)
         left, bottom, width, height = config.layout.viewport()
         top = before.shape[0] - bottom - height

@@ -18,7 +18,7 @@ import time
 import numpy as np
 
 from ui_support import (close_explorer, frames, left_click, open_explorer, screen_after_frame,  # noqa: F401
-                        window_test, xvfb_display)
+                        scroll_into_view, window_test, xvfb_display)
 
 
 class Mods:
@@ -111,7 +111,8 @@ def test_code_view_shows_the_frames_program_and_its_values_drag(tmp):
         # Drag α in the uniform table: the scene and the uploaded uniform follow.
         view.widgets.rects = {}
         frames(config, 2)
-        x0, y0, x1, y1 = view.widgets.rects["##u_shininess"]
+        # Docked under the view, the window may need the wheel to show the row.
+        x0, y0, x1, y1 = scroll_into_view(config, view.widgets.rects, "##u_shininess", "Code view")
         before = config.state.scene.material.shininess
         wnd, y = config.wnd, (y0 + y1) / 2
         wnd.mouse_position_event_func(x0 + 10, y, 0, 0)

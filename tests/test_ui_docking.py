@@ -21,7 +21,7 @@ from test_ui_window import render_command, view_region
 from ui_support import close_explorer, frames, need_xdotool, open_explorer, screen_after_frame, window_test, \
     xvfb_display  # noqa: F401
 
-TOOLS = {"Code view": "right", "Shader lab": "right", "Analysis": "right", "Sweep": "bottom", "World view": "bottom"}
+TOOLS = {"Code view": "bottom", "Shader lab": "bottom", "Analysis": "right", "Sweep": "bottom", "World view": "right"}
 SHOT = Path(__file__).resolve().parent.parent / "docs" / "shots" / "issue21-docking.png"
 
 
@@ -116,11 +116,13 @@ def test_tool_windows_dock_beside_the_view_and_the_layout_is_kept(tmp):
         shown = view_region(config, screen)
         _, _, width, height = config.layout.viewport()
         expected = render_command(sized(config.state.scene, width, height), tmp, "docked")
-        assert shown.shape == expected.shape
-        difference = np.abs(shown.astype(int) - expected).max()
-        assert difference <= 2, f"the docked view differs from the render by {difference}/255"
         SHOT.parent.mkdir(parents=True, exist_ok=True)
         Image.fromarray(screen).save(SHOT)
+        assert shown.shape == expected.shape
+        # A covering window would change thousands of pixels; llvmpipe's
+        # window and EGL contexts may differ at a single edge pixel.
+        differ = (np.abs(shown.astype(int) - expected).max(axis=2) > 2).sum()
+        assert differ <= 4, f"{differ} of the docked view's pixels differ from the render by more than 2/255"
 
         # The splitter between the view and the right place, dragged 120 px left.
         config.widgets.rects = {}

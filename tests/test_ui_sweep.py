@@ -21,6 +21,7 @@ from app.ui.state.sweep import CANCEL, SAVE_SHEET, START, SweepState
 from app.ui.layout import Layout
 from sweep_support import ScriptedSweepWidgets
 from ui_support import (TextureBook, close_explorer, frames, need_xdotool, open_explorer, screen_after_frame,  # noqa: F401
+                        scroll_into_view,
                         window_test, x_click, xvfb_display)
 
 LAYOUT = Layout(1280, 720, 20, 22)
@@ -210,10 +211,11 @@ def test_sweep_window_renders_adopts_and_saves_in_the_real_window(tmp):
         wait_for_sweep(config)
         Image.fromarray(screen_after_frame(config)).save(tmp / "sweep-window.png")
         plan = config.state.sweep.plan
-        x_click(config, config.sweeps.widgets.rects["##cell1,2"])   # α = 100, Phong
+        # The Sweep window docks under the view: the second row may need the wheel.
+        x_click(config, scroll_into_view(config, config.sweeps.widgets.rects, "##cell1,2", "Sweep"))  # α 100, Phong
         assert config.state.scene.material.shininess == 100 and config.state.scene.shading == "phong"
         assert config.state.scene == cells(plan)[5].scene.with_(image=config.state.scene.image)
-        x_click(config, config.sweeps.widgets.rects["Save sheet..."])
+        x_click(config, scroll_into_view(config, config.sweeps.widgets.rects, "Save sheet...", "Sweep"))
         dialog = config.state.dialog
         assert dialog is not None and dialog.purpose == SAVE_SHEET and dialog.name == "sweep.png"
         from dataclasses import replace

@@ -299,6 +299,35 @@ class ScriptedWidgets:
     def begin_list(self, label, rows): return True
     def end_list(self): pass
 
+def window_box(title: str) -> tuple[float, float, float, float]:
+    """(x, y, w, h) where ImGui drew the window `title` (window units), from
+    the context's list: imgui-bundle's find_window_by_name hands out an object
+    that frees ImGui's memory when collected."""
+    from imgui_bundle import imgui
+    found = [w for w in imgui.get_current_context().windows if w.name == title]
+    assert found, f"no ImGui window {title!r}"
+    return found[0].pos.x, found[0].pos.y, found[0].size.x, found[0].size.y
+
+
+def scroll_into_view(config, rects: dict, label: str, title: str, margin: float = 4.0) -> tuple:
+    """Turn the wheel over the window `title` (a docked tool window is often
+    smaller than its contents) until the widget `label`, as `rects` records
+    it, lies inside the window; its rect (x0, y0, x1, y1)."""
+    for _ in range(60):
+        x0, y0, x1, y1 = rects[label]
+        wx, wy, ww, wh = window_box(title)
+        top, bottom = wy + 2 * margin + 20, wy + wh - margin   # below the title bar or tabs
+        if y0 >= top and y1 <= bottom:
+            return x0, y0, x1, y1
+        # Over the widget, or the window's edge nearest it: the scrolling part that holds it.
+        x = min(max((x0 + x1) / 2, wx + margin), wx + ww - margin)
+        y = min(max((y0 + y1) / 2, top + margin), bottom - 4 * margin)   # inside the window's padding
+        config.wnd.mouse_position_event_func(x, y, 0, 0)
+        frames(config, 1)
+        config.wnd.mouse_scroll_event_func(0, 1 if y0 < top else -1)
+        frames(config, 2)
+    raise AssertionError(f"{label} never came into view in {title}: at {rects[label]}, the window at {window_box(title)}")
+
 
 if __name__ == "__main__":  # the child process of window_test: module, test name, tmp folder
     module_name, test_name, folder = sys.argv[1:4]

@@ -1,7 +1,7 @@
 """The dock space: Dear ImGui's docking over the layout's `dock_rect` (what
 the panel column and the bars leave), its central node the 3D view. Each
-feature names where its windows dock at first (Feature.dock: "right" of the
-view, full height, or "bottom", under it); the user can rearrange, float and
+feature names where its windows dock at first (Feature.dock: "bottom",
+under the view, the dock space's whole width, or "right" of the view); the user can rearrange, float and
 close them, and ImGui's ini (app.ui.files.layout_ini) keeps that for the next
 start. The central node is passthru and takes no docked window, so a docked
 window never covers the picture; an empty place is hidden and the view
@@ -20,9 +20,10 @@ from app.ui.state import features
 HOST = "##dock_area"
 _rebuild = False   # the dock space had no central node: build the default layout
 _DIRECTIONS = {"right": imgui.Dir.right, "bottom": imgui.Dir.down}
-# The share of the dock space a place takes when first made: the right one
-# of the whole width, the bottom one of the view's height left of it.
-SHARES = {"right": 0.4, "bottom": 0.35}
+# The share of the dock space a place takes when first made: the bottom one
+# of the whole height, under the view and the right place (code is wide), the
+# right one of the width above it.
+SHARES = {"right": 0.36, "bottom": 0.4}
 DOCK_FLAGS = imgui.DockNodeFlags_.passthru_central_node | imgui.DockNodeFlags_.no_docking_over_central_node
 _HOST_FLAGS = (imgui.WindowFlags_.no_title_bar | imgui.WindowFlags_.no_collapse | imgui.WindowFlags_.no_resize
                | imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_docking | imgui.WindowFlags_.no_saved_settings
@@ -49,13 +50,13 @@ def _split(node_id: int, place: str) -> tuple[int, int]:
 
 
 def build_default(dock_id: int, size) -> None:
-    """The first layout: a place on the right, full height, and one under
-    the view, with every feature's window docked at its own."""
+    """The first layout: a place along the bottom, full width, and one right
+    of the view above it, with every feature's window docked at its own."""
     internal.dock_builder_remove_node(dock_id)
     internal.dock_builder_add_node(dock_id, internal.DockNodeFlagsPrivate_.dock_space | DOCK_FLAGS)
     internal.dock_builder_set_node_size(dock_id, size)
-    right, central = _split(dock_id, "right")
-    bottom, _ = _split(central, "bottom")
+    bottom, top = _split(dock_id, "bottom")
+    right, _ = _split(top, "right")
     nodes = {"right": right, "bottom": bottom}
     for title, place in features.dock_places().items():
         internal.dock_builder_dock_window(title, nodes[place])

@@ -39,7 +39,7 @@ class Feature:
     dock: Mapping[str, str] = field(default_factory=dict)
 
 
-DOCK_PLACES = ("right", "bottom")   # beside the 3D view (full height) or below it
+DOCK_PLACES = ("right", "bottom")   # beside the 3D view, or below it (the dock space's width)
 _registered: list[Feature] = []
 
 

@@ -27,9 +27,9 @@ FEATURES = (
     Feature("view", handlers={RESET_CAMERA: recamera, FRAME_MESH: recamera}),
     Feature("analysis", commands={"view_mode": run_analysis_command, "probe_tool": run_analysis_command},
             menu=analysis_menu_items, menu_separator=True, window=analysis_windows, dock={ANALYSIS: "right"}),
-    Feature("world", menu=world_menu_item, menu_separator=True, dock={WORLD_VIEW: "bottom"}),
+    Feature("world", menu=world_menu_item, menu_separator=True, dock={WORLD_VIEW: "right"}),
     Feature("sweep", handlers={SAVE_SHEET: _hand_to_sweep_window}, menu=sweep_menu_item, dock={SWEEP: "bottom"}),
-    Feature("code", menu=code_menu_items, dock={CODE_VIEW: "right"}),      # the Code view and Shader lab items
-    Feature("lab", handlers=LAB_HANDLERS, dock={SHADER_LAB: "right"}),
+    Feature("code", menu=code_menu_items, dock={CODE_VIEW: "bottom"}),      # the Code view and Shader lab items
+    Feature("lab", handlers=LAB_HANDLERS, dock={SHADER_LAB: "bottom"}),
 )
 register(*FEATURES)
