@@ -102,12 +102,14 @@ def test_windows_stay_inside_and_the_column_is_resizable_and_remembered(tmp):
     try:
         config.state = config.state.with_(analysis=config.state.analysis.with_(show_window=True))
         frames(config, 3)
-        for size in ((800, 600), (1600, 1000), (1280, 720)):  # docked: it follows the view's right edge
+        for size in ((800, 600), (1600, 1000), (1280, 720)):  # docked: beside the view, at the window's right edge
             resize(config, size)
             x, y, w, h = window_rect("Analysis")
             vx, vy, vw, vh = config.layout.view_rect
-            assert inside((x, y, w, h), config.layout.view_rect), (size, (x, y, w, h))
-            assert abs((x + w) - (vx + vw)) < 12, f"at {size} the Analysis window left the view's right edge"
+            dx, dy, dw, dh = config.layout.dock_rect
+            assert inside((x, y, w, h), config.layout.dock_rect), (size, (x, y, w, h))
+            assert x >= vx + vw - 0.5, f"at {size} the docked Analysis window covers the view"
+            assert abs((x + w) - (dx + dw)) < 1, f"at {size} the Analysis window left the window's right edge"
 
         x, y, w, h = window_rect("Analysis")
         user.drag((x + 60, y + 8), (x - 300, y + 80))  # by its title bar: now it floats
@@ -599,6 +601,9 @@ def test_a_press_that_arrives_with_the_pointer_on_a_window_is_the_windows_not_th
         config.world.widgets.rects = {}
         frames(config, 3)
         wx, wy, _, _ = window_rect("World view")
+        # It docks beside the view: floated first by its tab, over the view, as a user would.
+        user.drag((wx + 60, wy + 8), (x + w / 2, y + h / 3))
+        wx, wy, _, _ = window_rect("World view")
         user.move(*away)
         drag_on_arrival(user, (wx + 60, wy + 8), (wx - 100, wy - 60))
         assert window_rect("World view")[:2] != (wx, wy), "the World view did not move: the test proves nothing"
@@ -665,6 +670,11 @@ def close_button(title: str) -> tuple[float, float]:
     return bar.max.x - imgui.get_style().frame_padding.x - imgui.get_font_size() / 2, (bar.min.y + bar.max.y) / 2
 
 
+def is_docked(title: str) -> bool:
+    from imgui_bundle import imgui
+    return imgui.internal.find_window_by_name(title).dock_id != 0
+
+
 def drawn(title: str) -> bool:
     from imgui_bundle import imgui
     found = imgui.internal.find_window_by_name(title)
@@ -690,8 +700,11 @@ def test_every_floating_window_dragged_past_the_edges_stays_inside_and_closable(
             config.state = opened(closed)
             frames(config, 3)
             x, y, _, _ = window_rect(title)
-            user.drag((x + 60, y + 8), (x + 60 + 900, y + 8 + 700))  # by its title, down and right, far
-            assert window_rect(title)[:2] != (x, y), f"{title} did not move: the test proves nothing"
+            docked = is_docked(title)
+            user.drag((x + 60, y + 8), (x + 60 + 900, y + 8 + 700))  # by its title or tab, down and right, far
+            # A docked one (in the bottom right corner it may stay where it was) floats now.
+            assert window_rect(title)[:2] != (x, y) or (docked and not is_docked(title)), \
+                f"{title} did not move: the test proves nothing"
             assert inside(window_rect(title), config.layout.float_area), \
                 f"{title} left the area between the menu bar and the status line: {window_rect(title)}"
             user.move(*close_button(title))

@@ -166,6 +166,12 @@ def dock_next(title: str) -> bool:
     return True
 
 
+def floating(title: str) -> bool:
+    """The dockable window `title` floated last frame (the user dragged it out)."""
+    window = _window(title)
+    return window is not None and window.dock_id == 0
+
+
 def is_docked() -> bool:
     """The current window is docked (in the dock space or a floating node)."""
     return imgui.is_window_docked()

@@ -433,6 +433,8 @@ class ImguiWidgets:
     def _begin_dockable(self, title, rect) -> tuple[bool, bool]:
         imgui.set_next_window_pos(rect[:2], imgui.Cond_.first_use_ever)
         imgui.set_next_window_size(rect[2:], imgui.Cond_.first_use_ever)
+        if docking.floating(title):  # a docked one takes its node's size
+            self._limit_size()
         visible, still_open = imgui.begin(title, True)
         if not docking.is_docked():  # floated by the user: kept inside the area as any floating window
             self._keep_inside()

@@ -60,7 +60,7 @@ class ImguiWorldWidgets(ImguiAnalysisWidgets):
         dockable = docking.dock_next(title)
         imgui.set_next_window_pos((x, y), imgui.Cond_.first_use_ever)
         imgui.set_next_window_size((w, h), imgui.Cond_.first_use_ever)
-        if not dockable:
+        if not dockable or docking.floating(title):  # a docked one takes its node's size
             self._limit_size()
         flags = imgui.WindowFlags_.no_move if self._over_picture else 0
         visible, still_open = imgui.begin(title, True, flags | imgui.WindowFlags_.no_scrollbar)
