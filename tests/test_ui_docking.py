@@ -11,18 +11,16 @@ from __future__ import annotations
 import os
 import subprocess
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from test_ui_session import User
 from test_ui_window import render_command, view_region
-from ui_support import close_explorer, frames, need_xdotool, open_explorer, screen_after_frame, window_test, \
-    xvfb_display  # noqa: F401
+from ui_support import close_explorer, frames, need_xdotool, open_explorer, screen_after_frame, window_box, \
+    window_test, xvfb_display  # noqa: F401
 
 TOOLS = {"Code view": "bottom", "Shader lab": "bottom", "Analysis": "right", "Sweep": "bottom", "World view": "right"}
-SHOT = Path(__file__).resolve().parent.parent / "docs" / "shots" / "issue21-docking.png"
 
 
 def open_tools(config) -> None:
@@ -52,6 +50,12 @@ def overlap(a, b) -> float:
     w = min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0])
     h = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
     return max(0.0, w) * max(0.0, h)
+
+
+def drawn_textures() -> set[int]:
+    """The textures the last frame's draw data samples."""
+    from imgui_bundle import imgui
+    return {cmd.get_tex_id() for draw_list in imgui.get_draw_data().cmd_lists for cmd in draw_list.cmd_buffer}
 
 
 def central_rect() -> tuple[float, float, float, float]:
@@ -116,8 +120,7 @@ def test_tool_windows_dock_beside_the_view_and_the_layout_is_kept(tmp):
         shown = view_region(config, screen)
         _, _, width, height = config.layout.viewport()
         expected = render_command(sized(config.state.scene, width, height), tmp, "docked")
-        SHOT.parent.mkdir(parents=True, exist_ok=True)
-        Image.fromarray(screen).save(SHOT)
+        Image.fromarray(screen).save(tmp / "docked-window.png")   # docs/shots/issue21-docking.png
         assert shown.shape == expected.shape
         # A covering window would change thousands of pixels; llvmpipe's
         # window and EGL contexts may differ at a single edge pixel.
@@ -219,3 +222,35 @@ def test_the_view_is_the_central_node_once_known():
     assert docked.view_rect == (380.0, 20.0, 500.0, 400.0) and docked.dock_rect == layout.dock_rect
     assert docked.viewport() == (380, 720 - 420, 500, 400)   # GL: origin bottom left
     assert docked.in_view(879, 419) and not docked.in_view(881, 300) and not docked.in_view(500, 421)
+
+
+@window_test
+def test_the_view_resized_by_a_docking_window_keeps_the_lab_s_heat_map_drawable(tmp):
+    """The Shader lab shows its heat map, measured at the view's size; the
+    Analysis window docking beside the view narrows it, and the lab's new
+    heat map replaces the old one in the frame whose draw data still shows
+    the old: the window keeps drawing (it raised KeyError for the texture)."""
+    config = open_explorer()
+    try:
+        s = config.state
+        config.state = s.with_(lab=s.lab.with_(show=True), settings=replace(s.settings, show_light=False))
+        frames(config, 6)
+        x, y, w, h = window_box("Shader lab")
+        for _ in range(12):   # its bottom (the heat map) into sight, the wheel below the editor
+            config.wnd.mouse_position_event_func(x + w / 2, y + h - 12, 0, 0)
+            frames(config, 1)
+            config.wnd.mouse_scroll_event_func(0, -1)
+            frames(config, 1)
+        first = config.code_tools.lab_host.heat_texture()
+        assert first is not None and config.state.lab.error is not None
+        assert first.glo in drawn_textures(), "the heat map is not on screen: the test would prove nothing"
+        wide = config.layout.viewport()[2:]
+        config.state = config.state.with_(analysis=config.state.analysis.with_(show_window=True))
+        frames(config, 6)
+        narrow = config.layout.viewport()[2:]
+        assert narrow[0] < wide[0], "the Analysis window did not narrow the view"
+        heat = config.code_tools.lab_host.heat_texture()
+        assert heat is not first and heat.size[1] != first.size[1], "the heat map was not remade for the new view"
+        assert heat.glo in config.gui.renderer._textures and first.glo not in config.gui.renderer._textures
+    finally:
+        close_explorer(config)

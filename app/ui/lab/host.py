@@ -27,6 +27,10 @@ class LabHost:
         self.lab = LightingLab(renderer.ctx)
         self._error_map: ErrorMap | None = None   # made when the lab first measures: not compiled at start-up
         self.heat: TextureTarget | None = None   # the heat map at HEAT_WIDTH, redrawn each frame (one small pass)
+        # A heat map replaced this frame (the view was resized: docking a
+        # window does that): the lab window, drawn before, shows it in this
+        # frame's draw data, so it is released only at the next update.
+        self._retired: TextureTarget | None = None
         self.variant_messages: tuple[CompileMessage, ...] = ()   # the drawing text's, for this variant
 
     @property
@@ -38,6 +42,7 @@ class LabHost:
         """Compile a due edit, put the lab's program in (or out of) the frame,
         and measure it while the lab window is open."""
         now = time.monotonic() if now is None else now
+        self._release_retired()
         lab, variant = state.lab, Variant.of(state.scene)
         if lab.show and due(lab, now):  # a text kept from the last session waits for the lab to open
             build = self.lab.build(lab.current_text, variant)
@@ -66,8 +71,8 @@ class LabHost:
     def _draw_heat(self, state: UiState, size: tuple[int, int]) -> None:
         width, height = HEAT_WIDTH, max(1, round(HEAT_WIDTH * size[1] / max(1, size[0])))
         if self.heat is None or self.heat.size != (width, height):
-            self._drop_heat()
-            self.heat = TextureTarget(self.ctx, width, height)
+            self._release_retired()
+            self._retired, self.heat = self.heat, TextureTarget(self.ctx, width, height)
             self.imgui_renderer.register_texture(self.heat.colour)
         scale = full_scale(state.analysis.error_scale, self.error_map.stats)
         self.error_map.draw(self.heat.framebuffer, self.heat.viewport, scale)
@@ -75,6 +80,12 @@ class LabHost:
 
     def heat_texture(self) -> moderngl.Texture | None:
         return self.heat.colour if self.heat is not None else None
+
+    def _release_retired(self) -> None:
+        if self._retired is not None:
+            self.imgui_renderer.forget_texture(self._retired.colour)
+            self._retired.release()
+            self._retired = None
 
     def _drop_heat(self) -> None:
         if self.heat is not None:
@@ -84,6 +95,7 @@ class LabHost:
 
     def release(self) -> None:
         self.renderer.lighting_override = None
+        self._release_retired()
         self._drop_heat()
         if self._error_map is not None:
             self._error_map.release()
