@@ -12,6 +12,7 @@ from app.render.context import ContextError, max_framebuffer_size
 from app.render.current import made_current, new_headless_context, release_all
 from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
+from app.render.variant import TERMS
 from app.scene.errors import SceneError
 from app.scene.model import MeshSpec, Scene, checked_elsewhere
 
@@ -64,10 +65,11 @@ class HeadlessRenderer:
         with made_current(self._open()):
             self.renderer.gpu_mesh(self._drawn(scene, mesh).mesh)
 
-    def draw(self, scene: Scene, mesh=None) -> None:
-        """Draw without reading back (benchmarks time this with ctx.finish())."""
+    def draw(self, scene: Scene, terms: str = "sum", mesh=None) -> None:
+        """Draw without reading back (benchmarks time this with ctx.finish());
+        `terms` picks one pane of the terms view (Renderer.draw)."""
         with made_current(self._open()):
-            self.renderer.draw(self._drawn(scene, mesh), self.target.framebuffer, self.target.viewport)
+            self.renderer.draw(self._drawn(scene, mesh), self.target.framebuffer, self.target.viewport, terms)
             self.target.resolve()
 
     def read(self) -> np.ndarray:
@@ -75,9 +77,14 @@ class HeadlessRenderer:
         with made_current(self._open()):
             return self.target.read(resolve=False)  # draw() resolved
 
-    def render(self, scene: Scene, mesh=None) -> np.ndarray:
-        self.draw(scene, mesh)
+    def render(self, scene: Scene, terms: str = "sum", mesh=None) -> np.ndarray:
+        self.draw(scene, terms, mesh)
         return self.read()
+
+    def render_terms(self, scene: Scene, mesh=None) -> dict[str, np.ndarray]:
+        """The terms view's panes by name, in TERMS order: ambient, diffuse,
+        specular and sum, each an H×W×3 array as `render` gives."""
+        return {terms: self.render(scene, terms, mesh) for terms in TERMS}
 
     def _open(self) -> moderngl.Context:
         if self.ctx is None:
