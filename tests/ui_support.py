@@ -307,9 +307,7 @@ class ScriptedWidgets:
     def end_list(self): pass
 
 def window_box(title: str) -> tuple[float, float, float, float]:
-    """(x, y, w, h) where ImGui drew the window `title` (window units), from
-    the context's list: imgui-bundle's find_window_by_name hands out an object
-    that frees ImGui's memory when collected."""
+    """(x, y, w, h) where ImGui drew the window `title` (window units)."""
     from imgui_bundle import imgui
     found = [w for w in imgui.get_current_context().windows if w.name == title]
     assert found, f"no ImGui window {title!r}"

@@ -1,14 +1,13 @@
 """The dock space: Dear ImGui's docking over the layout's `dock_rect` (what
 the panel column and the bars leave), its central node the 3D view. Each
 feature names where its windows dock at first (Feature.dock: "bottom",
-under the view, the dock space's whole width, or "right" of the view); the user can rearrange, float and
-close them, and ImGui's ini (app.ui.files.layout_ini) keeps that for the next
-start. The central node is passthru and takes no docked window, so a docked
+under the view, the dock space's whole width, or "right" of the view); the
+user can rearrange, float and close them, and ImGui's ini
+(app.ui.files.layout_ini) keeps that for the next start. The central node is passthru and takes no docked window, so a docked
 window never covers the picture; an empty place is hidden and the view
 grows into it. imgui only."""
 from __future__ import annotations
 
-import re
 from dataclasses import replace
 
 from imgui_bundle import imgui
@@ -60,7 +59,6 @@ def build_default(dock_id: int, size) -> None:
     nodes = {"right": right, "bottom": bottom}
     for title, place in features.dock_places().items():
         internal.dock_builder_dock_window(title, nodes[place])
-        _settled[title] = nodes[place]
     internal.dock_builder_finish(dock_id)
 
 
@@ -93,49 +91,29 @@ def dock_area(layout: Layout) -> Layout:
     return replace(layout, view=(central.pos.x, central.pos.y, central.size.x, central.size.y))
 
 
-# The windows ImGui has settings for without a window yet (those this
-# session has not opened), title -> their dock node: from the layout loaded
-# at start (remember_layout) or the default one. Kept here because
-# imgui-bundle's FindWindowSettingsByID and FindWindowByName hand Python an
-# object that frees ImGui's memory when collected: never called.
-_settled: dict[str, int] = {}
-_SECTION = re.compile(r"^\[Window\]\[(.*)\]\s*$")
-_DOCK_ID = re.compile(r"^DockId=0x([0-9A-Fa-f]+)")
-
-
-def remember_layout(ini_text: str | None) -> None:
-    """Note the windows a layout loaded at start names and where they were
-    docked (None: a start without one)."""
-    _settled.clear()
-    title = None
-    for line in (ini_text or "").splitlines():
-        found = _SECTION.match(line)
-        if found:
-            title = found.group(1)
-            _settled[title] = 0
-        elif line.startswith("["):
-            title = None
-        elif title is not None and _DOCK_ID.match(line):
-            _settled[title] = int(_DOCK_ID.match(line).group(1), 16)
-
-
 def _window(title: str):
     """ImGui's window called `title`, or None."""
-    for window in imgui.get_current_context().windows:
-        if window.name == title:
-            return window
-    return None
+    return internal.find_window_by_name(title)
+
+
+def _settings(title: str):
+    """ImGui's saved settings of the window `title` (from the loaded layout or
+    the default one's dock_builder_dock_window), or None."""
+    return internal.find_window_settings_by_id(internal.im_hash_str(title))
 
 
 def _dock_of(title: str) -> int:
     """The dock node `title` is docked in (or was, when closed), 0 for none."""
     window = _window(title)
-    return window.dock_id if window is not None else _settled.get(title, 0)
+    if window is not None:
+        return window.dock_id
+    settings = _settings(title)
+    return settings.dock_id if settings is not None else 0
 
 
 def first_seen(title: str) -> bool:
     """ImGui knows nothing of the window `title` yet: neither this session nor the saved layout."""
-    return title not in _settled and _window(title) is None
+    return _window(title) is None and _settings(title) is None
 
 
 def place_node(place: str) -> int:
@@ -153,17 +131,21 @@ def place_node(place: str) -> int:
     return _split(central.id_, place)[0]
 
 
-def dock_next(title: str) -> bool:
-    """Before `imgui.begin(title)`: whether `title` is a dockable window
-    (Feature.dock); one ImGui has never seen docks at its place."""
-    place = features.dock_places().get(title)
-    if place is None:
+def dockable(title: str) -> bool:
+    """`title` is a feature's dockable window (Feature.dock)."""
+    return title in features.dock_places()
+
+
+def dock_first_use(title: str) -> bool:
+    """Before `imgui.begin(title)` of a dockable window: one ImGui has never
+    seen is docked at its place; whether it was (then the caller sets no
+    position: ImGui's SetNextWindowPos would undock it again)."""
+    if not first_seen(title):
         return False
-    if first_seen(title):
-        node = place_node(place)
-        if node:
-            imgui.set_next_window_dock_id(node, imgui.Cond_.always)
-    return True
+    node = place_node(features.dock_places()[title])
+    if node:
+        imgui.set_next_window_dock_id(node, imgui.Cond_.always)
+    return bool(node)
 
 
 def floating(title: str) -> bool:

@@ -491,7 +491,7 @@ class ImguiWidgets:
         A feature's dockable window (Feature.dock) docks at its place
         instead (app.ui.docking); floated, it is first shown at `rect`."""
         rect = self._fitted(rect)
-        if docking.dock_next(title):
+        if docking.dockable(title):
             return self._begin_dockable(title, rect)
         placed = self._docked.get(title, ())
         if placed == ():
@@ -512,8 +512,9 @@ class ImguiWidgets:
         return visible, bool(still_open)
 
     def _begin_dockable(self, title, rect) -> tuple[bool, bool]:
-        imgui.set_next_window_pos(rect[:2], imgui.Cond_.first_use_ever)
-        imgui.set_next_window_size(rect[2:], imgui.Cond_.first_use_ever)
+        if not docking.dock_first_use(title):  # floated, it is first shown at `rect`
+            imgui.set_next_window_pos(rect[:2], imgui.Cond_.first_use_ever)
+            imgui.set_next_window_size(rect[2:], imgui.Cond_.first_use_ever)
         if docking.floating(title):  # a docked one takes its node's size
             self._limit_size()
         visible, still_open = imgui.begin(title, True)

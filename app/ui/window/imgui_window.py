@@ -48,7 +48,6 @@ import moderngl_window
 from imgui_bundle import imgui
 from imgui_bundle.imgui import internal
 
-from app.ui.docking import remember_layout
 from app.ui.window.imgui_renderer import ImguiRenderer
 from app.ui.window.input_batches import InputBatches
 
@@ -167,14 +166,11 @@ class ImguiWindow:
         self.io.set_ini_filename(ini_filename)
         self.io.config_flags |= imgui.ConfigFlags_.docking_enable
         self.ini_problem = None   # why ini_text was refused (then ImGui starts without it)
-        remember_layout(None)
         if ini_text:
             try:
                 imgui.load_ini_settings_from_memory(ini_text)
-                remember_layout(ini_text)
             except Exception as exc:  # noqa: BLE001  (an ImGui assert comes as RuntimeError or others)
                 internal.clear_ini_settings()
-                remember_layout(None)
                 self.ini_problem = exc
         self.renderer = ImguiRenderer(wnd.ctx)
         # With a layer (ui_layer.UiLayer, the panels cached as a picture) the

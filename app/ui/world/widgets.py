@@ -57,9 +57,10 @@ class ImguiWorldWidgets(ImguiAnalysisWidgets):
         floating window (its close button stays on screen); not movable by a
         drag on its picture. Docked at its place first (Feature.dock)."""
         x, y, w, h = rect
-        dockable = docking.dock_next(title)
-        imgui.set_next_window_pos((x, y), imgui.Cond_.first_use_ever)
-        imgui.set_next_window_size((w, h), imgui.Cond_.first_use_ever)
+        dockable = docking.dockable(title)
+        if not (dockable and docking.dock_first_use(title)):
+            imgui.set_next_window_pos((x, y), imgui.Cond_.first_use_ever)
+            imgui.set_next_window_size((w, h), imgui.Cond_.first_use_ever)
         if not dockable or docking.floating(title):  # a docked one takes its node's size
             self._limit_size()
         flags = imgui.WindowFlags_.no_move if self._over_picture else 0

@@ -33,8 +33,7 @@ def open_tools(config) -> None:
 
 
 def window(title: str):
-    """ImGui's window called `title` (from the context's list: imgui-bundle's
-    find_window_by_name hands out an object that frees ImGui's memory)."""
+    """ImGui's window called `title`."""
     from imgui_bundle import imgui
     found = [w for w in imgui.get_current_context().windows if w.name == title]
     assert found, f"no ImGui window {title!r}"
@@ -168,6 +167,32 @@ def test_tool_windows_dock_beside_the_view_and_the_layout_is_kept(tmp):
         assert config.layout.view_rect[2] == pytest.approx(kept_width, abs=1), \
             "the moved splitter was not restored at the next start"
         assert window("Code view").dock_id == 0, "the Code view, floated last time, came back docked"
+    finally:
+        close_explorer(config)
+
+
+@window_test
+def test_a_window_the_saved_layout_does_not_know_docks_beside_those_of_its_place(tmp):
+    """A layout saved before a feature's window existed (its section taken
+    out of layout.ini): the window, opened, joins a window of its place."""
+    import re
+    config = open_explorer()
+    try:
+        open_tools(config)
+    finally:
+        close_explorer(config)
+    path = tmp / "config" / "lighting-explorer" / "layout.ini"
+    text = path.read_text()
+    for title in ("World view", "Sweep"):
+        text = re.sub(rf"\[Window\]\[{title}\]\n(?:[^\[\n][^\n]*\n)*\n?", "", text)
+    assert "[Window][Sweep]" not in text and "[Window][Analysis]" in text
+    path.write_text(text)
+    config = open_explorer()
+    try:
+        open_tools(config)
+        assert_docked_beside_the_view(config)
+        assert window("World view").dock_id == window("Analysis").dock_id
+        assert window("Sweep").dock_id == window("Code view").dock_id
     finally:
         close_explorer(config)
 
