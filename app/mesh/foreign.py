@@ -12,6 +12,7 @@ are applied here, walking the loader's graph edges from the root.
 """
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -20,19 +21,76 @@ from .assemble import assemble_mesh
 from .errors import MeshError
 from .model import MeshData
 from .normals import unit_normals
+from .off import read_off
+from .ply import read_ply
+from .polygon_mesh import polygon_mesh
 
 FOREIGN_SUFFIXES = {".ply": "ply", ".stl": "stl", ".off": "off", ".glb": "glb", ".gltf": "gltf"}
 
 
-def read_foreign(path: Path, name: str, crease_angle_deg: float) -> MeshData:
-    """MeshData from a non-OBJ mesh file, normals kept only if it had them."""
+def read_foreign(path: Path, name: str, crease_angle_deg: float, data: bytes | None = None) -> MeshData:
+    """MeshData from a non-OBJ mesh file, normals kept only if it had them.
+
+    PLY and OFF (polygons) are read by our own readers from `data`, the
+    file's bytes; STL (triangles only) and glTF through trimesh.
+    """
+    kind = FOREIGN_SUFFIXES[path.suffix.lower()]
+    if kind == "ply" and data is not None:
+        ply = read_ply(data, name)
+        del data
+        return polygon_mesh(ply.positions, ply.corner_vertex, ply.sizes, ply.normals, crease_angle_deg, name)
+    if kind == "off" and data is not None:
+        positions, corner_vertex, sizes = read_off(data, name)
+        del data
+        return polygon_mesh(positions, corner_vertex, sizes, None, crease_angle_deg, name)
+    tree = _check_gltf_json(data, name) if kind == "gltf" and data is not None else None
+    if kind == "glb" and data is not None:
+        tree = _glb_json(data)
     parts = [_part_arrays(mesh, transform, name) for mesh, transform in _load_parts(path, name)]
     if not parts:
-        raise MeshError(name, "no faces")
+        raise MeshError(name, "no faces" + _unread_primitives(tree))
     positions, faces, corner_normal, table = _concatenate(parts)
     if not np.all(np.isfinite(positions)):
         raise MeshError(name, "a vertex has a non-finite coordinate")
     return assemble_mesh(positions, faces, corner_normal, table, crease_angle_deg, name)
+
+
+# glTF primitive modes trimesh 5.2.5 reads as faces: triangles and strips.
+_GLTF_FACE_MODES = {4, 5}
+_GLTF_MODE_NAMES = {0: "points", 1: "lines", 2: "line loops", 3: "line strips", 6: "triangle fans"}
+
+
+def _unread_primitives(tree) -> str:
+    """Why a glTF gave no faces, when its primitives say so."""
+    try:
+        modes = {p.get("mode", 4) for m in tree["meshes"] for p in m["primitives"]}
+    except (TypeError, KeyError, AttributeError):
+        return ""
+    unread = sorted(_GLTF_MODE_NAMES.get(m, f"mode {m}") for m in modes - _GLTF_FACE_MODES
+                    if isinstance(m, int))
+    return f" (its primitives are {', '.join(unread)}, which are not read)" if unread else ""
+
+
+def _glb_json(data: bytes):
+    """The JSON chunk of a GLB, or None: only for messages."""
+    try:
+        length = int.from_bytes(data[12:16], "little")
+        if data[16:20] != b"JSON":
+            return None
+        return json.loads(data[20:20 + length])
+    except (ValueError, RecursionError, UnicodeDecodeError):
+        return None
+
+
+def _check_gltf_json(data: bytes, name: str):
+    """A glTF's JSON read once here, so that its problem is told as such:
+    trimesh takes any JSON it cannot parse for a missing 'model.gltf'."""
+    try:
+        return json.loads(data)
+    except RecursionError:
+        raise MeshError(name, "not a readable glTF file: its JSON is nested too deep to read") from None
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise MeshError(name, f"not a readable glTF file: its JSON is not valid ({exc})") from None
 
 
 def _load_parts(path: Path, name: str):
@@ -81,6 +139,10 @@ def _placed_meshes(loaded: dict):
 
 def _load_failure(path: Path, exc: Exception) -> str:
     kind = path.suffix.lstrip(".").upper()
+    if isinstance(exc, RecursionError):
+        return f"not a readable {kind} file: its JSON is nested too deep to read"
+    if isinstance(exc, MemoryError):
+        return "not enough memory to read the file"
     if isinstance(exc, ImportError):
         # trimesh reaches for an optional module (charset_normalizer) when a
         # file is neither valid binary nor valid UTF-8 text: i.e. garbage.

@@ -76,12 +76,17 @@ def test_unbalanced_brackets_are_left_for_the_compiler():
     assert guard_loops("for (int i = 0; i < 3; ++i { }") == "for (int i = 0; i < 3; ++i { }"
 
 
-def test_a_refused_text_is_a_message_at_its_line_and_no_program(gl_context):
+@pytest.mark.parametrize("added, why", [
+    ("#define SPIN for (;;) {}", "#define"),
+    ("#define CAT(a, b) a ## b", "token pasting"),     # issue 20: CAT(f,or) ran unguarded
+    ("float spin() { wh\\\nile (true) {} return 0.0; }", "backslash"),  # issue 20: wh\ newline ile
+])
+def test_a_refused_text_is_a_message_at_its_line_and_no_program(gl_context, added, why):
     lab = LightingLab(gl_context)  # refused before any compile: no includes needed
-    source = EXACT.replace("vec3 phong(", "#define SPIN for (;;) {}\nvec3 phong(", 1)
-    line = source.split("\n").index("#define SPIN for (;;) {}") + 1
+    source = EXACT.replace("vec3 phong(", added + "\nvec3 phong(", 1)
+    line = source.split("\n").index(added.split("\n")[0]) + 1
     build = lab.build(source, Variant.of(Scene()))
-    assert not build.ok and build.messages[0].line == line
+    assert not build.ok and build.messages[0].line == line and why in build.messages[0].text
     lab.release()
 
 
@@ -95,10 +100,12 @@ def test_loop_at_the_limit_runs_whole(gl_context):
     renderer, lab = Renderer(gl_context), LightingLab(gl_context)
     target = OffscreenTarget(gl_context, 96, 72, dtype="f4")
     scene = Scene()
-    counted = EXACT.replace("vec3 phong(vec3 P, vec3 n) {",
-                            "vec3 phong(vec3 P, vec3 n) {\n"
-                            f"    float turns = 0.0;\n    for (int i = 0; i < {LOOP_LIMIT}; ++i) turns += 1.0;\n"
-                            f"    if (turns < {LOOP_LIMIT}.0) return vec3(0.0);", 1)
+    # The sum's phong() body, the one a plain scene compiles (the last
+    # definition in the text, should an #if branch ever hold another).
+    head, _, tail = EXACT.rpartition("vec3 phong(vec3 P, vec3 n) {")
+    counted = head + ("vec3 phong(vec3 P, vec3 n) {\n"
+                      f"    float turns = 0.0;\n    for (int i = 0; i < {LOOP_LIMIT}; ++i) turns += 1.0;\n"
+                      f"    if (turns < {LOOP_LIMIT}.0) return vec3(0.0);") + tail
     try:
         assert counted != EXACT and "phong(vec3 P, vec3 n) {\n    float turns" in counted
         renderer.draw(scene, target.framebuffer, target.viewport)
@@ -165,3 +172,41 @@ def test_a_loop_that_never_ends_is_stopped_and_shown(tmp_path):
     script.write_text(CHILD.format(root=str(ROOT)))
     proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0 and "ENDED" in proc.stdout, proc.stderr[-3000:]
+
+
+# What the preprocessor could turn into a loop the scan does not see (issue
+# 20: `wh\` newline `ile` and `CAT(f,or)` ran unguarded, 9.6 s a frame).
+@pytest.mark.parametrize("source, line, why", [
+    ("float x;\nwh\\\nile (true) {}", 2, "backslash"),
+    ("wh\\\r\nile (true) {}", 1, "backslash"),
+    ("#define CAT(a, b) a ## b\nvoid f() { CAT(f, or) (;;) {} }", 1, "##"),
+    ("#define CAT(a, b) a##b\nCAT(wh, ile) (true) {}", 1, "##"),
+    ("#define H (true)\nwhile H {}", 2, "do not balance"),
+    ("#define OPEN (\nwhile OPEN true) {}", 1, "#define"),
+    ("#define X(a) a\nX(for) (;;) {}", 2, "do not balance"),
+    ("#define E else\ndo if (a) x; E y; while (true) {}", 1, "statement word"),
+    ("#define L while\nL (true) {}", 1, "#define"),
+    ("#define for if\nfor (true) {}", 1, "#define"),
+    ("/**/ #define W while\nW (true) {}", 1, "comment"),
+    ("/* a\n */ #define W while\nW (true) {}", 1, "comment"),
+    ("#define A /*\n*/ while\nA (true) {}", 1, "comment"),
+    ("for\n#if 0\n(int i = 0; i < 1; ++i)\n#endif\n(;;) {}", 2, "inside a loop's head"),
+    ("do x++;\n#if 0\nwhile (false);\n#endif\nwhile (true);", 2, "between a 'do'"),
+    ("#define lab_loop_turn() true\nwhile (true) {}", 1, "guard's own name"),
+    ("float f() {\n  lab_loop_turns = -100000;\n  for (;;) {}\n}", 2, "guard's own name"),
+])
+def test_preprocessor_tricks_hiding_a_loop_are_refused(source, line, why):
+    with pytest.raises(LoopGuardError) as caught:
+        guard_loops(source)
+    assert caught.value.line == line and why in str(caught.value), str(caught.value)
+
+
+@pytest.mark.parametrize("source, expected", [
+    # A comment inside a word splits it, for the compiler as for the scan: no loop.
+    ("wh/**/ile (true) {}", "wh/**/ile (true) {}"),
+    ("#define SQ(x) ((x) * (x))\nfor (;;) { y = SQ(y); }", f"#define SQ(x) ((x) * (x))\nfor (;;){G} {{ y = SQ(y); }}"),
+    ("#define ID(a) a\nID(for (;;)) {}", f"#define ID(a) a\nID(for (;;){G}) {{}}"),  # still guarded when expanded
+    ("#ifdef A\nfor (;;) {}\n#else\nwhile (b) {}\n#endif", f"#ifdef A\nfor (;;){G} {{}}\n#else\nwhile (b){G} {{}}\n#endif"),
+])
+def test_harmless_preprocessor_use_is_guarded_as_written(source, expected):
+    assert guard_loops(source) == expected

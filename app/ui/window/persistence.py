@@ -8,6 +8,7 @@ from dataclasses import replace
 
 from app.ui.lab.kept import kept_text
 from app.ui.files.session import Autosaver
+from app.ui.state.session_mesh import session_scene, settled
 from app.ui.state.ui_state import UiState
 
 
@@ -18,7 +19,9 @@ class Persistence:
     def save(self, state: UiState, now: float | None = None, layout_text: str | None = None) -> UiState:
         """Save what changed (now=None: at once); a failure is a red status
         line. `layout_text`: ImGui's ini, when it asked to be saved."""
-        kept = ((self.session, state.scene), (self.settings, state.settings), (self.lab, kept_text(state.lab)))
+        state = settled(state)  # the session's own mesh, while the teapot stands in (session_mesh)
+        kept = ((self.session, session_scene(state)), (self.settings, state.settings),
+                (self.lab, kept_text(state.lab)))
         if self.layout is not None and layout_text is not None:
             kept += ((self.layout, layout_text),)
         for saver, value in kept:
