@@ -480,7 +480,8 @@ class ImguiWidgets:
             centre = (x + w / 2, y + h / 2)
         imgui.set_next_window_pos(centre, imgui.Cond_.appearing, (0.5, 0.5))
         self._limit_size()
-        visible, still_open = imgui.begin(title, True, imgui.WindowFlags_.always_auto_resize)
+        flags = imgui.WindowFlags_.always_auto_resize | imgui.WindowFlags_.no_docking  # a dialog: it floats
+        visible, still_open = imgui.begin(title, True, flags)
         self._keep_inside()
         return visible, bool(still_open)
 
@@ -500,7 +501,8 @@ class ImguiWidgets:
             placed = rect
         if placed is None:  # a docked one is sized by `rect`: a constraint would look like the user's resize
             self._limit_size()
-        visible, still_open = imgui.begin(title, True)
+        # No dock place: it floats (the dock space's nodes would fight `rect`).
+        visible, still_open = imgui.begin(title, True, imgui.WindowFlags_.no_docking)
         if placed is not None and not _near(_window_rect(), placed) and imgui.is_mouse_down(0):
             placed = None  # the user moved or resized it: it floats from now on
         if placed is not None and rect != placed:
