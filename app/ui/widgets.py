@@ -17,6 +17,7 @@ from typing import Protocol, TypeVar
 
 from imgui_bundle import imgui
 
+from app.ui import docking
 
 ERROR_COLOUR = (1.0, 0.45, 0.4, 1.0)
 DIM_COLOUR = (0.65, 0.65, 0.65, 1.0)
@@ -479,15 +480,20 @@ class ImguiWidgets:
             centre = (x + w / 2, y + h / 2)
         imgui.set_next_window_pos(centre, imgui.Cond_.appearing, (0.5, 0.5))
         self._limit_size()
-        visible, still_open = imgui.begin(title, True, imgui.WindowFlags_.always_auto_resize)
+        flags = imgui.WindowFlags_.always_auto_resize | imgui.WindowFlags_.no_docking  # a dialog: it floats
+        visible, still_open = imgui.begin(title, True, flags)
         self._keep_inside()
         return visible, bool(still_open)
 
     def begin_float(self, title, rect):
         """A movable, resizable, closable window docked at `rect` (x, y, w, h):
         it follows `rect` as the layout changes until the user moves or
-        resizes it, then floats, kept inside `area`; (visible, still open)."""
+        resizes it, then floats, kept inside `area`; (visible, still open).
+        A feature's dockable window (Feature.dock) docks at its place
+        instead (app.ui.docking); floated, it is first shown at `rect`."""
         rect = self._fitted(rect)
+        if docking.dockable(title):
+            return self._begin_dockable(title, rect)
         placed = self._docked.get(title, ())
         if placed == ():
             imgui.set_next_window_pos(rect[:2], imgui.Cond_.always)
@@ -495,7 +501,8 @@ class ImguiWidgets:
             placed = rect
         if placed is None:  # a docked one is sized by `rect`: a constraint would look like the user's resize
             self._limit_size()
-        visible, still_open = imgui.begin(title, True)
+        # No dock place: it floats (the dock space's nodes would fight `rect`).
+        visible, still_open = imgui.begin(title, True, imgui.WindowFlags_.no_docking)
         if placed is not None and not _near(_window_rect(), placed) and imgui.is_mouse_down(0):
             placed = None  # the user moved or resized it: it floats from now on
         if placed is not None and rect != placed:
@@ -504,6 +511,17 @@ class ImguiWidgets:
             placed = rect
         shown = self._keep_inside()
         self._docked[title] = None if placed is None else shown
+        return visible, bool(still_open)
+
+    def _begin_dockable(self, title, rect) -> tuple[bool, bool]:
+        if not docking.dock_first_use(title):  # floated, it is first shown at `rect`
+            imgui.set_next_window_pos(rect[:2], imgui.Cond_.first_use_ever)
+            imgui.set_next_window_size(rect[2:], imgui.Cond_.first_use_ever)
+        if docking.floating(title):  # a docked one takes its node's size
+            self._limit_size()
+        visible, still_open = imgui.begin(title, True)
+        if not docking.is_docked():  # floated by the user: kept inside the area as any floating window
+            self._keep_inside()
         return visible, bool(still_open)
 
     def _fitted(self, rect) -> tuple[float, float, float, float]:
