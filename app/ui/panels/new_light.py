@@ -8,6 +8,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from app.scene.light_types import kind_of
 from app.scene.model import Light, Scene
 from app.ui.view.camera import camera_axes
 
@@ -48,6 +49,6 @@ def new_light(source: Light, scene: Scene) -> Light:
     else:
         light = replace(source, position=_world_position(source, scene))
     # A directional light has no place, but its direction is the one from there to the target.
-    if light.type == "point":
+    if not kind_of(light).has_direction:
         return light
     return replace(light, direction=tuple(round(c, DIGITS) for c in aimed_at_target(light, scene)))
