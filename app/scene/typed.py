@@ -9,6 +9,7 @@ import dataclasses
 
 from .checks import Where, describe
 from .io import plain, scene_to_dict
+from .light_types import type_has_cone
 from .materials import material_from_dict, material_to_dict
 from .model import CHECKS, Light, Material, Scene
 from .validate import read_light, scene_from_dict
@@ -36,7 +37,7 @@ def _check_parts(scene: Scene) -> None:
 
 def check_light(light: Light) -> None:
     data = plain(light)
-    if light.type != "spot":
+    if not type_has_cone(light.type):
         # Another type may hold a spot's edge while it waits (the window keeps
         # it across a change of type); its file form leaves it out, as here.
         del data["edge_deg"]
