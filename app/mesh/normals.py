@@ -27,7 +27,8 @@ def unit_normals(normals: np.ndarray) -> np.ndarray:
     normals = np.asarray(normals, np.float64)
     squared = dot(normals, normals)
     ordinary = (squared > _SAFE_SQUARED[0]) & (squared < _SAFE_SQUARED[1])
-    unit = normals / np.sqrt(np.where(ordinary, squared, 1.0))[:, None]
+    # order="C": rows of 3 whatever the input's layout (a transposed (3, N) sum).
+    unit = np.divide(normals, np.sqrt(np.where(ordinary, squared, 1.0))[:, None], order="C")
     special = np.flatnonzero(~ordinary)
     if special.size:
         unit[special] = _careful_unit(normals[special])
@@ -69,18 +70,18 @@ def corner_normals(positions: np.ndarray, faces: np.ndarray, crease_angle_deg: f
     if crease_angle_deg >= 180.0:
         # One normal per position: summed face chunk by face chunk, so no
         # (F, 3) float64 normals and angles are kept (docs/limits.md).
-        total = np.zeros((count, 3))
+        total = np.zeros((3, count))
         for part, face_normal, corner_angle in _face_geometry_chunks(positions, faces):
             _add_weighted(total, corners[part], corner_angle, face_normal)
-        return CornerNormals(corners, unit_normals(total))
+        return CornerNormals(corners, unit_normals(total.T))
     face_normal, corner_angle = face_geometry(positions, faces)
     group, count = _smooth_fans(corners, face_normal, crease_angle_deg)
-    total = np.zeros((count, 3))
+    total = np.zeros((3, count))
     for start in range(0, faces.shape[0], FACE_CHUNK):
         part = slice(start, start + FACE_CHUNK)
         _add_weighted(total, group[part], corner_angle[part], face_normal[part])
     del face_normal, corner_angle  # let go before the normals are made unit
-    return CornerNormals(group, unit_normals(total))
+    return CornerNormals(group, unit_normals(total.T))
 
 
 # Coordinates up to this size have edge cross products far from overflow and
@@ -164,11 +165,12 @@ def any_face_has_area(positions: np.ndarray, faces: np.ndarray, chunk: int = FAC
 
 
 def _add_weighted(total: np.ndarray, group: np.ndarray, angle: np.ndarray, face_normal: np.ndarray) -> None:
-    """Add each corner's angle-weighted face normal to its group's row of `total`
-    (in corner order, as one bincount over all corners would)."""
+    """Add each corner's angle-weighted face normal to its group's column of
+    `total` (3, G), in corner order, as one bincount over all corners would
+    (an axis is a contiguous row: np.add.at's fast path)."""
     flat_group = group.reshape(-1)
     for c in range(3):
-        np.add.at(total[:, c], flat_group, (angle * face_normal[:, c:c + 1]).reshape(-1))
+        np.add.at(total[c], flat_group, (angle * face_normal[:, c:c + 1]).reshape(-1))
 
 
 def _smooth_fans(corners: np.ndarray, face_normal: np.ndarray,
