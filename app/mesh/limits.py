@@ -28,7 +28,7 @@ MAX_POLYGON_CORNERS = 4096
 # process by tests/mesh/test_mesh_memory.py; docs/limits.md). Every format
 # meets the 8x target: the file's bytes are let go once read, binary STL's
 # corners are welded from float32, and normals are summed a chunk of faces
-# at a time. Each bound is about 1.2x what that test measures.
+# at a time. Each bound is 1.2x-1.3x what that test measures.
 PEAK_MEMORY_FACTOR = {"obj": 8.0, "obj-quads": 7.0, "ply-ascii": 5.5, "off": 7.0, "stl": 7.0, "stl-ascii": 8.0,
                       "glb": 8.0, "ply-binary": 8.0}
 
