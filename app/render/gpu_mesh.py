@@ -23,6 +23,7 @@ class GpuMesh:
         self.draw_count = 0
         self._arrays: dict[int, moderngl.VertexArray] = {}
         self._buffers: tuple[moderngl.Buffer, ...] = ()
+        self._levels: dict = {}  # app.mesh.levels.Level -> its GpuMesh
         self.relayout(file_order(mesh.faces, mesh.positions.shape[0]))
 
     def relayout(self, order: DrawOrder) -> None:
@@ -40,6 +41,16 @@ class GpuMesh:
         if self.auto_reorder and self.draw_count == REORDER_AT_DRAW:
             self.relayout(cache_order(self.mesh.faces, self.mesh.positions.shape[0]))
         self.vertex_array(program).render(moderngl.TRIANGLES)
+
+    def level(self, level) -> "GpuMesh":
+        """A level of detail of this mesh on the GPU, uploaded on first use in
+        the vertex-cache order at once (a level is there to be drawn often)."""
+        held = self._levels.get(level)
+        if held is None:
+            held = self._levels[level] = GpuMesh(self.ctx, level.mesh)
+            held.relayout(cache_order(level.mesh.faces, level.mesh.positions.shape[0]))
+            held.auto_reorder = False
+        return held
 
     def vertex_array(self, program: moderngl.Program) -> moderngl.VertexArray:
         """The VAO binding this mesh to `program` (made once per program and layout)."""
@@ -63,3 +74,6 @@ class GpuMesh:
 
     def release(self) -> None:
         self._release_buffers()
+        for held in self._levels.values():
+            held.release()
+        self._levels.clear()

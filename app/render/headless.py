@@ -1,6 +1,8 @@
 """Rendering without a window, into an offscreen framebuffer."""
 from __future__ import annotations
 
+import math
+
 import moderngl
 import numpy as np
 
@@ -10,6 +12,8 @@ from app.render.renderer import Renderer
 from app.render.targets import OffscreenTarget
 from app.scene.errors import SceneError
 from app.scene.model import Scene
+
+MAX_ERROR_LEVELS = 255
 
 
 def check_image_size(width: int, height: int, limit: int) -> None:
@@ -51,10 +55,12 @@ class HeadlessRenderer:
         with made_current(self.ctx):
             self.renderer.gpu_mesh(scene.mesh)
 
-    def draw(self, scene: Scene) -> None:
-        """Draw without reading back (benchmarks time this with ctx.finish())."""
+    def draw(self, scene: Scene, max_error: float = 0.0) -> None:
+        """Draw without reading back (benchmarks time this with ctx.finish()).
+        max_error: see render."""
         with made_current(self.ctx):
-            self.renderer.draw(scene, self.target.framebuffer, self.target.viewport)
+            self.renderer.draw(scene, self.target.framebuffer, self.target.viewport,
+                               self.check_max_error(max_error))
             self.target.resolve()
 
     def read(self) -> np.ndarray:
@@ -62,9 +68,30 @@ class HeadlessRenderer:
         with made_current(self.ctx):
             return self.target.read(resolve=False)  # draw() resolved
 
-    def render(self, scene: Scene) -> np.ndarray:
-        self.draw(scene)
+    def render(self, scene: Scene, max_error: float = 0.0) -> np.ndarray:
+        """The scene's picture. max_error > 0 (8-bit levels): draw the
+        coarsest level of detail whose picture stays within that of the full
+        mesh's outside at most 0.1 % of the mesh's pixels (app.render.lod);
+        0: the full mesh. What was drawn: `last_choice`."""
+        self.draw(scene, max_error)
         return self.read()
+
+    @staticmethod
+    def check_max_error(max_error: float) -> float:
+        """A max_error as a float, or SceneError naming it."""
+        try:
+            value = float(max_error)
+        except (TypeError, ValueError):
+            value = math.nan
+        if isinstance(max_error, bool) or not 0.0 <= value <= MAX_ERROR_LEVELS:
+            raise SceneError("<render>", "max_error",
+                             f"expected a number of 8-bit levels from 0 to {MAX_ERROR_LEVELS}, got {max_error!r}")
+        return value
+
+    @property
+    def last_choice(self):
+        """The level the last frame drew (app.render.lod.Choice), None before any."""
+        return self.renderer.last_choice
 
     def close(self) -> None:
         if self.ctx is None:

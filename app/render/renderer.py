@@ -2,6 +2,7 @@
 it the window's context, headless code a standalone EGL one."""
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Callable
 
@@ -9,11 +10,13 @@ import moderngl
 
 from app.analysis.reference import coarse_spec
 from app.mesh.errors import MeshError
+from app.mesh.levels import cached_levels, levels_of
 from app.mesh.load import load_mesh
 from app.mesh.model import PreparedMesh
 from app.render.frame import (FrameMatrices, background_defines, clear_colour, cull_mode, frame_uniforms,
                               output_uniforms)
 from app.render.gpu_mesh import GpuMesh
+from app.render.lod import Choice, choose
 from app.render.programs import LIGHTING_INCLUDE, ProgramCache
 from app.render.uniforms import set_uniforms, written_values
 from app.render.variant import Variant
@@ -52,6 +55,14 @@ class Renderer:
         # the frame in place of the exact lighting function; None: the exact one.
         self.lighting_override = None
         self._background_vaos: dict[int, moderngl.VertexArray] = {}
+        # Levels of detail (max_error > 0): built when first asked for, unless
+        # the caller builds them elsewhere (the window, on its loader thread)
+        # and sets this False: a frame then draws the full mesh until they exist.
+        self.build_levels_on_draw = True
+        self.last_choice: Choice | None = None  # what the last draw drew (level, triangles, bound)
+        # A level every draw uses whatever its error (benchmarks and tests
+        # measure each level's picture against the full mesh's); None: chosen.
+        self.forced_level = None
 
     def gpu_mesh(self, spec: MeshSpec) -> GpuMesh:
         """The mesh on the GPU, uploaded once; reloaded when its file is edited.
@@ -128,17 +139,25 @@ class Renderer:
             return written[2]
         return FrameMatrices.of(scene, mesh.mesh, viewport[2], viewport[3])
 
-    def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> FrameMatrices:
+    def draw(self, scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int],
+             max_error: float = 0.0) -> FrameMatrices:
         """Clear `viewport` of `target` to the background and draw the scene in
-        it; the matrices it drew with (what frame_matrices gives, at no cost)."""
-        return self.draw_with(self.frame_program(Variant.of(scene)), set_uniforms, scene, target, viewport)
+        it; the matrices it drew with (what frame_matrices gives, at no cost).
+        `max_error` > 0: the coarsest level of detail whose picture app.render.lod
+        bounds within that many 8-bit levels of the full mesh's (0: the full mesh)."""
+        return self.draw_with(self.frame_program(Variant.of(scene)), set_uniforms, scene, target, viewport,
+                              max_error)
 
     def draw_with(self, program: moderngl.Program, write_uniforms: Callable[[moderngl.Program, dict], None],
-                  scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int]) -> FrameMatrices:
+                  scene: Scene, target: moderngl.Framebuffer, viewport: tuple[int, int, int, int],
+                  max_error: float = 0.0) -> FrameMatrices:
         """`draw` with another program (the benchmarks' all-features one) and
         its own way of writing the frame's uniforms."""
         mesh = self.gpu_mesh(scene.mesh)
+        # Every level is in the full mesh's frame (same placement, bounds and
+        # closedness): the uniforms and cull mode are the full mesh's.
         cull, matrices = self._write_frame(program, write_uniforms, scene, mesh, tuple(viewport))
+        drawn = self._level_to_draw(scene, mesh, matrices, viewport[3], max_error)
         target.use()
         target.viewport = viewport
         self.ctx.scissor = viewport
@@ -147,8 +166,24 @@ class Renderer:
         if scene.lighting.dither:
             self._draw_dithered_background(scene, viewport)
         self._set_state(cull)
-        mesh.draw(program)
+        drawn.draw(program)
         return matrices
+
+    def lod_levels(self, spec: MeshSpec) -> tuple:
+        """The mesh's levels of detail, coarsest first, if built (else ()):
+        each with .triangles, .distance, .normal_angle."""
+        return cached_levels(self.gpu_mesh(spec).mesh) or ()
+
+    def _level_to_draw(self, scene: Scene, mesh: GpuMesh, matrices: FrameMatrices, height: int,
+                       max_error: float) -> GpuMesh:
+        if self.forced_level is not None:
+            self.last_choice = Choice(self.forced_level, self.forced_level.triangles, math.nan)
+            return mesh.level(self.forced_level)
+        levels = ()
+        if max_error > 0:
+            levels = levels_of(mesh.mesh) if self.build_levels_on_draw else cached_levels(mesh.mesh) or ()
+        self.last_choice = choose(scene, levels, mesh.mesh.faces.shape[0], matrices, height, max_error)
+        return mesh if self.last_choice.level is None else mesh.level(self.last_choice.level)
 
     def _write_frame(self, program, write_uniforms, scene: Scene, mesh: GpuMesh,
                      viewport: tuple) -> tuple[str | None, FrameMatrices]:
