@@ -24,12 +24,14 @@ def load_scene(path_or_dict: str | os.PathLike | Mapping, *,
 
 
 def render_image(scene: Scene | str | os.PathLike | Mapping, width: int | None = None,
-                 height: int | None = None) -> np.ndarray:
+                 height: int | None = None, *, max_error: float = 0.0) -> np.ndarray:
     """Render once without a window: H×W×3 uint8, row 0 at the top. The size
-    defaults to the scene's `image`."""
+    defaults to the scene's `image`. max_error > 0: the coarsest level of
+    detail within that many 8-bit levels of the full mesh's picture outside at
+    most 0.1 % of the mesh's pixels (HeadlessRenderer.render); 0: the full mesh."""
     if not isinstance(scene, Scene):
         scene = load_scene(scene)
     width = scene.image.width if width is None else width
     height = scene.image.height if height is None else height
     with HeadlessRenderer(width, height) as renderer:
-        return renderer.render(scene)
+        return renderer.render(scene, max_error=max_error)

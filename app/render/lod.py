@@ -15,7 +15,8 @@ normal and the level's interpolated normal there):
    d / (distance to the eye) the turns of the light and view directions when
    the point moves by d, att the largest attenuation over the mesh's
    bounding sphere and att' its largest slope, g(x) = max over angles of the
-   slope of cos^x (√x (1-1/x)^((x-1)/2), 1 for x ≤ 1; the specular's
+   slope of cos^x (√x (1-1/x)^((x-1)/2) for x ≥ 1, 0 for x = 0,
+   unbounded between); the specular's
    reflected ray turns by 2θ), and s the output's largest slope (1 for
    linear, 12.92 for sRGB). The slope of max(0, cos) is at most 1.
    Two pictures whose unrounded values differ by less than LEVELS differ by
@@ -98,9 +99,12 @@ class _View:
 
 
 def slope_of_power(exponent: float) -> float:
-    """The largest slope of cos^x over angles in [0, π/2]."""
-    if exponent <= 1.0:
-        return 1.0
+    """The largest slope of cos^x over angles in [0, π/2]: none for x = 0 (a
+    constant), unbounded for 0 < x < 1 (steep at π/2: no level qualifies)."""
+    if exponent == 0.0:
+        return 0.0
+    if exponent < 1.0:
+        return math.inf
     return math.sqrt(exponent) * (1.0 - 1.0 / exponent) ** ((exponent - 1.0) / 2.0)
 
 
