@@ -30,7 +30,8 @@ from app.scene.model import Camera, ImageSize, Light, Scene, Transform
 FOV = 45.0
 SPHERE_CENTRE = np.array([0.0, 0.0, -3.0])  # eye space, for the default camera at (0, 0, 3)
 TINY = BenchConfig(width=64, height=48, levels=(0, 1, 2, 3, 4), frames=2, warmup=1, uber_levels=(2,),
-                   option_levels=(2,), blinn_lights=("point",))
+                   option_levels=(2,), blinn_lights=("point",), lod_levels=(6,))
+LOD_ROWS = 2 * 3  # two meshes at icosphere level 6: the full mesh and its levels of 20,480 and 5,120
 # Option cases priced per mode: seven options in all three modes, the mistakes where they act.
 OPTION_ROWS = 7 * 3 + 1 + 1 + 2 + 3 + 2
 
@@ -218,7 +219,7 @@ def test_outputs_exist_and_parse(tiny_run):
     assert sorted(p.name for p in out.iterdir()) == sorted(REPORT_FILES)
     rows = csv_rows(out)
     assert len(rows) == len(result.measurements) == 6 * 3 * (5 + 2) + 2 * 3 * 5
-    assert len(lines) == len(rows) + OPTION_ROWS
+    assert len(lines) == len(rows) + OPTION_ROWS + LOD_ROWS
     assert {r["program"] for r in rows} == {"specialised", "specialised-paired", "uber", "blinn"}
     assert all(int(r["triangles"]) == 20 * 4 ** int(r["level"]) for r in rows)
     with Image.open(out / "speed_vs_error.png") as png:
@@ -228,7 +229,9 @@ def test_outputs_exist_and_parse(tiny_run):
                    "| RMSE budget (levels) | cheapest |", "| ≤ 0.5 |", "| ≤ 1 |", "| ≤ 4 |",
                    "Pareto front", "uber / specialised", "the cost of each option and mistake",
                    "| specular blinn | phong | 2 |", "| mistake lecture_interpolation | phong | 2 |",
-                   "| dither | flat | 2 |", "## Blinn-Phong: speed against error", "`point/broad+blinn`"):
+                   "| dither | flat | 2 |", "## Blinn-Phong: speed against error", "`point/broad+blinn`",
+                   "## Levels of detail: speed against error", "| icosphere:6 | full | 81920 |",
+                   "| bumpy:6 | 20,480 | 20480 |"):
         assert needle in text
     assert all(c.max_difference <= 1 for c in result.uber_checks)
 
@@ -247,7 +250,7 @@ def highlight_between_vertices() -> BenchScene:
 
 def test_phong_beats_gouraud_when_the_highlight_falls_between_vertices(gl_context):
     config = BenchConfig(width=64, height=64, levels=(0, 1, 2, 3), frames=1, warmup=0, uber_levels=(),
-                         option_levels=(), blinn_lights=())
+                         option_levels=(), blinn_lights=(), lod_levels=())
     result = run_benchmark(config, lambda line: None, ctx=gl_context, scenes=[highlight_between_vertices()])
     rmse = {(m.shading, m.level): m.error.rmse for m in result.measurements}
     for level in config.levels:
@@ -261,9 +264,10 @@ def test_bench_quick_command_writes_the_report(tmp_path, capsys):
     assert main(["bench", "--quick", "--out", str(tmp_path / "report")]) == 0
     assert all((tmp_path / "report" / name).stat().st_size > 0 for name in REPORT_FILES)
     printed = capsys.readouterr().out.splitlines()
-    assert sum(line.startswith("[") and not line.startswith("[option]") for line in printed) == \
+    assert sum(line.startswith("[") and not line.startswith(("[option]", "[lod]")) for line in printed) == \
         6 * 3 * (6 + 2) + 2 * 3 * 6
     assert sum(line.startswith("[option]") for line in printed) == OPTION_ROWS
+    assert sum(line.startswith("[lod]") for line in printed) == LOD_ROWS
 
 
 @pytest.mark.parametrize("argv, error", [(["--size", "0x10"], SceneError), (["--size", "9000x10"], SceneError),
@@ -295,6 +299,21 @@ def test_option_costs_are_priced_against_the_lecture(tiny_run):
         assert cost.triangles == 20 * 4 ** 2
     changed = {c.option for c in result.option_costs if c.max_difference > 0}
     assert {"specular blinn", "output srgb", "dither", "soft edge", "opengl1 (all four)"} <= changed
+
+
+def test_levels_of_detail_are_priced_against_the_full_mesh(tiny_run):
+    """Each mesh's rows: the full mesh itself (no error), then coarser levels
+    timed in the same turns; only the icosphere has the exact sphere's error."""
+    result, _, _ = tiny_run
+    assert len(result.lod_costs) == LOD_ROWS
+    for mesh in ("icosphere:6", "bumpy:6"):
+        rows = [c for c in result.lod_costs if c.mesh == mesh]
+        assert [c.triangles for c in rows] == [5120, 20480, 81920]
+        full = rows[-1]
+        assert full.level == "full" and full.rmse == 0 and full.max_error == 0 and full.bound == 0
+        assert all(c.times.frames == c.full_times.frames == TINY.frames for c in rows)
+        assert rows[0].rmse > 0 and rows[0].bound > 0
+        assert all(math.isfinite(c.truth_rmse) == (mesh == "icosphere:6") for c in rows)
 
 
 def test_blinn_truth_is_blinns(gl_context):

@@ -14,7 +14,8 @@ class BenchConfig:
     is timed against the specialised one; `option_levels` where each lighting
     option and mistake is timed against the lecture's program. `blinn_lights`
     are the bench lights whose scenes the speed-against-error sweep runs again
-    with the Blinn specular. Times are medians of `frames` frames after
+    with the Blinn specular. `lod_levels`: the icospheres (and bumpy spheres)
+    whose levels of detail are timed against their full mesh. Times are medians of `frames` frames after
     `warmup` untimed ones."""
     width: int = FULL_SIZE[0]
     height: int = FULL_SIZE[1]
@@ -24,6 +25,7 @@ class BenchConfig:
     uber_levels: tuple[int, ...] = (3, 5)
     option_levels: tuple[int, ...] = (3, 6)
     blinn_lights: tuple[str, ...] = ("point", "directional", "spot")
+    lod_levels: tuple[int, ...] = (7,)  # icosphere levels whose levels of detail are timed (app.bench.lod)
 
     def with_size(self, width: int, height: int) -> "BenchConfig":
         return replace(self, width=width, height=height)
@@ -31,4 +33,4 @@ class BenchConfig:
 
 FULL = BenchConfig()
 QUICK = BenchConfig(width=QUICK_SIZE[0], height=QUICK_SIZE[1], levels=tuple(range(6)),
-                    frames=10, warmup=2, uber_levels=(5,), option_levels=(5,), blinn_lights=("point",))
+                    frames=10, warmup=2, uber_levels=(5,), option_levels=(5,), blinn_lights=("point",), lod_levels=(6,))

@@ -40,7 +40,8 @@ def write_report(result: BenchResult, out_dir: str | Path, command: str) -> list
     info = machine_info(result.gl_renderer, result.gl_version, command)
     points = mode_points(result.rows("specialised"))
     contents = {"report.md": markdown(result, info), "report.csv": csv_text(result.measurements),
-                "speed_vs_error.png": plot_png(points, cost_clock(result.gl_renderer), plot_title(result))}
+                "speed_vs_error.png": plot_png(points, cost_clock(result.gl_renderer), plot_title(result),
+                                               tuple(result.lod_costs))}
     for name, content in contents.items():
         write_atomic(out / name, content)
     return [out / name for name in REPORT_FILES]

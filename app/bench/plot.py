@@ -12,6 +12,7 @@ from app.bench.summary import ERROR_BUDGETS, ModePoint, pareto_front
 SIZE = (1000, 680)
 LEFT, RIGHT, TOP, BOTTOM = 90, 40, 70, 70
 MODE_COLOURS = {"flat": (217, 95, 2), "gouraud": (27, 158, 119), "phong": (117, 112, 179)}
+LOD_COLOUR = (231, 41, 138)
 GRID, AXIS, INK, BUDGET = (225, 225, 225), (60, 60, 60), (20, 20, 20), (150, 150, 150)
 MIN_ERROR = 0.01  # an exact frame (RMSE 0) is plotted here: log axes have no zero
 
@@ -24,17 +25,22 @@ def font(size: int) -> ImageFont.ImageFont:
         return ImageFont.load_default()
 
 
-def plot_png(points: list[ModePoint], clock: str, title: str) -> bytes:
-    """The plot as PNG bytes."""
+def plot_png(points: list[ModePoint], clock: str, title: str, lod: tuple = ()) -> bytes:
+    """The plot as PNG bytes. `lod`: app.bench.lod.LodCost rows; those with
+    an error against the exact sphere (the icosphere's) are drawn as a line."""
+    lod = [c for c in lod if c.truth_rmse == c.truth_rmse]
     image = Image.new("RGB", SIZE, "white")
     draw = ImageDraw.Draw(image)
-    x = LogScale.around([p.cost(clock) for p in points], LEFT, SIZE[0] - RIGHT)
-    y = LogScale.around([_error(p) for p in points] + list(ERROR_BUDGETS), SIZE[1] - BOTTOM, TOP)
+    x = LogScale.around([p.cost(clock) for p in points] + [c.times.cost(clock) for c in lod],
+                        LEFT, SIZE[0] - RIGHT)
+    y = LogScale.around([_error(p) for p in points] + [max(c.truth_rmse, MIN_ERROR) for c in lod]
+                        + list(ERROR_BUDGETS), SIZE[1] - BOTTOM, TOP)
     _axes(image, draw, x, y, clock)
     _budgets(draw, x, y)
     _mode_lines(draw, points, x, y, clock)
     _pareto(draw, pareto_front(points, clock), x, y, clock)
-    _legend(draw)
+    _lod_line(draw, lod, x, y, clock)
+    _legend(draw, bool(lod))
     draw.text((LEFT, 18), title, fill=INK, font=font(18))
     out = io.BytesIO()
     image.save(out, format="PNG")
@@ -93,6 +99,17 @@ def _mode_lines(draw, points: list[ModePoint], x: LogScale, y: LogScale, clock: 
             draw.text((px + 6, py - 6), f"{p.level}", fill=colour, font=font(12), anchor="lb")
 
 
+def _lod_line(draw, lod: list, x: LogScale, y: LogScale, clock: str) -> None:
+    """Phong levels of detail of the icosphere, labelled by triangle count in thousands."""
+    line = sorted(lod, key=lambda c: c.triangles)
+    xy = [(x(c.times.cost(clock)), y(max(c.truth_rmse, MIN_ERROR))) for c in line]
+    if len(xy) > 1:
+        draw.line(xy, fill=LOD_COLOUR, width=2)
+    for (px, py), c in zip(xy, line):
+        draw.rectangle([px - 4, py - 4, px + 4, py + 4], fill=LOD_COLOUR)
+        draw.text((px + 6, py + 4), f"{c.triangles // 1000}k", fill=LOD_COLOUR, font=font(12), anchor="lt")
+
+
 def _pareto(draw, front: list[ModePoint], x: LogScale, y: LogScale, clock: str) -> None:
     xy = [(x(p.cost(clock)), y(_error(p))) for p in front]
     for (x0, y0), (x1, y1) in zip(xy, xy[1:]):
@@ -109,9 +126,11 @@ def _dashed(draw, a: tuple[float, float], b: tuple[float, float], dash: float = 
                    (a[0] + t1 * (b[0] - a[0]), a[1] + t1 * (b[1] - a[1]))], fill=INK, width=1)
 
 
-def _legend(draw) -> None:
+def _legend(draw, with_lod: bool = False) -> None:
     """Bottom left: cheap and exact at once is where no point can be."""
     entries, legend_font = list(MODE_COLOURS.items()), font(14)
+    if with_lod:
+        entries.append(("phong, levels of detail", LOD_COLOUR))
     height = 26 * (len(entries) + 3) + 6
     left, top = LEFT + 10, SIZE[1] - BOTTOM - 10 - height
     draw.rectangle([left, top, left + 240, top + height], fill="white", outline=AXIS)

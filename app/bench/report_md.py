@@ -139,10 +139,37 @@ def blinn_section(result: BenchResult, clock: str) -> list[str]:
     return intro + ["### Error budgets"] + budgets + ["### Every mode and level"] + mode_table(points)[1:]
 
 
+def lod_section(result: BenchResult, clock: str) -> list[str]:
+    """Each level of detail's speed against its error (app.bench.lod)."""
+    costs = result.lod_costs
+    if not costs:
+        return []
+    lines = ["## Levels of detail: speed against error", "",
+             "Each level of detail (`render --max-error`, app/mesh/levels.py) of the icosphere and of "
+             "a bumpy sphere (the icosphere displaced by seeded waves, normals from its faces), Phong, "
+             "on `spot/broad`, timed frame by frame in turn with the full mesh. Times are the cost "
+             "clock's median / best frame, ms. Errors are against the full mesh's picture over the "
+             "pixels either covers, in 8-bit levels; \"exact sphere\" is the RMSE against the exact "
+             "sphere as in the tables above (the icosphere only). Bound: the error model's for this "
+             "view (app/render/lod.py); chosen at: the `--max-error` values that draw the level.", "",
+             "| mesh | level | triangles | frame | full mesh | level / full (median) | (best) | RMSE | max "
+             "| > 1 level | > 2 levels | bound | chosen at | exact sphere RMSE |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for c in costs:
+        chosen = ", ".join(f"{e:g}" for e in c.chosen_at)
+        truth = "" if c.truth_rmse != c.truth_rmse else f"{c.truth_rmse:.2f}"
+        lines.append(f"| {c.mesh} | {c.level} | {c.triangles} | {c.times.cost(clock):.3f} / "
+                     f"{c.times.cost(clock, True):.3f} | {c.full_times.cost(clock):.3f} / "
+                     f"{c.full_times.cost(clock, True):.3f} | {c.ratio(clock):.2f}× | {c.ratio(clock, True):.2f}× "
+                     f"| {c.rmse:.3f} | {c.max_error} | {100 * c.share_over_1:.3f}% | {100 * c.share_over_2:.3f}% "
+                     f"| {c.bound:.2f} | {chosen} | {truth} |")
+    return lines + [""]
+
+
 def markdown(result: BenchResult, info: MachineInfo) -> str:
     clock = cost_clock(result.gl_renderer)
     points = mode_points(result.rows("specialised"))
     sections = (header(info, result, clock) + budget_table(points, clock) + pareto_section(points, clock)
                 + mode_table(points) + uber_section(result, clock) + option_section(result, clock)
-                + blinn_section(result, clock))
+                + lod_section(result, clock) + blinn_section(result, clock))
     return "\n".join(sections)

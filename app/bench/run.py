@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import moderngl
 
 from app.bench.config import BenchConfig
+from app.bench.lod import LodCost, lod_case_count, lod_costs
 from app.bench.measure import Bench, Measurement
 from app.bench.options import OptionCost, option_case_count, option_costs
 from app.bench.summary import cost_clock
@@ -33,6 +34,7 @@ class BenchResult:
     measurements: list[Measurement] = field(default_factory=list)
     uber_checks: list[UberCheck] = field(default_factory=list)
     option_costs: list[OptionCost] = field(default_factory=list)
+    lod_costs: list[LodCost] = field(default_factory=list)
 
     def rows(self, program: str = "specialised") -> list[Measurement]:
         return [m for m in self.measurements if m.program == program]
@@ -59,7 +61,8 @@ def _plan(config: BenchConfig, scenes: list[BenchScene] | None):
 def measurement_count(config: BenchConfig, scenes: list[BenchScene] | None = None) -> int:
     """How many progress lines a run prints: a pair counts two, each option case one."""
     sweep, pairs, blinn = _plan(config, scenes)
-    return len(sweep) + 2 * len(pairs) + len(blinn) + option_case_count(config.option_levels)
+    return (len(sweep) + 2 * len(pairs) + len(blinn) + option_case_count(config.option_levels)
+            + lod_case_count(config.lod_levels))
 
 
 def run_benchmark(config: BenchConfig, progress: Callable[[str], None] = print,
@@ -83,7 +86,16 @@ def run_benchmark(config: BenchConfig, progress: Callable[[str], None] = print,
         result.option_costs = option_costs(bench, option_base(config.width, config.height), config.option_levels,
                                            config.frames, config.warmup,
                                            lambda c: progress(option_line(c, result.gl_renderer)))
+        result.lod_costs = lod_costs(bench, option_base(config.width, config.height), config.lod_levels,
+                                     config.frames, config.warmup,
+                                     lambda c: progress(lod_line(c, result.gl_renderer)))
     return result
+
+
+def lod_line(c: LodCost, gl_renderer: str) -> str:
+    clock = cost_clock(gl_renderer)
+    return (f"[lod] {c.mesh:<13} {c.level:>9} {c.triangles:>8} tris  {c.times.cost(clock):8.3f} ms  "
+            f"×{c.ratio(clock):.2f} of full  RMSE {c.rmse:5.2f}  max {c.max_error:3d}  bound {c.bound:6.2f}")
 
 
 def option_line(c: OptionCost, gl_renderer: str) -> str:
