@@ -26,8 +26,22 @@ def render_parser() -> argparse.ArgumentParser:
     parser.add_argument("--out", required=True, type=output_path, metavar="OUT.png")
     parser.add_argument("--size", metavar="WxH")
     parser.add_argument("--shading", metavar="MODE", help="flat, gouraud or phong")
+    parser.add_argument("--max-error", type=max_error_levels, default=0.0, metavar="LEVELS",
+                        help="draw the coarsest level of detail whose picture stays within LEVELS (8-bit "
+                             "levels) of the full mesh's outside at most 0.1%% of its pixels (Phong; the "
+                             "levels are built first); default 0: the full mesh")
     _scene_arguments(parser)
     return parser
+
+
+def max_error_levels(text: str) -> float:
+    """argparse `type` of --max-error: a number from 0 to 255, refused at once."""
+    from app.render.headless import HeadlessRenderer
+    from app.scene.errors import SceneError
+    try:
+        return HeadlessRenderer.check_max_error(float(text))
+    except (ValueError, SceneError):
+        raise argparse.ArgumentTypeError(f"expected a number of 8-bit levels from 0 to 255, got {text!r}") from None
 
 
 def gui_parser() -> argparse.ArgumentParser:
@@ -59,7 +73,7 @@ def run_render(argv: list[str]) -> int:
             progress.next()
             renderer.prepare(scene)
             progress.next()
-            image = renderer.render(scene)
+            image = renderer.render(scene, max_error=args.max_error)
         progress.next()
         try:
             write_png(args.out, image, scene)

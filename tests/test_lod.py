@@ -10,6 +10,7 @@ the faces by the loader).
 """
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -232,3 +233,38 @@ def test_render_image_takes_max_error():
     assert beyond.sum() <= PIXEL_SHARE * mesh_pixels(scene, full).sum()
     with pytest.raises(SceneError, match="max_error"):
         render_image(scene, max_error=-2)
+
+
+def scene_json(path) -> str:
+    """The bench scene as a scene file (spec'd format 1), 640x360."""
+    data = {"format": 1, "mesh": {"source": "builtin:icosphere:7"}, "camera": {"eye": [0.0, 0.4, 2.6]},
+            "lights": [{"type": "spot", "position": [1.5, 2.0, 2.5], "direction": [-0.5, -0.7, -1.0],
+                        "cutoff_deg": 35.0, "exponent": 8.0, "attenuation": [1.0, 0.05, 0.0]}],
+            "image": {"width": 640, "height": 360}}
+    path.write_text(json.dumps(data), encoding="utf-8")
+    return str(path)
+
+
+def test_render_command_takes_max_error(tmp_path, capsys):
+    from PIL import Image
+
+    from app.cli import main
+    scene = scene_json(tmp_path / "s.json")
+    assert main(["render", scene, "--out", str(tmp_path / "full.png")]) == 0
+    assert main(["render", scene, "--out", str(tmp_path / "lod.png"), "--max-error", "2"]) == 0
+    full = np.asarray(Image.open(tmp_path / "full.png").convert("RGB")).astype(int)
+    coarse = np.asarray(Image.open(tmp_path / "lod.png").convert("RGB")).astype(int)
+    background = np.round(np.multiply((0.1, 0.1, 0.1), 255)).astype(int)
+    on_mesh = np.any(full != background, axis=2).sum()
+    assert (np.abs(coarse - full).max(axis=2) > 2).sum() <= PIXEL_SHARE * on_mesh
+    assert not np.array_equal(coarse, full)  # a level was drawn, not the full mesh
+    capsys.readouterr()
+
+
+@pytest.mark.parametrize("value", ["-1", "nan", "lots", "256"])
+def test_render_command_refuses_a_bad_max_error_in_one_line(tmp_path, capsys, value):
+    from app.cli import main
+    out = tmp_path / "out.png"
+    assert main(["render", scene_json(tmp_path / "s.json"), "--out", str(out), "--max-error", value]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--max-error" in err and not out.exists()
