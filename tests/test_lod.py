@@ -268,3 +268,47 @@ def test_render_command_refuses_a_bad_max_error_in_one_line(tmp_path, capsys, va
     assert main(["render", scene_json(tmp_path / "s.json"), "--out", str(out), "--max-error", value]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "--max-error" in err and not out.exists()
+
+
+def test_a_renderer_that_builds_levels_elsewhere_draws_the_full_mesh_meanwhile(gl_context):
+    """The window builds levels on a worker thread: until they exist a frame
+    asking for max_error draws the full mesh exactly, and says which mesh wants them."""
+    from app.render.headless import HeadlessRenderer
+    with HeadlessRenderer(160, 90, ctx=gl_context) as renderer:
+        wanted = []
+        renderer.renderer.levels_wanted = wanted.append
+        scene = Scene(mesh=MeshSpec("builtin:icosphere:6"), lights=(SPOT,), camera=Camera(eye=(0.0, 0.4, 2.6)),
+                      image=ImageSize(160, 90))
+        full = renderer.render(scene).copy()
+        assert np.array_equal(renderer.render(scene, max_error=2), full)
+        mesh = renderer.renderer.prepared_mesh(scene.mesh)
+        assert wanted == [mesh] and renderer.last_choice.level is None
+        levels_of(mesh)  # as the worker would
+        renderer.render(scene, max_error=2)
+        assert renderer.last_choice.level is not None and len(wanted) == 1
+
+
+def test_the_window_s_level_builder_builds_in_another_process(renderer):
+    """The levels come back from the worker process as they are built here."""
+    import time
+
+    from app.mesh.levels import cached_levels
+    from app.mesh.load import load_mesh
+    from app.ui.window.level_builder import LevelBuilder
+    mesh = load_mesh("builtin:icosphere:6")
+    builder = LevelBuilder()
+    try:
+        builder.want(mesh)
+        builder.want(mesh)  # asked again while building: one build
+        deadline = time.monotonic() + 120
+        while (builder.built == 0 or builder.busy) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        levels = cached_levels(mesh)
+        assert builder.built == 1 and not builder.busy
+        here = build_levels(mesh)
+        assert [l.triangles for l in levels] == [l.triangles for l in here]
+        for there, local in zip(levels, here):
+            assert np.array_equal(there.mesh.faces, local.mesh.faces)
+            assert there.distance == local.distance and there.normal_angle == local.normal_angle
+    finally:
+        builder.close()

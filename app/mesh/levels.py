@@ -128,3 +128,8 @@ def _normals_from_full(full: PreparedMesh, full_rings: Rings, positions: np.ndar
     nearest[survivor[order][first]] = order[first]
     _, normals = closest_on_rings(positions, nearest, full.positions, full.normals, full.faces, full_rings)
     return normals
+
+
+def adopt_levels(full: PreparedMesh, levels: tuple[Level, ...]) -> None:
+    """Cache levels built elsewhere (the window's worker process) as `full`'s."""
+    _CACHE[full] = tuple(levels)

@@ -55,10 +55,11 @@ class Renderer:
         # the frame in place of the exact lighting function; None: the exact one.
         self.lighting_override = None
         self._background_vaos: dict[int, moderngl.VertexArray] = {}
-        # Levels of detail (max_error > 0): built when first asked for, unless
-        # the caller builds them elsewhere (the window, on its loader thread)
-        # and sets this False: a frame then draws the full mesh until they exist.
-        self.build_levels_on_draw = True
+        # Levels of detail (max_error > 0): built when first asked for (None),
+        # or the caller builds them elsewhere (the window, on a worker thread):
+        # then this is called with the prepared mesh whose levels are missing,
+        # and frames draw the full mesh until they exist.
+        self.levels_wanted: Callable[[PreparedMesh], None] | None = None
         self.last_choice: Choice | None = None  # what the last draw drew (level, triangles, bound)
         # A level every draw uses whatever its error (benchmarks and tests
         # measure each level's picture against the full mesh's); None: chosen.
@@ -180,8 +181,13 @@ class Renderer:
             self.last_choice = Choice(self.forced_level, self.forced_level.triangles, math.nan)
             return mesh.level(self.forced_level)
         levels = ()
-        if max_error > 0:
-            levels = levels_of(mesh.mesh) if self.build_levels_on_draw else cached_levels(mesh.mesh) or ()
+        if max_error > 0 and self.levels_wanted is None:
+            levels = levels_of(mesh.mesh)
+        elif max_error > 0:
+            levels = cached_levels(mesh.mesh)
+            if levels is None:
+                self.levels_wanted(mesh.mesh)
+                levels = ()
         self.last_choice = choose(scene, levels, mesh.mesh.faces.shape[0], matrices, height, max_error)
         return mesh if self.last_choice.level is None else mesh.level(self.last_choice.level)
 
