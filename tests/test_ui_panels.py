@@ -15,7 +15,7 @@ from app.ui.panels.material import material_panel
 from app.ui.panels.mesh import mesh_panel
 from app.ui.panels.shading import shading_panel
 from app.ui.panels.view import view_panel
-from app.ui.state.settings import Settings
+from app.ui.files.settings import Settings
 from app.ui.state.ui_state import CHOOSE, LOAD_PRESET, SAVE_PRESET, SCREENSHOT, UiState
 from ui_support import ScriptedWidgets, Track
 
@@ -207,7 +207,7 @@ def test_panels_keep_float32_noise_out_of_the_scene():
 
 def test_messages_window_lists_every_message_and_its_close_button_hides_it():
     from app.ui.panels.messages import TITLE, messages_window
-    from app.ui.window.layout import Layout
+    from app.ui.layout import Layout
 
     layout = Layout(1280.0, 720.0, 20.0, 22.0)
     state = UiState(scene=Scene(), show_messages=True).report("Opened a.json").report("b.json: not JSON", True)

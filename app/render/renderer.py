@@ -8,7 +8,7 @@ from collections.abc import Callable
 
 import moderngl
 
-from app.analysis.reference import coarse_spec
+from app.accuracy.reference import coarse_spec
 from app.mesh.errors import MeshError
 from app.mesh.levels import cached_levels, levels_of
 from app.mesh.load import load_mesh

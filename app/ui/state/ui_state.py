@@ -6,13 +6,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from app.scene.model import Material, Scene
-from app.ui.analysis.state import AnalysisState
-from app.ui.sweep.state import SweepState
-from app.ui.world.state import WorldState
-from app.ui.code.state import CodeState
-from app.ui.lab.state import LabState
+from app.ui.state import features
+from app.ui.state.analysis import AnalysisState
+from app.ui.state.sweep import SweepState
+from app.ui.state.world import WorldState
+from app.ui.state.lab import CodeState, LabState
 from app.ui.state.highlight import HighlightOffer
-from app.ui.state.settings import Settings
+from app.ui.files.settings import Settings
 
 # Request kinds. Paths are absolute; `confirmed` marks a write the user agreed
 # may replace an existing file.
@@ -69,6 +69,17 @@ class FrameStats:
     ui_ms: float | None = None
     partial: bool = False
     wall_ms: float | None = None
+
+
+def _ms(value: float | None) -> str:
+    return "…" if value is None else f"{value:.1f} ms"
+
+
+def frame_time(stats: FrameStats) -> str:
+    """'frame 8.9 ms (wall)' under software GL, else 'GPU 3D 4.1 ms + UI 0.6 ms'."""
+    if stats.partial:
+        return f"frame {_ms(stats.wall_ms)} (wall)"
+    return f"GPU 3D {_ms(stats.scene_ms)} + UI {_ms(stats.ui_ms)}"
 
 
 @dataclass(frozen=True)
@@ -148,6 +159,7 @@ class UiState:
     code: CodeState = field(default_factory=CodeState)  # the code view
     lab: LabState = field(default_factory=LabState)     # the shader lab
     highlight_offer: HighlightOffer | None = None  # α to match the highlight after a specular switch
+    extras: tuple[tuple[str, object], ...] = ()  # (name, state) of features registered with one (feature())
 
     def with_(self, **changes) -> "UiState":
         return replace(self, **changes)
@@ -178,6 +190,16 @@ class UiState:
         if value is not None:
             drafts[key] = value
         return replace(self, drafts=tuple(sorted(drafts.items())))
+
+    def feature(self, name: str):
+        """The state of the registered feature `name` (app.ui.state.features): its first until changed."""
+        held = dict(self.extras)
+        return held[name] if name in held else features.initial_state(name)
+
+    def with_feature(self, name: str, value) -> "UiState":
+        held = dict(self.extras)
+        held[name] = value
+        return replace(self, extras=tuple(sorted(held.items(), key=lambda item: item[0])))
 
     def report(self, text: str, error: bool = False) -> "UiState":
         status = Status(text, error)

@@ -7,9 +7,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from app.analysis.error_stats import ErrorStats
+from app.accuracy.error_stats import ErrorStats
 from app.model.probe import Probe
 from app.scene.model import MISTAKES, SHADING_MODES, Scene
+
+# What the compare and error views set side by side (app.ui.analysis.contrast).
+SHADING, MISTAKE, OPTION = "shading", "mistake", "option"
+CONTRASTS = (SHADING, MISTAKE, OPTION)
 
 SINGLE, COMPARE, ERROR = "single", "compare", "error"
 VIEW_MODES = (SINGLE, COMPARE, ERROR)
@@ -33,14 +37,14 @@ class AnalysisState:
     compare_layout: str = SIDE_BY_SIDE
     wipe_modes: tuple[str, str] = ("gouraud", "phong")   # left of the divider, right of it
     wipe_split: float = 0.5                              # divider, fraction of the view's width
-    error_scale: str = "auto"                            # app.analysis.error_stats.SCALES
+    error_scale: str = "auto"                            # app.accuracy.error_stats.SCALES
     probe_tool: bool = False                             # left click probes instead of orbiting
     show_window: bool = False                            # the Analysis window (probe numbers, plots)
     probe_at: ProbeTarget | None = None
     probe: Probe | None = field(default=None, compare=False)   # found at probe_at (None: background)
     probed: Scene | None = field(default=None, compare=False)  # the scene probed (a contrast pane's own)
     error: ErrorStats | None = None                      # of the error view's last picture
-    contrast: str = "shading"                            # app.ui.analysis.contrast.CONTRASTS
+    contrast: str = SHADING                              # one of CONTRASTS
     contrast_mistake: str = MISTAKES[0]                  # "correct | this mistake"
     contrast_option: str = "specular"                    # "lecture | this option"
 
