@@ -56,7 +56,7 @@ def spec_for(core, name: str) -> MeshSpec:
 def mesh_rows(core, name: str, frames: int, rounds: int) -> tuple[list[str], float]:
     from app.mesh.levels import levels_of
     from app.render.frame import FrameMatrices
-    from app.render.lod import _View, shading_bound
+    from app.render.lod import ViewGeometry, shading_bound
     renderer = core.renderer
     scene = scene_of(spec_for(core, name))
     full_mesh = renderer.prepared_mesh(scene.mesh)
@@ -81,7 +81,7 @@ def mesh_rows(core, name: str, frames: int, rounds: int) -> tuple[list[str], flo
         either = cover | full_cover
         worst = np.abs(image - full_image)[either].max(axis=1)
         rmse = float(np.sqrt(np.mean((image - full_image)[either].astype(np.float64) ** 2)))
-        bound = 0.0 if level is None else shading_bound(scene, level, _View.of(scene, level, matrices, HEIGHT))
+        bound = 0.0 if level is None else shading_bound(scene, level, ViewGeometry.of(scene, level, matrices, HEIGHT))
         triangles = full_mesh.faces.shape[0] if level is None else level.triangles
         rows.append(f"| {name} | {'full' if level is None else 'level'} | {triangles:,} | {level_ms:.1f} | "
                     f"{full_ms:.1f} | {level_ms / full_ms:.2f} | {int(worst.max(initial=0))} | {rmse:.3f} | "

@@ -312,3 +312,26 @@ def test_the_window_s_level_builder_builds_in_another_process(renderer):
             assert there.distance == local.distance and there.normal_angle == local.normal_angle
     finally:
         builder.close()
+
+
+def test_a_build_done_before_its_callback_is_attached_does_not_deadlock():
+    """A future already done runs its callback in the caller, inside want()."""
+    from concurrent.futures import Future
+
+    from app.mesh.levels import cached_levels
+    from app.mesh.load import load_mesh
+    from app.ui.window.level_builder import LevelBuilder
+
+    class DonePool:
+        def submit(self, fn, *args):
+            future = Future()
+            future.set_result(fn(*args))
+            return future
+
+        def shutdown(self, **_):
+            pass
+    mesh = load_mesh("builtin:icosphere:5")
+    builder = LevelBuilder()
+    builder._pool = DonePool()
+    builder.want(mesh)  # would hang here with a plain lock
+    assert builder.built == 1 and not builder.busy and cached_levels(mesh) is not None

@@ -28,7 +28,7 @@ from app.mesh.model import MeshData
 from app.mesh.normals import corner_normals
 from app.mesh.prepare import prepare
 from app.model.sphere import render_sphere_truth
-from app.render.lod import _View, shading_bound
+from app.render.lod import ViewGeometry, shading_bound
 from app.render.frame import FrameMatrices
 from app.scene.model import MeshSpec, Scene
 
@@ -131,7 +131,7 @@ def _mesh_costs(bench, scene: Scene, name: str, frames: int, warmup: int, report
         either = coverage | full_coverage
         diff = np.abs(image[either].astype(np.int32) - full_image[either].astype(np.int32))
         worst = diff.max(axis=1) if diff.size else np.zeros(0, np.int32)
-        bound = 0.0 if level is None else shading_bound(scene, level, _View.of(scene, level, matrices,
+        bound = 0.0 if level is None else shading_bound(scene, level, ViewGeometry.of(scene, level, matrices,
                                                                                  target.height))
         costs.append(LodCost(name, "full" if level is None else f"{level.triangles:,}",
                              full_mesh.faces.shape[0] if level is None else level.triangles, times, full_times,

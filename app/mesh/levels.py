@@ -67,7 +67,10 @@ def levels_of(full: PreparedMesh) -> tuple[Level, ...]:
 
 
 def cached_levels(full: PreparedMesh) -> tuple[Level, ...] | None:
-    """The levels if already built, else None (builds nothing)."""
+    """The levels if already built, else None (builds nothing); () for a
+    mesh too small to have any."""
+    if full.faces.shape[0] < MIN_FULL_TRIANGLES:
+        return ()
     return _CACHE.get(full)
 
 

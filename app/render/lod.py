@@ -64,7 +64,7 @@ def choose(scene: Scene, levels: tuple[Level, ...], full_triangles: int, matrice
            viewport_height: int, max_error: float) -> Choice:
     """The coarsest level whose predicted error is within `max_error`, else the full mesh."""
     if max_error > 0 and levels and scene.shading == "phong":
-        view = _View.of(scene, levels[0], matrices, viewport_height)
+        view = ViewGeometry.of(scene, levels[0], matrices, viewport_height)
         for level in levels:  # coarsest first
             bound = shading_bound(scene, level, view)
             if bound < max_error and silhouette_shift_px(level, view) <= silhouette_budget_px(view):
@@ -73,7 +73,7 @@ def choose(scene: Scene, levels: tuple[Level, ...], full_triangles: int, matrice
 
 
 @dataclass(frozen=True)
-class _View:
+class ViewGeometry:
     """The frame's geometry that the bound needs, in eye space."""
     scene: Scene
     centre: np.ndarray     # of the mesh's bounding sphere
@@ -85,7 +85,7 @@ class _View:
     view_matrix: np.ndarray
 
     @classmethod
-    def of(cls, scene: Scene, level: Level, matrices: FrameMatrices, viewport_height: int) -> "_View":
+    def of(cls, scene: Scene, level: Level, matrices: FrameMatrices, viewport_height: int) -> "ViewGeometry":
         mesh = level.mesh
         linear = matrices.model_view[:3, :3]
         singular = np.linalg.svd(linear, compute_uv=False)
@@ -108,7 +108,7 @@ def slope_of_power(exponent: float) -> float:
     return math.sqrt(exponent) * (1.0 - 1.0 / exponent) ** ((exponent - 1.0) / 2.0)
 
 
-def shading_bound(scene: Scene, level: Level, view: _View) -> float:
+def shading_bound(scene: Scene, level: Level, view: ViewGeometry) -> float:
     """Item 1 of the module docstring: the largest change of a pixel's colour, 8-bit levels."""
     m = scene.material
     d = level.distance * view.stretch
@@ -133,7 +133,7 @@ def shading_bound(scene: Scene, level: Level, view: _View) -> float:
     return float(255.0 * slope * total.max())
 
 
-def _attenuation(coefficients, position: np.ndarray, view: _View) -> tuple[float, float, float]:
+def _attenuation(coefficients, position: np.ndarray, view: ViewGeometry) -> tuple[float, float, float]:
     """(largest attenuation, its largest slope per unit distance, the
     light's least distance to the mesh's bounding sphere)."""
     c, lin, quad = coefficients
@@ -152,12 +152,12 @@ def _soft_edge_slope(light) -> float:
     return 1.5 / math.radians(light.edge_deg) if light.edge_deg > 0 else 0.0
 
 
-def silhouette_shift_px(level: Level, view: _View) -> float:
+def silhouette_shift_px(level: Level, view: ViewGeometry) -> float:
     """The level's mean deviation on screen, pixels (at the mesh's nearest depth)."""
     return level.mean_distance * view.stretch * view.focal_px / view.nearest
 
 
-def silhouette_budget_px(view: _View) -> float:
+def silhouette_budget_px(view: ViewGeometry) -> float:
     """Item 2 of the module docstring: the mean shift the pixel budget allows."""
     centre_depth = max(float(-view.centre[2]), view.nearest)
     radius_px = view.focal_px * view.radius / centre_depth

@@ -17,6 +17,7 @@ from app.ui.files.session import set_aside
 from app.scene.validate import DEFAULT_MAX_SIZE
 
 MAX_RECENT = 10
+MAX_DRAG_ERROR = 8.0  # 8-bit levels: the View panel's slider's end
 MIN_WINDOW = 200  # a window restored smaller than this would be unusable
 MSAA_CHOICES = (0, 2, 4, 8)  # 0 = off: under software GL MSAA costs 3-6x per frame
 
@@ -32,6 +33,11 @@ class Settings:
     window_size: tuple[int, int] | None = None       # None: the default 1280x720
     window_position: tuple[int, int] | None = None   # None: where the desktop puts it
     side_width: float = 380.0                        # the panel column, as the user dragged it
+    # While the camera or a light is dragged, a level of detail whose picture
+    # stays within this many 8-bit levels of the full mesh's may be drawn
+    # (app.render.lod); the frame after the drag is exact.
+    drag_max_error: float = 2.0
+    exact_while_dragging: bool = False
 
 
 def _int_pair(value, lo: int, hi: int) -> bool:
@@ -61,6 +67,8 @@ def _valid(name: str, value) -> bool:
         return value is None or _int_pair(value, -DEFAULT_MAX_SIZE, DEFAULT_MAX_SIZE)
     if name == "side_width":
         return isinstance(value, (int, float)) and not isinstance(value, bool) and 100 <= value <= DEFAULT_MAX_SIZE
+    if name == "drag_max_error":
+        return isinstance(value, (int, float)) and not isinstance(value, bool) and 0 <= value <= MAX_DRAG_ERROR
     return isinstance(value, bool)
 
 
@@ -74,7 +82,7 @@ def settings_from_dict(data) -> Settings:
         value = data.get(f.name, getattr(default, f.name))
         if f.name in data and _valid(f.name, value):
             values[f.name] = (tuple(value) if isinstance(value, list)
-                              else float(value) if f.name == "side_width" else value)
+                              else float(value) if f.name in ("side_width", "drag_max_error") else value)
     return replace(default, **values)
 
 

@@ -16,8 +16,12 @@ GPU_HINT = "GPU time of the 3D and UI passes from GL timer queries, averaged ove
 
 
 def frame_summary(state: UiState) -> str:
-    """e.g. 'frame 8.9 ms (wall) | 16,256 triangles | Phong'."""
+    """e.g. 'frame 8.9 ms (wall) | 16,256 triangles | Phong', or while a drag
+    draws a level of detail '… | 20,480 of 1,310,720 triangles (within 1.9 levels) | …'."""
     triangles = f"{state.mesh.triangles:,} triangles" if state.mesh else "no mesh"
+    if state.stats.level is not None and state.mesh:
+        drawn, bound = state.stats.level
+        triangles = f"{drawn:,} of {state.mesh.triangles:,} triangles (within {bound:.1f} levels)"
     msaa = f" | MSAA {state.settings.msaa_samples}x" if state.settings.msaa_samples else ""
     return f"{frame_time(state.stats)} | {triangles} | {SHADING_LABELS[state.scene.shading]}{msaa}"
 

@@ -5,7 +5,7 @@ from dataclasses import replace
 
 from app.ui.analysis.view_rows import view_mode_rows
 from app.ui.analysis.probe_panel import probe_tool_rows
-from app.ui.files.settings import MSAA_CHOICES
+from app.ui.files.settings import MAX_DRAG_ERROR, MSAA_CHOICES
 from app.ui.state.keys import key_of
 from app.ui.state.ui_state import FRAME_MESH, RESET_CAMERA, UiState
 from app.ui.widgets import Widgets
@@ -40,6 +40,24 @@ def look_rows(state: UiState, ui: Widgets) -> UiState:
     ui.tooltip("Marker at point and spot lights, the cone's edge, a directional light's line")
     if (msaa, show) != (settings.msaa_samples, settings.show_light):
         state = state.with_(settings=replace(settings, msaa_samples=msaa, show_light=show))
+    return drag_rows(state, ui)
+
+
+def drag_rows(state: UiState, ui: Widgets) -> UiState:
+    """How exact the frames of a camera or light drag are (levels of detail)."""
+    settings = state.settings
+    exact = ui.checkbox("Exact while dragging", settings.exact_while_dragging)
+    ui.tooltip("Draw the full mesh while the camera or a light is dragged")
+    error = settings.drag_max_error
+    if not exact:
+        error = float(ui.slider("Max error while dragging", settings.drag_max_error, 0.0, MAX_DRAG_ERROR,
+                                "%.1f levels"))
+        ui.tooltip("A large mesh may be drawn with fewer triangles while dragged, its picture within this "
+                   "many 8-bit levels of the full mesh's (outside 0.1% of its pixels); the frame after the "
+                   "drag is exact")
+    if (exact, error) != (settings.exact_while_dragging, settings.drag_max_error):
+        state = state.with_(settings=replace(settings, exact_while_dragging=exact,
+                                             drag_max_error=min(MAX_DRAG_ERROR, max(0.0, error))))
     return state
 
 

@@ -69,6 +69,7 @@ class FrameStats:
     ui_ms: float | None = None
     partial: bool = False
     wall_ms: float | None = None
+    level: tuple[int, float] | None = None  # (triangles, bound in levels) of a level of detail drawn; None: the full mesh
 
 
 def _ms(value: float | None) -> str:

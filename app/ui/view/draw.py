@@ -82,6 +82,9 @@ class View3D:
         self._last_draw = None  # (mesh, matrices, size, marker corners) of the last draw_scene
         self._enclosing = None  # (a weak reference to a mesh, its enclosing_points)
         self.redraw_count = 0  # for tests and the benchmark: scenes actually drawn
+        # 8-bit levels a frame's picture may be off the full mesh's (a level of
+        # detail, app.render.lod): set by the window while a drag lasts, else 0.
+        self.max_error = 0.0
 
     def _msaa_target(self, size: tuple[int, int], samples: int) -> OffscreenTarget:
         """A window-sized multisampled target, remade when the size or count changes."""
@@ -117,13 +120,20 @@ class View3D:
         at its origin) with `draw(framebuffer)`, only when `key` changed since
         the last draw; True when it drew."""
         target = self._picture_target(tuple(size), samples)
-        if key == self._picture_key:
+        # The frame after a drag that drew a level of detail draws the full mesh again.
+        if key == self._picture_key and not (self.max_error == 0 and self.drew_level):
             return False
         with self.timer.span("scene"):
             draw(target.framebuffer)
             target.resolve()
         self._picture_key, self.redraw_count = key, self.redraw_count + 1
         return True
+
+    @property
+    def drew_level(self) -> bool:
+        """Whether the last scene drawn was a level of detail, not the full mesh."""
+        choice = self.renderer.last_choice
+        return choice is not None and choice.level is not None
 
     def show(self, screen: moderngl.Framebuffer, viewport, box=None) -> None:
         """Copy the view's picture into `viewport` of `screen` (one pass), or
@@ -158,7 +168,7 @@ class View3D:
     def draw_scene(self, state: UiState, scene, framebuffer, viewport) -> None:
         """`scene` (the state's, or a compare pane's variant of it) and its
         light markers; last_scene_box says where in `viewport` they can be."""
-        matrices = self.renderer.draw(scene, framebuffer, viewport)
+        matrices = self.renderer.draw(scene, framebuffer, viewport, self.max_error)
         mesh = self.renderer.prepared_mesh(scene.mesh)
         markers = []
         if state.settings.show_light:

@@ -37,6 +37,7 @@ from app.ui.window.present import CopyPresenter
 from app.ui.window.still_panels import StillPanels, panels_read_camera
 from app.ui.state.analysis import SINGLE
 from app.ui.view.draw import View3D, view_key
+from app.ui.window.level_builder import LevelBuilder
 
 CLEAR_COLOUR = (0.16, 0.16, 0.17)
 IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw less often
@@ -45,6 +46,15 @@ IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw 
 # shown instead of rasterising them again every frame.
 STATS_EVERY_S = 0.5
 CAMERA_DRAGS = ("orbit", "pan")   # MouseDrag modes that move only the camera
+
+
+def level_of_detail(view: View3D) -> tuple[int, float] | None:
+    """(triangles, bound in 8-bit levels) of the level of detail the view's
+    last frame drew, None for the full mesh (FrameStats.level)."""
+    choice = view.renderer.last_choice
+    if choice is None or choice.level is None:
+        return None
+    return choice.triangles, round(choice.bound, 1)
 
 
 def moved(shown: FrameStats, measured: FrameStats, by: float = 0.25) -> bool:
@@ -91,6 +101,9 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
+        # Levels of detail for drags, built in a worker process when first wanted.
+        self.levels = LevelBuilder()
+        self.view.renderer.levels_wanted = self.levels.want
         self.presenter = None  # app.ui.window.present.CopyPresenter, under software GL
         if self.view.cached:
             self.gui.layer = UiLayer(self.gui.renderer, self.view.blitter, CLEAR_COLOUR, self.view.window_order)
@@ -158,6 +171,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     # -- one frame ------------------------------------------------------------
 
     def on_render(self, time_s: float, frame_time: float) -> None:
+        self.view.max_error = self._drag_max_error()
         self.redraw.view_only = self._panels_may_wait()
         if self.redraw.view_only:
             self._view_only_frame(frame_time)
@@ -194,6 +208,13 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             if self.gui.layer.over_view:
                 self.redraw.window_holds_anything()  # the window's view holds ImGui's pixels too
         self._finish_frame()
+
+    def _drag_max_error(self) -> float:
+        """While the camera or a light is dragged, the View panel's setting; else exact."""
+        settings = self.state.settings
+        if self.drag.mode is None or settings.exact_while_dragging:
+            return 0.0
+        return settings.drag_max_error
 
     def _panels_may_wait(self) -> bool:
         """This frame's panels would be the last frame's (app.ui.window.still_panels):
@@ -289,8 +310,10 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def _update_stats(self, now: float) -> None:
         timer = self.view.timer
-        stats = FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software, self.frame_clock.ms())
-        if self._stats_at is None or now - self._stats_at >= STATS_EVERY_S or moved(self.state.stats, stats):
+        stats = FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software, self.frame_clock.ms(),
+                           level_of_detail(self.view))
+        if self._stats_at is None or now - self._stats_at >= STATS_EVERY_S or moved(self.state.stats, stats) \
+                or stats.level != self.state.stats.level:
             self.state, self._stats_at = self.state.with_(stats=stats), now
 
     def _persist(self, now: float | None = None) -> None:
@@ -308,6 +331,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.analysis.release()
         self.code_tools.release()
         self.view.release()
+        self.levels.close()
         self.plot_context.release()
         self.gui.release()
 

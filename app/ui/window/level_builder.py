@@ -26,7 +26,9 @@ class LevelBuilder:
     """Renderer.levels_wanted for the window: `want(mesh)` starts a build."""
 
     def __init__(self):
-        self._lock = threading.Lock()
+        # Re-entrant: a build that is done before its callback is attached
+        # runs the callback at once, inside want()'s hold of the lock.
+        self._lock = threading.RLock()
         self._pool: ProcessPoolExecutor | None = None
         self._building: PreparedMesh | None = None
         self._next: PreparedMesh | None = None
