@@ -6,7 +6,8 @@
 
 Opens the real window at 1280x720 (on $DISPLAY, or on a private Xvfb when
 there is none) and, on the window's own GL context, times for the default
-scene (teapot, 16k triangles) and builtin:icosphere:7 (328k), MSAA off:
+scene (teapot, 16k triangles), builtin:icosphere:7 (328k) and
+builtin:icosphere:8 (1.3M), MSAA off:
 
 - core: Renderer.draw into an offscreen target of the 3D view's size, then
   ctx.finish(), of a camera one orbit step on (untimed) from the last one
@@ -21,6 +22,11 @@ scene (teapot, 16k triangles) and builtin:icosphere:7 (328k), MSAA off:
   the panels unchanged), which leave ImGui out of the frames whose panels
   would be the last frame's (app/ui/window/still_panels.py); "ImGui every
   frame" is the same drag with the panels built in every frame, as before;
+  the orbit is drawn exact ("Exact while dragging", as before levels of
+  detail), and "orbit, levels of detail" is the same drag with the View
+  panel's default (a level within 2 levels of the full mesh's picture; the
+  levels built before the timing), its triangles the median drawn, and
+  "exact orbit / LOD orbit" how many times the frame rate it gives;
 - slider: the same while the material's shininess changes every frame (what
   dragging its slider does: the panels and the scene change), and that
   frame's parts, each between two ctx.finish(): the scene drawn (core), its
@@ -61,7 +67,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-SCENES = {"default (teapot)": "builtin:teapot", "icosphere:7": "builtin:icosphere:7"}
+SCENES = {"default (teapot)": "builtin:teapot", "icosphere:7": "builtin:icosphere:7",
+          "icosphere:8": "builtin:icosphere:8"}
 BEGIN, END = "<!-- bench_gui: begin -->", "<!-- bench_gui: end -->"
 
 
@@ -103,10 +110,14 @@ class Cases:
 
         state = config.state
         scene = replace(state.scene, mesh=replace(state.scene.mesh, source=source))
-        config.state = state.with_(scene=scene, mesh=config.host.mesh_info(scene.mesh),
-                                   settings=replace(state.settings, msaa_samples=0))
+        # The orbit exact (the core's draw, as before levels of detail); the
+        # orbit_lod case drags with the View panel's default error instead.
+        self.exact = replace(state.settings, msaa_samples=0, exact_while_dragging=True)
+        config.state = state.with_(scene=scene, mesh=config.host.mesh_info(scene.mesh), settings=self.exact)
         self.config, self.ctx = config, config.ctx
         self.window_frames(10)  # compile, upload, settle the status line
+        self._build_levels()
+        self.lod_triangles = []  # what each orbit_lod frame drew
         _, _, width, height = config.layout.viewport()
         self.size, self.triangles = (width, height), config.state.mesh.triangles
         self.target = OffscreenTarget(config.ctx, width, height)
@@ -114,6 +125,15 @@ class Cases:
         self.pointer, self.step = [x + w / 2, y + h / 2], 0
         self.caches = (config.view.cached, config.gui.layer)
         self.left_out = 0  # orbit frames that left ImGui out
+
+    def _build_levels(self) -> None:
+        """The mesh's levels of detail, built before any timing (a user's first drag builds them)."""
+        from app.mesh.levels import cached_levels
+        levels = self.config.levels
+        mesh = self.config.view.renderer.prepared_mesh(self.config.state.scene.mesh)
+        levels.want(mesh)
+        while levels.busy or cached_levels(mesh) is None:
+            time.sleep(0.05)
 
     def window_frames(self, count: int) -> None:
         from app.ui.window.main import run_frames
@@ -164,6 +184,18 @@ class Cases:
         ms = frame_ms(self.ctx, lambda: self.window_frames(1), self._orbit_step)
         self.left_out += gui.frames_left_out - before
         return ms
+
+    def orbit_lod(self) -> float:
+        """The orbit frame as a user's drag draws it by default: a level of
+        detail within the View panel's max error while dragging (2 levels)."""
+        config = self.config
+        config.state = config.state.with_(settings=replace(self.exact, exact_while_dragging=False))
+        try:
+            ms = frame_ms(self.ctx, lambda: self.window_frames(1), self._orbit_step)
+            self.lod_triangles.append(config.view.renderer.last_choice.triangles)
+            return ms
+        finally:
+            config.state = config.state.with_(settings=self.exact)
 
     def orbit_imgui(self) -> float:
         """The orbit frame with the panels built every frame (as before still_panels)."""
@@ -232,7 +264,7 @@ def _timed(ctx, parts: dict, name, owner, method: str):
 
 # No button held; idle after the slider, as the uncached frame drops the view's picture.
 UNHELD_CASES = ("uncached_idle", "slider", "idle")
-HELD_CASES = ("core", "orbit", "orbit_imgui", "core_read")   # the left button held down in the view
+HELD_CASES = ("core", "orbit", "orbit_lod", "orbit_imgui", "core_read")   # the left button held down in the view
 CASES = UNHELD_CASES + HELD_CASES
 CPU_CASES = ("core", "orbit")
 
@@ -278,6 +310,7 @@ def measure(config, source: str, frames: int, repeats: int) -> dict:
     medians = [{k: statistics.median(p[k] for p in round_) for k in round_[0]} for round_ in parts]
     return {**best, "cpu": cpu, "parts": min(medians, key=lambda m: m["frame"]), "size": cases.size,
             "triangles": cases.triangles, "idle_counts": idle_counts,
+            "lod_triangles": statistics.median(cases.lod_triangles),
             "left_out": (cases.left_out, frames * repeats)}
 
 
@@ -360,14 +393,16 @@ def report(rows, startup, renderer_name: str, args, loads) -> str:
              f"{args.repeats} rounds; every frame ends in `ctx.finish()`.", "",
              "| scene | triangles | 3D view | core (ms) | core + read (ms) | window idle (ms) | window orbit (ms) "
              "| orbit / core | orbit / (core + read) | orbit, ImGui every frame (ms) | slider (ms) "
-             "| before the caches, idle (ms) |",
-             "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "| before the caches, idle (ms) | orbit, levels of detail (ms) | their triangles (median) "
+             "| exact orbit / LOD orbit |",
+             "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for name, r in rows:
         w, h = r["size"]
         lines.append(f"| {name} | {r['triangles']:,} | {w}x{h} | {r['core']:.1f} | {r['core_read']:.1f} | "
                      f"{r['idle']:.1f} | {r['orbit']:.1f} | {r['orbit'] / r['core']:.2f} | "
                      f"{r['orbit'] / r['core_read']:.2f} | {r['orbit_imgui']:.1f} | {r['slider']:.1f} | "
-                     f"{r['uncached_idle']:.1f} |")
+                     f"{r['uncached_idle']:.1f} | {r['orbit_lod']:.1f} | {r['lod_triangles']:,.0f} | "
+                     f"{r['orbit'] / r['orbit_lod']:.2f} |")
     left_out = "; ".join(f"{name}: {r['left_out'][0]} of {r['left_out'][1]}" for name, r in rows)
     lines += ["", f"Orbit frames that left ImGui out (the others built the panels: the press's first frames, "
               f"a new frame time in the status line): {left_out}."]
