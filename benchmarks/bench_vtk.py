@@ -25,8 +25,9 @@ Two orders of the same spheres (`--order`, default both, one table each):
   reorders its GPU copy for the vertex cache from the second frame, VTK
   draws what it is given. A badly ordered file.
 - best: the same sphere written once as an OBJ (`v`, `vn`, `f a//a b//b
-  c//c`) in vertex-cache order (meshoptimizer's, vertices in first-use
-  order: ACMR about 0.77 for a 32-entry FIFO), both renderers reading that
+  c//c`) in vertex-cache order (meshoptimizer's where the `[fast]` extra is
+  installed, else the core's numpy order; vertices in first-use order; the
+  table gives its ACMR for a 32-entry FIFO), both renderers reading that
   file's arrays in that order. Equal terms: a well-ordered mesh.
 
 Each renderer runs in its own process (`--worker NAME`), the three processes
@@ -120,13 +121,16 @@ def ordered_obj(level: int, mesh_dir: Path) -> tuple[str, float]:
     """icosphere:level as an OBJ with per-vertex normals in vertex-cache order
     (written once into mesh_dir), and its ACMR."""
     from app.mesh.builtins import icosphere
-    from app.render.draw_order import cache_order
+    from app.render.draw_order import cache_order, meshoptimizer_order
     mesh_dir.mkdir(parents=True, exist_ok=True)
     path, info = mesh_dir / f"icosphere-{level}-cache-order.obj", mesh_dir / f"icosphere-{level}.json"
     if path.exists() and info.exists():
         return str(path), json.loads(info.read_text())["acmr"]
     sphere = icosphere(level)
-    order = cache_order(sphere.faces, sphere.positions.shape[0])
+    try:  # the best order there is: meshoptimizer's (the [fast] extra), else the core's own
+        order = meshoptimizer_order(sphere.faces, sphere.positions.shape[0])
+    except ImportError:
+        order = cache_order(sphere.faces, sphere.positions)
     positions, normals = sphere.positions[order.vertices], sphere.normals[order.vertices]
     faces = order.indices.astype(np.int64).reshape(-1, 3) + 1
     with open(path.with_suffix(".tmp"), "w") as out:

@@ -118,7 +118,7 @@ def _mesh_costs(bench, scene: Scene, name: str, frames: int, warmup: int, report
     levels: tuple[Level | None, ...] = (*levels_of(full_mesh), None)
     chosen = {}
     for max_error in CHOSEN_AT:
-        renderer.draw(scene, target.framebuffer, target.viewport, max_error)
+        renderer.draw(scene, target.framebuffer, target.viewport, max_error=max_error)
         chosen.setdefault(id(renderer.last_choice.level), []).append(max_error)
     full_image, full_coverage = _picture(bench, scene, None)
     matrices = FrameMatrices.of(scene, full_mesh, target.width, target.height)

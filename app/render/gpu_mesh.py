@@ -39,7 +39,7 @@ class GpuMesh:
         """Draw every triangle with `program` (its uniforms already set)."""
         self.draw_count += 1
         if self.auto_reorder and self.draw_count == REORDER_AT_DRAW:
-            self.relayout(cache_order(self.mesh.faces, self.mesh.positions.shape[0]))
+            self.relayout(cache_order(self.mesh.faces, self.mesh.positions))
         self.vertex_array(program).render(moderngl.TRIANGLES)
 
     def level(self, level) -> "GpuMesh":
@@ -48,7 +48,7 @@ class GpuMesh:
         held = self._levels.get(level)
         if held is None:
             held = self._levels[level] = GpuMesh(self.ctx, level.mesh)
-            held.relayout(cache_order(level.mesh.faces, level.mesh.positions.shape[0]))
+            held.relayout(cache_order(level.mesh.faces, level.mesh.positions))
             held.auto_reorder = False
         return held
 

@@ -168,7 +168,7 @@ class View3D:
     def draw_scene(self, state: UiState, scene, framebuffer, viewport) -> None:
         """`scene` (the state's, or a compare pane's variant of it) and its
         light markers; last_scene_box says where in `viewport` they can be."""
-        matrices = self.renderer.draw(scene, framebuffer, viewport, self.max_error)
+        matrices = self.renderer.draw(scene, framebuffer, viewport, max_error=self.max_error)
         mesh = self.renderer.prepared_mesh(scene.mesh)
         markers = []
         if state.settings.show_light:
