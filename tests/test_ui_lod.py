@@ -74,7 +74,7 @@ def test_a_drag_draws_a_level_within_the_bound_and_the_frame_after_is_exact(tmp)
         frames_until(config, lambda: config.levels.built == 1 and not config.levels.busy)
         _drag_once(config, pointer)
         assert config.view.drew_level
-        choice = config.view.renderer.last_choice
+        choice = config.view.last_choice
         assert choice.triangles < 327_680 and choice.bound < config.state.settings.drag_max_error
         frames(config, 2)
         assert f"{choice.triangles:,} of 327,680 triangles" in frame_summary(config.state)
@@ -91,12 +91,19 @@ def test_a_drag_draws_a_level_within_the_bound_and_the_frame_after_is_exact(tmp)
         on_mesh = np.any(full != background, axis=2).sum()
         beyond = np.abs(level_view - full).max(axis=2) > config.state.settings.drag_max_error
         assert on_mesh > 50_000 and beyond.sum() <= 0.002 * on_mesh  # 0.1 %, and the window's order
+        # Another view drawing on the same renderer meanwhile (the World
+        # window does, exact) changes nothing of what the 3D view knows it drew.
+        from app.render.targets import OffscreenTarget
+        other = OffscreenTarget(config.ctx, 64, 64)
+        config.view.renderer.draw(config.state.scene, other.framebuffer, other.viewport)
+        other.release()
+        assert config.view.renderer.last_choice.level is None and config.view.drew_level
         # Released: the next frame draws the full mesh again, and says so.
         redraws = config.view.redraw_count
         config.on_mouse_release_event(*pointer, LEFT)
         frames(config, 2)
         assert config.view.redraw_count == redraws + 1 and not config.view.drew_level
-        assert config.view.renderer.last_choice.triangles == 327_680
+        assert config.view.last_choice.triangles == 327_680
         assert "| 327,680 triangles |" in frame_summary(config.state)
         # Exact while dragging: the drag draws the full mesh.
         config.state = config.state.with_(settings=replace(config.state.settings, exact_while_dragging=True))

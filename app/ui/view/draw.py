@@ -85,6 +85,7 @@ class View3D:
         # 8-bit levels a frame's picture may be off the full mesh's (a level of
         # detail, app.render.lod): set by the window while a drag lasts, else 0.
         self.max_error = 0.0
+        self.last_choice = None  # the level of detail the view's last scene drew (other views draw too)
 
     def _msaa_target(self, size: tuple[int, int], samples: int) -> OffscreenTarget:
         """A window-sized multisampled target, remade when the size or count changes."""
@@ -131,8 +132,8 @@ class View3D:
 
     @property
     def drew_level(self) -> bool:
-        """Whether the last scene drawn was a level of detail, not the full mesh."""
-        choice = self.renderer.last_choice
+        """Whether the view's last scene was a level of detail, not the full mesh."""
+        choice = self.last_choice
         return choice is not None and choice.level is not None
 
     def show(self, screen: moderngl.Framebuffer, viewport, box=None) -> None:
@@ -169,6 +170,7 @@ class View3D:
         """`scene` (the state's, or a compare pane's variant of it) and its
         light markers; last_scene_box says where in `viewport` they can be."""
         matrices = self.renderer.draw(scene, framebuffer, viewport, max_error=self.max_error)
+        self.last_choice = self.renderer.last_choice
         mesh = self.renderer.prepared_mesh(scene.mesh)
         markers = []
         if state.settings.show_light:

@@ -51,7 +51,7 @@ CAMERA_DRAGS = ("orbit", "pan")   # MouseDrag modes that move only the camera
 def level_of_detail(view: View3D) -> tuple[int, float] | None:
     """(triangles, bound in 8-bit levels) of the level of detail the view's
     last frame drew, None for the full mesh (FrameStats.level)."""
-    choice = view.renderer.last_choice
+    choice = view.last_choice
     if choice is None or choice.level is None:
         return None
     return choice.triangles, round(choice.bound, 1)
