@@ -1,5 +1,5 @@
 """The error view's heat map: each error level's colour, dark for none, from
-0 to a full scale (a fixed number of levels or the picture's own max), and
+0 to a full scale (a fixed number of levels, the picture's 99th percentile or its max), and
 the legend's ticks. The GPU heat map (app/shaders/error_map.glsl) does the
 same integer arithmetic as `heat_colours`, so the two agree exactly."""
 from __future__ import annotations
@@ -16,13 +16,18 @@ LEVELS = 255
 HEAT_STOPS = ((0.0, (0, 0, 4)), (0.14, (40, 11, 84)), (0.29, (101, 21, 110)), (0.43, (159, 42, 99)),
               (0.57, (212, 72, 66)), (0.71, (245, 125, 21)), (0.86, (250, 193, 39)), (1.0, (252, 255, 164)))
 UNCOVERED = (48, 48, 52)   # pixels where either picture shows background
-SCALES = ("auto", "4", "16", "32", "64", "255")   # the heat map's full-scale choices, in levels
+# The heat map's full-scale choices, in levels: "auto" is the 99th percentile
+# of the covered pixels' errors (ErrorStats.p99_level): a few pixels far off
+# (the teapot's lid knob under Gouraud) would otherwise set the scale and
+# leave the rest of the map black; "max" is the picture's max.
+SCALES = ("auto", "max", "4", "16", "32", "64", "255")
 
 
 def full_scale(choice: str, stats: ErrorStats | None) -> int:
-    """Levels shown as the top colour: the current max for "auto" (at least 1)."""
-    if choice == "auto":
-        return max(1, stats.max_level if stats else 1)
+    """Levels shown as the top colour: the 99th percentile for "auto", the
+    max for "max" (at least 1)."""
+    if choice in ("auto", "max"):
+        return max(1, (stats.p99_level if choice == "auto" else stats.max_level) if stats else 1)
     return int(choice)
 
 

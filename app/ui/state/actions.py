@@ -10,6 +10,7 @@ from pathlib import Path
 from collections.abc import Callable
 from typing import Protocol
 
+from app.export.folder import InTheWay
 from app.export.glsl import EXPORT_FILES, export_glsl
 from app.scene.io import list_presets, save_preset, save_scene
 from app.scene.materials import load_preset_file
@@ -124,7 +125,7 @@ def losing_changes(state: UiState, request: Request, question: str, yes: str) ->
     if request.confirmed or not state.unsaved:
         return None
     return state.with_(confirm=Confirm(question, replace(request, confirmed=True), "Unsaved changes", yes,
-                                       "Nothing was lost: the scene is as it was."))
+                                       "Nothing was lost: the scene is as it was.", offers_save=True))
 
 
 def open_any(state: UiState, request: Request, host: Host) -> UiState:
@@ -167,8 +168,9 @@ def save_scene_to(state: UiState, request: Request, host: Host) -> UiState:
     if pending:
         return pending
     save_scene(state.scene, request.path)
-    return state.with_(scene_path=request.path, scene_path_confirmed=True, saved_scene=state.scene,
-                       settings=add_recent(state.settings, request.path)).report(f"Saved {request.path}")
+    state = state.with_(scene_path=request.path, scene_path_confirmed=True, saved_scene=state.scene,
+                        settings=add_recent(state.settings, request.path)).report(f"Saved {request.path}")
+    return state if request.then is None else state.with_(requests=(*state.requests, request.then))
 
 
 def save_preset_to(state: UiState, request: Request, host: Host) -> UiState:
@@ -205,7 +207,14 @@ def export_glsl_to(state: UiState, request: Request, host) -> UiState:
     if existing and not request.confirmed:
         question = f"{folder} already holds {', '.join(existing)}. Replace them with the current program?"
         return state.with_(confirm=Confirm(question, replace(request, path=str(folder), confirmed=True)))
-    names = [path.name for path in export_glsl(state.scene, folder)]
+    try:
+        names = [path.name for path in export_glsl(state.scene, folder)]
+    except OSError as exc:
+        # What is in the way is named itself (DIR/mesh.frag); any other failure
+        # names the folder chosen, not the hidden staging folder beside it.
+        if not isinstance(exc, InTheWay):
+            exc.filename, exc.filename2 = str(folder), None
+        raise
     return state.report(f"Exported GLSL ({state.scene.shading}): {', '.join(names)} in {folder}")
 
 
