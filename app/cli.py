@@ -21,6 +21,8 @@ from dataclasses import dataclass
 from app import __version__
 from app.command_line import EXIT_BAD_INPUT, PROG, Parser, UsageError, error_line, user_errors
 from app.render_command import RENDER_STEPS, scene_arguments
+from app.output_checks import EXIT_INTERRUPTED, INTERRUPTED_LINE
+from app.quiet import quiet_numpy
 
 __all__ = ["EXIT_BAD_INPUT", "RENDER_STEPS", "SUBCOMMANDS", "Subcommand", "UsageError", "main"]
 
@@ -96,12 +98,19 @@ def run_subcommand(name: str, argv: list[str]) -> int:
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
     try:
-        if argv and argv[0] in SUBCOMMANDS:
-            return run_subcommand(argv[0], argv[1:])
-        return run_gui(argv)
+        with quiet_numpy():
+            if argv and argv[0] in SUBCOMMANDS:
+                return run_subcommand(argv[0], argv[1:])
+            return run_gui(argv)
     except user_errors() as exc:
         print(error_line(exc), file=sys.stderr)
         return EXIT_BAD_INPUT
+    except MemoryError:  # past what the readers check: the machine's, not the input's
+        print(error_line("not enough memory to finish; nothing was written"), file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:  # every output is written atomically: nothing partial is left
+        print(error_line(INTERRUPTED_LINE), file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":
