@@ -89,7 +89,7 @@ def test_replacing_an_existing_png_stays_allowed(folder, capsys):
 def test_ctrl_c_in_render_is_one_line_and_exit_130(folder, capsys, monkeypatch):
     from app.render.headless import HeadlessRenderer
 
-    def interrupted(self, scene):
+    def interrupted(self, scene, **_):  # render takes keywords too (terms, max_error)
         raise KeyboardInterrupt
     monkeypatch.setattr(HeadlessRenderer, "render", interrupted)
     code, err = _run(capsys, "render", "s.json", "--out", "x.png")
