@@ -1,5 +1,5 @@
 """`lighting-explorer render SCENE.json --out OUT.png [--size WxH] [--shading MODE]
-[--mesh M] [--material P] [--terms] [--force]`: one scene to one PNG, without a window."""
+[--mesh M] [--material P] [--terms] [--force] [--max-error LEVELS]`: one scene to one PNG, without a window."""
 from __future__ import annotations
 
 import argparse
@@ -23,8 +23,22 @@ def render_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--shading", metavar="MODE", help="flat, gouraud or phong")
     parser.add_argument("--terms", action="store_true",
                         help="write the terms view: ambient | diffuse | specular | sum, one 4W×H PNG")
+    parser.add_argument("--max-error", type=max_error_levels, default=0.0, metavar="LEVELS",
+                        help="draw the coarsest level of detail whose picture stays within LEVELS (8-bit "
+                             "levels) of the full mesh's outside at most 0.1%% of its pixels (Phong; the "
+                             "levels are built first); default 0: the full mesh")
     scene_arguments(parser)
     force_argument(parser)
+
+
+def max_error_levels(text: str) -> float:
+    """argparse `type` of --max-error: a number from 0 to 255, refused at once."""
+    from app.render.headless import HeadlessRenderer
+    from app.scene.errors import SceneError
+    try:
+        return HeadlessRenderer.check_max_error(float(text))
+    except (ValueError, SceneError):
+        raise argparse.ArgumentTypeError(f"expected a number of 8-bit levels from 0 to 255, got {text!r}") from None
 
 
 def run_render(args: argparse.Namespace) -> int:
@@ -47,7 +61,8 @@ def run_render(args: argparse.Namespace) -> int:
             progress.next()
             renderer.prepare(scene)
             progress.next()
-            image = terms_strip(renderer.render_terms(scene)) if args.terms else renderer.render(scene)
+            image = (terms_strip(renderer.render_terms(scene)) if args.terms
+                     else renderer.render(scene, max_error=args.max_error))
         progress.next()
         try:
             write_png(args.out, image, scene)
