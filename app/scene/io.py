@@ -61,9 +61,15 @@ def scene_to_dict(scene: Scene) -> dict:
     The mesh source is written as stored (absolute for files), so the dict
     means the same wherever it is saved or embedded.
     """
-    data = plain(scene)
-    data["material"] = material_to_dict(scene.material)
-    for light in data["lights"]:
+    return scene_fields_to_dict(scene, [f.name for f in dataclasses.fields(scene)])
+
+
+def scene_fields_to_dict(scene: Scene, names) -> dict:
+    """The JSON-ready form of the scene's fields `names` only (scene_to_dict's)."""
+    data = {name: plain(getattr(scene, name)) for name in names}
+    if "material" in data:
+        data["material"] = material_to_dict(scene.material)
+    for light in data.get("lights", ()):
         if not type_has_cone(light["type"]):
             del light["edge_deg"]  # a soft edge belongs to spot lights only
     return data

@@ -80,3 +80,27 @@ def test_good_typed_values_pass_and_equal_the_loaded_ones():
     assert app.Light().with_(type="directional").type == "directional"
     # A spot's soft edge waits while the light is of another type (as the window keeps it).
     assert app.Light(type="spot", edge_deg=5.0).with_(type="point").edge_deg == 5.0
+
+
+def test_a_part_changed_from_a_checked_scene_is_still_checked():
+    # A Scene sharing all other parts (the very objects) with checked scenes
+    # is checked for the part that changed: the messages are the loader's.
+    base = app.Scene()
+    base.with_(shading="flat")
+    with pytest.raises(app.SceneError, match=r"^Scene: camera\.target: must differ from camera\.eye$"):
+        base.with_(camera=app.Camera(eye=(0.0, 0.0, 0.0)))
+    with pytest.raises(app.SceneError, match=r"^Scene: background\[0\]: "):
+        base.with_(background=(math.nan, 0.0, 0.0))
+    with pytest.raises(app.SceneError, match=r"^Scene: material: expected a Material"):
+        base.with_(material="gold")
+    assert base.with_(background=(0.5, 0.5, 0.5)).background == (0.5, 0.5, 0.5)
+
+
+def test_a_part_that_can_change_inside_is_checked_again():
+    # A list held in a light can be changed after the scene passed: such a
+    # part is read again by every Scene that holds it.
+    light = app.Light(position=[1.0, 2.0, 3.0])
+    scene = app.Scene(lights=(light,))
+    light.position[0] = math.nan
+    with pytest.raises(app.SceneError, match=r"^Scene: lights\[0\]\.position\[0\]: "):
+        scene.with_(shading="flat")
