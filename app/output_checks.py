@@ -37,10 +37,10 @@ def check_output(out: str, inputs: Iterable[str | None], suffix: str = ".png",
                          f"file: not replaced (pass --force to replace it)")
 
 
-def force_argument(parser) -> None:
+def force_argument(parser, kind: str = "PNG") -> None:
     """--force on a command's parser: replace an existing file of another kind."""
     parser.add_argument("--force", action="store_true",
-                        help="replace an existing --out even if it is not a PNG")
+                        help=f"replace an existing --out even if it is not a {kind}")
 
 
 def _stat(path: str) -> os.stat_result | None:
@@ -71,5 +71,29 @@ def preset_file(material: str | None) -> str | None:
     return material if material and os.path.exists(material) else None
 
 
+def scene_preset_file(scene_path: str) -> str | None:
+    """The preset file a scene file (or one of our PNGs) names at `material`,
+    relative to the scene's folder as the loader reads it; None for a preset
+    name, an inline material or a scene that cannot be read again (a pipe).
+    The loaded Scene keeps only the material's values, not where they came
+    from, so the file is read a second time for its name."""
+    from pathlib import Path
+
+    from app.scene.errors import SceneError
+    from app.scene.jsonfile import read_json
+    from app.scene.materials import looks_like_path
+    from app.scene.png import is_png, read_png_scene
+    try:
+        if not os.path.isfile(scene_path):
+            return None
+        data = read_png_scene(scene_path) if is_png(scene_path) else read_json(scene_path)
+    except (SceneError, OSError, ValueError):
+        return None
+    value = data.get("material") if isinstance(data, dict) else None
+    if not (isinstance(value, str) and value and looks_like_path(value)):
+        return None
+    return str(Path(scene_path).absolute().parent / value)
+
+
 __all__ = ["EXIT_INTERRUPTED", "INTERRUPTED_LINE", "check_output", "force_argument",
-           "mesh_file", "preset_file"]
+           "mesh_file", "preset_file", "scene_preset_file"]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from app.command_line import UsageError, output_path
-from app.output_checks import check_output, force_argument, mesh_file, preset_file
+from app.output_checks import check_output, force_argument, mesh_file, preset_file, scene_preset_file
 
 RENDER_STEPS = ("reading the scene", "loading the mesh", "drawing", "writing the PNG")
 
@@ -41,8 +41,8 @@ def run_render(args: argparse.Namespace) -> int:
             check_scene_mesh(scene, args.scene)
         scene = apply_overrides(scene, size=args.size, shading=args.shading,
                                 mesh=args.mesh, material=args.material)
-        check_output(args.out, [args.scene, mesh_file(scene.mesh.source), preset_file(args.material)],
-                     force=args.force)
+        check_output(args.out, [args.scene, mesh_file(scene.mesh.source), preset_file(args.material),
+                                scene_preset_file(args.scene)], force=args.force)
         with HeadlessRenderer(scene.image.width, scene.image.height) as renderer:
             progress.next()
             renderer.prepare(scene)

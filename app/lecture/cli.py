@@ -1,4 +1,4 @@
-"""`lighting-explorer lobe SCENE --incidence DEG [--light N] [--samples K] --out lobe.csv`
+"""`lighting-explorer lobe SCENE --incidence DEG [--light N] [--samples K] --out lobe.csv [--force]`
 and `lighting-explorer figures --out DIR`. Bad input: UsageError or
 SceneError (one line, exit 2), checked before anything is written."""
 from __future__ import annotations
@@ -28,6 +28,7 @@ def _whole(text: str) -> int:
 
 def lobe_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     from app.model.lobe import DEFAULT_SAMPLES, INCIDENCE_RANGE, MAX_SAMPLES
+    from app.output_checks import force_argument
     parser.add_argument("scene", metavar="SCENE.json", help="a scene file (or one of our PNGs)")
     parser.add_argument("--incidence", required=True, type=_degrees, metavar="DEG",
                         help=f"the light's angle from the normal, {INCIDENCE_RANGE[0]:g} to {INCIDENCE_RANGE[1]:g}")
@@ -35,15 +36,19 @@ def lobe_arguments(parser: argparse.ArgumentParser) -> argparse.ArgumentParser:
     parser.add_argument("--samples", type=_whole, default=DEFAULT_SAMPLES, metavar="K",
                         help=f"outgoing angles from -90 to 90 (default {DEFAULT_SAMPLES}, at most {MAX_SAMPLES})")
     parser.add_argument("--out", required=True, type=output_path, metavar="lobe.csv")
+    force_argument(parser, kind="CSV")
     return parser
 
 
 def run_lobe(args: argparse.Namespace) -> int:
     from app.api import load_scene
+    from app.output_checks import check_output, mesh_file, scene_preset_file
     from app.model.lobe import LobeError, lobe, lobe_csv
     from app.scene.jsonfile import write_atomic
 
     scene = load_scene(args.scene)
+    check_output(args.out, [args.scene, mesh_file(scene.mesh.source), scene_preset_file(args.scene)],
+                 suffix=".csv", force=args.force)
     try:
         result = lobe(scene, args.incidence, args.light, args.samples)
     except LobeError as exc:

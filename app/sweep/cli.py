@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 
 from app.command_line import output_path
-from app.output_checks import check_output, force_argument, mesh_file
+from app.output_checks import check_output, force_argument, mesh_file, scene_preset_file
 from app.scene.errors import SceneError
 
 
@@ -56,8 +56,8 @@ def run_sweep(args: argparse.Namespace) -> int:
     jobs = _jobs(args.jobs)
     sweep = _sweep_of(args)
     grid = cells(sweep)
-    check_output(args.out, [args.scene, *(mesh_file(c.scene.mesh.source) for c in grid)],
-                 force=args.force)
+    check_output(args.out, [args.scene, scene_preset_file(args.scene),
+                            *(mesh_file(c.scene.mesh.source) for c in grid)], force=args.force)
     check_sheet(sweep, grid, args.out)  # a sheet too big is refused before any cell renders
     images = render_cells(sweep, jobs)
     try:

@@ -42,6 +42,8 @@ def _run(capsys, *argv):
     (["render", "s.json", "--out", "m.obj", "--force"], "m.obj"),  # --force never allows this
     (["sweep", "s.json", "--vary", "shading=flat,phong", "--out", "s.json"], "s.json"),
     (["sweep", "s.json", "--vary", "shading=flat,phong", "--out", "m.obj"], "m.obj"),
+    (["lobe", "s.json", "--incidence", "30", "--out", "s.json"], "s.json"),
+    (["lobe", "s.json", "--incidence", "30", "--out", "m.obj", "--force"], "m.obj"),
 ])
 def test_an_out_naming_an_input_is_refused_and_the_input_kept(folder, capsys, argv, victim):
     before = (folder / victim).read_bytes()
@@ -49,6 +51,31 @@ def test_an_out_naming_an_input_is_refused_and_the_input_kept(folder, capsys, ar
     assert code == 2 and err.count("\n") == 1, err
     assert "is the same file as the input" in err and victim in err
     assert (folder / victim).read_bytes() == before
+
+
+@pytest.mark.parametrize("command", [
+    ["render"], ["render", "--terms"], ["sweep", "--vary", "shading=flat,phong"],
+    ["lobe", "--incidence", "30"]])
+def test_the_preset_file_a_scene_names_is_an_input(folder, capsys, command):
+    """A scene naming its material as a file ("material": "p.json") reads that
+    file as surely as its mesh: --out over it is refused even with --force."""
+    scene = json.loads((folder / "s.json").read_text())
+    (folder / "s.json").write_text(json.dumps({**scene, "material": "p.json"}))
+    before = (folder / "p.json").read_bytes()
+    code, err = _run(capsys, command[0], "s.json", *command[1:], "--out", "p.json", "--force")
+    assert code == 2 and err.count("\n") == 1, err
+    assert "is the same file as the input" in err and "p.json" in err
+    assert (folder / "p.json").read_bytes() == before
+
+
+def test_lobe_replaces_a_file_of_another_kind_only_with_force(folder, capsys):
+    (folder / "notes.txt").write_bytes(b"keep me")
+    code, err = _run(capsys, "lobe", "s.json", "--incidence", "30", "--out", "notes.txt")
+    assert code == 2 and err.count("\n") == 1 and "not a .csv" in err and "--force" in err, err
+    assert (folder / "notes.txt").read_bytes() == b"keep me"
+    code, err = _run(capsys, "lobe", "s.json", "--incidence", "30", "--out", "notes.txt", "--force")
+    assert code == 0, err
+    assert (folder / "notes.txt").read_text().startswith("angle_deg,r,g,b\n")
 
 
 @pytest.mark.parametrize("link", ["symlink", "hardlink"])
