@@ -8,7 +8,9 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
+
+from app.scene.errors import SceneError
 
 Vec3 = tuple[float, float, float]
 
@@ -62,7 +64,13 @@ class _Checked:
         _check(self)
 
     def with_(self, **changes):
-        """A copy with some fields replaced (dataclasses.replace, shorter), checked."""
+        """A copy with some fields replaced (dataclasses.replace, shorter), checked.
+        A field it does not have is told as a scene file's unknown key is (a
+        typo in a notebook, `scene.with_(shininess=…)`), not as a TypeError."""
+        names = [f.name for f in fields(self)]
+        for key in changes:
+            if key not in names:
+                raise SceneError(type(self).__name__, key, "unknown key (expected one of: " + ", ".join(names) + ")")
         return replace(self, **changes)
 
 

@@ -80,3 +80,18 @@ def test_good_typed_values_pass_and_equal_the_loaded_ones():
     assert app.Light().with_(type="directional").type == "directional"
     # A spot's soft edge waits while the light is of another type (as the window keeps it).
     assert app.Light(type="spot", edge_deg=5.0).with_(type="point").edge_deg == 5.0
+
+
+@pytest.mark.parametrize("value, key, names", [
+    (app.Scene(), "shininess", "format, mesh, transform, shading"),
+    (app.Material(), "alpha", "ambient, diffuse, specular, shininess, name, emission"),
+    (app.Light(), "colour", "type, space, position, direction"),
+])
+def test_with_an_unknown_field_is_a_scene_error(value, key, names):
+    """A typo in with_ gets the one line a scene file's unknown key gets
+    ("KEY: unknown key (expected one of: …)"), as a SceneError, not a TypeError."""
+    with pytest.raises(app.SceneError) as caught:
+        value.with_(**{key: 1})
+    message = str(caught.value)
+    assert message.startswith(f"{type(value).__name__}: {key}: unknown key (expected one of: {names}")
+    assert "\n" not in message
