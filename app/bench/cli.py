@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import shlex
 import time
 
@@ -27,16 +28,35 @@ def bench_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run_bench(args: argparse.Namespace) -> int:
     """Run the bench as the command line says; 0 on success."""
-    from app.bench.output import ensure_out_dir, write_report
-    from app.bench.run import measurement_count, run_benchmark
+    from app.bench.output import ensure_out_dir
     from app.overrides import parse_size
-    from app.progress import Progress
 
     config = QUICK if args.quick else FULL
     if args.size is not None:
         size = parse_size(args.size, SIZE_LIMIT)
         config = config.with_size(size.width, size.height)
+    made = not os.path.lexists(args.out)
     _writable(args.out, ensure_out_dir)
+    try:
+        return _measure_and_write(args, config)
+    except BaseException:  # Ctrl+C or a failure: "nothing was written" leaves no folder behind either
+        if made:
+            _remove_if_empty(args.out)
+        raise
+
+
+def _remove_if_empty(out: str) -> None:
+    try:
+        os.rmdir(out)  # only an empty folder: never anything the user put there meanwhile
+    except OSError:
+        pass
+
+
+def _measure_and_write(args: argparse.Namespace, config) -> int:
+    from app.bench.output import write_report
+    from app.bench.run import measurement_count, run_benchmark
+    from app.progress import Progress
+
     started = time.perf_counter()
     with Progress("bench", measurement_count(config) + 1, unit="step") as bar:  # + writing the report
         say = bar.say

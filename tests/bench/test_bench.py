@@ -307,3 +307,20 @@ def test_blinn_truth_is_blinns(gl_context):
         phong_truth, _ = render_sphere_truth(scene.scene.with_(lighting=Scene().lighting), 64, 48)
     assert fine < 1.0
     assert np.abs(colour - phong_truth).max() > 10 / 255
+
+
+@pytest.mark.parametrize("there_before", [False, True])
+def test_an_interrupted_bench_leaves_no_folder_it_made(tmp_path, capsys, monkeypatch, there_before):
+    """Ctrl+C mid-run says "nothing was written" (exit 130): the report folder
+    the run made is gone again, and one that was there before stays."""
+    import app.bench.run
+
+    def interrupted(config, measured):
+        raise KeyboardInterrupt
+    monkeypatch.setattr(app.bench.run, "run_benchmark", interrupted)
+    out = tmp_path / "report"
+    if there_before:
+        out.mkdir()
+    assert main(["bench", "--quick", "--out", str(out)]) == 130
+    assert "nothing was written" in capsys.readouterr().err
+    assert out.is_dir() == there_before
