@@ -39,7 +39,7 @@ def read_mesh_source(value: Any, where: Where, base_dir: Path) -> str:
             where.fail('expected "builtin:NAME", got "builtin:"')
         return source  # the mesh loader knows the built-in names
     if not source:
-        where.fail("expected a .obj file path or builtin:NAME, got an empty string")
+        where.fail("expected a mesh file path (.obj, .ply, .stl, .off, .gltf, .glb) or builtin:NAME, got an empty string")
     check_file_name(source, where)
     # abspath, not resolve(): keep symlinked folders as the user named them.
     return os.path.abspath(base_dir / source)

@@ -203,7 +203,7 @@ def test_a_missing_file_a_scene_names_is_said_as_the_scene_s(tmp_path, capsys, m
 
 
 @pytest.mark.parametrize("flags, expected", [
-    (["--mesh", ""], "--mesh: expected a .obj file path or builtin:NAME, got an empty string"),
+    (["--mesh", ""], "--mesh: expected a mesh file path (.obj, .ply, .stl, .off, .gltf, .glb) or builtin:NAME, got an empty string"),
     (["--material", ""], "--material: expected a preset name or a preset .json file, got an empty string"),
     (["--mesh", "missing.obj"], "--mesh: {tmp}/missing.obj: no such file"),
     (["--mesh", "builtin:nope"], f"--mesh: builtin:nope: unknown built-in mesh (known: {KNOWN_BUILTINS})"),
