@@ -21,10 +21,12 @@ from app.ui.world.controller import WorldController, settled_light
 from app.ui.window import features  # noqa: F401  (registers every feature before the first frame)
 from app.ui.window.compose import bar_heights, draw_ui
 from app.ui.window.frame_clock import FrameClock
+from app.ui.files.layout_ini import set_aside_message
 from app.ui.files.opened import USER_ERRORS
 from app.ui.window.host import WindowHost
 from app.ui.window.imgui_window import ImguiWindow
 from app.ui.view.input import MouseDrag, scroll
+from app.ui.docking import dock_area
 from app.ui.layout import Layout
 from app.ui.plots import ImguiAnalysisWidgets, PlotContext
 from app.ui.files.session import Autosaver
@@ -39,6 +41,7 @@ from app.ui.window.present import CopyPresenter
 from app.ui.window.still_panels import StillPanels, panels_read_camera
 from app.ui.state.analysis import SINGLE
 from app.ui.view.draw import View3D, view_key
+from app.ui.window.level_builder import LevelBuilder
 
 CLEAR_COLOUR = (0.16, 0.16, 0.17)
 IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw less often
@@ -47,6 +50,15 @@ IDLE_AFTER_S = 1.0  # no input and no change for this long: the window may draw 
 # shown instead of rasterising them again every frame.
 STATS_EVERY_S = 0.5
 CAMERA_DRAGS = ("orbit", "pan")   # MouseDrag modes that move only the camera
+
+
+def level_of_detail(view: View3D) -> tuple[int, float] | None:
+    """(triangles, bound in 8-bit levels) of the level of detail the view's
+    last frame drew, None for the full mesh (FrameStats.level)."""
+    choice = view.last_choice
+    if choice is None or choice.level is None:
+        return None
+    return choice.triangles, round(choice.bound, 1)
 
 
 def moved(shown: FrameStats, measured: FrameStats, by: float = 0.25) -> bool:
@@ -73,6 +85,8 @@ class Startup:
     session: Autosaver
     settings: Autosaver
     lab: Autosaver   # the shader lab's text (app.ui.lab.kept)
+    layout: Autosaver | None = None   # ImGui's ini: the tool windows' places (app.ui.files.layout_ini)
+    layout_text: str | None = None    # as read at start; None: the default layout
 
 
 class ExplorerWindow(moderngl_window.WindowConfig):
@@ -87,12 +101,15 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
-        self.gui = ImguiWindow(self.wnd)
+        self.gui = self._imgui_window()
         self.still = StillPanels()  # frames of a camera drag that leave ImGui out
         self.frame_clock = FrameClock()  # fed by app.ui.window.main.run_frames, around render and swap
         self.plot_context = PlotContext()
         apply_style()
         self.view = View3D(self.ctx, CLEAR_COLOUR)
+        # Levels of detail for drags, built in a worker process when first wanted.
+        self.levels = LevelBuilder()
+        self.view.renderer.levels_wanted = self.levels.want
         self.presenter = None  # app.ui.window.present.CopyPresenter, under software GL
         if self.view.cached:
             self.gui.layer = UiLayer(self.gui.renderer, self.view.blitter, CLEAR_COLOUR, self.view.window_order)
@@ -110,7 +127,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.pointer = (0.0, 0.0)
         self.redraw = PartialRedraw()  # which boxes a frame without ImGui writes (software GL)
         self._pending_press = None  # (button, ctrl, shift) of a press the gizmo may take, decided next frame
-        self.persistence = Persistence(self.startup.session, self.startup.settings, self.startup.lab)
+        self.persistence = Persistence(self.startup.session, self.startup.settings, self.startup.lab,
+                                       self.startup.layout)
         self.layout = self._layout(self.startup.state.settings.side_width)
         self.state = self._with_mesh(self.startup.state)
         self.last_activity = time.perf_counter()
@@ -119,6 +137,16 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         native = getattr(self.wnd, "_window", None)  # pyglet's: its close button asks first
         if native is not None:
             native.push_handlers(on_close=self._close_requested)
+
+    def _imgui_window(self) -> ImguiWindow:
+        """The ImGui bridge, starting from the saved layout; one ImGui will
+        not take is set aside (app.ui.files.layout_ini) and the default built."""
+        gui = ImguiWindow(self.wnd, ini_text=self.startup.layout_text)
+        if gui.ini_problem is not None and self.startup.layout is not None:
+            problem = set_aside_message(self.startup.layout.path, gui.ini_problem)
+            self.startup.state = self.startup.state.report(problem, True)
+            self.startup.layout.saved = None
+        return gui
 
     def _close_requested(self) -> bool:
         """The window's close button: quit as File > Quit does (asking first if needed)."""
@@ -171,13 +199,14 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     # -- one frame ------------------------------------------------------------
 
     def on_render(self, time_s: float, frame_time: float) -> None:
+        self.view.max_error = self._drag_max_error()
         self.redraw.view_only = self._panels_may_wait()
         if self.redraw.view_only:
             self._view_only_frame(frame_time)
             return
         self.still.building()
         self.gui.new_frame(frame_time)
-        self.layout = self._layout(self.state.settings.side_width)
+        self.layout = dock_area(self._layout(self.state.settings.side_width))  # the view: the central node
         self.widgets.area, self.widgets.view_rect = self.layout.float_area, self.layout.view_rect
         self.widgets.hide_tooltips = self.host.pending_capture is not None  # not in a whole-window shot
         before = self.state = self.host.poll_loading(self.state)
@@ -207,6 +236,13 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             if self.gui.layer.over_view:
                 self.redraw.window_holds_anything()  # the window's view holds ImGui's pixels too
         self._finish_frame()
+
+    def _drag_max_error(self) -> float:
+        """While the camera or a light is dragged, the View panel's setting; else exact."""
+        settings = self.state.settings
+        if self.drag.mode is None or settings.exact_while_dragging:
+            return 0.0
+        return settings.drag_max_error
 
     def _record_step(self, state: UiState) -> UiState:
         """The scene as an undo step, once no drag or load is under way (a whole
@@ -311,14 +347,16 @@ class ExplorerWindow(moderngl_window.WindowConfig):
 
     def _update_stats(self, now: float) -> None:
         timer = self.view.timer
-        stats = FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software, self.frame_clock.ms())
-        if self._stats_at is None or now - self._stats_at >= STATS_EVERY_S or moved(self.state.stats, stats):
+        stats = FrameStats(timer.ms("scene"), timer.ms("ui"), self.view.software, self.frame_clock.ms(),
+                           level_of_detail(self.view))
+        if self._stats_at is None or now - self._stats_at >= STATS_EVERY_S or moved(self.state.stats, stats) \
+                or stats.level != self.state.stats.level:
             self.state, self._stats_at = self.state.with_(stats=stats), now
 
     def _persist(self, now: float | None = None) -> None:
         """Autosave the scene, the settings and the lab's text when changed
         (every few seconds; now=None: at once)."""
-        self.state = self.persistence.save(self.state, now)
+        self.state = self.persistence.save(self.state, now, self.gui.layout_text(now=now is None))
 
     def shutdown(self) -> None:
         """Save the session and settings (with the window's size and place), release GL objects."""
@@ -330,6 +368,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.analysis.release()
         self.code_tools.release()
         self.view.release()
+        self.levels.close()
         self.plot_context.release()
         self.gui.release()
 
