@@ -104,3 +104,18 @@ def test_a_part_that_can_change_inside_is_checked_again():
     light.position[0] = math.nan
     with pytest.raises(app.SceneError, match=r"^Scene: lights\[0\]\.position\[0\]: "):
         scene.with_(shading="flat")
+
+
+@pytest.mark.parametrize("value, key, names", [
+    (app.Scene(), "shininess", "format, mesh, transform, shading"),
+    (app.Material(), "alpha", "ambient, diffuse, specular, shininess, name, emission"),
+    (app.Light(), "colour", "type, space, position, direction"),
+])
+def test_with_an_unknown_field_is_a_scene_error(value, key, names):
+    """A typo in with_ gets the one line a scene file's unknown key gets
+    ("KEY: unknown key (expected one of: …)"), as a SceneError, not a TypeError."""
+    with pytest.raises(app.SceneError) as caught:
+        value.with_(**{key: 1})
+    message = str(caught.value)
+    assert message.startswith(f"{type(value).__name__}: {key}: unknown key (expected one of: {names}")
+    assert "\n" not in message
