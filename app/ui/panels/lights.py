@@ -7,6 +7,7 @@ from dataclasses import replace
 from app.scene.light_types import LIGHT_KINDS, kind_of
 from app.scene.model import LIGHT_SPACES, LIGHT_TYPES, MAX_LIGHTS, NO_CONE_DEG, Light, Scene
 from app.ui.panels.colour import colour_row
+from app.ui.panels.edits import unless_same
 from app.ui.panels.new_light import aimed_at_target, new_light
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
@@ -49,16 +50,16 @@ def placement(light: Light, scene: Scene, ui: Widgets, key: str) -> Light:
     space = LIGHT_SPACES[labels.index(ui.combo(f"Space##{key}", labels, SPACE_LABELS[light.space]))]
     new, old = LIGHT_KINDS[kind], kind_of(light)
     turned_spot = new.has_cone and not old.has_cone
-    light = replace(light, type=kind, space=space)
+    light = unless_same(light, type=kind, space=space)
     if turned_spot:  # a new spot points at the target, not along whatever direction it had
         light = replace(light, direction=aimed_at_target(light, scene))
     if new.has_position:
-        light = replace(light, position=ui.drag3(f"Position##{key}", light.position, 0.02))
+        light = unless_same(light, position=ui.drag3(f"Position##{key}", light.position, 0.02))
     if new.has_direction:
         direction = ui.drag3(f"Direction##{key}", light.direction, 0.01)
         ui.tooltip("The way the light travels (need not be unit length)")
         if any(c != 0.0 for c in direction):  # a zero direction means nothing
-            light = replace(light, direction=direction)
+            light = unless_same(light, direction=direction)
         if new.has_cone and ui.button(f"Aim at target##{key}"):
             light = replace(light, direction=aimed_at_target(light, scene))
     ui.text("Ctrl or Shift + drag in the view moves this light around the target.", dim=True)
@@ -70,7 +71,7 @@ def colours(state: UiState, light: Light, ui: Widgets, key: str) -> tuple[UiStat
     for term, label in (("ambient", "Ambient La"), ("diffuse", "Diffuse Ld"), ("specular", "Specular Ls")):
         state, values[term] = colour_row(state, ui, f"{key}.{term}", label, getattr(light, term),
                                          MAX_LIGHT_STRENGTH, hdr=True)
-    return state, replace(light, **values)
+    return state, unless_same(light, **values)
 
 
 def falloff(light: Light, ui: Widgets, key: str) -> Light:
@@ -80,14 +81,14 @@ def falloff(light: Light, ui: Widgets, key: str) -> Light:
                  for name, value in zip(("Constant a", "Linear b", "Quadratic c"), light.attenuation)]
         terms = tuple(max(0.0, float(t)) for t in terms)
         if any(terms):  # all zero would be an infinitely bright light
-            light = replace(light, attenuation=terms)
+            light = unless_same(light, attenuation=terms)
     if kind_of(light).has_cone:
         cutoff = cone(light, ui, key)  # a narrower cone takes the soft edge with it, at once
-        light = replace(light, cutoff_deg=cutoff, edge_deg=min(light.edge_deg, cutoff))
+        light = unless_same(light, cutoff_deg=cutoff, edge_deg=min(light.edge_deg, cutoff))
         exponent = ui.slider(f"Spot exponent##{key}", light.exponent, 0.0, MAX_SPOT_EXPONENT, "%.1f")
         ui.tooltip("cos(θ)^e falloff inside the cone; ctrl+click to type values above 128")
-        light = replace(light, exponent=max(0.0, float(exponent)))
-        light = replace(light, edge_deg=soft_edge(light, ui, key))
+        light = unless_same(light, exponent=max(0.0, float(exponent)))
+        light = unless_same(light, edge_deg=soft_edge(light, ui, key))
     return light
 
 
