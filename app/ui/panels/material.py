@@ -5,6 +5,7 @@ from dataclasses import replace
 
 from app.scene.model import Material
 from app.ui.panels.colour import colour_row
+from app.ui.panels.edits import unless_same
 from app.ui.state.ui_state import CHOOSE, LOAD_PRESET, SAVE_PRESET, UiState
 from app.ui.widgets import Widgets
 
@@ -53,7 +54,7 @@ def material_editors(state: UiState, ui: Widgets) -> tuple[UiState, Material]:
     state, colours["emission"] = colour_row(state, ui, "material.emission", "Emission", material.emission,
                                             MAX_EMISSION, hdr=True)
     ui.tooltip("Emission: added once to the sum (a glowing surface), the same at every point")
-    edited = replace(material, shininess=max(0.0, float(shininess)), **colours)
+    edited = unless_same(material, shininess=max(0.0, float(shininess)), **colours)
     return state, edited
 
 
