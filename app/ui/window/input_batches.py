@@ -80,6 +80,15 @@ class InputBatches:
 
     def pointer(self, x: float, y: float) -> None:
         self._settle()
+        batch = self.batches[self._mouse] if self._mouse < len(self.batches) else None
+        if batch and batch[-1][0] == "pos":
+            # A move right after a move: ImGui takes a frame's queue in whole
+            # and keeps the last position, so only that one is worth keeping.
+            # While a drag leaves ImGui out (app.ui.window.still_panels) no
+            # frame takes the queue in, and every frame scans it: one move
+            # kept, not one per frame of the drag.
+            batch[-1] = ("pos", x, y)
+            return
         self._put(self._mouse, ("pos", x, y))
 
     def wheel(self, dx: float, dy: float) -> None:

@@ -85,3 +85,19 @@ def test_shift_is_not_held_back_but_ctrl_commands_are():
     batches.key("backspace", False)
     batches.key(CTRL, True)
     assert frames_of(batches) == [[("key", "backspace", True)], [("key", "backspace", False), ("key", CTRL, True)]]
+
+
+def test_moves_in_a_row_keep_the_last_and_the_order_around_buttons():
+    # ImGui keeps a frame's last position; a long drag without frames that
+    # take the queue in (ImGui left out) keeps one move, not one per frame.
+    batches = InputBatches(modifiers=frozenset({CTRL}))
+    batches.pointer(1, 1)
+    batches.pointer(2, 1)
+    batches.button(0, True)
+    for x in range(3, 500):
+        batches.pointer(x, 1)
+    assert batches.batches == [[("pos", 2, 1), ("button", 0, True), ("pos", 499, 1)]]
+    batches.button(0, False)
+    batches.pointer(7, 7)
+    assert frames_of(batches) == [[("pos", 2, 1), ("button", 0, True), ("pos", 499, 1)],
+                                  [("button", 0, False), ("pos", 7, 7)]]
