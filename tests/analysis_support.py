@@ -50,6 +50,9 @@ class ScriptedAnalysisWidgets(ScriptedWidgets):
     def colour_bar(self, rect, colours, ticks, caption):
         self.bars.append((rect, colours, ticks, caption))
 
+    def frame(self, rect, colour=(1.0, 1.0, 1.0)):
+        self.frames = [*getattr(self, "frames", []), (rect, colour)]
+
     def begin_float(self, title, rect):
         self.floats = [*getattr(self, "floats", []), (title, rect)]
         return self.begin_window(title)

@@ -102,7 +102,8 @@ def test_compare_panes_are_the_render_commands_pictures(tmp):
             bad = np.abs(shown - expected).max(axis=2) > 2
             assert bad.mean() < 5e-4, f"{pane.shading} pane differs from the render command in {bad.sum()} pixels"
         xdo(config, "key", "v")
-        xdo(config, "key", "v")                                    # Error -> Single
+        xdo(config, "key", "v")
+        xdo(config, "key", "v")                                    # Compare -> Terms -> Error -> Single
         assert config.state.analysis.view_mode == SINGLE
     finally:
         close_explorer(config)

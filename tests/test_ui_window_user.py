@@ -539,6 +539,8 @@ def test_compare_panes_frame_the_mesh_f12_saves_the_screen_and_phong_error_has_a
         assert saved.shape == shown.shape, f"the compare shot is {saved.shape}, the view {shown.shape}"
         assert (np.abs(saved - shown).max(axis=2) <= 2).mean() > 0.99, "F12 in compare mode did not save the screen"
 
+        user.run("key", "v", frames_after=3)                       # Compare -> Terms
+        assert config.state.analysis.view_mode == "terms"
         user.run("key", "v", frames_after=3)
         assert config.state.analysis.view_mode == "error" and config.state.scene.shading == "phong"
         assert "Newell's Bezier patches" in reference_text(config.state.scene)

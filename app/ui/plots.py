@@ -26,6 +26,7 @@ class AnalysisWidgets(Widgets, Protocol):
              mark: tuple[float, float] | None = None, y_max: float = 1.05) -> None: ...
     def label(self, x: float, y: float, text: str, colour=(1.0, 1.0, 1.0)) -> None: ...
     def colour_bar(self, rect, colours: np.ndarray, ticks: list[tuple[float, str]], caption: str) -> None: ...
+    def frame(self, rect, colour=(1.0, 1.0, 1.0)) -> None: ...   # a pane's outline over the view
 
 
 def _u32(rgba) -> int:
@@ -71,6 +72,11 @@ class ImguiAnalysisWidgets(ImguiWidgets):
         size = imgui.calc_text_size(text)
         draw.add_rect_filled((x - 3.0, y - 1.0), (x + size.x + 3.0, y + size.y + 1.0), _u32(SHADOW), 3.0)
         draw.add_text((x, y), _u32((*colour, 1.0)), text)
+
+    def frame(self, rect, colour=(1.0, 1.0, 1.0)):
+        x, y, w, h = rect
+        imgui.get_background_draw_list().add_rect((x - 1.0, y - 1.0), (x + w + 1.0, y + h + 1.0),
+                                                  _u32((*colour, 1.0)), 0.0, 2.0)
 
     def colour_bar(self, rect, colours, ticks, caption):
         """A horizontal gradient of `colours` in rect (x, y, w, h), tick labels

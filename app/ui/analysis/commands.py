@@ -1,8 +1,8 @@
 """What the analysis tools' keys and menu items do: V cycles the view
-(single, compare, error), P switches the probe tool (the keys: app.ui.state.keys)."""
+(single, compare, terms, error), P switches the probe tool (the keys: app.ui.state.keys)."""
 from __future__ import annotations
 
-from app.ui.state.analysis import VIEW_LABELS, VIEW_MODES
+from app.ui.state.analysis import COMPARE, SIDE_BY_SIDE, VARY, VIEW_LABELS, VIEW_MODES, AnalysisState
 from app.ui.state.keys import key_of
 from app.ui.state.ui_state import UiState
 from app.ui.widgets import Widgets
@@ -19,11 +19,21 @@ def run_analysis_command(state: UiState, name: str) -> UiState:
     return state.with_(analysis=analysis.with_(probe_tool=tool, show_window=analysis.show_window or tool))
 
 
+def materials_side_by_side(analysis: AnalysisState) -> AnalysisState:
+    """The compare view with one pane per material (the View panel picks them)."""
+    values = analysis.vary_values if analysis.vary_key == "material" else AnalysisState().vary_values
+    return analysis.with_(view_mode=COMPARE, contrast=VARY, compare_layout=SIDE_BY_SIDE, vary_key="material",
+                          vary_values=values)
+
+
 def analysis_menu_items(state: UiState, ui: Widgets) -> UiState:
     """View menu: the three views and the probe tool."""
     for mode in VIEW_MODES:
         if ui.menu_item(f"{VIEW_LABELS[mode]} view", key_of("view_mode"), selected=mode == state.analysis.view_mode):
             state = state.with_(analysis=state.analysis.with_(view_mode=mode))
+    materials = state.analysis.view_mode == COMPARE and state.analysis.contrast == VARY
+    if ui.menu_item("Materials side by side", selected=materials):
+        state = state.with_(analysis=materials_side_by_side(state.analysis))
     if ui.menu_item("Probe tool", key_of("probe_tool"), selected=state.analysis.probe_tool):
         state = run_analysis_command(state, "probe_tool")
     if ui.menu_item("Analysis window", selected=state.analysis.show_window):

@@ -10,17 +10,27 @@ error view's difference show exactly its effect.
   with it on: the scene's own value where it has one, else OpenGL 1.x's
   (global ambient 0.2) or the option's other value. Emission and the soft
   edge have no such value: the scene's own is used and the note asks for one.
-  "OpenGL 1.x" is the whole switch (app.scene.lighting)."""
+  "OpenGL 1.x" is the whole switch (app.scene.lighting).
+- vary: 2–4 panes, each the scene with one key set to one value (materials
+  side by side: the key `material`, presets by name or the current one; the
+  tour's α = 3, 10, 100), as `sweep --vary` sets it."""
 from __future__ import annotations
 
 from dataclasses import replace
+from functools import lru_cache
 
+from app.scene.errors import SceneError
+from app.scene.io import scene_from_dict, scene_to_dict
 from app.scene.lighting import active_mistakes, switch_to_lecture, switch_to_opengl1
+from app.scene.materials import load_preset
 from app.scene.mistakes_text import MISTAKE_TITLES, ignored_text
 from app.scene.model import LECTURE, NO_CONE_DEG, OPENGL1, Scene
-from app.ui.state.analysis import CONTRASTS, MISTAKE, OPTION, SHADING
+from app.sweep.keys import with_value
+from app.ui.state.analysis import CONTRASTS, CURRENT, MISTAKE, OPTION, SHADING, VARY
 
-CONTRAST_LABELS = {SHADING: "Shading modes", MISTAKE: "Correct | this mistake", OPTION: "Lecture | this option"}
+CONTRAST_LABELS = {SHADING: "Shading modes", MISTAKE: "Correct | this mistake", OPTION: "Lecture | this option",
+                   VARY: "Materials side by side"}
+KEY_SYMBOLS = {"material.shininess": "α", "shading": "", "material": ""}   # how a pane's label names its key
 OPTION_LABELS = {
     "opengl1": "OpenGL 1.x (all of it)", "specular": "Blinn specular", "viewer": "Infinite viewer",
     "ambient_attenuated": "Ambient attenuated", "global_ambient": "Global ambient", "emission": "Emission",
@@ -61,8 +71,47 @@ def mistake_pair(scene: Scene, name: str) -> tuple[Scene, Scene]:
     return _lighting(scene, mistakes=()), _lighting(scene, mistakes=(name,))
 
 
-def contrast_pair(scene: Scene, contrast: str, mistake: str, option: str):
-    """((label, scene), (label, scene)) to set side by side; None for the shading modes."""
+def material_label(name: str, scene: Scene) -> str:
+    if name == CURRENT:
+        return f"Current ({scene.material.name})" if scene.material.name else "Current material"
+    return name.replace("_", " ").capitalize()
+
+
+def value_label(key: str, value, scene: Scene) -> str:
+    """A VARY pane's label: the material's name, the shading mode, or key = value."""
+    if key == "material":
+        return material_label(value, scene) if isinstance(value, str) else "material"
+    if key == "shading" and isinstance(value, str):
+        return value.capitalize()
+    return f"{KEY_SYMBOLS.get(key, key)} = {value:g}" if isinstance(value, (int, float)) else f"{key} = {value}"
+
+
+@lru_cache(maxsize=16)
+def _varied(scene: Scene, key: str, value) -> Scene:
+    """The scene with `key` set to `value` (a preset by name, for the material)."""
+    if key == "material":
+        return scene if value == CURRENT else scene.with_(material=load_preset(value))
+    data = with_value(scene_to_dict(scene), key, list(value) if isinstance(value, tuple) else value, source="compare")
+    return scene_from_dict(data, source="compare")
+
+
+def vary_scenes(scene: Scene, key: str, values: tuple) -> tuple[tuple[str, Scene], ...]:
+    """((label, scene), …) one per value; a value the scene refuses shows the
+    scene itself, labelled with why (the View panel offers only good ones)."""
+    panes = []
+    for value in values:
+        try:
+            panes.append((value_label(key, value, scene), _varied(scene, key, value)))
+        except (SceneError, OSError) as exc:
+            panes.append((f"{value}: {exc}", scene))
+    return tuple(panes)
+
+
+def contrast_pair(scene: Scene, contrast: str, mistake: str, option: str, vary=None):
+    """((label, scene), (label, scene)) to set side by side (2–4 of them for
+    VARY, `vary` = (key, values)); None for the shading modes."""
+    if contrast == VARY and vary is not None:
+        return vary_scenes(scene, *vary)
     if contrast == MISTAKE:
         correct, mistaken = mistake_pair(scene, mistake)
         return ("Correct", correct), (MISTAKE_TITLES[mistake], mistaken)
@@ -84,7 +133,8 @@ def contrast_note(scene: Scene, contrast: str, mistake: str, option: str) -> str
 
 def pair_of(scene: Scene, analysis):
     """contrast_pair for the analysis state's choices (an AnalysisState)."""
-    return contrast_pair(scene, analysis.contrast, analysis.contrast_mistake, analysis.contrast_option)
+    return contrast_pair(scene, analysis.contrast, analysis.contrast_mistake, analysis.contrast_option,
+                         (analysis.vary_key, analysis.vary_values))
 
 
 def note_of(scene: Scene, analysis) -> str | None:

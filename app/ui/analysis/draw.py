@@ -17,7 +17,7 @@ from app.render.error_map import ErrorMap
 from app.render.probe_overlay import ProbeOverlay
 from app.render.wipe import Wipe, split_column
 from app.ui.analysis.contrast import pair_of
-from app.ui.state.analysis import COMPARE, ERROR, WIPE, AnalysisState, ProbeTarget
+from app.ui.state.analysis import COMPARE, ERROR, TERMS, WIPE, AnalysisState, ProbeTarget
 from app.ui.view.camera import refit
 from app.ui.layout import Layout
 from app.ui.view.panes import Pane, view_panes
@@ -35,10 +35,11 @@ def shifted(viewport, origin) -> tuple[int, int, int, int]:
 def pane_scene(scene, pane: Pane, view_size: tuple[int, int]):
     """What one pane shows: its shading mode, the camera stepped back so the
     view's framing fits the pane's own aspect (a third of the view is narrow)."""
-    if pane.shading is None:
+    if pane.shading is None and not pane.refit:
         return scene
     (view_w, view_h), (w, h) = view_size, pane.size
-    return scene.with_(shading=pane.shading, camera=refit(scene.camera, view_w / view_h, w / h))
+    camera = refit(scene.camera, view_w / view_h, w / h)
+    return scene.with_(camera=camera) if pane.shading is None else scene.with_(shading=pane.shading, camera=camera)
 
 
 def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:
@@ -87,7 +88,7 @@ class AnalysisView:
         analysis, self._stand_in = state.analysis, False
         panes = [replace(pane, viewport=shifted(pane.viewport, origin)) for pane in view_panes(layout, analysis)]
         self._view_size = tuple(layout.viewport()[2:])
-        if analysis.view_mode in (COMPARE, ERROR):
+        if analysis.view_mode in (COMPARE, TERMS, ERROR):
             if view_target:
                 state = self._draw_analysis(state, screen, panes, shifted(layout.viewport(), origin))
             else:
@@ -111,6 +112,8 @@ class AnalysisView:
     def _draw_analysis(self, state: UiState, screen, panes: list[Pane], view_viewport) -> UiState:
         if state.analysis.view_mode == COMPARE:
             return self._draw_compare(state, screen, panes, view_viewport)
+        if state.analysis.view_mode == TERMS:
+            return self._draw_terms(state, screen, panes, view_viewport)
         return self._draw_error(state, screen, panes[0])
 
     # -- view modes -----------------------------------------------------------
@@ -139,7 +142,19 @@ class AnalysisView:
             return state
         self._clear_view(screen, layout_viewport)
         for pane in panes:
-            self._draw_scene(state, pair[pane.side][1], screen, pane.viewport)
+            self._draw_scene(state, pane_scene(pair[pane.side][1], pane, self._view_size), screen, pane.viewport)
+        return state
+
+    def _draw_terms(self, state: UiState, screen, panes: list[Pane], layout_viewport) -> UiState:
+        """ambient | diffuse | specular | sum, each its own program variant and
+        exactly what `render --terms` writes at the pane's size (no light
+        markers: the textbook figure has none); a picked pane first, large."""
+        self._clear_view(screen, layout_viewport)
+        renderer = self.view.renderer
+        if len(panes) > 4:   # the picked pane, then the four small ones
+            renderer.draw(state.scene, screen, panes[0].viewport, panes[0].term)
+        renderer.draw_terms(state.scene, screen, tuple(pane.viewport for pane in panes[-4:]))
+        self.ctx.enable_only(moderngl.NOTHING)
         return state
 
     def _clear_view(self, screen, viewport) -> None:

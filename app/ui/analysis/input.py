@@ -3,15 +3,28 @@ click anywhere, or a plain left click or drag while the probe tool is on)
 and dragging the wipe's divider. Everything else stays the camera's."""
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
-from app.ui.state.analysis import COMPARE, WIPE, ProbeTarget
+from app.ui.state.analysis import COMPARE, TERMS, WIPE, ProbeTarget
 from app.ui.view.input import LEFT
 from app.ui.layout import Layout
 from app.ui.view.panes import pixel_at
 from app.ui.state.ui_state import UiState
 
 DIVIDER_REACH = 6.0   # window units either side of the wipe's divider that grab it
+DOUBLE_CLICK_S = 0.4  # two presses on one terms pane this close pick it (one press orbits, as anywhere)
+
+
+def picked_term(state: UiState, layout: Layout, x: float, y: float) -> UiState:
+    """The terms view with the pane under (x, y) enlarged, or back to four
+    equal panes when it is the enlarged one (its large or its small pane)."""
+    hit = pixel_at(layout, state.analysis, x, y)
+    if hit is None:
+        return state
+    term = hit[1].term
+    picked = None if term == state.analysis.terms_pane else term
+    return state.with_(analysis=state.analysis.with_(terms_pane=picked).cleared_probe())
 
 
 def probed(state: UiState, layout: Layout, x: float, y: float) -> UiState:
@@ -44,6 +57,15 @@ class AnalysisGesture:
     """The gesture a left press in the view started: "probe", "divider" or
     None (then the camera's MouseDrag has it)."""
     mode: str | None = None
+    last_press: tuple[float, float, float] | None = None   # (time, x, y) of the last plain press on terms panes
+
+    def double_press(self, x: float, y: float, now: float | None = None) -> bool:
+        now = time.monotonic() if now is None else now
+        last, self.last_press = self.last_press, (now, x, y)
+        if last is None or now - last[0] > DOUBLE_CLICK_S or abs(x - last[1]) > 4 or abs(y - last[2]) > 4:
+            return False
+        self.last_press = None
+        return True
 
     def press(self, state: UiState, layout: Layout, x: float, y: float, button: int,
               alt: bool) -> UiState | None:
@@ -57,6 +79,8 @@ class AnalysisGesture:
         if alt or state.analysis.probe_tool:
             self.mode = "probe"
             return probed(state, layout, x, y)
+        if state.analysis.view_mode == TERMS and self.double_press(x, y):
+            return picked_term(state, layout, x, y)
         return None
 
     def move(self, state: UiState, layout: Layout, x: float, y: float) -> UiState:

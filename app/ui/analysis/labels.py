@@ -11,7 +11,8 @@ from app.accuracy.reference import reference_words
 from app.model.transforms import projection_matrix
 from app.model.probe_arrows import arrow_length, eye_to_pixel, probe_arrows
 from app.ui.analysis.contrast_rows import difference_title, side_labels
-from app.ui.state.analysis import COMPARE, ERROR, WIPE
+from app.ui.analysis.view_rows import TERM_LABELS
+from app.ui.state.analysis import COMPARE, ERROR, TERMS, VARY, WIPE
 from app.ui.layout import Layout
 from app.ui.analysis.view_rows import error_text
 from app.ui.state.shading import SHADING_LABELS
@@ -22,6 +23,8 @@ MARGIN = 8.0
 LINE = 22.0   # a label's height and a little
 LEGEND_SIZE = (260.0, 14.0)
 LEGEND_STEPS = 64
+FRAME_COLOUR = (0.55, 0.55, 0.6)
+PICKED_COLOUR = (1.0, 0.8, 0.25)   # the enlarged terms pane's small one
 
 
 def panes_time(stats: FrameStats, count: int) -> str:
@@ -37,19 +40,36 @@ def compare_labels(state: UiState, ui, layout: Layout) -> None:
     sides = side_labels(state.scene, analysis)
     if analysis.compare_layout == WIPE:
         x, y, w, _ = panes[0].rect
-        left, right = sides or tuple(SHADING_LABELS[m] for m in analysis.wipe_modes)
+        left, right = (sides or tuple(SHADING_LABELS[m] for m in analysis.wipe_modes))[:2]
         split = x + analysis.wipe_split * w
         ui.label(x + MARGIN, y + MARGIN, left)
         ui.label(split + MARGIN, y + MARGIN, right)
         return
     for pane in panes:
         x, y, _, _ = pane.rect
+        if analysis.contrast == VARY:
+            ui.frame(pane.rect, FRAME_COLOUR)
         if pane.side is not None and sides is not None:
             ui.label(x + MARGIN, y + MARGIN, sides[pane.side])
         else:
             ui.label(x + MARGIN, y + MARGIN, SHADING_LABELS[pane.shading])
     x, y, _, h = layout.view_rect
     ui.label(x + MARGIN, y + h - 3 * MARGIN, panes_time(state.stats, len(panes)))
+
+
+def terms_labels(state: UiState, ui, layout: Layout) -> None:
+    """Each terms pane framed and named by its equation: (1) ambient, (2)
+    diffuse, (4) specular, (6) sum; the picked one's small pane framed in gold."""
+    panes = view_panes(layout, state.analysis)
+    picked = state.analysis.terms_pane
+    for index, pane in enumerate(panes):
+        small_of_picked = len(panes) > 4 and index > 0 and pane.term == picked
+        ui.frame(pane.rect, PICKED_COLOUR if small_of_picked else FRAME_COLOUR)
+        x, y, _, _ = pane.rect
+        ui.label(x + MARGIN, y + MARGIN, TERM_LABELS[pane.term])
+    x, y, _, h = layout.view_rect
+    at = y + MARGIN + LINE if picked else y + h - 3 * MARGIN   # clear of the small panes
+    ui.label(x + MARGIN, at, "ambient + diffuse + specular = sum (before clamping)")
 
 
 def error_legend(state: UiState, ui, layout: Layout) -> None:
@@ -90,6 +110,8 @@ def view_overlay(state: UiState, ui, layout: Layout) -> UiState:
     mode = state.analysis.view_mode
     if mode == COMPARE:
         compare_labels(state, ui, layout)
+    elif mode == TERMS:
+        terms_labels(state, ui, layout)
     elif mode == ERROR:
         error_legend(state, ui, layout)
     probe_labels(state, ui, layout)

@@ -9,7 +9,8 @@ from app.accuracy.reference import reference_words
 from app.scene.model import SHADING_MODES
 from app.ui.analysis.contrast import SHADING
 from app.ui.analysis.contrast_rows import contrast_rows, difference_title
-from app.ui.state.analysis import (COMPARE, ERROR, SIDE_BY_SIDE, VIEW_LABELS, VIEW_MODES, WIPE,
+from app.model.lighting import TERMS as TERM_NAMES
+from app.ui.state.analysis import (COMPARE, ERROR, SIDE_BY_SIDE, TERMS, VARY, VIEW_LABELS, VIEW_MODES, WIPE,
                                    AnalysisState)
 from app.ui.state.shading import SHADING_LABELS
 from app.ui.state.ui_state import UiState
@@ -37,6 +38,8 @@ def _choice(ui: Widgets, label: str, labels: dict, current: str) -> str:
 def compare_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> AnalysisState:
     """What to compare, side by side or as a wipe; a contrast pair's wipe has its two sides fixed."""
     analysis = contrast_rows(state.scene, analysis, ui, "Compare")
+    if analysis.contrast == VARY:   # 2–4 panes: side by side only
+        return analysis.with_(compare_layout=SIDE_BY_SIDE)
     layout = _choice(ui, "Compare as", LAYOUT_LABELS, analysis.compare_layout)
     analysis = analysis.with_(compare_layout=layout)
     if layout != WIPE:
@@ -76,6 +79,20 @@ def measure_rows(state: UiState, analysis: AnalysisState, ui: Widgets) -> Analys
     return analysis.with_(error_scale=scale)
 
 
+# Each pane of the terms view and the lecture's equation it shows.
+TERM_EQUATIONS = {"ambient": 1, "diffuse": 2, "specular": 4, "sum": 6}
+TERM_LABELS = {t: f"({TERM_EQUATIONS[t]}) {t}" for t in TERM_NAMES}
+ALL_FOUR = "all four"
+
+
+def terms_rows(analysis: AnalysisState, ui: Widgets) -> AnalysisState:
+    """Which pane is enlarged (double-click a pane in the view does the same)."""
+    labels = {ALL_FOUR: "All four, equal", **TERM_LABELS}
+    picked = _choice(ui, "Enlarge", labels, analysis.terms_pane or ALL_FOUR)
+    ui.text("Double-click a pane to enlarge it, again to go back.", dim=True)
+    return analysis.with_(terms_pane=None if picked == ALL_FOUR else picked)
+
+
 def view_mode_rows(state: UiState, ui: Widgets) -> UiState:
     """Single / Compare / Error (key V cycles) and each mode's options."""
     analysis = state.analysis
@@ -84,6 +101,8 @@ def view_mode_rows(state: UiState, ui: Widgets) -> UiState:
     edited = analysis.with_(view_mode=VIEW_MODES[labels.index(chosen)])
     if edited.view_mode == COMPARE:
         edited = compare_rows(state, edited, ui)
+    elif edited.view_mode == TERMS:
+        edited = terms_rows(edited, ui)
     elif edited.view_mode == ERROR:
         edited = measure_rows(state, edited, ui)
     return state if edited == analysis else state.with_(analysis=edited)

@@ -11,13 +11,17 @@ from app.accuracy.error_stats import ErrorStats
 from app.model.probe import Probe
 from app.scene.model import MISTAKES, SHADING_MODES, Scene
 
-# What the compare and error views set side by side (app.ui.analysis.contrast).
-SHADING, MISTAKE, OPTION = "shading", "mistake", "option"
-CONTRASTS = (SHADING, MISTAKE, OPTION)
+# What the compare and error views set side by side (app.ui.analysis.contrast):
+# VARY is 2–4 panes, one per value of one scene key (materials side by side, α = 3, 10, 100).
+SHADING, MISTAKE, OPTION, VARY = "shading", "mistake", "option", "vary"
+CONTRASTS = (SHADING, MISTAKE, OPTION, VARY)
+VARY_PANES = (2, 3, 4)
+CURRENT = "current"   # a material pane showing the scene's own material
 
-SINGLE, COMPARE, ERROR = "single", "compare", "error"
-VIEW_MODES = (SINGLE, COMPARE, ERROR)
-VIEW_LABELS = {SINGLE: "Single", COMPARE: "Compare", ERROR: "Error"}
+# TERMS: the picture as ambient | diffuse | specular | sum (app.model.lighting.TERMS).
+SINGLE, COMPARE, TERMS, ERROR = "single", "compare", "terms", "error"
+VIEW_MODES = (SINGLE, COMPARE, TERMS, ERROR)
+VIEW_LABELS = {SINGLE: "Single", COMPARE: "Compare", TERMS: "Terms", ERROR: "Error"}
 SIDE_BY_SIDE, WIPE = "side by side", "wipe"
 COMPARE_MODES = SHADING_MODES   # one pane per mode, in the scene's order
 
@@ -47,6 +51,9 @@ class AnalysisState:
     contrast: str = SHADING                              # one of CONTRASTS
     contrast_mistake: str = MISTAKES[0]                  # "correct | this mistake"
     contrast_option: str = "specular"                    # "lecture | this option"
+    vary_key: str = "material"                           # VARY: the scene key each pane sets
+    vary_values: tuple = (CURRENT, "emerald", "gold", "chrome")   # one pane each (2–4)
+    terms_pane: str | None = None                        # TERMS: the pane enlarged (None: four equal)
 
     def with_(self, **changes) -> "AnalysisState":
         return replace(self, **changes)

@@ -6,7 +6,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from app.ui.state.analysis import COMPARE, COMPARE_MODES, SHADING, SIDE_BY_SIDE, AnalysisState
+from app.model.lighting import TERMS as TERM_NAMES
+from app.ui.state.analysis import COMPARE, COMPARE_MODES, SHADING, SIDE_BY_SIDE, TERMS, VARY, AnalysisState
 from app.ui.layout import Layout
 
 PANE_GAP = 4.0           # window units between compare panes
@@ -20,11 +21,14 @@ class Pane:
     """One picture in the 3D view: `rect` (x, y, w, h) in window units, y
     down; `viewport` (left, bottom, w, h) in framebuffer pixels, as GL wants;
     the shading mode it shows (None: the scene's own); `side` 0 or 1 of a
-    contrast pair (app.ui.analysis.contrast), None otherwise."""
+    contrast pair (app.ui.analysis.contrast) or of the VARY panes, None
+    otherwise; `term` the terms view's pane (app.model.lighting.TERMS)."""
     rect: tuple[float, float, float, float]
     viewport: tuple[int, int, int, int]
     shading: str | None = None
     side: int | None = None
+    term: str | None = None
+    refit: bool = False   # the camera stepped back to the pane's aspect (a narrow compare pane)
 
     @property
     def size(self) -> tuple[int, int]:
@@ -47,13 +51,43 @@ def split_rect(rect, count: int, gap: float = PANE_GAP) -> list[tuple[float, flo
     return [(x + i * (width + gap), y, width, h) for i in range(count)]
 
 
+TERMS_STRIP = 0.24     # a picked terms pane leaves this much of the view's height to the four small ones
+
+
+def square_row(rect, count: int, gap: float = PANE_GAP) -> list[tuple[float, float, float, float]]:
+    """`count` equal squares side by side, as large as fit `rect`, centred in it:
+    each shows the view's framing (the camera's field of view is vertical)."""
+    x, y, w, h = rect
+    side = max(1.0, min(h, (w - gap * (count - 1)) / count))
+    left = x + (w - (side * count + gap * (count - 1))) / 2
+    return [(left + i * (side + gap), y + (h - side) / 2, side, side) for i in range(count)]
+
+
+def terms_rects(view_rect, picked: str | None) -> list[tuple[str, tuple[float, float, float, float]]]:
+    """(term, rect) of the terms view: four squares in a row, or the picked
+    one filling the view above a strip of the four small (click one to pick it)."""
+    if picked is None:
+        return list(zip(TERM_NAMES, square_row(view_rect, len(TERM_NAMES))))
+    x, y, w, h = view_rect
+    strip = max(1.0, h * TERMS_STRIP)
+    big = (x, y, w, max(1.0, h - strip - PANE_GAP))
+    small = square_row((x, y + h - strip, w, strip), len(TERM_NAMES))
+    return [(picked, big), *zip(TERM_NAMES, small)]
+
+
 def view_panes(layout: Layout, analysis: AnalysisState) -> list[Pane]:
     """The panes of the current view mode."""
+    if analysis.view_mode == TERMS:
+        return [Pane(r, gl_viewport(layout, r), term=t) for t, r in terms_rects(layout.view_rect, analysis.terms_pane)]
+    if analysis.view_mode == COMPARE and analysis.compare_layout == SIDE_BY_SIDE and analysis.contrast == VARY:
+        count = len(analysis.vary_values)
+        return [Pane(r, gl_viewport(layout, r), side=i, refit=True)
+                for i, r in enumerate(split_rect(layout.view_rect, count))]
     if analysis.view_mode == COMPARE and analysis.compare_layout == SIDE_BY_SIDE and analysis.contrast != SHADING:
         return [Pane(r, gl_viewport(layout, r), side=i) for i, r in enumerate(split_rect(layout.view_rect, 2))]
     if analysis.view_mode == COMPARE and analysis.compare_layout == SIDE_BY_SIDE:
         rects = split_rect(layout.view_rect, len(COMPARE_MODES))
-        return [Pane(r, gl_viewport(layout, r), m) for r, m in zip(rects, COMPARE_MODES)]
+        return [Pane(r, gl_viewport(layout, r), m, refit=True) for r, m in zip(rects, COMPARE_MODES)]
     return [Pane(layout.view_rect, layout.viewport())]
 
 
