@@ -13,7 +13,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 LAYERS = ("scene", "mesh", "model", "render", "ui")        # lower to upper
 UI_BASE = ("state", "files", "widgets", "layout", "plots")  # under app.ui
-UI_FEATURES = ("analysis", "code", "lab", "sweep", "world", "view", "panels")
+UI_FEATURES = ("analysis", "code", "lab", "sweep", "world", "view", "panels", "tour", "lobe", "figures")
 UI_ROOT = "window"                                          # the composition root's folder
 
 

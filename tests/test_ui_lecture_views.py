@@ -91,3 +91,124 @@ def test_terms_view_panes_are_render_terms(tmp):
         assert config.state.analysis.view_mode not in (TERMS, COMPARE)
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_materials_side_by_side_are_the_render_commands_pictures(tmp):
+    from app.render.headless import HeadlessRenderer
+    from app.scene.materials import load_preset
+    from app.ui.analysis.commands import materials_side_by_side
+    from app.ui.analysis.draw import pane_scene
+    from app.ui.view.panes import view_panes
+    from app.ui.view.screenshot import sized
+
+    config = open_explorer()
+    try:
+        quiet(config)
+        config.widgets.rects = {}
+        xdo(config, "mousemove", "1", "1", frames_after=1)
+        from ui_support import x_click
+        x_click(config, config.widgets.rects["View"])
+        x_click(config, config.widgets.rects["Materials side by side"])
+        analysis = config.state.analysis
+        assert (analysis.view_mode, analysis.contrast) == ("compare", "vary")
+        assert analysis == materials_side_by_side(analysis)
+        assert analysis.vary_values == ("current", "emerald", "gold", "chrome")
+        frames(config, 2)
+        window = screen_after_frame(config, before_ui=True)
+        panes = view_panes(config.layout, analysis)
+        assert len(panes) == 4
+        view_size = config.layout.viewport()[2:]
+        for pane, name in zip(panes, analysis.vary_values):
+            scene = config.state.scene
+            scene = scene if name == "current" else scene.with_(material=load_preset(name))
+            scene = sized(pane_scene(scene, pane, view_size), *pane.size)
+            with HeadlessRenderer(*pane.size) as headless:
+                expected = headless.render(scene)
+            same_picture(region(window, pane.viewport), expected, f"the {name} pane")
+        save_shot(screen_after_frame(config), "materials")
+    finally:
+        close_explorer(config)
+
+
+@window_test
+def test_tour_in_both_languages_gives_the_scene_back(tmp):
+    from ui_support import x_click
+    from app.lecture.tour import load_tour
+    from app.ui.state.analysis import COMPARE, TERMS
+    from app.ui.tour.steps import tour_state
+
+    config = open_explorer()
+    try:
+        before_scene, before_analysis = config.state.scene, config.state.analysis
+        config.widgets.rects = {}
+        xdo(config, "mousemove", "1", "1", frames_after=1)
+        x_click(config, config.widgets.rects["Help"])
+        x_click(config, config.widgets.rects["Lecture tour"])
+        assert tour_state(config.state).open
+        english, spanish = load_tour("en"), load_tour("es")
+        assert config.state.scene == english.steps[0].scene
+        for _ in range(2):                                        # models -> ambient -> diffuse
+            x_click(config, config.widgets.rects["Next##tour"], frames_after=6)
+        step = english.steps[2]
+        assert tour_state(config.state).step == 2 and config.state.scene == step.scene
+        assert (config.state.analysis.view_mode, config.state.analysis.terms_pane) == (TERMS, "diffuse")
+        frames(config, 4)
+        save_shot(screen_after_frame(config), "tour-en")
+        x_click(config, config.widgets.rects["Language##tour:Español"], frames_after=4)
+        assert tour_state(config.state).language == "es"
+        for _ in range(3):                                        # -> attenuation -> specular -> alpha
+            x_click(config, config.widgets.rects["Siguiente##tour"], frames_after=6)
+        assert tour_state(config.state).step == 5
+        analysis = config.state.analysis
+        assert (analysis.view_mode, analysis.vary_key, analysis.vary_values) == \
+            (COMPARE, "material.shininess", (3, 10, 100))
+        assert spanish.steps[5].scene == config.state.scene
+        frames(config, 4)
+        save_shot(screen_after_frame(config), "tour-es")
+        x_click(config, config.widgets.rects["Salir del recorrido##tour"], frames_after=6)
+        assert not tour_state(config.state).open
+        assert config.state.scene == before_scene and config.state.analysis == before_analysis
+    finally:
+        close_explorer(config)
+
+
+@window_test
+def test_lobe_window_with_an_overlay_and_the_sphere_dragged(tmp):
+    from ui_support import x_click
+    from app.ui.lobe.panel import lobe_state
+    from app.ui.lobe.sphere import pointed_light
+    from app.ui.lobe.state import Overlay
+
+    config = open_explorer(size=(1400, 900))
+    try:
+        config.widgets.rects, config.lobes.widgets.rects = {}, {}
+        camera = config.state.scene.camera
+        xdo(config, "mousemove", "1", "1", frames_after=1)
+        x_click(config, config.widgets.rects["View"])
+        x_click(config, config.widgets.rects["Lobe"], frames_after=6)
+        assert lobe_state(config.state).show
+        x_click(config, config.lobes.widgets.rects["Add overlay"], frames_after=4)
+        assert lobe_state(config.state).overlays == (Overlay(), Overlay("gold", "phong"))
+        x0, y0, x1, y1 = config.lobes.widgets.rects["##lit sphere"]
+        ox, oy = config.wnd.position
+        # drag from the sphere's centre to a point right of and above it
+        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+        tx, ty = cx + 0.5 * (x1 - x0) / 2, cy - 0.3 * (y1 - y0) / 2
+        xdo(config, "mousemove", str(ox + int(cx)), str(oy + int(cy)), frames_after=2)
+        xdo(config, "mousedown", "1", frames_after=2)
+        xdo(config, "mousemove", str(ox + int(cx) + 10), str(oy + int(cy)), frames_after=2)
+        xdo(config, "mousemove", str(ox + int(tx)), str(oy + int(ty)), frames_after=3)
+        lobe = lobe_state(config.state)
+        xdo(config, "mouseup", "1", frames_after=3)
+        u = 2.0 * (int(tx) - x0) / (x1 - x0) - 1.0
+        v = 1.0 - 2.0 * (int(ty) - y0) / (y1 - y0)
+        theta, azimuth = pointed_light(u, v)
+        assert abs(lobe.incidence_deg - theta) < 1.0, (lobe.incidence_deg, theta)
+        assert azimuth[0] > 0.5 and azimuth[1] > 0.2 and lobe.azimuth[0] > 0.5, lobe.azimuth
+        assert config.lobes.renderer.draw_count >= 2          # the sphere was drawn again with the light moved
+        assert config.state.scene.camera == camera, "a drag in the Lobe window moved the 3D view's camera"
+        frames(config, 3)
+        save_shot(screen_after_frame(config), "lobe")
+    finally:
+        close_explorer(config)

@@ -7,7 +7,7 @@ from __future__ import annotations
 from typing import Protocol
 
 import numpy as np
-from imgui_bundle import imgui, implot
+from imgui_bundle import imgui, implot, implot3d
 
 from app.model.curves import Curve
 from app.ui.widgets import ImguiWidgets, Widgets
@@ -34,12 +34,16 @@ def _u32(rgba) -> int:
 
 
 class PlotContext:
-    """The implot context, made after the imgui one and destroyed before it."""
+    """The implot and implot3d contexts, made after the imgui one and destroyed before it."""
 
     def __init__(self):
         self.context = implot.create_context()
+        self.context_3d = implot3d.create_context()
 
     def release(self) -> None:
+        if self.context_3d is not None:
+            implot3d.destroy_context(self.context_3d)
+            self.context_3d = None
         if self.context is not None:
             implot.destroy_context(self.context)
             self.context = None

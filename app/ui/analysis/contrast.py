@@ -81,9 +81,10 @@ def value_label(key: str, value, scene: Scene) -> str:
     """A VARY pane's label: the material's name, the shading mode, or key = value."""
     if key == "material":
         return material_label(value, scene) if isinstance(value, str) else "material"
-    if key == "shading" and isinstance(value, str):
-        return value.capitalize()
-    return f"{KEY_SYMBOLS.get(key, key)} = {value:g}" if isinstance(value, (int, float)) else f"{key} = {value}"
+    if isinstance(value, str):
+        return value.replace("_", " ").capitalize()
+    symbol = KEY_SYMBOLS.get(key, key.rpartition(".")[2])
+    return f"{symbol} = {value:g}" if isinstance(value, (int, float)) else f"{symbol} = {value}"
 
 
 @lru_cache(maxsize=16)

@@ -80,5 +80,8 @@ def menu_panel(state: UiState, ui: Widgets) -> UiState:
         state = command_item(state, ui, "Keys and mouse", "help")
         if ui.menu_item("Messages"):
             state = state.with_(show_messages=True)
+        for feature in features.registered():
+            if feature.help_menu:
+                state = feature.help_menu(state, ui)
         ui.end_menu()
     return state

@@ -34,6 +34,7 @@ class Feature:
     menu: MenuItems | None = None         # its items in the View menu
     menu_separator: bool = False          # a line in the View menu before its items
     window: Window | None = None          # drawn each frame after the status line, before the popups
+    help_menu: MenuItems | None = None    # its items in the Help menu (the lecture's figures and tour)
 
 
 _registered: list[Feature] = []

@@ -12,6 +12,8 @@ from app.ui.state.features import Feature, register
 from app.ui.state.sweep import SAVE_SHEET
 from app.ui.state.ui_state import FRAME_MESH, RESET_CAMERA
 from app.ui.sweep.panel import sweep_menu_item
+from app.ui.lobe.panel import lobe_feature_state, lobe_menu_item
+from app.ui.tour.panel import tour_feature_state, tour_help_item, tour_window
 from app.ui.view.camera import recamera
 from app.ui.world.panel import world_menu_item
 
@@ -26,8 +28,10 @@ FEATURES = (
     Feature("analysis", commands={"view_mode": run_analysis_command, "probe_tool": run_analysis_command},
             menu=analysis_menu_items, menu_separator=True, window=analysis_windows),
     Feature("world", menu=world_menu_item, menu_separator=True),
+    Feature("lobe", state=lobe_feature_state, menu=lobe_menu_item),   # its window: app.ui.lobe.controller
     Feature("sweep", handlers={SAVE_SHEET: _hand_to_sweep_window}, menu=sweep_menu_item),
     Feature("code", menu=code_menu_items),      # the Code view and Shader lab items
     Feature("lab", handlers=LAB_HANDLERS),
+    Feature("tour", state=tour_feature_state, window=tour_window, help_menu=tour_help_item),
 )
 register(*FEATURES)

@@ -1,0 +1,148 @@
+"""What a tour step does to the window: the scene and view it sets up
+(app.lecture.tour.Step), where the control it points at is, and its live
+numbers read from the scene as the user has it now. Plain functions of
+UiState; the tour window (panel.py) calls them."""
+from __future__ import annotations
+
+import re
+from functools import lru_cache
+
+from app.lecture.tour import LANGUAGES, Step, Tour, load_tours
+from app.scene.errors import SceneError
+from app.scene.io import scene_to_dict
+from app.scene.model import Scene
+from app.sweep.keys import get_value
+from app.ui.state.analysis import COMPARE, SIDE_BY_SIDE, SINGLE, TERMS, VARY
+from app.ui.state.ui_state import UiState
+from app.ui.tour.state import NAME, Before, TourState
+
+_LIGHT = re.compile(r"lights\[(\d+)\]")
+
+
+@lru_cache(maxsize=1)
+def tours() -> dict[str, Tour]:
+    """Every language's tour, loaded and checked once (they ship with the program)."""
+    return load_tours()
+
+
+def tour_state(state: UiState) -> TourState:
+    return state.feature(NAME)
+
+
+def current_step(tour: TourState) -> Step:
+    steps = tours()[tour.language].steps
+    return steps[min(tour.step, len(steps) - 1)]
+
+
+def step_count(language: str = LANGUAGES[0]) -> int:
+    return len(tours()[language].steps)
+
+
+def shown(state: UiState, step: Step) -> UiState:
+    """The state with the step's scene and view: the picture, the terms view
+    with its pane picked, or one compare pane per value of its key."""
+    analysis = state.analysis.cleared_probe()
+    view = step.view
+    if view.kind == "terms":
+        analysis = analysis.with_(view_mode=TERMS, terms_pane=view.pane)
+    elif view.kind == "compare":
+        analysis = analysis.with_(view_mode=COMPARE, contrast=VARY, compare_layout=SIDE_BY_SIDE,
+                                  vary_key=view.key, vary_values=tuple(view.values))
+    else:
+        analysis = analysis.with_(view_mode=SINGLE)
+    return state.with_(scene=step.scene, analysis=analysis, selected_light=0)
+
+
+def started(state: UiState, language: str | None = None) -> UiState:
+    """The tour opened at its first step, what the user had kept to give back."""
+    tour = tour_state(state)
+    if tour.open:
+        return state
+    before = Before(state.scene, state.analysis, state.selected_light)
+    tour = tour.with_(step=0, before=before, language=language or tour.language)
+    return shown(state.with_feature(NAME, tour), current_step(tour))
+
+
+def gone_to(state: UiState, index: int) -> UiState:
+    """Step `index` (clamped to the tour), its scene and view set up."""
+    tour = tour_state(state)
+    tour = tour.with_(step=max(0, min(index, step_count(tour.language) - 1)))
+    return shown(state.with_feature(NAME, tour), current_step(tour))
+
+
+def left(state: UiState) -> UiState:
+    """The tour closed: the scene, view and selected light the user had before it."""
+    tour = tour_state(state)
+    if not tour.open:
+        return state
+    before = tour.before
+    state = state.with_(scene=before.scene, analysis=before.analysis, selected_light=before.selected_light)
+    return state.with_feature(NAME, tour.with_(before=None))
+
+
+def in_language(state: UiState, language: str) -> UiState:
+    """The same step in another language: only the words change, the scene the user has stays."""
+    return state.with_feature(NAME, tour_state(state).with_(language=language))
+
+
+@lru_cache(maxsize=4)
+def _scene_dict(scene: Scene) -> dict:
+    return scene_to_dict(scene)
+
+
+def value_text(value) -> str:
+    if isinstance(value, bool) or value is None:
+        return str(value)
+    if isinstance(value, (int, float)):
+        return f"{value:.4g}"
+    if isinstance(value, (list, tuple)):
+        return "(" + ", ".join(value_text(v) for v in value) + ")"
+    return str(value)
+
+
+def live_numbers(step: Step, scene: Scene) -> list[str]:
+    """'ka = (0.0215, 0.1745, 0.0215)', … as the scene has them now; a key the
+    user's changes took away (a light removed) shows as '—'."""
+    rows = []
+    for number in step.numbers:
+        try:
+            rows.append(f"{number.symbol} = {value_text(get_value(_scene_dict(scene), number.key))}")
+        except SceneError:
+            rows.append(f"{number.symbol} = —")
+    return rows
+
+
+PANELS = {"material": "Material panel", "lights": "Lights panel", "shading": "Shading panel",
+          "lighting": "Model panel", "mesh": "Mesh panel", "camera": "the 3D view (drag)"}
+FIELDS = {"ambient": "ambient", "diffuse": "diffuse", "specular": "specular", "shininess": "shininess α",
+          "position": "position", "attenuation": "attenuation a, b, c", "cutoff_deg": "cone δ",
+          "exponent": "spot exponent", "type": "type", "direction": "direction", "edge_deg": "soft edge"}
+
+
+def control_place(key: str, language: str = "en") -> str:
+    """Where the control at key path `key` is in the window, in words:
+    'Lights panel, light 1: position'."""
+    head = key.split(".")[0].split("[")[0]
+    panel = PANELS.get(head, head)
+    light = _LIGHT.match(key)
+    field = key.rpartition(".")[2] if "." in key else ""
+    words = FIELDS.get(field, field.replace("_", " "))
+    where = f"{panel}, light {int(light.group(1)) + 1}" if light else panel
+    if head == "lights" and field == "position":
+        words += " (or Ctrl + drag in the view)"
+    return f"{where}: {words}" if words else where
+
+
+def control_value(scene: Scene, key: str):
+    try:
+        return get_value(_scene_dict(scene), key)
+    except SceneError:
+        return None
+
+
+def with_control(scene: Scene, key: str, value) -> Scene:
+    """The scene with the step's control set to `value`, validated as a scene
+    (SceneError: one line naming the key)."""
+    from app.scene.io import scene_from_dict
+    from app.sweep.keys import with_value
+    return scene_from_dict(with_value(_scene_dict(scene), key, value, source="tour"), source="tour")
