@@ -113,7 +113,8 @@ def test_materials_side_by_side_are_the_render_commands_pictures(tmp):
         analysis = config.state.analysis
         assert (analysis.view_mode, analysis.contrast) == ("compare", "vary")
         assert analysis == materials_side_by_side(analysis)
-        assert analysis.vary_values == ("current", "emerald", "gold", "chrome")
+        assert config.state.scene.material.name == "emerald"      # the current one, beside three others
+        assert analysis.vary_values == ("current", "gold", "chrome", "jade")
         frames(config, 2)
         window = screen_after_frame(config, before_ui=True)
         panes = view_panes(config.layout, analysis)
@@ -210,5 +211,43 @@ def test_lobe_window_with_an_overlay_and_the_sphere_dragged(tmp):
         assert config.state.scene.camera == camera, "a drag in the Lobe window moved the 3D view's camera"
         frames(config, 3)
         save_shot(screen_after_frame(config), "lobe")
+    finally:
+        close_explorer(config)
+
+
+@window_test
+def test_lecture_figures_window_shows_and_writes_the_figures(tmp):
+    from PIL import Image
+    from ui_support import x_click
+    from app.lecture.gallery import FIGURES, figure_files
+    from app.ui.figures.panel import figures_state
+
+    config = open_explorer(size=(1400, 900))
+    try:
+        config.widgets.rects = config.figures.widgets.rects = {}
+        xdo(config, "mousemove", "1", "1", frames_after=1)
+        x_click(config, config.widgets.rects["Help"])
+        x_click(config, config.widgets.rects["Lecture figures"], frames_after=len(FIGURES) + 3)
+        assert figures_state(config.state).show
+        assert set(config.figures.pictures) == {f.name for f in FIGURES}
+        save_shot(screen_after_frame(config), "figures")
+        x_click(config, config.figures.widgets.rects["Write them to a folder..."], frames_after=3)
+        assert config.state.dialog is not None and config.state.dialog.mode == "folder"
+        out = tmp / "lecture"
+        config.state = config.state.with_(dialog=None).ask("write_figures", str(out))
+        frames(config, 3)
+        expected = figure_files()                       # what `lighting-explorer figures` writes
+        assert sorted(p.name for p in out.iterdir()) == sorted(expected)
+        for name, data in expected.items():
+            if name.endswith(".png"):
+                with Image.open(out / name) as png:
+                    written = np.asarray(png.convert("RGB")).astype(int)
+                from io import BytesIO
+                with Image.open(BytesIO(data)) as png:
+                    command = np.asarray(png.convert("RGB")).astype(int)
+                assert written.shape == command.shape and np.abs(written - command).max() <= 2, name
+            else:
+                assert (out / name).read_text() == data
+        assert "Lecture figures: 8 files" in config.state.status.text
     finally:
         close_explorer(config)

@@ -18,6 +18,7 @@ from app.ui.state.commands import run_command
 from app.ui.sweep.controller import SweepController
 from app.ui.world.controller import WorldController
 from app.ui.lobe.controller import LobeController
+from app.ui.figures.controller import FiguresController
 from app.ui.window import features  # noqa: F401  (registers every feature before the first frame)
 from app.ui.window.compose import bar_heights, draw_ui
 from app.ui.window.frame_clock import FrameClock
@@ -107,6 +108,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.sweeps = SweepController(self.ctx, self.gui.renderer)
         self.world = WorldController(self.view, self.gui.renderer)
         self.lobes = LobeController(self.view, self.gui.renderer)
+        self.figures = FiguresController(self.view, self.gui.renderer)
         self.pointer = (0.0, 0.0)
         self.redraw = PartialRedraw()  # which boxes a frame without ImGui writes (software GL)
         self._pending_press = None  # (button, ctrl, shift) of a press the gizmo may take, decided next frame
@@ -174,6 +176,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         state = self.sweeps.frame(state, self.layout)
         state = self.world.frame(state, self.layout)
         state = self.lobes.frame(state, self.layout)
+        state = self.figures.frame(state, self.layout)
         self._decide_pending_press()
         state = self.code_tools.draw(state, self.layout)
         state = apply_mesh_change(before, state, self.host)
@@ -309,6 +312,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.sweeps.release()
         self.world.release()
         self.lobes.release()
+        self.figures.release()
         self.analysis.release()
         self.code_tools.release()
         self.view.release()

@@ -12,6 +12,7 @@ from app.scene.materials import presets_dir
 from app.ui.lab.files import LOAD_LIGHTING, SAVE_LIGHTING, SUFFIX as LIGHTING_SUFFIX
 from app.ui.files.opened import MESH_SUFFIXES, SCENE_SUFFIXES
 from app.ui.files.paths import user_presets_dir
+from app.ui.figures.state import WRITE_FIGURES
 from app.ui.state.ui_state import EXPORT_GLSL
 from app.ui.state.sweep import SAVE_SHEET
 from app.ui.state.ui_state import (LOAD_PRESET, OPEN, OPEN_MESH, SAVE_PRESET, SAVE_SCENE, SET_SCREENSHOT_DIR,
@@ -36,6 +37,7 @@ PURPOSES = {
     SAVE_PRESET: Purpose("Save the material as a preset", "save", (".json",)),
     SET_SCREENSHOT_DIR: Purpose("Folder for screenshots", "folder", ()),
     EXPORT_GLSL: Purpose("Folder for the exported GLSL", "folder", ()),
+    WRITE_FIGURES: Purpose("Folder for the lecture's figures", "folder", ()),
     SAVE_SHEET: Purpose("Save the sweep sheet", "save", (".png",)),
     SAVE_LIGHTING: Purpose("Save the lighting function", "save", (LIGHTING_SUFFIX,)),
     LOAD_LIGHTING: Purpose("Load a lighting function", "open", (LIGHTING_SUFFIX,)),
@@ -72,6 +74,8 @@ def starting_point(state: UiState, purpose: str) -> tuple[str, str]:
         return str(current.parent), current.name
     if purpose == EXPORT_GLSL:  # a new folder named for the variant, inside the usual one
         return _recent_folder(state), f"glsl-{state.scene.shading}"
+    if purpose == WRITE_FIGURES:
+        return _recent_folder(state), "lecture-figures"
     if purpose == SAVE_SHEET:
         return _recent_folder(state), "sweep.png"
     return _recent_folder(state), ""

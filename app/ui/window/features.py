@@ -12,6 +12,8 @@ from app.ui.state.features import Feature, register
 from app.ui.state.sweep import SAVE_SHEET
 from app.ui.state.ui_state import FRAME_MESH, RESET_CAMERA
 from app.ui.sweep.panel import sweep_menu_item
+from app.ui.figures.panel import figures_feature_state, figures_help_item, write_requested
+from app.ui.figures.state import WRITE_FIGURES
 from app.ui.lobe.panel import lobe_feature_state, lobe_menu_item
 from app.ui.tour.panel import tour_feature_state, tour_help_item, tour_window
 from app.ui.view.camera import recamera
@@ -32,6 +34,8 @@ FEATURES = (
     Feature("sweep", handlers={SAVE_SHEET: _hand_to_sweep_window}, menu=sweep_menu_item),
     Feature("code", menu=code_menu_items),      # the Code view and Shader lab items
     Feature("lab", handlers=LAB_HANDLERS),
+    Feature("figures", state=figures_feature_state, handlers={WRITE_FIGURES: write_requested},
+            help_menu=figures_help_item),   # its window: app.ui.figures.controller (the pictures are GL's)
     Feature("tour", state=tour_feature_state, window=tour_window, help_menu=tour_help_item),
 )
 register(*FEATURES)
