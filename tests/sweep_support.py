@@ -14,10 +14,13 @@ class ScriptedSweepWidgets(ScriptedAnalysisWidgets):
 
     def begin_grid(self, label, columns): self.columns = columns; return True
     def next_cell(self): pass
+    def begin_scroll(self, label): self.scrolled = True
+    def end_scroll(self): pass
     def end_grid(self): pass
     def caption(self, text): self.captions.append(text)
     def progress(self, fraction, text): self.bars_drawn.append((fraction, text))
 
     def thumbnail(self, label, texture, size):
         self.cells[label] = texture
+        self.sizes = {**getattr(self, "sizes", {}), label: size}
         return texture is not None and label in self.clicks

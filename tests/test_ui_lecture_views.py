@@ -251,3 +251,39 @@ def test_lecture_figures_window_shows_and_writes_the_figures(tmp):
         assert "Lecture figures: 8 files" in config.state.status.text
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_sweep_of_material_presets_fits_its_window(tmp):
+    import time
+    from ui_support import x_click
+    from app.ui.sweep.panel import window_rect
+
+    config = open_explorer()
+    try:
+        config.widgets.rects, config.sweeps.widgets.rects = {}, {}
+        xdo(config, "mousemove", "1", "1", frames_after=1)
+        x_click(config, config.widgets.rects["View"])
+        x_click(config, config.widgets.rects["Sweep..."])
+        sweep = config.state.sweep.with_(columns="material preset", column_values="emerald,gold,chrome,jade,ruby",
+                                         rows="shading mode", row_values="flat,gouraud,phong")
+        config.state = config.state.with_(sweep=sweep)
+        frames(config, 2)
+        x_click(config, config.sweeps.widgets.rects["Render"], frames_after=3)
+        plan = config.state.sweep.plan
+        assert plan.shape == (3, 5) and plan.columns.key == "material"
+        deadline = time.monotonic() + 240
+        while not config.state.sweep.complete:
+            assert time.monotonic() < deadline, "the sweep did not finish"
+            frames(config, 2)
+        frames(config, 3)
+        x, y, w, h = window_rect(config.layout)
+        for column in range(5):                               # every column inside the window: none clipped
+            x0, y0, x1, y1 = config.sweeps.widgets.rects[f"##cell0,{column}"]
+            assert x <= x0 and x1 <= x + w, f"column {column} at {x0}..{x1}, the window {x}..{x + w}"
+        assert x1 - x0 < plan.size.width, "the 5 columns of 160 px were not scaled to fit"
+        from app.sweep.plan import cells
+        assert [cell.scene.material.name for cell in cells(plan)[:5]] == ["emerald", "gold", "chrome", "jade", "ruby"]
+        save_shot(screen_after_frame(config), "sweep-materials")
+    finally:
+        close_explorer(config)

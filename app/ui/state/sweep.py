@@ -27,6 +27,7 @@ class SweepState:
     running: bool = False
     thumbnails: tuple[tuple[tuple[int, int], int], ...] = ()  # ((row, column), ImTextureID)
     error: str = ""
+    fit: bool = True                     # the sheet scaled to the window's width (else full size, scrolled)
 
     def with_(self, **changes) -> "SweepState":
         return replace(self, **changes)

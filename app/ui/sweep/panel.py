@@ -85,14 +85,51 @@ def adopt(state: UiState, plan: Sweep, index: tuple[int, int]) -> UiState:
     return state.with_(scene=scene, selected_light=light).report(f"Adopted {cell_caption(plan, index)}")
 
 
+CELL_PADDING = 18.0   # a cell beside its content: the image button's frame and the table's cell padding (imgui default style)
+MIN_SCALE = 0.1
+
+
+def fitted_size(size: tuple[int, int], column_captions, row_captions, width: float, measure) -> tuple[int, int]:
+    """The thumbnails' shown size for a sheet that fits `width`: each column as
+    wide as its thumbnail or its caption, the row labels' column beside them;
+    never larger than the cells are rendered, and at least MIN_SCALE of them
+    (then the sheet scrolls)."""
+    label_w = max([measure(c) for c in row_captions] + [0.0]) + CELL_PADDING
+    caption_w = [measure(c) + CELL_PADDING for c in column_captions]
+    scale = 1.0
+    while scale > MIN_SCALE:
+        total = label_w + sum(max(size[0] * scale + CELL_PADDING, c) for c in caption_w)
+        if total <= width:
+            break
+        scale *= 0.95
+    scale = max(scale, MIN_SCALE)
+    return max(1, int(size[0] * scale)), max(1, int(size[1] * scale))
+
+
 def grid(state: UiState, ui) -> UiState:
-    """Column labels on top, row labels on the left, a thumbnail per cell."""
+    """Column labels on top, row labels on the left, a thumbnail per cell: fitted
+    to the window's width, or at full size in a region that scrolls both ways."""
     setup, plan = state.sweep, state.sweep.plan
     rows, columns = plan.shape
     ui.text(f"Columns: {plan.columns.key}" + (f"    Rows: {plan.rows.key}" if plan.rows else ""), dim=True)
+    fit = ui.checkbox("Fit to window", setup.fit)
+    if fit != setup.fit:
+        state = state.with_(sweep=setup.with_(fit=fit))
+    size = (plan.size.width, plan.size.height)
+    if fit:
+        size = fitted_size(size, plan.columns.labels, plan.rows.labels if plan.rows else (), ui.avail_width(),
+                           ui.text_width)
+    ui.begin_scroll("##sheet_area")
+    state = _cells(state, ui, plan, size)
+    ui.end_scroll()
+    return state
+
+
+def _cells(state: UiState, ui, plan: Sweep, size: tuple[int, int]) -> UiState:
+    setup = state.sweep
+    rows, columns = plan.shape
     if not ui.begin_grid("##sheet", columns + 1):
         return state
-    size = (plan.size.width, plan.size.height)
     ui.next_cell()
     for label in plan.columns.labels:
         ui.next_cell()

@@ -30,6 +30,7 @@ class Parameter:
 
 LECTURE_PARAMETERS = (
     Parameter("α (shininess)", "material.shininess", "3,10,100"),
+    Parameter("material preset", "material", "emerald,gold,chrome"),   # as `sweep --vary material=…`
     Parameter("ka strength", "material.ambient", "0,1,2"),
     Parameter("kd strength", "material.diffuse", "0.25,0.5,1"),
     Parameter("ks strength", "material.specular", "0,0.5,1"),

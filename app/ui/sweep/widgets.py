@@ -18,6 +18,8 @@ class SweepWidgets(AnalysisWidgets, Protocol):
     def thumbnail(self, label: str, texture: int | None, size: tuple[int, int]) -> bool: ...
     def caption(self, text: str) -> None: ...
     def progress(self, fraction: float, text: str) -> None: ...
+    def begin_scroll(self, label: str) -> None: ...   # the rest of the window, scrolling both ways
+    def end_scroll(self) -> None: ...
 
 
 class ImguiSweepWidgets(ImguiAnalysisWidgets):
@@ -26,6 +28,12 @@ class ImguiSweepWidgets(ImguiAnalysisWidgets):
     def begin_grid(self, label, columns):
         flags = imgui.TableFlags_.sizing_fixed_fit | imgui.TableFlags_.no_host_extend_x
         return imgui.begin_table(label, columns, flags)
+
+    def begin_scroll(self, label):
+        imgui.begin_child(label, (0.0, 0.0), 0, imgui.WindowFlags_.horizontal_scrollbar)
+
+    def end_scroll(self):
+        imgui.end_child()
 
     def next_cell(self):
         imgui.table_next_column()
