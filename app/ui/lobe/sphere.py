@@ -39,7 +39,7 @@ def sphere_scene(scene: Scene, state: LobeState) -> Scene:
 def pointed_light(u: float, v: float) -> tuple[float, tuple[float, float]]:
     """(θ, azimuth) for the pointer at (u, v) in the square picture, −1…1 from
     its centre (v up): the normal where the eye's ray meets the sphere (the
-    silhouette's, off it), θ its angle from the view axis."""
+    silhouette's, off it: seen from 3.5 radii, about 73°), θ its angle from the view axis."""
     t = math.tan(math.radians(CAMERA.fov_y_deg) / 2)
     eye = np.array(CAMERA.eye)
     ray = np.array([u * t, v * t, -1.0])
@@ -47,7 +47,12 @@ def pointed_light(u: float, v: float) -> tuple[float, tuple[float, float]]:
     b = float(eye @ ray)
     closest = eye - b * ray   # the ray's point nearest the centre
     inside = 1.0 - float(closest @ closest)
-    point = eye - (b + math.sqrt(inside)) * ray if inside >= 0.0 else closest / np.linalg.norm(closest)
+    if inside >= 0.0:
+        point = eye - (b + math.sqrt(inside)) * ray
+    else:   # off the sphere: its silhouette on the pointer's side, where N·(N − eye) = 0
+        side = closest[:2] / (np.linalg.norm(closest[:2]) or 1.0)
+        rim = 1.0 / float(np.linalg.norm(eye))
+        point = np.array([*(side * math.sqrt(1.0 - rim * rim)), rim])
     normal = point / np.linalg.norm(point)
     theta = min(math.degrees(math.acos(max(-1.0, min(1.0, normal[2])))), INCIDENCE_MAX)
     side = math.hypot(normal[0], normal[1])
