@@ -30,7 +30,8 @@ def registry(monkeypatch):
 
 
 def test_the_composition_root_registers_each_feature_once_in_menu_order():
-    assert [f.name for f in features.registered()] == ["view", "analysis", "world", "sweep", "code", "lab"]
+    assert [f.name for f in features.registered()] == ["view", "analysis", "world", "lobe", "sweep", "code", "lab",
+                                                      "figures", "tour"]
     assert features.registered() == FEATURES
     assert {"reset_camera", "frame_mesh", "save_lighting", "load_lighting", "save_sheet"} <= set(features.handlers())
     assert features.command("view_mode") is not None and features.command("quit") is None
@@ -83,5 +84,5 @@ def test_a_new_features_state_lives_in_uistate_without_a_field_of_its_own(regist
     shown = state.with_feature("terms", replace(state.feature("terms"), show=True))
     assert shown.feature("terms") == TermsState(show=True) and state.feature("terms") == TermsState()
     assert shown != state and shown.with_feature("terms", TermsState()) == state.with_feature("terms", TermsState())
-    with pytest.raises(KeyError, match="lobe"):
-        state.feature("lobe")
+    with pytest.raises(KeyError, match="sketch"):
+        state.feature("sketch")

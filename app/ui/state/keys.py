@@ -33,7 +33,7 @@ BINDINGS = (
     Binding("save_scene", "Ctrl+S", "Save the scene"),
     Binding("quit", "Ctrl+Q", "Quit (asks first while the scene has unsaved changes)"),
     Binding("help", "F1", "Show or hide the help (keys and mouse)"),
-    Binding("view_mode", "V", "Next view: single, compare (flat | Gouraud | Phong), error map"),
+    Binding("view_mode", "V", "Next view: single, compare (flat | Gouraud | Phong), terms (ambient | diffuse | specular | sum), error map"),
     Binding("probe_tool", "P", "Probe tool on/off: left click probes a point instead of orbiting"),
     Binding("cancel_load", "Escape", "Stop loading a mesh (the one shown stays)"),
 )
