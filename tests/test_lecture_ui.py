@@ -321,7 +321,10 @@ def test_live_numbers_and_the_control_follow_the_scene():
     step = load_tour("en").step("diffuse")
     scene = step.scene.with_(material=Material(diffuse=(0.25, 0.5, 0.125)))
     assert live_numbers(step, scene)[0] == "kd = (0.25, 0.5, 0.125)"
-    assert live_numbers(step, scene.with_(lights=()))[1] == "Ld = —"
+    from dataclasses import replace
+    from app.lecture.tour import Number
+    gone = replace(step, numbers=(Number("Ld2", "lights[1].diffuse"),))   # a key the user's scene lacks
+    assert live_numbers(gone, scene) == ["Ld2 = —"]
     assert control_place("lights[0].position") == "Lights panel, light 1: position (or Ctrl + drag in the view)"
     assert control_place("material.shininess") == "Material panel: shininess α"
     state = gone_to(started(state_with()), 2)
