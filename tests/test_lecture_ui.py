@@ -390,3 +390,25 @@ def test_a_fitted_sheet_is_no_wider_than_its_window():
     assert total <= 600.0 and w < 160 and h == int(120 * w / 160) or abs(h - 120 * w / 160) <= 1
     assert fitted_size((160, 120), columns, rows, 5000.0, measure) == (160, 120)   # never scaled up
     assert fitted_size((160, 120), columns, rows, 10.0, measure) == (16, 12)        # at least a tenth: then it scrolls
+
+
+def test_each_steps_control_is_framed_where_its_panel_draws_it():
+    from app.ui.panels.lights import light_panel
+    from app.ui.panels.material import material_panel
+    from app.ui.panels.shading import shading_panel
+    from app.ui.tour.steps import control_labels
+    for language in ("en", "es"):
+        for index, step in enumerate(load_tour(language).steps):
+            state = gone_to(started(state_with()), index)
+            ui = ScriptedAnalysisWidgets()
+            tour_window(state, ui, LAYOUT)
+            assert ui.pointed == control_labels(step.control) and ui.pointed, step.control
+            panels = ScriptedAnalysisWidgets()
+            for panel in (shading_panel, material_panel, light_panel):
+                panel(state, panels)
+            drawn = {label for label in panels.seen if isinstance(label, str)}
+            for label in ui.pointed:   # a radio's option is framed: the radio's label is drawn
+                assert label in drawn or label.split(":")[0] in drawn, (step.id, label)
+    closed = ScriptedAnalysisWidgets()
+    tour_window(state_with(), closed, LAYOUT)
+    assert closed.pointed == ()

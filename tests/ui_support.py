@@ -296,6 +296,7 @@ class ScriptedWidgets:
         return label in self.clicks
 
     def progress(self, fraction, text): self.seen.append(("progress", fraction, text))
+    def point_at(self, labels): self.pointed = tuple(labels)
     def begin_list(self, label, rows): return True
     def end_list(self): pass
 

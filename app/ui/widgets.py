@@ -21,6 +21,7 @@ ERROR_COLOUR = (1.0, 0.45, 0.4, 1.0)
 DIM_COLOUR = (0.65, 0.65, 0.65, 1.0)
 KEY_COLUMN = 170.0  # where Help's descriptions start
 TOOLTIP_WIDTH = 480.0
+POINTED_COLOUR = (1.0, 0.8, 0.25, 1.0)   # the frame round the control a tour step points at
 
 
 class Widgets(Protocol):
@@ -66,6 +67,7 @@ class Widgets(Protocol):
     def menu_item(self, label: str, shortcut: str = "", enabled: bool = True, selected: bool = False) -> bool: ...
     def end_modal(self) -> None: ...
     def progress(self, fraction: float, text: str) -> None: ...
+    def point_at(self, labels) -> None: ...   # frame these widgets (wherever drawn) from the next frame on
 
 
 S = TypeVar("S")
@@ -171,11 +173,29 @@ class ImguiWidgets:
         self._docked: dict[str, tuple[float, float, float, float] | None] = {}  # title -> where placed
         self._menus: set[str] = set()  # labels of the menu bar's menus
         self._channel_formats: dict[tuple[float, int], str] = {}  # (fields' width, text length) -> format
+        self._pointed: frozenset[str] = frozenset()   # labels framed (point_at)
+        self._scroll_to: str | None = None
 
     def _note(self, label: str) -> None:
+        if self.rects is None and label not in self._pointed:
+            return
+        lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
         if self.rects is not None:
-            lo, hi = imgui.get_item_rect_min(), imgui.get_item_rect_max()
             self.rects[label] = (lo.x, lo.y, hi.x, hi.y)
+        if label in self._pointed:   # a tour step's control: framed, and scrolled to once
+            imgui.get_foreground_draw_list().add_rect((lo.x - 3.0, lo.y - 3.0), (hi.x + 3.0, hi.y + 3.0),
+                                                      imgui.color_convert_float4_to_u32(imgui.ImVec4(*POINTED_COLOUR)),
+                                                      3.0, 2.0)
+            if label == self._scroll_to:
+                imgui.set_scroll_here_y(0.5)
+                self._scroll_to = None
+
+    def point_at(self, labels) -> None:
+        """Frame the widgets drawn under these labels (a tour step's control)
+        and scroll the first into view once; () frames none."""
+        labels = frozenset(labels)
+        if labels != self._pointed:
+            self._pointed, self._scroll_to = labels, (min(labels) if labels else None)
 
     def header(self, label, default_open=True):
         flags = imgui.TreeNodeFlags_.default_open if default_open else 0

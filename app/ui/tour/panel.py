@@ -10,8 +10,8 @@ from app.scene.model import LIGHT_TYPES, SHADING_MODES
 from app.ui.layout import Layout
 from app.ui.state.ui_state import UiState
 from app.ui.tour.state import NAME, TourState
-from app.ui.tour.steps import (control_place, control_value, current_step, gone_to, in_language, left,
-                               live_numbers, started, step_count, tour_state, with_control)
+from app.ui.tour.steps import (control_labels, control_place, control_value, current_step, gone_to, in_language,
+                               left, live_numbers, started, step_count, tour_state, with_control)
 from app.ui.widgets import Widgets
 
 TITLE = "Lecture tour"   # stable in every language: the docking layout knows the window by it
@@ -95,9 +95,12 @@ def tour_contents(state: UiState, ui: Widgets) -> UiState:
 
 
 def tour_window(state: UiState, ui: Widgets, layout: Layout) -> UiState:
-    """The feature's window: drawn while the tour is open."""
+    """The feature's window: drawn while the tour is open; the step's control
+    framed in its panel (and scrolled to) while it is."""
     if not tour_state(state).open:
+        ui.point_at(())
         return state
+    ui.point_at(control_labels(current_step(tour_state(state)).control))
     visible, still_open = ui.begin_float(TITLE, window_rect(layout))
     if visible:
         state = tour_contents(state, ui)

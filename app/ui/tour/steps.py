@@ -146,3 +146,32 @@ def with_control(scene: Scene, key: str, value) -> Scene:
     from app.scene.io import scene_from_dict
     from app.sweep.keys import with_value
     return scene_from_dict(with_value(_scene_dict(scene), key, value, source="tour"), source="tour")
+
+
+def control_labels(key: str) -> tuple[str, ...]:
+    """The widgets of the side panels that edit key path `key`, by their
+    labels (app/ui/panels: material.py, lights.py, shading.py draw them so;
+    tests/test_lecture_ui.py checks each is drawn), for the tour to frame."""
+    from app.ui.state.shading import SHADING_LABELS
+    light = _LIGHT.match(key)
+    field = key.rpartition(".")[2] if "." in key else key
+    if key == "shading":
+        return tuple(f"shading:{label}" for label in SHADING_LABELS.values())
+    if key == "material":
+        return ("Preset",)
+    if key.startswith("material."):
+        colours = {"ambient": "Ambient ka", "diffuse": "Diffuse kd", "specular": "Specular ks", "emission": "Emission"}
+        return (f"{colours[field]}##{key}",) if field in colours else ("Shininess α",) if field == "shininess" else ()
+    if light is None:
+        return ()
+    at = f"light{light.group(1)}"
+    colours = {"ambient": "Ambient La", "diffuse": "Diffuse Ld", "specular": "Specular Ls"}
+    if field in colours:
+        return (f"{colours[field]}##{at}.{field}",)
+    single = {"position": "Position", "direction": "Direction", "type": "Type", "cutoff_deg": "Cone δ",
+              "exponent": "Spot exponent", "edge_deg": "Soft edge"}
+    if field in single:
+        return (f"{single[field]}##{at}",)
+    if field == "attenuation":
+        return tuple(f"{name}##{at}" for name in ("Constant a", "Linear b", "Quadratic c"))
+    return ()
