@@ -5,6 +5,7 @@ the light), the lit sphere (drag on it: the light follows the mouse) and the
 from __future__ import annotations
 
 from collections.abc import Callable
+from functools import lru_cache
 from typing import Protocol
 
 from app.scene.materials import list_presets
@@ -81,8 +82,16 @@ def controls(state: UiState, lobe: LobeState, ui) -> LobeState:
     return overlay_rows(state, lobe, ui)
 
 
+@lru_cache(maxsize=4)
+def plotted(scene, lobe: LobeState) -> tuple[tuple[LobeCurve, ...], LobeSurface | None]:
+    """The curves and the surface, worked out once per scene and lobe state
+    (the window draws every frame it is active; they change only with these)."""
+    return tuple(lobe_curves(scene, lobe)), lobe_surface(scene, lobe)
+
+
 def plots(state: UiState, lobe: LobeState, ui: LobeWidgets, render: Render) -> LobeState:
-    curves = lobe_curves(state.scene, lobe)
+    curves, surface = plotted(state.scene, lobe)
+    curves = list(curves)
     if not curves:
         ui.text("The scene has no light: add one in the Lights panel.", dim=True)
         return lobe
@@ -97,7 +106,7 @@ def plots(state: UiState, lobe: LobeState, ui: LobeWidgets, render: Render) -> L
         theta, azimuth = pointed_light(*pointer)
         lobe = lobe.with_(incidence_deg=theta, azimuth=azimuth)
     ui.same_line()
-    ui.lobe_3d("Lobe over the hemisphere##lobe3d", lobe_surface(state.scene, lobe), curves)
+    ui.lobe_3d("Lobe over the hemisphere##lobe3d", surface, curves)   # this frame's, as the polar plot
     return lobe
 
 
