@@ -327,6 +327,7 @@ def test_live_numbers_and_the_control_follow_the_scene():
     assert live_numbers(gone, scene) == ["Ld2 = —"]
     assert control_place("lights[0].position") == "Lights panel, light 1: position (or Ctrl + drag in the view)"
     assert control_place("material.shininess") == "Material panel: shininess α"
+    assert control_place("lights[1].attenuation", "es") == "panel Lights, luz 2: attenuation a, b, c"
     state = gone_to(started(state_with()), 2)
     ui = ScriptedAnalysisWidgets(edits={"lights[0].position##tour": (1.0, 2.0, 4.0)})
     moved = tour_window(state, ui, LAYOUT)

@@ -167,6 +167,18 @@ def test_tour_in_both_languages_gives_the_scene_back(tmp):
         assert spanish.steps[5].scene == config.state.scene
         frames(config, 4)
         save_shot(screen_after_frame(config), "tour-es")
+        for _ in range(6):                                        # ... -> gouraud_phong, the last step
+            x_click(config, config.widgets.rects["Siguiente##tour"], frames_after=4)
+        from ui_support import frames_until
+        frames_until(config, lambda: config.state.loading is None and not config.host.loading)
+        frames(config, 3)
+        assert tour_state(config.state).step == 11 and config.state.analysis.vary_values == ("gouraud", "phong")
+        from app.ui.view.panes import view_panes
+        window = screen_after_frame(config, before_ui=True)
+        gouraud, phong = (region(window, p.viewport).astype(int).sum(axis=2).max()
+                          for p in view_panes(config.layout, config.state.analysis))
+        assert gouraud < phong - 60, f"Gouraud's peak {gouraud} is not below Phong's {phong}: the highlight is not lost"
+        save_shot(screen_after_frame(config), "tour-shading-es")
         x_click(config, config.widgets.rects["Salir del recorrido##tour"], frames_after=6)
         assert not tour_state(config.state).open
         assert config.state.scene == before_scene and config.state.analysis == before_analysis
@@ -210,6 +222,23 @@ def test_lobe_window_with_an_overlay_and_the_sphere_dragged(tmp):
         assert config.lobes.renderer.draw_count >= 2          # the sphere was drawn again with the light moved
         assert config.state.scene.camera == camera, "a drag in the Lobe window moved the 3D view's camera"
         frames(config, 3)
+        # drag L's tip on the polar plot to 60° (the light on the plot's negative side)
+        import math
+        (x0, y0), (sx, sy) = config.lobes.widgets.polar_frame
+        theta = math.radians(lobe_state(config.state).incidence_deg)
+        from app.ui.lobe.panel import plotted
+        curves, _ = plotted(config.state.scene, lobe_state(config.state))
+        length = max(float(c.intensity.max()) for c in curves) * 1.05
+        tip = (x0 - math.sin(theta) * length * sx, y0 + math.cos(theta) * length * sy)
+        goal = (x0 - math.sin(math.radians(60)) * length * sx, y0 + math.cos(math.radians(60)) * length * sy)
+        xdo(config, "mousemove", str(ox + round(tip[0])), str(oy + round(tip[1])), frames_after=3)
+        xdo(config, "mousedown", "1", frames_after=2)
+        xdo(config, "mousemove", str(ox + round((tip[0] + goal[0]) / 2)), str(oy + round((tip[1] + goal[1]) / 2)),
+            frames_after=2)
+        xdo(config, "mousemove", str(ox + round(goal[0])), str(oy + round(goal[1])), frames_after=3)
+        xdo(config, "mouseup", "1", frames_after=3)
+        assert abs(lobe_state(config.state).incidence_deg - 60.0) < 1.5, lobe_state(config.state).incidence_deg
+        assert config.state.scene.camera == camera
         save_shot(screen_after_frame(config), "lobe")
     finally:
         close_explorer(config)

@@ -25,6 +25,7 @@ class ImguiLobeWidgets(ImguiAnalysisWidgets):
     def __init__(self):
         super().__init__()
         self._sphere_drag = False
+        self.polar_frame = None   # where the polar plot's origin is on screen and its pixels per unit (tests)
 
     def polar_plot(self, title, curves, arrows, light_tip):
         dragged = None
@@ -43,6 +44,8 @@ class ImguiLobeWidgets(ImguiAnalysisWidgets):
             implot.plot_line(f"##{name}", _f64(xs), _f64(ys), implot.Spec(line_color=_vec4(colour), line_weight=1.5,
                                                                           flags=implot.ItemFlags_.no_legend))
             implot.plot_text(name, float(xs[1]) * 1.04, float(ys[1]) * 1.04)
+        origin, unit = implot.plot_to_pixels(0.0, 0.0), implot.plot_to_pixels(1.0, 1.0)
+        self.polar_frame = ((origin.x, origin.y), (unit.x - origin.x, unit.y - origin.y))   # pixels of (0,0), per unit
         changed, x, y, *_ = implot.drag_point(0, float(light_tip[0]), float(light_tip[1]), _vec4(LIGHT_COLOUR), 6.0)
         if changed:
             dragged = (float(x), float(y))
@@ -52,10 +55,14 @@ class ImguiLobeWidgets(ImguiAnalysisWidgets):
 
     def lobe_3d(self, title, surface, curves):
         size = imgui.get_content_region_avail()
-        if not implot3d.begin_plot(title, (max(160.0, size.x), max(160.0, min(size.y, 260.0)))):
+        # The legend is the polar plot's (the same colours); the lobe's shape is what this one shows.
+        flags = implot3d.Flags_.no_legend | implot3d.Flags_.equal
+        if not implot3d.begin_plot(title, (max(160.0, size.x), max(160.0, min(size.y, 260.0))), flags):
             return
         extent = max([float(np.abs(c.intensity).max()) for c in curves] + [0.05]) * 1.05
-        implot3d.setup_axes("x", "y", "z (N)")
+        plain = implot3d.AxisFlags_.no_tick_labels
+        implot3d.setup_axes("x (towards R)", "y", "N", plain, plain, plain)
+        implot3d.setup_box_scale(1.4, 1.4, 1.4)
         implot3d.setup_axes_limits(-extent, extent, -extent, extent, 0.0, extent, implot3d.Cond_.always)
         if surface is not None:
             polar, azimuth = surface.x.shape

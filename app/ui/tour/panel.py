@@ -23,15 +23,16 @@ WORDS = {
            "numbers": "Ahora", "listing": "Listado 1", "leave": "Salir del recorrido", "language": "Idioma"},
 }
 CHOICES = {"shading": SHADING_MODES}
-FIRST_SIZE = (420.0, 400.0)
+FIRST_SIZE = (400.0, 330.0)
 MARGIN = 8.0
 
 
 def window_rect(layout: Layout) -> tuple[float, float, float, float]:
-    """First placed at the 3D view's top right."""
+    """First placed at the 3D view's bottom right: the lecture's highlights
+    are lit from above, so the lower corner hides least of a step's panes."""
     x, y, w, h = layout.view_rect
     width, height = min(FIRST_SIZE[0], w - 2 * MARGIN), min(FIRST_SIZE[1], h - 2 * MARGIN)
-    return x + w - width - MARGIN, y + MARGIN, width, height
+    return x + w - width - MARGIN, y + h - height - MARGIN, width, height
 
 
 def control_editor(state: UiState, ui: Widgets, key: str) -> UiState:

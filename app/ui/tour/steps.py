@@ -112,25 +112,31 @@ def live_numbers(step: Step, scene: Scene) -> list[str]:
     return rows
 
 
-PANELS = {"material": "Material panel", "lights": "Lights panel", "shading": "Shading panel",
-          "lighting": "Model panel", "mesh": "Mesh panel", "camera": "the 3D view (drag)"}
+# The panels' headers as the window shows them (English in both languages: the
+# Spanish text names the controls the user sees).
+PANELS = {"material": "Material", "lights": "Lights", "shading": "Shading", "lighting": "Model", "mesh": "Mesh"}
 FIELDS = {"ambient": "ambient", "diffuse": "diffuse", "specular": "specular", "shininess": "shininess α",
           "position": "position", "attenuation": "attenuation a, b, c", "cutoff_deg": "cone δ",
           "exponent": "spot exponent", "type": "type", "direction": "direction", "edge_deg": "soft edge"}
+PLACE_WORDS = {
+    "en": {"panel": "{name} panel", "light": "light {n}", "drag": " (or Ctrl + drag in the view)"},
+    "es": {"panel": "panel {name}", "light": "luz {n}", "drag": " (o Ctrl + arrastrar en la vista)"},
+}
 
 
 def control_place(key: str, language: str = "en") -> str:
     """Where the control at key path `key` is in the window, in words:
     'Lights panel, light 1: position'."""
+    words = PLACE_WORDS[language]
     head = key.split(".")[0].split("[")[0]
-    panel = PANELS.get(head, head)
+    panel = words["panel"].format(name=PANELS.get(head, head))
     light = _LIGHT.match(key)
     field = key.rpartition(".")[2] if "." in key else ""
-    words = FIELDS.get(field, field.replace("_", " "))
-    where = f"{panel}, light {int(light.group(1)) + 1}" if light else panel
+    what = FIELDS.get(field, field.replace("_", " "))
+    where = f"{panel}, {words['light'].format(n=int(light.group(1)) + 1)}" if light else panel
     if head == "lights" and field == "position":
-        words += " (or Ctrl + drag in the view)"
-    return f"{where}: {words}" if words else where
+        what += words["drag"]
+    return f"{where}: {what}" if what else where
 
 
 def control_value(scene: Scene, key: str):
