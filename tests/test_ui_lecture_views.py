@@ -43,6 +43,14 @@ def quiet(config) -> None:
     config.state = config.state.with_(settings=replace(config.state.settings, show_light=False))
 
 
+def window_box(title: str) -> tuple[float, float, float, float]:
+    """(x, y, w, h) of an ImGui window as last drawn (floating or docked), window units."""
+    from imgui_bundle import imgui
+    window = imgui.internal.find_window_by_name(title)
+    assert window is not None, f"no window {title!r}"
+    return window.pos.x, window.pos.y, window.size.x, window.size.y
+
+
 def same_picture(shown: np.ndarray, expected: np.ndarray, what: str) -> None:
     assert shown.shape == expected.shape, f"{what}: {shown.shape} against {expected.shape}"
     # A pane lies hundreds of pixels into the window, the headless picture at 0: an edge
@@ -286,7 +294,6 @@ def test_lecture_figures_window_shows_and_writes_the_figures(tmp):
 def test_sweep_of_material_presets_fits_its_window(tmp):
     import time
     from ui_support import x_click
-    from app.ui.sweep.panel import window_rect
 
     config = open_explorer()
     try:
@@ -306,7 +313,7 @@ def test_sweep_of_material_presets_fits_its_window(tmp):
             assert time.monotonic() < deadline, "the sweep did not finish"
             frames(config, 2)
         frames(config, 3)
-        x, y, w, h = window_rect(config.layout)
+        x, y, w, h = window_box("Sweep")
         for column in range(5):                               # every column inside the window: none clipped
             x0, y0, x1, y1 = config.sweeps.widgets.rects[f"##cell0,{column}"]
             assert x <= x0 and x1 <= x + w, f"column {column} at {x0}..{x1}, the window {x}..{x + w}"

@@ -21,6 +21,7 @@ TITLE = "Lobe"   # stable: the docking layout knows the window by it
 FIRST_SIZE = (640.0, 720.0)
 MARGIN = 8.0
 SPHERE_SIZE = 220
+MIN_3D_WIDTH = 240.0
 MODEL_LABELS = {"phong": "Phong (R·V)^α", "blinn": "Blinn (N·H)^α"}
 MODEL_NAMES = {"phong": "Phong", "blinn": "Blinn"}
 SPARE = ("gold", "chrome", "jade", "ruby")   # what "Add overlay" offers first
@@ -105,7 +106,8 @@ def plots(state: UiState, lobe: LobeState, ui: LobeWidgets, render: Render) -> L
     if pointer is not None:
         theta, azimuth = pointed_light(*pointer)
         lobe = lobe.with_(incidence_deg=theta, azimuth=azimuth)
-    ui.same_line()
+    if ui.avail_width() >= SPHERE_SIZE + MIN_3D_WIDTH:   # beside the sphere where the window is wide enough
+        ui.same_line()
     ui.lobe_3d("Lobe over the hemisphere##lobe3d", surface, curves)   # this frame's, as the polar plot
     return lobe
 
