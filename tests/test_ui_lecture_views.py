@@ -51,8 +51,13 @@ def window_box(title: str) -> tuple[float, float, float, float]:
     return window.pos.x, window.pos.y, window.size.x, window.size.y
 
 
-def same_picture(shown: np.ndarray, expected: np.ndarray, what: str) -> None:
+def same_picture(shown: np.ndarray, expected: np.ndarray, what: str, strict: bool = False) -> None:
+    """Within 2 levels of 255; `strict`: every pixel (else a few near-tie edge pixels may differ)."""
     assert shown.shape == expected.shape, f"{what}: {shown.shape} against {expected.shape}"
+    if strict:
+        worst = int(np.abs(shown.astype(int) - expected.astype(int)).max())
+        assert worst <= 2, f"{what} differs from the headless render by {worst} levels"
+        return
     # A pane lies hundreds of pixels into the window, the headless picture at 0: an edge
     # pixel that is a near tie may fall the other way in the rasteriser (a few in 10^4).
     bad = np.abs(shown.astype(int) - expected.astype(int)).max(axis=2) > 2
@@ -79,7 +84,7 @@ def test_terms_view_panes_are_render_terms(tmp):
         with HeadlessRenderer(*size) as headless:
             expected = headless.render_terms(sized(config.state.scene, *size))
         for pane in panes:
-            same_picture(region(window, pane.viewport), expected[pane.term], f"the {pane.term} pane")
+            same_picture(region(window, pane.viewport), expected[pane.term], f"the {pane.term} pane", strict=True)
         save_shot(screen_after_frame(config), "terms")
 
         # a double click on the specular pane enlarges it; its picture is the specular term at its size
