@@ -413,3 +413,24 @@ def test_each_steps_control_is_framed_where_its_panel_draws_it():
     closed = ScriptedAnalysisWidgets()
     tour_window(state_with(), closed, LAYOUT)
     assert closed.pointed == ()
+
+
+def test_the_formula_gets_the_probed_points_numbers():
+    from app.mesh.load import load_mesh
+    from app.model.probe import probe_pixel
+    from app.ui.tour.steps import probe_numbers
+    step = load_tour("en").step("diffuse")
+    assert probe_numbers(step, None).startswith("Alt + click")
+    assert probe_numbers(load_tour("es").step("diffuse"), None).startswith("Alt + clic")
+    assert probe_numbers(load_tour("en").step("models"), None) is None        # no equation in that step
+    scene = step.scene
+    mesh = load_mesh(scene.mesh.source)
+    probe = probe_pixel(scene, mesh, 64, 64, 30, 28)
+    terms = probe.lights[0].terms
+    n_dot_l, diffuse = float(terms["n_dot_l"]), [float(c) for c in terms["diffuse"]]
+    # the diffuse term by hand from the probe's own vectors: kd⊙Ld·max(N·L, 0), attenuation 1 here
+    assert n_dot_l == pytest.approx(float(probe.normal @ probe.lights[0].L))
+    assert diffuse == pytest.approx([kd * ld * max(n_dot_l, 0.0) for kd, ld in
+                                     zip(scene.material.diffuse, scene.lights[0].diffuse)])
+    text = probe_numbers(step, probe)
+    assert text == f"At the probed point: N·L = {n_dot_l:.4g}, Id = ({', '.join(f'{c:.4g}' for c in diffuse)})"

@@ -11,7 +11,7 @@ from app.ui.layout import Layout
 from app.ui.state.ui_state import UiState
 from app.ui.tour.state import NAME, TourState
 from app.ui.tour.steps import (control_labels, control_place, control_value, current_step, gone_to, in_language,
-                               left, live_numbers, started, step_count, tour_state, with_control)
+                               left, live_numbers, probe_numbers, started, step_count, tour_state, with_control)
 from app.ui.widgets import Widgets
 
 TITLE = "Lecture tour"   # stable in every language: the docking layout knows the window by it
@@ -81,6 +81,9 @@ def tour_contents(state: UiState, ui: Widgets) -> UiState:
     numbers = live_numbers(step, state.scene)
     if numbers:
         ui.text(f"{words['numbers']}: " + ";  ".join(numbers), dim=True)
+    at_point = probe_numbers(step, state.analysis.probe, tour.language)
+    if at_point:
+        ui.text(at_point, dim=True)
     ui.separator()
     ui.text(f"{words['control']}: {control_place(step.control, tour.language)}")
     state = control_editor(state, ui, step.control)

@@ -181,3 +181,37 @@ def control_labels(key: str) -> tuple[str, ...]:
     if field == "attenuation":
         return tuple(f"{name}##{at}" for name in ("Constant a", "Linear b", "Quadratic c"))
     return ()
+
+
+# What each equation of the lecture evaluates, as the probe has it at a point
+# (app.model.probe.LightProbe.terms): the step's formula with the point's numbers.
+EQUATION_TERMS = {1: (("Ia", "ambient"),), 2: (("N·L", "n_dot_l"), ("Id", "diffuse")),
+                  3: (("att", "attenuation"), ("Id", "diffuse")), 4: (("R·V", "r_dot_v"), ("Is", "specular")),
+                  5: (("R·V", "r_dot_v"),), 6: (("I", "total"),)}
+PROBE_WORDS = {"en": ("At the probed point", "Alt + click a point of the view to see this formula's numbers there."),
+               "es": ("En el punto sondeado", "Alt + clic en un punto de la vista muestra ahí los números de la fórmula.")}
+
+
+def probe_numbers(step: Step, probe, language: str = "en") -> str | None:
+    """'At the probed point: N·L = 0.83, Id = (0.5, 0.08, 0.08)' for the
+    step's equations, light 1's terms; the hint to probe when none is; None
+    for a step without equations."""
+    names = []
+    for equation in step.equations:
+        names += [n for n in EQUATION_TERMS.get(equation, ()) if n not in names]
+    if not names:
+        return None
+    at, hint = PROBE_WORDS[language]
+    if probe is None or not probe.lights:
+        return hint
+    terms = probe.lights[0].terms
+    shown = [f"{symbol} = {value_text(_plain(terms[key]))}" for symbol, key in names if key in terms]
+    return f"{at}: " + ", ".join(shown)
+
+
+def _plain(value):
+    """A probe's number or RGB array as value_text shows it."""
+    try:
+        return [float(v) for v in value]
+    except TypeError:
+        return float(value)
