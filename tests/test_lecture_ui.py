@@ -434,3 +434,11 @@ def test_the_formula_gets_the_probed_points_numbers():
                                      zip(scene.material.diffuse, scene.lights[0].diffuse)])
     text = probe_numbers(step, probe)
     assert text == f"At the probed point: N·L = {n_dot_l:.4g}, Id = ({', '.join(f'{c:.4g}' for c in diffuse)})"
+
+
+def test_the_session_keeps_the_users_scene_while_the_tour_runs():
+    from app.ui.tour.steps import kept_scene
+    mine = Scene(material=load_preset("jade"))
+    touring = gone_to(started(state_with(mine)), 3)
+    assert touring.scene != mine and kept_scene(touring) == mine
+    assert kept_scene(left(touring)) == mine and kept_scene(state_with(mine)) == mine

@@ -215,3 +215,10 @@ def _plain(value):
         return [float(v) for v in value]
     except TypeError:
         return float(value)
+
+
+def kept_scene(state: UiState) -> Scene:
+    """The scene the session keeps: the user's own while the tour shows its
+    steps (closing the window mid-tour, the next start is where they were)."""
+    tour = tour_state(state)
+    return tour.before.scene if tour.open else state.scene

@@ -8,6 +8,7 @@ from dataclasses import replace
 from app.ui.lab.kept import kept_text
 from app.ui.files.session import Autosaver
 from app.ui.state.ui_state import UiState
+from app.ui.tour.steps import kept_scene
 
 
 class Persistence:
@@ -16,7 +17,7 @@ class Persistence:
 
     def save(self, state: UiState, now: float | None = None) -> UiState:
         """Save what changed (now=None: at once); a failure is a red status line."""
-        kept = ((self.session, state.scene), (self.settings, state.settings), (self.lab, kept_text(state.lab)))
+        kept = ((self.session, kept_scene(state)), (self.settings, state.settings), (self.lab, kept_text(state.lab)))
         for saver, value in kept:
             error = saver.maybe_save(value, now) if now is not None else saver.flush(value)
             if error:
