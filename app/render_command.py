@@ -1,10 +1,11 @@
 """`lighting-explorer render SCENE.json --out OUT.png [--size WxH] [--shading MODE]
-[--mesh M] [--material P] [--terms]`: one scene to one PNG, without a window."""
+[--mesh M] [--material P] [--terms] [--force]`: one scene to one PNG, without a window."""
 from __future__ import annotations
 
 import argparse
 
 from app.command_line import UsageError, output_path
+from app.output_checks import check_output, force_argument, mesh_file, preset_file
 
 RENDER_STEPS = ("reading the scene", "loading the mesh", "drawing", "writing the PNG")
 
@@ -23,6 +24,7 @@ def render_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--terms", action="store_true",
                         help="write the terms view: ambient | diffuse | specular | sum, one 4W×H PNG")
     scene_arguments(parser)
+    force_argument(parser)
 
 
 def run_render(args: argparse.Namespace) -> int:
@@ -39,6 +41,8 @@ def run_render(args: argparse.Namespace) -> int:
             check_scene_mesh(scene, args.scene)
         scene = apply_overrides(scene, size=args.size, shading=args.shading,
                                 mesh=args.mesh, material=args.material)
+        check_output(args.out, [args.scene, mesh_file(scene.mesh.source), preset_file(args.material)],
+                     force=args.force)
         with HeadlessRenderer(scene.image.width, scene.image.height) as renderer:
             progress.next()
             renderer.prepare(scene)

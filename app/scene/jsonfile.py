@@ -254,7 +254,14 @@ def write_atomic(path: str | os.PathLike, content: str | bytes) -> None:
         return
     target = Path(os.path.realpath(path))  # a link's target, so the link survives
     mode = None if existing is None else stat.S_IMODE(existing.st_mode)
-    _replace_file(target, data, mode)
+    try:
+        _replace_file(target, data, mode)
+    except OSError as exc:
+        # The error names the path asked for, never the temporary file (a
+        # ".out.png.5c196c25.tmp" means nothing to the user): the one place
+        # that turns these into messages (describe) shows exc.filename.
+        exc.filename, exc.filename2 = os.fspath(path), None
+        raise
 
 
 def _existing_output(path: Path) -> os.stat_result | None:
@@ -280,8 +287,34 @@ def _write_device(path: str | os.PathLike, data: bytes) -> None:
         f.write(data)
 
 
+# Our temporary files: ".NAME.<8 hex digits>.tmp" (see _replace_file).
+_TEMP_NAME = re.compile(r"\..+\.[0-9a-f]{8}\.tmp")
+# A temporary file this old is a left-over of a write that was killed (kill -9,
+# a power cut): no write of ours takes this long between making and renaming it.
+STALE_TEMP_S = 600.0
+
+
+def remove_stale_temps(folder: Path, now: float | None = None) -> list[str]:
+    """Remove our own temporary files in `folder` older than STALE_TEMP_S
+    (regular files only, never a link); the names removed. Failures are
+    ignored: a left-over is untidy, not a reason to refuse a write."""
+    now = time.time() if now is None else now
+    removed = []
+    with contextlib.suppress(OSError), os.scandir(folder) as entries:
+        for entry in entries:
+            if not _TEMP_NAME.fullmatch(entry.name):
+                continue
+            with contextlib.suppress(OSError):
+                info = entry.stat(follow_symlinks=False)
+                if stat.S_ISREG(info.st_mode) and now - info.st_mtime > STALE_TEMP_S:
+                    os.unlink(entry.path)
+                    removed.append(entry.name)
+    return removed
+
+
 def _replace_file(target: Path, data: bytes, mode: int | None) -> None:
     """The temporary file beside `target`, given `mode` (else the umask's), renamed over it."""
+    remove_stale_temps(target.parent)
     temp = target.with_name(f".{target.name}.{secrets.token_hex(4)}.tmp")
     try:
         write_new_file(temp, data, mode)

@@ -33,13 +33,15 @@ def shifted(viewport, origin) -> tuple[int, int, int, int]:
 
 
 def pane_scene(scene, pane: Pane, view_size: tuple[int, int]):
-    """What one pane shows: its shading mode, the camera stepped back so the
-    view's framing fits the pane's own aspect (a third of the view is narrow)."""
+    """What one pane shows: its shading mode (None: the scene's), the camera
+    stepped back so the view's framing fits the pane's own aspect (a third or
+    a half of the view is narrow). A pane that keeps the view's framing (the
+    single view, the terms view's squares) is the scene itself."""
     if pane.shading is None and not pane.refit:
         return scene
     (view_w, view_h), (w, h) = view_size, pane.size
     camera = refit(scene.camera, view_w / view_h, w / h)
-    return scene.with_(camera=camera) if pane.shading is None else scene.with_(shading=pane.shading, camera=camera)
+    return scene.with_(shading=pane.shading or scene.shading, camera=camera)
 
 
 def resized_target(target: ProbeTarget, pane: Pane) -> ProbeTarget:

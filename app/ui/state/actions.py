@@ -10,11 +10,13 @@ from pathlib import Path
 from collections.abc import Callable
 from typing import Protocol
 
+from app.export.folder import InTheWay
 from app.export.glsl import EXPORT_FILES, export_glsl
 from app.scene.io import list_presets, save_preset, save_scene
 from app.scene.materials import load_preset_file
 from app.scene.errors import SceneError
 from app.scene.model import Material, MeshSpec
+from app.startup_files import read_startup_file
 from app.ui.files.opened import USER_ERRORS, open_file
 from app.ui.state import features
 from app.ui.files.paths import next_screenshot_path, user_presets_dir
@@ -54,19 +56,37 @@ def preset_choices() -> tuple[tuple[str, str], ...]:
 def preset_materials(presets: tuple[tuple[str, str], ...]) -> tuple[tuple[str, Material], ...]:
     """What each listed preset holds. A file that does not read is left out:
     picking it says why."""
-    held = []
+    return _read_presets(presets)[0]
+
+
+def _read_presets(presets):
+    """(what each preset that reads holds, messages): a user's preset that does
+    not read is set aside through app.startup_files, as every file read at
+    start is; a built-in one never is."""
+    held, messages, own = [], [], Path(user_presets_dir()).resolve()
     for name, path in presets:
-        try:
-            held.append((name, load_preset_file(Path(path))))
-        except SceneError:
+        if Path(path).resolve().parent != own:
+            try:
+                held.append((name, load_preset_file(Path(path))))
+            except SceneError:
+                continue
             continue
-    return tuple(held)
+        material, message = read_startup_file(Path(path), f"preset {name!r}", load_preset_file)
+        if material is not None:
+            held.append((name, material))
+        if message:
+            messages.append(message)
+    return tuple(held), messages
 
 
 def with_presets(state: UiState) -> UiState:
-    """`state` listing the presets as they are on disk now, with what they hold."""
-    presets = preset_choices()
-    return state.with_(presets=presets, preset_materials=preset_materials(presets))
+    """`state` listing the presets as they are on disk now, with what they hold;
+    a user's preset that does not read is set aside and said."""
+    materials, messages = _read_presets(preset_choices())
+    if messages:
+        materials, _ = _read_presets(preset_choices())  # the list without the files set aside
+        state = state.report("; ".join(messages), error=True)
+    return state.with_(presets=preset_choices(), preset_materials=materials)
 
 
 def with_suffix(path: str, suffix: str) -> str:
@@ -124,7 +144,7 @@ def losing_changes(state: UiState, request: Request, question: str, yes: str) ->
     if request.confirmed or not state.unsaved:
         return None
     return state.with_(confirm=Confirm(question, replace(request, confirmed=True), "Unsaved changes", yes,
-                                       "Nothing was lost: the scene is as it was."))
+                                       "Nothing was lost: the scene is as it was.", offers_save=True))
 
 
 def open_any(state: UiState, request: Request, host: Host) -> UiState:
@@ -144,6 +164,7 @@ def open_any(state: UiState, request: Request, host: Host) -> UiState:
 
     def finish(state: UiState, info: MeshInfo) -> UiState:  # the whole scene, once its mesh is ready
         return state.with_(scene=opened.scene, saved_scene=opened.scene, mesh=info, selected_light=0,
+                           session_mesh=None,  # a scene the user opened: its mesh is the session's now
                            settings=add_recent(state.settings, opened.path),
                            scene_path=opened.path if is_scene_file else None,
                            scene_path_confirmed=False).report(f"Opened {opened.path}")
@@ -167,8 +188,9 @@ def save_scene_to(state: UiState, request: Request, host: Host) -> UiState:
     if pending:
         return pending
     save_scene(state.scene, request.path)
-    return state.with_(scene_path=request.path, scene_path_confirmed=True, saved_scene=state.scene,
-                       settings=add_recent(state.settings, request.path)).report(f"Saved {request.path}")
+    state = state.with_(scene_path=request.path, scene_path_confirmed=True, saved_scene=state.scene,
+                        settings=add_recent(state.settings, request.path)).report(f"Saved {request.path}")
+    return state if request.then is None else state.with_(requests=(*state.requests, request.then))
 
 
 def save_preset_to(state: UiState, request: Request, host: Host) -> UiState:
@@ -205,7 +227,14 @@ def export_glsl_to(state: UiState, request: Request, host) -> UiState:
     if existing and not request.confirmed:
         question = f"{folder} already holds {', '.join(existing)}. Replace them with the current program?"
         return state.with_(confirm=Confirm(question, replace(request, path=str(folder), confirmed=True)))
-    names = [path.name for path in export_glsl(state.scene, folder)]
+    try:
+        names = [path.name for path in export_glsl(state.scene, folder)]
+    except OSError as exc:
+        # What is in the way is named itself (DIR/mesh.frag); any other failure
+        # names the folder chosen, not the hidden staging folder beside it.
+        if not isinstance(exc, InTheWay):
+            exc.filename, exc.filename2 = str(folder), None
+        raise
     return state.report(f"Exported GLSL ({state.scene.shading}): {', '.join(names)} in {folder}")
 
 
@@ -232,6 +261,7 @@ HANDLERS = {
     CHOOSE: lambda state, request, host: host.choose(state, request.path),
     CANCEL_LOAD: cancel_load, QUIT: quit_window, EXPORT_GLSL: export_glsl_to,
 }  # and each feature's (app.ui.state.features): camera framing, the lab's files, the sweep's sheet
+features.reserve_base_kinds(*HANDLERS)  # a feature's handler for one of these would never run
 
 
 def run_requests(state: UiState, host: Host) -> UiState:

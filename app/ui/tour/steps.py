@@ -157,7 +157,7 @@ def with_control(scene: Scene, key: str, value) -> Scene:
 def control_labels(key: str) -> tuple[str, ...]:
     """The widgets of the side panels that edit key path `key`, by their
     labels (app/ui/panels: material.py, lights.py, shading.py draw them so;
-    tests/test_lecture_ui.py checks each is drawn), for the tour to frame."""
+    tests/ui/test_lecture_ui.py checks each is drawn), for the tour to frame."""
     from app.ui.state.shading import SHADING_LABELS
     light = _LIGHT.match(key)
     field = key.rpartition(".")[2] if "." in key else key

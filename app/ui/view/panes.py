@@ -84,7 +84,8 @@ def view_panes(layout: Layout, analysis: AnalysisState) -> list[Pane]:
         return [Pane(r, gl_viewport(layout, r), side=i, refit=True)
                 for i, r in enumerate(split_rect(layout.view_rect, count))]
     if analysis.view_mode == COMPARE and analysis.compare_layout == SIDE_BY_SIDE and analysis.contrast != SHADING:
-        return [Pane(r, gl_viewport(layout, r), side=i) for i, r in enumerate(split_rect(layout.view_rect, 2))]
+        return [Pane(r, gl_viewport(layout, r), side=i, refit=True)
+                for i, r in enumerate(split_rect(layout.view_rect, 2))]
     if analysis.view_mode == COMPARE and analysis.compare_layout == SIDE_BY_SIDE:
         rects = split_rect(layout.view_rect, len(COMPARE_MODES))
         return [Pane(r, gl_viewport(layout, r), m, refit=True) for r, m in zip(rects, COMPARE_MODES)]

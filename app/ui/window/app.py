@@ -8,15 +8,16 @@ import time
 from dataclasses import dataclass, replace
 
 import moderngl_window
+from imgui_bundle import imgui
 
-from app.scene.model import MeshSpec
-from app.ui.state.actions import apply_mesh_change, describe, run_requests
+from app.ui.state.actions import apply_mesh_change, describe, run_requests, use_mesh
+from app.ui.state.session_mesh import standing_in
 from app.ui.analysis.input import AnalysisGesture
 from app.ui.analysis.draw import AnalysisView
 from app.ui.window.code_tools import CodeTools
 from app.ui.state.commands import run_command
 from app.ui.sweep.controller import SweepController
-from app.ui.world.controller import WorldController
+from app.ui.world.controller import WorldController, settled_light
 from app.ui.lobe.controller import LobeController
 from app.ui.figures.controller import FiguresController
 from app.ui.window import features  # noqa: F401  (registers every feature before the first frame)
@@ -30,6 +31,7 @@ from app.ui.layout import Layout
 from app.ui.plots import ImguiAnalysisWidgets, PlotContext
 from app.ui.files.session import Autosaver
 from app.ui.state.keys import key_command
+from app.ui.state.history import recorded
 from app.ui.state.ui_state import OPEN, FrameStats, UiState
 from app.ui.window.style import apply_style
 from app.ui.window.ui_layer import UiLayer
@@ -145,13 +147,24 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         self.still.input()
 
     def _with_mesh(self, state: UiState) -> UiState:
-        """Load the starting mesh; a missing or bad one falls back to the teapot."""
+        """The starting mesh: a built-in at once; a file is read off the UI
+        thread (cancellable like any load) with the teapot shown meanwhile,
+        and a missing or bad one leaves the teapot shown while the session
+        keeps naming it (app.ui.state.session_mesh)."""
+        spec = state.scene.mesh
+        if spec.source.startswith("builtin:"):
+            try:
+                return state.with_(mesh=self.host.mesh_info(spec))
+            except USER_ERRORS as exc:
+                state = state.report(f"{describe(exc)}; showing the teapot instead", True)
+        state = standing_in(state, spec)
+        state = state.with_(mesh=self.host.mesh_info(state.scene.mesh))
+        if spec.source.startswith("builtin:"):
+            return state
         try:
-            return state.with_(mesh=self.host.mesh_info(state.scene.mesh))
+            return use_mesh(state, spec, self.host, f"Mesh: {spec.source}")
         except USER_ERRORS as exc:
-            scene = replace(state.scene, mesh=MeshSpec())
-            state = state.with_(scene=scene).report(f"{describe(exc)}; showing the teapot instead", True)
-            return state.with_(mesh=self.host.mesh_info(scene.mesh))
+            return state.report(f"{describe(exc)}; showing the teapot instead", True)
 
     def _layout(self, side_width: float) -> Layout:
         width, height = self.wnd.size
@@ -189,7 +202,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             self.wnd.title = title
         if state.quit:
             self.wnd.is_closing = True
-        self.state = state
+        self.state = self._record_step(state)
         self._draw_scene()
         self._capture(before_ui=True)
         with self.view.timer.span("ui"):
@@ -200,6 +213,13 @@ class ExplorerWindow(moderngl_window.WindowConfig):
             if self.gui.layer.over_view:
                 self.redraw.window_holds_anything()  # the window's view holds ImGui's pixels too
         self._finish_frame()
+
+    def _record_step(self, state: UiState) -> UiState:
+        """The scene as an undo step, once no drag or load is under way (a whole
+        drag is one step: it is recorded at the release)."""
+        dragging = (imgui.is_any_item_active() or self.drag.mode is not None or self.gesture.mode is not None
+                    or any(self.world.widgets.gizmo_using.values()) or self.host.loading)
+        return state if dragging else state.with_(history=recorded(state.history, state.scene, time.monotonic()))
 
     def _panels_may_wait(self) -> bool:
         """This frame's panels would be the last frame's (app.ui.window.still_panels):
@@ -232,8 +252,10 @@ class ExplorerWindow(moderngl_window.WindowConfig):
                 self.state = self.analysis.draw(self.state, self.wnd.fbo, self.layout)
                 self.redraw.window_holds_anything()
         except USER_ERRORS as exc:  # e.g. the mesh file vanished while dropped from the GPU
-            self.state = self._with_mesh(self.state.with_(scene=replace(self.state.scene, mesh=MeshSpec())))
-            self.state = self.state.report(describe(exc), True)
+            lost = self.state.scene.mesh
+            self.state = standing_in(self.state, lost)
+            self.state = self.state.with_(mesh=self.host.mesh_info(self.state.scene.mesh))
+            self.state = self.state.report(f"{describe(exc)}; showing the teapot instead", True)
 
     def _view_key(self, state: UiState, viewport) -> tuple:
         # While the error view shows the scene in place of a reference still
@@ -361,18 +383,31 @@ class ExplorerWindow(moderngl_window.WindowConfig):
     def on_close(self) -> None:
         self._persist(None)
 
+    def _keys_to_view(self) -> bool:
+        """The pointer is over the 3D view, on no ImGui window, no modal open:
+        a key there is the view's shortcut, never text for an editor (the
+        Shader lab's) that kept the focus."""
+        return (self.layout.in_view(*self.pointer) and not self._modal_open()
+                and not self.gui.holds_press_at(*self.pointer))
+
     def on_key_event(self, key, action, modifiers) -> None:
         self._input()
+        to_view = action == self.wnd.keys.ACTION_PRESS and self._keys_to_view()
+        if to_view:
+            self.gui.drop_focus()
         self.gui.on_key_event(key, action, modifiers)
-        if action != self.wnd.keys.ACTION_PRESS or self.gui.want_capture_keyboard or self._modal_open():
+        if action != self.wnd.keys.ACTION_PRESS or self._modal_open() or (
+                self.gui.want_capture_keyboard and not to_view):
             return
         command = key_command(self.wnd.keys, key, modifiers)
         if command:
-            self.state = run_command(self.state, command)
+            before = self.state  # undo may bring back another mesh: loaded as a panel's change would be
+            self.state = apply_mesh_change(before, run_command(before, command), self.host)
 
     def on_unicode_char_entered(self, char: str) -> None:
         self._input()
-        self.gui.on_unicode_char_entered(char)
+        if not self._keys_to_view():  # over the view a character is a shortcut's, typed into nothing
+            self.gui.on_unicode_char_entered(char)
 
     def on_mouse_position_event(self, x, y, dx, dy) -> None:
         self._input()
@@ -410,6 +445,8 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         if self._pending_press is not None and self._pending_press[0] == button:
             self._pending_press = None  # released before it was decided: a click, no orbit to start
         self.gesture.release(button)
+        if self.drag.mode == "light" and button == self.drag.button:  # a Ctrl+drag of the light ends
+            self.state = settled_light(self.state)
         self.drag.release(button)
 
     def on_mouse_scroll_event(self, x_offset, y_offset) -> None:

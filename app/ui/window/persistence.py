@@ -7,6 +7,7 @@ from dataclasses import replace
 
 from app.ui.lab.kept import kept_text
 from app.ui.files.session import Autosaver
+from app.ui.state.session_mesh import session_scene, settled
 from app.ui.state.ui_state import UiState
 from app.ui.tour.steps import kept_scene
 
@@ -17,7 +18,10 @@ class Persistence:
 
     def save(self, state: UiState, now: float | None = None) -> UiState:
         """Save what changed (now=None: at once); a failure is a red status line."""
-        kept = ((self.session, kept_scene(state)), (self.settings, state.settings), (self.lab, kept_text(state.lab)))
+        state = settled(state)  # the session's own mesh, while the teapot stands in (session_mesh)
+        # while the tour shows its steps, the user's own scene (app.ui.tour.steps.kept_scene)
+        kept = ((self.session, session_scene(state.with_(scene=kept_scene(state)))), (self.settings, state.settings),
+                (self.lab, kept_text(state.lab)))
         for saver, value in kept:
             error = saver.maybe_save(value, now) if now is not None else saver.flush(value)
             if error:
