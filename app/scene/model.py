@@ -10,9 +10,12 @@ from contextlib import contextmanager
 from contextvars import ContextVar
 from dataclasses import dataclass, field, replace
 
+# One table each (app/scene/shading_modes.py, app/scene/mistakes.py); named here too.
+from .mistakes import MISTAKE_MODES, MISTAKES  # noqa: F401
+from .shading_modes import SHADING_MODES  # noqa: F401
+
 Vec3 = tuple[float, float, float]
 
-SHADING_MODES = ("flat", "gouraud", "phong")
 LIGHT_TYPES = ("point", "directional", "spot")
 LIGHT_SPACES = ("world", "camera")
 NO_CONE_DEG = 180.0  # cutoff_deg meaning "no cone" (spot factor 1, as in OpenGL)
@@ -20,16 +23,6 @@ MAX_LIGHTS = 8
 SPECULAR_MODELS = ("phong", "blinn")
 VIEWERS = ("local", "infinite")
 OUTPUTS = ("linear", "srgb")
-# Each classic mistake and the shading modes it acts in (spec: "Classic
-# mistakes, on purpose"); elsewhere it has nothing to act on and is ignored.
-MISTAKE_MODES = {
-    "lecture_interpolation": ("phong",),
-    "no_renormalize": ("phong",),
-    "model_view_normals": ("gouraud", "phong"),
-    "specular_everywhere": SHADING_MODES,
-    "affine_interpolation": ("gouraud", "phong"),
-}
-MISTAKES = tuple(MISTAKE_MODES)
 
 # A typed Scene, Light or Material is checked when it is made (and so by
 # with_) by the JSON reader's own checks, which live above this module:

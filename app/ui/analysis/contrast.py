@@ -22,9 +22,10 @@ from functools import lru_cache
 from app.scene.errors import SceneError
 from app.scene.io import scene_from_dict, scene_to_dict
 from app.scene.lighting import active_mistakes, switch_to_lecture, switch_to_opengl1
+from app.scene.light_types import has_soft_edge
 from app.scene.materials import load_preset
-from app.scene.mistakes_text import MISTAKE_TITLES, ignored_text
-from app.scene.model import LECTURE, NO_CONE_DEG, OPENGL1, Scene
+from app.scene.mistakes import MISTAKE_TITLES, ignored_text
+from app.scene.model import LECTURE, OPENGL1, Scene
 from app.sweep.keys import with_value
 from app.ui.state.analysis import CONTRASTS, CURRENT, MISTAKE, OPTION, SHADING, VARY
 
@@ -44,7 +45,7 @@ def _lighting(scene: Scene, **changes) -> Scene:
 
 
 def _soft_edges(scene: Scene) -> bool:
-    return any(l.type == "spot" and l.cutoff_deg != NO_CONE_DEG and l.edge_deg > 0 for l in scene.lights)
+    return any(has_soft_edge(l) for l in scene.lights)
 
 
 def _lighting_values(scene: Scene) -> dict:

@@ -3,7 +3,7 @@ by side (app.ui.analysis.contrast), and the words over the view for it."""
 from __future__ import annotations
 
 from app.scene.materials import list_presets
-from app.scene.mistakes_text import MISTAKE_TITLES
+from app.scene.mistakes import MISTAKE_TITLES
 from app.ui.analysis.contrast import (CONTRAST_LABELS, MISTAKE, OPTION, OPTION_LABELS, material_label, note_of,
                                       pair_of, value_label)
 from app.ui.state.analysis import CURRENT, VARY, VARY_PANES, AnalysisState
