@@ -18,7 +18,7 @@ class SweepWidgets(AnalysisWidgets, Protocol):
     def thumbnail(self, label: str, texture: int | None, size: tuple[int, int]) -> bool: ...
     def caption(self, text: str) -> None: ...
     def progress(self, fraction: float, text: str) -> None: ...
-    def begin_scroll(self, label: str) -> None: ...   # the rest of the window, scrolling both ways
+    def begin_scroll(self, label: str) -> None: ...   # the sheet's region: sideways here, up and down with the window
     def end_scroll(self) -> None: ...
 
 
@@ -30,7 +30,10 @@ class ImguiSweepWidgets(ImguiAnalysisWidgets):
         return imgui.begin_table(label, columns, flags)
 
     def begin_scroll(self, label):
-        imgui.begin_child(label, (0.0, 0.0), 0, imgui.WindowFlags_.horizontal_scrollbar)
+        """As tall as the sheet (the window scrolls it up and down, its wheel
+        as before), and scrolling sideways itself where the sheet is wider."""
+        flags = imgui.ChildFlags_.auto_resize_y | imgui.ChildFlags_.always_auto_resize
+        imgui.begin_child(label, (0.0, 0.0), flags, imgui.WindowFlags_.horizontal_scrollbar)
 
     def end_scroll(self):
         imgui.end_child()

@@ -328,5 +328,13 @@ def test_sweep_of_material_presets_fits_its_window(tmp):
         from app.sweep.plan import cells
         assert [cell.scene.material.name for cell in cells(plan)[:5]] == ["emerald", "gold", "chrome", "jade", "ruby"]
         save_shot(screen_after_frame(config), "sweep-materials")
+        # unticked, the cells keep their size and the sheet scrolls sideways in its own region
+        config.state = config.state.with_(sweep=config.state.sweep.with_(fit=False))
+        frames(config, 3)
+        x0, y0, x1, y1 = config.sweeps.widgets.rects["##cell0,0"]
+        assert round(x1 - x0) >= plan.size.width
+        from imgui_bundle import imgui
+        sheet = [win for win in imgui.get_current_context().windows if win.name.startswith("Sweep/##sheet_area")]
+        assert sheet and sheet[0].scroll_max.x > 0, "the full-size sheet does not scroll sideways"
     finally:
         close_explorer(config)
