@@ -213,6 +213,7 @@ def test_error_map_auto_scale_is_99th_percentile(tmp):
         user.run("key", "2", frames_after=2)  # Gouraud
         user.run("key", "v", frames_after=2)
         user.run("key", "v", frames_after=2)
+        user.run("key", "v", frames_after=2)   # single -> compare -> terms -> error
         assert config.state.analysis.view_mode == "error" and config.state.analysis.error_scale == "auto"
         frames_until(config, lambda: config.state.analysis.error is not None)
         frames(config, 3)
