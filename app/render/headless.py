@@ -1,6 +1,7 @@
 """Rendering without a window, into an offscreen framebuffer."""
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 import moderngl
@@ -17,6 +18,8 @@ from app.scene.errors import SceneError
 from app.scene.model import MeshSpec, Scene, checked_elsewhere
 
 MEMORY_PREFIX = "memory:"  # the MeshSpec source an in-memory mesh is held under
+
+MAX_ERROR_LEVELS = 255
 
 
 def check_image_size(width: int, height: int, limit: int) -> None:
@@ -65,11 +68,12 @@ class HeadlessRenderer:
         with made_current(self._open()):
             self.renderer.gpu_mesh(self._drawn(scene, mesh).mesh)
 
-    def draw(self, scene: Scene, terms: str = "sum", mesh=None) -> None:
+    def draw(self, scene: Scene, terms: str = "sum", mesh=None, max_error: float = 0.0) -> None:
         """Draw without reading back (benchmarks time this with ctx.finish());
-        `terms` picks one pane of the terms view (Renderer.draw)."""
+        `terms` picks one pane of the terms view (Renderer.draw); max_error: see render."""
         with made_current(self._open()):
-            self.renderer.draw(self._drawn(scene, mesh), self.target.framebuffer, self.target.viewport, terms)
+            self.renderer.draw(self._drawn(scene, mesh), self.target.framebuffer, self.target.viewport, terms,
+                               self.check_max_error(max_error))
             self.target.resolve()
 
     def read(self) -> np.ndarray:
@@ -77,9 +81,30 @@ class HeadlessRenderer:
         with made_current(self._open()):
             return self.target.read(resolve=False)  # draw() resolved
 
-    def render(self, scene: Scene, terms: str = "sum", mesh=None) -> np.ndarray:
-        self.draw(scene, terms, mesh)
+    def render(self, scene: Scene, terms: str = "sum", mesh=None, max_error: float = 0.0) -> np.ndarray:
+        """The scene's picture. max_error > 0 (8-bit levels): draw the
+        coarsest level of detail whose picture stays within that of the full
+        mesh's outside at most 0.1 % of the mesh's pixels (app.render.lod);
+        0: the full mesh. What was drawn: `last_choice`."""
+        self.draw(scene, terms, mesh, max_error)
         return self.read()
+
+    @staticmethod
+    def check_max_error(max_error: float) -> float:
+        """A max_error as a float, or SceneError naming it."""
+        try:
+            value = float(max_error)
+        except (TypeError, ValueError):
+            value = math.nan
+        if isinstance(max_error, bool) or not 0.0 <= value <= MAX_ERROR_LEVELS:
+            raise SceneError("<render>", "max_error",
+                             f"expected a number of 8-bit levels from 0 to {MAX_ERROR_LEVELS}, got {max_error!r}")
+        return value
+
+    @property
+    def last_choice(self):
+        """The level the last frame drew (app.render.lod.Choice), None before any."""
+        return self.renderer.last_choice
 
     def render_terms(self, scene: Scene, mesh=None) -> dict[str, np.ndarray]:
         """The terms view's panes by name, in TERMS order: ambient, diffuse,
