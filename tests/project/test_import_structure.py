@@ -14,7 +14,7 @@ from repo_paths import ROOT
 
 LAYERS = ("scene", "mesh", "model", "render", "ui")        # lower to upper
 UI_BASE = ("state", "files", "widgets", "layout", "docking", "plots")  # under app.ui
-UI_FEATURES = ("analysis", "code", "lab", "sweep", "world", "view", "panels")
+UI_FEATURES = ("analysis", "code", "lab", "sweep", "world", "view", "panels", "tour", "lobe", "figures")
 UI_ROOT = "window"                                          # the composition root's folder
 
 

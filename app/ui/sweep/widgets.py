@@ -18,6 +18,8 @@ class SweepWidgets(AnalysisWidgets, Protocol):
     def thumbnail(self, label: str, texture: int | None, size: tuple[int, int]) -> bool: ...
     def caption(self, text: str) -> None: ...
     def progress(self, fraction: float, text: str) -> None: ...
+    def begin_scroll(self, label: str) -> None: ...   # the sheet's region: sideways here, up and down with the window
+    def end_scroll(self) -> None: ...
 
 
 class ImguiSweepWidgets(ImguiAnalysisWidgets):
@@ -26,6 +28,15 @@ class ImguiSweepWidgets(ImguiAnalysisWidgets):
     def begin_grid(self, label, columns):
         flags = imgui.TableFlags_.sizing_fixed_fit | imgui.TableFlags_.no_host_extend_x
         return imgui.begin_table(label, columns, flags)
+
+    def begin_scroll(self, label):
+        """As tall as the sheet (the window scrolls it up and down, its wheel
+        as before), and scrolling sideways itself where the sheet is wider."""
+        flags = imgui.ChildFlags_.auto_resize_y | imgui.ChildFlags_.always_auto_resize
+        imgui.begin_child(label, (0.0, 0.0), flags, imgui.WindowFlags_.horizontal_scrollbar)
+
+    def end_scroll(self):
+        imgui.end_child()
 
     def next_cell(self):
         imgui.table_next_column()

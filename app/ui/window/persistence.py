@@ -10,6 +10,7 @@ from app.ui.lab.kept import kept_text
 from app.ui.files.session import Autosaver
 from app.ui.state.session_mesh import session_scene, settled
 from app.ui.state.ui_state import UiState
+from app.ui.tour.steps import kept_scene
 
 
 class Persistence:
@@ -20,7 +21,8 @@ class Persistence:
         """Save what changed (now=None: at once); a failure is a red status
         line. `layout_text`: ImGui's ini, when it asked to be saved."""
         state = settled(state)  # the session's own mesh, while the teapot stands in (session_mesh)
-        kept = ((self.session, session_scene(state)), (self.settings, state.settings),
+        # while the tour shows its steps, the user's own scene (app.ui.tour.steps.kept_scene)
+        kept = ((self.session, session_scene(state.with_(scene=kept_scene(state)))), (self.settings, state.settings),
                 (self.lab, kept_text(state.lab)))
         if self.layout is not None and layout_text is not None:
             kept += ((self.layout, layout_text),)

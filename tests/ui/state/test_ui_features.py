@@ -31,7 +31,8 @@ def registry(monkeypatch):
 
 def test_features_registered_once_in_order():
     """The composition root registers each feature once in menu order."""
-    assert [f.name for f in features.registered()] == ["view", "analysis", "world", "sweep", "code", "lab"]
+    assert [f.name for f in features.registered()] == ["view", "analysis", "world", "lobe", "sweep", "code", "lab",
+                                                      "figures", "tour"]
     assert features.registered() == FEATURES
     assert {"reset_camera", "frame_mesh", "save_lighting", "load_lighting", "save_sheet"} <= set(features.handlers())
     assert features.command("view_mode") is not None and features.command("quit") is None
@@ -101,5 +102,5 @@ def test_feature_state_needs_no_field(registry):
     shown = state.with_feature("terms", replace(state.feature("terms"), show=True))
     assert shown.feature("terms") == TermsState(show=True) and state.feature("terms") == TermsState()
     assert shown != state and shown.with_feature("terms", TermsState()) == state.with_feature("terms", TermsState())
-    with pytest.raises(KeyError, match="lobe"):
-        state.feature("lobe")
+    with pytest.raises(KeyError, match="sketch"):
+        state.feature("sketch")
