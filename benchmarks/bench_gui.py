@@ -264,8 +264,11 @@ def _timed(ctx, parts: dict, name, owner, method: str):
 
 # No button held; idle after the slider, as the uncached frame drops the view's picture.
 UNHELD_CASES = ("uncached_idle", "slider", "idle")
-HELD_CASES = ("core", "orbit", "orbit_lod", "orbit_imgui", "core_read")   # the left button held down in the view
-CASES = UNHELD_CASES + HELD_CASES
+HELD_CASES = ("core", "orbit", "orbit_imgui", "core_read")   # the left button held down in the view
+# A drag of its own: an orbit_lod frame changes the settings the panels show,
+# so in turn with `orbit` it would make every orbit frame build the panels.
+LOD_CASES = ("orbit_lod",)
+CASES = UNHELD_CASES + HELD_CASES + LOD_CASES
 CPU_CASES = ("core", "orbit")
 
 
@@ -294,6 +297,9 @@ def measure(config, source: str, frames: int, repeats: int) -> dict:
             cases.window_frames(2)  # settle after the uncached frame (the caches start over)
             cases.press()
             _turns(cases, HELD_CASES, frames, times, cpu_times)
+            cases.release()
+            cases.press()
+            _turns(cases, LOD_CASES, frames, times, cpu_times)
             cases.release()
             for name in CASES:
                 best[name] = min(best[name], statistics.median(times[name]))
