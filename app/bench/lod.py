@@ -58,9 +58,9 @@ class LodCost:
         return self.times.cost(clock, best) / den if den > 0 else float("nan")
 
 
-def bumpy_sphere(level: int) -> MeshData:
-    """The icosphere with each vertex moved along its radius by twelve seeded
-    waves (amplitude about 1 %), normals computed from the faces."""
+def bumpy_positions(level: int) -> tuple[np.ndarray, np.ndarray]:
+    """The icosphere's positions, each moved along its radius by twelve seeded
+    waves (amplitude about 1 %), and its faces: a stand-in for a scanned surface."""
     sphere = icosphere(level)
     rng = np.random.default_rng(3)
     radius = np.ones(sphere.positions.shape[0])
@@ -69,11 +69,16 @@ def bumpy_sphere(level: int) -> MeshData:
         direction /= np.linalg.norm(direction)
         frequency, phase = rng.uniform(2, 9), rng.uniform(0, 6.3)
         radius += 0.04 / (1 + 0.3 * k) * np.sin(frequency * sphere.positions @ direction + phase) / 3
-    positions = sphere.positions * radius[:, None]
-    corners = corner_normals(positions, sphere.faces)
+    return sphere.positions * radius[:, None], sphere.faces
+
+
+def bumpy_sphere(level: int) -> MeshData:
+    """bumpy_positions with normals computed from the faces."""
+    positions, faces = bumpy_positions(level)
+    corners = corner_normals(positions, faces)
     normals = np.zeros_like(positions)
-    normals[sphere.faces.reshape(-1)] = corners.normals[corners.group.reshape(-1)]
-    return MeshData(positions, normals, sphere.faces, False,
+    normals[faces.reshape(-1)] = corners.normals[corners.group.reshape(-1)]
+    return MeshData(positions, normals, faces, False,
                     BUMPY_SOURCE.format(level=level))
 
 

@@ -16,6 +16,7 @@ import math
 import numpy as np
 import pytest
 
+from app.bench.lod import bumpy_positions
 from app.mesh.builtins import icosphere
 from app.mesh.levels import build_levels, levels_of
 from app.mesh.model import MeshData
@@ -36,19 +37,12 @@ SATIN = Material(ambient=(0.105882, 0.058824, 0.113725), diffuse=(0.427451, 0.47
 
 
 def bumpy_obj(path, level: int = 7) -> str:
-    """The icosphere, each vertex moved along its radius by seeded waves."""
-    sphere = icosphere(level)
-    rng = np.random.default_rng(3)
-    radius = np.ones(sphere.positions.shape[0])
-    for k in range(12):
-        direction = rng.normal(size=3)
-        direction /= np.linalg.norm(direction)
-        frequency, phase = rng.uniform(2, 9), rng.uniform(0, 6.3)
-        radius += 0.04 / (1 + 0.3 * k) * np.sin(frequency * sphere.positions @ direction + phase) / 3
-    points = sphere.positions * radius[:, None]
+    """The bench's bumpy sphere (seeded waves on the icosphere) as an OBJ
+    without normals: the loader computes them, as for a scanned file."""
+    points, faces = bumpy_positions(level)
     with open(path, "w") as out:
         out.write("".join(f"v {x:.9f} {y:.9f} {z:.9f}\n" for x, y, z in points))
-        out.write("".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in sphere.faces))
+        out.write("".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in faces))
     return str(path)
 
 
