@@ -272,6 +272,7 @@ class ScriptedWidgets:
             return value
         return self._value(label, value)
     def input_text(self, label, text): return self._value(label, text)
+    def focus_on_appearing(self): self.seen.append("focus on appearing")
     def submitted(self): return "enter" in self.clicks  # Enter in the text field just drawn
     def input_int2(self, label, value): return tuple(self._value(label, value))
     def committed(self): return self._last_edited  # a scripted edit is a whole drag and release

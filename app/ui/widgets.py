@@ -52,6 +52,7 @@ class Widgets(Protocol):
     def selectable(self, label: str, selected: bool) -> bool: ...
     def double_clicked(self) -> bool: ...            # the selectable just drawn took a double click's 2nd click
     def input_text(self, label: str, text: str) -> str: ...
+    def focus_on_appearing(self) -> None: ...      # keyboard to the next field when its window opens
     def submitted(self) -> bool: ...                 # Enter in the last input_text
     def input_int2(self, label: str, value: tuple[int, int]) -> tuple[int, int]: ...
     def committed(self) -> bool: ...
@@ -463,6 +464,11 @@ class ImguiWidgets:
 
     def submitted(self):
         return self._submitted
+
+    def focus_on_appearing(self):
+        # Only on the window's first frame: later frames leave the focus where the user put it.
+        if imgui.is_window_appearing():
+            imgui.set_keyboard_focus_here()
 
     def input_int2(self, label, value):
         changed, new = imgui.input_int2(label, list(value))

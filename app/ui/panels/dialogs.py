@@ -59,6 +59,7 @@ def path_dialog_panel(state: UiState, ui: Widgets) -> UiState:
         ui.line("Showing " + ", ".join(dialog.extensions), dim=True)
     dialog, double_clicked_file = folder_list(dialog, ui)
     label = "Folder name" if dialog.mode == "folder" else "File name or path"
+    ui.focus_on_appearing()  # typing goes to the name at once, no click first
     dialog = replace(dialog, name=ui.input_text(label, dialog.name))
     entered = ui.submitted()  # Enter in the name field is the OK button
     if dialog.error:

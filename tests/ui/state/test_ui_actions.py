@@ -219,6 +219,15 @@ def test_in_window_chooser_lists_folders_and_files(state, home):
     assert opened.dialog is None and opened.requests[-1].path == str(home / "a.obj")
 
 
+@pytest.mark.parametrize("purpose", [OPEN, SAVE_SCENE])
+def test_in_window_chooser_gives_the_name_field_the_keyboard(state, home, purpose):
+    """Typing goes to the name at once: focus is asked for right before that field."""
+    ui = ScriptedWidgets()
+    path_dialog_panel(state.with_(dialog=in_window_dialog(state, purpose)), ui)
+    at = ui.seen.index("File name or path")
+    assert ui.seen[at - 1] == "focus on appearing"
+
+
 def chooser_frames(state, *clicks):
     """One frame of the in-window chooser per click, the folder re-listed after each (as the window does)."""
     for click in clicks:
