@@ -79,13 +79,18 @@ def _read_presets(presets):
     return tuple(held), messages
 
 
-def with_presets(state: UiState) -> UiState:
+def with_presets(state: UiState, at_start: bool = False) -> UiState:
     """`state` listing the presets as they are on disk now, with what they hold;
-    a user's preset that does not read is set aside and said."""
+    a user's preset that does not read is set aside and said (at start, each
+    as one of the start-up files: UiState.report_startup)."""
     materials, messages = _read_presets(preset_choices())
     if messages:
         materials, _ = _read_presets(preset_choices())  # the list without the files set aside
-        state = state.report("; ".join(messages), error=True)
+        if at_start:
+            for message in messages:
+                state = state.report_startup(message)
+        else:
+            state = state.report("; ".join(messages), error=True)
     return state.with_(presets=preset_choices(), preset_materials=materials)
 
 

@@ -33,6 +33,7 @@ EXPORT_GLSL = "export_glsl"      # a folder for mesh.vert, mesh.frag (mesh.geom)
 
 
 MAX_MESSAGES = 100  # kept for the Messages window
+STARTUP_SUMMARY = "{} start-up files could not be used (set aside where possible): click for every message"
 
 
 @dataclass(frozen=True)
@@ -158,6 +159,7 @@ class UiState:
     session_mesh: MeshSpec | None = None  # the session's mesh while the teapot stands in (app.ui.state.session_mesh)
     messages: tuple[Status, ...] = ()  # every message shown, oldest first (the Messages window)
     show_messages: bool = False
+    startup_problems: int = 0  # start-up files found unusable (report_startup)
     analysis: AnalysisState = field(default_factory=AnalysisState)  # compare/error views, probe
     sweep: SweepState = field(default_factory=SweepState)  # the Sweep window (app.ui.sweep)
     world: WorldState = field(default_factory=WorldState)  # the World view and light gizmo (app.ui.world)
@@ -212,3 +214,12 @@ class UiState:
         status = Status(text, error)
         messages = (*self.messages, status)[-MAX_MESSAGES:] if text else self.messages
         return replace(self, status=status, messages=messages)
+
+    def report_startup(self, text: str) -> "UiState":
+        """A start-up file's problem: kept whole in Messages; once there are
+        several the status line counts them, so none hides behind the last."""
+        problems = self.startup_problems + 1
+        state = replace(self.report(text, True), startup_problems=problems)
+        if problems == 1:
+            return state
+        return state.with_(status=Status(STARTUP_SUMMARY.format(problems), True))

@@ -148,7 +148,7 @@ class ExplorerWindow(moderngl_window.WindowConfig):
         gui = ImguiWindow(self.wnd, ini_text=self.startup.layout_text)
         if gui.ini_problem is not None and self.startup.layout is not None:
             problem = set_aside_message(self.startup.layout.path, gui.ini_problem)
-            self.startup.state = self.startup.state.report(problem, True)
+            self.startup.state = self.startup.state.report_startup(problem)
             self.startup.layout.saved = None
         return gui
 

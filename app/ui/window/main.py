@@ -45,13 +45,14 @@ def initial_state(scene_path: str | None, mesh: str | None, material: str | None
     scene = apply_overrides(scene, mesh=mesh, material=material)
     lab_text, lab_message = read_kept(lab_text_path())
     settings, settings_message = load_settings_reporting(settings_path())
-    message = "; ".join(m for m in (message, lab_message, settings_message) if m) or None
     own_file = scene_path and scene_path.lower().endswith(".json")
-    status = Status(message, error=True) if message else Status(FIRST_HINT if saved is None else "")
-    state = with_presets(UiState(scene=scene, saved_scene=scene, settings=settings,
-                                 scene_path=os.path.abspath(scene_path) if own_file else None, status=status,
-                                 messages=(status,) if status.text else (), lab=restored(LabState(), lab_text)))
-    return state, saved
+    status = Status(FIRST_HINT if saved is None else "")
+    state = UiState(scene=scene, saved_scene=scene, settings=settings,
+                    scene_path=os.path.abspath(scene_path) if own_file else None, status=status,
+                    messages=(status,) if status.text else (), lab=restored(LabState(), lab_text))
+    for problem in (message, lab_message, settings_message):
+        state = state.report_startup(problem) if problem else state
+    return with_presets(state, at_start=True), saved
 
 
 def window_class(startup):
@@ -112,7 +113,7 @@ def open_window(state: UiState, saved: Scene | None, size=None, visible: bool = 
     settings = state.settings
     layout_text, problem = read_layout(layout_path())
     if problem:
-        state = state.report(problem, True)
+        state = state.report_startup(problem)
     startup = Startup(state, Autosaver(session_path(), saved=saved, backup=True),
                       Autosaver(settings_path(), write=save_settings, saved=settings),
                       Autosaver(lab_text_path(), write=write_kept, saved=kept_text(state.lab)),

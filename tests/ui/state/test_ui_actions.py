@@ -327,3 +327,23 @@ def test_preset_round_trip_through_the_gui(state, home):
     again = run_requests(material_panel(picked, ScriptedWidgets(clicks={"Save preset..."})), FakeHost())
     again = run_requests(path_dialog_panel(again, ScriptedWidgets(clicks={"Save"})), FakeHost())
     assert again.confirm is not None, "saving over the existing preset must ask first"
+
+
+def test_every_corrupt_start_up_file_reaches_the_user(home):
+    """Four corrupt start-up files: the status line counts 4, the Messages
+    window holds one message naming each, and each file is set aside."""
+    from app.ui.window.main import initial_state
+
+    folder = home / "config" / "lighting-explorer"
+    (folder / "presets").mkdir(parents=True)
+    names = ("session.json", "settings.json", "shader-lab.glsl", "presets/mine.json")
+    for name in names:
+        (folder / name).write_bytes(b"\xff\xfe not UTF-8")
+    state, _ = initial_state(None, None, None)
+    assert state.status.error and state.status.text.startswith("4 start-up files")
+    problems = [m.text for m in state.messages if m.error]
+    assert len(problems) == 4
+    for name in names:
+        stem = name.split("/")[-1]
+        assert sum(stem + ".corrupt-" in text for text in problems) == 1, (stem, problems)
+        assert not (folder / name).exists() and list((folder / name).parent.glob(stem + ".corrupt-*"))

@@ -205,6 +205,28 @@ def test_bad_dropped_files_keep_the_window_and_the_scene(tmp):
 
 
 @window_test
+def test_every_corrupt_start_up_file_is_told(tmp):
+    """Five corrupt start-up files (the layout read by the window itself):
+    the status line counts five and the Messages window names each one."""
+    folder = tmp / "config" / "lighting-explorer"
+    (folder / "presets").mkdir(parents=True)
+    names = ("session.json", "settings.json", "shader-lab.glsl", "presets/mine.json", "layout.ini")
+    for name in names:
+        (folder / name).write_bytes(b"\xff\xfe not UTF-8")
+    config = open_explorer()
+    try:
+        frames(config, 2)
+        status = config.state.status
+        assert status.error and status.text.startswith("5 start-up files"), status
+        problems = [m.text for m in config.state.messages if m.error]
+        for name in names:
+            stem = name.split("/")[-1]
+            assert sum(stem + ".corrupt-" in text for text in problems) == 1, (stem, problems)
+    finally:
+        close_explorer(config)
+
+
+@window_test
 def test_corrupt_session_is_set_aside_and_a_good_one_restored(tmp):
     from app.scene.model import Scene
 
