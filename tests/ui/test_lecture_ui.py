@@ -449,3 +449,32 @@ def test_the_session_keeps_the_users_scene_while_the_tour_runs():
     touring = gone_to(started(state_with(mine)), 3)
     assert touring.scene != mine and kept_scene(touring) == mine
     assert kept_scene(left(touring)) == mine and kept_scene(state_with(mine)) == mine
+
+
+def test_quitting_in_the_tour_asks_about_the_users_own_scene(tmp_path):
+    """The tour's step scene is not the user's: with theirs as saved, quitting
+    asks nothing; with theirs edited, it asks, and Save writes theirs."""
+    import json
+
+    from app.scene.io import load_scene, save_scene
+    from app.ui.panels.dialogs import confirm_panel
+    from app.ui.state.actions import run_requests
+    from app.ui.state.ui_state import QUIT
+
+    path = tmp_path / "mine.json"
+    mine = Scene(material=load_preset("ruby"), shading="gouraud")
+    save_scene(mine, path)
+    saved = state_with(mine).with_(saved_scene=mine, scene_path=str(path), scene_path_confirmed=True)
+    touring = gone_to(started(saved), 2)
+    assert touring.scene != mine   # the step's scene: what the question used to be about
+    quit_now = run_requests(touring.ask(QUIT), None)
+    assert quit_now.quit and quit_now.confirm is None
+
+    edited = mine.with_(shading="phong")
+    asked = run_requests(gone_to(started(saved.with_(scene=edited)), 2).ask(QUIT), None)
+    assert not asked.quit and asked.confirm is not None and asked.confirm.offers_save
+    answered = confirm_panel(asked, ScriptedAnalysisWidgets(clicks={"Save##confirm"}))
+    for _ in range(3):   # the save, then the quit it queues
+        answered = run_requests(answered, None)
+    assert answered.quit and load_scene(path) == edited
+    assert json.loads(path.read_text())["shading"] == "phong"

@@ -177,6 +177,9 @@ def open_any(state: UiState, request: Request, host: Host) -> UiState:
 
 
 def quit_window(state: UiState, request: Request, host: Host) -> UiState:
+    # A feature's borrowed scene (the tour's step) is not the user's: theirs,
+    # given back first, is the one asked about and saved.
+    state = features.left_all(state)
     pending = losing_changes(state, request, "The scene has unsaved changes (Ctrl+S saves them). Quit anyway?",
                              "Quit without saving")
     return pending or state.with_(quit=True)

@@ -35,6 +35,9 @@ class Feature:
     menu_separator: bool = False          # a line in the View menu before its items
     window: Window | None = None          # drawn each frame after the status line, before the popups
     help_menu: MenuItems | None = None    # its items in the Help menu (the lecture's figures and tour)
+    # The state with the feature left, what it borrowed given back (the tour:
+    # the user's own scene): quitting asks about that scene, not a borrowed one.
+    leave: Callable[["UiState"], "UiState"] | None = None
     # Where each of its windows docks at first (window title -> "right" or
     # "bottom" of the 3D view: app.ui.docking.PLACES); the user moves them after.
     dock: Mapping[str, str] = field(default_factory=dict)
@@ -86,6 +89,13 @@ def registered() -> tuple[Feature, ...]:
 def handlers() -> dict[str, Handler]:
     """Every feature's Request handlers, by kind."""
     return {kind: handler for feature in _registered for kind, handler in feature.handlers.items()}
+
+
+def left_all(state: "UiState") -> "UiState":
+    """`state` with every feature that borrows the scene left (Feature.leave)."""
+    for feature in _registered:
+        state = feature.leave(state) if feature.leave is not None else state
+    return state
 
 
 def dock_places() -> dict[str, str]:

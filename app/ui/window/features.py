@@ -18,6 +18,7 @@ from app.ui.figures.panel import TITLE as FIGURES_WINDOW, figures_feature_state,
 from app.ui.figures.state import WRITE_FIGURES
 from app.ui.lobe.panel import TITLE as LOBE, lobe_feature_state, lobe_menu_item
 from app.ui.tour.panel import TITLE as TOUR, tour_feature_state, tour_help_item, tour_window
+from app.ui.tour.steps import left
 from app.ui.view.camera import recamera
 from app.ui.world.panel import TITLE as WORLD_VIEW, world_menu_item
 
@@ -39,6 +40,7 @@ FEATURES = (
     Feature("lab", handlers=LAB_HANDLERS, dock={SHADER_LAB: "bottom"}),
     Feature("figures", state=figures_feature_state, handlers={WRITE_FIGURES: write_requested},
             help_menu=figures_help_item, dock={FIGURES_WINDOW: "right"}),   # its window: app.ui.figures.controller
-    Feature("tour", state=tour_feature_state, window=tour_window, help_menu=tour_help_item, dock={TOUR: "right"}),
+    Feature("tour", state=tour_feature_state, window=tour_window, help_menu=tour_help_item, dock={TOUR: "right"},
+            leave=left),
 )
 register(*FEATURES)
