@@ -46,12 +46,13 @@ def initial_state(scene_path: str | None, mesh: str | None, material: str | None
     lab_text, lab_message = read_kept(lab_text_path())
     settings, settings_message = load_settings_reporting(settings_path())
     own_file = scene_path and scene_path.lower().endswith(".json")
-    status = Status(FIRST_HINT if saved is None else "")
+    problems = [m for m in (message, lab_message, settings_message) if m]
+    status = Status(FIRST_HINT if saved is None and not problems else "")  # a problem says more than the hint
     state = UiState(scene=scene, saved_scene=scene, settings=settings,
                     scene_path=os.path.abspath(scene_path) if own_file else None, status=status,
                     messages=(status,) if status.text else (), lab=restored(LabState(), lab_text))
-    for problem in (message, lab_message, settings_message):
-        state = state.report_startup(problem) if problem else state
+    for problem in problems:
+        state = state.report_startup(problem)
     return with_presets(state, at_start=True), saved
 
 

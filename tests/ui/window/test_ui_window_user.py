@@ -734,3 +734,22 @@ def test_floating_windows_stay_inside(tmp):
             assert inside(window_rect(title), config.layout.float_area), f"at 500x400 {title} is off the area"
     finally:
         close_explorer(config)
+
+
+@window_test
+def test_the_chooser_takes_typing_at_once(tmp):
+    """Ctrl+O and Ctrl+S open the in-window chooser with its name field
+    focused: typed letters land there with no click first."""
+    config = open_explorer()
+    user = user_of(config)
+    try:
+        for key in ("ctrl+o", "ctrl+s"):
+            user.run("key", key, frames_after=4)
+            assert config.state.dialog is not None, key
+            user.run("type", "--delay", "20", "abc", frames_after=12)
+            assert config.state.dialog.name == "abc", (key, config.state.dialog)
+            user.run("key", "Escape", frames_after=3)  # the edit
+            user.run("key", "Escape", frames_after=3)  # the dialog
+            assert config.state.dialog is None, key
+    finally:
+        close_explorer(config)
