@@ -89,14 +89,7 @@ def scene_for(level: int, source: str | None = None) -> Scene:
 
 
 def median_ms(frame, frames: int) -> float:
-    for _ in range(WARM_UP):
-        frame()
-    times = []
-    for _ in range(frames):
-        start = time.perf_counter()
-        frame()
-        times.append(time.perf_counter() - start)
-    return 1000.0 * statistics.median(times)
+    return _timed(frame, frames)[0]
 
 
 # -- the well-ordered sphere ------------------------------------------------------
